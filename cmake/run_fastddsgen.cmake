@@ -1,0 +1,12 @@
+# cmake -DFASTDDSGEN=… -DIDL=… -DROOT=… -DOUT=… -DSCRATCH=… -P run_fastddsgen.cmake
+get_filename_component(name ${IDL} NAME_WE)
+file(REMOVE_RECURSE ${SCRATCH})
+file(MAKE_DIRECTORY ${SCRATCH} ${OUT})
+execute_process(COMMAND ${FASTDDSGEN} -typeros2 -cs -replace -I ${ROOT} -d ${SCRATCH} ${IDL}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${SCRATCH}/${name}.h)
+  message(FATAL_ERROR "fastddsgen failed on ${IDL}:\n${log}")
+endif()
+foreach(f ${name}.h ${name}.cxx ${name}PubSubTypes.h ${name}PubSubTypes.cxx)
+  file(COPY_FILE ${SCRATCH}/${f} ${OUT}/${f} ONLY_IF_DIFFERENT)
+endforeach()

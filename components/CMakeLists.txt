@@ -1,0 +1,23 @@
+# DDS adapters: the runtime, then one folder per component.
+add_library(gpmppi_runtime STATIC
+  runtime/component.cpp
+  runtime/container.cpp
+  runtime/launch_file.cpp
+  runtime/params.cpp
+  runtime/qos.cpp
+  runtime/registry.cpp
+  runtime/runtime.cpp
+  runtime/shm_cleaner.cpp)
+target_include_directories(gpmppi_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gpmppi_runtime PUBLIC gpmppi::msgs fastrtps fastcdr yaml-cpp Threads::Threads
+                      PRIVATE gpmppi::flags)
+add_library(gpmppi::runtime ALIAS gpmppi_runtime)
+
+add_library(gpmppi_demo STATIC demo/cloud_source.cpp demo/cloud_follower.cpp)
+target_link_libraries(gpmppi_demo PUBLIC gpmppi::runtime PRIVATE gpmppi::flags)
+add_library(gpmppi::demo ALIAS gpmppi_demo)
+
+# Every component, registered by type name.
+add_library(gpmppi_components STATIC registry_all.cpp)
+target_link_libraries(gpmppi_components PUBLIC gpmppi::runtime gpmppi::demo PRIVATE gpmppi::flags)
+add_library(gpmppi::components ALIAS gpmppi_components)

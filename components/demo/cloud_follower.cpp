@@ -1,0 +1,136 @@
+#include "cloud_follower.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "runtime/reader.hpp"
+#include "runtime/writer.hpp"
+
+namespace gpmppi::demo {
+
+using gpmppi_msgs::msg::Diagnostics;
+using gpmppi_msgs::msg::PointCloud;
+
+std::vector<std::string> CloudFollower::Params::validate() const {
+  runtime::Violations v("cloud_follower");
+  v.require(gain > 0, "gain", gain, "> 0");
+  v.require(max_speed > 0, "max_speed", max_speed, "> 0");
+  v.require(diagnostics_hz > 0 && diagnostics_hz <= 100, "diagnostics_hz", diagnostics_hz,
+            "in (0, 100]");
+  return v.take();
+}
+
+struct CloudFollower::Impl {
+  Impl(runtime::Runtime& rt, std::function<void()> wake)
+      : points(rt, runtime::topics::kPoints, std::move(wake)),
+        cmd(rt, runtime::topics::kCmdVel),
+        diagnostics(rt, runtime::topics::kDiagnostics) {}
+  runtime::Reader<PointCloud> points;
+  runtime::Writer<geometry_msgs::msg::Twist> cmd;
+  runtime::Writer<Diagnostics> diagnostics;
+  std::uint32_t received = 0;
+  std::uint32_t gaps = 0;
+  std::uint32_t rejected = 0;
+  std::int64_t last_seq = -1;
+  double cycle_ms_sum = 0;
+  double cycle_ms_max = 0;
+};
+
+CloudFollower::CloudFollower(runtime::Context& context, const Params& params) : params_(params) {
+  impl_ = std::make_unique<Impl>(context.runtime, [this] {
+    {
+      std::lock_guard lock(mutex_);
+      pending_ = true;
+    }
+    wake_.notify_one();
+  });
+}
+
+CloudFollower::~CloudFollower() { stop(); }
+
+void CloudFollower::start() {
+  stop_ = false;
+  thread_ = std::thread([this] { run(); });
+}
+
+void CloudFollower::stop() {
+  stop_ = true;
+  wake_.notify_one();
+  if (thread_.joinable()) thread_.join();
+}
+
+void CloudFollower::run() {
+  using clock = std::chrono::steady_clock;
+  const auto diag_period = std::chrono::duration_cast<clock::duration>(
+      std::chrono::duration<double>(1.0 / params_.diagnostics_hz));
+  auto next_diag = clock::now() + diag_period;
+  Impl& s = *impl_;
+
+  auto publish_diagnostics = [&] {
+    s.diagnostics.publish([&](Diagnostics& d) {
+      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                          std::chrono::system_clock::now().time_since_epoch())
+                          .count();
+      d.stamp().sec(static_cast<std::int32_t>(ns / 1'000'000'000));
+      d.stamp().nanosec(static_cast<std::uint32_t>(ns % 1'000'000'000));
+      d.name().fill(0);
+      const char name[] = "cloud_follower";
+      std::memcpy(d.name().data(), name, sizeof(name) - 1);
+      d.cycles(s.received);
+      d.dropped(s.gaps);
+      d.rejected(s.rejected);
+      d.cycle_ms_mean(s.received ? static_cast<float>(s.cycle_ms_sum / s.received) : 0.f);
+      d.cycle_ms_max(static_cast<float>(s.cycle_ms_max));
+    });
+  };
+
+  while (!stop_) {
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait_until(lock, next_diag, [&] { return pending_ || stop_.load(); });
+      pending_ = false;
+    }
+    s.points.take([&](const PointCloud& cloud, const runtime::SampleMeta&) {
+      const auto t0 = clock::now();
+      if (cloud.count() > cloud.points().size()) {
+        ++s.rejected;
+        return;
+      }
+      if (s.last_seq >= 0 && cloud.seq() > s.last_seq + 1) {
+        s.gaps += cloud.seq() - static_cast<std::uint32_t>(s.last_seq) - 1;
+      }
+      s.last_seq = cloud.seq();
+      ++s.received;
+      double cx = 0, cy = 0;
+      for (std::uint32_t i = 0; i < cloud.count(); ++i) {
+        cx += cloud.points()[i].x();
+        cy += cloud.points()[i].y();
+      }
+      if (cloud.count() > 0) {
+        cx /= cloud.count();
+        cy /= cloud.count();
+      }
+      const double distance = std::hypot(cx, cy);
+      s.cmd.publish([&](geometry_msgs::msg::Twist& twist) {
+        twist.linear().x(std::min(params_.gain * distance, params_.max_speed));
+        twist.linear().y(0);
+        twist.linear().z(0);
+        twist.angular().x(0);
+        twist.angular().y(0);
+        twist.angular().z(distance > 1e-6 ? std::atan2(cy, cx) : 0.0);
+      });
+      const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+      s.cycle_ms_sum += ms;
+      s.cycle_ms_max = std::max(s.cycle_ms_max, ms);
+    });
+    if (clock::now() >= next_diag) {
+      publish_diagnostics();
+      next_diag += diag_period;
+    }
+  }
+  publish_diagnostics();
+}
+
+}  // namespace gpmppi::demo

@@ -1,0 +1,52 @@
+#pragma once
+// Demo component: turns each point cloud into a derived message, a Twist on rt/cmd_vel steering at
+// the cloud's centroid, and reports what it received (count, gaps in seq) on rt/gpmppi/diagnostics.
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "runtime/component.hpp"
+#include "runtime/params.hpp"
+
+namespace gpmppi::demo {
+
+class CloudFollower : public runtime::Component {
+ public:
+  struct Params {
+    double gain = 0.5;            ///< linear speed per metre of centroid distance [1/s]
+    double max_speed = 1.5;       ///< [m/s]
+    double diagnostics_hz = 1.0;  ///< Diagnostics rate [Hz]
+
+    template <class V>
+    void visit(V& v) {
+      v("gain", gain);
+      v("max_speed", max_speed);
+      v("diagnostics_hz", diagnostics_hz);
+    }
+    std::vector<std::string> validate() const;
+  };
+
+  CloudFollower(runtime::Context& context, const Params& params);
+  ~CloudFollower() override;
+  void start() override;
+  void stop() override;
+
+ private:
+  struct Impl;
+  void run();
+
+  Params params_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool pending_ = false;
+  std::atomic<bool> stop_{false};
+  std::unique_ptr<Impl> impl_;
+  std::thread thread_;
+};
+
+}  // namespace gpmppi::demo

@@ -1,0 +1,88 @@
+#include "cloud_source.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "runtime/writer.hpp"
+
+namespace gpmppi::demo {
+
+using gpmppi_msgs::msg::PointCloud;
+using gpmppi_msgs::msg::PointXYZI;
+
+std::vector<std::string> CloudSource::Params::validate() const {
+  runtime::Violations v("cloud_source");
+  v.require(rate_hz > 0 && rate_hz <= 1000, "rate_hz", rate_hz, "in (0, 1000]");
+  v.require(points > 0 && points <= 65536, "points", points, "in 1..65536 (PointCloud capacity)");
+  v.require(count >= 0, "count", count, ">= 0");
+  v.require(radius > 0, "radius", radius, "> 0");
+  return v.take();
+}
+
+struct CloudSource::Impl {
+  explicit Impl(runtime::Runtime& rt) : writer(rt, runtime::topics::kPoints) {}
+  runtime::Writer<PointCloud> writer;
+  std::vector<PointXYZI> ring;
+};
+
+CloudSource::CloudSource(runtime::Context& context, const Params& params)
+    : params_(params), impl_(std::make_unique<Impl>(context.runtime)) {
+  // 16 beams over +-15 degrees, like a VLP-16 seeing a round room.
+  impl_->ring.resize(static_cast<std::size_t>(params_.points));
+  const int beams = 16;
+  const int columns = (params_.points + beams - 1) / beams;
+  for (int i = 0; i < params_.points; ++i) {
+    const double azimuth = 2 * M_PI * (i / beams) / columns;
+    const double elevation = (-15.0 + 2.0 * (i % beams)) * M_PI / 180.0;
+    PointXYZI& p = impl_->ring[static_cast<std::size_t>(i)];
+    p.x(static_cast<float>(params_.radius * std::cos(azimuth)));
+    p.y(static_cast<float>(params_.radius * std::sin(azimuth)));
+    p.z(static_cast<float>(params_.radius * std::tan(elevation)));
+    p.intensity(0.5f);
+  }
+}
+
+CloudSource::~CloudSource() { stop(); }
+
+void CloudSource::start() {
+  stop_ = false;
+  thread_ = std::thread([this] { run(); });
+}
+
+void CloudSource::stop() {
+  stop_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+void CloudSource::run() {
+  using clock = std::chrono::steady_clock;
+  const auto period = std::chrono::duration_cast<clock::duration>(
+      std::chrono::duration<double>(1.0 / params_.rate_hz));
+  auto next = clock::now();
+  std::uint32_t seq = 0;
+  while (!stop_ && (params_.count == 0 || seq < static_cast<std::uint32_t>(params_.count))) {
+    std::this_thread::sleep_until(next);
+    next += period;
+    const auto now = std::chrono::system_clock::now().time_since_epoch();
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
+    const bool sent = impl_->writer.publish([&](PointCloud& cloud) {
+      cloud.stamp().sec(static_cast<std::int32_t>(ns / 1'000'000'000));
+      cloud.stamp().nanosec(static_cast<std::uint32_t>(ns % 1'000'000'000));
+      cloud.seq(seq);
+      cloud.count(static_cast<std::uint32_t>(impl_->ring.size()));
+      auto& pose = cloud.sensor_pose();
+      pose.x(0);
+      pose.y(0);
+      pose.z(0.385f);
+      pose.qx(0);
+      pose.qy(0);
+      pose.qz(0);
+      pose.qw(1);
+      std::copy(impl_->ring.begin(), impl_->ring.end(), cloud.points().begin());
+    });
+    if (sent) ++seq;
+  }
+}
+
+}  // namespace gpmppi::demo

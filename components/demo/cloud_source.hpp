@@ -1,0 +1,49 @@
+#pragma once
+// Demo component: publishes a synthetic ring-shaped point cloud at a fixed rate, to exercise the
+// plumbing (loans, launch layouts) until the simulator lands.
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "runtime/component.hpp"
+#include "runtime/params.hpp"
+
+namespace gpmppi::demo {
+
+class CloudSource : public runtime::Component {
+ public:
+  struct Params {
+    double rate_hz = 10.0;  ///< clouds per second [Hz]
+    int points = 28800;     ///< points per cloud (VLP-16: 16 beams x 1,800 columns)
+    int count = 0;          ///< clouds to publish, then stop publishing; 0 = no limit
+    double radius = 5.0;    ///< ring radius [m]
+
+    template <class V>
+    void visit(V& v) {
+      v("rate_hz", rate_hz);
+      v("points", points);
+      v("count", count);
+      v("radius", radius);
+    }
+    std::vector<std::string> validate() const;
+  };
+
+  CloudSource(runtime::Context& context, const Params& params);
+  ~CloudSource() override;
+  void start() override;
+  void stop() override;
+
+ private:
+  struct Impl;
+  void run();
+
+  Params params_;
+  std::unique_ptr<Impl> impl_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace gpmppi::demo

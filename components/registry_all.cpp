@@ -1,0 +1,19 @@
+// The one place that lists every component type of the stack.
+#include "demo/cloud_follower.hpp"
+#include "demo/cloud_source.hpp"
+#include "runtime/registry.hpp"
+
+namespace gpmppi::runtime {
+
+const Registry& component_registry() {
+  static const Registry registry = [] {
+    Registry r;
+    r.add<demo::CloudSource>("cloud_source", "demo: publishes a synthetic ring point cloud");
+    r.add<demo::CloudFollower>("cloud_follower",
+                               "demo: steers at each cloud's centroid on rt/cmd_vel");
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace gpmppi::runtime

@@ -1,0 +1,35 @@
+#pragma once
+// The shape every component has (DESIGN.md §3): built from (context, validated params), start() and
+// stop(), its own worker thread, no main.
+
+#include <string>
+
+#include "runtime.hpp"
+
+namespace gpmppi::runtime {
+
+enum class Mode {
+  kRealtime,  ///< own timers, wall-clock time, latest inputs
+  kLockstep,  ///< the sim owns time; every output waits for the inputs of its tick
+};
+
+/// Parses "realtime" or "lockstep"; throws std::invalid_argument otherwise.
+Mode parse_mode(const std::string& name);
+const char* to_string(Mode mode);
+
+struct Context {
+  Runtime& runtime;
+  Mode mode = Mode::kRealtime;
+  std::string process;  ///< name of the launch-file process entry
+};
+
+class Component {
+ public:
+  virtual ~Component() = default;
+  /// Starts the worker thread. Throws on start-up failure.
+  virtual void start() = 0;
+  /// Stops and joins the worker thread; safe to call twice.
+  virtual void stop() = 0;
+};
+
+}  // namespace gpmppi::runtime

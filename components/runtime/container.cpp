@@ -1,0 +1,34 @@
+#include "container.hpp"
+
+#include <stdexcept>
+
+namespace gpmppi::runtime {
+
+Container::Container(Runtime& runtime, Mode mode, std::string process,
+                     const std::vector<ComponentEntry>& entries, const Registry& registry)
+    : context_{runtime, mode, std::move(process)} {
+  for (const ComponentEntry& entry : entries) {
+    const ComponentFactory* factory = registry.find(entry.type);
+    if (factory == nullptr) throw std::invalid_argument("unknown component type " + entry.type);
+    auto component = factory->create(context_, entry.params);
+    if (component == nullptr) throw std::invalid_argument("invalid params for " + entry.type);
+    components_.push_back(std::move(component));
+  }
+}
+
+Container::~Container() { stop(); }
+
+void Container::start() {
+  try {
+    for (; started_ < components_.size(); ++started_) components_[started_]->start();
+  } catch (...) {
+    stop();
+    throw;
+  }
+}
+
+void Container::stop() {
+  while (started_ > 0) components_[--started_]->stop();
+}
+
+}  // namespace gpmppi::runtime

@@ -1,0 +1,34 @@
+#pragma once
+// Runs a set of components in this process on one Runtime.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "component.hpp"
+#include "launch_file.hpp"
+#include "registry.hpp"
+
+namespace gpmppi::runtime {
+
+class Container {
+ public:
+  /// Builds every component of entries (params already validated by load_launch_file).
+  Container(Runtime& runtime, Mode mode, std::string process,
+            const std::vector<ComponentEntry>& entries, const Registry& registry);
+  ~Container();
+  Container(const Container&) = delete;
+  Container& operator=(const Container&) = delete;
+
+  /// Starts the components in order; if one throws, stops those already started and rethrows.
+  void start();
+  /// Stops the components in reverse order.
+  void stop();
+
+ private:
+  Context context_;
+  std::vector<std::unique_ptr<Component>> components_;
+  std::size_t started_ = 0;
+};
+
+}  // namespace gpmppi::runtime

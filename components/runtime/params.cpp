@@ -1,0 +1,108 @@
+#include "params.hpp"
+
+#include <cmath>
+#include <iomanip>
+
+namespace gpmppi::runtime {
+
+std::string format_value(double value) {
+  std::ostringstream out;
+  out << std::setprecision(10) << value;
+  return out.str();
+}
+
+std::string format_value(std::int64_t value) { return std::to_string(value); }
+
+ParamReader::ParamReader(const YAML::Node& map, std::string component)
+    : map_(map), component_(std::move(component)) {
+  if (map_ && !map_.IsNull() && !map_.IsMap()) {
+    errors_.push_back({map_.Mark().line + 1, component_ + ".params must be a map of name: value"});
+    map_ = YAML::Node();
+  }
+}
+
+std::optional<YAML::Node> ParamReader::find(const char* key) {
+  known_.insert(key);
+  if (!map_ || !map_.IsMap()) return std::nullopt;
+  const YAML::Node& map = map_;  // const indexing never inserts
+  YAML::Node value = map[key];
+  if (!value) return std::nullopt;
+  lines_[key] = value.Mark().line + 1;
+  return value;
+}
+
+void ParamReader::error(const YAML::Node& node, const char* key, const std::string& must) {
+  std::string shown = node.IsScalar() ? node.Scalar() : YAML::Dump(node);
+  for (char& c : shown) {
+    if (c == '\n') c = ' ';
+  }
+  errors_.push_back({node.Mark().line + 1, component_ + "." + key + " (" + shown + ") must be " + must});
+}
+
+void ParamReader::operator()(const char* key, double& field) {
+  const std::optional<YAML::Node> node = find(key);
+  if (!node) return;
+  double value = 0;
+  if (!node->IsScalar() || !YAML::convert<double>::decode(*node, value) || !std::isfinite(value)) {
+    error(*node, key, "a finite number");
+    return;
+  }
+  field = value;
+}
+
+void ParamReader::operator()(const char* key, int& field) {
+  const std::optional<YAML::Node> node = find(key);
+  if (!node) return;
+  long long value = 0;
+  if (!node->IsScalar() || !YAML::convert<long long>::decode(*node, value) || value < INT32_MIN ||
+      value > INT32_MAX) {
+    error(*node, key, "an integer");
+    return;
+  }
+  field = static_cast<int>(value);
+}
+
+void ParamReader::operator()(const char* key, bool& field) {
+  const std::optional<YAML::Node> node = find(key);
+  if (!node) return;
+  bool value = false;
+  if (!node->IsScalar() || !YAML::convert<bool>::decode(*node, value)) {
+    error(*node, key, "true or false");
+    return;
+  }
+  field = value;
+}
+
+void ParamReader::operator()(const char* key, std::string& field) {
+  const std::optional<YAML::Node> node = find(key);
+  if (!node) return;
+  if (!node->IsScalar()) {
+    error(*node, key, "a string");
+    return;
+  }
+  field = node->Scalar();
+}
+
+std::vector<ParamError> ParamReader::finish() {
+  if (map_ && map_.IsMap()) {
+    for (const auto& entry : map_) {
+      const std::string key = entry.first.as<std::string>();
+      if (!known_.count(key)) {
+        std::string known;
+        for (const auto& k : known_) known += (known.empty() ? "" : ", ") + k;
+        errors_.push_back({entry.first.Mark().line + 1,
+                           component_ + "." + key + " (" +
+                               (entry.second.IsScalar() ? entry.second.Scalar() : "…") +
+                               ") must be one of the known parameters: " + known});
+      }
+    }
+  }
+  return std::move(errors_);
+}
+
+int ParamReader::line_of(const std::string& key) const {
+  if (auto it = lines_.find(key); it != lines_.end()) return it->second;
+  return map_ ? map_.Mark().line + 1 : 0;
+}
+
+}  // namespace gpmppi::runtime

@@ -1,0 +1,58 @@
+#include "qos.hpp"
+
+namespace gpmppi::runtime {
+
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+// Loans a writer may hold at once beyond its history (one being filled, one being sent).
+constexpr int kExtraLoans = 2;
+
+template <class Qos>
+void common(Qos& qos, QosProfile profile, bool data_sharing) {
+  qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  qos.durability().kind = profile == QosProfile::kLatched ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
+                                                          : dds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = depth(profile);
+  qos.resource_limits().max_instances = 1;
+  if (data_sharing) {
+    qos.data_sharing().automatic();
+  } else {
+    qos.data_sharing().off();
+  }
+}
+}  // namespace
+
+int depth(QosProfile profile) {
+  switch (profile) {
+    case QosProfile::kStream: return 4;
+    case QosProfile::kLatched: return 1;
+    case QosProfile::kCommand: return 1;
+  }
+  return 1;
+}
+
+dds::DataWriterQos writer_qos(QosProfile profile, bool data_sharing) {
+  dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
+  common(qos, profile, data_sharing);
+  const int d = depth(profile);
+  qos.resource_limits().max_samples = d + kExtraLoans;
+  qos.resource_limits().max_samples_per_instance = d + kExtraLoans;
+  qos.resource_limits().allocated_samples = d + kExtraLoans;
+  qos.resource_limits().extra_samples = kExtraLoans;
+  qos.reliable_writer_qos().times.heartbeatPeriod = {0, 100'000'000};
+  return qos;
+}
+
+dds::DataReaderQos reader_qos(QosProfile profile, bool data_sharing) {
+  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+  common(qos, profile, data_sharing);
+  const int d = depth(profile);
+  qos.resource_limits().max_samples = d;
+  qos.resource_limits().max_samples_per_instance = d;
+  qos.resource_limits().allocated_samples = d;
+  return qos;
+}
+
+}  // namespace gpmppi::runtime

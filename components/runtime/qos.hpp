@@ -1,0 +1,22 @@
+#pragma once
+// Named QoS profiles (DESIGN.md §2). Every writer and reader takes its QoS from one of these.
+
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+namespace gpmppi::runtime {
+
+enum class QosProfile {
+  kStream,   ///< points, odom, clock, costmap, subgoal, surface, plan: reliable, volatile, last 4
+  kLatched,  ///< goal: reliable, transient-local, last 1, so a late joiner gets it
+  kCommand,  ///< cmd_vel: reliable, volatile, last 1 (a default ROS 2 subscriber matches it)
+};
+
+/// History depth of a profile.
+int depth(QosProfile profile);
+
+/// Writer QoS with a bounded loan pool: depth + loans in flight, never the KEEP_ALL default of 5,000.
+eprosima::fastdds::dds::DataWriterQos writer_qos(QosProfile profile, bool data_sharing);
+eprosima::fastdds::dds::DataReaderQos reader_qos(QosProfile profile, bool data_sharing);
+
+}  // namespace gpmppi::runtime

@@ -1,0 +1,157 @@
+#pragma once
+// Typed DataReader. Samples are taken as loans: for plain types the handler sees the writer's own
+// memory (intra-process) or the writer's shared segment (data-sharing), never a copy. The DDS
+// callback only signals; the component's thread takes.
+
+#include <fastdds/dds/core/LoanableSequence.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <cstring>
+#include <functional>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "message_types.hpp"
+#include "runtime.hpp"
+#include "topics.hpp"
+
+namespace gpmppi::runtime {
+
+/// What the handler learns about a sample besides its contents.
+struct SampleMeta {
+  std::int64_t source_timestamp_ns = 0;  ///< writer's wall clock at write()
+};
+
+template <class T>
+class Reader {
+ public:
+  /// on_data, if set, is called from a DDS thread when samples arrive: it must only signal (notify
+  /// a condition variable), never compute or throw. Throws std::runtime_error on failure.
+  Reader(Runtime& runtime, const TopicSpec<T>& topic, std::function<void()> on_data = {})
+      : runtime_(runtime), listener_(std::move(on_data)) {
+    auto& dds_topic = runtime.topic(std::string(topic.name), make_type_support<T>());
+    reader_ = runtime.subscriber().create_datareader(
+        &dds_topic, reader_qos(topic.qos, runtime.options().data_sharing), &listener_);
+    if (reader_ == nullptr) {
+      throw std::runtime_error("cannot create a reader on " + std::string(topic.name));
+    }
+  }
+  ~Reader() {
+    reader_->set_listener(nullptr);
+    runtime_.subscriber().delete_datareader(reader_);
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  /// Takes every available sample, oldest first, calling handle(const T&, const SampleMeta&) on each
+  /// while it is loaned; the loan is returned when handle returns. Returns the number handled.
+  template <class Handle>
+  int take(Handle&& handle) {
+    int handled = 0;
+    for (;;) {
+      eprosima::fastdds::dds::LoanableSequence<T> data;
+      eprosima::fastdds::dds::SampleInfoSeq infos;
+      if (reader_->take(data, infos, 1) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+        break;
+      }
+      for (eprosima::fastdds::dds::LoanableCollection::size_type i = 0; i < data.length(); ++i) {
+        if (!infos[i].valid_data) continue;
+        SampleMeta meta{infos[i].source_timestamp.to_ns()};
+        call_aligned(data[i], meta, handle);
+        ++handled;
+      }
+      reader_->return_loan(data, infos);
+    }
+    return handled;
+  }
+
+  /// Takes everything available and hands only the newest sample to handle. Returns false when
+  /// nothing was available; counts the older samples skipped in skipped().
+  template <class Handle>
+  bool take_latest(Handle&& handle) {
+    eprosima::fastdds::dds::LoanableSequence<T> data;
+    eprosima::fastdds::dds::SampleInfoSeq infos;
+    if (reader_->take(data, infos) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      return false;
+    }
+    bool handled = false;
+    for (auto i = data.length(); i-- > 0;) {
+      if (!infos[i].valid_data) continue;
+      if (!handled) {
+        SampleMeta meta{infos[i].source_timestamp.to_ns()};
+        call_aligned(data[i], meta, handle);
+        handled = true;
+      } else {
+        skipped_.fetch_add(1, std::memory_order_relaxed);
+      }
+    }
+    reader_->return_loan(data, infos);
+    return handled;
+  }
+
+  std::uint64_t skipped() const { return skipped_.load(); }
+  std::uint64_t lost() const { return listener_.lost.load(); }
+
+  int matched_writers() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return status.current_count;
+  }
+
+  /// Waits until at least n writers are matched; false on time-out.
+  bool wait_for_writers(int n, std::chrono::milliseconds timeout) const {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (matched_writers() < n) {
+      if (std::chrono::steady_clock::now() > end) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+  }
+
+  eprosima::fastdds::dds::DataReader& dds() { return *reader_; }
+
+ private:
+  struct Listener : eprosima::fastdds::dds::DataReaderListener {
+    explicit Listener(std::function<void()> f) : on_data(std::move(f)) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+      if (on_data) on_data();
+    }
+    void on_sample_lost(eprosima::fastdds::dds::DataReader*,
+                        const eprosima::fastdds::dds::SampleLostStatus& status) override {
+      lost.store(static_cast<std::uint64_t>(status.total_count));
+    }
+    std::function<void()> on_data;
+    std::atomic<std::uint64_t> lost{0};
+  };
+
+  // Our own types are 4-byte aligned and always used in place. A ROS type with doubles (Twist) may
+  // sit at 4 mod 8 in a data-sharing segment: copy those few bytes to aligned storage first.
+  template <class Handle>
+  static void call_aligned(const T& sample, const SampleMeta& meta, Handle& handle) {
+    if constexpr (kIsPlain<T> && alignof(T) > 4) {
+      if (reinterpret_cast<std::uintptr_t>(&sample) % alignof(T) != 0) {
+        alignas(T) unsigned char storage[sizeof(T)];
+        std::memcpy(storage, static_cast<const void*>(&sample), sizeof(T));
+        handle(*std::launder(reinterpret_cast<const T*>(storage)), meta);
+        return;
+      }
+    }
+    handle(sample, meta);
+  }
+
+  Runtime& runtime_;
+  Listener listener_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::atomic<std::uint64_t> skipped_{0};
+};
+
+}  // namespace gpmppi::runtime

@@ -1,0 +1,64 @@
+#pragma once
+// Maps component type names ("sim", "planner", …) to factories.
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "component.hpp"
+#include "params.hpp"
+
+namespace gpmppi::runtime {
+
+struct ComponentFactory {
+  std::string summary;  ///< one line for --help
+  /// Parses and validates params; empty when they are good.
+  std::function<std::vector<ParamError>(const YAML::Node& params)> check;
+  /// Builds the component from params that passed check().
+  std::function<std::unique_ptr<Component>(Context&, const YAML::Node& params)> create;
+  /// The default params, one "name: value" per line.
+  std::function<std::string()> defaults;
+};
+
+class Registry {
+ public:
+  /// Registers component C, built as C(Context&, const C::Params&); C::Params has visit() and
+  /// validate().
+  template <class C>
+  void add(const std::string& type, std::string summary) {
+    using P = typename C::Params;
+    ComponentFactory f;
+    f.summary = std::move(summary);
+    f.check = [type](const YAML::Node& node) {
+      P params;
+      return parse_params(node, type, params);
+    };
+    f.create = [type](Context& context, const YAML::Node& node) -> std::unique_ptr<Component> {
+      P params;
+      if (!parse_params(node, type, params).empty()) return nullptr;
+      return std::make_unique<C>(context, params);
+    };
+    f.defaults = [] {
+      P params;
+      ParamPrinter printer;
+      params.visit(printer);
+      return printer.str();
+    };
+    factories_[type] = std::move(f);
+  }
+
+  const ComponentFactory* find(const std::string& type) const;
+  std::vector<std::string> types() const;
+
+ private:
+  std::map<std::string, ComponentFactory> factories_;
+};
+
+/// The registry with every component of the stack (components/registry_all.cpp).
+const Registry& component_registry();
+
+}  // namespace gpmppi::runtime

@@ -1,0 +1,147 @@
+#include "runtime.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <stdexcept>
+
+namespace gpmppi::runtime {
+
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastdds::rtps;
+using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
+
+namespace detail {
+std::atomic<std::uint64_t> serialized{0};
+std::atomic<std::uint64_t> deserialized{0};
+}  // namespace detail
+
+SerializationCounts serialization_counts() {
+  return {detail::serialized.load(), detail::deserialized.load()};
+}
+
+Transport parse_transport(const std::string& name) {
+  if (name == "loopback") return Transport::kLoopback;
+  if (name == "loopback-udp") return Transport::kLoopbackUdp;
+  if (name == "udp") return Transport::kUdp;
+  throw std::invalid_argument("transport (" + name + ") must be loopback, loopback-udp or udp");
+}
+
+const char* to_string(Transport transport) {
+  switch (transport) {
+    case Transport::kLoopback: return "loopback";
+    case Transport::kLoopbackUdp: return "loopback-udp";
+    case Transport::kUdp: return "udp";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr std::uint32_t kSocketBuffer = 4u << 20;    // large samples over UDP need deep buffers
+constexpr std::uint32_t kShmSegment = 16u << 20;     // holds several 4 MiB samples in flight
+constexpr std::uint32_t kMaxLocalParticipants = 32;  // unicast discovery probes this many ports
+
+Locator_t loopback_locator() {
+  Locator_t locator;
+  locator.kind = LOCATOR_KIND_UDPv4;
+  IPLocator::setIPv4(locator, 127, 0, 0, 1);
+  locator.port = 0;  // filled in by Fast DDS from the domain and participant id
+  return locator;
+}
+
+void configure_loopback(dds::DomainParticipantQos& qos, bool with_shm) {
+  auto& transport = qos.transport();
+  transport.use_builtin_transports = false;
+  transport.user_transports.clear();
+  if (with_shm) {
+    auto shm = std::make_shared<rtps::SharedMemTransportDescriptor>();
+    shm->segment_size(kShmSegment);
+    shm->max_message_size(kShmSegment / 4);
+    transport.user_transports.push_back(shm);
+  }
+  auto udp = std::make_shared<rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList = {"127.0.0.1"};
+  udp->sendBufferSize = kSocketBuffer;
+  udp->receiveBufferSize = kSocketBuffer;
+  udp->maxInitialPeersRange = kMaxLocalParticipants;
+  transport.user_transports.push_back(udp);
+  transport.send_socket_buffer_size = kSocketBuffer;
+  transport.listen_socket_buffer_size = kSocketBuffer;
+
+  // Unicast discovery on loopback only: giving a metatraffic unicast locator leaves the multicast list
+  // empty, so nothing is ever sent to a multicast group.
+  auto& builtin = qos.wire_protocol().builtin;
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.metatrafficMulticastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.push_back(loopback_locator());
+  builtin.initialPeersList.clear();
+  builtin.initialPeersList.push_back(loopback_locator());
+  builtin.avoid_builtin_multicast = true;
+  builtin.discovery_config.leaseDuration_announcementperiod = {1, 0};
+}
+
+}  // namespace
+
+Runtime::Runtime(RuntimeOptions options) : options_(std::move(options)) {
+  if (options_.domain_id < 0 || options_.domain_id > 232) {
+    throw std::invalid_argument("domain_id (" + std::to_string(options_.domain_id) +
+                                ") must be in 0..232");
+  }
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  // Load the user's XML profiles (if any) before reading the defaults: copying the defaults first
+  // would ignore them.
+  factory->load_profiles();
+  dds::DomainParticipantQos qos = factory->get_default_participant_qos();
+  qos.name(options_.name);
+  // ROS 2 reads the enclave from user_data; without it rmw drops our participant.
+  const std::string enclave = "enclave=/;";
+  qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
+  qos.wire_protocol().builtin.typelookup_config.use_client = false;
+  qos.wire_protocol().builtin.typelookup_config.use_server = false;
+  switch (options_.transport) {
+    case Transport::kLoopback: configure_loopback(qos, true); break;
+    case Transport::kLoopbackUdp: configure_loopback(qos, false); break;
+    case Transport::kUdp: break;
+  }
+  participant_ = factory->create_participant(options_.domain_id, qos);
+  if (participant_ == nullptr) {
+    throw std::runtime_error("cannot create a DDS participant on domain " +
+                             std::to_string(options_.domain_id));
+  }
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    throw std::runtime_error("cannot create a DDS publisher or subscriber");
+  }
+}
+
+Runtime::~Runtime() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic& Runtime::topic(const std::string& name, const dds::TypeSupport& type) {
+  std::lock_guard lock(mutex_);
+  if (auto it = topics_.find(name); it != topics_.end()) return *it->second;
+  dds::TypeSupport copy = type;
+  if (participant_->find_type(copy.get_type_name()).empty() &&
+      copy.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("cannot register type " + copy.get_type_name());
+  }
+  dds::Topic* topic = participant_->create_topic(name, copy.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw std::runtime_error("cannot create topic " + name);
+  topics_.emplace(name, topic);
+  return *topic;
+}
+
+}  // namespace gpmppi::runtime

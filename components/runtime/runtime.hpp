@@ -1,0 +1,81 @@
+#pragma once
+// The process's one DDS participant, with the publisher, subscriber and topics all components share.
+
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace eprosima::fastdds::dds {
+class DomainParticipant;
+class Publisher;
+class Subscriber;
+class Topic;
+class TypeSupport;
+}  // namespace eprosima::fastdds::dds
+
+namespace gpmppi::runtime {
+
+/// Which network a participant uses.
+enum class Transport {
+  kLoopback,     ///< shared memory + UDP on 127.0.0.1 only, unicast discovery (tests, one host)
+  kLoopbackUdp,  ///< UDP on 127.0.0.1 only, no shared-memory transport (benchmarks)
+  kUdp,          ///< Fast DDS's built-in transports on every interface (several hosts)
+};
+
+/// Parses "loopback", "loopback-udp" or "udp"; throws std::invalid_argument otherwise.
+Transport parse_transport(const std::string& name);
+const char* to_string(Transport transport);
+
+struct RuntimeOptions {
+  int domain_id = 0;                       ///< DDS domain, 0..232
+  Transport transport = Transport::kLoopback;
+  /// Data-sharing delivery (shared segments, no serialization) for writers and readers. Off when all
+  /// peers live in this process: Fast DDS 2.9 then delivers intra-process without a copy, while
+  /// data-sharing on would copy. On when peers live in other processes on this host.
+  bool data_sharing = false;
+  std::string name = "gpmppi";  ///< participant name, shown by discovery tools
+};
+
+/// Counts of (de)serializations done by gpmppi's type supports in this process. A zero-copy path
+/// leaves both at zero; tests read them to prove it.
+struct SerializationCounts {
+  std::uint64_t serialized = 0;
+  std::uint64_t deserialized = 0;
+};
+SerializationCounts serialization_counts();
+
+namespace detail {
+extern std::atomic<std::uint64_t> serialized;
+extern std::atomic<std::uint64_t> deserialized;
+}  // namespace detail
+
+/// Owns one DomainParticipant. Construct one per process; throws std::runtime_error on failure.
+class Runtime {
+ public:
+  explicit Runtime(RuntimeOptions options);
+  ~Runtime();
+  Runtime(const Runtime&) = delete;
+  Runtime& operator=(const Runtime&) = delete;
+
+  const RuntimeOptions& options() const { return options_; }
+  eprosima::fastdds::dds::DomainParticipant& participant() { return *participant_; }
+  eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
+  eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
+
+  /// The topic of that name, created (and its type registered) on first use.
+  eprosima::fastdds::dds::Topic& topic(const std::string& name,
+                                       const eprosima::fastdds::dds::TypeSupport& type);
+
+ private:
+  RuntimeOptions options_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace gpmppi::runtime

@@ -1,0 +1,60 @@
+#pragma once
+// Every topic name, type and QoS profile of the stack, defined once (DESIGN.md §2).
+
+#include <string_view>
+
+#include "qos.hpp"
+
+namespace gpmppi_msgs::msg {
+class PointCloud;
+class Odometry;
+class Goal;
+class Costmap;
+class Subgoal;
+class Plan;
+class Surface;
+class Clock;
+class Diagnostics;
+}  // namespace gpmppi_msgs::msg
+namespace geometry_msgs::msg {
+class Twist;
+}  // namespace geometry_msgs::msg
+
+namespace gpmppi::runtime {
+
+template <class T>
+struct TopicSpec {
+  using Message = T;
+  std::string_view name;
+  QosProfile qos;
+};
+
+// X(constant, DDS topic name, message type, QoS profile)
+#define GPMPPI_TOPICS(X)                                                       \
+  X(kPoints, "rt/gpmppi/points", gpmppi_msgs::msg::PointCloud, kStream)        \
+  X(kOdom, "rt/gpmppi/odom", gpmppi_msgs::msg::Odometry, kStream)              \
+  X(kGoal, "rt/gpmppi/goal", gpmppi_msgs::msg::Goal, kLatched)                 \
+  X(kCostmap, "rt/gpmppi/costmap", gpmppi_msgs::msg::Costmap, kStream)         \
+  X(kSubgoal, "rt/gpmppi/subgoal", gpmppi_msgs::msg::Subgoal, kStream)         \
+  X(kCmdVel, "rt/cmd_vel", geometry_msgs::msg::Twist, kCommand)                \
+  X(kPlan, "rt/gpmppi/plan", gpmppi_msgs::msg::Plan, kStream)                  \
+  X(kSurface, "rt/gpmppi/surface", gpmppi_msgs::msg::Surface, kStream)         \
+  X(kClock, "rt/gpmppi/clock", gpmppi_msgs::msg::Clock, kStream)               \
+  X(kDiagnostics, "rt/gpmppi/diagnostics", gpmppi_msgs::msg::Diagnostics, kStream)
+
+namespace topics {
+#define GPMPPI_DECLARE_TOPIC(constant, name, type, qos) \
+  inline constexpr TopicSpec<type> constant{name, QosProfile::qos};
+GPMPPI_TOPICS(GPMPPI_DECLARE_TOPIC)
+#undef GPMPPI_DECLARE_TOPIC
+}  // namespace topics
+
+/// Calls f(spec) for every topic of the stack.
+template <class F>
+void for_each_topic(F&& f) {
+#define GPMPPI_VISIT_TOPIC(constant, name, type, qos) f(topics::constant);
+  GPMPPI_TOPICS(GPMPPI_VISIT_TOPIC)
+#undef GPMPPI_VISIT_TOPIC
+}
+
+}  // namespace gpmppi::runtime

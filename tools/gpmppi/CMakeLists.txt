@@ -1,0 +1,9 @@
+add_executable(gpmppi
+  main.cpp
+  bench_dds.cpp
+  launch_command.cpp
+  message_text.cpp
+  signals.cpp
+  topic_command.cpp)
+target_link_libraries(gpmppi PRIVATE gpmppi::components CLI11::CLI11 gpmppi::flags)
+target_compile_definitions(gpmppi PRIVATE GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,291 @@
+#include "bench_dds.hpp"
+
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <condition_variable>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <vector>
+
+#include "runtime/reader.hpp"
+#include "runtime/writer.hpp"
+#include "signals.hpp"
+
+namespace gpmppi::tools {
+
+namespace rt = gpmppi::runtime;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr std::uint32_t kEnd = 0xffffffffu;      // seq of the last sample of a run
+constexpr std::uint32_t kBurst = 0x80000000u;    // seq bit of throughput samples
+constexpr double kBurstSeconds = 1.0;
+constexpr rt::TopicSpec<gpmppi_bench::msg::Blob4K> kTopic4K{"rt/gpmppi_bench/blob4k",
+                                                           rt::QosProfile::kStream};
+constexpr rt::TopicSpec<gpmppi_bench::msg::Blob64K> kTopic64K{"rt/gpmppi_bench/blob64k",
+                                                             rt::QosProfile::kStream};
+constexpr rt::TopicSpec<gpmppi_bench::msg::Blob1M> kTopic1M{"rt/gpmppi_bench/blob1m",
+                                                           rt::QosProfile::kStream};
+constexpr rt::TopicSpec<gpmppi_bench::msg::Blob4M> kTopic4M{"rt/gpmppi_bench/blob4m",
+                                                           rt::QosProfile::kStream};
+
+struct Path {
+  const char* name;
+  bool in_process;
+  rt::Transport transport;
+  bool data_sharing;
+};
+const Path kPaths[] = {
+    {"in-process zero-copy", true, rt::Transport::kLoopback, false},
+    {"data-sharing + loans", false, rt::Transport::kLoopback, true},
+    {"SHM transport (copies)", false, rt::Transport::kLoopback, false},
+    {"UDP loopback", false, rt::Transport::kLoopbackUdp, false},
+};
+
+std::int64_t monotonic_ns() {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return std::int64_t{ts.tv_sec} * 1'000'000'000 + ts.tv_nsec;
+}
+
+struct Result {
+  double p50_us = 0;
+  double p99_us = 0;
+  int received = 0;
+  double mb_per_s = 0;
+};
+
+// Receives one run: latency samples, then a throughput burst, then the end marker.
+template <class Blob>
+struct Sink {
+  std::vector<double> latencies_us;
+  std::int64_t burst_first_ns = 0, burst_last_ns = 0;
+  std::uint64_t burst_count = 0;
+  bool done = false;
+
+  void on(const Blob& b) {
+    const std::int64_t now = monotonic_ns();
+    if (b.seq() == kEnd) {
+      done = true;
+    } else if (b.seq() & kBurst) {
+      if (burst_count++ == 0) burst_first_ns = now;
+      burst_last_ns = now;
+    } else {
+      const std::int64_t sent = std::int64_t{b.sent_sec()} * 1'000'000'000 + b.sent_nanosec();
+      latencies_us.push_back((now - sent) / 1e3);
+    }
+  }
+  Result result() {
+    Result r;
+    std::sort(latencies_us.begin(), latencies_us.end());
+    r.received = static_cast<int>(latencies_us.size());
+    if (!latencies_us.empty()) {
+      r.p50_us = latencies_us[latencies_us.size() / 2];
+      r.p99_us = latencies_us[std::min(latencies_us.size() - 1, latencies_us.size() * 99 / 100)];
+    }
+    if (burst_count > 1) {
+      const double s = (burst_last_ns - burst_first_ns) / 1e9;
+      r.mb_per_s = (burst_count - 1) * double(sizeof(Blob)) / 1e6 / s;
+    }
+    return r;
+  }
+};
+
+// Reads until the end marker (or time-out), on the component pattern: listener signals, thread takes.
+template <class Blob>
+Result read_run(rt::Runtime& runtime, const rt::TopicSpec<Blob>& topic, std::mutex* ready_mutex,
+                std::condition_variable* ready_cv, bool* ready) {
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool pending = false;
+  rt::Reader<Blob> reader(runtime, topic, [&] {
+    {
+      std::lock_guard lock(mutex);
+      pending = true;
+    }
+    cv.notify_one();
+  });
+  if (ready != nullptr) {
+    std::lock_guard lock(*ready_mutex);
+    *ready = true;
+    ready_cv->notify_one();
+  }
+  Sink<Blob> sink;
+  const auto give_up = Clock::now() + std::chrono::seconds(60);
+  while (!sink.done && Clock::now() < give_up) {
+    {
+      std::unique_lock lock(mutex);
+      cv.wait_for(lock, std::chrono::milliseconds(100), [&] { return pending; });
+      pending = false;
+    }
+    reader.take([&](const Blob& b, const rt::SampleMeta&) { sink.on(b); });
+  }
+  return sink.result();
+}
+
+template <class Blob>
+void write_run(rt::Writer<Blob>& writer, int samples) {
+  const auto gap = sizeof(Blob) >= (1u << 20) ? std::chrono::microseconds(6000)
+                                               : std::chrono::microseconds(2000);
+  auto stamp = [](Blob& b, std::uint32_t seq) {
+    const std::int64_t now = monotonic_ns();
+    b.sent_sec(static_cast<std::int32_t>(now / 1'000'000'000));
+    b.sent_nanosec(static_cast<std::uint32_t>(now % 1'000'000'000));
+    b.seq(seq);
+    b.size(static_cast<std::uint32_t>(sizeof(Blob)));
+  };
+  // Warm-up: the first samples pay for page faults in fresh pools.
+  for (int i = 0; i < 10; ++i) {
+    writer.publish([&](Blob& b) { stamp(b, kBurst); });
+    std::this_thread::sleep_for(gap);
+  }
+  for (int i = 0; i < samples; ++i) {
+    writer.publish([&](Blob& b) { stamp(b, static_cast<std::uint32_t>(i)); });
+    std::this_thread::sleep_for(gap);
+  }
+  const auto burst_end = Clock::now() + std::chrono::duration<double>(kBurstSeconds);
+  std::uint32_t seq = 0;
+  while (Clock::now() < burst_end) {
+    if (!writer.publish([&](Blob& b) { stamp(b, kBurst | seq); })) std::this_thread::yield();
+    ++seq;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  writer.publish([&](Blob& b) { stamp(b, kEnd); });
+}
+
+rt::RuntimeOptions runtime_options(const Path& path, int domain, const char* who) {
+  rt::RuntimeOptions ro;
+  ro.domain_id = domain;
+  ro.transport = path.transport;
+  ro.data_sharing = path.data_sharing;
+  ro.name = std::string("gpmppi/bench_") + who;
+  return ro;
+}
+
+template <class Blob>
+Result run_in_process(const Path& path, const rt::TopicSpec<Blob>& topic, int domain, int samples) {
+  rt::Runtime runtime(runtime_options(path, domain, "inproc"));
+  rt::Writer<Blob> writer(runtime, topic);
+  std::mutex m;
+  std::condition_variable cv;
+  bool ready = false;
+  Result result;
+  std::thread reader([&] { result = read_run(runtime, topic, &m, &cv, &ready); });
+  {
+    std::unique_lock lock(m);
+    cv.wait(lock, [&] { return ready; });
+  }
+  writer.wait_for_readers(1, std::chrono::seconds(10));
+  write_run(writer, samples);
+  reader.join();
+  return result;
+}
+
+template <class Blob>
+Result run_cross_process(int path_index, const rt::TopicSpec<Blob>& topic, int domain, int samples) {
+  const Path& path = kPaths[path_index];
+  int pipe_fd[2];
+  if (pipe(pipe_fd) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    unblock_shutdown_signals();
+    dup2(pipe_fd[1], STDOUT_FILENO);
+    close(pipe_fd[0]);
+    const std::string role = "reader," + std::to_string(path_index) + "," + std::to_string(sizeof(Blob));
+    const std::string d = std::to_string(domain);
+    execl("/proc/self/exe", "gpmppi", "bench", "dds", "--role", role.c_str(), "--domain", d.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(pipe_fd[1]);
+  Result result;
+  {
+    rt::Runtime runtime(runtime_options(path, domain, "writer"));
+    rt::Writer<Blob> writer(runtime, topic);
+    if (!writer.wait_for_readers(1, std::chrono::seconds(20))) {
+      kill(pid, SIGKILL);
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      write_run(writer, samples);
+    }
+    std::string text;
+    char buf[256];
+    ssize_t n;
+    while ((n = read(pipe_fd[0], buf, sizeof(buf))) > 0) text.append(buf, static_cast<std::size_t>(n));
+    close(pipe_fd[0]);
+    std::istringstream(text) >> result.p50_us >> result.p99_us >> result.received >> result.mb_per_s;
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return result;
+}
+
+template <class Blob>
+int child_reader(const Path& path, const rt::TopicSpec<Blob>& topic, int domain) {
+  rt::Runtime runtime(runtime_options(path, domain, "reader"));
+  Result r = read_run<Blob>(runtime, topic, nullptr, nullptr, nullptr);
+  std::printf("%.3f %.3f %d %.3f\n", r.p50_us, r.p99_us, r.received, r.mb_per_s);
+  std::fflush(stdout);
+  return 0;
+}
+
+template <class F>
+void with_size(std::size_t bytes, F&& f) {
+  if (bytes == sizeof(gpmppi_bench::msg::Blob4K)) f(kTopic4K);
+  if (bytes == sizeof(gpmppi_bench::msg::Blob64K)) f(kTopic64K);
+  if (bytes == sizeof(gpmppi_bench::msg::Blob1M)) f(kTopic1M);
+  if (bytes == sizeof(gpmppi_bench::msg::Blob4M)) f(kTopic4M);
+}
+
+std::string size_name(std::size_t bytes) {
+  return bytes >= (1u << 20) ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes >> 10) + " KiB";
+}
+
+}  // namespace
+
+int bench_dds(const BenchDdsOptions& options) {
+  if (!options.role.empty()) {
+    int path_index = 0;
+    std::size_t bytes = 0;
+    if (std::sscanf(options.role.c_str(), "reader,%d,%zu", &path_index, &bytes) != 2) return 2;
+    int rc = 2;
+    with_size(bytes, [&](const auto& topic) { rc = child_reader(kPaths[path_index], topic, options.domain); });
+    return rc;
+  }
+  const std::size_t sizes[] = {4096, 65536, 1u << 20, 4u << 20};
+  std::ostringstream table;
+  table << "| path | payload | p50 µs | p99 µs | received | throughput MB/s |\n"
+        << "|---|---|---:|---:|---:|---:|\n";
+  std::cout << table.str() << std::flush;
+  int domain = options.domain;
+  for (int p = 0; p < 4; ++p) {
+    for (std::size_t bytes : sizes) {
+      Result r;
+      with_size(bytes, [&](const auto& topic) {
+        r = kPaths[p].in_process ? run_in_process(kPaths[p], topic, domain, options.samples)
+                                 : run_cross_process(p, topic, domain, options.samples);
+      });
+      char line[256];
+      std::snprintf(line, sizeof(line), "| %s | %s | %.1f | %.1f | %d/%d | %.0f |\n", kPaths[p].name,
+                    size_name(bytes).c_str(), r.p50_us, r.p99_us, r.received, options.samples,
+                    r.mb_per_s);
+      table << line;
+      std::cout << line << std::flush;
+      if (shutdown_requested(Clock::duration::zero())) return 130;
+    }
+  }
+  if (!options.output.empty()) {
+    std::ofstream(options.output) << table.str();
+    std::cout << "wrote " << options.output << "\n";
+  }
+  return 0;
+}
+
+}  // namespace gpmppi::tools

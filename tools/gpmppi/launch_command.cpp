@@ -1,0 +1,224 @@
+#include "launch_command.hpp"
+
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <vector>
+
+#include "runtime/container.hpp"
+#include "runtime/launch_file.hpp"
+#include "runtime/registry.hpp"
+#include "runtime/runtime.hpp"
+#include "runtime/shm_cleaner.hpp"
+#include "signals.hpp"
+
+namespace gpmppi::tools {
+
+namespace rt = gpmppi::runtime;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr auto kStopGrace = std::chrono::seconds(5);  // SIGTERM → SIGKILL
+
+void log(const std::string& line) { std::cerr << "[launch] " << line << std::endl; }
+
+std::string describe_status(int status) {
+  if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return std::string("signal ") + strsignal(WTERMSIG(status));
+  return "status " + std::to_string(status);
+}
+
+void report_cleaned() {
+  const auto removed = rt::clean_stale_shm("/dev/shm", std::chrono::seconds(0));
+  if (!removed.empty()) log("removed " + std::to_string(removed.size()) + " stale shared-memory files");
+}
+
+int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::ProcessEntry*>& entries,
+                   int domain, bool data_sharing, const LaunchOptions& options) {
+  int status = 0;
+  {
+    rt::RuntimeOptions ro;
+    ro.domain_id = domain;
+    ro.transport = rt::parse_transport(options.transport);
+    ro.data_sharing = data_sharing;
+    ro.name = "gpmppi/" + (entries.size() == 1 ? entries[0]->name : std::string("composed"));
+    rt::Runtime runtime(ro);
+    std::vector<std::unique_ptr<rt::Container>> containers;
+    for (const rt::ProcessEntry* e : entries) {
+      containers.push_back(std::make_unique<rt::Container>(runtime, file.mode, e->name, e->components,
+                                                           rt::component_registry()));
+    }
+    for (auto& c : containers) c->start();
+    const auto end = deadline_after(options.duration);
+    for (;;) {
+      const int sig = wait_signal(std::min(end, Clock::now() + std::chrono::seconds(1)));
+      if (sig == SIGINT || sig == SIGTERM || Clock::now() >= end) break;
+    }
+    for (auto it = containers.rbegin(); it != containers.rend(); ++it) (*it)->stop();
+  }
+  if (!options.process) report_cleaned();
+  return status;
+}
+
+struct Child {
+  const rt::ProcessEntry* entry = nullptr;
+  pid_t pid = -1;
+  int restarts = 0;
+  int last_status = 0;
+  bool running = false;
+};
+
+pid_t spawn(const LaunchOptions& options, const rt::ProcessEntry& entry, int domain) {
+  std::vector<std::string> args = {"gpmppi",  "launch",      options.file,
+                                   "--process", entry.name, "--domain",
+                                   std::to_string(domain), "--transport", options.transport};
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  // Child: receive signals normally again, and die with the launcher.
+  unblock_shutdown_signals();
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv("/proc/self/exe", argv.data());
+  std::perror("gpmppi launch: exec");
+  _exit(127);
+}
+
+int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& options) {
+  std::vector<Child> children;
+  for (const auto& entry : file.processes) children.push_back({&entry});
+  for (auto& c : children) {
+    c.pid = spawn(options, *c.entry, domain);
+    c.running = c.pid > 0;
+    log("started " + c.entry->name + " (pid " + std::to_string(c.pid) + ")");
+  }
+  auto live = [&] {
+    int n = 0;
+    for (auto& c : children) n += c.running;
+    return n;
+  };
+  bool stopping = false;
+  bool failed = false;
+  Clock::time_point kill_at = Clock::time_point::max();
+  const auto end = deadline_after(options.duration);
+  while (live() > 0) {
+    const auto wake = std::min({end, kill_at, Clock::now() + std::chrono::seconds(1)});
+    const int sig = wait_signal(wake);
+    if (!stopping && (sig == SIGINT || sig == SIGTERM || Clock::now() >= end)) {
+      stopping = true;
+      log("stopping");
+      for (auto& c : children) {
+        if (c.running) kill(c.pid, SIGTERM);
+      }
+      kill_at = Clock::now() + kStopGrace;
+    }
+    if (stopping && Clock::now() >= kill_at) {
+      for (auto& c : children) {
+        if (c.running) {
+          log(c.entry->name + " did not stop in time: SIGKILL");
+          kill(c.pid, SIGKILL);
+        }
+      }
+      kill_at = Clock::time_point::max();
+    }
+    int status = 0;
+    pid_t pid;
+    while ((pid = waitpid(-1, &status, WNOHANG)) > 0) {
+      for (auto& c : children) {
+        if (c.pid != pid || !c.running) continue;
+        c.running = false;
+        c.last_status = status;
+        const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        if (stopping) {
+          if (!ok) failed = true;
+          log(c.entry->name + " stopped (" + describe_status(status) + ")");
+          break;
+        }
+        const bool restart = c.entry->restart == rt::Restart::kAlways ||
+                             (c.entry->restart == rt::Restart::kOnFailure && !ok);
+        if (restart && c.restarts < c.entry->max_restarts) {
+          ++c.restarts;
+          log(c.entry->name + " exited (" + describe_status(status) + "); restart " +
+              std::to_string(c.restarts) + "/" + std::to_string(c.entry->max_restarts));
+          // A killed child leaves its segments behind; remove them before its successor starts.
+          rt::clean_stale_shm("/dev/shm", std::chrono::seconds(0));
+          c.pid = spawn(options, *c.entry, domain);
+          c.running = c.pid > 0;
+        } else {
+          if (!ok) failed = true;
+          log(c.entry->name + " exited (" + describe_status(status) + ")" +
+              (restart ? "; no restarts left" : ""));
+        }
+        break;
+      }
+    }
+  }
+  report_cleaned();
+  return failed ? 1 : 0;
+}
+
+}  // namespace
+
+int launch(const LaunchOptions& options) {
+  rt::LaunchFile file;
+  try {
+    file = rt::load_launch_file(options.file, rt::component_registry());
+  } catch (const rt::LaunchError& e) {
+    for (const auto& line : e.lines()) std::cerr << line << "\n";
+    return 2;
+  }
+  int domain = file.domain_id;
+  if (const char* env = std::getenv("GPMPPI_DOMAIN_ID"); env != nullptr && *env) {
+    char* rest = nullptr;
+    const long v = std::strtol(env, &rest, 10);
+    if (*rest != '\0' || v < 0 || v > 232) {
+      std::cerr << "GPMPPI_DOMAIN_ID (" << env << ") must be an integer in 0..232\n";
+      return 2;
+    }
+    domain = static_cast<int>(v);
+  }
+  if (options.domain) domain = *options.domain;
+  try {
+    (void)rt::parse_transport(options.transport);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "--" << e.what() << "\n";
+    return 2;
+  }
+
+  try {
+    if (options.process) {
+      for (const auto& p : file.processes) {
+        if (p.name == *options.process) return run_in_process(file, {&p}, domain, true, options);
+      }
+      std::cerr << options.file << ": --process (" << *options.process
+                << ") must name a process of the file\n";
+      return 2;
+    }
+    rt::clean_stale_shm();
+    if (options.composed || file.processes.size() == 1) {
+      std::vector<const rt::ProcessEntry*> all;
+      for (const auto& p : file.processes) all.push_back(&p);
+      log("composed: " + std::to_string(all.size()) + " process entries in one process, domain " +
+          std::to_string(domain));
+      return run_in_process(file, all, domain, false, options);
+    }
+    log("split: " + std::to_string(file.processes.size()) + " processes, domain " +
+        std::to_string(domain));
+    return supervise(file, domain, options);
+  } catch (const std::exception& e) {
+    std::cerr << "gpmppi launch: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace gpmppi::tools

@@ -1,0 +1,118 @@
+// gpmppi: the one command-line program of the stack (DESIGN.md §7).
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "bench_dds.hpp"
+#include "launch_command.hpp"
+#include "runtime/registry.hpp"
+#include "signals.hpp"
+#include "topic_command.hpp"
+
+namespace {
+
+std::string default_launch_dir() {
+#ifdef GPMPPI_SOURCE_DIR
+  return std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg";
+#else
+  return "launch_cfg";
+#endif
+}
+
+void add_domain_options(CLI::App* app, int& domain, std::string& transport) {
+  app->add_option("--domain,-d", domain, "DDS domain id (0..232)")
+      ->envname("GPMPPI_DOMAIN_ID")
+      ->check(CLI::Range(0, 232));
+  app->add_option("--transport", transport, "loopback, loopback-udp or udp")
+      ->check(CLI::IsMember({"loopback", "loopback-udp", "udp"}));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  gpmppi::tools::block_shutdown_signals();
+
+  CLI::App app{"gpmppi: GP-MPPI navigation on Fast DDS components"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "help for every sub-command");
+
+  // launch
+  gpmppi::tools::LaunchOptions launch;
+  int launch_domain = -1;
+  std::string launch_process;
+  auto* launch_cmd = app.add_subcommand("launch", "run a launch file, composed or split");
+  launch_cmd->add_option("file", launch.file, "launch file (YAML, DESIGN.md §3)")->required();
+  launch_cmd->add_flag("--composed", launch.composed, "run every process entry in this process");
+  launch_cmd->add_option("--domain,-d", launch_domain, "DDS domain id, overrides the file and GPMPPI_DOMAIN_ID")
+      ->check(CLI::Range(0, 232));
+  launch_cmd->add_option("--transport", launch.transport, "loopback, loopback-udp or udp")
+      ->check(CLI::IsMember({"loopback", "loopback-udp", "udp"}));
+  launch_cmd->add_option("--duration", launch.duration, "stop after this many seconds (0: on SIGINT)");
+  launch_cmd->add_option("--process", launch_process, "run only this process entry")
+      ->group("");  // internal: how the launcher starts its children
+
+  // run
+  double run_duration = 5;
+  auto* run_cmd = app.add_subcommand("run", "the main job (for now: the composed demo stack)");
+  run_cmd->add_option("--duration", run_duration, "seconds to run");
+
+  // topic
+  gpmppi::tools::TopicOptions topic;
+  auto* topic_cmd = app.add_subcommand("topic", "inspect the topics of a running system");
+  topic_cmd->require_subcommand(1);
+  auto* list_cmd = topic_cmd->add_subcommand("list", "topics seen on the domain, with type and peers");
+  add_domain_options(list_cmd, topic.domain, topic.transport);
+  list_cmd->add_option("--wait", topic.wait, "seconds of discovery");
+  auto* echo_cmd = topic_cmd->add_subcommand("echo", "print the messages of a topic");
+  add_domain_options(echo_cmd, topic.domain, topic.transport);
+  echo_cmd->add_option("topic", topic.topic, "topic, e.g. /gpmppi/odom or rt/cmd_vel")->required();
+  echo_cmd->add_option("--count,-n", topic.count, "stop after this many messages");
+  echo_cmd->add_option("--duration", topic.duration, "stop after this many seconds");
+  auto* hz_cmd = topic_cmd->add_subcommand("hz", "measure the rate of a topic");
+  add_domain_options(hz_cmd, topic.domain, topic.transport);
+  hz_cmd->add_option("topic", topic.topic, "topic, e.g. /gpmppi/points")->required();
+  hz_cmd->add_option("--window,-w", topic.window, "intervals in the moving window")->check(CLI::PositiveNumber);
+  hz_cmd->add_option("--duration", topic.duration, "stop after this many seconds");
+
+  // bench
+  auto* bench_cmd = app.add_subcommand("bench", "performance benchmarks");
+  bench_cmd->require_subcommand(1);
+  gpmppi::tools::BenchDdsOptions bench_dds;
+  auto* dds_cmd = bench_cmd->add_subcommand("dds", "DDS latency and throughput, 4 KiB … 4 MiB");
+  dds_cmd->add_option("--samples", bench_dds.samples, "latency samples per payload and path");
+  dds_cmd->add_option("--domain", bench_dds.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  dds_cmd->add_option("--output,-o", bench_dds.output, "also write the table to this markdown file");
+  dds_cmd->add_option("--role", bench_dds.role, "")->group("");  // internal: the remote reader
+
+  // components
+  auto* components_cmd = app.add_subcommand("components", "list component types and their params");
+
+  CLI11_PARSE(app, argc, argv);
+
+  if (*launch_cmd) {
+    if (launch_domain >= 0) launch.domain = launch_domain;
+    if (!launch_process.empty()) launch.process = launch_process;
+    return gpmppi::tools::launch(launch);
+  }
+  if (*run_cmd) {
+    gpmppi::tools::LaunchOptions o;
+    o.file = default_launch_dir() + "/composed.yaml";
+    o.composed = true;
+    o.duration = run_duration;
+    return gpmppi::tools::launch(o);
+  }
+  if (*list_cmd) return gpmppi::tools::topic_list(topic);
+  if (*echo_cmd) return gpmppi::tools::topic_echo(topic);
+  if (*hz_cmd) return gpmppi::tools::topic_hz(topic);
+  if (*dds_cmd) return gpmppi::tools::bench_dds(bench_dds);
+  if (*components_cmd) {
+    const auto& registry = gpmppi::runtime::component_registry();
+    for (const auto& type : registry.types()) {
+      const auto* f = registry.find(type);
+      std::cout << type << ": " << f->summary << "\n" << f->defaults();
+    }
+    return 0;
+  }
+  return 0;
+}

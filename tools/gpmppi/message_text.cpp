@@ -1,0 +1,138 @@
+#include "message_text.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace gpmppi::tools {
+
+namespace {
+
+std::string stamp(const builtin_interfaces::msg::Time& t) {
+  std::ostringstream o;
+  o << "{sec: " << t.sec() << ", nanosec: " << t.nanosec() << "}";
+  return o.str();
+}
+
+template <class Array>
+std::string floats(const Array& a, std::size_t n, std::size_t shown = 6) {
+  std::ostringstream o;
+  o << "[";
+  for (std::size_t i = 0; i < std::min(n, shown); ++i) o << (i ? ", " : "") << a[i];
+  if (n > shown) o << ", … (" << n << " values)";
+  o << "]";
+  return o.str();
+}
+
+}  // namespace
+
+std::string to_text(const gpmppi_msgs::msg::PointCloud& m) {
+  std::ostringstream o;
+  const auto& p = m.sensor_pose();
+  o << "stamp: " << stamp(m.stamp()) << "\nseq: " << m.seq() << "\ncount: " << m.count()
+    << "\nsensor_pose: {x: " << p.x() << ", y: " << p.y() << ", z: " << p.z() << ", qx: " << p.qx()
+    << ", qy: " << p.qy() << ", qz: " << p.qz() << ", qw: " << p.qw() << "}\npoints:";
+  const std::size_t n = std::min<std::size_t>(m.count(), m.points().size());
+  for (std::size_t i = 0; i < std::min<std::size_t>(n, 3); ++i) {
+    const auto& q = m.points()[i];
+    o << "\n  - {x: " << q.x() << ", y: " << q.y() << ", z: " << q.z()
+      << ", intensity: " << q.intensity() << "}";
+  }
+  if (n > 3) o << "\n  - … (" << n << " points)";
+  return o.str();
+}
+
+std::string to_text(const gpmppi_msgs::msg::Odometry& m) {
+  std::ostringstream o;
+  o << "stamp: " << stamp(m.stamp()) << "\nx: " << m.x() << "\ny: " << m.y() << "\nyaw: " << m.yaw()
+    << "\nlinear_velocity: " << m.linear_velocity() << "\nangular_velocity: " << m.angular_velocity();
+  return o.str();
+}
+
+std::string to_text(const gpmppi_msgs::msg::Goal& m) {
+  std::ostringstream o;
+  o << "stamp: " << stamp(m.stamp()) << "\nid: " << m.id() << "\nx: " << m.x() << "\ny: " << m.y()
+    << "\nyaw: " << m.yaw();
+  return o.str();
+}
+
+std::string to_text(const gpmppi_msgs::msg::Costmap& m) {
+  std::ostringstream o;
+  const std::size_t n = std::min<std::size_t>(std::size_t{m.width()} * m.height(), m.cells().size());
+  std::size_t free = 0, lethal = 0, unknown = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto c = m.cells()[i];
+    free += c == 0;
+    lethal += c >= 253 && c <= 254;
+    unknown += c == 255;
+  }
+  o << "stamp: " << stamp(m.stamp()) << "\nsource_stamp: " << stamp(m.source_stamp())
+    << "\norigin: {x: " << m.origin_x() << ", y: " << m.origin_y()
+    << "}\nresolution: " << m.resolution() << "\nwidth: " << m.width() << "\nheight: " << m.height()
+    << "\ncells: {free: " << free << ", inflated: " << n - free - lethal - unknown
+    << ", lethal_or_inscribed: " << lethal << ", unknown: " << unknown << "}";
+  return o.str();
+}
+
+std::string to_text(const gpmppi_msgs::msg::Subgoal& m) {
+  std::ostringstream o;
+  static const char* kStatus[] = {"NO_FRONTIER", "FRONTIER", "GOAL_VISIBLE"};
+  o << "stamp: " << stamp(m.stamp()) << "\nsource_stamp: " << stamp(m.source_stamp())
+    << "\nstatus: " << (m.status() < 3 ? kStatus[m.status()] : "?") << "\nx: " << m.x()
+    << "\ny: " << m.y() << "\nselected: " << m.selected() << "\ncandidates:";
+  for (std::size_t i = 0; i < std::min<std::size_t>(m.candidate_count(), m.candidates().size()); ++i) {
+    const auto& c = m.candidates()[i];
+    o << "\n  - {x: " << c.x() << ", y: " << c.y() << ", azimuth: " << c.azimuth()
+      << ", cost: " << c.cost() << "}";
+  }
+  return o.str();
+}
+
+std::string to_text(const gpmppi_msgs::msg::Plan& m) {
+  std::ostringstream o;
+  static const char* kMode[] = {"DIRECT", "SM", "RM"};
+  o << "stamp: " << stamp(m.stamp()) << "\nsource_stamp: " << stamp(m.source_stamp())
+    << "\nmode: " << (m.mode() < 3 ? kMode[m.mode()] : "?") << "\nmean_speed: " << m.mean_speed()
+    << "\ntarget: {x: " << m.target_x() << ", y: " << m.target_y() << "}\nposes: " << m.count();
+  if (m.count() > 0 && m.count() <= m.poses().size()) {
+    const auto& last = m.poses()[m.count() - 1];
+    o << " (last: {x: " << last.x() << ", y: " << last.y() << ", yaw: " << last.yaw() << "})";
+  }
+  return o.str();
+}
+
+std::string to_text(const gpmppi_msgs::msg::Surface& m) {
+  std::ostringstream o;
+  const std::size_t n =
+      std::min<std::size_t>(std::size_t{m.azimuth_count()} * m.elevation_count(), m.mean().size());
+  o << "stamp: " << stamp(m.stamp()) << "\nsource_stamp: " << stamp(m.source_stamp())
+    << "\ngrid: " << m.azimuth_count() << " x " << m.elevation_count()
+    << "\nvariance_threshold: " << m.variance_threshold() << "\nmean: " << floats(m.mean(), n)
+    << "\nvariance: " << floats(m.variance(), n) << "\nfrontiers: " << m.frontier_count();
+  return o.str();
+}
+
+std::string to_text(const gpmppi_msgs::msg::Clock& m) {
+  std::ostringstream o;
+  o << "stamp: " << stamp(m.stamp()) << "\ntick: " << m.tick() << "\nscan_tick: " << m.scan_tick();
+  return o.str();
+}
+
+std::string to_text(const gpmppi_msgs::msg::Diagnostics& m) {
+  std::ostringstream o;
+  std::string name(m.name().begin(), m.name().end());
+  name.resize(name.find('\0') == std::string::npos ? name.size() : name.find('\0'));
+  o << "stamp: " << stamp(m.stamp()) << "\nname: " << name << "\ncycles: " << m.cycles()
+    << "\ndropped: " << m.dropped() << "\nrejected: " << m.rejected()
+    << "\ncycle_ms_mean: " << m.cycle_ms_mean() << "\ncycle_ms_max: " << m.cycle_ms_max();
+  return o.str();
+}
+
+std::string to_text(const geometry_msgs::msg::Twist& m) {
+  std::ostringstream o;
+  o << "linear: {x: " << m.linear().x() << ", y: " << m.linear().y() << ", z: " << m.linear().z()
+    << "}\nangular: {x: " << m.angular().x() << ", y: " << m.angular().y()
+    << ", z: " << m.angular().z() << "}";
+  return o.str();
+}
+
+}  // namespace gpmppi::tools

@@ -1,0 +1,206 @@
+#include "topic_command.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <numeric>
+
+#include "message_text.hpp"
+#include "runtime/reader.hpp"
+#include "signals.hpp"
+
+namespace gpmppi::tools {
+
+namespace rt = gpmppi::runtime;
+namespace dds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+rt::RuntimeOptions runtime_options(const TopicOptions& o, const char* role) {
+  rt::RuntimeOptions ro;
+  ro.domain_id = o.domain;
+  ro.transport = rt::parse_transport(o.transport);
+  ro.data_sharing = true;  // the system runs in other processes
+  ro.name = std::string("gpmppi/topic_") + role;
+  return ro;
+}
+
+// Accepts "rt/gpmppi/points", "/gpmppi/points" and "gpmppi/points".
+std::string dds_topic_name(std::string name) {
+  if (name.rfind("rt/", 0) == 0) return name;
+  if (!name.empty() && name[0] == '/') name.erase(0, 1);
+  return "rt/" + name;
+}
+
+// Calls f(spec) for the stack's topic of that name; false when there is none.
+template <class F>
+bool with_topic(const std::string& name, F&& f) {
+  bool found = false;
+  rt::for_each_topic([&](const auto& spec) {
+    if (spec.name == name) {
+      found = true;
+      f(spec);
+    }
+  });
+  return found;
+}
+
+int unknown_topic(const std::string& name) {
+  std::cerr << "gpmppi topic: topic (" << name << ") must be one of:";
+  rt::for_each_topic([](const auto& spec) { std::cerr << " " << spec.name; });
+  std::cerr << "\n";
+  return 2;
+}
+
+struct Discovery : dds::DomainParticipantListener {
+  struct Entry {
+    std::string type;
+    int writers = 0;
+    int readers = 0;
+  };
+  void on_publisher_discovery(dds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+    std::lock_guard lock(mutex);
+    auto& e = topics[info.info.topicName().to_string()];
+    e.type = info.info.typeName().to_string();
+    if (info.status == S::DISCOVERED_WRITER) ++e.writers;
+    if (info.status == S::REMOVED_WRITER) --e.writers;
+  }
+  void on_subscriber_discovery(dds::DomainParticipant*,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+    std::lock_guard lock(mutex);
+    auto& e = topics[info.info.topicName().to_string()];
+    e.type = info.info.typeName().to_string();
+    if (info.status == S::DISCOVERED_READER) ++e.readers;
+    if (info.status == S::REMOVED_READER) --e.readers;
+  }
+  std::mutex mutex;
+  std::map<std::string, Entry> topics;
+};
+
+}  // namespace
+
+int topic_list(const TopicOptions& options) {
+  rt::Runtime runtime(runtime_options(options, "list"));
+  Discovery discovery;
+  runtime.participant().set_listener(&discovery, dds::StatusMask::none());
+  shutdown_requested(std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(options.wait)));
+  runtime.participant().set_listener(nullptr);
+  std::lock_guard lock(discovery.mutex);
+  if (discovery.topics.empty()) {
+    std::cerr << "no topics seen on domain " << options.domain << " in " << options.wait << " s\n";
+    return 1;
+  }
+  std::size_t width = 0;
+  for (const auto& [name, e] : discovery.topics) width = std::max(width, name.size());
+  for (const auto& [name, e] : discovery.topics) {
+    std::printf("%-*s  %s  (%d publisher%s, %d subscriber%s)\n", static_cast<int>(width),
+                name.c_str(), e.type.c_str(), e.writers, e.writers == 1 ? "" : "s", e.readers,
+                e.readers == 1 ? "" : "s");
+  }
+  return 0;
+}
+
+namespace {
+
+// Runs a reader on the topic until a shutdown signal, the duration, or handle() returning false.
+template <class Spec, class Handle>
+void read_until_done(const TopicOptions& options, const Spec& spec, const char* role,
+                     Handle&& handle, std::function<void()> tick = {}) {
+  using T = typename Spec::Message;
+  rt::Runtime runtime(runtime_options(options, role));
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool pending = false;
+  rt::Reader<T> reader(runtime, spec, [&] {
+    {
+      std::lock_guard lock(mutex);
+      pending = true;
+    }
+    cv.notify_one();
+  });
+  const auto end = deadline_after(options.duration);
+  auto next_tick = Clock::now() + std::chrono::seconds(1);
+  bool done = false;
+  while (!done && Clock::now() < end) {
+    {
+      std::unique_lock lock(mutex);
+      cv.wait_until(lock, std::min({end, next_tick, Clock::now() + std::chrono::milliseconds(100)}),
+                    [&] { return pending; });
+      pending = false;
+    }
+    reader.take([&](const T& sample, const rt::SampleMeta&) {
+      if (!done && !handle(sample)) done = true;
+    });
+    if (shutdown_requested(Clock::duration::zero())) break;
+    if (Clock::now() >= next_tick) {
+      if (tick) tick();
+      next_tick += std::chrono::seconds(1);
+    }
+  }
+}
+
+}  // namespace
+
+int topic_echo(const TopicOptions& options) {
+  const std::string name = dds_topic_name(options.topic);
+  int printed = 0;
+  const bool known = with_topic(name, [&](const auto& spec) {
+    read_until_done(options, spec, "echo", [&](const auto& sample) {
+      std::cout << to_text(sample) << "\n---" << std::endl;
+      return options.count == 0 || ++printed < options.count;
+    });
+  });
+  return known ? 0 : unknown_topic(name);
+}
+
+int topic_hz(const TopicOptions& options) {
+  const std::string name = dds_topic_name(options.topic);
+  std::deque<double> intervals;
+  Clock::time_point last{};
+  std::uint64_t total = 0;
+  auto report = [&] {
+    if (intervals.empty()) {
+      std::cout << "no new messages" << std::endl;
+      return;
+    }
+    const double mean = std::accumulate(intervals.begin(), intervals.end(), 0.0) / intervals.size();
+    double var = 0;
+    for (double d : intervals) var += (d - mean) * (d - mean);
+    const auto [mn, mx] = std::minmax_element(intervals.begin(), intervals.end());
+    std::printf("average rate: %.3f Hz\n  min: %.4fs max: %.4fs std dev: %.5fs window: %zu\n",
+                1.0 / mean, *mn, *mx, std::sqrt(var / intervals.size()), intervals.size() + 1);
+    std::fflush(stdout);
+  };
+  const bool known = with_topic(name, [&](const auto& spec) {
+    read_until_done(
+        options, spec, "hz",
+        [&](const auto&) {
+          const auto now = Clock::now();
+          if (total++ > 0) {
+            intervals.push_back(std::chrono::duration<double>(now - last).count());
+            if (static_cast<int>(intervals.size()) > options.window) intervals.pop_front();
+          }
+          last = now;
+          return true;
+        },
+        report);
+  });
+  if (!known) return unknown_topic(name);
+  report();
+  return 0;
+}
+
+}  // namespace gpmppi::tools
