@@ -28,7 +28,8 @@ namespace gpmppi::runtime {
 
 /// What the handler learns about a sample besides its contents.
 struct SampleMeta {
-  std::int64_t source_timestamp_ns = 0;  ///< writer's wall clock at write()
+  std::int64_t source_timestamp_ns = 0;     ///< writer's wall clock at write()
+  eprosima::fastrtps::rtps::GUID_t writer;  ///< the writer that published it
 };
 
 template <class T>
@@ -65,7 +66,7 @@ class Reader {
       }
       for (eprosima::fastdds::dds::LoanableCollection::size_type i = 0; i < data.length(); ++i) {
         if (!infos[i].valid_data) continue;
-        SampleMeta meta{infos[i].source_timestamp.to_ns()};
+        SampleMeta meta{infos[i].source_timestamp.to_ns(), infos[i].sample_identity.writer_guid()};
         call_aligned(data[i], meta, handle);
         ++handled;
       }
@@ -87,7 +88,7 @@ class Reader {
     for (auto i = data.length(); i-- > 0;) {
       if (!infos[i].valid_data) continue;
       if (!handled) {
-        SampleMeta meta{infos[i].source_timestamp.to_ns()};
+        SampleMeta meta{infos[i].source_timestamp.to_ns(), infos[i].sample_identity.writer_guid()};
         call_aligned(data[i], meta, handle);
         handled = true;
       } else {

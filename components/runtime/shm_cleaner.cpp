@@ -15,7 +15,8 @@ bool is_fastdds_shm_name(const std::string& name) {
          name.rfind("sem.fastrtps_", 0) == 0;
 }
 
-std::vector<std::string> held_shm_files() {
+std::vector<std::string> held_files(const std::string& dir) {
+  const std::string prefix = fs::absolute(dir).string() + "/";
   std::set<std::string> held;
   std::error_code ec;
   for (const auto& proc : fs::directory_iterator("/proc", ec)) {
@@ -24,7 +25,7 @@ std::vector<std::string> held_shm_files() {
     std::ifstream maps(proc.path() / "maps");
     std::string line;
     while (std::getline(maps, line)) {
-      const auto at = line.find("/dev/shm/");
+      const auto at = line.find(prefix);
       if (at == std::string::npos) continue;
       std::string path = line.substr(at);
       if (const auto del = path.find(" (deleted)"); del != std::string::npos) path.resize(del);
@@ -34,7 +35,7 @@ std::vector<std::string> held_shm_files() {
     for (const auto& fd : fs::directory_iterator(proc.path() / "fd", fd_ec)) {
       std::error_code link_ec;
       const fs::path target = fs::read_symlink(fd.path(), link_ec);
-      if (!link_ec && target.string().rfind("/dev/shm/", 0) == 0) held.insert(target.string());
+      if (!link_ec && target.string().rfind(prefix, 0) == 0) held.insert(target.string());
     }
   }
   return {held.begin(), held.end()};
@@ -42,15 +43,14 @@ std::vector<std::string> held_shm_files() {
 
 std::vector<std::string> clean_stale_shm(const std::string& dir, std::chrono::seconds min_age) {
   std::vector<std::string> removed;
-  const auto held_list = held_shm_files();
+  const auto held_list = held_files(dir);
   const std::set<std::string> held(held_list.begin(), held_list.end());
   const auto now = fs::file_time_type::clock::now();
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename();
     if (!is_fastdds_shm_name(name)) continue;
-    const std::string canonical = "/dev/shm/" + name;
-    if (held.count(canonical) || held.count(entry.path().string())) continue;
+    if (held.count(fs::absolute(entry.path()).string())) continue;
     std::error_code time_ec;
     const auto written = fs::last_write_time(entry.path(), time_ec);
     if (time_ec || now - written < min_age) continue;

@@ -11,8 +11,8 @@ namespace gpmppi::runtime {
 /// True for the names Fast DDS gives its files in /dev/shm.
 bool is_fastdds_shm_name(const std::string& name);
 
-/// Every /dev/shm file (full path) that some process maps or holds open, read from /proc.
-std::vector<std::string> held_shm_files();
+/// Every file under dir (full paths) that some process maps or holds open, read from /proc.
+std::vector<std::string> held_files(const std::string& dir = "/dev/shm");
 
 /// Removes the Fast DDS files in dir that no process holds and that are older than min_age (a file
 /// being created has not been mapped yet). Returns the names removed.

@@ -1,0 +1,178 @@
+// Zero-copy, proven: in one process the reader's sample is the writer's loan; across processes it
+// lies in the writer's data-sharing segment and nothing is serialized on either side.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <condition_variable>
+#include <cstdio>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+
+#include "runtime/reader.hpp"
+#include "runtime/writer.hpp"
+
+extern char** environ;
+
+namespace gpmppi::runtime {
+namespace {
+
+using gpmppi_msgs::msg::PointCloud;
+constexpr int kClouds = 20;
+
+RuntimeOptions options(int domain, bool data_sharing) {
+  RuntimeOptions o;
+  o.domain_id = domain;
+  o.data_sharing = data_sharing;
+  o.name = "zero_copy_test";
+  return o;
+}
+
+void fill(PointCloud& c, std::uint32_t seq) {
+  c.seq(seq);
+  c.count(3);
+  for (std::uint32_t i = 0; i < 3; ++i) c.points()[i].x(static_cast<float>(seq * 10 + i));
+}
+
+struct Waker {
+  std::mutex m;
+  std::condition_variable cv;
+  bool pending = false;
+  std::function<void()> fn() {
+    return [this] {
+      {
+        std::lock_guard lock(m);
+        pending = true;
+      }
+      cv.notify_one();
+    };
+  }
+  void wait() {
+    std::unique_lock lock(m);
+    cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return pending; });
+    pending = false;
+  }
+};
+
+TEST(ZeroCopy, InProcessReaderSeesTheWritersLoan) {
+  Runtime runtime(options(101, false));
+  Waker waker;
+  Reader<PointCloud> reader(runtime, topics::kPoints, waker.fn());
+  Writer<PointCloud> writer(runtime, topics::kPoints);
+  ASSERT_TRUE(writer.wait_for_readers(1, std::chrono::seconds(10)));
+  const auto before = serialization_counts();
+  int same_address = 0;
+  for (std::uint32_t seq = 0; seq < kClouds; ++seq) {
+    ASSERT_TRUE(writer.publish([&](PointCloud& c) { fill(c, seq); }));
+    const void* loan = writer.last_loan();
+    int got = 0;
+    for (int tries = 0; got == 0 && tries < 50; ++tries) {
+      got = reader.take([&](const PointCloud& c, const SampleMeta&) {
+        EXPECT_EQ(c.seq(), seq);
+        EXPECT_EQ(c.points()[2].x(), static_cast<float>(seq * 10 + 2));
+        same_address += static_cast<const void*>(&c) == loan;
+      });
+      if (got == 0) waker.wait();
+    }
+    ASSERT_EQ(got, 1);
+  }
+  EXPECT_EQ(same_address, kClouds);
+  const auto after = serialization_counts();
+  EXPECT_EQ(after.serialized, before.serialized);
+  EXPECT_EQ(after.deserialized, before.deserialized);
+}
+
+// The mapping of /proc/self/maps that contains address, or "".
+std::string mapping_of(const void* address) {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  const auto a = reinterpret_cast<std::uintptr_t>(address);
+  while (std::getline(maps, line)) {
+    std::uintptr_t lo = 0, hi = 0;
+    if (std::sscanf(line.c_str(), "%lx-%lx", &lo, &hi) == 2 && a >= lo && a < hi) {
+      const auto slash = line.find('/');
+      return slash == std::string::npos ? "" : line.substr(slash);
+    }
+  }
+  return "";
+}
+
+int writer_child(int domain) {
+  Runtime runtime(options(domain, true));
+  Writer<PointCloud> writer(runtime, topics::kPoints);
+  if (!writer.wait_for_readers(1, std::chrono::seconds(20))) return 3;
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  for (std::uint32_t seq = 0; seq < kClouds; ++seq) {
+    writer.publish([&](PointCloud& c) { fill(c, seq); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  // Stay until the reader is done, so that the segment stays mapped.
+  for (int i = 0; i < 500 && writer.matched_readers() > 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::printf("serialized %lu\n", static_cast<unsigned long>(serialization_counts().serialized));
+  return 0;
+}
+
+TEST(ZeroCopy, AcrossProcessesTheSampleLiesInTheWritersSegment) {
+  constexpr int kDomain = 102;
+  int out[2];
+  ASSERT_EQ(pipe(out), 0);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&actions, out[0]);
+  std::string domain = std::to_string(kDomain);
+  char arg0[] = "zero_copy_test";
+  char arg1[] = "--writer-child";
+  char* argv[] = {arg0, arg1, domain.data(), nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv, environ), 0);
+  close(out[1]);
+
+  const auto before = serialization_counts();
+  int in_segment = 0, received = 0;
+  {
+    Runtime runtime(options(kDomain, true));
+    Waker waker;
+    Reader<PointCloud> reader(runtime, topics::kPoints, waker.fn());
+    for (int i = 0; i < 1500 && received < kClouds; ++i) {
+      reader.take([&](const PointCloud& c, const SampleMeta& meta) {
+        EXPECT_EQ(c.points()[1].x(), static_cast<float>(c.seq() * 10 + 1));
+        std::ostringstream segment;
+        segment << "/dev/shm/fast_datasharing_" << meta.writer.guidPrefix << "_" << meta.writer.entityId;
+        const std::string mapping = mapping_of(&c);
+        EXPECT_EQ(mapping, segment.str());
+        in_segment += mapping == segment.str();
+        ++received;
+      });
+      if (received < kClouds) waker.wait();
+    }
+  }
+  const auto after = serialization_counts();
+  std::string text;
+  char buf[128];
+  ssize_t n;
+  while ((n = read(out[0], buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
+  close(out[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+
+  EXPECT_EQ(received, kClouds);
+  EXPECT_EQ(in_segment, received);
+  EXPECT_EQ(after.deserialized, before.deserialized);
+  EXPECT_EQ(text, "serialized 0\n");
+}
+
+}  // namespace
+}  // namespace gpmppi::runtime
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--writer-child") {
+    return gpmppi::runtime::writer_child(std::stoi(argv[2]));
+  }
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

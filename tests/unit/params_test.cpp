@@ -1,0 +1,105 @@
+#include "runtime/params.hpp"
+
+#include <gtest/gtest.h>
+
+namespace gpmppi::runtime {
+namespace {
+
+struct Example {
+  double rate_hz = 10;
+  int points = 100;
+  bool enabled = true;
+  std::string name = "a";
+  template <class V>
+  void visit(V& v) {
+    v("rate_hz", rate_hz);
+    v("points", points);
+    v("enabled", enabled);
+    v("name", name);
+  }
+  std::vector<std::string> validate() const {
+    Violations v("example");
+    v.require(rate_hz > 0, "rate_hz", rate_hz, "> 0");
+    v.require(points >= 1 && points <= 1000, "points", points, "in 1..1000");
+    return v.take();
+  }
+};
+
+std::vector<ParamError> parse(const std::string& yaml, Example& out) {
+  return parse_params(YAML::Load(yaml), "example", out);
+}
+
+TEST(Params, MissingKeysKeepDefaults) {
+  Example e;
+  EXPECT_TRUE(parse("{}", e).empty());
+  EXPECT_EQ(e.rate_hz, 10);
+  EXPECT_EQ(e.points, 100);
+  Example n;
+  EXPECT_TRUE(parse_params(YAML::Node(), "example", n).empty());
+}
+
+TEST(Params, ReadsEveryType) {
+  Example e;
+  EXPECT_TRUE(parse("{rate_hz: 2.5, points: 7, enabled: false, name: xyz}", e).empty());
+  EXPECT_EQ(e.rate_hz, 2.5);
+  EXPECT_EQ(e.points, 7);
+  EXPECT_FALSE(e.enabled);
+  EXPECT_EQ(e.name, "xyz");
+}
+
+TEST(Params, IllTypedValuesAreErrorsNamingFieldAndValue) {
+  Example e;
+  auto errors = parse("rate_hz: fast\npoints: 2.5\nenabled: maybe\nname: [1, 2]\n", e);
+  ASSERT_EQ(errors.size(), 4u);
+  EXPECT_EQ(errors[0].message, "example.rate_hz (fast) must be a finite number");
+  EXPECT_EQ(errors[0].line, 1);
+  EXPECT_EQ(errors[1].message, "example.points (2.5) must be an integer");
+  EXPECT_EQ(errors[1].line, 2);
+  EXPECT_EQ(errors[2].message, "example.enabled (maybe) must be true or false");
+  EXPECT_NE(errors[3].message.find("example.name ("), std::string::npos);
+  EXPECT_NE(errors[3].message.find(") must be a string"), std::string::npos);
+}
+
+TEST(Params, NonFiniteNumbersAreRefused) {
+  Example e;
+  auto errors = parse("{rate_hz: .nan}", e);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message, "example.rate_hz (.nan) must be a finite number");
+  EXPECT_EQ(parse("{rate_hz: .inf}", e).size(), 1u);
+}
+
+TEST(Params, UnknownKeyIsAnError) {
+  Example e;
+  auto errors = parse("rate_hz: 1\nrate: 5\n", e);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].line, 2);
+  EXPECT_EQ(errors[0].message,
+            "example.rate (5) must be one of the known parameters: enabled, name, points, rate_hz");
+}
+
+TEST(Params, ValidateReportsEveryViolationOnItsLine) {
+  Example e;
+  auto errors = parse("rate_hz: -1\npoints: 0\n", e);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0].message, "example.rate_hz (-1) must be > 0");
+  EXPECT_EQ(errors[0].line, 1);
+  EXPECT_EQ(errors[1].message, "example.points (0) must be in 1..1000");
+  EXPECT_EQ(errors[1].line, 2);
+}
+
+TEST(Params, ParamsMustBeAMap) {
+  Example e;
+  auto errors = parse("[1, 2]", e);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message, "example.params must be a map of name: value");
+}
+
+TEST(Params, PrinterListsDefaults) {
+  Example e;
+  ParamPrinter p;
+  e.visit(p);
+  EXPECT_EQ(p.str(), "  rate_hz: 10\n  points: 100\n  enabled: true\n  name: a\n");
+}
+
+}  // namespace
+}  // namespace gpmppi::runtime
