@@ -1,0 +1,128 @@
+#pragma once
+// Starting and watching gpmppi processes from system tests.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "runtime/shm_cleaner.hpp"
+
+extern char** environ;
+
+namespace gpmppi::testing {
+
+/// A child process with its stderr (and stdout) in a log file.
+class Process {
+ public:
+  Process(std::vector<std::string> args, const std::string& log_path) : log_(log_path) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~Process() {
+    if (running()) {
+      kill(pid_, SIGKILL);
+      wait();
+    }
+  }
+  pid_t pid() const { return pid_; }
+  bool running() {
+    if (pid_ <= 0 || status_) return false;
+    if (waitpid(pid_, &raw_, WNOHANG) == pid_) status_ = true;
+    return !status_;
+  }
+  void signal(int sig) const { kill(pid_, sig); }
+  /// Waits for the exit (at most timeout, then SIGKILL); returns the raw wait status.
+  int wait(std::chrono::seconds timeout = std::chrono::seconds(60)) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (!status_) {
+      if (waitpid(pid_, &raw_, WNOHANG) == pid_) {
+        status_ = true;
+        break;
+      }
+      if (std::chrono::steady_clock::now() > end) kill(pid_, SIGKILL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return raw_;
+  }
+  std::string log() const {
+    std::ifstream in(log_);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  /// Direct children, from /proc.
+  std::vector<pid_t> children() const {
+    std::ifstream in("/proc/" + std::to_string(pid_) + "/task/" + std::to_string(pid_) + "/children");
+    std::vector<pid_t> out;
+    pid_t p;
+    while (in >> p) out.push_back(p);
+    return out;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int raw_ = 0;
+  bool status_ = false;
+  std::string log_;
+};
+
+inline std::string cmdline(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline");
+  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (char& c : s) {
+    if (c == '\0') c = ' ';
+  }
+  return s;
+}
+
+/// Fast DDS files in /dev/shm.
+inline std::set<std::string> fastdds_shm_files() {
+  std::set<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
+    const std::string name = e.path().filename();
+    if (runtime::is_fastdds_shm_name(name)) out.insert(name);
+  }
+  return out;
+}
+
+/// Fast DDS files that appeared since before and that no live process holds.
+inline std::vector<std::string> leftover_shm_files(const std::set<std::string>& before) {
+  const auto held = runtime::held_files("/dev/shm");
+  const std::set<std::string> held_set(held.begin(), held.end());
+  std::vector<std::string> out;
+  for (const auto& name : fastdds_shm_files()) {
+    if (!before.count(name) && !held_set.count("/dev/shm/" + name)) out.push_back(name);
+  }
+  return out;
+}
+
+template <class Pred>
+bool eventually(Pred&& pred, std::chrono::seconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return true;
+}
+
+}  // namespace gpmppi::testing

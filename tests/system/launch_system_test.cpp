@@ -1,0 +1,175 @@
+// The launcher end to end: composed and split layouts deliver every cloud, a killed child is
+// restarted and traffic resumes, shutdown leaves no shared-memory files, bad files start nothing.
+#include <fcntl.h>
+
+#include <atomic>
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <mutex>
+
+#include "process.hpp"
+#include "runtime/reader.hpp"
+
+namespace gpmppi {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::Process;
+using namespace std::chrono_literals;
+
+const std::string kGpmppi = GPMPPI_BIN;
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / ("gpmppi_system_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return (dir / name).string();
+}
+
+std::string demo_file(bool split, int count) {
+  const std::string source = "{type: cloud_source, params: {rate_hz: 10, points: 28800, count: " +
+                             std::to_string(count) + "}}";
+  const std::string follower = "{type: cloud_follower, params: {diagnostics_hz: 5}}";
+  if (split) {
+    return "processes:\n  - {name: source, components: [" + source +
+           "]}\n  - {name: follower, components: [" + follower + "]}\n";
+  }
+  return "processes:\n  - {name: demo, components: [" + source + ", " + follower + "]}\n";
+}
+
+// Watches the follower's Diagnostics and the Twists on rt/cmd_vel.
+struct Observer {
+  explicit Observer(int domain)
+      : runtime([&] {
+          runtime::RuntimeOptions o;
+          o.domain_id = domain;
+          o.data_sharing = true;
+          o.name = "system_test";
+          return o;
+        }()),
+        diagnostics(runtime, runtime::topics::kDiagnostics, [this] { poll(); }),
+        cmd(runtime, runtime::topics::kCmdVel, [this] { poll(); }) {}
+  ~Observer() {
+    diagnostics.dds().set_listener(nullptr);
+    cmd.dds().set_listener(nullptr);
+  }
+  // Runs on DDS threads; only copies a few numbers.
+  void poll() {
+    std::lock_guard lock(mutex);
+    diagnostics.take([&](const gpmppi_msgs::msg::Diagnostics& d, const runtime::SampleMeta&) {
+      cycles = d.cycles();
+      dropped = d.dropped();
+      rejected = d.rejected();
+    });
+    cmd.take([&](const geometry_msgs::msg::Twist& t, const runtime::SampleMeta&) {
+      ++twists;
+      last_speed = t.linear().x();
+    });
+  }
+  std::uint32_t get_cycles() {
+    std::lock_guard lock(mutex);
+    return cycles;
+  }
+  runtime::Runtime runtime;
+  runtime::Reader<gpmppi_msgs::msg::Diagnostics> diagnostics;
+  runtime::Reader<geometry_msgs::msg::Twist> cmd;
+  std::mutex mutex;
+  std::uint32_t cycles = 0, dropped = 0, rejected = 0;
+  std::uint64_t twists = 0;
+  double last_speed = 0;
+};
+
+void delivers_every_cloud(bool split, int domain) {
+  const auto before = testing::fastdds_shm_files();
+  const std::string file = write_file(split ? "split.yaml" : "composed.yaml", demo_file(split, 1000));
+  Observer observer(domain);
+  Process launcher({kGpmppi, "launch", file, "--domain", std::to_string(domain)},
+                   file + ".log");
+  // 1,000 clouds at 10 Hz take 100 s; the limit only keeps a hang from blocking the suite.
+  const bool all = testing::eventually([&] { return observer.get_cycles() >= 1000; }, 400s);
+  std::this_thread::sleep_for(500ms);
+  launcher.signal(SIGTERM);
+  const int status = launcher.wait();
+  {
+    std::lock_guard lock(observer.mutex);
+    EXPECT_TRUE(all) << "follower received " << observer.cycles << "\n" << launcher.log();
+    EXPECT_EQ(observer.cycles, 1000u);
+    EXPECT_EQ(observer.dropped, 0u);
+    EXPECT_EQ(observer.rejected, 0u);
+    EXPECT_GT(observer.twists, 0u);
+    // The ring is centred on the sensor: the centroid is (almost) at the origin.
+    EXPECT_LT(observer.last_speed, 0.01);
+  }
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << "\n" << launcher.log();
+  EXPECT_EQ(testing::leftover_shm_files(before), std::vector<std::string>{});
+}
+
+TEST(LaunchSystem, ComposedDeliversAThousandClouds) { delivers_every_cloud(false, 120); }
+TEST(LaunchSystem, SplitDeliversAThousandClouds) { delivers_every_cloud(true, 121); }
+
+TEST(LaunchSystem, KilledChildIsRestartedAndTrafficResumes) {
+  constexpr int kDomain = 122;
+  const auto before = testing::fastdds_shm_files();
+  const std::string file = write_file("restart.yaml", demo_file(true, 0));
+  Observer observer(kDomain);
+  Process launcher({kGpmppi, "launch", file, "--domain", std::to_string(kDomain)}, file + ".log");
+  ASSERT_TRUE(testing::eventually([&] { return observer.get_cycles() >= 10; }, 60s)) << launcher.log();
+
+  pid_t source = -1;
+  for (pid_t child : launcher.children()) {
+    if (testing::cmdline(child).find("--process source") != std::string::npos) source = child;
+  }
+  ASSERT_GT(source, 0) << launcher.log();
+  kill(source, SIGKILL);
+  ASSERT_TRUE(testing::eventually(
+      [&] {
+        for (pid_t child : launcher.children()) {
+          if (child != source && testing::cmdline(child).find("--process source") != std::string::npos) {
+            return true;
+          }
+        }
+        return false;
+      },
+      30s))
+      << launcher.log();
+  // The follower kept running: its count goes on growing from the new source's clouds.
+  const std::uint32_t after_kill = observer.get_cycles();
+  EXPECT_TRUE(testing::eventually([&] { return observer.get_cycles() >= after_kill + 10; }, 60s))
+      << launcher.log();
+
+  launcher.signal(SIGTERM);
+  const int status = launcher.wait();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << "\n" << launcher.log();
+  EXPECT_NE(launcher.log().find("source exited (signal Killed); restart 1/5"), std::string::npos)
+      << launcher.log();
+  EXPECT_EQ(testing::leftover_shm_files(before), std::vector<std::string>{});
+}
+
+TEST(LaunchSystem, BadFilesExitWithStatusTwoAndStartNothing) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"bad_yaml.yaml", "processes: [\n"},
+      {"unknown_type.yaml", "processes:\n  - {name: a, components: [{type: nope}]}\n"},
+      {"unknown_key.yaml", "processes:\n  - {name: a, components: [{type: cloud_source}]}\nextra: 1\n"},
+      {"bad_param.yaml",
+       "processes:\n  - name: a\n    components:\n      - {type: cloud_source, params: {rate_hz: -1}}\n"},
+  };
+  for (const auto& [name, text] : cases) {
+    SCOPED_TRACE(name);
+    const std::string file = write_file(name, text);
+    Process p({kGpmppi, "launch", file}, file + ".log");
+    const int status = p.wait();
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status;
+    const std::string log = p.log();
+    EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+    EXPECT_EQ(log.rfind(file + ":", 0), 0u) << log;
+    EXPECT_EQ(log.find("[launch]"), std::string::npos) << log;
+  }
+  const std::string file = write_file("bad_param2.yaml",
+      "processes:\n  - name: a\n    components:\n      - {type: cloud_source, params: {rate_hz: -1}}\n");
+  Process p({kGpmppi, "launch", file}, file + ".log");
+  p.wait();
+  EXPECT_EQ(p.log(), file + ":4: cloud_source.rate_hz (-1) must be in (0, 1000]\n");
+}
+
+}  // namespace
+}  // namespace gpmppi
