@@ -98,8 +98,10 @@ void CloudFollower::run() {
         ++s.rejected;
         return;
       }
-      if (s.last_seq >= 0 && cloud.seq() > s.last_seq + 1) {
-        s.gaps += cloud.seq() - static_cast<std::uint32_t>(s.last_seq) - 1;
+      // Counts every seq never seen, those before the first one received included. A lower seq
+      // than the last means the source restarted.
+      if (cloud.seq() > s.last_seq + 1) {
+        s.gaps += static_cast<std::uint32_t>(cloud.seq() - s.last_seq - 1);
       }
       s.last_seq = cloud.seq();
       ++s.received;

@@ -17,6 +17,7 @@ std::vector<std::string> CloudSource::Params::validate() const {
   v.require(points > 0 && points <= 65536, "points", points, "in 1..65536 (PointCloud capacity)");
   v.require(count >= 0, "count", count, ">= 0");
   v.require(radius > 0, "radius", radius, "> 0");
+  v.require(wait_for_readers >= 0, "wait_for_readers", wait_for_readers, ">= 0");
   return v.take();
 }
 
@@ -59,6 +60,9 @@ void CloudSource::run() {
   using clock = std::chrono::steady_clock;
   const auto period = std::chrono::duration_cast<clock::duration>(
       std::chrono::duration<double>(1.0 / params_.rate_hz));
+  while (!stop_ && impl_->writer.matched_readers() < params_.wait_for_readers) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   auto next = clock::now();
   std::uint32_t seq = 0;
   while (!stop_ && (params_.count == 0 || seq < static_cast<std::uint32_t>(params_.count))) {

@@ -20,6 +20,10 @@ class CloudSource : public runtime::Component {
     int points = 28800;     ///< points per cloud (VLP-16: 16 beams x 1,800 columns)
     int count = 0;          ///< clouds to publish, then stop publishing; 0 = no limit
     double radius = 5.0;    ///< ring radius [m]
+    /// Readers of rt/gpmppi/points to wait for before the first cloud; 0 = publish at once, as a
+    /// sensor does. Tests that count every cloud set it, since a reader that has not yet been
+    /// discovered misses what came before it (volatile QoS).
+    int wait_for_readers = 0;
 
     template <class V>
     void visit(V& v) {
@@ -27,6 +31,7 @@ class CloudSource : public runtime::Component {
       v("points", points);
       v("count", count);
       v("radius", radius);
+      v("wait_for_readers", wait_for_readers);
     }
     std::vector<std::string> validate() const;
   };

@@ -27,8 +27,9 @@ std::string write_file(const std::string& name, const std::string& text) {
 }
 
 std::string demo_file(bool split, int count) {
+  // The source waits for the follower: a reader not yet discovered misses what came before it.
   const std::string source = "{type: cloud_source, params: {rate_hz: 10, points: 28800, count: " +
-                             std::to_string(count) + "}}";
+                             std::to_string(count) + ", wait_for_readers: 1}}";
   const std::string follower = "{type: cloud_follower, params: {diagnostics_hz: 5}}";
   if (split) {
     return "processes:\n  - {name: source, components: [" + source +

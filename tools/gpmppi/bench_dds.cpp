@@ -26,6 +26,7 @@ namespace {
 
 constexpr std::uint32_t kEnd = 0xffffffffu;      // seq of the last sample of a run
 constexpr std::uint32_t kBurst = 0x80000000u;    // seq bit of throughput samples
+constexpr std::uint32_t kWarmUp = 0x40000000u;   // seq bit of samples not measured
 constexpr double kBurstSeconds = 1.0;
 constexpr rt::TopicSpec<gpmppi_bench::msg::Blob4K> kTopic4K{"rt/gpmppi_bench/blob4k",
                                                            rt::QosProfile::kStream};
@@ -35,6 +36,12 @@ constexpr rt::TopicSpec<gpmppi_bench::msg::Blob1M> kTopic1M{"rt/gpmppi_bench/blo
                                                            rt::QosProfile::kStream};
 constexpr rt::TopicSpec<gpmppi_bench::msg::Blob4M> kTopic4M{"rt/gpmppi_bench/blob4m",
                                                            rt::QosProfile::kStream};
+
+// The reader acknowledges each throughput sample here, so the writer keeps at most kWindow samples
+// in flight: throughput is what the path sustains, not how fast a writer can overwrite a ring.
+constexpr rt::TopicSpec<gpmppi_msgs::msg::Clock> kAckTopic{"rt/gpmppi_bench/ack",
+                                                           rt::QosProfile::kStream};
+constexpr std::uint32_t kWindow = 2;
 
 struct Path {
   const char* name;
@@ -60,6 +67,7 @@ struct Result {
   double p99_us = 0;
   int received = 0;
   double mb_per_s = 0;
+  std::uint64_t burst_samples = 0;
 };
 
 // Receives one run: latency samples, then a throughput burst, then the end marker.
@@ -74,6 +82,8 @@ struct Sink {
     const std::int64_t now = monotonic_ns();
     if (b.seq() == kEnd) {
       done = true;
+    } else if (b.seq() & kWarmUp) {
+      // not measured
     } else if (b.seq() & kBurst) {
       if (burst_count++ == 0) burst_first_ns = now;
       burst_last_ns = now;
@@ -90,6 +100,7 @@ struct Sink {
       r.p50_us = latencies_us[latencies_us.size() / 2];
       r.p99_us = latencies_us[std::min(latencies_us.size() - 1, latencies_us.size() * 99 / 100)];
     }
+    r.burst_samples = burst_count;
     if (burst_count > 1) {
       const double s = (burst_last_ns - burst_first_ns) / 1e9;
       r.mb_per_s = (burst_count - 1) * double(sizeof(Blob)) / 1e6 / s;
@@ -117,6 +128,7 @@ Result read_run(rt::Runtime& runtime, const rt::TopicSpec<Blob>& topic, std::mut
     *ready = true;
     ready_cv->notify_one();
   }
+  rt::Writer<gpmppi_msgs::msg::Clock> ack(runtime, kAckTopic);
   Sink<Blob> sink;
   const auto give_up = Clock::now() + std::chrono::seconds(60);
   while (!sink.done && Clock::now() < give_up) {
@@ -125,15 +137,28 @@ Result read_run(rt::Runtime& runtime, const rt::TopicSpec<Blob>& topic, std::mut
       cv.wait_for(lock, std::chrono::milliseconds(100), [&] { return pending; });
       pending = false;
     }
-    reader.take([&](const Blob& b, const rt::SampleMeta&) { sink.on(b); });
+    reader.take([&](const Blob& b, const rt::SampleMeta&) {
+      sink.on(b);
+      if ((b.seq() & kBurst) && b.seq() != kEnd) {
+        ack.publish([&](gpmppi_msgs::msg::Clock& a) { a.tick(b.seq() & ~kBurst); });
+      }
+    });
   }
   return sink.result();
 }
 
+// One latency sample every 2 ms; the copying paths get 6 ms for payloads of 1 MiB and more, which
+// take them about 2 ms to move. The zero-copy paths keep 2 ms at every size, so that their figures
+// compare like with like (a longer idle lets the reader's core fall asleep and adds wake-up time).
 template <class Blob>
-void write_run(rt::Writer<Blob>& writer, int samples) {
-  const auto gap = sizeof(Blob) >= (1u << 20) ? std::chrono::microseconds(6000)
-                                               : std::chrono::microseconds(2000);
+void write_run(rt::Runtime& runtime, rt::Writer<Blob>& writer, int samples, bool copies) {
+  std::mutex ack_mutex;
+  std::condition_variable ack_cv;
+  std::int64_t acked = -1;
+  rt::Reader<gpmppi_msgs::msg::Clock> acks(runtime, kAckTopic, [&] { ack_cv.notify_one(); });
+  acks.wait_for_writers(1, std::chrono::seconds(20));
+  const auto gap = copies && sizeof(Blob) >= (1u << 20) ? std::chrono::microseconds(6000)
+                                                         : std::chrono::microseconds(2000);
   auto stamp = [](Blob& b, std::uint32_t seq) {
     const std::int64_t now = monotonic_ns();
     b.sent_sec(static_cast<std::int32_t>(now / 1'000'000'000));
@@ -143,7 +168,7 @@ void write_run(rt::Writer<Blob>& writer, int samples) {
   };
   // Warm-up: the first samples pay for page faults in fresh pools.
   for (int i = 0; i < 10; ++i) {
-    writer.publish([&](Blob& b) { stamp(b, kBurst); });
+    writer.publish([&](Blob& b) { stamp(b, kWarmUp); });
     std::this_thread::sleep_for(gap);
   }
   for (int i = 0; i < samples; ++i) {
@@ -153,8 +178,17 @@ void write_run(rt::Writer<Blob>& writer, int samples) {
   const auto burst_end = Clock::now() + std::chrono::duration<double>(kBurstSeconds);
   std::uint32_t seq = 0;
   while (Clock::now() < burst_end) {
-    if (!writer.publish([&](Blob& b) { stamp(b, kBurst | seq); })) std::this_thread::yield();
-    ++seq;
+    {
+      std::unique_lock lock(ack_mutex);
+      ack_cv.wait_for(lock, std::chrono::milliseconds(50), [&] {
+        acks.take([&](const gpmppi_msgs::msg::Clock& a, const rt::SampleMeta&) {
+          acked = std::max<std::int64_t>(acked, a.tick());
+        });
+        return std::int64_t{seq} - acked <= kWindow;
+      });
+      if (std::int64_t{seq} - acked > kWindow) continue;  // a lost ack: wait again
+    }
+    if (writer.publish([&](Blob& b) { stamp(b, kBurst | seq); })) ++seq;
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   writer.publish([&](Blob& b) { stamp(b, kEnd); });
@@ -183,7 +217,7 @@ Result run_in_process(const Path& path, const rt::TopicSpec<Blob>& topic, int do
     cv.wait(lock, [&] { return ready; });
   }
   writer.wait_for_readers(1, std::chrono::seconds(10));
-  write_run(writer, samples);
+  write_run(runtime, writer, samples, false);
   reader.join();
   return result;
 }
@@ -213,14 +247,15 @@ Result run_cross_process(int path_index, const rt::TopicSpec<Blob>& topic, int d
       kill(pid, SIGKILL);
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
-      write_run(writer, samples);
+      write_run(runtime, writer, samples, !path.data_sharing);
     }
     std::string text;
     char buf[256];
     ssize_t n;
     while ((n = read(pipe_fd[0], buf, sizeof(buf))) > 0) text.append(buf, static_cast<std::size_t>(n));
     close(pipe_fd[0]);
-    std::istringstream(text) >> result.p50_us >> result.p99_us >> result.received >> result.mb_per_s;
+    std::istringstream(text) >> result.p50_us >> result.p99_us >> result.received >> result.mb_per_s >>
+        result.burst_samples;
   }
   int status = 0;
   waitpid(pid, &status, 0);
@@ -231,7 +266,8 @@ template <class Blob>
 int child_reader(const Path& path, const rt::TopicSpec<Blob>& topic, int domain) {
   rt::Runtime runtime(runtime_options(path, domain, "reader"));
   Result r = read_run<Blob>(runtime, topic, nullptr, nullptr, nullptr);
-  std::printf("%.3f %.3f %d %.3f\n", r.p50_us, r.p99_us, r.received, r.mb_per_s);
+  std::printf("%.3f %.3f %d %.3f %lu\n", r.p50_us, r.p99_us, r.received, r.mb_per_s,
+              static_cast<unsigned long>(r.burst_samples));
   std::fflush(stdout);
   return 0;
 }
@@ -261,7 +297,7 @@ int bench_dds(const BenchDdsOptions& options) {
   }
   const std::size_t sizes[] = {4096, 65536, 1u << 20, 4u << 20};
   std::ostringstream table;
-  table << "| path | payload | p50 µs | p99 µs | received | throughput MB/s |\n"
+  table << "| path | payload | p50 µs | p99 µs | received | throughput MB/s (samples/s) |\n"
         << "|---|---|---:|---:|---:|---:|\n";
   std::cout << table.str() << std::flush;
   int domain = options.domain;
@@ -273,9 +309,9 @@ int bench_dds(const BenchDdsOptions& options) {
                                  : run_cross_process(p, topic, domain, options.samples);
       });
       char line[256];
-      std::snprintf(line, sizeof(line), "| %s | %s | %.1f | %.1f | %d/%d | %.0f |\n", kPaths[p].name,
+      std::snprintf(line, sizeof(line), "| %s | %s | %.1f | %.1f | %d/%d | %.0f (%lu) |\n", kPaths[p].name,
                     size_name(bytes).c_str(), r.p50_us, r.p99_us, r.received, options.samples,
-                    r.mb_per_s);
+                    r.mb_per_s, static_cast<unsigned long>(r.burst_samples));
       table << line;
       std::cout << line << std::flush;
       if (shutdown_requested(Clock::duration::zero())) return 130;
