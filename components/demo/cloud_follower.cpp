@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "runtime/reader.hpp"
@@ -38,28 +39,16 @@ struct CloudFollower::Impl {
   double cycle_ms_max = 0;
 };
 
-CloudFollower::CloudFollower(runtime::Context& context, const Params& params) : params_(params) {
-  impl_ = std::make_unique<Impl>(context.runtime, [this] {
-    {
-      std::lock_guard lock(mutex_);
-      pending_ = true;
-    }
-    wake_.notify_one();
-  });
-}
+CloudFollower::CloudFollower(runtime::Context& context, const Params& params)
+    : params_(params), impl_(std::make_unique<Impl>(context.runtime, worker_.waker())) {}
 
 CloudFollower::~CloudFollower() { stop(); }
 
 void CloudFollower::start() {
-  stop_ = false;
-  thread_ = std::thread([this] { run(); });
+  worker_.start([this] { run(); });
 }
 
-void CloudFollower::stop() {
-  stop_ = true;
-  wake_.notify_one();
-  if (thread_.joinable()) thread_.join();
-}
+void CloudFollower::stop() { worker_.stop(); }
 
 void CloudFollower::run() {
   using clock = std::chrono::steady_clock;
@@ -86,12 +75,7 @@ void CloudFollower::run() {
     });
   };
 
-  while (!stop_) {
-    {
-      std::unique_lock lock(mutex_);
-      wake_.wait_until(lock, next_diag, [&] { return pending_ || stop_.load(); });
-      pending_ = false;
-    }
+  while (worker_.wait_until(next_diag)) {
     s.points.take([&](const PointCloud& cloud, const runtime::SampleMeta&) {
       const auto t0 = clock::now();
       if (cloud.count() > cloud.points().size()) {
@@ -133,6 +117,9 @@ void CloudFollower::run() {
     }
   }
   publish_diagnostics();
+  std::fprintf(stderr,
+               "cloud_follower: %u clouds received, %u missing, %u rejected, %.3f ms mean\n",
+               s.received, s.gaps, s.rejected, s.received ? s.cycle_ms_sum / s.received : 0.0);
 }
 
 }  // namespace gpmppi::demo

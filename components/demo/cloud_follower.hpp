@@ -2,16 +2,13 @@
 // Demo component: turns each point cloud into a derived message, a Twist on rt/cmd_vel steering at
 // the cloud's centroid, and reports what it received (count, gaps in seq) on rt/gpmppi/diagnostics.
 
-#include <atomic>
-#include <condition_variable>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
+#include "runtime/worker.hpp"
 
 namespace gpmppi::demo {
 
@@ -41,12 +38,8 @@ class CloudFollower : public runtime::Component {
   void run();
 
   Params params_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  bool pending_ = false;
-  std::atomic<bool> stop_{false};
+  runtime::Worker worker_;
   std::unique_ptr<Impl> impl_;
-  std::thread thread_;
 };
 
 }  // namespace gpmppi::demo

@@ -47,26 +47,30 @@ CloudSource::CloudSource(runtime::Context& context, const Params& params)
 CloudSource::~CloudSource() { stop(); }
 
 void CloudSource::start() {
-  stop_ = false;
-  thread_ = std::thread([this] { run(); });
+  worker_.start([this] { run(); });
 }
 
-void CloudSource::stop() {
-  stop_ = true;
-  if (thread_.joinable()) thread_.join();
-}
+void CloudSource::stop() { worker_.stop(); }
 
 void CloudSource::run() {
   using clock = std::chrono::steady_clock;
   const auto period = std::chrono::duration_cast<clock::duration>(
       std::chrono::duration<double>(1.0 / params_.rate_hz));
-  while (!stop_ && impl_->writer.matched_readers() < params_.wait_for_readers) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (params_.wait_for_readers > 0) {
+    while (impl_->writer.matched_readers() < params_.wait_for_readers) {
+      if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
+    }
+    const auto settled = clock::now() + std::chrono::milliseconds(500);
+    while (clock::now() < settled) {
+      if (!worker_.wait_until(settled)) return;
+    }
   }
   auto next = clock::now();
   std::uint32_t seq = 0;
-  while (!stop_ && (params_.count == 0 || seq < static_cast<std::uint32_t>(params_.count))) {
-    std::this_thread::sleep_until(next);
+  while (params_.count == 0 || seq < static_cast<std::uint32_t>(params_.count)) {
+    while (clock::now() < next) {
+      if (!worker_.wait_until(next)) return;
+    }
     next += period;
     const auto now = std::chrono::system_clock::now().time_since_epoch();
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();

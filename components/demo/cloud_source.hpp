@@ -2,14 +2,13 @@
 // Demo component: publishes a synthetic ring-shaped point cloud at a fixed rate, to exercise the
 // plumbing (loans, launch layouts) until the simulator lands.
 
-#include <atomic>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
+#include "runtime/worker.hpp"
 
 namespace gpmppi::demo {
 
@@ -21,8 +20,9 @@ class CloudSource : public runtime::Component {
     int count = 0;          ///< clouds to publish, then stop publishing; 0 = no limit
     double radius = 5.0;    ///< ring radius [m]
     /// Readers of rt/gpmppi/points to wait for before the first cloud; 0 = publish at once, as a
-    /// sensor does. Tests that count every cloud set it, since a reader that has not yet been
-    /// discovered misses what came before it (volatile QoS).
+    /// sensor does. Tests that count every cloud set it: a volatile reader misses what was written
+    /// before it matched the writer, and it matches a little after the writer has matched it, so
+    /// the source also lets 0.5 s pass once the readers are there.
     int wait_for_readers = 0;
 
     template <class V>
@@ -47,8 +47,7 @@ class CloudSource : public runtime::Component {
 
   Params params_;
   std::unique_ptr<Impl> impl_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
+  runtime::Worker worker_;
 };
 
 }  // namespace gpmppi::demo

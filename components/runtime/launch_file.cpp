@@ -26,7 +26,8 @@ std::string shown(const YAML::Node& node) {
 
 class Parser {
  public:
-  Parser(std::string path, const Registry& registry) : path_(std::move(path)), registry_(registry) {}
+  Parser(std::string path, const Registry& registry)
+      : path_(std::move(path)), registry_(registry) {}
 
   void error(int line, const std::string& message) {
     errors_.push_back(path_ + ":" + std::to_string(line) + ": " + message);
@@ -36,7 +37,8 @@ class Parser {
   }
 
   // Refuses keys of map that are not in allowed.
-  void only_keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed) {
+  void only_keys(const YAML::Node& map, const std::string& where,
+                 const std::set<std::string>& allowed) {
     for (const auto& entry : map) {
       const std::string key = entry.first.Scalar();
       if (!allowed.count(key)) {
@@ -85,7 +87,8 @@ class Parser {
     }
     std::set<std::string> names;
     for (std::size_t i = 0; i < processes.size(); ++i) {
-      file.processes.push_back(parse_process(processes[i], "processes[" + std::to_string(i) + "]", names));
+      file.processes.push_back(
+          parse_process(processes[i], "processes[" + std::to_string(i) + "]", names));
     }
     if (!errors_.empty()) throw LaunchError(errors_);
     return file;
@@ -102,7 +105,8 @@ class Parser {
     only_keys(node, where + ".", {"name", "restart", "max_restarts", "components"});
     const YAML::Node& name = node["name"];
     if (!name || !name.IsScalar() || name.Scalar().empty() ||
-        name.Scalar().find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos) {
+        name.Scalar().find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") !=
+            std::string::npos) {
       error(name ? name : node, where + ".name", "a name of lower-case letters, digits, _ or -");
     } else if (!names.insert(name.Scalar()).second) {
       error(name, where + ".name", "unique");

@@ -31,24 +31,24 @@ template <class T>
 struct PubSubTypeOf;
 
 // X(message type, generated PubSubType, plain)
-#define GPMPPI_MESSAGE_TYPES(X)                                                   \
-  X(gpmppi_msgs::msg::PointCloud, gpmppi_msgs::msg::PointCloudPubSubType, true)   \
-  X(gpmppi_msgs::msg::Odometry, gpmppi_msgs::msg::OdometryPubSubType, true)       \
-  X(gpmppi_msgs::msg::Goal, gpmppi_msgs::msg::GoalPubSubType, true)               \
-  X(gpmppi_msgs::msg::Costmap, gpmppi_msgs::msg::CostmapPubSubType, true)         \
-  X(gpmppi_msgs::msg::Subgoal, gpmppi_msgs::msg::SubgoalPubSubType, true)         \
-  X(gpmppi_msgs::msg::Plan, gpmppi_msgs::msg::PlanPubSubType, true)               \
-  X(gpmppi_msgs::msg::Surface, gpmppi_msgs::msg::SurfacePubSubType, true)         \
-  X(gpmppi_msgs::msg::Clock, gpmppi_msgs::msg::ClockPubSubType, true)             \
-  X(gpmppi_msgs::msg::Diagnostics, gpmppi_msgs::msg::DiagnosticsPubSubType, true) \
-  X(geometry_msgs::msg::Twist, geometry_msgs::msg::TwistPubSubType, true)         \
-  X(gpmppi_bench::msg::Blob4K, gpmppi_bench::msg::Blob4KPubSubType, true)         \
-  X(gpmppi_bench::msg::Blob64K, gpmppi_bench::msg::Blob64KPubSubType, true)       \
-  X(gpmppi_bench::msg::Blob1M, gpmppi_bench::msg::Blob1MPubSubType, true)         \
-  X(gpmppi_bench::msg::Blob4M, gpmppi_bench::msg::Blob4MPubSubType, true)         \
+#define GPMPPI_MESSAGE_TYPES(X)                                                        \
+  X(gpmppi_msgs::msg::PointCloud, gpmppi_msgs::msg::PointCloudPubSubType, true)        \
+  X(gpmppi_msgs::msg::Odometry, gpmppi_msgs::msg::OdometryPubSubType, true)            \
+  X(gpmppi_msgs::msg::Goal, gpmppi_msgs::msg::GoalPubSubType, true)                    \
+  X(gpmppi_msgs::msg::Costmap, gpmppi_msgs::msg::CostmapPubSubType, true)              \
+  X(gpmppi_msgs::msg::Subgoal, gpmppi_msgs::msg::SubgoalPubSubType, true)              \
+  X(gpmppi_msgs::msg::Plan, gpmppi_msgs::msg::PlanPubSubType, true)                    \
+  X(gpmppi_msgs::msg::Surface, gpmppi_msgs::msg::SurfacePubSubType, true)              \
+  X(gpmppi_msgs::msg::Clock, gpmppi_msgs::msg::ClockPubSubType, true)                  \
+  X(gpmppi_msgs::msg::Diagnostics, gpmppi_msgs::msg::DiagnosticsPubSubType, true)      \
+  X(geometry_msgs::msg::Twist, geometry_msgs::msg::TwistPubSubType, true)              \
+  X(gpmppi_bench::msg::Blob4K, gpmppi_bench::msg::Blob4KPubSubType, true)              \
+  X(gpmppi_bench::msg::Blob64K, gpmppi_bench::msg::Blob64KPubSubType, true)            \
+  X(gpmppi_bench::msg::Blob1M, gpmppi_bench::msg::Blob1MPubSubType, true)              \
+  X(gpmppi_bench::msg::Blob4M, gpmppi_bench::msg::Blob4MPubSubType, true)              \
   X(geometry_msgs::msg::PoseStamped, geometry_msgs::msg::PoseStampedPubSubType, false) \
-  X(sensor_msgs::msg::PointCloud2, sensor_msgs::msg::PointCloud2PubSubType, false) \
-  X(nav_msgs::msg::Odometry, nav_msgs::msg::OdometryPubSubType, false)            \
+  X(sensor_msgs::msg::PointCloud2, sensor_msgs::msg::PointCloud2PubSubType, false)     \
+  X(nav_msgs::msg::Odometry, nav_msgs::msg::OdometryPubSubType, false)                 \
   X(nav_msgs::msg::OccupancyGrid, nav_msgs::msg::OccupancyGridPubSubType, false)
 
 #define GPMPPI_PUBSUB_TRAIT(type, pubsub, plain) \
@@ -80,7 +80,8 @@ class CountingPubSubType : public PubSubTypeOf<T>::Type {
 };
 
 /// A TypeSupport for T. For a plain type, refuses (std::logic_error) a C++ layout that differs from
-/// its CDR layout: fastddsgen 2.3's is_plain() ignores padding, and such a type would corrupt memory.
+/// its CDR layout: fastddsgen 2.3's is_plain() ignores padding, and such a type would corrupt
+/// memory.
 template <class T>
 eprosima::fastdds::dds::TypeSupport make_type_support() {
   if constexpr (kIsPlain<T>) {

@@ -36,7 +36,8 @@ void ParamReader::error(const YAML::Node& node, const char* key, const std::stri
   for (char& c : shown) {
     if (c == '\n') c = ' ';
   }
-  errors_.push_back({node.Mark().line + 1, component_ + "." + key + " (" + shown + ") must be " + must});
+  errors_.push_back(
+      {node.Mark().line + 1, component_ + "." + key + " (" + shown + ") must be " + must});
 }
 
 void ParamReader::operator()(const char* key, double& field) {

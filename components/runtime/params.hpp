@@ -106,10 +106,9 @@ std::vector<ParamError> parse_params(const YAML::Node& map, const std::string& c
     // "<component>.<field> (" names the field; place the error on its line.
     const auto dot = message.find('.');
     const auto paren = message.find(" (");
-    const std::string field =
-        dot != std::string::npos && paren != std::string::npos && paren > dot
-            ? message.substr(dot + 1, paren - dot - 1)
-            : std::string();
+    const std::string field = dot != std::string::npos && paren != std::string::npos && paren > dot
+                                  ? message.substr(dot + 1, paren - dot - 1)
+                                  : std::string();
     errors.push_back({reader.line_of(field), std::move(message)});
   }
   return errors;

@@ -26,9 +26,12 @@ void common(Qos& qos, QosProfile profile, bool data_sharing) {
 
 int depth(QosProfile profile) {
   switch (profile) {
-    case QosProfile::kStream: return 4;
-    case QosProfile::kLatched: return 1;
-    case QosProfile::kCommand: return 1;
+    case QosProfile::kStream:
+      return 4;
+    case QosProfile::kLatched:
+      return 1;
+    case QosProfile::kCommand:
+      return 1;
   }
   return 1;
 }

@@ -15,7 +15,8 @@ enum class QosProfile {
 /// History depth of a profile.
 int depth(QosProfile profile);
 
-/// Writer QoS with a bounded loan pool: depth + loans in flight, never the KEEP_ALL default of 5,000.
+/// Writer QoS with a bounded loan pool: depth + loans in flight, never the KEEP_ALL default of
+/// 5,000.
 eprosima::fastdds::dds::DataWriterQos writer_qos(QosProfile profile, bool data_sharing);
 eprosima::fastdds::dds::DataReaderQos reader_qos(QosProfile profile, bool data_sharing);
 

@@ -3,6 +3,10 @@
 // memory (intra-process) or the writer's shared segment (data-sharing), never a copy. The DDS
 // callback only signals; the component's thread takes.
 
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -10,10 +14,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <atomic>
-#include <chrono>
-#include <cstdint>
-#include <cstring>
 #include <functional>
 #include <new>
 #include <stdexcept>
@@ -53,8 +53,8 @@ class Reader {
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
-  /// Takes every available sample, oldest first, calling handle(const T&, const SampleMeta&) on each
-  /// while it is loaned; the loan is returned when handle returns. Returns the number handled.
+  /// Takes every available sample, oldest first, calling handle(const T&, const SampleMeta&) on
+  /// each while it is loaned; the loan is returned when handle returns. Returns the number handled.
   template <class Handle>
   int take(Handle&& handle) {
     int handled = 0;

@@ -1,15 +1,15 @@
 #include "runtime.hpp"
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
-
 #include <stdexcept>
 
 namespace gpmppi::runtime {
@@ -37,9 +37,12 @@ Transport parse_transport(const std::string& name) {
 
 const char* to_string(Transport transport) {
   switch (transport) {
-    case Transport::kLoopback: return "loopback";
-    case Transport::kLoopbackUdp: return "loopback-udp";
-    case Transport::kUdp: return "udp";
+    case Transport::kLoopback:
+      return "loopback";
+    case Transport::kLoopbackUdp:
+      return "loopback-udp";
+    case Transport::kUdp:
+      return "udp";
   }
   return "?";
 }
@@ -77,8 +80,8 @@ void configure_loopback(dds::DomainParticipantQos& qos, bool with_shm) {
   transport.send_socket_buffer_size = kSocketBuffer;
   transport.listen_socket_buffer_size = kSocketBuffer;
 
-  // Unicast discovery on loopback only: giving a metatraffic unicast locator leaves the multicast list
-  // empty, so nothing is ever sent to a multicast group.
+  // Unicast discovery on loopback only: giving a metatraffic unicast locator leaves the multicast
+  // list empty, so nothing is ever sent to a multicast group.
   auto& builtin = qos.wire_protocol().builtin;
   builtin.metatrafficUnicastLocatorList.clear();
   builtin.metatrafficMulticastLocatorList.clear();
@@ -104,13 +107,19 @@ Runtime::Runtime(RuntimeOptions options) : options_(std::move(options)) {
   qos.name(options_.name);
   // ROS 2 reads the enclave from user_data; without it rmw drops our participant.
   const std::string enclave = "enclave=/;";
-  qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
+  qos.user_data().data_vec(
+      std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
   qos.wire_protocol().builtin.typelookup_config.use_client = false;
   qos.wire_protocol().builtin.typelookup_config.use_server = false;
   switch (options_.transport) {
-    case Transport::kLoopback: configure_loopback(qos, true); break;
-    case Transport::kLoopbackUdp: configure_loopback(qos, false); break;
-    case Transport::kUdp: break;
+    case Transport::kLoopback:
+      configure_loopback(qos, true);
+      break;
+    case Transport::kLoopbackUdp:
+      configure_loopback(qos, false);
+      break;
+    case Transport::kUdp:
+      break;
   }
   participant_ = factory->create_participant(options_.domain_id, qos);
   if (participant_ == nullptr) {
@@ -138,7 +147,8 @@ dds::Topic& Runtime::topic(const std::string& name, const dds::TypeSupport& type
       copy.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("cannot register type " + copy.get_type_name());
   }
-  dds::Topic* topic = participant_->create_topic(name, copy.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  dds::Topic* topic =
+      participant_->create_topic(name, copy.get_type_name(), dds::TOPIC_QOS_DEFAULT);
   if (topic == nullptr) throw std::runtime_error("cannot create topic " + name);
   topics_.emplace(name, topic);
   return *topic;

@@ -1,5 +1,6 @@
 #pragma once
-// The process's one DDS participant, with the publisher, subscriber and topics all components share.
+// The process's one DDS participant, with the publisher, subscriber and topics all components
+// share.
 
 #include <atomic>
 #include <cstdint>
@@ -30,10 +31,10 @@ Transport parse_transport(const std::string& name);
 const char* to_string(Transport transport);
 
 struct RuntimeOptions {
-  int domain_id = 0;                       ///< DDS domain, 0..232
+  int domain_id = 0;  ///< DDS domain, 0..232
   Transport transport = Transport::kLoopback;
-  /// Data-sharing delivery (shared segments, no serialization) for writers and readers. Off when all
-  /// peers live in this process: Fast DDS 2.9 then delivers intra-process without a copy, while
+  /// Data-sharing delivery (shared segments, no serialization) for writers and readers. Off when
+  /// all peers live in this process: Fast DDS 2.9 then delivers intra-process without a copy, while
   /// data-sharing on would copy. On when peers live in other processes on this host.
   bool data_sharing = false;
   std::string name = "gpmppi";  ///< participant name, shown by discovery tools

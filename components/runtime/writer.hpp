@@ -2,11 +2,11 @@
 // Typed DataWriter. Plain types are published through loans: the sample is filled in the writer's
 // own pool and handed to DDS without a copy or serialization.
 
+#include <chrono>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
-#include <chrono>
 #include <stdexcept>
 #include <string>
 #include <thread>

@@ -12,7 +12,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// Cyclone on loopback only, unicast discovery (lo has no multicast), deep buffers for 1 MiB samples.
+// Cyclone on loopback only, unicast discovery (lo has no multicast), deep buffers for 1 MiB
+// samples.
 constexpr const char* kCycloneConfig =
     "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface address=\"127.0.0.1\"/>"
     "</Interfaces><AllowMulticast>false</AllowMulticast></General>"

@@ -28,8 +28,7 @@ TEST(MessageLayout, OurTypesArePlainWithRos2Names) {
   expect_plain<gpmppi_msgs::msg::Goal>("gpmppi_msgs::msg::dds_::Goal_", 8 + 4 + 3 * 4);
   expect_plain<gpmppi_msgs::msg::Costmap>("gpmppi_msgs::msg::dds_::Costmap_",
                                           16 + 5 * 4 + 512 * 512);
-  expect_plain<gpmppi_msgs::msg::Subgoal>("gpmppi_msgs::msg::dds_::Subgoal_",
-                                          16 + 5 * 4 + 64 * 16);
+  expect_plain<gpmppi_msgs::msg::Subgoal>("gpmppi_msgs::msg::dds_::Subgoal_", 16 + 5 * 4 + 64 * 16);
   expect_plain<gpmppi_msgs::msg::Plan>("gpmppi_msgs::msg::dds_::Plan_", 16 + 5 * 4 + 512 * 12);
   expect_plain<gpmppi_msgs::msg::Surface>("gpmppi_msgs::msg::dds_::Surface_",
                                           16 + 8 * 4 + 2 * 2048 * 4 + 64 * 16);

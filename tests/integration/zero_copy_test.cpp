@@ -1,5 +1,6 @@
 // Zero-copy, proven: in one process the reader's sample is the writer's loan; across processes it
 // lies in the writer's data-sharing segment and nothing is serialized on either side.
+#include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -7,10 +8,10 @@
 #include <condition_variable>
 #include <cstdio>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <sstream>
 
 #include "runtime/reader.hpp"
+#include "runtime/worker.hpp"
 #include "runtime/writer.hpp"
 
 extern char** environ;
@@ -35,30 +36,10 @@ void fill(PointCloud& c, std::uint32_t seq) {
   for (std::uint32_t i = 0; i < 3; ++i) c.points()[i].x(static_cast<float>(seq * 10 + i));
 }
 
-struct Waker {
-  std::mutex m;
-  std::condition_variable cv;
-  bool pending = false;
-  std::function<void()> fn() {
-    return [this] {
-      {
-        std::lock_guard lock(m);
-        pending = true;
-      }
-      cv.notify_one();
-    };
-  }
-  void wait() {
-    std::unique_lock lock(m);
-    cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return pending; });
-    pending = false;
-  }
-};
-
 TEST(ZeroCopy, InProcessReaderSeesTheWritersLoan) {
   Runtime runtime(options(101, false));
-  Waker waker;
-  Reader<PointCloud> reader(runtime, topics::kPoints, waker.fn());
+  Wakeup waker;
+  Reader<PointCloud> reader(runtime, topics::kPoints, waker.waker());
   Writer<PointCloud> writer(runtime, topics::kPoints);
   ASSERT_TRUE(writer.wait_for_readers(1, std::chrono::seconds(10)));
   const auto before = serialization_counts();
@@ -73,7 +54,7 @@ TEST(ZeroCopy, InProcessReaderSeesTheWritersLoan) {
         EXPECT_EQ(c.points()[2].x(), static_cast<float>(seq * 10 + 2));
         same_address += static_cast<const void*>(&c) == loan;
       });
-      if (got == 0) waker.wait();
+      if (got == 0) waker.wait_for(std::chrono::milliseconds(200));
     }
     ASSERT_EQ(got, 1);
   }
@@ -135,19 +116,20 @@ TEST(ZeroCopy, AcrossProcessesTheSampleLiesInTheWritersSegment) {
   int in_segment = 0, received = 0;
   {
     Runtime runtime(options(kDomain, true));
-    Waker waker;
-    Reader<PointCloud> reader(runtime, topics::kPoints, waker.fn());
+    Wakeup waker;
+    Reader<PointCloud> reader(runtime, topics::kPoints, waker.waker());
     for (int i = 0; i < 1500 && received < kClouds; ++i) {
       reader.take([&](const PointCloud& c, const SampleMeta& meta) {
         EXPECT_EQ(c.points()[1].x(), static_cast<float>(c.seq() * 10 + 1));
         std::ostringstream segment;
-        segment << "/dev/shm/fast_datasharing_" << meta.writer.guidPrefix << "_" << meta.writer.entityId;
+        segment << "/dev/shm/fast_datasharing_" << meta.writer.guidPrefix << "_"
+                << meta.writer.entityId;
         const std::string mapping = mapping_of(&c);
         EXPECT_EQ(mapping, segment.str());
         in_segment += mapping == segment.str();
         ++received;
       });
-      if (received < kClouds) waker.wait();
+      if (received < kClouds) waker.wait_for(std::chrono::milliseconds(200));
     }
   }
   const auto after = serialization_counts();

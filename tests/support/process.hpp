@@ -71,7 +71,8 @@ class Process {
   }
   /// Direct children, from /proc.
   std::vector<pid_t> children() const {
-    std::ifstream in("/proc/" + std::to_string(pid_) + "/task/" + std::to_string(pid_) + "/children");
+    std::ifstream in("/proc/" + std::to_string(pid_) + "/task/" + std::to_string(pid_) +
+                     "/children");
     std::vector<pid_t> out;
     pid_t p;
     while (in >> p) out.push_back(p);

@@ -1,10 +1,10 @@
 // The launcher end to end: composed and split layouts deliver every cloud, a killed child is
 // restarted and traffic resumes, shutdown leaves no shared-memory files, bad files start nothing.
 #include <fcntl.h>
+#include <gtest/gtest.h>
 
 #include <atomic>
 #include <filesystem>
-#include <gtest/gtest.h>
 #include <mutex>
 
 #include "process.hpp"
@@ -28,8 +28,9 @@ std::string write_file(const std::string& name, const std::string& text) {
 
 std::string demo_file(bool split, int count) {
   // The source waits for the follower: a reader not yet discovered misses what came before it.
-  const std::string source = "{type: cloud_source, params: {rate_hz: 10, points: 28800, count: " +
-                             std::to_string(count) + ", wait_for_readers: 1}}";
+  const std::string source =
+      "{type: cloud_source, params: {rate_hz: 10, points: 28800, count: " + std::to_string(count) +
+      ", wait_for_readers: 1}}";
   const std::string follower = "{type: cloud_follower, params: {diagnostics_hz: 5}}";
   if (split) {
     return "processes:\n  - {name: source, components: [" + source +
@@ -82,10 +83,10 @@ struct Observer {
 
 void delivers_every_cloud(bool split, int domain) {
   const auto before = testing::fastdds_shm_files();
-  const std::string file = write_file(split ? "split.yaml" : "composed.yaml", demo_file(split, 1000));
+  const std::string file =
+      write_file(split ? "split.yaml" : "composed.yaml", demo_file(split, 1000));
   Observer observer(domain);
-  Process launcher({kGpmppi, "launch", file, "--domain", std::to_string(domain)},
-                   file + ".log");
+  Process launcher({kGpmppi, "launch", file, "--domain", std::to_string(domain)}, file + ".log");
   // 1,000 clouds at 10 Hz take 100 s; the limit only keeps a hang from blocking the suite.
   const bool all = testing::eventually([&] { return observer.get_cycles() >= 1000; }, 400s);
   std::this_thread::sleep_for(500ms);
@@ -114,7 +115,8 @@ TEST(LaunchSystem, KilledChildIsRestartedAndTrafficResumes) {
   const std::string file = write_file("restart.yaml", demo_file(true, 0));
   Observer observer(kDomain);
   Process launcher({kGpmppi, "launch", file, "--domain", std::to_string(kDomain)}, file + ".log");
-  ASSERT_TRUE(testing::eventually([&] { return observer.get_cycles() >= 10; }, 60s)) << launcher.log();
+  ASSERT_TRUE(testing::eventually([&] { return observer.get_cycles() >= 10; }, 60s))
+      << launcher.log();
 
   pid_t source = -1;
   for (pid_t child : launcher.children()) {
@@ -125,7 +127,8 @@ TEST(LaunchSystem, KilledChildIsRestartedAndTrafficResumes) {
   ASSERT_TRUE(testing::eventually(
       [&] {
         for (pid_t child : launcher.children()) {
-          if (child != source && testing::cmdline(child).find("--process source") != std::string::npos) {
+          if (child != source &&
+              testing::cmdline(child).find("--process source") != std::string::npos) {
             return true;
           }
         }
@@ -150,9 +153,11 @@ TEST(LaunchSystem, BadFilesExitWithStatusTwoAndStartNothing) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"bad_yaml.yaml", "processes: [\n"},
       {"unknown_type.yaml", "processes:\n  - {name: a, components: [{type: nope}]}\n"},
-      {"unknown_key.yaml", "processes:\n  - {name: a, components: [{type: cloud_source}]}\nextra: 1\n"},
+      {"unknown_key.yaml",
+       "processes:\n  - {name: a, components: [{type: cloud_source}]}\nextra: 1\n"},
       {"bad_param.yaml",
-       "processes:\n  - name: a\n    components:\n      - {type: cloud_source, params: {rate_hz: -1}}\n"},
+       "processes:\n  - name: a\n    components:\n      - {type: cloud_source, params: {rate_hz: "
+       "-1}}\n"},
   };
   for (const auto& [name, text] : cases) {
     SCOPED_TRACE(name);
@@ -166,7 +171,8 @@ TEST(LaunchSystem, BadFilesExitWithStatusTwoAndStartNothing) {
     EXPECT_EQ(log.find("[launch]"), std::string::npos) << log;
   }
   const std::string file = write_file("bad_param2.yaml",
-      "processes:\n  - name: a\n    components:\n      - {type: cloud_source, params: {rate_hz: -1}}\n");
+                                      "processes:\n  - name: a\n    components:\n      - {type: "
+                                      "cloud_source, params: {rate_hz: -1}}\n");
   Process p({kGpmppi, "launch", file}, file + ".log");
   p.wait();
   EXPECT_EQ(p.log(), file + ":4: cloud_source.rate_hz (-1) must be in (0, 1000]\n");

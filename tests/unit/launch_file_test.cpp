@@ -102,13 +102,15 @@ TEST(LaunchFile, EveryRuleHasItsMessage) {
   EXPECT_EQ(error_of("processes:\n  - {name: a, colour: red, components: [{type: probe}]}\n"),
             "f.yaml:2: processes[0].colour (red) must be one of the known keys: components, "
             "max_restarts, name, restart");
-  EXPECT_EQ(error_of("processes:\n  - {name: A!, components: [{type: probe}]}\n"),
-            "f.yaml:2: processes[0].name (A!) must be a name of lower-case letters, digits, _ or -");
+  EXPECT_EQ(
+      error_of("processes:\n  - {name: A!, components: [{type: probe}]}\n"),
+      "f.yaml:2: processes[0].name (A!) must be a name of lower-case letters, digits, _ or -");
   EXPECT_EQ(error_of("processes:\n  - {name: a, components: [{type: probe}]}\n"
                      "  - {name: a, components: [{type: probe}]}\n"),
             "f.yaml:3: processes[1].name (a) must be unique");
-  EXPECT_EQ(error_of("processes:\n  - {name: a, restart: sometimes, components: [{type: probe}]}\n"),
-            "f.yaml:2: processes[0].restart (sometimes) must be never, on-failure or always");
+  EXPECT_EQ(
+      error_of("processes:\n  - {name: a, restart: sometimes, components: [{type: probe}]}\n"),
+      "f.yaml:2: processes[0].restart (sometimes) must be never, on-failure or always");
   EXPECT_EQ(error_of("processes:\n  - {name: a, max_restarts: -1, components: [{type: probe}]}\n"),
             "f.yaml:2: processes[0].max_restarts (-1) must be an integer >= 0");
   EXPECT_EQ(error_of("processes:\n  - {name: a, components: []}\n"),
@@ -135,8 +137,9 @@ TEST(LaunchFile, ParamErrorsCarryTheirLine) {
 
 TEST(LaunchFile, ReportsEveryErrorAtOnce) {
   try {
-    parse("mode: x\nprocesses:\n  - {name: a, components: [{type: nope}, {type: probe, params: "
-          "{rate_hz: 0}}]}\n");
+    parse(
+        "mode: x\nprocesses:\n  - {name: a, components: [{type: nope}, {type: probe, params: "
+        "{rate_hz: 0}}]}\n");
     FAIL();
   } catch (const LaunchError& e) {
     EXPECT_EQ(e.lines().size(), 3u) << e.what();

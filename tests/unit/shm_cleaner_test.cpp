@@ -1,11 +1,11 @@
 #include "runtime/shm_cleaner.hpp"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 
 namespace gpmppi::runtime {
 namespace {

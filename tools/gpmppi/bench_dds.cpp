@@ -5,15 +5,15 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <condition_variable>
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <iostream>
-#include <mutex>
 #include <sstream>
 #include <vector>
 
 #include "runtime/reader.hpp"
+#include "runtime/worker.hpp"
 #include "runtime/writer.hpp"
 #include "signals.hpp"
 
@@ -24,18 +24,18 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr std::uint32_t kEnd = 0xffffffffu;      // seq of the last sample of a run
-constexpr std::uint32_t kBurst = 0x80000000u;    // seq bit of throughput samples
-constexpr std::uint32_t kWarmUp = 0x40000000u;   // seq bit of samples not measured
+constexpr std::uint32_t kEnd = 0xffffffffu;     // seq of the last sample of a run
+constexpr std::uint32_t kBurst = 0x80000000u;   // seq bit of throughput samples
+constexpr std::uint32_t kWarmUp = 0x40000000u;  // seq bit of samples not measured
 constexpr double kBurstSeconds = 1.0;
 constexpr rt::TopicSpec<gpmppi_bench::msg::Blob4K> kTopic4K{"rt/gpmppi_bench/blob4k",
-                                                           rt::QosProfile::kStream};
+                                                            rt::QosProfile::kStream};
 constexpr rt::TopicSpec<gpmppi_bench::msg::Blob64K> kTopic64K{"rt/gpmppi_bench/blob64k",
-                                                             rt::QosProfile::kStream};
+                                                              rt::QosProfile::kStream};
 constexpr rt::TopicSpec<gpmppi_bench::msg::Blob1M> kTopic1M{"rt/gpmppi_bench/blob1m",
-                                                           rt::QosProfile::kStream};
+                                                            rt::QosProfile::kStream};
 constexpr rt::TopicSpec<gpmppi_bench::msg::Blob4M> kTopic4M{"rt/gpmppi_bench/blob4m",
-                                                           rt::QosProfile::kStream};
+                                                            rt::QosProfile::kStream};
 
 // The reader acknowledges each throughput sample here, so the writer keeps at most kWindow samples
 // in flight: throughput is what the path sustains, not how fast a writer can overwrite a ring.
@@ -109,34 +109,19 @@ struct Sink {
   }
 };
 
-// Reads until the end marker (or time-out), on the component pattern: listener signals, thread takes.
+// Reads until the end marker (or time-out), on the component pattern: listener signals, thread
+// takes.
 template <class Blob>
-Result read_run(rt::Runtime& runtime, const rt::TopicSpec<Blob>& topic, std::mutex* ready_mutex,
-                std::condition_variable* ready_cv, bool* ready) {
-  std::mutex mutex;
-  std::condition_variable cv;
-  bool pending = false;
-  rt::Reader<Blob> reader(runtime, topic, [&] {
-    {
-      std::lock_guard lock(mutex);
-      pending = true;
-    }
-    cv.notify_one();
-  });
-  if (ready != nullptr) {
-    std::lock_guard lock(*ready_mutex);
-    *ready = true;
-    ready_cv->notify_one();
-  }
+Result read_run(rt::Runtime& runtime, const rt::TopicSpec<Blob>& topic,
+                std::promise<void>* ready = nullptr) {
+  rt::Wakeup wakeup;
+  rt::Reader<Blob> reader(runtime, topic, wakeup.waker());
+  if (ready != nullptr) ready->set_value();
   rt::Writer<gpmppi_msgs::msg::Clock> ack(runtime, kAckTopic);
   Sink<Blob> sink;
   const auto give_up = Clock::now() + std::chrono::seconds(60);
   while (!sink.done && Clock::now() < give_up) {
-    {
-      std::unique_lock lock(mutex);
-      cv.wait_for(lock, std::chrono::milliseconds(100), [&] { return pending; });
-      pending = false;
-    }
+    wakeup.wait_for(std::chrono::milliseconds(100));
     reader.take([&](const Blob& b, const rt::SampleMeta&) {
       sink.on(b);
       if ((b.seq() & kBurst) && b.seq() != kEnd) {
@@ -152,13 +137,12 @@ Result read_run(rt::Runtime& runtime, const rt::TopicSpec<Blob>& topic, std::mut
 // compare like with like (a longer idle lets the reader's core fall asleep and adds wake-up time).
 template <class Blob>
 void write_run(rt::Runtime& runtime, rt::Writer<Blob>& writer, int samples, bool copies) {
-  std::mutex ack_mutex;
-  std::condition_variable ack_cv;
   std::int64_t acked = -1;
-  rt::Reader<gpmppi_msgs::msg::Clock> acks(runtime, kAckTopic, [&] { ack_cv.notify_one(); });
+  rt::Wakeup ack_wakeup;
+  rt::Reader<gpmppi_msgs::msg::Clock> acks(runtime, kAckTopic, ack_wakeup.waker());
   acks.wait_for_writers(1, std::chrono::seconds(20));
   const auto gap = copies && sizeof(Blob) >= (1u << 20) ? std::chrono::microseconds(6000)
-                                                         : std::chrono::microseconds(2000);
+                                                        : std::chrono::microseconds(2000);
   auto stamp = [](Blob& b, std::uint32_t seq) {
     const std::int64_t now = monotonic_ns();
     b.sent_sec(static_cast<std::int32_t>(now / 1'000'000'000));
@@ -178,15 +162,12 @@ void write_run(rt::Runtime& runtime, rt::Writer<Blob>& writer, int samples, bool
   const auto burst_end = Clock::now() + std::chrono::duration<double>(kBurstSeconds);
   std::uint32_t seq = 0;
   while (Clock::now() < burst_end) {
-    {
-      std::unique_lock lock(ack_mutex);
-      ack_cv.wait_for(lock, std::chrono::milliseconds(50), [&] {
-        acks.take([&](const gpmppi_msgs::msg::Clock& a, const rt::SampleMeta&) {
-          acked = std::max<std::int64_t>(acked, a.tick());
-        });
-        return std::int64_t{seq} - acked <= kWindow;
-      });
-      if (std::int64_t{seq} - acked > kWindow) continue;  // a lost ack: wait again
+    acks.take([&](const gpmppi_msgs::msg::Clock& a, const rt::SampleMeta&) {
+      acked = std::max<std::int64_t>(acked, a.tick());
+    });
+    if (std::int64_t{seq} - acked > kWindow) {
+      ack_wakeup.wait_for(std::chrono::milliseconds(50));
+      continue;
     }
     if (writer.publish([&](Blob& b) { stamp(b, kBurst | seq); })) ++seq;
   }
@@ -207,15 +188,10 @@ template <class Blob>
 Result run_in_process(const Path& path, const rt::TopicSpec<Blob>& topic, int domain, int samples) {
   rt::Runtime runtime(runtime_options(path, domain, "inproc"));
   rt::Writer<Blob> writer(runtime, topic);
-  std::mutex m;
-  std::condition_variable cv;
-  bool ready = false;
+  std::promise<void> ready;
   Result result;
-  std::thread reader([&] { result = read_run(runtime, topic, &m, &cv, &ready); });
-  {
-    std::unique_lock lock(m);
-    cv.wait(lock, [&] { return ready; });
-  }
+  std::thread reader([&] { result = read_run(runtime, topic, &ready); });
+  ready.get_future().wait();
   writer.wait_for_readers(1, std::chrono::seconds(10));
   write_run(runtime, writer, samples, false);
   reader.join();
@@ -223,7 +199,8 @@ Result run_in_process(const Path& path, const rt::TopicSpec<Blob>& topic, int do
 }
 
 template <class Blob>
-Result run_cross_process(int path_index, const rt::TopicSpec<Blob>& topic, int domain, int samples) {
+Result run_cross_process(int path_index, const rt::TopicSpec<Blob>& topic, int domain,
+                         int samples) {
   const Path& path = kPaths[path_index];
   int pipe_fd[2];
   if (pipe(pipe_fd) != 0) throw std::runtime_error("pipe failed");
@@ -232,7 +209,8 @@ Result run_cross_process(int path_index, const rt::TopicSpec<Blob>& topic, int d
     unblock_shutdown_signals();
     dup2(pipe_fd[1], STDOUT_FILENO);
     close(pipe_fd[0]);
-    const std::string role = "reader," + std::to_string(path_index) + "," + std::to_string(sizeof(Blob));
+    const std::string role =
+        "reader," + std::to_string(path_index) + "," + std::to_string(sizeof(Blob));
     const std::string d = std::to_string(domain);
     execl("/proc/self/exe", "gpmppi", "bench", "dds", "--role", role.c_str(), "--domain", d.c_str(),
           static_cast<char*>(nullptr));
@@ -252,10 +230,11 @@ Result run_cross_process(int path_index, const rt::TopicSpec<Blob>& topic, int d
     std::string text;
     char buf[256];
     ssize_t n;
-    while ((n = read(pipe_fd[0], buf, sizeof(buf))) > 0) text.append(buf, static_cast<std::size_t>(n));
+    while ((n = read(pipe_fd[0], buf, sizeof(buf))) > 0)
+      text.append(buf, static_cast<std::size_t>(n));
     close(pipe_fd[0]);
-    std::istringstream(text) >> result.p50_us >> result.p99_us >> result.received >> result.mb_per_s >>
-        result.burst_samples;
+    std::istringstream(text) >> result.p50_us >> result.p99_us >> result.received >>
+        result.mb_per_s >> result.burst_samples;
   }
   int status = 0;
   waitpid(pid, &status, 0);
@@ -265,7 +244,7 @@ Result run_cross_process(int path_index, const rt::TopicSpec<Blob>& topic, int d
 template <class Blob>
 int child_reader(const Path& path, const rt::TopicSpec<Blob>& topic, int domain) {
   rt::Runtime runtime(runtime_options(path, domain, "reader"));
-  Result r = read_run<Blob>(runtime, topic, nullptr, nullptr, nullptr);
+  Result r = read_run<Blob>(runtime, topic);
   std::printf("%.3f %.3f %d %.3f %lu\n", r.p50_us, r.p99_us, r.received, r.mb_per_s,
               static_cast<unsigned long>(r.burst_samples));
   std::fflush(stdout);
@@ -281,7 +260,8 @@ void with_size(std::size_t bytes, F&& f) {
 }
 
 std::string size_name(std::size_t bytes) {
-  return bytes >= (1u << 20) ? std::to_string(bytes >> 20) + " MiB" : std::to_string(bytes >> 10) + " KiB";
+  return bytes >= (1u << 20) ? std::to_string(bytes >> 20) + " MiB"
+                             : std::to_string(bytes >> 10) + " KiB";
 }
 
 }  // namespace
@@ -292,7 +272,9 @@ int bench_dds(const BenchDdsOptions& options) {
     std::size_t bytes = 0;
     if (std::sscanf(options.role.c_str(), "reader,%d,%zu", &path_index, &bytes) != 2) return 2;
     int rc = 2;
-    with_size(bytes, [&](const auto& topic) { rc = child_reader(kPaths[path_index], topic, options.domain); });
+    with_size(bytes, [&](const auto& topic) {
+      rc = child_reader(kPaths[path_index], topic, options.domain);
+    });
     return rc;
   }
   const std::size_t sizes[] = {4096, 65536, 1u << 20, 4u << 20};
@@ -309,9 +291,9 @@ int bench_dds(const BenchDdsOptions& options) {
                                  : run_cross_process(p, topic, domain, options.samples);
       });
       char line[256];
-      std::snprintf(line, sizeof(line), "| %s | %s | %.1f | %.1f | %d/%d | %.0f (%lu) |\n", kPaths[p].name,
-                    size_name(bytes).c_str(), r.p50_us, r.p99_us, r.received, options.samples,
-                    r.mb_per_s, static_cast<unsigned long>(r.burst_samples));
+      std::snprintf(line, sizeof(line), "| %s | %s | %.1f | %.1f | %d/%d | %.0f (%lu) |\n",
+                    kPaths[p].name, size_name(bytes).c_str(), r.p50_us, r.p99_us, r.received,
+                    options.samples, r.mb_per_s, static_cast<unsigned long>(r.burst_samples));
       table << line;
       std::cout << line << std::flush;
       if (shutdown_requested(Clock::duration::zero())) return 130;

@@ -8,10 +8,10 @@
 namespace gpmppi::tools {
 
 struct BenchDdsOptions {
-  int samples = 300;    ///< latency samples per payload and path
-  int domain = 190;     ///< DDS domain for the benchmark's own participants
-  std::string output;   ///< markdown file for the table (optional)
-  std::string role;     ///< internal: "reader,<path>,<bytes>" in the child process
+  int samples = 300;   ///< latency samples per payload and path
+  int domain = 190;    ///< DDS domain for the benchmark's own participants
+  std::string output;  ///< markdown file for the table (optional)
+  std::string role;    ///< internal: "reader,<path>,<bytes>" in the child process
 };
 
 int bench_dds(const BenchDdsOptions& options);

@@ -39,7 +39,8 @@ std::string describe_status(int status) {
 
 void report_cleaned() {
   const auto removed = rt::clean_stale_shm("/dev/shm", std::chrono::seconds(0));
-  if (!removed.empty()) log("removed " + std::to_string(removed.size()) + " stale shared-memory files");
+  if (!removed.empty())
+    log("removed " + std::to_string(removed.size()) + " stale shared-memory files");
 }
 
 int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::ProcessEntry*>& entries,
@@ -54,8 +55,8 @@ int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::Proce
     rt::Runtime runtime(ro);
     std::vector<std::unique_ptr<rt::Container>> containers;
     for (const rt::ProcessEntry* e : entries) {
-      containers.push_back(std::make_unique<rt::Container>(runtime, file.mode, e->name, e->components,
-                                                           rt::component_registry()));
+      containers.push_back(std::make_unique<rt::Container>(
+          runtime, file.mode, e->name, e->components, rt::component_registry()));
     }
     for (auto& c : containers) c->start();
     const auto end = deadline_after(options.duration);
@@ -78,9 +79,10 @@ struct Child {
 };
 
 pid_t spawn(const LaunchOptions& options, const rt::ProcessEntry& entry, int domain) {
-  std::vector<std::string> args = {"gpmppi",  "launch",      options.file,
-                                   "--process", entry.name, "--domain",
-                                   std::to_string(domain), "--transport", options.transport};
+  std::vector<std::string> args = {
+      "gpmppi",         "launch",   options.file,           "--process",
+      entry.name,       "--domain", std::to_string(domain), "--transport",
+      options.transport};
   const pid_t pid = fork();
   if (pid != 0) return pid;
   // Child: receive signals normally again, and die with the launcher.

@@ -8,11 +8,11 @@ namespace gpmppi::tools {
 
 struct LaunchOptions {
   std::string file;
-  bool composed = false;                ///< everything in this process
-  std::optional<int> domain;            ///< overrides GPMPPI_DOMAIN_ID and the file
-  std::optional<std::string> process;   ///< run only this entry (how the launcher starts children)
-  std::string transport = "loopback";   ///< loopback, loopback-udp or udp
-  double duration = 0;                  ///< stop after this many seconds; 0 = until SIGINT/SIGTERM
+  bool composed = false;               ///< everything in this process
+  std::optional<int> domain;           ///< overrides GPMPPI_DOMAIN_ID and the file
+  std::optional<std::string> process;  ///< run only this entry (how the launcher starts children)
+  std::string transport = "loopback";  ///< loopback, loopback-udp or udp
+  double duration = 0;                 ///< stop after this many seconds; 0 = until SIGINT/SIGTERM
 };
 
 /// Returns the process exit status: 0 clean shutdown, 1 a component or child failed, 2 bad input.

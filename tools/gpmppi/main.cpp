@@ -1,7 +1,6 @@
 // gpmppi: the one command-line program of the stack (DESIGN.md §7).
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
 #include "bench_dds.hpp"
@@ -44,11 +43,14 @@ int main(int argc, char** argv) {
   auto* launch_cmd = app.add_subcommand("launch", "run a launch file, composed or split");
   launch_cmd->add_option("file", launch.file, "launch file (YAML, DESIGN.md §3)")->required();
   launch_cmd->add_flag("--composed", launch.composed, "run every process entry in this process");
-  launch_cmd->add_option("--domain,-d", launch_domain, "DDS domain id, overrides the file and GPMPPI_DOMAIN_ID")
+  launch_cmd
+      ->add_option("--domain,-d", launch_domain,
+                   "DDS domain id, overrides the file and GPMPPI_DOMAIN_ID")
       ->check(CLI::Range(0, 232));
   launch_cmd->add_option("--transport", launch.transport, "loopback, loopback-udp or udp")
       ->check(CLI::IsMember({"loopback", "loopback-udp", "udp"}));
-  launch_cmd->add_option("--duration", launch.duration, "stop after this many seconds (0: on SIGINT)");
+  launch_cmd->add_option("--duration", launch.duration,
+                         "stop after this many seconds (0: on SIGINT)");
   launch_cmd->add_option("--process", launch_process, "run only this process entry")
       ->group("");  // internal: how the launcher starts its children
 
@@ -61,7 +63,8 @@ int main(int argc, char** argv) {
   gpmppi::tools::TopicOptions topic;
   auto* topic_cmd = app.add_subcommand("topic", "inspect the topics of a running system");
   topic_cmd->require_subcommand(1);
-  auto* list_cmd = topic_cmd->add_subcommand("list", "topics seen on the domain, with type and peers");
+  auto* list_cmd =
+      topic_cmd->add_subcommand("list", "topics seen on the domain, with type and peers");
   add_domain_options(list_cmd, topic.domain, topic.transport);
   list_cmd->add_option("--wait", topic.wait, "seconds of discovery");
   auto* echo_cmd = topic_cmd->add_subcommand("echo", "print the messages of a topic");
@@ -72,7 +75,8 @@ int main(int argc, char** argv) {
   auto* hz_cmd = topic_cmd->add_subcommand("hz", "measure the rate of a topic");
   add_domain_options(hz_cmd, topic.domain, topic.transport);
   hz_cmd->add_option("topic", topic.topic, "topic, e.g. /gpmppi/points")->required();
-  hz_cmd->add_option("--window,-w", topic.window, "intervals in the moving window")->check(CLI::PositiveNumber);
+  hz_cmd->add_option("--window,-w", topic.window, "intervals in the moving window")
+      ->check(CLI::PositiveNumber);
   hz_cmd->add_option("--duration", topic.duration, "stop after this many seconds");
 
   // bench
@@ -82,7 +86,8 @@ int main(int argc, char** argv) {
   auto* dds_cmd = bench_cmd->add_subcommand("dds", "DDS latency and throughput, 4 KiB … 4 MiB");
   dds_cmd->add_option("--samples", bench_dds.samples, "latency samples per payload and path");
   dds_cmd->add_option("--domain", bench_dds.domain, "DDS domain id")->check(CLI::Range(0, 232));
-  dds_cmd->add_option("--output,-o", bench_dds.output, "also write the table to this markdown file");
+  dds_cmd->add_option("--output,-o", bench_dds.output,
+                      "also write the table to this markdown file");
   dds_cmd->add_option("--role", bench_dds.role, "")->group("");  // internal: the remote reader
 
   // components

@@ -44,7 +44,8 @@ std::string to_text(const gpmppi_msgs::msg::PointCloud& m) {
 std::string to_text(const gpmppi_msgs::msg::Odometry& m) {
   std::ostringstream o;
   o << "stamp: " << stamp(m.stamp()) << "\nx: " << m.x() << "\ny: " << m.y() << "\nyaw: " << m.yaw()
-    << "\nlinear_velocity: " << m.linear_velocity() << "\nangular_velocity: " << m.angular_velocity();
+    << "\nlinear_velocity: " << m.linear_velocity()
+    << "\nangular_velocity: " << m.angular_velocity();
   return o.str();
 }
 
@@ -57,7 +58,8 @@ std::string to_text(const gpmppi_msgs::msg::Goal& m) {
 
 std::string to_text(const gpmppi_msgs::msg::Costmap& m) {
   std::ostringstream o;
-  const std::size_t n = std::min<std::size_t>(std::size_t{m.width()} * m.height(), m.cells().size());
+  const std::size_t n =
+      std::min<std::size_t>(std::size_t{m.width()} * m.height(), m.cells().size());
   std::size_t free = 0, lethal = 0, unknown = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = m.cells()[i];
@@ -79,7 +81,8 @@ std::string to_text(const gpmppi_msgs::msg::Subgoal& m) {
   o << "stamp: " << stamp(m.stamp()) << "\nsource_stamp: " << stamp(m.source_stamp())
     << "\nstatus: " << (m.status() < 3 ? kStatus[m.status()] : "?") << "\nx: " << m.x()
     << "\ny: " << m.y() << "\nselected: " << m.selected() << "\ncandidates:";
-  for (std::size_t i = 0; i < std::min<std::size_t>(m.candidate_count(), m.candidates().size()); ++i) {
+  for (std::size_t i = 0; i < std::min<std::size_t>(m.candidate_count(), m.candidates().size());
+       ++i) {
     const auto& c = m.candidates()[i];
     o << "\n  - {x: " << c.x() << ", y: " << c.y() << ", azimuth: " << c.azimuth()
       << ", cost: " << c.cost() << "}";

@@ -1,13 +1,12 @@
 #include "topic_command.hpp"
 
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -15,6 +14,7 @@
 
 #include "message_text.hpp"
 #include "runtime/reader.hpp"
+#include "runtime/worker.hpp"
 #include "signals.hpp"
 
 namespace gpmppi::tools {
@@ -95,8 +95,8 @@ int topic_list(const TopicOptions& options) {
   rt::Runtime runtime(runtime_options(options, "list"));
   Discovery discovery;
   runtime.participant().set_listener(&discovery, dds::StatusMask::none());
-  shutdown_requested(std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(options.wait)));
+  shutdown_requested(
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.wait)));
   runtime.participant().set_listener(nullptr);
   std::lock_guard lock(discovery.mutex);
   if (discovery.topics.empty()) {
@@ -121,26 +121,13 @@ void read_until_done(const TopicOptions& options, const Spec& spec, const char* 
                      Handle&& handle, std::function<void()> tick = {}) {
   using T = typename Spec::Message;
   rt::Runtime runtime(runtime_options(options, role));
-  std::mutex mutex;
-  std::condition_variable cv;
-  bool pending = false;
-  rt::Reader<T> reader(runtime, spec, [&] {
-    {
-      std::lock_guard lock(mutex);
-      pending = true;
-    }
-    cv.notify_one();
-  });
+  rt::Wakeup wakeup;
+  rt::Reader<T> reader(runtime, spec, wakeup.waker());
   const auto end = deadline_after(options.duration);
   auto next_tick = Clock::now() + std::chrono::seconds(1);
   bool done = false;
   while (!done && Clock::now() < end) {
-    {
-      std::unique_lock lock(mutex);
-      cv.wait_until(lock, std::min({end, next_tick, Clock::now() + std::chrono::milliseconds(100)}),
-                    [&] { return pending; });
-      pending = false;
-    }
+    wakeup.wait_until(std::min({end, next_tick, Clock::now() + std::chrono::milliseconds(100)}));
     reader.take([&](const T& sample, const rt::SampleMeta&) {
       if (!done && !handle(sample)) done = true;
     });

@@ -9,10 +9,10 @@ struct TopicOptions {
   int domain = 0;
   std::string transport = "loopback";
   std::string topic;
-  double wait = 2.0;      ///< list: seconds of discovery
-  int count = 0;          ///< echo: stop after this many messages; 0 = until SIGINT
-  double duration = 0;    ///< echo/hz: stop after this many seconds; 0 = until SIGINT
-  int window = 100;       ///< hz: intervals in the moving window
+  double wait = 2.0;    ///< list: seconds of discovery
+  int count = 0;        ///< echo: stop after this many messages; 0 = until SIGINT
+  double duration = 0;  ///< echo/hz: stop after this many seconds; 0 = until SIGINT
+  int window = 100;     ///< hz: intervals in the moving window
 };
 
 int topic_list(const TopicOptions& options);
