@@ -27,6 +27,7 @@ add_test(NAME msg_files_match_idl
 gpmppi_test(message_layout_test integration/message_layout_test.cpp gpmppi::runtime)
 gtest_discover_tests(message_layout_test)
 gpmppi_test(zero_copy_test integration/zero_copy_test.cpp gpmppi::runtime)
+target_sources(zero_copy_test PRIVATE support/shm_cleanup.cpp)
 add_test(NAME zero_copy_test COMMAND zero_copy_test)
 set_tests_properties(zero_copy_test PROPERTIES RESOURCE_LOCK dev_shm TIMEOUT 120)
 
@@ -55,7 +56,7 @@ if(CycloneDDS_FOUND AND IDLC)
   target_link_libraries(cyclone_subscriber PRIVATE CycloneDDS::ddsc)
   target_compile_options(cyclone_subscriber PRIVATE -w)
 
-  add_executable(cyclone_interop_test integration/cyclone_interop_test.cpp)
+  add_executable(cyclone_interop_test integration/cyclone_interop_test.cpp support/shm_cleanup.cpp)
   target_include_directories(cyclone_interop_test PRIVATE support)
   target_link_libraries(cyclone_interop_test PRIVATE gpmppi::runtime GTest::gtest GTest::gtest_main
                         gpmppi::flags)
