@@ -25,6 +25,8 @@ endif()
 
 # Flags for the project's own code (not for generated IDL code, which has its own warnings).
 add_library(gpmppi_flags INTERFACE)
+# -Wno-restrict: GCC 12 reports std::string concatenation inlined at -O3 as overlapping memcpy
+# (GCC bug 105329), a false positive.
 target_compile_options(gpmppi_flags INTERFACE ${GPMPPI_ARCH_FLAGS} -Wall -Wextra -Wpedantic
-                       $<$<BOOL:${GPMPPI_WERROR}>:-Werror>)
+                       -Wno-restrict $<$<BOOL:${GPMPPI_WERROR}>:-Werror>)
 add_library(gpmppi::flags ALIAS gpmppi_flags)

@@ -17,7 +17,12 @@ add_library(gpmppi_demo STATIC demo/cloud_source.cpp demo/cloud_follower.cpp)
 target_link_libraries(gpmppi_demo PUBLIC gpmppi::runtime PRIVATE gpmppi::flags)
 add_library(gpmppi::demo ALIAS gpmppi_demo)
 
+add_library(gpmppi_sim_component STATIC sim/conversions.cpp sim/sim_component.cpp sim/world_file.cpp)
+target_link_libraries(gpmppi_sim_component PUBLIC gpmppi::runtime gpmppi::sim PRIVATE gpmppi::flags)
+add_library(gpmppi::sim_component ALIAS gpmppi_sim_component)
+
 # Every component, registered by type name.
 add_library(gpmppi_components STATIC registry_all.cpp)
-target_link_libraries(gpmppi_components PUBLIC gpmppi::runtime gpmppi::demo PRIVATE gpmppi::flags)
+target_link_libraries(gpmppi_components PUBLIC gpmppi::runtime gpmppi::demo gpmppi::sim_component
+                      PRIVATE gpmppi::flags)
 add_library(gpmppi::components ALIAS gpmppi_components)

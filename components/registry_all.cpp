@@ -2,6 +2,7 @@
 #include "demo/cloud_follower.hpp"
 #include "demo/cloud_source.hpp"
 #include "runtime/registry.hpp"
+#include "sim/sim_component.hpp"
 
 namespace gpmppi::runtime {
 
@@ -11,6 +12,7 @@ const Registry& component_registry() {
     r.add<demo::CloudSource>("cloud_source", "demo: publishes a synthetic ring point cloud");
     r.add<demo::CloudFollower>("cloud_follower",
                                "demo: steers at each cloud's centroid on rt/cmd_vel");
+    r.add<sim::SimComponent>("sim", "simulator: world, VLP-16 LiDAR, differential drive, episode");
     return r;
   }();
   return registry;

@@ -2,6 +2,7 @@
 // The shape every component has (DESIGN.md §3): built from (context, validated params), start() and
 // stop(), its own worker thread, no main.
 
+#include <stdexcept>
 #include <string>
 
 #include "runtime.hpp"
@@ -20,7 +21,15 @@ const char* to_string(Mode mode);
 struct Context {
   Runtime& runtime;
   Mode mode = Mode::kRealtime;
-  std::string process;  ///< name of the launch-file process entry
+  std::string process;   ///< name of the launch-file process entry
+  std::string base_dir;  ///< folder of the launch file: relative paths in params start here
+};
+
+/// Thrown by a component's constructor when its configuration cannot be used (a missing world
+/// file, say): the launcher reports it and exits with status 2, and does not restart the process.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 class Component {

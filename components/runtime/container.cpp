@@ -4,9 +4,9 @@
 
 namespace gpmppi::runtime {
 
-Container::Container(Runtime& runtime, Mode mode, std::string process,
+Container::Container(Runtime& runtime, Mode mode, std::string process, std::string base_dir,
                      const std::vector<ComponentEntry>& entries, const Registry& registry)
-    : context_{runtime, mode, std::move(process)} {
+    : context_{runtime, mode, std::move(process), std::move(base_dir)} {
   for (const ComponentEntry& entry : entries) {
     const ComponentFactory* factory = registry.find(entry.type);
     if (factory == nullptr) throw std::invalid_argument("unknown component type " + entry.type);

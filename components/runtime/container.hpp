@@ -14,7 +14,7 @@ namespace gpmppi::runtime {
 class Container {
  public:
   /// Builds every component of entries (params already validated by load_launch_file).
-  Container(Runtime& runtime, Mode mode, std::string process,
+  Container(Runtime& runtime, Mode mode, std::string process, std::string base_dir,
             const std::vector<ComponentEntry>& entries, const Registry& registry);
   ~Container();
   Container(const Container&) = delete;

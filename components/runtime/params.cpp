@@ -1,6 +1,7 @@
 #include "params.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 
 namespace gpmppi::runtime {
@@ -12,6 +13,11 @@ std::string format_value(double value) {
 }
 
 std::string format_value(std::int64_t value) { return std::to_string(value); }
+
+std::string format_value(const Pose2D& value) {
+  return "[" + format_value(value.x) + ", " + format_value(value.y) + ", " +
+         format_value(value.yaw) + "]";
+}
 
 ParamReader::ParamReader(const YAML::Node& map, std::string component)
     : map_(map), component_(std::move(component)) {
@@ -82,6 +88,34 @@ void ParamReader::operator()(const char* key, std::string& field) {
     return;
   }
   field = node->Scalar();
+}
+
+void ParamReader::operator()(const char* key, Pose2D& field) {
+  const std::optional<YAML::Node> node = find(key);
+  if (!node) return;
+  const char* must = "[x, y, yaw] in m, m and rad (or deg, as 60deg)";
+  if (!node->IsSequence() || node->size() != 3) {
+    error(*node, key, must);
+    return;
+  }
+  double v[3];
+  for (std::size_t i = 0; i < 3; ++i) {
+    const YAML::Node& e = (*node)[i];
+    std::string text = e.IsScalar() ? e.Scalar() : "";
+    double scale = 1;
+    if (i == 2 && text.size() > 3 && text.compare(text.size() - 3, 3, "deg") == 0) {
+      text.resize(text.size() - 3);
+      scale = M_PI / 180.0;
+    }
+    char* rest = nullptr;
+    v[i] = std::strtod(text.c_str(), &rest);
+    if (text.empty() || *rest != '\0' || !std::isfinite(v[i])) {
+      error(*node, key, must);
+      return;
+    }
+    v[i] *= scale;
+  }
+  field = {v[0], v[1], v[2]};
 }
 
 std::vector<ParamError> ParamReader::finish() {

@@ -20,6 +20,12 @@
 
 namespace gpmppi::runtime {
 
+/// A planar pose parameter, written [x, y, yaw] in metres and radians, or with a unit on the
+/// angle: [-5, -8, 60deg].
+struct Pose2D {
+  double x = 0, y = 0, yaw = 0;
+};
+
 /// One problem found in a launch or params file; line is 1-based, 0 when unknown.
 struct ParamError {
   int line = 0;
@@ -32,6 +38,7 @@ std::string format_value(std::int64_t value);
 inline std::string format_value(int value) { return format_value(std::int64_t{value}); }
 inline std::string format_value(bool value) { return value ? "true" : "false"; }
 inline std::string format_value(const std::string& value) { return value; }
+std::string format_value(const Pose2D& value);
 
 /// Collects range violations for validate().
 class Violations {
@@ -60,6 +67,7 @@ class ParamReader {
   void operator()(const char* key, int& field);
   void operator()(const char* key, bool& field);
   void operator()(const char* key, std::string& field);
+  void operator()(const char* key, Pose2D& field);
 
   /// Errors so far plus one per unknown key. Call after visit().
   std::vector<ParamError> finish();
@@ -87,6 +95,9 @@ class ParamPrinter {
   }
   void operator()(const char* key, const std::string& field) {
     out_ << "  " << key << ": " << field << "\n";
+  }
+  void operator()(const char* key, const Pose2D& field) {
+    out_ << "  " << key << ": " << format_value(field) << "\n";
   }
   std::string str() const { return out_.str(); }
 

@@ -4,6 +4,7 @@ add_executable(gpmppi
   launch_command.cpp
   message_text.cpp
   signals.cpp
-  topic_command.cpp)
-target_link_libraries(gpmppi PRIVATE gpmppi::components CLI11::CLI11 gpmppi::flags)
+  topic_command.cpp
+  world_command.cpp)
+target_link_libraries(gpmppi PRIVATE gpmppi::components gpmppi::render CLI11::CLI11 gpmppi::flags)
 target_compile_definitions(gpmppi PRIVATE GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

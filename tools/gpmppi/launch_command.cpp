@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <vector>
@@ -53,10 +54,11 @@ int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::Proce
     ro.data_sharing = data_sharing;
     ro.name = "gpmppi/" + (entries.size() == 1 ? entries[0]->name : std::string("composed"));
     rt::Runtime runtime(ro);
+    const std::string base_dir = std::filesystem::path(file.path).parent_path().string();
     std::vector<std::unique_ptr<rt::Container>> containers;
     for (const rt::ProcessEntry* e : entries) {
       containers.push_back(std::make_unique<rt::Container>(
-          runtime, file.mode, e->name, e->components, rt::component_registry()));
+          runtime, file.mode, e->name, base_dir, e->components, rt::component_registry()));
     }
     for (auto& c : containers) c->start();
     const auto end = deadline_after(options.duration);
@@ -111,6 +113,7 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
   };
   bool stopping = false;
   bool failed = false;
+  bool config_error = false;
   Clock::time_point kill_at = Clock::time_point::max();
   const auto end = deadline_after(options.duration);
   while (live() > 0) {
@@ -141,6 +144,17 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
         c.running = false;
         c.last_status = status;
         const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        if (!stopping && WIFEXITED(status) && WEXITSTATUS(status) == 2) {
+          // Bad configuration: a restart would fail the same way.
+          log(c.entry->name + " refused its configuration; stopping");
+          config_error = true;
+          stopping = true;
+          for (auto& o : children) {
+            if (o.running) kill(o.pid, SIGTERM);
+          }
+          kill_at = Clock::now() + kStopGrace;
+          break;
+        }
         if (stopping) {
           if (!ok) failed = true;
           log(c.entry->name + " stopped (" + describe_status(status) + ")");
@@ -166,7 +180,7 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
     }
   }
   report_cleaned();
-  return failed ? 1 : 0;
+  return config_error ? 2 : failed ? 1 : 0;
 }
 
 }  // namespace
@@ -217,6 +231,9 @@ int launch(const LaunchOptions& options) {
     log("split: " + std::to_string(file.processes.size()) + " processes, domain " +
         std::to_string(domain));
     return supervise(file, domain, options);
+  } catch (const rt::ConfigError& e) {
+    std::cerr << options.file << ": " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "gpmppi launch: " << e.what() << "\n";
     return 1;

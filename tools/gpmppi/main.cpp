@@ -8,6 +8,7 @@
 #include "runtime/registry.hpp"
 #include "signals.hpp"
 #include "topic_command.hpp"
+#include "world_command.hpp"
 
 namespace {
 
@@ -90,6 +91,40 @@ int main(int argc, char** argv) {
                       "also write the table to this markdown file");
   dds_cmd->add_option("--role", bench_dds.role, "")->group("");  // internal: the remote reader
 
+  // world
+  auto* world_cmd = app.add_subcommand("world", "inspect, convert or generate world files");
+  world_cmd->require_subcommand(1);
+  std::string world_in, world_out;
+  auto* info_cmd = world_cmd->add_subcommand("info", "shapes and bounds of a world file");
+  info_cmd->add_option("file", world_in, ".yaml, .world/.sdf or .csv tree table")->required();
+  auto* convert_cmd = world_cmd->add_subcommand("convert", "write a world as the project's YAML");
+  convert_cmd->add_option("input", world_in, ".yaml, .world/.sdf or .csv tree table")->required();
+  convert_cmd->add_option("output", world_out, "the .yaml to write")->required();
+  gpmppi::sim::ForestParams forest;
+  auto* forest_cmd = world_cmd->add_subcommand("forest", "generate a random forest of trunks");
+  forest_cmd->add_option("output", world_out, "the .yaml to write")->required();
+  forest_cmd->add_option("--min-x", forest.min_x, "area [m]");
+  forest_cmd->add_option("--min-y", forest.min_y, "area [m]");
+  forest_cmd->add_option("--max-x", forest.max_x, "area [m]");
+  forest_cmd->add_option("--max-y", forest.max_y, "area [m]");
+  forest_cmd->add_option("--density", forest.density, "trees per m^2")->check(CLI::PositiveNumber);
+  forest_cmd->add_option("--min-radius", forest.min_radius, "[m]")->check(CLI::PositiveNumber);
+  forest_cmd->add_option("--max-radius", forest.max_radius, "[m]")->check(CLI::PositiveNumber);
+  forest_cmd->add_option("--seed", forest.seed, "random seed");
+
+  // render
+  gpmppi::tools::RenderOptions render;
+  std::vector<double> render_start, render_goal;
+  auto* render_cmd = app.add_subcommand("render", "PNG top view of a world and a trajectory");
+  render_cmd->add_option("world", render.world, "world file")->required();
+  render_cmd->add_option("--output,-o", render.output, "PNG to write");
+  render_cmd->add_option("--trajectory,-t", render.trajectory, "CSV with x, y (and mode) columns");
+  render_cmd->add_option("--start", render_start, "x y yaw")->expected(3);
+  render_cmd->add_option("--goal", render_goal, "x y yaw")->expected(3);
+  render_cmd->add_option("--scale", render.pixels_per_meter, "pixels per metre")
+      ->check(CLI::Range(1.0, 200.0));
+  render_cmd->add_option("--title", render.title, "caption");
+
   // components
   auto* components_cmd = app.add_subcommand("components", "list component types and their params");
 
@@ -111,6 +146,15 @@ int main(int argc, char** argv) {
   if (*echo_cmd) return gpmppi::tools::topic_echo(topic);
   if (*hz_cmd) return gpmppi::tools::topic_hz(topic);
   if (*dds_cmd) return gpmppi::tools::bench_dds(bench_dds);
+  if (*info_cmd) return gpmppi::tools::world_info(world_in);
+  if (*convert_cmd) return gpmppi::tools::world_convert(world_in, world_out);
+  if (*forest_cmd) return gpmppi::tools::world_forest(forest, world_out);
+  if (*render_cmd) {
+    if (render_start.size() == 3)
+      render.start = {render_start[0], render_start[1], render_start[2]};
+    if (render_goal.size() == 3) render.goal = {render_goal[0], render_goal[1], render_goal[2]};
+    return gpmppi::tools::render(render);
+  }
   if (*components_cmd) {
     const auto& registry = gpmppi::runtime::component_registry();
     for (const auto& type : registry.types()) {

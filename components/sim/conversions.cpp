@@ -1,0 +1,58 @@
+#include "sim/conversions.hpp"
+
+#include <cmath>
+
+#include "runtime/message_types.hpp"
+
+namespace gpmppi::sim {
+
+void to_stamp(std::int64_t ns, builtin_interfaces::msg::Time& out) {
+  out.sec(static_cast<std::int32_t>(ns / 1'000'000'000));
+  out.nanosec(static_cast<std::uint32_t>(ns % 1'000'000'000));
+}
+
+void to_message(const BaseState& s, std::int64_t stamp_ns, gpmppi_msgs::msg::Odometry& out) {
+  to_stamp(stamp_ns, out.stamp());
+  out.x(static_cast<float>(s.x));
+  out.y(static_cast<float>(s.y));
+  out.yaw(static_cast<float>(s.yaw));
+  out.linear_velocity(static_cast<float>(s.v));
+  out.angular_velocity(static_cast<float>(s.omega));
+}
+
+bool to_message(const std::vector<LidarPoint>& points, const BaseState& pose, double mount_height,
+                std::int64_t stamp_ns, std::uint32_t seq, gpmppi_msgs::msg::PointCloud& out) {
+  to_stamp(stamp_ns, out.stamp());
+  out.seq(seq);
+  auto& p = out.sensor_pose();
+  p.x(static_cast<float>(pose.x));
+  p.y(static_cast<float>(pose.y));
+  p.z(static_cast<float>(mount_height));
+  p.qx(0);
+  p.qy(0);
+  p.qz(static_cast<float>(std::sin(pose.yaw / 2)));
+  p.qw(static_cast<float>(std::cos(pose.yaw / 2)));
+  if (points.size() > out.points().size()) {
+    out.count(0);
+    return false;
+  }
+  out.count(static_cast<std::uint32_t>(points.size()));
+  auto& dst = out.points();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    dst[i].x(points[i].x);
+    dst[i].y(points[i].y);
+    dst[i].z(points[i].z);
+    dst[i].intensity(points[i].intensity);
+  }
+  return true;
+}
+
+bool from_message(const geometry_msgs::msg::Twist& twist, double& v, double& omega) {
+  const double a = twist.linear().x(), b = twist.angular().z();
+  if (!std::isfinite(a) || !std::isfinite(b)) return false;
+  v = a;
+  omega = b;
+  return true;
+}
+
+}  // namespace gpmppi::sim

@@ -1,0 +1,34 @@
+#pragma once
+// Between the simulator's core types and messages; every incoming message is checked here.
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/diff_drive.hpp"
+#include "sim/lidar.hpp"
+
+namespace builtin_interfaces::msg {
+class Time;
+}
+namespace gpmppi_msgs::msg {
+class Odometry;
+class PointCloud;
+class Clock;
+class Goal;
+}  // namespace gpmppi_msgs::msg
+namespace geometry_msgs::msg {
+class Twist;
+}
+
+namespace gpmppi::sim {
+
+void to_stamp(std::int64_t ns, builtin_interfaces::msg::Time& out);
+void to_message(const BaseState& state, std::int64_t stamp_ns, gpmppi_msgs::msg::Odometry& out);
+/// Fills a cloud taken by a sensor at (x, y, yaw) mount_height up; false when points exceed the
+/// message's capacity (nothing is then valid).
+bool to_message(const std::vector<LidarPoint>& points, const BaseState& pose, double mount_height,
+                std::int64_t stamp_ns, std::uint32_t seq, gpmppi_msgs::msg::PointCloud& out);
+/// The command a Twist asks for; false (and nothing set) when a value is NaN or infinite.
+bool from_message(const geometry_msgs::msg::Twist& twist, double& v, double& omega);
+
+}  // namespace gpmppi::sim

@@ -1,0 +1,218 @@
+#include "sim/sim_component.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "runtime/reader.hpp"
+#include "runtime/writer.hpp"
+#include "sim/conversions.hpp"
+#include "sim/episode.hpp"
+#include "sim/world_file.hpp"
+
+namespace gpmppi::sim {
+
+namespace rt = gpmppi::runtime;
+using Clock = std::chrono::steady_clock;
+
+std::vector<std::string> SimComponent::Params::validate() const {
+  rt::Violations v("sim");
+  v.require(!world.empty(), "world", world, "a world file");
+  v.require(control_hz > 0 && control_hz <= 1000, "control_hz", control_hz, "in (0, 1000]");
+  v.require(scan_every >= 1, "scan_every", scan_every, ">= 1");
+  v.require(lidar_beams >= 1 && lidar_beams <= 128, "lidar_beams", lidar_beams, "in 1..128");
+  v.require(lidar_columns >= 1 && lidar_beams * lidar_columns <= 65536, "lidar_columns",
+            lidar_columns, "such that lidar_beams * lidar_columns <= 65536 (PointCloud capacity)");
+  v.require(lidar_noise >= 0, "lidar_noise", lidar_noise, ">= 0");
+  v.require(lidar_max_range > 0.3, "lidar_max_range", lidar_max_range, "> 0.3");
+  v.require(max_linear > 0, "max_linear", max_linear, "> 0");
+  v.require(max_angular > 0, "max_angular", max_angular, "> 0");
+  v.require(time_limit > 0, "time_limit", time_limit, "> 0");
+  v.require(stuck_time > 0, "stuck_time", stuck_time, "> 0");
+  v.require(lockstep_deadline > 0, "lockstep_deadline", lockstep_deadline, "> 0");
+  return v.take();
+}
+
+struct SimComponent::Impl {
+  Impl(rt::Runtime& runtime, World world, const Params& p, std::function<void()> wake)
+      : scene(std::move(world)),
+        lidar(make_lidar(p), static_cast<std::uint64_t>(p.seed)),
+        drive(make_drive(p), BaseState{p.start.x, p.start.y, p.start.yaw, 0, 0}),
+        episode(make_episode(p)),
+        clock(runtime, rt::topics::kClock),
+        odom(runtime, rt::topics::kOdom),
+        points(runtime, rt::topics::kPoints),
+        goal(runtime, rt::topics::kGoal),
+        cmd(runtime, rt::topics::kCmdVel, std::move(wake)) {}
+
+  static LidarParams make_lidar(const Params& p) {
+    LidarParams l;
+    l.beams = p.lidar_beams;
+    l.columns = p.lidar_columns;
+    l.noise_std = p.lidar_noise;
+    l.max_range = p.lidar_max_range;
+    l.rate_hz = p.control_hz / p.scan_every;
+    return l;
+  }
+  static DiffDriveParams make_drive(const Params& p) {
+    DiffDriveParams d;
+    d.max_linear = p.max_linear;
+    d.max_angular = p.max_angular;
+    return d;
+  }
+  static EpisodeParams make_episode(const Params& p) {
+    EpisodeParams e;
+    e.goal_x = p.goal.x;
+    e.goal_y = p.goal.y;
+    e.goal_yaw = p.goal.yaw;
+    e.time_limit = p.time_limit;
+    e.stuck_time = p.stuck_time;
+    return e;
+  }
+
+  Scene scene;
+  Lidar lidar;
+  DiffDrive drive;
+  Episode episode;
+  std::vector<LidarPoint> cloud;
+  rt::Writer<gpmppi_msgs::msg::Clock> clock;
+  rt::Writer<gpmppi_msgs::msg::Odometry> odom;
+  rt::Writer<gpmppi_msgs::msg::PointCloud> points;
+  rt::Writer<gpmppi_msgs::msg::Goal> goal;
+  rt::Reader<geometry_msgs::msg::Twist> cmd;
+  std::uint64_t commands = 0, rejected = 0;
+  std::vector<std::array<double, 6>> trajectory;
+  double distance = 0;
+};
+
+SimComponent::SimComponent(rt::Context& context, const Params& params)
+    : params_(params), mode_(context.mode) {
+  std::filesystem::path path(params_.world);
+  if (path.is_relative() && !context.base_dir.empty()) path = context.base_dir / path;
+  World world;
+  try {
+    world = load_world(path.string());
+  } catch (const WorldError& e) {
+    throw rt::ConfigError(std::string("sim.world: ") + e.what());
+  }
+  if (!params_.trajectory.empty() && std::filesystem::path(params_.trajectory).is_relative() &&
+      !context.base_dir.empty()) {
+    params_.trajectory = (std::filesystem::path(context.base_dir) / params_.trajectory).string();
+  }
+  impl_ = std::make_unique<Impl>(context.runtime, std::move(world), params_, worker_.waker());
+}
+
+SimComponent::~SimComponent() { stop(); }
+
+void SimComponent::start() {
+  worker_.start([this] { run(); });
+}
+
+void SimComponent::stop() { worker_.stop(); }
+
+void SimComponent::run() {
+  Impl& s = *impl_;
+  const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / params_.control_hz));
+  const double dt = period_ns * 1e-9;
+  s.goal.publish([&](gpmppi_msgs::msg::Goal& g) {
+    to_stamp(0, g.stamp());
+    g.id(1);
+    g.x(static_cast<float>(params_.goal.x));
+    g.y(static_cast<float>(params_.goal.y));
+    g.yaw(static_cast<float>(params_.goal.yaw));
+  });
+
+  // Applies every command received so far; in lockstep each one is the command of one tick.
+  auto drain = [&](double t) {
+    s.cmd.take([&](const geometry_msgs::msg::Twist& twist, const rt::SampleMeta&) {
+      ++s.commands;
+      double v = 0, w = 0;
+      if (!from_message(twist, v, w)) {
+        ++s.rejected;
+        s.drive.command(NAN, NAN, t);  // refused: the base stops
+        return;
+      }
+      s.drive.command(v, w, t);
+    });
+  };
+
+  auto next_tick = Clock::now();
+  std::uint32_t scan_seq = 0;
+  std::string ended;
+  for (std::uint64_t k = 0; !worker_.cancelled(); ++k) {
+    const std::int64_t stamp_ns = static_cast<std::int64_t>(k) * period_ns;
+    const double t = stamp_ns * 1e-9;
+    const BaseState state = s.drive.state();
+    const bool scan_tick = k % static_cast<std::uint64_t>(params_.scan_every) == 0;
+    s.trajectory.push_back({t, state.x, state.y, state.yaw, state.v, state.omega});
+
+    s.clock.publish([&](gpmppi_msgs::msg::Clock& c) {
+      to_stamp(stamp_ns, c.stamp());
+      c.tick(static_cast<std::uint32_t>(k));
+      c.scan_tick(scan_tick ? 1 : 0);
+    });
+    s.odom.publish([&](gpmppi_msgs::msg::Odometry& o) { to_message(state, stamp_ns, o); });
+    if (scan_tick) {
+      s.lidar.scan(s.scene, state.x, state.y, state.yaw, scan_seq, s.cloud);
+      s.points.publish([&](gpmppi_msgs::msg::PointCloud& c) {
+        to_message(s.cloud, state, s.lidar.params().mount_height, stamp_ns, scan_seq, c);
+      });
+      ++scan_seq;
+    }
+    const Outcome outcome = s.episode.update(t, state, s.scene);
+    if (outcome != Outcome::kRunning) {
+      ended = to_string(outcome);
+      break;
+    }
+
+    if (mode_ == rt::Mode::kLockstep) {
+      // Never advance before the command for this tick has arrived.
+      const auto deadline =
+          Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                             std::chrono::duration<double>(params_.lockstep_deadline));
+      drain(t);
+      while (s.commands <= k && Clock::now() < deadline) {
+        if (!worker_.wait_until(deadline)) break;
+        drain(t);
+      }
+      if (worker_.cancelled()) break;
+      if (s.commands <= k) {
+        std::fprintf(stderr,
+                     "sim: lockstep tick %llu (t = %.3f s): no rt/cmd_vel within %.1f s; "
+                     "waiting for the planner's command for this tick, stopping\n",
+                     static_cast<unsigned long long>(k), t, params_.lockstep_deadline);
+        ended = "stalled (no command)";
+        break;
+      }
+    } else {
+      next_tick += std::chrono::nanoseconds(period_ns);
+      while (Clock::now() < next_tick) {
+        if (!worker_.wait_until(next_tick)) break;
+        drain(t);
+      }
+      drain(t);
+    }
+    s.drive.step(t, dt);
+    const BaseState& n = s.drive.state();
+    s.distance += std::hypot(n.x - state.x, n.y - state.y);
+  }
+
+  const auto& last = s.trajectory.back();
+  std::fprintf(stderr, "sim: %s at t = %.2f s, %.2f m travelled, %llu commands (%llu refused)\n",
+               ended.empty() ? "stopped" : ended.c_str(), last[0], s.distance,
+               static_cast<unsigned long long>(s.commands),
+               static_cast<unsigned long long>(s.rejected));
+  if (!params_.trajectory.empty()) {
+    std::ofstream out(params_.trajectory);
+    out << "t,x,y,yaw,v,omega\n";
+    out.precision(9);
+    for (const auto& r : s.trajectory) {
+      out << r[0] << "," << r[1] << "," << r[2] << "," << r[3] << "," << r[4] << "," << r[5]
+          << "\n";
+    }
+  }
+}
+
+}  // namespace gpmppi::sim

@@ -1,0 +1,73 @@
+#pragma once
+// The simulator as a component: publishes Clock, Odometry, PointCloud and the Goal, drives the
+// base from rt/cmd_vel, in realtime or lockstep (DESIGN.md §4).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/component.hpp"
+#include "runtime/params.hpp"
+#include "runtime/worker.hpp"
+
+namespace gpmppi::sim {
+
+class SimComponent : public runtime::Component {
+ public:
+  struct Params {
+    std::string world;       ///< .yaml, .world, .sdf or .csv; relative to the launch file
+    runtime::Pose2D start;   ///< [m, m, rad]
+    runtime::Pose2D goal;    ///< [m, m, rad]
+    int seed = 1;            ///< LiDAR noise
+    double control_hz = 30;  ///< ticks per second [Hz]
+    int scan_every = 3;      ///< ticks per LiDAR scan (10 Hz at 30 Hz)
+    int lidar_beams = 16;
+    int lidar_columns = 1800;
+    double lidar_noise = 0.008;     ///< range noise std [m]
+    double lidar_max_range = 100;   ///< [m]
+    double max_linear = 1.5;        ///< [m/s]
+    double max_angular = 2.0;       ///< [rad/s]
+    double time_limit = 300;        ///< episode time-out [s of sim time]
+    double stuck_time = 15;         ///< no progress toward the goal for this long: stuck [s]
+    double lockstep_deadline = 10;  ///< wall seconds to wait for a command before giving up [s]
+    std::string trajectory;         ///< CSV of the run (t, x, y, yaw, v, omega); "" for none
+
+    template <class V>
+    void visit(V& v) {
+      v("world", world);
+      v("start", start);
+      v("goal", goal);
+      v("seed", seed);
+      v("control_hz", control_hz);
+      v("scan_every", scan_every);
+      v("lidar_beams", lidar_beams);
+      v("lidar_columns", lidar_columns);
+      v("lidar_noise", lidar_noise);
+      v("lidar_max_range", lidar_max_range);
+      v("max_linear", max_linear);
+      v("max_angular", max_angular);
+      v("time_limit", time_limit);
+      v("stuck_time", stuck_time);
+      v("lockstep_deadline", lockstep_deadline);
+      v("trajectory", trajectory);
+    }
+    std::vector<std::string> validate() const;
+  };
+
+  /// Throws runtime::ConfigError when the world cannot be loaded.
+  SimComponent(runtime::Context& context, const Params& params);
+  ~SimComponent() override;
+  void start() override;
+  void stop() override;
+
+ private:
+  struct Impl;
+  void run();
+
+  Params params_;
+  runtime::Mode mode_;
+  runtime::Worker worker_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gpmppi::sim

@@ -1,0 +1,172 @@
+#include "render/map_image.hpp"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace gpmppi::render {
+
+struct MapImage::Impl {
+  View view;
+  int width = 0, height = 0;
+  cairo_surface_t* surface = nullptr;
+  cairo_t* cr = nullptr;
+
+  double px(double x) const { return (x - view.min_x) * view.pixels_per_meter; }
+  double py(double y) const { return (view.max_y - y) * view.pixels_per_meter; }
+  void set(const Color& c) const { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
+};
+
+View view_of(const sim::World& world, double margin, double pixels_per_meter) {
+  const sim::Bounds b = sim::bounds(world);
+  return {b.min_x - margin, b.min_y - margin, b.max_x + margin, b.max_y + margin, pixels_per_meter};
+}
+
+MapImage::MapImage(const View& view) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.view = view;
+  if (!(view.max_x > view.min_x && view.max_y > view.min_y && view.pixels_per_meter > 0)) {
+    throw std::invalid_argument("render: the view must have a positive size");
+  }
+  m.width = static_cast<int>(std::ceil((view.max_x - view.min_x) * view.pixels_per_meter));
+  m.height = static_cast<int>(std::ceil((view.max_y - view.min_y) * view.pixels_per_meter));
+  if (m.width > 16384 || m.height > 16384) {
+    throw std::invalid_argument("render: the picture would exceed 16384 pixels a side");
+  }
+  m.surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, m.width, m.height);
+  m.cr = cairo_create(m.surface);
+  cairo_set_source_rgb(m.cr, 1, 1, 1);
+  cairo_paint(m.cr);
+  // One grid line per metre, darker every 5 m.
+  for (double x = std::ceil(view.min_x); x <= view.max_x; x += 1) {
+    const bool major = std::fmod(std::abs(x), 5.0) < 1e-9;
+    cairo_set_source_rgba(m.cr, 0, 0, 0, major ? 0.18 : 0.07);
+    cairo_set_line_width(m.cr, 1);
+    cairo_move_to(m.cr, m.px(x), 0);
+    cairo_line_to(m.cr, m.px(x), m.height);
+    cairo_stroke(m.cr);
+  }
+  for (double y = std::ceil(view.min_y); y <= view.max_y; y += 1) {
+    const bool major = std::fmod(std::abs(y), 5.0) < 1e-9;
+    cairo_set_source_rgba(m.cr, 0, 0, 0, major ? 0.18 : 0.07);
+    cairo_move_to(m.cr, 0, m.py(y));
+    cairo_line_to(m.cr, m.width, m.py(y));
+    cairo_stroke(m.cr);
+  }
+}
+
+MapImage::~MapImage() {
+  cairo_destroy(impl_->cr);
+  cairo_surface_destroy(impl_->surface);
+}
+
+void MapImage::draw_world(const sim::World& world) {
+  Impl& m = *impl_;
+  const double s = m.view.pixels_per_meter;
+  m.set(colors::kObstacle);
+  for (const sim::Box& b : world.boxes) {
+    cairo_save(m.cr);
+    cairo_translate(m.cr, m.px(b.x), m.py(b.y));
+    cairo_rotate(m.cr, -b.yaw);
+    cairo_rectangle(m.cr, -b.sx / 2 * s, -b.sy / 2 * s, b.sx * s, b.sy * s);
+    cairo_fill(m.cr);
+    cairo_restore(m.cr);
+  }
+  for (const sim::Cylinder& c : world.cylinders) {
+    cairo_arc(m.cr, m.px(c.x), m.py(c.y), c.radius * s, 0, 2 * M_PI);
+    cairo_fill(m.cr);
+  }
+  for (const sim::Sphere& o : world.spheres) {
+    cairo_arc(m.cr, m.px(o.x), m.py(o.y), o.radius * s, 0, 2 * M_PI);
+    cairo_fill(m.cr);
+  }
+}
+
+void MapImage::draw_costmap(double origin_x, double origin_y, double resolution, int width,
+                            int height, const std::uint8_t* cells) {
+  Impl& m = *impl_;
+  const double s = m.view.pixels_per_meter * resolution;
+  for (int j = 0; j < height; ++j) {
+    for (int i = 0; i < width; ++i) {
+      const std::uint8_t c = cells[static_cast<std::size_t>(j) * width + i];
+      if (c == 0) continue;
+      if (c == 255) {
+        cairo_set_source_rgba(m.cr, 0.5, 0.5, 0.5, 0.15);
+      } else if (c >= 253) {
+        cairo_set_source_rgba(m.cr, 0.85, 0.05, 0.05, 0.55);
+      } else {
+        cairo_set_source_rgba(m.cr, 0.95, 0.6, 0.1, 0.10 + 0.4 * c / 252.0);
+      }
+      cairo_rectangle(m.cr, m.px(origin_x + i * resolution), m.py(origin_y + (j + 1) * resolution),
+                      s, s);
+      cairo_fill(m.cr);
+    }
+  }
+}
+
+void MapImage::draw_path(const std::vector<std::array<double, 2>>& xy, const std::vector<int>& mode,
+                         double width_m) {
+  Impl& m = *impl_;
+  cairo_set_line_width(m.cr, std::max(1.5, width_m * m.view.pixels_per_meter));
+  cairo_set_line_cap(m.cr, CAIRO_LINE_CAP_ROUND);
+  for (std::size_t i = 1; i < xy.size(); ++i) {
+    const bool subgoal = i - 1 < mode.size() && mode[i - 1] != 0;
+    m.set(subgoal ? colors::kSubgoalPath : colors::kPath);
+    cairo_move_to(m.cr, m.px(xy[i - 1][0]), m.py(xy[i - 1][1]));
+    cairo_line_to(m.cr, m.px(xy[i][0]), m.py(xy[i][1]));
+    cairo_stroke(m.cr);
+  }
+}
+
+void MapImage::draw_pose(double x, double y, double yaw, const Color& color,
+                         const std::string& label) {
+  Impl& m = *impl_;
+  const double r = std::max(5.0, 0.3 * m.view.pixels_per_meter);
+  m.set(color);
+  cairo_arc(m.cr, m.px(x), m.py(y), r, 0, 2 * M_PI);
+  cairo_fill(m.cr);
+  cairo_set_source_rgb(m.cr, 1, 1, 1);
+  cairo_set_line_width(m.cr, 2);
+  cairo_move_to(m.cr, m.px(x), m.py(y));
+  cairo_line_to(m.cr, m.px(x) + r * std::cos(yaw), m.py(y) - r * std::sin(yaw));
+  cairo_stroke(m.cr);
+  m.set(color);
+  cairo_select_font_face(m.cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  cairo_set_font_size(m.cr, std::max(11.0, r * 1.2));
+  cairo_move_to(m.cr, m.px(x) + r * 1.3, m.py(y) - r * 0.6);
+  cairo_show_text(m.cr, label.c_str());
+}
+
+void MapImage::draw_points(const std::vector<std::array<double, 2>>& xy, const Color& color,
+                           double radius_m) {
+  Impl& m = *impl_;
+  m.set(color);
+  const double r = std::max(2.5, radius_m * m.view.pixels_per_meter);
+  for (const auto& p : xy) {
+    cairo_arc(m.cr, m.px(p[0]), m.py(p[1]), r, 0, 2 * M_PI);
+    cairo_fill(m.cr);
+  }
+}
+
+void MapImage::draw_title(const std::string& text) {
+  Impl& m = *impl_;
+  cairo_set_source_rgba(m.cr, 1, 1, 1, 0.8);
+  cairo_rectangle(m.cr, 0, 0, m.width, 26);
+  cairo_fill(m.cr);
+  cairo_set_source_rgb(m.cr, 0, 0, 0);
+  cairo_select_font_face(m.cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(m.cr, 15);
+  cairo_move_to(m.cr, 8, 18);
+  cairo_show_text(m.cr, text.c_str());
+}
+
+void MapImage::save_png(const std::string& path) const {
+  cairo_surface_flush(impl_->surface);
+  if (cairo_surface_write_to_png(impl_->surface, path.c_str()) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error("render: cannot write " + path);
+  }
+}
+
+}  // namespace gpmppi::render

@@ -1,0 +1,63 @@
+#pragma once
+// Top-view PNG pictures of a world and what happened in it (cairo): obstacles, start and goal,
+// trajectories coloured by mode, a costmap, subgoals. x to the right, y up, 1 grid line per metre.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/world.hpp"
+
+namespace gpmppi::render {
+
+struct Color {
+  double r = 0, g = 0, b = 0, a = 1;
+};
+
+namespace colors {
+inline constexpr Color kObstacle{0.25, 0.27, 0.30, 1};
+inline constexpr Color kStart{0.10, 0.55, 0.20, 1};
+inline constexpr Color kGoal{0.80, 0.10, 0.10, 1};
+inline constexpr Color kPath{0.10, 0.35, 0.85, 1};         // steering to the goal
+inline constexpr Color kSubgoalPath{0.95, 0.50, 0.05, 1};  // steering to a GP subgoal
+inline constexpr Color kSubgoal{0.60, 0.10, 0.70, 1};
+}  // namespace colors
+
+/// The world-frame area a picture shows [m].
+struct View {
+  double min_x = -10, min_y = -10, max_x = 10, max_y = 10;
+  double pixels_per_meter = 20;
+};
+/// The world's bounds with a margin [m].
+View view_of(const sim::World& world, double margin = 1.0, double pixels_per_meter = 20);
+
+class MapImage {
+ public:
+  explicit MapImage(const View& view);
+  ~MapImage();
+  MapImage(const MapImage&) = delete;
+  MapImage& operator=(const MapImage&) = delete;
+
+  void draw_world(const sim::World& world);
+  /// A nav2-valued grid (0 free … 254 lethal, 255 unknown), row-major from its origin corner.
+  void draw_costmap(double origin_x, double origin_y, double resolution, int width, int height,
+                    const std::uint8_t* cells);
+  /// A trajectory; mode[i] (when given) picks the colour of the segment from point i.
+  void draw_path(const std::vector<std::array<double, 2>>& xy, const std::vector<int>& mode = {},
+                 double width_m = 0.06);
+  /// A pose marker: a disc with a heading tick, and a label.
+  void draw_pose(double x, double y, double yaw, const Color& color, const std::string& label);
+  void draw_points(const std::vector<std::array<double, 2>>& xy, const Color& color,
+                   double radius_m = 0.12);
+  void draw_title(const std::string& text);
+  /// Throws std::runtime_error when the file cannot be written.
+  void save_png(const std::string& path) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gpmppi::render

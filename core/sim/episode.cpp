@@ -1,0 +1,80 @@
+#include "sim/episode.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace gpmppi::sim {
+
+const char* to_string(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kRunning:
+      return "running";
+    case Outcome::kReached:
+      return "reached";
+    case Outcome::kCollided:
+      return "collided";
+    case Outcome::kStuck:
+      return "stuck";
+    case Outcome::kTimedOut:
+      return "timed out";
+  }
+  return "?";
+}
+
+std::vector<std::string> EpisodeParams::validate() const {
+  std::vector<std::string> out;
+  auto require = [&](bool ok, const char* field, double v, const char* must) {
+    if (!ok) {
+      std::ostringstream s;
+      s << "episode." << field << " (" << v << ") must be " << must;
+      out.push_back(s.str());
+    }
+  };
+  require(std::isfinite(goal_x), "goal_x", goal_x, "finite");
+  require(std::isfinite(goal_y), "goal_y", goal_y, "finite");
+  require(std::isfinite(goal_yaw), "goal_yaw", goal_yaw, "finite");
+  require(reach_distance > 0, "reach_distance", reach_distance, "> 0");
+  require(reach_yaw > 0, "reach_yaw", reach_yaw, "> 0");
+  require(stuck_time > 0, "stuck_time", stuck_time, "> 0");
+  require(stuck_progress > 0, "stuck_progress", stuck_progress, "> 0");
+  require(time_limit > 0, "time_limit", time_limit, "> 0");
+  require(footprint_half > 0, "footprint_half", footprint_half, "> 0");
+  require(body_height > 0.05, "body_height", body_height, "> 0.05");
+  return out;
+}
+
+Episode::Episode(const EpisodeParams& params) : params_(params) {}
+
+bool Episode::collides(const BaseState& s, const Scene& scene) const {
+  const double c = std::cos(s.yaw), n = std::sin(s.yaw), h = params_.footprint_half;
+  const double points[5][2] = {{0, 0}, {h, 0}, {-h, 0}, {0, h}, {0, -h}};
+  for (const auto& p : points) {
+    const double x = s.x + c * p[0] - n * p[1], y = s.y + n * p[0] + c * p[1];
+    if (scene.occupied(x, y, 0.05, params_.body_height)) return true;
+  }
+  return false;
+}
+
+Outcome Episode::update(double t, const BaseState& s, const Scene& scene) {
+  if (outcome_ != Outcome::kRunning) return outcome_;
+  const double d = std::hypot(params_.goal_x - s.x, params_.goal_y - s.y);
+  const double yaw_error = std::abs(std::remainder(params_.goal_yaw - s.yaw, 2 * M_PI));
+  if (collides(s, scene)) {
+    outcome_ = Outcome::kCollided;
+  } else if (d <= params_.reach_distance && yaw_error <= params_.reach_yaw) {
+    outcome_ = Outcome::kReached;
+  } else {
+    if (d < best_distance_ - params_.stuck_progress || best_distance_ > 1e299) {
+      best_distance_ = d;
+      best_time_ = t;
+    }
+    if (t - best_time_ > params_.stuck_time) {
+      outcome_ = Outcome::kStuck;
+    } else if (t >= params_.time_limit) {
+      outcome_ = Outcome::kTimedOut;
+    }
+  }
+  return outcome_;
+}
+
+}  // namespace gpmppi::sim

@@ -1,0 +1,45 @@
+#pragma once
+// How a trial ends: reached, collided, stuck (no progress toward the goal), or timed out.
+
+#include <string>
+#include <vector>
+
+#include "sim/diff_drive.hpp"
+#include "sim/scene.hpp"
+
+namespace gpmppi::sim {
+
+enum class Outcome { kRunning, kReached, kCollided, kStuck, kTimedOut };
+const char* to_string(Outcome outcome);
+
+struct EpisodeParams {
+  double goal_x = 0, goal_y = 0, goal_yaw = 0;  ///< [m, rad]
+  double reach_distance = 0.25;                 ///< [m]
+  double reach_yaw = 0.15;                      ///< [rad]
+  /// Stuck: the distance to the goal has not shrunk by stuck_progress within stuck_time.
+  double stuck_time = 15.0;      ///< [s]
+  double stuck_progress = 0.5;   ///< [m]
+  double time_limit = 300.0;     ///< [s]
+  double footprint_half = 0.22;  ///< footprint points at +-this along the body axes [m]
+  double body_height = 0.5;      ///< the body spans [0.05, body_height] above the ground [m]
+
+  std::vector<std::string> validate() const;
+};
+
+class Episode {
+ public:
+  explicit Episode(const EpisodeParams& params);
+  /// The outcome once the robot is at state at time t [s]; stays final once not kRunning.
+  Outcome update(double t, const BaseState& state, const Scene& scene);
+  Outcome outcome() const { return outcome_; }
+  /// True when a footprint point (or the centre) at that pose lies inside an obstacle.
+  bool collides(const BaseState& state, const Scene& scene) const;
+
+ private:
+  EpisodeParams params_;
+  Outcome outcome_ = Outcome::kRunning;
+  double best_distance_ = 1e300;
+  double best_time_ = 0;
+};
+
+}  // namespace gpmppi::sim

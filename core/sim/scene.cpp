@@ -1,0 +1,212 @@
+#include "sim/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gpmppi::sim {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+Scene::Scene(World world, double cell_size) : world_(std::move(world)), cell_(cell_size) {
+  if (!(cell_ > 0)) throw WorldError("scene: cell size must be > 0");
+  const Bounds b = bounds(world_);
+  x0_ = std::floor(b.min_x) - cell_;
+  y0_ = std::floor(b.min_y) - cell_;
+  nx_ = static_cast<int>(std::ceil((b.max_x + cell_ - x0_) / cell_)) + 1;
+  ny_ = static_cast<int>(std::ceil((b.max_y + cell_ - y0_) / cell_)) + 1;
+  cells_.assign(static_cast<std::size_t>(nx_) * ny_, {});
+  auto add = [&](std::uint32_t id, double x0, double y0, double x1, double y1) {
+    const int cx0 = std::max(0, static_cast<int>(std::floor((x0 - x0_) / cell_)));
+    const int cy0 = std::max(0, static_cast<int>(std::floor((y0 - y0_) / cell_)));
+    const int cx1 = std::min(nx_ - 1, static_cast<int>(std::floor((x1 - x0_) / cell_)));
+    const int cy1 = std::min(ny_ - 1, static_cast<int>(std::floor((y1 - y0_) / cell_)));
+    for (int cy = cy0; cy <= cy1; ++cy) {
+      for (int cx = cx0; cx <= cx1; ++cx)
+        cells_[static_cast<std::size_t>(cy) * nx_ + cx].push_back(id);
+    }
+  };
+  std::uint32_t id = 0;
+  for (const Box& o : world_.boxes) {
+    const double ex = 0.5 * (std::abs(std::cos(o.yaw)) * o.sx + std::abs(std::sin(o.yaw)) * o.sy);
+    const double ey = 0.5 * (std::abs(std::sin(o.yaw)) * o.sx + std::abs(std::cos(o.yaw)) * o.sy);
+    add(id++, o.x - ex, o.y - ey, o.x + ex, o.y + ey);
+  }
+  for (const Cylinder& o : world_.cylinders) {
+    add(id++, o.x - o.radius, o.y - o.radius, o.x + o.radius, o.y + o.radius);
+  }
+  for (const Sphere& o : world_.spheres) {
+    add(id++, o.x - o.radius, o.y - o.radius, o.x + o.radius, o.y + o.radius);
+  }
+}
+
+Scene::Kind Scene::kind_of(std::uint32_t id, std::uint32_t& index) const {
+  const auto nb = static_cast<std::uint32_t>(world_.boxes.size());
+  const auto nc = static_cast<std::uint32_t>(world_.cylinders.size());
+  if (id < nb) {
+    index = id;
+    return Kind::kBox;
+  }
+  if (id < nb + nc) {
+    index = id - nb;
+    return Kind::kCylinder;
+  }
+  index = id - nb - nc;
+  return Kind::kSphere;
+}
+
+bool Scene::cell_of(double x, double y, int& cx, int& cy) const {
+  cx = static_cast<int>(std::floor((x - x0_) / cell_));
+  cy = static_cast<int>(std::floor((y - y0_) / cell_));
+  return cx >= 0 && cy >= 0 && cx < nx_ && cy < ny_;
+}
+
+double Scene::cast(const Ray& ray, double max_range) const {
+  double best = kInf;
+  if (auto g = intersect_ground(ray)) best = *g;
+  for (const Box& o : world_.boxes) {
+    if (auto t = intersect(ray, o)) best = std::min(best, *t);
+  }
+  for (const Cylinder& o : world_.cylinders) {
+    if (auto t = intersect(ray, o)) best = std::min(best, *t);
+  }
+  for (const Sphere& o : world_.spheres) {
+    if (auto t = intersect(ray, o)) best = std::min(best, *t);
+  }
+  return best <= max_range ? best : kInf;
+}
+
+void Scene::cast_column(const Vec3& origin, double azimuth, const double* slopes,
+                        const double* max_s, int beams, double* s, Scratch& scratch) const {
+  const double dx = std::cos(azimuth), dy = std::sin(azimuth);
+  double reach = 0;  // farthest distance any beam still needs
+  for (int b = 0; b < beams; ++b) {
+    s[b] = slopes[b] < 0 && origin.z >= 0 ? -origin.z / slopes[b] : kInf;  // the ground
+    if (s[b] > max_s[b]) s[b] = kInf;
+    reach = std::max(reach, std::isinf(s[b]) ? max_s[b] : s[b]);
+  }
+  if (scratch.visited.size() != world_.size()) scratch.visited.assign(world_.size(), 0);
+  if (++scratch.stamp == 0) {
+    std::fill(scratch.visited.begin(), scratch.visited.end(), 0);
+    scratch.stamp = 1;
+  }
+
+  // Enter the grid (the origin may lie outside it).
+  double s_enter = 0;
+  {
+    double lo = 0, hi = reach;
+    const double gx1 = x0_ + nx_ * cell_, gy1 = y0_ + ny_ * cell_;
+    auto clip = [&](double o, double d, double mn, double mx) {
+      if (d == 0) return o >= mn && o <= mx;
+      double a = (mn - o) / d, c = (mx - o) / d;
+      if (a > c) std::swap(a, c);
+      lo = std::max(lo, a);
+      hi = std::min(hi, c);
+      return lo <= hi;
+    };
+    if (!clip(origin.x, dx, x0_, gx1) || !clip(origin.y, dy, y0_, gy1)) return;
+    s_enter = lo;
+  }
+  const double px = origin.x + s_enter * dx, py = origin.y + s_enter * dy;
+  int cx = std::clamp(static_cast<int>(std::floor((px - x0_) / cell_)), 0, nx_ - 1);
+  int cy = std::clamp(static_cast<int>(std::floor((py - y0_) / cell_)), 0, ny_ - 1);
+  const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
+  const double delta_x = dx != 0 ? cell_ / std::abs(dx) : kInf;
+  const double delta_y = dy != 0 ? cell_ / std::abs(dy) : kInf;
+  double next_x = dx != 0 ? ((x0_ + (cx + (dx > 0)) * cell_) - origin.x) / dx : kInf;
+  double next_y = dy != 0 ? ((y0_ + (cy + (dy > 0)) * cell_) - origin.y) / dy : kInf;
+  double cell_start = s_enter;
+
+  while (cell_start <= reach) {
+    for (std::uint32_t id : cell(cx, cy)) {
+      if (scratch.visited[id] == scratch.stamp) continue;
+      scratch.visited[id] = scratch.stamp;
+      std::uint32_t i = 0;
+      const Kind kind = kind_of(id, i);
+      if (kind == Kind::kSphere) {
+        const Sphere& o = world_.spheres[i];
+        for (int b = 0; b < beams; ++b) {
+          const double c = 1.0 / std::sqrt(1 + slopes[b] * slopes[b]);
+          const Ray ray{origin, {c * dx, c * dy, c * slopes[b]}};
+          if (auto t = intersect(ray, o); t && *t * c < s[b] && *t * c <= max_s[b]) s[b] = *t * c;
+        }
+        continue;
+      }
+      std::optional<Span> span;
+      double zmin, zmax;
+      if (kind == Kind::kBox) {
+        const Box& o = world_.boxes[i];
+        span = span_xy(origin.x, origin.y, dx, dy, o);
+        zmin = o.z - o.sz / 2;
+        zmax = o.z + o.sz / 2;
+      } else {
+        const Cylinder& o = world_.cylinders[i];
+        span = span_xy(origin.x, origin.y, dx, dy, o);
+        zmin = o.z - o.length / 2;
+        zmax = o.z + o.length / 2;
+      }
+      if (!span) continue;
+      for (int b = 0; b < beams; ++b) {
+        if (span->enter >= s[b]) continue;
+        if (auto hit = first_inside(*span, origin.z, slopes[b], zmin, zmax);
+            hit && *hit < s[b] && *hit <= max_s[b]) {
+          s[b] = *hit;
+        }
+      }
+    }
+    // Done when every beam has a hit nearer than where the next cell starts.
+    const double cell_end = std::min(next_x, next_y);
+    reach = 0;
+    for (int b = 0; b < beams; ++b) reach = std::max(reach, std::isinf(s[b]) ? max_s[b] : s[b]);
+    if (cell_end > reach) break;
+    if (next_x < next_y) {
+      cx += step_x;
+      cell_start = next_x;
+      next_x += delta_x;
+    } else {
+      cy += step_y;
+      cell_start = next_y;
+      next_y += delta_y;
+    }
+    if (cx < 0 || cy < 0 || cx >= nx_ || cy >= ny_) break;
+  }
+}
+
+bool Scene::occupied(double x, double y, double z0, double z1) const {
+  int cx, cy;
+  if (!cell_of(x, y, cx, cy)) return false;
+  for (std::uint32_t id : cell(cx, cy)) {
+    std::uint32_t i = 0;
+    switch (kind_of(id, i)) {
+      case Kind::kBox: {
+        const Box& o = world_.boxes[i];
+        if (o.z + o.sz / 2 < z0 || o.z - o.sz / 2 > z1) break;
+        const double c = std::cos(o.yaw), s = std::sin(o.yaw);
+        const double px = x - o.x, py = y - o.y;
+        if (std::abs(c * px + s * py) <= o.sx / 2 && std::abs(-s * px + c * py) <= o.sy / 2) {
+          return true;
+        }
+        break;
+      }
+      case Kind::kCylinder: {
+        const Cylinder& o = world_.cylinders[i];
+        if (o.z + o.length / 2 < z0 || o.z - o.length / 2 > z1) break;
+        if (std::hypot(x - o.x, y - o.y) <= o.radius) return true;
+        break;
+      }
+      case Kind::kSphere: {
+        const Sphere& o = world_.spheres[i];
+        // The sphere's horizontal section at the height nearest its centre within the band.
+        const double z = std::clamp(o.z, z0, z1);
+        const double r2 = o.radius * o.radius - (z - o.z) * (z - o.z);
+        if (r2 >= 0 && (x - o.x) * (x - o.x) + (y - o.y) * (y - o.y) <= r2) return true;
+        break;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace gpmppi::sim

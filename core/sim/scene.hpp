@@ -1,0 +1,55 @@
+#pragma once
+// A world with a uniform 2D grid index, for fast ray casting and collision queries.
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/ray.hpp"
+#include "sim/world.hpp"
+
+namespace gpmppi::sim {
+
+class Scene {
+ public:
+  /// Indexes world in square cells of cell_size metres (> 0).
+  explicit Scene(World world, double cell_size = 1.0);
+
+  const World& world() const { return world_; }
+
+  /// Distance to the first surface along the ray (the ground included), or +inf when there is
+  /// none within max_range.
+  double cast(const Ray& ray, double max_range) const;
+
+  /// Scratch memory for cast_column, one per thread.
+  struct Scratch {
+    std::vector<std::uint32_t> visited;
+    std::uint32_t stamp = 0;
+  };
+
+  /// Casts a column of beams from origin along world azimuth with slopes tan(elevation): for each
+  /// beam b the horizontal distance s[b] to its first surface, or +inf beyond max_s[b]. The column
+  /// shares one grid walk: boxes and cylinders are vertical extrusions, so the 2D part of every
+  /// beam's test is the same.
+  void cast_column(const Vec3& origin, double azimuth, const double* slopes, const double* max_s,
+                   int beams, double* s, Scratch& scratch) const;
+
+  /// True when the point (x, y) lies inside a primitive that overlaps the height band [z0, z1].
+  bool occupied(double x, double y, double z0, double z1) const;
+
+ private:
+  // Primitives are numbered boxes, then cylinders, then spheres.
+  enum class Kind { kBox, kCylinder, kSphere };
+  Kind kind_of(std::uint32_t id, std::uint32_t& index) const;
+  bool cell_of(double x, double y, int& cx, int& cy) const;
+  const std::vector<std::uint32_t>& cell(int cx, int cy) const {
+    return cells_[static_cast<std::size_t>(cy) * nx_ + cx];
+  }
+
+  World world_;
+  double cell_ = 1.0;
+  double x0_ = 0, y0_ = 0;  // grid corner
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::vector<std::uint32_t>> cells_;
+};
+
+}  // namespace gpmppi::sim

@@ -1,0 +1,26 @@
+#pragma once
+// `gpmppi world info|convert|forest` and `gpmppi render`.
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "sim/world_loaders.hpp"
+
+namespace gpmppi::tools {
+
+int world_info(const std::string& path);
+int world_convert(const std::string& in, const std::string& out);
+int world_forest(const sim::ForestParams& params, const std::string& out);
+
+struct RenderOptions {
+  std::string world;
+  std::string output = "world.png";
+  std::string trajectory;  ///< CSV with columns x, y (and optionally mode)
+  std::optional<std::array<double, 3>> start, goal;
+  double pixels_per_meter = 20;
+  std::string title;
+};
+int render(const RenderOptions& options);
+
+}  // namespace gpmppi::tools
