@@ -20,6 +20,15 @@ gpmppi_test(shm_cleaner_test unit/shm_cleaner_test.cpp gpmppi::runtime)
 gtest_discover_tests(params_test)
 gtest_discover_tests(launch_file_test)
 gtest_discover_tests(shm_cleaner_test)
+foreach(t ray scene world_file lidar diff_drive episode)
+  gpmppi_test(${t}_test unit/sim/${t}_test.cpp gpmppi::sim gpmppi::sim_component)
+  gtest_discover_tests(${t}_test)
+endforeach()
+target_compile_definitions(world_file_test PRIVATE GPMPPI_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+                           GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pkg_check_modules(CAIRO_TEST REQUIRED IMPORTED_TARGET cairo)
+gpmppi_test(map_image_test unit/render/map_image_test.cpp gpmppi::render PkgConfig::CAIRO_TEST)
+gtest_discover_tests(map_image_test)
 add_test(NAME msg_files_match_idl
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/msg_files_test.py ${PROJECT_SOURCE_DIR}/idl)
 
@@ -30,6 +39,11 @@ gpmppi_test(zero_copy_test integration/zero_copy_test.cpp gpmppi::runtime)
 target_sources(zero_copy_test PRIVATE support/shm_cleanup.cpp)
 add_test(NAME zero_copy_test COMMAND zero_copy_test)
 set_tests_properties(zero_copy_test PROPERTIES RESOURCE_LOCK dev_shm TIMEOUT 120)
+
+gpmppi_test(sim_component_test integration/sim_component_test.cpp gpmppi::sim_component)
+target_sources(sim_component_test PRIVATE support/shm_cleanup.cpp)
+target_compile_definitions(sim_component_test PRIVATE GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(sim_component_test PROPERTIES RESOURCE_LOCK dev_shm)
 
 add_subdirectory(system)
 
@@ -68,3 +82,4 @@ if(CycloneDDS_FOUND AND IDLC)
 else()
   message(WARNING "Cyclone DDS not found: the interop test is not built (tools/setup installs it)")
 endif()
+add_subdirectory(benchmark)

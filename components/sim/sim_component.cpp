@@ -1,5 +1,6 @@
 #include "sim/sim_component.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -45,7 +46,8 @@ struct SimComponent::Impl {
         odom(runtime, rt::topics::kOdom),
         points(runtime, rt::topics::kPoints),
         goal(runtime, rt::topics::kGoal),
-        cmd(runtime, rt::topics::kCmdVel, std::move(wake)) {}
+        cmd(runtime, rt::topics::kCmdVel, std::move(wake)),
+        diagnostics(runtime, rt::topics::kDiagnostics) {}
 
   static LidarParams make_lidar(const Params& p) {
     LidarParams l;
@@ -82,6 +84,7 @@ struct SimComponent::Impl {
   rt::Writer<gpmppi_msgs::msg::PointCloud> points;
   rt::Writer<gpmppi_msgs::msg::Goal> goal;
   rt::Reader<geometry_msgs::msg::Twist> cmd;
+  rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
   std::uint64_t commands = 0, rejected = 0;
   std::vector<std::array<double, 6>> trajectory;
   double distance = 0;
@@ -137,6 +140,23 @@ void SimComponent::run() {
       s.drive.command(v, w, t);
     });
   };
+
+  // Once per second of sim time and at the end: ticks done, commands refused.
+  auto publish_diagnostics = [&](std::uint64_t ticks, std::int64_t stamp_ns) {
+    s.diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
+      to_stamp(stamp_ns, d.stamp());
+      d.name().fill(0);
+      const char name[] = "sim";
+      std::copy(name, name + sizeof(name) - 1, d.name().begin());
+      d.cycles(static_cast<std::uint32_t>(ticks));
+      d.dropped(0);
+      d.rejected(static_cast<std::uint32_t>(s.rejected));
+      d.cycle_ms_mean(0);
+      d.cycle_ms_max(0);
+    });
+  };
+  const auto ticks_per_second =
+      static_cast<std::uint64_t>(std::max(1.0, std::round(params_.control_hz)));
 
   auto next_tick = Clock::now();
   std::uint32_t scan_seq = 0;
@@ -194,12 +214,14 @@ void SimComponent::run() {
       }
       drain(t);
     }
+    if ((k + 1) % ticks_per_second == 0) publish_diagnostics(k + 1, stamp_ns);
     s.drive.step(t, dt);
     const BaseState& n = s.drive.state();
     s.distance += std::hypot(n.x - state.x, n.y - state.y);
   }
 
   const auto& last = s.trajectory.back();
+  publish_diagnostics(s.trajectory.size(), static_cast<std::int64_t>(std::llround(last[0] * 1e9)));
   std::fprintf(stderr, "sim: %s at t = %.2f s, %.2f m travelled, %llu commands (%llu refused)\n",
                ended.empty() ? "stopped" : ended.c_str(), last[0], s.distance,
                static_cast<unsigned long long>(s.commands),

@@ -29,7 +29,8 @@ class Scene {
   /// Casts a column of beams from origin along world azimuth with slopes tan(elevation): for each
   /// beam b the horizontal distance s[b] to its first surface, or +inf beyond max_s[b]. The column
   /// shares one grid walk: boxes and cylinders are vertical extrusions, so the 2D part of every
-  /// beam's test is the same.
+  /// beam's test is the same. From inside a solid a beam is blocked at once (s = 0), as a sensor
+  /// buried in an obstacle sees nothing.
   void cast_column(const Vec3& origin, double azimuth, const double* slopes, const double* max_s,
                    int beams, double* s, Scratch& scratch) const;
 

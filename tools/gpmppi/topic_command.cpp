@@ -128,8 +128,8 @@ void read_until_done(const TopicOptions& options, const Spec& spec, const char* 
   bool done = false;
   while (!done && Clock::now() < end) {
     wakeup.wait_until(std::min({end, next_tick, Clock::now() + std::chrono::milliseconds(100)}));
-    reader.take([&](const T& sample, const rt::SampleMeta&) {
-      if (!done && !handle(sample)) done = true;
+    reader.take([&](const T& sample, const rt::SampleMeta& meta) {
+      if (!done && !handle(sample, meta)) done = true;
     });
     if (shutdown_requested(Clock::duration::zero())) break;
     if (Clock::now() >= next_tick) {
@@ -145,7 +145,7 @@ int topic_echo(const TopicOptions& options) {
   const std::string name = dds_topic_name(options.topic);
   int printed = 0;
   const bool known = with_topic(name, [&](const auto& spec) {
-    read_until_done(options, spec, "echo", [&](const auto& sample) {
+    read_until_done(options, spec, "echo", [&](const auto& sample, const rt::SampleMeta&) {
       std::cout << to_text(sample) << "\n---" << std::endl;
       return options.count == 0 || ++printed < options.count;
     });
@@ -156,7 +156,7 @@ int topic_echo(const TopicOptions& options) {
 int topic_hz(const TopicOptions& options) {
   const std::string name = dds_topic_name(options.topic);
   std::deque<double> intervals;
-  Clock::time_point last{};
+  std::int64_t last = 0;
   std::uint64_t total = 0;
   auto report = [&] {
     if (intervals.empty()) {
@@ -174,10 +174,12 @@ int topic_hz(const TopicOptions& options) {
   const bool known = with_topic(name, [&](const auto& spec) {
     read_until_done(
         options, spec, "hz",
-        [&](const auto&) {
-          const auto now = Clock::now();
+        [&](const auto&, const rt::SampleMeta& meta) {
+          // Intervals between the writer's timestamps: what the publisher did, not when this
+          // process happened to take the samples.
+          const std::int64_t now = meta.source_timestamp_ns;
           if (total++ > 0) {
-            intervals.push_back(std::chrono::duration<double>(now - last).count());
+            intervals.push_back((now - last) * 1e-9);
             if (static_cast<int>(intervals.size()) > options.window) intervals.pop_front();
           }
           last = now;

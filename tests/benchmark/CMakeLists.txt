@@ -1,0 +1,6 @@
+# Benchmarks: built with the project, run by `gpmppi bench` or by hand; not tests.
+find_package(benchmark REQUIRED)
+add_executable(lidar_benchmark lidar_benchmark.cpp)
+target_link_libraries(lidar_benchmark PRIVATE gpmppi::sim gpmppi::sim_component benchmark::benchmark
+                      gpmppi::flags)
+target_compile_definitions(lidar_benchmark PRIVATE GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,166 @@
+// The sim component over DDS in one process: lockstep is bit-identical run to run, never advances
+// without a command and says which input it waited for, and refuses non-finite commands.
+#include "sim/sim_component.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "runtime/reader.hpp"
+#include "runtime/worker.hpp"
+#include "runtime/writer.hpp"
+
+namespace gpmppi::sim {
+namespace {
+
+namespace rt = gpmppi::runtime;
+using namespace std::chrono_literals;
+
+SimComponent::Params maze_params() {
+  SimComponent::Params p;
+  p.world = "worlds/maze1.yaml";
+  p.start = {-5, -8, M_PI / 3};
+  p.goal = {4, 4, M_PI / 4};
+  p.seed = 3;
+  p.lockstep_deadline = 20;
+  return p;
+}
+
+struct Recording {
+  std::vector<std::array<float, 5>> odometry;
+  std::vector<std::uint64_t> cloud_hashes;
+  std::uint32_t refused = 0;
+};
+
+std::uint64_t fnv(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+// Plays the planner: one command per odometry, chosen by command(tick).
+Recording drive(int domain, int ticks,
+                const std::function<geometry_msgs::msg::Twist(int)>& command) {
+  rt::RuntimeOptions o;
+  o.domain_id = domain;
+  o.name = "sim_test";
+  rt::Runtime runtime(o);
+  rt::Wakeup wakeup;
+  rt::Reader<gpmppi_msgs::msg::Odometry> odom(runtime, rt::topics::kOdom, wakeup.waker());
+  rt::Reader<gpmppi_msgs::msg::PointCloud> points(runtime, rt::topics::kPoints, wakeup.waker());
+  rt::Reader<gpmppi_msgs::msg::Diagnostics> diagnostics(runtime, rt::topics::kDiagnostics);
+  rt::Writer<geometry_msgs::msg::Twist> cmd(runtime, rt::topics::kCmdVel);
+  rt::Context context{runtime, rt::Mode::kLockstep, "test",
+                      std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg"};
+  Recording run;
+  {
+    SimComponent sim(context, maze_params());
+    sim.start();
+    const auto give_up = std::chrono::steady_clock::now() + 120s;
+    while (static_cast<int>(run.odometry.size()) < ticks &&
+           std::chrono::steady_clock::now() < give_up) {
+      wakeup.wait_for(100ms);
+      points.take([&](const gpmppi_msgs::msg::PointCloud& c, const rt::SampleMeta&) {
+        run.cloud_hashes.push_back(
+            fnv(c.points().data(), c.count() * sizeof(gpmppi_msgs::msg::PointXYZI), c.count()));
+      });
+      odom.take([&](const gpmppi_msgs::msg::Odometry& m, const rt::SampleMeta&) {
+        run.odometry.push_back({m.x(), m.y(), m.yaw(), m.linear_velocity(), m.angular_velocity()});
+        cmd.write(command(static_cast<int>(run.odometry.size()) - 1));
+      });
+    }
+    sim.stop();
+  }
+  diagnostics.take([&](const gpmppi_msgs::msg::Diagnostics& d, const rt::SampleMeta&) {
+    run.refused = d.rejected();
+  });
+  return run;
+}
+
+geometry_msgs::msg::Twist twist(double v, double w) {
+  geometry_msgs::msg::Twist t;
+  t.linear().x(v);
+  t.angular().z(w);
+  return t;
+}
+
+TEST(SimComponent, LockstepIsBitIdenticalRunToRun) {
+  auto weave = [](int k) { return twist(0.5, 0.6 * std::sin(k / 12.0)); };
+  const Recording a = drive(141, 120, weave);
+  const Recording b = drive(141, 120, weave);
+  ASSERT_EQ(a.odometry.size(), 120u);
+  ASSERT_EQ(b.odometry.size(), 120u);
+  EXPECT_EQ(0, std::memcmp(a.odometry.data(), b.odometry.data(), a.odometry.size() * 20));
+  EXPECT_GE(a.cloud_hashes.size(), 39u);  // one scan every 3rd tick
+  const std::size_t n = std::min(a.cloud_hashes.size(), b.cloud_hashes.size());
+  EXPECT_TRUE(
+      std::equal(a.cloud_hashes.begin(), a.cloud_hashes.begin() + n, b.cloud_hashes.begin()));
+  // It moved as commanded: 4 s at 0.5 m/s from the start, short of the wall ahead.
+  const auto& last = a.odometry.back();
+  EXPECT_GT(std::hypot(last[0] + 5, last[1] + 8), 1.5);
+}
+
+TEST(SimComponent, NonFiniteCommandsAreRefusedCountedAndStopTheRobot) {
+  const Recording r = drive(142, 40, [](int k) {
+    if (k >= 15 && k < 20) return twist(k % 2 ? NAN : 1.0, k % 2 ? 0.0 : INFINITY);
+    return twist(1.0, 0.0);
+  });
+  ASSERT_EQ(r.odometry.size(), 40u);
+  EXPECT_FLOAT_EQ(r.odometry[15][3], 1.0f);  // cruising
+  EXPECT_FLOAT_EQ(r.odometry[18][3], 0.0f);  // stopped after refused commands
+  EXPECT_FLOAT_EQ(r.odometry[39][3], 1.0f);  // good commands again
+  EXPECT_EQ(r.refused, 5u);
+}
+
+TEST(SimComponent, LockstepWaitsForTheCommandAndGivesUpAtTheDeadline) {
+  rt::RuntimeOptions o;
+  o.domain_id = 143;
+  rt::Runtime runtime(o);
+  rt::Reader<gpmppi_msgs::msg::Clock> clock(runtime, rt::topics::kClock);
+  rt::Reader<gpmppi_msgs::msg::Diagnostics> diagnostics(runtime, rt::topics::kDiagnostics);
+  rt::Context context{runtime, rt::Mode::kLockstep, "test",
+                      std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg"};
+  auto p = maze_params();
+  p.lockstep_deadline = 0.5;
+  SimComponent sim(context, p);
+  ::testing::internal::CaptureStderr();
+  sim.start();
+  std::uint32_t final_ticks = 0;
+  for (int i = 0; i < 100 && final_ticks == 0; ++i) {
+    std::this_thread::sleep_for(50ms);
+    diagnostics.take([&](const gpmppi_msgs::msg::Diagnostics& d, const rt::SampleMeta&) {
+      final_ticks = d.cycles();
+    });
+  }
+  sim.stop();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  int clocks = 0;
+  clock.take([&](const gpmppi_msgs::msg::Clock& c, const rt::SampleMeta&) {
+    EXPECT_EQ(c.tick(), 0u);
+    ++clocks;
+  });
+  EXPECT_EQ(clocks, 1);
+  EXPECT_EQ(final_ticks, 1u);
+  EXPECT_NE(err.find("sim: lockstep tick 0 (t = 0.000 s): no rt/cmd_vel within 0.5 s"),
+            std::string::npos)
+      << err;
+}
+
+TEST(SimComponent, MissingWorldIsAConfigError) {
+  rt::RuntimeOptions o;
+  o.domain_id = 144;
+  rt::Runtime runtime(o);
+  rt::Context context{runtime, rt::Mode::kLockstep, "test", "/nonexistent"};
+  auto p = maze_params();
+  try {
+    SimComponent sim(context, p);
+    FAIL();
+  } catch (const rt::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "sim.world: /nonexistent/worlds/maze1.yaml: no such world file");
+  }
+}
+
+}  // namespace
+}  // namespace gpmppi::sim
