@@ -1,6 +1,7 @@
 add_executable(gpmppi
   main.cpp
   bench_dds.cpp
+  bench_lidar.cpp
   launch_command.cpp
   message_text.cpp
   signals.cpp

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "bench_dds.hpp"
+#include "bench_lidar.hpp"
 #include "launch_command.hpp"
 #include "runtime/registry.hpp"
 #include "signals.hpp"
@@ -125,6 +126,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1.0, 200.0));
   render_cmd->add_option("--title", render.title, "caption");
 
+  int lidar_scans = 200;
+  auto* lidar_cmd = bench_cmd->add_subcommand("lidar", "VLP-16 scan time in Forest #1 and Maze #1");
+  lidar_cmd->add_option("--scans", lidar_scans, "scans per world")->check(CLI::PositiveNumber);
+
   // components
   auto* components_cmd = app.add_subcommand("components", "list component types and their params");
 
@@ -146,6 +151,7 @@ int main(int argc, char** argv) {
   if (*echo_cmd) return gpmppi::tools::topic_echo(topic);
   if (*hz_cmd) return gpmppi::tools::topic_hz(topic);
   if (*dds_cmd) return gpmppi::tools::bench_dds(bench_dds);
+  if (*lidar_cmd) return gpmppi::tools::bench_lidar(lidar_scans);
   if (*info_cmd) return gpmppi::tools::world_info(world_in);
   if (*convert_cmd) return gpmppi::tools::world_convert(world_in, world_out);
   if (*forest_cmd) return gpmppi::tools::world_forest(forest, world_out);
