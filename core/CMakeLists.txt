@@ -19,3 +19,16 @@ add_library(gpmppi_render STATIC render/map_image.cpp)
 target_include_directories(gpmppi_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_render PUBLIC gpmppi::sim PRIVATE PkgConfig::CAIRO gpmppi::flags)
 add_library(gpmppi::render ALIAS gpmppi_render)
+
+# The hot loops get fast-math semantics, and only they: elsewhere std::isnan must keep working.
+set_source_files_properties(mppi/kernels.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-O3")
+# GCC 12 warns inside its own AVX-512 intrinsics when Eigen's are inlined here (a false positive).
+set_source_files_properties(mppi/savitzky_golay.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+add_library(gpmppi_mppi STATIC
+  mppi/kernels.cpp
+  mppi/optimizer.cpp
+  mppi/params.cpp
+  mppi/savitzky_golay.cpp)
+target_include_directories(gpmppi_mppi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gpmppi_mppi PUBLIC Eigen3::Eigen Threads::Threads PRIVATE gpmppi::flags)
+add_library(gpmppi::mppi ALIAS gpmppi_mppi)

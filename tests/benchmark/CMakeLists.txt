@@ -4,3 +4,5 @@ add_executable(lidar_benchmark lidar_benchmark.cpp)
 target_link_libraries(lidar_benchmark PRIVATE gpmppi::sim gpmppi::sim_component benchmark::benchmark
                       gpmppi::flags)
 target_compile_definitions(lidar_benchmark PRIVATE GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(mppi_benchmark mppi_benchmark.cpp)
+target_link_libraries(mppi_benchmark PRIVATE gpmppi::mppi benchmark::benchmark gpmppi::flags)

@@ -1,0 +1,218 @@
+// Compiled with -ffast-math -O3 (core/CMakeLists.txt): the loops over kLanes vectorise only when
+// min/max/rint lose their NaN rules. Inputs are validated before they reach this file.
+#include "mppi/kernels.hpp"
+
+#include <cstring>
+#include <limits>
+
+namespace gpmppi::mppi::kernels {
+
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+constexpr float kTwoPi = 6.28318530717959f;
+
+inline float rint_f(float x) { return __builtin_rintf(x); }
+inline std::int32_t bits_of(float x) {
+  std::int32_t i;
+  std::memcpy(&i, &x, 4);
+  return i;
+}
+inline float float_of(std::int32_t i) {
+  float x;
+  std::memcpy(&x, &i, 4);
+  return x;
+}
+
+// sin and cos by reduction to [-pi/4, pi/4] and the quadrant; |error| < 2e-7 on [-100, 100].
+inline void sincos_f(float x, float& s, float& c) {
+  const float j = rint_f(x * 0.636619772367581f);
+  const float r = ((x - j * 1.5703125f) - j * 4.837512969970703125e-4f) - j * 7.54978995489188216e-8f;
+  const float r2 = r * r;
+  const float sp = r + r * r2 * (-1.6666667e-1f + r2 * (8.3333337e-3f + r2 * (-1.9841270e-4f + r2 * 2.7557319e-6f)));
+  const float cp = 1.0f + r2 * (-0.5f + r2 * (4.1666668e-2f + r2 * (-1.3888889e-3f + r2 * 2.4801587e-5f)));
+  const std::int32_t q = static_cast<std::int32_t>(j) & 3;
+  const float sq = (q & 1) ? cp : sp;
+  const float cq = (q & 1) ? sp : cp;
+  s = (q & 2) ? -sq : sq;
+  c = ((q + 1) & 2) ? -cq : cq;
+}
+
+// Natural log for x > 0 (normal floats): x = m 2^e with m in [sqrt(1/2), sqrt(2)).
+inline float log_f(float x) {
+  std::int32_t b = bits_of(x);
+  std::int32_t e = ((b >> 23) & 0xff) - 127;
+  float m = float_of((b & 0x007fffff) | 0x3f800000);  // [1, 2)
+  const bool big = m > 1.41421356f;
+  m = big ? m * 0.5f : m;
+  e = big ? e + 1 : e;
+  const float t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
+  const float lm = 2.0f * t * (1.0f + t2 * (0.33333334f + t2 * (0.2f + t2 * (0.14285715f + t2 * 0.11111111f))));
+  return static_cast<float>(e) * 0.693147180559945f + lm;
+}
+
+// e^x for |x| < 80.
+inline float exp_f(float x) {
+  const float n = rint_f(x * 1.44269504088896f);
+  const float f = (x - n * 0.693145751953125f) - n * 1.428606765330187e-6f;
+  const float p = 1.0f + f * (1.0f + f * (0.5f + f * (1.6666667e-1f + f * (4.1666668e-2f + f * (8.3333338e-3f + f * 1.3888889e-3f)))));
+  return p * float_of((static_cast<std::int32_t>(n) + 127) << 23);
+}
+
+inline std::uint32_t hash32(std::uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x85ebca6bu;
+  x ^= x >> 13;
+  x *= 0xc2b2ae35u;
+  x ^= x >> 16;
+  return x;
+}
+
+// Keys for one cycle's stream of a channel.
+inline std::uint32_t key(std::uint64_t seed, std::uint64_t cycle, std::uint32_t stream) {
+  std::uint64_t z = seed * 0x9e3779b97f4a7c15ull + cycle * 0xbf58476d1ce4e5b9ull + stream * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  z *= 0xd6e8feb86659fd93ull;
+  z ^= z >> 32;
+  return static_cast<std::uint32_t>(z);
+}
+
+// Two standard normals from counter p under keys a, b (Box–Muller).
+inline void normal_pair(std::uint32_t p, std::uint32_t a, std::uint32_t b, float& z0, float& z1) {
+  const std::uint32_t h1 = hash32(p * 0x9e3779b1u + a);
+  const std::uint32_t h2 = hash32(p * 0x85ebca77u + b);
+  const float u1 = static_cast<float>((h1 >> 8) + 1) * 5.9604645e-8f;  // (0, 1]
+  const float angle = static_cast<float>(h2 >> 8) * 5.9604645e-8f * kTwoPi - kPi;
+  const float r = __builtin_sqrtf(-2.0f * log_f(u1));
+  float s, c;
+  sincos_f(angle, s, c);
+  z0 = r * c;
+  z1 = r * s;
+}
+
+}  // namespace
+
+void sincos_poly(float x, float& s, float& c) { sincos_f(x, s, c); }
+float log_poly(float x) { return log_f(x); }
+float exp_poly(float x) { return exp_f(x); }
+
+void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs) {
+  const float dt = in.dt, h = in.footprint_half;
+  const float lim_v = in.max_v, lim_w = in.max_w;
+  const float set_v = in.clamp_factor * lim_v, set_w = in.clamp_factor * lim_w;
+  const float inv_res = in.grid.inv_resolution;
+  const int gw = in.grid.width, gh = in.grid.height;
+  const float* grid = in.grid.cells;
+  const float step_scale = in.dt_scaled ? dt : 1.0f;
+  for (int block = block_begin; block < block_end; ++block) {
+    const int m0 = block * kLanes;
+    float x[kLanes], y[kLanes], th[kLanes], cost[kLanes];
+    for (int i = 0; i < kLanes; ++i) {
+      x[i] = in.x0;
+      y[i] = in.y0;
+      th[i] = in.yaw0;
+      cost[i] = 0;
+    }
+    for (int k = 0; k < in.horizon; ++k) {
+      const float uv = in.u_v[k], uw = in.u_w[k];
+      float* dvk = in.dv + static_cast<std::size_t>(k) * in.padded + m0;
+      float* dwk = in.dw + static_cast<std::size_t>(k) * in.padded + m0;
+      // The part of the control cost that is the same for every rollout.
+      const float nominal = 0.5f * (in.r_v * uv * uv + in.r_w * uw * uw);
+#pragma GCC ivdep
+      for (int i = 0; i < kLanes; ++i) {
+        float v = uv + dvk[i], w = uw + dwk[i];
+        v = v > lim_v ? set_v : (v < -lim_v ? -set_v : v);
+        w = w > lim_w ? set_w : (w < -lim_w ? -set_w : w);
+        const float ev = v - uv, ew = w - uw;  // the noise actually applied
+        dvk[i] = ev;
+        dwk[i] = ew;
+        float s, c;
+        sincos_f(th[i], s, c);
+        x[i] += v * c * dt;
+        y[i] += v * s * dt;
+        th[i] += w * dt;
+        sincos_f(th[i], s, c);
+        const float ex = x[i] - in.goal_x, ey = y[i] - in.goal_y;
+        float eth = th[i] - in.goal_yaw;
+        eth -= kTwoPi * rint_f(eth * (1.0f / kTwoPi));
+        float q = in.q_x * ex * ex + in.q_y * ey * ey + in.q_yaw * eth * eth;
+        // Four footprint points at +-h along the body axes.
+        const float hx = h * c, hy = h * s;
+        float hit = 0;
+        const float px[4] = {x[i] + hx, x[i] - hx, x[i] - hy, x[i] + hy};
+        const float py[4] = {y[i] + hy, y[i] - hy, y[i] + hx, y[i] - hx};
+        for (int p = 0; p < 4; ++p) {
+          const int ix = static_cast<int>(__builtin_floorf((px[p] - in.grid.origin_x) * inv_res));
+          const int iy = static_cast<int>(__builtin_floorf((py[p] - in.grid.origin_y) * inv_res));
+          const bool inside = ix >= 0 && iy >= 0 && ix < gw && iy < gh;
+          const float cell = grid[inside ? iy * gw + ix : 0];
+          hit = (inside && cell > 0) ? 1.0f : hit;
+        }
+        q += hit * in.crash_cost;
+        const float control = in.gamma_u * (in.r_v * ev * ev + in.r_w * ew * ew) +
+                              (in.r_v * uv * ev + in.r_w * uw * ew) + nominal;
+        cost[i] += (q + control) * step_scale;
+      }
+    }
+    for (int i = 0; i < kLanes; ++i) {
+      costs[m0 + i] = m0 + i < in.samples ? cost[i] : 3.0e38f;  // padding: never weighted
+    }
+  }
+}
+
+void gaussian_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded, int k_begin,
+                    int k_end, float sigma_v, float sigma_w, float* dv, float* dw) {
+  const std::uint32_t a = key(seed, cycle, 1), b = key(seed, cycle, 2);
+  for (int k = k_begin; k < k_end; ++k) {
+    float* rv = dv + static_cast<std::size_t>(k) * padded;
+    float* rw = dw + static_cast<std::size_t>(k) * padded;
+    const std::uint32_t base = static_cast<std::uint32_t>(k) * static_cast<std::uint32_t>(padded);
+#pragma GCC ivdep
+    for (int m = 0; m < padded; ++m) {
+      float z0, z1;
+      normal_pair(base + static_cast<std::uint32_t>(m), a, b, z0, z1);
+      const bool live = m > 0 && m < samples;
+      rv[m] = live ? sigma_v * z0 : 0.0f;
+      rw[m] = live ? sigma_w * z1 : 0.0f;
+    }
+  }
+}
+
+void log_normal_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded,
+                      int k_begin, int k_end, float sigma_v, float sigma_w, float mu_y, float s_y,
+                      float* dv, float* dw) {
+  const std::uint32_t a = key(seed, cycle, 3), b = key(seed, cycle, 4);
+  const std::uint32_t c = key(seed, cycle, 5), d = key(seed, cycle, 6);
+  for (int k = k_begin; k < k_end; ++k) {
+    float* rv = dv + static_cast<std::size_t>(k) * padded;
+    float* rw = dw + static_cast<std::size_t>(k) * padded;
+    const std::uint32_t base = static_cast<std::uint32_t>(k) * static_cast<std::uint32_t>(padded);
+#pragma GCC ivdep
+    for (int m = 0; m < padded; ++m) {
+      float z0, z1, y0, y1;
+      normal_pair(base + static_cast<std::uint32_t>(m), a, b, z0, z1);
+      normal_pair(base + static_cast<std::uint32_t>(m), c, d, y0, y1);
+      const bool live = m > 0 && m < samples;
+      rv[m] = live ? sigma_v * z0 * exp_f(mu_y + s_y * y0) : 0.0f;
+      rw[m] = live ? sigma_w * z1 * exp_f(mu_y + s_y * y1) : 0.0f;
+    }
+  }
+}
+
+void weighted_sum(const float* w, const float* noise, int padded, int k_begin, int k_end,
+                  float* out) {
+  for (int k = k_begin; k < k_end; ++k) {
+    const float* row = noise + static_cast<std::size_t>(k) * padded;
+    float acc[kLanes] = {};
+    for (int m = 0; m < padded; m += kLanes) {
+#pragma GCC ivdep
+      for (int i = 0; i < kLanes; ++i) acc[i] += w[m + i] * row[m + i];
+    }
+    float total = 0;
+    for (int i = 0; i < kLanes; ++i) total += acc[i];
+    out[k] = total;
+  }
+}
+
+}  // namespace gpmppi::mppi::kernels

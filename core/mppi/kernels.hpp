@@ -1,0 +1,62 @@
+#pragma once
+// The hot loops of an MPPI cycle, in one translation unit compiled with fast-math semantics so
+// that they vectorise (DESIGN.md §8). Nothing here validates input: callers pass finite values.
+// Layouts are structure-of-arrays, step-major: element (k, m) of an N x Mp array is [k * Mp + m],
+// with Mp = the rollout count rounded up to a multiple of kLanes.
+
+#include <cstdint>
+
+namespace gpmppi::mppi::kernels {
+
+inline constexpr int kLanes = 16;  ///< rollouts advanced together
+
+/// An occupancy grid for crash checks: cell (i, j) at [j * width + i] > 0 is occupied.
+struct CrashGrid {
+  const float* cells = nullptr;
+  int width = 0, height = 0;
+  float origin_x = 0, origin_y = 0;  ///< world position of the corner of cell (0, 0) [m]
+  float inv_resolution = 20;         ///< [cells/m]
+};
+
+struct RolloutInputs {
+  int samples = 0, padded = 0, horizon = 0;
+  float dt = 0;
+  const float* u_v = nullptr;  ///< nominal controls [horizon]
+  const float* u_w = nullptr;
+  float* dv = nullptr;  ///< noise [horizon * padded]; replaced by the noise actually applied
+  float* dw = nullptr;  ///< (after the limits), which the update uses
+  float x0 = 0, y0 = 0, yaw0 = 0;
+  float goal_x = 0, goal_y = 0, goal_yaw = 0;
+  float q_x = 0, q_y = 0, q_yaw = 0;
+  float crash_cost = 0, footprint_half = 0;
+  CrashGrid grid;
+  float r_v = 0, r_w = 0, gamma_u = 0;  ///< R = lambda / sigma per channel, gamma_u
+  bool dt_scaled = false;
+  float max_v = 0, max_w = 0;
+  float clamp_factor = 1;  ///< an over-limit sample becomes clamp_factor * limit
+};
+
+/// Rolls out the blocks [block_begin, block_end) of kLanes rollouts and writes their costs.
+/// Rollouts beyond `samples` (padding) get 3e38.
+void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs);
+
+/// Gaussian noise for rows [k_begin, k_end): dv = sigma_v z, dw = sigma_w z'. Rollout 0 and the
+/// padding get 0. Counter-based: the value at (seed, cycle, k, m) depends on nothing else.
+void gaussian_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded, int k_begin,
+                    int k_end, float sigma_v, float sigma_w, float* dv, float* dw);
+
+/// Normal–log-normal noise: du = sigma_n z exp(y), y ~ N(mu_y, s_y), per channel.
+void log_normal_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded,
+                      int k_begin, int k_end, float sigma_v, float sigma_w, float mu_y, float s_y,
+                      float* dv, float* dw);
+
+/// out[k] = sum_m w[m] * noise[k * padded + m] for rows [k_begin, k_end).
+void weighted_sum(const float* w, const float* noise, int padded, int k_begin, int k_end,
+                  float* out);
+
+/// Scalar helpers exposed for tests: the polynomial sine/cosine and logarithm the kernels use.
+void sincos_poly(float x, float& s, float& c);
+float log_poly(float x);
+float exp_poly(float x);
+
+}  // namespace gpmppi::mppi::kernels

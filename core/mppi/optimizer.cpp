@@ -1,0 +1,254 @@
+#include "mppi/optimizer.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "mppi/kernels.hpp"
+#include "mppi/savitzky_golay.hpp"
+
+namespace gpmppi::mppi {
+
+// Persistent workers: run(f) calls f(t) for t in [0, size) on size threads (t = 0 on the caller)
+// and returns when all are done. Work is split by t alone, so results never depend on timing.
+struct Optimizer::Team {
+  explicit Team(int size) : size(size) {
+    for (int t = 1; t < size; ++t) workers.emplace_back([this, t] { loop(t); });
+  }
+  ~Team() {
+    {
+      std::lock_guard lock(mutex);
+      quit = true;
+      ++generation;
+    }
+    start.notify_all();
+    for (auto& w : workers) w.join();
+  }
+  void run(const std::function<void(int)>& f) {
+    if (size == 1) {
+      f(0);
+      return;
+    }
+    {
+      std::lock_guard lock(mutex);
+      job = &f;
+      pending = size - 1;
+      ++generation;
+    }
+    start.notify_all();
+    f(0);
+    std::unique_lock lock(mutex);
+    done.wait(lock, [&] { return pending == 0; });
+  }
+  void loop(int t) {
+    std::uint64_t seen = 0;
+    for (;;) {
+      const std::function<void(int)>* f;
+      {
+        std::unique_lock lock(mutex);
+        start.wait(lock, [&] { return generation != seen; });
+        seen = generation;
+        if (quit) return;
+        f = job;
+      }
+      (*f)(t);
+      {
+        std::lock_guard lock(mutex);
+        if (--pending == 0) done.notify_one();
+      }
+    }
+  }
+  int size;
+  std::vector<std::thread> workers;
+  std::mutex mutex;
+  std::condition_variable start, done;
+  const std::function<void(int)>* job = nullptr;
+  int pending = 0;
+  std::uint64_t generation = 0;
+  bool quit = false;
+};
+
+namespace {
+// [begin, end) of part t of n items split into `parts`.
+std::pair<int, int> share(int n, int parts, int t) {
+  return {n * t / parts, n * (t + 1) / parts};
+}
+}  // namespace
+
+Optimizer::Optimizer(const MppiParams& params) : params_(params) {
+  const auto problems = params_.validate();
+  if (!problems.empty()) {
+    std::string all;
+    for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;
+    throw std::invalid_argument(all);
+  }
+  const int lanes = kernels::kLanes;
+  padded_ = (params_.samples + lanes - 1) / lanes * lanes;
+  const std::size_t n = static_cast<std::size_t>(params_.horizon);
+  const std::size_t grid = n * static_cast<std::size_t>(padded_);
+  u_v_.assign(n, 0);
+  u_w_.assign(n, 0);
+  optimal_v_.assign(n, 0);
+  optimal_w_.assign(n, 0);
+  delta_v_.assign(n, 0);
+  delta_w_.assign(n, 0);
+  smooth_.assign(n, 0);
+  dv_.assign(grid, 0);
+  dw_.assign(grid, 0);
+  costs_.assign(static_cast<std::size_t>(padded_), 0);
+  weights_.assign(static_cast<std::size_t>(padded_), 0);
+  empty_grid_.assign(1, 0);
+  mu_y_ = static_cast<float>(params_.log_mu_y);
+  s_y_ = static_cast<float>(params_.log_s_y);
+  if (params_.sg_window > 0) {
+    filter_ = std::make_unique<SavitzkyGolay>(params_.sg_window, params_.sg_order);
+  }
+  team_ = std::make_unique<Team>(params_.threads);
+}
+
+Optimizer::~Optimizer() = default;
+
+void Optimizer::reset() {
+  std::fill(u_v_.begin(), u_v_.end(), 0.f);
+  std::fill(u_w_.begin(), u_w_.end(), 0.f);
+  cycle_ = 0;
+}
+
+StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
+                           const CrashMap& map) {
+  const MppiParams& p = params_;
+  const int n = p.horizon, threads = p.threads;
+  const int blocks = padded_ / kernels::kLanes;
+  const bool log_normal = p.sampler == Sampler::kNormalLogNormal;
+
+  // 1. Noise.
+  team_->run([&](int t) {
+    const auto [k0, k1] = share(n, threads, t);
+    if (log_normal) {
+      kernels::log_normal_noise(p.seed, cycle_, p.samples, padded_, k0, k1,
+                                static_cast<float>(p.log_sigma_v), static_cast<float>(p.log_sigma_w),
+                                mu_y_, s_y_, dv_.data(), dw_.data());
+    } else {
+      kernels::gaussian_noise(p.seed, cycle_, p.samples, padded_, k0, k1,
+                              static_cast<float>(p.sigma_v), static_cast<float>(p.sigma_w),
+                              dv_.data(), dw_.data());
+    }
+  });
+  ++cycle_;
+
+  // 2. Rollouts with their costs.
+  double goal_yaw = target.yaw, q_yaw = p.q_yaw;
+  if (p.aim_heading && std::hypot(target.x - x, target.y - y) > 0.35) {
+    // The authors' variant: face the target, or back toward it when it is behind.
+    goal_yaw = std::atan2(target.y - y, target.x - x);
+    if (std::abs(std::remainder(goal_yaw - yaw, 2 * M_PI)) > M_PI / 2) goal_yaw += M_PI;
+    q_yaw = p.q_yaw_heading;
+  }
+  kernels::RolloutInputs in;
+  in.samples = p.samples;
+  in.padded = padded_;
+  in.horizon = n;
+  in.dt = static_cast<float>(p.dt);
+  in.u_v = u_v_.data();
+  in.u_w = u_w_.data();
+  in.dv = dv_.data();
+  in.dw = dw_.data();
+  in.x0 = static_cast<float>(x);
+  in.y0 = static_cast<float>(y);
+  in.yaw0 = static_cast<float>(yaw);
+  in.goal_x = static_cast<float>(target.x);
+  in.goal_y = static_cast<float>(target.y);
+  in.goal_yaw = static_cast<float>(goal_yaw);
+  in.q_x = static_cast<float>(p.q_x);
+  in.q_y = static_cast<float>(p.q_y);
+  in.q_yaw = static_cast<float>(q_yaw);
+  in.crash_cost = static_cast<float>(p.crash_cost);
+  in.footprint_half = static_cast<float>(p.footprint_half);
+  const bool has_map = map.width > 0 && map.height > 0 &&
+                       map.cells.size() == static_cast<std::size_t>(map.width) * map.height;
+  in.grid.cells = has_map ? map.cells.data() : empty_grid_.data();
+  in.grid.width = has_map ? map.width : 0;
+  in.grid.height = has_map ? map.height : 0;
+  in.grid.origin_x = static_cast<float>(map.origin_x);
+  in.grid.origin_y = static_cast<float>(map.origin_y);
+  in.grid.inv_resolution = static_cast<float>(1.0 / map.resolution);
+  const double lambda = p.lambda;
+  const double sigma_v = log_normal ? p.log_sigma_v : p.sigma_v;
+  const double sigma_w = log_normal ? p.log_sigma_w : p.sigma_w;
+  in.r_v = static_cast<float>(lambda / sigma_v);  // R = lambda Sigma^(-1/2)
+  in.r_w = static_cast<float>(lambda / sigma_w);
+  in.gamma_u = static_cast<float>(p.gamma_u());
+  in.dt_scaled = p.dt_scaled_cost;
+  in.max_v = static_cast<float>(p.max_linear);
+  in.max_w = static_cast<float>(p.max_angular);
+  in.clamp_factor = static_cast<float>(p.rollout_clamp);
+  team_->run([&](int t) {
+    const auto [b0, b1] = share(blocks, threads, t);
+    kernels::rollouts(in, b0, b1, costs_.data());
+  });
+
+  // 3. Weights, shifted by S_min so the best rollout weighs exp(0) = 1.
+  const float s_min = *std::min_element(costs_.begin(), costs_.begin() + p.samples);
+  double eta = 0;
+  for (int m = 0; m < p.samples; ++m) {
+    const double w = std::exp(-(static_cast<double>(costs_[m]) - s_min) / lambda);
+    weights_[m] = static_cast<float>(w);
+    eta += w;
+  }
+  for (int m = 0; m < p.samples; ++m) weights_[m] = static_cast<float>(weights_[m] / eta);
+  std::fill(weights_.begin() + p.samples, weights_.end(), 0.f);
+
+  // 4. Update u_k += sum_m w_m du_{k,m}.
+  team_->run([&](int t) {
+    const auto [k0, k1] = share(n, threads, t);
+    kernels::weighted_sum(weights_.data(), dv_.data(), padded_, k0, k1, delta_v_.data());
+    kernels::weighted_sum(weights_.data(), dw_.data(), padded_, k0, k1, delta_w_.data());
+  });
+  for (int k = 0; k < n; ++k) {
+    u_v_[k] += delta_v_[k];
+    u_w_[k] += delta_w_[k];
+  }
+
+  // 5. Smoothing, then the limits.
+  if (filter_) {
+    filter_->apply(u_v_.data(), n, smooth_.data());
+    std::copy(smooth_.begin(), smooth_.end(), u_v_.begin());
+    filter_->apply(u_w_.data(), n, smooth_.data());
+    std::copy(smooth_.begin(), smooth_.end(), u_w_.begin());
+  }
+  const float vmax = static_cast<float>(p.max_linear), wmax = static_cast<float>(p.max_angular);
+  double speed = 0;
+  for (int k = 0; k < n; ++k) {
+    u_v_[k] = std::clamp(u_v_[k], -vmax, vmax);
+    u_w_[k] = std::clamp(u_w_[k], -wmax, wmax);
+    speed += std::abs(u_v_[k]);
+  }
+  std::copy(u_v_.begin(), u_v_.end(), optimal_v_.begin());
+  std::copy(u_w_.begin(), u_w_.end(), optimal_w_.begin());
+  StepResult result{u_v_[0], u_w_[0], s_min, speed / n};
+
+  // 6. Shift, and re-initialise the last control.
+  std::copy(u_v_.begin() + 1, u_v_.end(), u_v_.begin());
+  std::copy(u_w_.begin() + 1, u_w_.end(), u_w_.begin());
+  u_v_[n - 1] = p.hold_last_control ? u_v_[n - 2] : 0.f;
+  u_w_[n - 1] = p.hold_last_control ? u_w_[n - 2] : 0.f;
+  return result;
+}
+
+void Optimizer::predict(double x, double y, double yaw,
+                        std::vector<std::array<float, 3>>& out) const {
+  out.clear();
+  for (int k = 0; k < params_.horizon; ++k) {
+    x += optimal_v_[k] * std::cos(yaw) * params_.dt;
+    y += optimal_v_[k] * std::sin(yaw) * params_.dt;
+    yaw += optimal_w_[k] * params_.dt;
+    out.push_back({static_cast<float>(x), static_cast<float>(y), static_cast<float>(yaw)});
+  }
+}
+
+}  // namespace gpmppi::mppi

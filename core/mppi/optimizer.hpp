@@ -1,0 +1,73 @@
+#pragma once
+// The MPPI optimiser (Algorithm 1, lines 3–25): sample, roll out, weigh, update, smooth, shift.
+// One object per planner; step() never allocates.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "mppi/params.hpp"
+
+namespace gpmppi::mppi {
+
+/// A robot-centred obstacle grid: cells > 0 are occupied (unknown counts as free, as in the paper).
+struct CrashMap {
+  std::vector<float> cells;  ///< [j * width + i]
+  int width = 0, height = 0;
+  double origin_x = 0, origin_y = 0;  ///< world position of the corner of cell (0, 0) [m]
+  double resolution = 0.05;           ///< [m/cell]
+};
+
+/// What MPPI steers to: a position [m] and heading [rad] in the world frame.
+struct Target {
+  double x = 0, y = 0, yaw = 0;
+};
+
+struct StepResult {
+  double v = 0, omega = 0;  ///< the first control of the optimal sequence
+  double min_cost = 0;      ///< S_min
+  double mean_speed = 0;    ///< mean |v| of the optimal sequence, mu_u (before the shift)
+};
+
+class Optimizer {
+ public:
+  /// Throws std::invalid_argument listing every violation of params.validate().
+  explicit Optimizer(const MppiParams& params);
+  ~Optimizer();
+  Optimizer(const Optimizer&) = delete;
+  Optimizer& operator=(const Optimizer&) = delete;
+
+  /// One control cycle from the robot pose (x, y, yaw) toward target over map. Inputs are finite
+  /// (the planner component checks them).
+  StepResult step(double x, double y, double yaw, const Target& target, const CrashMap& map);
+
+  /// Forgets the control sequence (all zero) and restarts the noise stream's cycle count.
+  void reset();
+
+  /// The optimal sequence after the last step, before its shift.
+  const std::vector<float>& optimal_v() const { return optimal_v_; }
+  const std::vector<float>& optimal_w() const { return optimal_w_; }
+  /// Poses the optimal sequence leads to from (x, y, yaw), one per step.
+  void predict(double x, double y, double yaw, std::vector<std::array<float, 3>>& out) const;
+  /// Costs of the last cycle's rollouts, [samples].
+  const std::vector<float>& costs() const { return costs_; }
+  /// Normalised weights of the last cycle, [samples].
+  const std::vector<float>& weights() const { return weights_; }
+
+  const MppiParams& params() const { return params_; }
+
+ private:
+  struct Team;
+  MppiParams params_;
+  int padded_ = 0;
+  std::uint64_t cycle_ = 0;
+  std::vector<float> u_v_, u_w_, dv_, dw_, costs_, weights_, delta_v_, delta_w_, smooth_;
+  std::vector<float> optimal_v_, optimal_w_;
+  std::vector<float> empty_grid_;
+  float mu_y_ = 0, s_y_ = 0;
+  std::unique_ptr<class SavitzkyGolay> filter_;
+  std::unique_ptr<Team> team_;
+};
+
+}  // namespace gpmppi::mppi
