@@ -25,6 +25,7 @@ set_source_files_properties(mppi/kernels.cpp PROPERTIES COMPILE_OPTIONS "-ffast-
 # GCC 12 warns inside its own AVX-512 intrinsics when Eigen's are inlined here (a false positive).
 set_source_files_properties(mppi/savitzky_golay.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 add_library(gpmppi_mppi STATIC
+  mppi/guidance.cpp
   mppi/kernels.cpp
   mppi/optimizer.cpp
   mppi/params.cpp

@@ -27,10 +27,14 @@ inline float float_of(std::int32_t i) {
 // sin and cos by reduction to [-pi/4, pi/4] and the quadrant; |error| < 2e-7 on [-100, 100].
 inline void sincos_f(float x, float& s, float& c) {
   const float j = rint_f(x * 0.636619772367581f);
-  const float r = ((x - j * 1.5703125f) - j * 4.837512969970703125e-4f) - j * 7.54978995489188216e-8f;
+  const float r =
+      ((x - j * 1.5703125f) - j * 4.837512969970703125e-4f) - j * 7.54978995489188216e-8f;
   const float r2 = r * r;
-  const float sp = r + r * r2 * (-1.6666667e-1f + r2 * (8.3333337e-3f + r2 * (-1.9841270e-4f + r2 * 2.7557319e-6f)));
-  const float cp = 1.0f + r2 * (-0.5f + r2 * (4.1666668e-2f + r2 * (-1.3888889e-3f + r2 * 2.4801587e-5f)));
+  const float sp =
+      r +
+      r * r2 * (-1.6666667e-1f + r2 * (8.3333337e-3f + r2 * (-1.9841270e-4f + r2 * 2.7557319e-6f)));
+  const float cp =
+      1.0f + r2 * (-0.5f + r2 * (4.1666668e-2f + r2 * (-1.3888889e-3f + r2 * 2.4801587e-5f)));
   const std::int32_t q = static_cast<std::int32_t>(j) & 3;
   const float sq = (q & 1) ? cp : sp;
   const float cq = (q & 1) ? sp : cp;
@@ -47,7 +51,8 @@ inline float log_f(float x) {
   m = big ? m * 0.5f : m;
   e = big ? e + 1 : e;
   const float t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
-  const float lm = 2.0f * t * (1.0f + t2 * (0.33333334f + t2 * (0.2f + t2 * (0.14285715f + t2 * 0.11111111f))));
+  const float lm =
+      2.0f * t * (1.0f + t2 * (0.33333334f + t2 * (0.2f + t2 * (0.14285715f + t2 * 0.11111111f))));
   return static_cast<float>(e) * 0.693147180559945f + lm;
 }
 
@@ -55,7 +60,10 @@ inline float log_f(float x) {
 inline float exp_f(float x) {
   const float n = rint_f(x * 1.44269504088896f);
   const float f = (x - n * 0.693145751953125f) - n * 1.428606765330187e-6f;
-  const float p = 1.0f + f * (1.0f + f * (0.5f + f * (1.6666667e-1f + f * (4.1666668e-2f + f * (8.3333338e-3f + f * 1.3888889e-3f)))));
+  const float p =
+      1.0f +
+      f * (1.0f + f * (0.5f + f * (1.6666667e-1f +
+                                   f * (4.1666668e-2f + f * (8.3333338e-3f + f * 1.3888889e-3f)))));
   return p * float_of((static_cast<std::int32_t>(n) + 127) << 23);
 }
 
@@ -70,7 +78,8 @@ inline std::uint32_t hash32(std::uint32_t x) {
 
 // Keys for one cycle's stream of a channel.
 inline std::uint32_t key(std::uint64_t seed, std::uint64_t cycle, std::uint32_t stream) {
-  std::uint64_t z = seed * 0x9e3779b97f4a7c15ull + cycle * 0xbf58476d1ce4e5b9ull + stream * 0x94d049bb133111ebull;
+  std::uint64_t z =
+      seed * 0x9e3779b97f4a7c15ull + cycle * 0xbf58476d1ce4e5b9ull + stream * 0x94d049bb133111ebull;
   z ^= z >> 31;
   z *= 0xd6e8feb86659fd93ull;
   z ^= z >> 32;
@@ -179,9 +188,9 @@ void gaussian_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int pa
   }
 }
 
-void log_normal_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded,
-                      int k_begin, int k_end, float sigma_v, float sigma_w, float mu_y, float s_y,
-                      float* dv, float* dw) {
+void log_normal_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded, int k_begin,
+                      int k_end, float sigma_v, float sigma_w, float mu_y, float s_y, float* dv,
+                      float* dw) {
   const std::uint32_t a = key(seed, cycle, 3), b = key(seed, cycle, 4);
   const std::uint32_t c = key(seed, cycle, 5), d = key(seed, cycle, 6);
   for (int k = k_begin; k < k_end; ++k) {

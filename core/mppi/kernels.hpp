@@ -46,9 +46,9 @@ void gaussian_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int pa
                     int k_end, float sigma_v, float sigma_w, float* dv, float* dw);
 
 /// Normal–log-normal noise: du = sigma_n z exp(y), y ~ N(mu_y, s_y), per channel.
-void log_normal_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded,
-                      int k_begin, int k_end, float sigma_v, float sigma_w, float mu_y, float s_y,
-                      float* dv, float* dw);
+void log_normal_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded, int k_begin,
+                      int k_end, float sigma_v, float sigma_w, float mu_y, float s_y, float* dv,
+                      float* dw);
 
 /// out[k] = sum_m w[m] * noise[k * padded + m] for rows [k_begin, k_end).
 void weighted_sum(const float* w, const float* noise, int padded, int k_begin, int k_end,

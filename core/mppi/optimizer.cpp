@@ -75,9 +75,7 @@ struct Optimizer::Team {
 
 namespace {
 // [begin, end) of part t of n items split into `parts`.
-std::pair<int, int> share(int n, int parts, int t) {
-  return {n * t / parts, n * (t + 1) / parts};
-}
+std::pair<int, int> share(int n, int parts, int t) { return {n * t / parts, n * (t + 1) / parts}; }
 }  // namespace
 
 Optimizer::Optimizer(const MppiParams& params) : params_(params) {
@@ -130,9 +128,9 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   team_->run([&](int t) {
     const auto [k0, k1] = share(n, threads, t);
     if (log_normal) {
-      kernels::log_normal_noise(p.seed, cycle_, p.samples, padded_, k0, k1,
-                                static_cast<float>(p.log_sigma_v), static_cast<float>(p.log_sigma_w),
-                                mu_y_, s_y_, dv_.data(), dw_.data());
+      kernels::log_normal_noise(
+          p.seed, cycle_, p.samples, padded_, k0, k1, static_cast<float>(p.log_sigma_v),
+          static_cast<float>(p.log_sigma_w), mu_y_, s_y_, dv_.data(), dw_.data());
     } else {
       kernels::gaussian_noise(p.seed, cycle_, p.samples, padded_, k0, k1,
                               static_cast<float>(p.sigma_v), static_cast<float>(p.sigma_w),

@@ -14,7 +14,9 @@ std::vector<std::string> MppiParams::validate() const {
       out.push_back(s.str());
     }
   };
-  auto positive = [&](const char* field, double v) { require(std::isfinite(v) && v > 0, field, v, "> 0"); };
+  auto positive = [&](const char* field, double v) {
+    require(std::isfinite(v) && v > 0, field, v, "> 0");
+  };
   require(samples >= 2 && samples <= 65536, "samples", samples, "in 2..65536");
   require(horizon >= 2 && horizon <= 1000, "horizon", horizon, "in 2..1000");
   positive("dt", dt);
@@ -39,7 +41,8 @@ std::vector<std::string> MppiParams::validate() const {
           ">= 0 and < sg_window");
   require(threads >= 1 && threads <= 64, "threads", threads, "in 1..64");
   require(rollout_clamp > 0 && rollout_clamp <= 1, "rollout_clamp", rollout_clamp, "in (0, 1]");
-  require(std::isfinite(q_yaw_heading) && q_yaw_heading >= 0, "q_yaw_heading", q_yaw_heading, ">= 0");
+  require(std::isfinite(q_yaw_heading) && q_yaw_heading >= 0, "q_yaw_heading", q_yaw_heading,
+          ">= 0");
   return out;
 }
 

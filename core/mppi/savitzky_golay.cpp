@@ -27,7 +27,8 @@ void SavitzkyGolay::apply(const float* x, int n, float* out) const {
   };
   for (int i = 0; i < n; ++i) {
     double s = 0;
-    for (int j = -half_; j <= half_; ++j) s += coefficients_[static_cast<std::size_t>(j + half_)] * at(i + j);
+    for (int j = -half_; j <= half_; ++j)
+      s += coefficients_[static_cast<std::size_t>(j + half_)] * at(i + j);
     out[i] = static_cast<float>(s);
   }
 }

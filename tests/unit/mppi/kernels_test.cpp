@@ -1,0 +1,155 @@
+#include "mppi/kernels.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace gpmppi::mppi::kernels {
+namespace {
+
+TEST(Kernels, PolynomialSinCosLogExpAreAccurate) {
+  for (double x = -40; x <= 40; x += 0.0137) {
+    float s, c;
+    sincos_poly(static_cast<float>(x), s, c);
+    EXPECT_NEAR(s, std::sin(static_cast<float>(x)), 2e-6) << x;
+    EXPECT_NEAR(c, std::cos(static_cast<float>(x)), 2e-6) << x;
+  }
+  for (double x = 1e-7; x <= 1; x *= 1.37)
+    EXPECT_NEAR(log_poly(static_cast<float>(x)), std::log(x),
+                2e-6 * std::max(1.0, std::abs(std::log(x))));
+  for (double x = -5; x <= 5; x += 0.013)
+    EXPECT_NEAR(exp_poly(static_cast<float>(x)) / std::exp(x), 1.0, 1e-6);
+}
+
+// Two steps of dt 0.5 from the origin toward (1, 0), R = 1 per channel, nu = 1200.
+struct OneBlock {
+  std::vector<float> u_v{1, 1}, u_w{0, 0}, dv, dw, costs;
+  std::vector<float> grid;
+  RolloutInputs in;
+  OneBlock() : dv(2 * kLanes, 0.f), dw(2 * kLanes, 0.f), costs(kLanes, 0.f), grid(100, 0.f) {
+    in.samples = kLanes;
+    in.padded = kLanes;
+    in.horizon = 2;
+    in.dt = 0.5f;
+    in.u_v = u_v.data();
+    in.u_w = u_w.data();
+    in.dv = dv.data();
+    in.dw = dw.data();
+    in.goal_x = 1;
+    in.q_x = in.q_y = 2.5f;
+    in.q_yaw = 5;
+    in.crash_cost = 1000;
+    in.footprint_half = 0.22f;
+    in.grid = {grid.data(), 10, 10, 0, -5, 1};  // 1 m cells covering x in [0, 10), y in [-5, 5)
+    in.r_v = in.r_w = 1;
+    in.gamma_u = static_cast<float>((1200.0 - 1) / 2400.0);
+    in.max_v = 1.5f;
+    in.max_w = 2;
+  }
+};
+
+TEST(Kernels, OneRolloutsCostByHand) {
+  OneBlock b;
+  b.dv[1] = 0.5f;  // rollout 1: v = 1.5 at step 0, then 1
+  rollouts(b.in, 0, 1, b.costs.data());
+  const double gamma = 1199.0 / 2400.0;
+  // Rollout 0 (no noise): x = 0.5, then 1.0; q = 2.5 * 0.25 + 0; control = 0.5 u^2 each step.
+  EXPECT_NEAR(b.costs[0], 2.5 * 0.25 + 0.5 + 0 + 0.5, 1e-5);
+  // Rollout 1: x = 0.75, then 1.25. Step 0: q 2.5 * 0.0625; control gamma * 0.25 + 1 * 0.5 + 0.5.
+  EXPECT_NEAR(b.costs[1], 2.5 * 0.0625 + gamma * 0.25 + 0.5 + 0.5 + 2.5 * 0.0625 + 0.5, 1e-5);
+}
+
+TEST(Kernels, CrashCostPerStepOnAnOccupiedCell) {
+  OneBlock b;
+  b.grid[5 * 10 + 1] =
+      1;  // the cell x in [1, 2), y in [0, 1): the front point at x = 1.22 at step 1
+  rollouts(b.in, 0, 1, b.costs.data());
+  EXPECT_NEAR(b.costs[0], 2.5 * 0.25 + 0.5 + 0.5 + 1000, 1e-3);
+}
+
+TEST(Kernels, ControlLimitsAndTheAuthorsClamp) {
+  OneBlock b;
+  b.u_v = {1.4f, 1.4f};
+  b.dv[1] = 0.5f;   // 1.9: over the limit
+  b.dw[2] = -2.5f;  // -2.5: over the limit
+  rollouts(b.in, 0, 1, b.costs.data());
+  EXPECT_NEAR(b.dv[1], 0.1f, 1e-6);  // the applied noise: 1.5 - 1.4
+  EXPECT_NEAR(b.dw[2], -2.0f, 1e-6);
+  OneBlock c;
+  c.in.clamp_factor = 0.6f;
+  c.u_v = {1.4f, 1.4f};
+  c.dv[1] = 0.5f;
+  rollouts(c.in, 0, 1, c.costs.data());
+  EXPECT_NEAR(c.dv[1], 0.9f - 1.4f, 1e-6);  // 0.6 x 1.5
+}
+
+TEST(Kernels, UpdateOnTwoSamples) {
+  std::vector<float> w(kLanes, 0.f), noise(2 * kLanes, 0.f), out(2, 0.f);
+  w[0] = 2.0f / 3;
+  w[1] = 1.0f / 3;
+  noise[0] = 0.3f;  // k = 0
+  noise[1] = -0.6f;
+  noise[kLanes + 0] = 1.0f;  // k = 1
+  noise[kLanes + 1] = 0.5f;
+  weighted_sum(w.data(), noise.data(), kLanes, 0, 2, out.data());
+  EXPECT_NEAR(out[0], 2.0 / 3 * 0.3 - 1.0 / 3 * 0.6, 1e-7);
+  EXPECT_NEAR(out[1], 2.0 / 3 * 1.0 + 1.0 / 3 * 0.5, 1e-7);
+}
+
+struct Moments {
+  double mean = 0, sd = 0;
+};
+Moments moments(const std::vector<float>& x, int padded, int samples, int rows) {
+  double s = 0, s2 = 0;
+  long n = 0;
+  for (int k = 0; k < rows; ++k) {
+    for (int m = 1; m < samples; ++m) {
+      const double v = x[static_cast<std::size_t>(k) * padded + m];
+      s += v;
+      s2 += v * v;
+      ++n;
+    }
+  }
+  const double mean = s / n;
+  return {mean, std::sqrt(s2 / n - mean * mean)};
+}
+
+TEST(Kernels, GaussianNoiseHasTheConfiguredStd) {
+  const int padded = 2528, rows = 180;
+  std::vector<float> dv(padded * rows), dw(padded * rows);
+  gaussian_noise(7, 0, 2528, padded, 0, rows, 0.152f, 0.166f, dv.data(), dw.data());
+  const Moments v = moments(dv, padded, 2528, rows), w = moments(dw, padded, 2528, rows);
+  // 455k samples: the standard error of the std is about sigma / 950.
+  EXPECT_NEAR(v.mean, 0, 0.001);
+  EXPECT_NEAR(v.sd, 0.152, 0.0008);
+  EXPECT_NEAR(w.sd, 0.166, 0.0008);
+  EXPECT_EQ(dv[0], 0.f);  // rollout 0 is the nominal sequence
+}
+
+TEST(Kernels, NormalLogNormalMixtureMeanAndVariance) {
+  const int padded = 2528, rows = 180;
+  std::vector<float> dv(padded * rows), dw(padded * rows);
+  const float mu = 1.0233f, s = 0.2220f;
+  log_normal_noise(7, 0, 2528, padded, 0, rows, 0.045f, 0.047f, mu, s, dv.data(), dw.data());
+  const Moments v = moments(dv, padded, 2528, rows), w = moments(dw, padded, 2528, rows);
+  // E[du] = 0; Var[du] = sigma^2 E[exp(2y)] = sigma^2 exp(2 mu + 2 s^2).
+  const double factor = std::exp(mu + s * s);
+  EXPECT_NEAR(v.mean, 0, 0.0005);
+  EXPECT_NEAR(v.sd, 0.045 * factor, 0.001);  // 0.1315
+  EXPECT_NEAR(w.sd, 0.047 * factor, 0.001);  // 0.1373
+}
+
+TEST(Kernels, NoiseIsCounterBasedWhateverTheSplit) {
+  const int padded = 32, rows = 10;
+  std::vector<float> a(padded * rows), b(padded * rows), aw(padded * rows), bw(padded * rows);
+  gaussian_noise(3, 5, 30, padded, 0, rows, 1, 1, a.data(), aw.data());
+  gaussian_noise(3, 5, 30, padded, 0, 4, 1, 1, b.data(), bw.data());
+  gaussian_noise(3, 5, 30, padded, 4, rows, 1, 1, b.data(), bw.data());
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(aw, bw);
+  EXPECT_EQ(a[31], 0.f);  // padding
+}
+
+}  // namespace
+}  // namespace gpmppi::mppi::kernels

@@ -1,0 +1,198 @@
+// The optimiser as a whole, and in closed loop with the simulator's base: it reaches a goal on an
+// empty map, does not crash into a wall, stalls in a U-shaped trap, and leaves the trap in
+// recovery mode when a subgoal points around it.
+#include "mppi/optimizer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mppi/guidance.hpp"
+#include "sim/diff_drive.hpp"
+#include "sim/episode.hpp"
+
+namespace gpmppi::mppi {
+namespace {
+
+CrashMap empty_map() {
+  CrashMap m;
+  m.width = m.height = 400;
+  m.origin_x = m.origin_y = -10;
+  m.resolution = 0.05;
+  m.cells.assign(400 * 400, 0.f);
+  return m;
+}
+
+// Marks the cells of an axis-aligned box grown by `inflate` [m].
+void add_box(CrashMap& m, double x0, double y0, double x1, double y1, double inflate = 0.05) {
+  for (int j = 0; j < m.height; ++j) {
+    for (int i = 0; i < m.width; ++i) {
+      const double x = m.origin_x + (i + 0.5) * m.resolution,
+                   y = m.origin_y + (j + 0.5) * m.resolution;
+      if (x > x0 - inflate && x < x1 + inflate && y > y0 - inflate && y < y1 + inflate) {
+        m.cells[j * m.width + i] = 1;
+      }
+    }
+  }
+}
+
+sim::World as_world(const std::vector<std::array<double, 4>>& boxes) {
+  sim::World w;
+  for (const auto& b : boxes) {
+    w.boxes.push_back(
+        {"b", (b[0] + b[2]) / 2, (b[1] + b[3]) / 2, 0.5, 0, b[2] - b[0], b[3] - b[1], 1});
+  }
+  return w;
+}
+
+struct Outcome {
+  sim::BaseState end;
+  bool collided = false;
+  double closest = 1e9;  // to the goal
+  double max_x = -1e9;   // furthest along x
+  int recovery_steps = 0;
+};
+
+Outcome drive(Optimizer& opt, Guidance& guidance, const CrashMap& map, const sim::World& world,
+              const Target& goal, const std::optional<Target>& subgoal, int steps,
+              sim::BaseState start = {}) {
+  sim::DiffDrive base(sim::DiffDriveParams{}, start);
+  const sim::Scene scene(world);
+  sim::EpisodeParams ep;
+  sim::Episode episode(ep);
+  Outcome o;
+  double mean_speed = 0;
+  for (int k = 0; k < steps; ++k) {
+    const auto& s = base.state();
+    const Target target = guidance.choose(s.x, s.y, goal, subgoal, mean_speed);
+    o.recovery_steps += guidance.mode() == Mode::kRecovery;
+    const StepResult r = opt.step(s.x, s.y, s.yaw, target, map);
+    mean_speed = r.mean_speed;
+    const double t = k / 30.0;
+    base.command(r.v, r.omega, t);
+    base.step(t, 1.0 / 30);
+    o.collided |= episode.collides(base.state(), scene);
+    o.closest = std::min(o.closest, std::hypot(goal.x - base.state().x, goal.y - base.state().y));
+    o.max_x = std::max(o.max_x, base.state().x);
+  }
+  o.end = base.state();
+  return o;
+}
+
+TEST(Optimizer, WeightsFollowTheCostsShiftedBySMin) {
+  MppiParams p;
+  p.samples = 64;
+  p.horizon = 30;
+  Optimizer opt(p);
+  const CrashMap map = empty_map();
+  opt.step(0, 0, 0, {3, 0, 0}, map);
+  const auto& c = opt.costs();
+  const auto& w = opt.weights();
+  const float s_min = *std::min_element(c.begin(), c.begin() + 64);
+  double eta = 0, total = 0;
+  for (int m = 0; m < 64; ++m) eta += std::exp(-(c[m] - s_min) / p.lambda);
+  for (int m = 0; m < 64; ++m) {
+    EXPECT_NEAR(w[m], std::exp(-(c[m] - s_min) / p.lambda) / eta, 1e-6);
+    total += w[m];
+  }
+  EXPECT_NEAR(total, 1.0, 1e-5);
+}
+
+TEST(Optimizer, DeterministicWhateverTheThreadCount) {
+  MppiParams p;
+  p.samples = 500;
+  p.threads = 1;
+  Optimizer one(p);
+  p.threads = 3;
+  Optimizer three(p);
+  CrashMap map = empty_map();
+  add_box(map, 2, -1, 2.2, 1);
+  for (int k = 0; k < 5; ++k) {
+    const StepResult a = one.step(0, 0, 0.1 * k, {4, 0.5, 0}, map);
+    const StepResult b = three.step(0, 0, 0.1 * k, {4, 0.5, 0}, map);
+    EXPECT_EQ(a.v, b.v);
+    EXPECT_EQ(a.omega, b.omega);
+    EXPECT_EQ(one.optimal_v(), three.optimal_v());
+  }
+}
+
+TEST(Optimizer, RefusesBadParams) {
+  MppiParams p;
+  p.samples = 1;
+  p.sg_window = 50;
+  try {
+    Optimizer opt(p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(
+        std::string(e.what()),
+        "mppi.samples (1) must be in 2..65536; mppi.sg_window (50) must be 0 or odd, >= 3 and "
+        "< 2 * horizon");
+  }
+}
+
+TEST(Optimizer, ReachesAGoalFiveMetresAwayOnAnEmptyMap) {
+  for (Sampler sampler : {Sampler::kGaussian, Sampler::kNormalLogNormal}) {
+    MppiParams p;
+    p.sampler = sampler;
+    if (sampler == Sampler::kNormalLogNormal) p.lambda = 0.169;
+    Optimizer opt(p);
+    Guidance g(Controller::kMppi, {});
+    const Outcome o = drive(opt, g, empty_map(), {}, {5, 0, 0}, std::nullopt, 300);
+    EXPECT_LT(o.closest, 0.25) << static_cast<int>(sampler);
+    EXPECT_FALSE(o.collided);
+  }
+}
+
+TEST(Optimizer, DoesNotCrashIntoAWallAhead) {
+  CrashMap map = empty_map();
+  add_box(map, 2.0, -3, 2.3, 3, 0.1);
+  const sim::World world = as_world({{2.0, -3, 2.3, 3}});
+  MppiParams p;
+  Optimizer opt(p);
+  Guidance g(Controller::kMppi, {});
+  const Outcome o = drive(opt, g, map, world, {5, 0, 0}, std::nullopt, 300);
+  EXPECT_FALSE(o.collided);
+  EXPECT_LT(o.max_x, 2.0);
+}
+
+// A U open toward the robot (-x), the goal behind its bottom.
+struct Trap {
+  CrashMap map = empty_map();
+  sim::World world;
+  Trap() {
+    const std::vector<std::array<double, 4>> walls = {
+        {3.0, -2.0, 3.3, 2.0}, {0.5, 1.7, 3.3, 2.0}, {0.5, -2.0, 3.3, -1.7}};
+    for (const auto& w : walls) add_box(map, w[0], w[1], w[2], w[3], 0.1);
+    world = as_world(walls);
+  }
+};
+
+TEST(Optimizer, PlainMppiStallsInAUShapedTrap) {
+  Trap trap;
+  MppiParams p;
+  Optimizer opt(p);
+  Guidance g(Controller::kMppi, {});
+  const Outcome o = drive(opt, g, trap.map, trap.world, {6, 0, 0}, std::nullopt, 600);
+  EXPECT_FALSE(o.collided);
+  EXPECT_GT(o.closest, 2.5);  // never past the bottom of the U
+  EXPECT_GT(o.end.x, 0.5);    // still inside it after 20 s
+  EXPECT_LT(o.end.x, 3.0);
+  EXPECT_LT(std::abs(o.end.y), 1.7);
+}
+
+TEST(Optimizer, RecoveryModeLeavesTheTrapTowardASubgoalAroundIt) {
+  Trap trap;
+  MppiParams p;
+  Optimizer opt(p);
+  Guidance g(Controller::kGpMppiRm, {});
+  const Target subgoal{0.0, 4.0, M_PI / 2};  // beside the trap's mouth, as a GP frontier would be
+  const Outcome o = drive(opt, g, trap.map, trap.world, {6, 0, 0}, subgoal, 600);
+  EXPECT_FALSE(o.collided);
+  EXPECT_GT(o.recovery_steps, 0);
+  EXPECT_TRUE(std::abs(o.end.y) > 2.0 || o.end.x > 3.3 || o.end.x < 0.5)
+      << o.end.x << " " << o.end.y;
+}
+
+}  // namespace
+}  // namespace gpmppi::mppi
