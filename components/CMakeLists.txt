@@ -21,8 +21,13 @@ add_library(gpmppi_sim_component STATIC sim/conversions.cpp sim/sim_component.cp
 target_link_libraries(gpmppi_sim_component PUBLIC gpmppi::runtime gpmppi::sim PRIVATE gpmppi::flags)
 add_library(gpmppi::sim_component ALIAS gpmppi_sim_component)
 
+add_library(gpmppi_planner STATIC planner/conversions.cpp planner/planner_component.cpp)
+target_link_libraries(gpmppi_planner PUBLIC gpmppi::runtime gpmppi::mppi PRIVATE gpmppi::flags)
+add_library(gpmppi::planner ALIAS gpmppi_planner)
+
 # Every component, registered by type name.
 add_library(gpmppi_components STATIC registry_all.cpp)
 target_link_libraries(gpmppi_components PUBLIC gpmppi::runtime gpmppi::demo gpmppi::sim_component
+                      gpmppi::planner
                       PRIVATE gpmppi::flags)
 add_library(gpmppi::components ALIAS gpmppi_components)

@@ -1,6 +1,7 @@
 // The one place that lists every component type of the stack.
 #include "demo/cloud_follower.hpp"
 #include "demo/cloud_source.hpp"
+#include "planner/planner_component.hpp"
 #include "runtime/registry.hpp"
 #include "sim/sim_component.hpp"
 
@@ -13,6 +14,8 @@ const Registry& component_registry() {
     r.add<demo::CloudFollower>("cloud_follower",
                                "demo: steers at each cloud's centroid on rt/cmd_vel");
     r.add<sim::SimComponent>("sim", "simulator: world, VLP-16 LiDAR, differential drive, episode");
+    r.add<planner::PlannerComponent>("planner",
+                                     "MPPI, log-MPPI and GP-MPPI (SM, RM) local planner");
     return r;
   }();
   return registry;

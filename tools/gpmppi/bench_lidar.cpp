@@ -28,8 +28,8 @@ int bench_lidar(int scans) {
     for (int i = 0; i < scans; ++i) {
       const auto t0 = std::chrono::steady_clock::now();
       lidar.scan(scene, c.x, c.y, c.yaw, static_cast<std::uint64_t>(i), cloud);
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                       .count());
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
     std::sort(ms.begin(), ms.end());
     const double median = ms[ms.size() / 2];

@@ -5,6 +5,7 @@
 
 #include "bench_dds.hpp"
 #include "bench_lidar.hpp"
+#include "bench_mppi.hpp"
 #include "launch_command.hpp"
 #include "runtime/registry.hpp"
 #include "signals.hpp"
@@ -130,6 +131,12 @@ int main(int argc, char** argv) {
   auto* lidar_cmd = bench_cmd->add_subcommand("lidar", "VLP-16 scan time in Forest #1 and Maze #1");
   lidar_cmd->add_option("--scans", lidar_scans, "scans per world")->check(CLI::PositiveNumber);
 
+  int mppi_cycles = 300, mppi_threads = 2;
+  auto* mppi_cmd = bench_cmd->add_subcommand("mppi", "ms per MPPI cycle for M x N configurations");
+  mppi_cmd->add_option("--cycles", mppi_cycles, "cycles per configuration")
+      ->check(CLI::PositiveNumber);
+  mppi_cmd->add_option("--threads", mppi_threads, "worker threads")->check(CLI::Range(1, 64));
+
   // components
   auto* components_cmd = app.add_subcommand("components", "list component types and their params");
 
@@ -152,6 +159,7 @@ int main(int argc, char** argv) {
   if (*hz_cmd) return gpmppi::tools::topic_hz(topic);
   if (*dds_cmd) return gpmppi::tools::bench_dds(bench_dds);
   if (*lidar_cmd) return gpmppi::tools::bench_lidar(lidar_scans);
+  if (*mppi_cmd) return gpmppi::tools::bench_mppi(mppi_cycles, mppi_threads);
   if (*info_cmd) return gpmppi::tools::world_info(world_in);
   if (*convert_cmd) return gpmppi::tools::world_convert(world_in, world_out);
   if (*forest_cmd) return gpmppi::tools::world_forest(forest, world_out);

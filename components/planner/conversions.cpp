@@ -1,0 +1,79 @@
+#include "planner/conversions.hpp"
+
+#include <cmath>
+
+#include "runtime/message_types.hpp"
+
+namespace gpmppi::planner {
+
+std::int64_t to_ns(const builtin_interfaces::msg::Time& t) {
+  return std::int64_t{t.sec()} * 1'000'000'000 + t.nanosec();
+}
+
+void to_stamp(std::int64_t ns, builtin_interfaces::msg::Time& out) {
+  out.sec(static_cast<std::int32_t>(ns / 1'000'000'000));
+  out.nanosec(static_cast<std::uint32_t>(ns % 1'000'000'000));
+}
+
+namespace {
+bool finite(float v) { return std::isfinite(v); }
+}  // namespace
+
+std::optional<std::string> check(const gpmppi_msgs::msg::Odometry& m) {
+  if (!finite(m.x()) || !finite(m.y()) || !finite(m.yaw()) || !finite(m.linear_velocity()) ||
+      !finite(m.angular_velocity())) {
+    return "odometry with a non-finite value";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> check(const gpmppi_msgs::msg::Costmap& m) {
+  if (m.width() == 0 || m.height() == 0) return "costmap of zero size";
+  if (std::uint64_t{m.width()} * m.height() > m.cells().size())
+    return "costmap larger than its capacity";
+  if (!finite(m.origin_x()) || !finite(m.origin_y()) || !finite(m.resolution()) ||
+      !(m.resolution() > 0)) {
+    return "costmap with a non-finite origin or resolution";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> check(const gpmppi_msgs::msg::Subgoal& m) {
+  if (m.status() > 2) return "subgoal with an unknown status";
+  if (m.status() != 0 && (!finite(m.x()) || !finite(m.y())))
+    return "subgoal with a non-finite position";
+  return std::nullopt;
+}
+
+std::optional<std::string> check(const gpmppi_msgs::msg::Goal& m) {
+  if (!finite(m.x()) || !finite(m.y()) || !finite(m.yaw()) || std::abs(m.x()) > 1e6 ||
+      std::abs(m.y()) > 1e6) {
+    return "goal not finite or beyond 1,000 km";
+  }
+  return std::nullopt;
+}
+
+Pose from_message(const gpmppi_msgs::msg::Odometry& m) { return {m.x(), m.y(), m.yaw()}; }
+
+mppi::Target from_message(const gpmppi_msgs::msg::Goal& m) { return {m.x(), m.y(), m.yaw()}; }
+
+std::optional<mppi::Target> from_message(const gpmppi_msgs::msg::Subgoal& m) {
+  if (m.status() == 0) return std::nullopt;
+  return mppi::Target{m.x(), m.y(), 0.0};
+}
+
+void to_crash_map(const gpmppi_msgs::msg::Costmap& m, mppi::CrashMap& out) {
+  out.width = static_cast<int>(m.width());
+  out.height = static_cast<int>(m.height());
+  out.origin_x = m.origin_x();
+  out.origin_y = m.origin_y();
+  out.resolution = m.resolution();
+  const std::size_t n = static_cast<std::size_t>(out.width) * out.height;
+  out.cells.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t c = m.cells()[i];
+    out.cells[i] = c > 0 && c != 255 ? 1.f : 0.f;
+  }
+}
+
+}  // namespace gpmppi::planner

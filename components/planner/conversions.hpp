@@ -1,0 +1,43 @@
+#pragma once
+// Between planner messages and core MPPI types; every incoming message is checked here.
+
+#include <optional>
+#include <string>
+
+#include "mppi/optimizer.hpp"
+
+namespace builtin_interfaces::msg {
+class Time;
+}
+namespace gpmppi_msgs::msg {
+class Odometry;
+class Costmap;
+class Subgoal;
+class Goal;
+class Plan;
+}  // namespace gpmppi_msgs::msg
+
+namespace gpmppi::planner {
+
+struct Pose {
+  double x = 0, y = 0, yaw = 0;
+};
+
+std::int64_t to_ns(const builtin_interfaces::msg::Time& t);
+void to_stamp(std::int64_t ns, builtin_interfaces::msg::Time& out);
+
+/// Each returns an error text (what is wrong) or nothing when the message is usable.
+std::optional<std::string> check(const gpmppi_msgs::msg::Odometry& m);
+std::optional<std::string> check(const gpmppi_msgs::msg::Costmap& m);
+std::optional<std::string> check(const gpmppi_msgs::msg::Subgoal& m);
+std::optional<std::string> check(const gpmppi_msgs::msg::Goal& m);
+
+Pose from_message(const gpmppi_msgs::msg::Odometry& m);
+mppi::Target from_message(const gpmppi_msgs::msg::Goal& m);
+/// The subgoal's position (yaw 0: the planner faces it along its bearing), or nothing when the
+/// message says no frontier was found.
+std::optional<mppi::Target> from_message(const gpmppi_msgs::msg::Subgoal& m);
+/// Occupied = any cell > 0 but unknown (255), which counts as free (the paper's rule).
+void to_crash_map(const gpmppi_msgs::msg::Costmap& m, mppi::CrashMap& out);
+
+}  // namespace gpmppi::planner

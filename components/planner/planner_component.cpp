@@ -1,0 +1,321 @@
+#include "planner/planner_component.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <optional>
+
+#include "mppi/guidance.hpp"
+#include "mppi/optimizer.hpp"
+#include "planner/conversions.hpp"
+#include "runtime/reader.hpp"
+#include "runtime/writer.hpp"
+
+namespace gpmppi::planner {
+
+namespace rt = gpmppi::runtime;
+using Clock = std::chrono::steady_clock;
+
+std::vector<std::string> PlannerComponent::Params::validate() const {
+  rt::Violations v("planner");
+  const bool known = controller == "mppi" || controller == "log_mppi" ||
+                     controller == "gp_mppi_sm" || controller == "gp_mppi_rm";
+  v.require(known, "controller", controller, "mppi, log_mppi, gp_mppi_sm or gp_mppi_rm");
+  v.require(samples >= 2 && samples <= 65536, "samples", samples, "in 2..65536");
+  v.require(horizon_steps >= 2 && horizon_steps <= 512, "horizon_steps", horizon_steps,
+            "in 2..512 (Plan capacity)");
+  v.require(lambda >= 0, "lambda", lambda, ">= 0 (0: the paper's value)");
+  v.require(threads >= 1 && threads <= 64, "threads", threads, "in 1..64");
+  v.require(control_hz > 0 && control_hz <= 1000, "control_hz", control_hz, "in (0, 1000]");
+  v.require(u_th >= 0, "u_th", u_th, ">= 0");
+  v.require(rm_goal_radius >= 0, "rm_goal_radius", rm_goal_radius, ">= 0");
+  v.require(rm_hysteresis >= 0, "rm_hysteresis", rm_hysteresis, ">= 0");
+  v.require(goal_tolerance > 0, "goal_tolerance", goal_tolerance, "> 0");
+  v.require(goal_yaw_tolerance > 0, "goal_yaw_tolerance", goal_yaw_tolerance, "> 0");
+  v.require(max_input_age > 0, "max_input_age", max_input_age, "> 0");
+  v.require(lockstep_deadline > 0, "lockstep_deadline", lockstep_deadline, "> 0");
+  v.require(rollout_clamp > 0 && rollout_clamp <= 1, "rollout_clamp", rollout_clamp, "in (0, 1]");
+  return v.take();
+}
+
+namespace {
+
+mppi::MppiParams mppi_params(const PlannerComponent::Params& p) {
+  mppi::MppiParams m;
+  const mppi::Controller c = mppi::parse_controller(p.controller);
+  m.sampler =
+      c == mppi::Controller::kLogMppi ? mppi::Sampler::kNormalLogNormal : mppi::Sampler::kGaussian;
+  m.lambda = p.lambda > 0 ? p.lambda : (c == mppi::Controller::kLogMppi ? 0.169 : 0.572);
+  m.samples = p.samples;
+  m.horizon = p.horizon_steps;
+  m.dt = 1.0 / p.control_hz;
+  m.seed = static_cast<std::uint64_t>(p.seed);
+  m.threads = p.threads;
+  m.dt_scaled_cost = p.dt_scaled_cost;
+  m.rollout_clamp = p.rollout_clamp;
+  m.aim_heading = p.aim_heading;
+  m.hold_last_control = p.hold_last_control;
+  return m;
+}
+
+// Counts refused inputs and says so at most once a second per kind.
+class Refusals {
+ public:
+  void add(const std::string& what) {
+    ++total_;
+    auto& e = kinds_[what];
+    ++e.count;
+    const auto now = Clock::now();
+    if (now - e.last_log > std::chrono::seconds(1)) {
+      std::fprintf(stderr, "planner: refused %s (%llu so far); commanding zero until valid data\n",
+                   what.c_str(), static_cast<unsigned long long>(e.count));
+      e.last_log = now;
+    }
+  }
+  std::uint64_t total() const { return total_; }
+
+ private:
+  struct Kind {
+    std::uint64_t count = 0;
+    Clock::time_point last_log{};
+  };
+  std::map<std::string, Kind> kinds_;
+  std::uint64_t total_ = 0;
+};
+
+}  // namespace
+
+struct PlannerComponent::Impl {
+  Impl(rt::Runtime& runtime, const Params& p, std::function<void()> wake)
+      : controller(mppi::parse_controller(p.controller)),
+        optimizer(mppi_params(p)),
+        guidance(controller, {p.u_th, p.rm_goal_radius, p.rm_hysteresis}),
+        odom(runtime, rt::topics::kOdom, wake),
+        costmap(runtime, rt::topics::kCostmap, wake),
+        subgoal(runtime, rt::topics::kSubgoal, wake),
+        goal(runtime, rt::topics::kGoal, wake),
+        clock(runtime, rt::topics::kClock, wake),
+        cmd(runtime, rt::topics::kCmdVel),
+        plan(runtime, rt::topics::kPlan),
+        diagnostics(runtime, rt::topics::kDiagnostics) {}
+
+  bool uses_subgoal() const {
+    return controller == mppi::Controller::kGpMppiSm || controller == mppi::Controller::kGpMppiRm;
+  }
+
+  // Takes everything new into the state below, refusing what fails its check.
+  void drain(std::vector<std::pair<std::int64_t, std::optional<Pose>>>* odometry) {
+    costmap.take([&](const gpmppi_msgs::msg::Costmap& m, const rt::SampleMeta&) {
+      if (auto e = check(m)) return refusals.add(*e);
+      to_crash_map(m, map);
+      map_source_ns = to_ns(m.source_stamp());
+      map_received = Clock::now();
+      has_map = true;
+    });
+    subgoal.take([&](const gpmppi_msgs::msg::Subgoal& m, const rt::SampleMeta&) {
+      if (auto e = check(m)) return refusals.add(*e);
+      latest_subgoal = from_message(m);
+      subgoal_source_ns = to_ns(m.source_stamp());
+      has_subgoal_message = true;
+    });
+    goal.take([&](const gpmppi_msgs::msg::Goal& m, const rt::SampleMeta&) {
+      if (auto e = check(m)) {
+        refusals.add(*e);
+        target_goal.reset();
+        return;
+      }
+      target_goal = from_message(m);
+      optimizer.reset();
+    });
+    clock.take([&](const gpmppi_msgs::msg::Clock& c, const rt::SampleMeta&) {
+      clock_ns = to_ns(c.stamp());
+      if (c.scan_tick()) scan_ns = clock_ns;
+    });
+    odom.take([&](const gpmppi_msgs::msg::Odometry& m, const rt::SampleMeta&) {
+      std::optional<Pose> pose;
+      if (auto e = check(m)) {
+        refusals.add(*e);
+      } else {
+        pose = from_message(m);
+        latest_pose = pose;
+        odom_received = Clock::now();
+      }
+      if (odometry) odometry->push_back({to_ns(m.stamp()), pose});
+    });
+  }
+
+  // One cycle from pose, stamped stamp_ns; nullopt pose, no goal or no map: zero velocity.
+  void cycle(std::int64_t stamp_ns, const std::optional<Pose>& pose, bool inputs_fresh) {
+    const auto t0 = Clock::now();
+    double v = 0, w = 0;
+    mppi::Mode mode = mppi::Mode::kDirect;
+    double mean_speed = 0;
+    mppi::Target target{};
+    bool planned = false;
+    if (pose && target_goal && has_map && inputs_fresh) {
+      const double d = std::hypot(target_goal->x - pose->x, target_goal->y - pose->y);
+      const double dyaw = std::abs(std::remainder(target_goal->yaw - pose->yaw, 2 * M_PI));
+      if (d <= goal_tolerance && dyaw <= goal_yaw_tolerance) {
+        optimizer.reset();
+      } else {
+        std::optional<mppi::Target> sub = latest_subgoal;
+        if (sub) sub->yaw = std::atan2(sub->y - pose->y, sub->x - pose->x);
+        target = guidance.choose(pose->x, pose->y, *target_goal, sub, mean_speed_prev);
+        mode = guidance.mode();
+        const mppi::StepResult r = optimizer.step(pose->x, pose->y, pose->yaw, target, map);
+        mean_speed_prev = mean_speed = r.mean_speed;
+        v = r.v;
+        w = r.omega;
+        planned = true;
+      }
+    }
+    geometry_msgs::msg::Twist twist;
+    twist.linear().x(v);
+    twist.angular().z(w);
+    cmd.write(twist);
+    if (planned) {
+      optimizer.predict(pose->x, pose->y, pose->yaw, predicted);
+      plan.publish([&](gpmppi_msgs::msg::Plan& p) {
+        to_stamp(stamp_ns, p.stamp());
+        to_stamp(stamp_ns, p.source_stamp());
+        p.mode(static_cast<std::uint32_t>(mode));
+        p.count(static_cast<std::uint32_t>(predicted.size()));
+        p.mean_speed(static_cast<float>(mean_speed));
+        p.target_x(static_cast<float>(target.x));
+        p.target_y(static_cast<float>(target.y));
+        for (std::size_t i = 0; i < predicted.size(); ++i) {
+          p.poses()[i].x(predicted[i][0]);
+          p.poses()[i].y(predicted[i][1]);
+          p.poses()[i].yaw(predicted[i][2]);
+        }
+      });
+    }
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    ++cycles;
+    ms_sum += ms;
+    ms_max = std::max(ms_max, ms);
+    if (cycles % 30 == 0) publish_diagnostics(stamp_ns);
+  }
+
+  void publish_diagnostics(std::int64_t stamp_ns) {
+    diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
+      to_stamp(stamp_ns, d.stamp());
+      d.name().fill(0);
+      const char name[] = "planner";
+      std::memcpy(d.name().data(), name, sizeof(name) - 1);
+      d.cycles(static_cast<std::uint32_t>(cycles));
+      d.dropped(static_cast<std::uint32_t>(odom.skipped()));
+      d.rejected(static_cast<std::uint32_t>(refusals.total()));
+      d.cycle_ms_mean(static_cast<float>(ms_sum / std::max<std::uint64_t>(1, cycles)));
+      d.cycle_ms_max(static_cast<float>(ms_max));
+    });
+  }
+
+  mppi::Controller controller;
+  mppi::Optimizer optimizer;
+  mppi::Guidance guidance;
+  rt::Reader<gpmppi_msgs::msg::Odometry> odom;
+  rt::Reader<gpmppi_msgs::msg::Costmap> costmap;
+  rt::Reader<gpmppi_msgs::msg::Subgoal> subgoal;
+  rt::Reader<gpmppi_msgs::msg::Goal> goal;
+  rt::Reader<gpmppi_msgs::msg::Clock> clock;
+  rt::Writer<geometry_msgs::msg::Twist> cmd;
+  rt::Writer<gpmppi_msgs::msg::Plan> plan;
+  rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
+
+  mppi::CrashMap map;
+  bool has_map = false, has_subgoal_message = false;
+  std::int64_t map_source_ns = -1, subgoal_source_ns = -1, clock_ns = -1, scan_ns = -1;
+  Clock::time_point map_received{}, odom_received{};
+  std::optional<Pose> latest_pose;
+  std::optional<mppi::Target> latest_subgoal, target_goal;
+  double mean_speed_prev = 0;
+  double goal_tolerance = 0.25, goal_yaw_tolerance = 0.15;
+  std::vector<std::array<float, 3>> predicted;
+  Refusals refusals;
+  std::uint64_t cycles = 0;
+  double ms_sum = 0, ms_max = 0;
+};
+
+PlannerComponent::PlannerComponent(rt::Context& context, const Params& params)
+    : params_(params), mode_(context.mode) {
+  impl_ = std::make_unique<Impl>(context.runtime, params_, worker_.waker());
+  impl_->goal_tolerance = params_.goal_tolerance;
+  impl_->goal_yaw_tolerance = params_.goal_yaw_tolerance;
+  impl_->predicted.reserve(static_cast<std::size_t>(params_.horizon_steps));
+}
+
+PlannerComponent::~PlannerComponent() { stop(); }
+
+void PlannerComponent::start() {
+  worker_.start([this] { run(); });
+}
+
+void PlannerComponent::stop() { worker_.stop(); }
+
+void PlannerComponent::run() {
+  Impl& s = *impl_;
+  if (mode_ == rt::Mode::kRealtime) {
+    const auto period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(1.0 / params_.control_hz));
+    const auto max_age = std::chrono::duration<double>(params_.max_input_age);
+    auto next = Clock::now();
+    while (!worker_.cancelled()) {
+      next += period;
+      while (Clock::now() < next) {
+        if (!worker_.wait_until(next)) return;
+        s.drain(nullptr);
+      }
+      s.drain(nullptr);
+      const auto now = Clock::now();
+      const bool fresh = now - s.odom_received < max_age && now - s.map_received < max_age;
+      const auto wall_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                               std::chrono::system_clock::now().time_since_epoch())
+                               .count();
+      s.cycle(wall_ns, s.latest_pose, fresh);
+    }
+    return;
+  }
+
+  // Lockstep: one command per odometry, once the inputs of the latest scan are in.
+  std::vector<std::pair<std::int64_t, std::optional<Pose>>> queue;
+  std::size_t head = 0;
+  while (!worker_.cancelled()) {
+    s.drain(&queue);
+    if (head == queue.size()) {
+      queue.clear();
+      head = 0;
+      worker_.wait_for(std::chrono::milliseconds(100));
+      continue;
+    }
+    const auto [stamp, pose] = queue[head];
+    auto missing = [&]() -> const char* {
+      if (!s.target_goal) return "rt/gpmppi/goal";
+      if (s.clock_ns < stamp) return "rt/gpmppi/clock";
+      if (s.map_source_ns != s.scan_ns) return "rt/gpmppi/costmap";
+      if (s.uses_subgoal() && s.subgoal_source_ns != s.scan_ns) return "rt/gpmppi/subgoal";
+      return nullptr;
+    };
+    const auto deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(params_.lockstep_deadline));
+    while (missing() != nullptr && Clock::now() < deadline) {
+      if (!worker_.wait_until(deadline)) return;
+      s.drain(&queue);
+    }
+    if (const char* what = missing()) {
+      std::fprintf(stderr,
+                   "planner: lockstep odometry at t = %.3f s: no %s for it within %.1f s; "
+                   "commanding zero\n",
+                   stamp * 1e-9, what, params_.lockstep_deadline);
+      s.cycle(stamp, std::nullopt, false);
+    } else {
+      s.cycle(stamp, pose, true);
+    }
+    ++head;
+  }
+}
+
+}  // namespace gpmppi::planner

@@ -1,0 +1,198 @@
+// The planner component over DDS in one process, in lockstep: one command per odometry once the
+// costmap of the latest scan is in; it drives a simulated base to a goal; it refuses bad inputs,
+// counts them and commands zero until valid data arrives.
+#include "planner/planner_component.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "runtime/reader.hpp"
+#include "runtime/worker.hpp"
+#include "runtime/writer.hpp"
+#include "sim/diff_drive.hpp"
+
+namespace gpmppi::planner {
+namespace {
+
+namespace rt = gpmppi::runtime;
+using namespace std::chrono_literals;
+
+void stamp(std::int64_t ns, builtin_interfaces::msg::Time& t) {
+  t.sec(static_cast<std::int32_t>(ns / 1'000'000'000));
+  t.nanosec(static_cast<std::uint32_t>(ns % 1'000'000'000));
+}
+
+// Plays sim and costmap for the planner.
+struct Harness {
+  explicit Harness(int domain)
+      : runtime([&] {
+          rt::RuntimeOptions o;
+          o.domain_id = domain;
+          o.name = "planner_test";
+          return o;
+        }()),
+        clock(runtime, rt::topics::kClock),
+        odom(runtime, rt::topics::kOdom),
+        costmap(runtime, rt::topics::kCostmap),
+        goal(runtime, rt::topics::kGoal),
+        cmd(runtime, rt::topics::kCmdVel, wakeup.waker()),
+        plan(runtime, rt::topics::kPlan),
+        diagnostics(runtime, rt::topics::kDiagnostics) {}
+
+  void publish_goal(float x, float y, float yaw) {
+    goal.publish([&](gpmppi_msgs::msg::Goal& g) {
+      stamp(0, g.stamp());
+      g.id(1);
+      g.x(x);
+      g.y(y);
+      g.yaw(yaw);
+    });
+  }
+  // Tick k: Clock, the costmap of this scan (every third tick), then Odometry; returns the command.
+  std::optional<std::array<double, 2>> tick(std::uint32_t k, const sim::BaseState& s,
+                                            std::uint32_t costmap_width = 200, float odom_x = 0,
+                                            bool odom_override = false) {
+    const std::int64_t ns = std::int64_t{k} * 33'333'333;
+    const bool scan = k % 3 == 0;
+    clock.publish([&](gpmppi_msgs::msg::Clock& c) {
+      stamp(ns, c.stamp());
+      c.tick(k);
+      c.scan_tick(scan ? 1 : 0);
+    });
+    if (scan) {
+      costmap.publish([&](gpmppi_msgs::msg::Costmap& m) {
+        stamp(ns, m.stamp());
+        stamp(ns, m.source_stamp());
+        m.width(costmap_width);
+        m.height(200);
+        m.resolution(0.05f);
+        m.origin_x(static_cast<float>(s.x - 5));
+        m.origin_y(static_cast<float>(s.y - 5));
+        std::fill(m.cells().begin(), m.cells().begin() + 200 * 200, 0);
+      });
+    }
+    odom.publish([&](gpmppi_msgs::msg::Odometry& o) {
+      stamp(ns, o.stamp());
+      o.x(odom_override ? odom_x : static_cast<float>(s.x));
+      o.y(static_cast<float>(s.y));
+      o.yaw(static_cast<float>(s.yaw));
+      o.linear_velocity(static_cast<float>(s.v));
+      o.angular_velocity(static_cast<float>(s.omega));
+    });
+    std::optional<std::array<double, 2>> got;
+    const auto give_up = std::chrono::steady_clock::now() + 30s;
+    while (!got && std::chrono::steady_clock::now() < give_up) {
+      wakeup.wait_for(100ms);
+      cmd.take([&](const geometry_msgs::msg::Twist& t, const rt::SampleMeta&) {
+        got = std::array<double, 2>{t.linear().x(), t.angular().z()};
+      });
+    }
+    return got;
+  }
+
+  rt::Runtime runtime;
+  rt::Wakeup wakeup;
+  rt::Writer<gpmppi_msgs::msg::Clock> clock;
+  rt::Writer<gpmppi_msgs::msg::Odometry> odom;
+  rt::Writer<gpmppi_msgs::msg::Costmap> costmap;
+  rt::Writer<gpmppi_msgs::msg::Goal> goal;
+  rt::Reader<geometry_msgs::msg::Twist> cmd;
+  rt::Reader<gpmppi_msgs::msg::Plan> plan;
+  rt::Reader<gpmppi_msgs::msg::Diagnostics> diagnostics;
+};
+
+PlannerComponent::Params params() {
+  PlannerComponent::Params p;
+  p.controller = "mppi";
+  p.lockstep_deadline = 20;
+  return p;
+}
+
+TEST(PlannerComponent, LockstepDrivesABaseToAGoalFiveMetresAway) {
+  Harness h(151);
+  rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
+  PlannerComponent planner(context, params());
+  planner.start();
+  h.publish_goal(5, 0, 0);
+  sim::DiffDrive base(sim::DiffDriveParams{}, {});
+  int k = 0, plans = 0;
+  double closest = 1e9;
+  for (; k < 400 && closest > 0.25; ++k) {
+    const auto c = h.tick(static_cast<std::uint32_t>(k), base.state());
+    ASSERT_TRUE(c) << "no command for tick " << k;
+    base.command((*c)[0], (*c)[1], k / 30.0);
+    base.step(k / 30.0, 1 / 30.0);
+    closest = std::min(closest, std::hypot(5 - base.state().x, base.state().y));
+    h.plan.take([&](const gpmppi_msgs::msg::Plan& p, const rt::SampleMeta&) {
+      EXPECT_EQ(p.mode(), 0u);
+      EXPECT_EQ(p.count(), 180u);
+      ++plans;
+    });
+  }
+  planner.stop();
+  EXPECT_LT(closest, 0.25);
+  EXPECT_GT(plans, 0);
+}
+
+TEST(PlannerComponent, BadInputsAreRefusedCountedAndGiveZeroVelocity) {
+  Harness h(152);
+  rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
+  auto p = params();
+  p.lockstep_deadline = 1;
+  PlannerComponent planner(context, p);
+  ::testing::internal::CaptureStderr();
+  planner.start();
+  h.publish_goal(5, 0, 0);
+  sim::BaseState s{};
+  auto c = h.tick(0, s);
+  ASSERT_TRUE(c);
+  EXPECT_GT((*c)[0], 0.0);           // valid: it moves
+  c = h.tick(1, s, 200, NAN, true);  // NaN odometry
+  ASSERT_TRUE(c);
+  EXPECT_EQ((*c)[0], 0.0);
+  EXPECT_EQ((*c)[1], 0.0);
+  c = h.tick(2, s);  // valid again
+  ASSERT_TRUE(c);
+  EXPECT_GT((*c)[0], 0.0);
+  c = h.tick(3, s, 0);  // a costmap of zero size: refused, so the scan's costmap never comes
+  planner.stop();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("planner: refused odometry with a non-finite value (1 so far)"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("planner: refused costmap of zero size (1 so far)"), std::string::npos) << err;
+}
+
+TEST(PlannerComponent, GoalAtInfinityIsRefused) {
+  Harness h(153);
+  rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
+  auto p = params();
+  p.lockstep_deadline = 0.5;
+  PlannerComponent planner(context, p);
+  ::testing::internal::CaptureStderr();
+  planner.start();
+  h.publish_goal(INFINITY, 0, 0);
+  const auto c = h.tick(0, {});
+  planner.stop();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  ASSERT_TRUE(c);
+  EXPECT_EQ((*c)[0], 0.0);
+  EXPECT_NE(err.find("planner: refused goal not finite or beyond 1,000 km"), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("no rt/gpmppi/goal for it within 0.5 s; commanding zero"), std::string::npos)
+      << err;
+}
+
+TEST(PlannerComponent, ParamsAreValidated) {
+  auto p = params();
+  p.controller = "pid";
+  p.horizon_steps = 600;
+  const auto v = p.validate();
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0], "planner.controller (pid) must be mppi, log_mppi, gp_mppi_sm or gp_mppi_rm");
+  EXPECT_EQ(v[1], "planner.horizon_steps (600) must be in 2..512 (Plan capacity)");
+}
+
+}  // namespace
+}  // namespace gpmppi::planner

@@ -1,0 +1,75 @@
+#include "bench_mppi.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "mppi/optimizer.hpp"
+
+namespace gpmppi::tools {
+
+namespace {
+
+// A 200 x 200 costmap at 0.05 m around the robot with a wall and a post in it.
+mppi::CrashMap bench_map() {
+  mppi::CrashMap map;
+  map.width = map.height = 200;
+  map.resolution = 0.05;
+  map.origin_x = map.origin_y = -5;
+  map.cells.assign(200 * 200, 0.f);
+  for (int j = 0; j < 200; ++j) {
+    for (int i = 0; i < 200; ++i) {
+      const bool wall = i > 120 && i < 126 && j > 40 && j < 160;
+      const bool post = (i - 60) * (i - 60) + (j - 150) * (j - 150) < 64;
+      map.cells[static_cast<std::size_t>(j) * 200 + i] = wall || post ? 1.f : 0.f;
+    }
+  }
+  return map;
+}
+
+}  // namespace
+
+int bench_mppi(int cycles, int threads) {
+  const auto map = bench_map();
+  std::printf(
+      "| sampler | M | N | threads | median ms/cycle | p90 ms | M rollout-steps/s |\n"
+      "|---|---:|---:|---:|---:|---:|---:|\n");
+  struct Case {
+    mppi::Sampler sampler;
+    int m, n;
+  };
+  std::vector<Case> cases;
+  for (int m : {1000, 2528, 10000}) {
+    for (int n : {56, 180}) cases.push_back({mppi::Sampler::kGaussian, m, n});
+  }
+  cases.push_back({mppi::Sampler::kNormalLogNormal, 2528, 180});
+  for (const Case& c : cases) {
+    mppi::MppiParams p;
+    p.sampler = c.sampler;
+    p.samples = c.m;
+    p.horizon = c.n;
+    p.threads = threads;
+    if (c.sampler == mppi::Sampler::kNormalLogNormal) p.lambda = 0.169;
+    mppi::Optimizer optimizer(p);
+    std::vector<double> ms;
+    for (int i = 0; i < cycles + 5; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      optimizer.step(0, 0, 0.3, {4, 1, 0}, map);
+      if (i >= 5) {
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
+      }
+    }
+    std::sort(ms.begin(), ms.end());
+    const double median = ms[ms.size() / 2], p90 = ms[ms.size() * 9 / 10];
+    std::printf("| %s | %d | %d | %d | %.3f | %.3f | %.0f |\n",
+                c.sampler == mppi::Sampler::kGaussian ? "MPPI" : "log-MPPI", c.m, c.n, threads,
+                median, p90, c.m * double(c.n) / median / 1e3);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace gpmppi::tools
