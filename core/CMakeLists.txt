@@ -33,3 +33,13 @@ add_library(gpmppi_mppi STATIC
 target_include_directories(gpmppi_mppi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_mppi PUBLIC Eigen3::Eigen Threads::Threads PRIVATE gpmppi::flags)
 add_library(gpmppi::mppi ALIAS gpmppi_mppi)
+
+find_package(octomap REQUIRED)
+add_library(gpmppi_costmap STATIC
+  costmap/inflation.cpp
+  costmap/local_costmap.cpp
+  costmap/octo_mapper.cpp)
+target_include_directories(gpmppi_costmap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(gpmppi_costmap SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(gpmppi_costmap PUBLIC ${OCTOMAP_LIBRARIES} PRIVATE gpmppi::flags)
+add_library(gpmppi::costmap ALIAS gpmppi_costmap)

@@ -1,0 +1,87 @@
+#pragma once
+// OctoMap mapping limited to what a local costmap needs: the points within max_range whose height
+// is in the obstacle band (with a margin), ray-cast from the sensor, so that a VLP-16 scan costs
+// milliseconds, not the 0.2–0.8 s of stock full-range insertion. Every voxel update also updates
+// a 2D column summary (occupied / known voxels in the band), from which the costmap is read
+// without iterating the tree.
+
+#include <octomap/OcTree.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gpmppi::costmap {
+
+struct MapperParams {
+  double resolution = 0.05;  ///< voxel edge [m]
+  double band_min = 0.4;     ///< obstacle band, height above the ground [m]
+  double band_max = 0.6;
+  double band_margin = 0.1;  ///< points this far outside the band still clear free space [m]
+  double max_range = 5.0;    ///< rays are cut here; farther points only clear free space [m]
+  double keep_radius = 8.0;  ///< trimming keeps the tree within this of the robot (xy) [m]
+  double trim_every = 2.0;   ///< trim when the robot has moved this far since the last trim [m]
+  double prob_hit = 0.7;     ///< OctoMap's sensor model and clamping
+  double prob_miss = 0.4;
+  double clamp_min = 0.1192;
+  double clamp_max = 0.971;
+  double occupancy_threshold = 0.5;
+
+  std::vector<std::string> validate() const;
+};
+
+struct Point3 {
+  double x = 0, y = 0, z = 0;
+};
+
+struct InsertStats {
+  std::size_t used = 0;          ///< points ray-cast
+  std::size_t non_finite = 0;    ///< dropped: NaN or infinite
+  std::size_t beyond_range = 0;  ///< farther than max_range: free space only
+  std::size_t off_band = 0;      ///< outside the band and its margin: not used
+};
+
+enum class ColumnState : std::uint8_t { kUnknown, kFree, kOccupied };
+
+class OctoMapper {
+ public:
+  explicit OctoMapper(const MapperParams& params);
+
+  /// Integrates points given in the world frame, seen from the sensor at origin (finite).
+  InsertStats insert(const std::vector<Point3>& points, const Point3& origin);
+
+  /// The band of the column at world (x, y).
+  ColumnState column(double x, double y) const;
+
+  /// Deletes voxels farther than keep_radius from (x, y) once the robot has moved trim_every.
+  /// Returns the voxels deleted.
+  std::size_t trim(double x, double y);
+
+  /// Writes the tree as an OctoMap binary .bt file (octovis reads it). False on failure.
+  bool write(const std::string& path) const;
+
+  const octomap::OcTree& tree() const { return tree_; }
+  std::size_t memory_bytes() const;
+  const MapperParams& params() const { return params_; }
+
+ private:
+  struct Column {
+    std::uint16_t kx = 0, ky = 0;  // the column's key, to tell slot reuse
+    std::uint8_t occupied = 0, known = 0;
+    bool used = false;
+  };
+  static constexpr int kSlots = 1024;  // columns kept: 51 m a side at 0.05 m
+  Column& slot(std::uint16_t kx, std::uint16_t ky);
+  const Column* find(std::uint16_t kx, std::uint16_t ky) const;
+  void update(const octomap::OcTreeKey& key, bool occupied);
+
+  MapperParams params_;
+  octomap::OcTree tree_;
+  std::uint16_t band_lo_ = 0, band_hi_ = 0;  // z keys of the band
+  std::vector<Column> columns_;
+  octomap::KeySet free_, occupied_;
+  octomap::Pointcloud cloud_;
+  double trimmed_x_ = 1e300, trimmed_y_ = 1e300;
+};
+
+}  // namespace gpmppi::costmap
