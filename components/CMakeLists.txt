@@ -25,9 +25,13 @@ add_library(gpmppi_planner STATIC planner/conversions.cpp planner/planner_compon
 target_link_libraries(gpmppi_planner PUBLIC gpmppi::runtime gpmppi::mppi PRIVATE gpmppi::flags)
 add_library(gpmppi::planner ALIAS gpmppi_planner)
 
+add_library(gpmppi_costmap_component STATIC costmap/conversions.cpp costmap/costmap_component.cpp)
+target_link_libraries(gpmppi_costmap_component PUBLIC gpmppi::runtime gpmppi::costmap PRIVATE gpmppi::flags)
+add_library(gpmppi::costmap_component ALIAS gpmppi_costmap_component)
+
 # Every component, registered by type name.
 add_library(gpmppi_components STATIC registry_all.cpp)
 target_link_libraries(gpmppi_components PUBLIC gpmppi::runtime gpmppi::demo gpmppi::sim_component
-                      gpmppi::planner
+                      gpmppi::planner gpmppi::costmap_component
                       PRIVATE gpmppi::flags)
 add_library(gpmppi::components ALIAS gpmppi_components)

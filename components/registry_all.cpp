@@ -1,4 +1,5 @@
 // The one place that lists every component type of the stack.
+#include "costmap/costmap_component.hpp"
 #include "demo/cloud_follower.hpp"
 #include "demo/cloud_source.hpp"
 #include "planner/planner_component.hpp"
@@ -16,6 +17,7 @@ const Registry& component_registry() {
     r.add<sim::SimComponent>("sim", "simulator: world, VLP-16 LiDAR, differential drive, episode");
     r.add<planner::PlannerComponent>("planner",
                                      "MPPI, log-MPPI and GP-MPPI (SM, RM) local planner");
+    r.add<costmap::CostmapComponent>("costmap", "OctoMap mapping and the robot-centred 2D costmap");
     return r;
   }();
   return registry;

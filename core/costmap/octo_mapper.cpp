@@ -18,6 +18,8 @@ std::vector<std::string> MapperParams::validate() const {
   require(std::isfinite(band_min), "band_min", band_min, "finite");
   require(std::isfinite(band_max) && band_max > band_min, "band_max", band_max, "> band_min");
   require(band_margin >= 0, "band_margin", band_margin, ">= 0");
+  require((band_max - band_min) / resolution <= 8 + 1e-9, "band_max", band_max,
+          "at most 8 voxels above band_min");
   require(max_range > 0, "max_range", max_range, "> 0");
   require(keep_radius > max_range, "keep_radius", keep_radius, "> max_range");
   require(trim_every > 0, "trim_every", trim_every, "> 0");
@@ -48,7 +50,7 @@ OctoMapper::OctoMapper(const MapperParams& params)
 
 OctoMapper::Column& OctoMapper::slot(std::uint16_t kx, std::uint16_t ky) {
   Column& c = columns_[static_cast<std::size_t>(ky % kSlots) * kSlots + kx % kSlots];
-  if (!c.used || c.kx != kx || c.ky != ky) c = {kx, ky, 0, 0, true};
+  if (!c.used || c.kx != kx || c.ky != ky) c = {0, kx, ky, 0, 0, 0, true};
   return c;
 }
 
@@ -57,58 +59,76 @@ const OctoMapper::Column* OctoMapper::find(std::uint16_t kx, std::uint16_t ky) c
   return c.used && c.kx == kx && c.ky == ky ? &c : nullptr;
 }
 
-void OctoMapper::update(const octomap::OcTreeKey& key, bool occupied) {
-  const bool in_band = key[2] >= band_lo_ && key[2] <= band_hi_;
-  if (!in_band) {
-    tree_.updateNode(key, occupied, true);
-    return;
-  }
-  const octomap::OcTreeNode* before = tree_.search(key);
-  const bool was_known = before != nullptr;
-  const bool was_occupied = was_known && tree_.isNodeOccupied(before);
-  const octomap::OcTreeNode* after = tree_.updateNode(key, occupied, true);
-  const bool is_occupied = tree_.isNodeOccupied(after);
+bool OctoMapper::update(const octomap::OcTreeKey& key, bool occupied) {
+  if (key[2] < band_lo_ || key[2] > band_hi_) return false;  // only the band is mapped
+  const auto bit = static_cast<std::uint8_t>(1u << (key[2] - band_lo_));
   Column& c = slot(key[0], key[1]);
-  if (!was_known && c.known < 255) ++c.known;
-  if (was_occupied != is_occupied) {
-    if (is_occupied) {
-      ++c.occupied;
-    } else if (c.occupied > 0) {
-      --c.occupied;
-    }
+  if (c.scan != scan_) {
+    c.scan = scan_;
+    c.seen = 0;
   }
+  if (c.seen & bit) return false;  // a hit this scan wins over the rays through it
+  c.seen |= bit;
+  const octomap::OcTreeNode* node = tree_.updateNode(key, occupied, true);
+  c.known |= bit;
+  if (tree_.isNodeOccupied(node)) {
+    c.occupied |= bit;
+  } else {
+    c.occupied &= static_cast<std::uint8_t>(~bit);
+  }
+  return true;
+}
+
+void OctoMapper::clear_ray(const octomap::point3d& origin, const octomap::point3d& end) {
+  // One ray per end voxel: neighbouring columns hit the same 5 cm voxels, and the rays of one
+  // beam leave the band on a ring.
+  octomap::OcTreeKey end_key;
+  if (!tree_.coordToKeyChecked(end, end_key) || !ends_.insert(end_key).second) return;
+  if (!tree_.computeRayKeys(origin, end, ray_)) return;
+  for (const auto& key : ray_) update(key, false);
 }
 
 InsertStats OctoMapper::insert(const std::vector<Point3>& points, const Point3& origin) {
   InsertStats stats;
-  cloud_.clear();
-  cloud_.reserve(points.size());
+  ++scan_;
+  ends_.clear();
   const double lo = params_.band_min - params_.band_margin,
                hi = params_.band_max + params_.band_margin;
-  const double r2 = params_.max_range * params_.max_range;
+  const double range = params_.max_range, r2 = range * range;
+  const octomap::point3d o(origin.x, origin.y, origin.z);
+  const bool origin_in_band = origin.z >= lo && origin.z <= hi;
+  // Hits first, so that no ray of this scan clears a voxel this scan saw occupied.
+  for (const Point3& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    const double dx = p.x - origin.x, dy = p.y - origin.y, dz = p.z - origin.z;
+    if (p.z >= lo && p.z <= hi && dx * dx + dy * dy + dz * dz <= r2) {
+      octomap::OcTreeKey key;
+      if (tree_.coordToKeyChecked(octomap::point3d(p.x, p.y, p.z), key)) update(key, true);
+    }
+  }
   for (const Point3& p : points) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
       ++stats.non_finite;
       continue;
     }
-    if (p.z < lo || p.z > hi) {
-      ++stats.off_band;
-      continue;
-    }
     const double dx = p.x - origin.x, dy = p.y - origin.y, dz = p.z - origin.z;
-    if (dx * dx + dy * dy + dz * dz > r2) ++stats.beyond_range;
-    cloud_.push_back(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
-    ++stats.used;
+    const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+    double t = 1;  // how far along origin -> p free space is cleared
+    if (p.z >= lo && p.z <= hi) {
+      ++stats.used;
+      if (d > range) {
+        ++stats.beyond_range;
+        t = range / d;
+      }
+    } else {
+      // Off the band: the ray still crosses it near the sensor; clear it up to the band's edge.
+      ++stats.off_band;
+      if (!origin_in_band || dz == 0) continue;
+      t = std::min(((p.z > hi ? hi : lo) - origin.z) / dz, range / d);
+    }
+    if (t <= 0) continue;
+    clear_ray(o, octomap::point3d(origin.x + t * dx, origin.y + t * dy, origin.z + t * dz));
   }
-  free_.clear();
-  occupied_.clear();
-  // Discretised: one ray per endpoint voxel (neighbouring columns hit the same 5 cm voxels).
-  tree_.computeDiscreteUpdate(cloud_, octomap::point3d(origin.x, origin.y, origin.z), free_,
-                              occupied_, params_.max_range);
-  for (const auto& key : free_) {
-    if (!occupied_.count(key)) update(key, false);
-  }
-  for (const auto& key : occupied_) update(key, true);
   // Lazy updates above touch leaves only; bring the inner nodes up to date once per scan.
   tree_.updateInnerOccupancy();
   return stats;
@@ -117,27 +137,40 @@ InsertStats OctoMapper::insert(const std::vector<Point3>& points, const Point3& 
 ColumnState OctoMapper::column(double x, double y) const {
   const Column* c = find(tree_.coordToKey(x), tree_.coordToKey(y));
   if (c == nullptr || c->known == 0) return ColumnState::kUnknown;
-  return c->occupied > 0 ? ColumnState::kOccupied : ColumnState::kFree;
+  return c->occupied != 0 ? ColumnState::kOccupied : ColumnState::kFree;
 }
 
 std::size_t OctoMapper::trim(double x, double y) {
   if (std::hypot(x - trimmed_x_, y - trimmed_y_) < params_.trim_every) return 0;
   trimmed_x_ = x;
   trimmed_y_ = y;
-  std::vector<std::pair<octomap::OcTreeKey, unsigned>> doomed;
+  // Rebuild with the leaves worth keeping: deleting leaves one by one from a lazily updated tree
+  // trips OctoMap's own assertions.
+  octomap::OcTree kept(params_.resolution);
+  kept.setProbHit(params_.prob_hit);
+  kept.setProbMiss(params_.prob_miss);
+  kept.setClampingThresMin(params_.clamp_min);
+  kept.setClampingThresMax(params_.clamp_max);
+  kept.setOccupancyThres(params_.occupancy_threshold);
   const double keep2 = params_.keep_radius * params_.keep_radius;
+  std::size_t dropped = 0;
   for (auto it = tree_.begin_leafs(), end = tree_.end_leafs(); it != end; ++it) {
     const double dx = it.getX() - x, dy = it.getY() - y;
-    if (dx * dx + dy * dy > keep2) doomed.push_back({it.getKey(), it.getDepth()});
+    if (dx * dx + dy * dy > keep2) {
+      ++dropped;
+    } else {
+      kept.setNodeValue(it.getKey(), it->getLogOdds(), true);
+    }
   }
-  for (const auto& [key, depth] : doomed) tree_.deleteNode(key, depth);
+  kept.updateInnerOccupancy();
+  tree_.swapContent(kept);
   // Forget the columns out there too (by the same test, so counts stay true to the tree).
   for (Column& c : columns_) {
     if (!c.used) continue;
     const double dx = tree_.keyToCoord(c.kx) - x, dy = tree_.keyToCoord(c.ky) - y;
     if (dx * dx + dy * dy > keep2) c.used = false;
   }
-  return doomed.size();
+  return dropped;
 }
 
 bool OctoMapper::write(const std::string& path) const { return tree_.writeBinaryConst(path); }

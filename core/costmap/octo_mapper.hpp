@@ -2,8 +2,9 @@
 // OctoMap mapping limited to what a local costmap needs: the points within max_range whose height
 // is in the obstacle band (with a margin), ray-cast from the sensor, so that a VLP-16 scan costs
 // milliseconds, not the 0.2–0.8 s of stock full-range insertion. Every voxel update also updates
-// a 2D column summary (occupied / known voxels in the band), from which the costmap is read
-// without iterating the tree.
+// a 2D column summary (which band voxels are known and occupied), from which the costmap is read
+// without iterating the tree, and which spares a search before each update. Only band voxels are
+// kept: the tree is the band, not the whole scene.
 
 #include <octomap/OcTree.h>
 
@@ -38,7 +39,7 @@ struct InsertStats {
   std::size_t used = 0;          ///< points ray-cast
   std::size_t non_finite = 0;    ///< dropped: NaN or infinite
   std::size_t beyond_range = 0;  ///< farther than max_range: free space only
-  std::size_t off_band = 0;      ///< outside the band and its margin: not used
+  std::size_t off_band = 0;  ///< outside the band and its margin: free space up to the band's edge
 };
 
 enum class ColumnState : std::uint8_t { kUnknown, kFree, kOccupied };
@@ -65,22 +66,28 @@ class OctoMapper {
   const MapperParams& params() const { return params_; }
 
  private:
+  // The band voxels of one column, one bit per layer (at most 8): known, and occupied.
   struct Column {
+    std::uint32_t scan = 0;        // the scan that set `seen`
     std::uint16_t kx = 0, ky = 0;  // the column's key, to tell slot reuse
-    std::uint8_t occupied = 0, known = 0;
+    std::uint8_t known = 0, occupied = 0;
+    std::uint8_t seen = 0;  // band voxels updated in this scan (each once, hits first)
     bool used = false;
   };
   static constexpr int kSlots = 1024;  // columns kept: 51 m a side at 0.05 m
   Column& slot(std::uint16_t kx, std::uint16_t ky);
   const Column* find(std::uint16_t kx, std::uint16_t ky) const;
-  void update(const octomap::OcTreeKey& key, bool occupied);
+  /// Updates a band voxel once per scan (false when already updated or not in the band).
+  bool update(const octomap::OcTreeKey& key, bool occupied);
+  void clear_ray(const octomap::point3d& origin, const octomap::point3d& end);
 
   MapperParams params_;
   octomap::OcTree tree_;
   std::uint16_t band_lo_ = 0, band_hi_ = 0;  // z keys of the band
   std::vector<Column> columns_;
-  octomap::KeySet free_, occupied_;
-  octomap::Pointcloud cloud_;
+  octomap::KeySet ends_;
+  std::uint32_t scan_ = 0;
+  octomap::KeyRay ray_;
   double trimmed_x_ = 1e300, trimmed_y_ = 1e300;
 };
 

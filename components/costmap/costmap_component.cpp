@@ -1,0 +1,157 @@
+#include "costmap/costmap_component.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "costmap/conversions.hpp"
+#include "runtime/reader.hpp"
+#include "runtime/writer.hpp"
+
+namespace gpmppi::costmap {
+
+namespace rt = gpmppi::runtime;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+MapperParams mapper_params(const CostmapComponent::Params& p) {
+  MapperParams m;
+  m.resolution = p.resolution;
+  m.band_min = p.band_min;
+  m.band_max = p.band_max;
+  m.max_range = p.max_range;
+  m.keep_radius = p.keep_radius;
+  m.prob_hit = p.prob_hit;
+  m.prob_miss = p.prob_miss;
+  m.clamp_min = p.clamp_min;
+  m.clamp_max = p.clamp_max;
+  return m;
+}
+
+}  // namespace
+
+std::vector<std::string> CostmapComponent::Params::validate() const {
+  rt::Violations v("costmap");
+  v.require(size_cells >= 8 && size_cells <= 512, "size_cells", size_cells,
+            "in 8..512 (Costmap capacity)");
+  v.require(inscribed_radius >= 0, "inscribed_radius", inscribed_radius, ">= 0");
+  v.require(inflation_radius >= inscribed_radius, "inflation_radius", inflation_radius,
+            ">= inscribed_radius");
+  v.require(cost_scaling_factor > 0, "cost_scaling_factor", cost_scaling_factor, "> 0");
+  // MapperParams words its messages as costmap.<field> too.
+  std::vector<std::string> out = mapper_params(*this).validate();
+  for (std::string& e : v.take()) out.push_back(std::move(e));
+  return out;
+}
+
+struct CostmapComponent::Impl {
+  Impl(rt::Runtime& runtime, const Params& p, std::function<void()> wake)
+      : mapper(mapper_params(p)),
+        inflation{p.inscribed_radius, p.inflation_radius, p.cost_scaling_factor},
+        points(runtime, rt::topics::kPoints, wake),
+        odom(runtime, rt::topics::kOdom, wake),
+        costmap(runtime, rt::topics::kCostmap),
+        diagnostics(runtime, rt::topics::kDiagnostics) {}
+
+  void publish(std::int64_t stamp_ns, std::int64_t source_ns) {
+    costmap.publish([&](gpmppi_msgs::msg::Costmap& m) {
+      m.stamp().sec(static_cast<std::int32_t>(stamp_ns / 1'000'000'000));
+      m.stamp().nanosec(static_cast<std::uint32_t>(stamp_ns % 1'000'000'000));
+      m.source_stamp().sec(static_cast<std::int32_t>(source_ns / 1'000'000'000));
+      m.source_stamp().nanosec(static_cast<std::uint32_t>(source_ns % 1'000'000'000));
+      to_message(map, m);
+    });
+  }
+
+  void refuse(const std::string& what) {
+    ++rejected;
+    const auto now = Clock::now();
+    if (now - last_log > std::chrono::seconds(1)) {
+      std::fprintf(stderr, "costmap: refused %s (%llu so far)\n", what.c_str(),
+                   static_cast<unsigned long long>(rejected));
+      last_log = now;
+    }
+  }
+
+  OctoMapper mapper;
+  InflationParams inflation;
+  Inflator inflator;
+  LocalCostmap map;
+  std::vector<Point3> world;
+  rt::Reader<gpmppi_msgs::msg::PointCloud> points;
+  rt::Reader<gpmppi_msgs::msg::Odometry> odom;
+  rt::Writer<gpmppi_msgs::msg::Costmap> costmap;
+  rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
+  std::uint64_t rejected = 0, dropped_points = 0, clouds = 0;
+  Clock::time_point last_log{};
+  double ms_sum = 0, ms_max = 0;
+};
+
+CostmapComponent::CostmapComponent(rt::Context& context, const Params& params)
+    : params_(params), mode_(context.mode) {
+  if (!params_.snapshot.empty() && std::filesystem::path(params_.snapshot).is_relative() &&
+      !context.base_dir.empty()) {
+    params_.snapshot = (std::filesystem::path(context.base_dir) / params_.snapshot).string();
+  }
+  impl_ = std::make_unique<Impl>(context.runtime, params_, worker_.waker());
+}
+
+CostmapComponent::~CostmapComponent() { stop(); }
+
+void CostmapComponent::start() {
+  worker_.start([this] { run(); });
+}
+
+void CostmapComponent::stop() {
+  worker_.stop();
+  if (impl_ && !params_.snapshot.empty()) {
+    if (impl_->mapper.write(params_.snapshot)) {
+      std::fprintf(stderr, "costmap: OctoMap written to %s\n", params_.snapshot.c_str());
+    } else {
+      std::fprintf(stderr, "costmap: cannot write %s\n", params_.snapshot.c_str());
+    }
+    params_.snapshot.clear();
+  }
+}
+
+void CostmapComponent::run() {
+  Impl& s = *impl_;
+  while (worker_.wait_for(std::chrono::milliseconds(200))) {
+    // Every cloud is inserted, oldest first: the map is the sum of what was seen.
+    s.points.take([&](const gpmppi_msgs::msg::PointCloud& cloud, const rt::SampleMeta&) {
+      const auto t0 = Clock::now();
+      Point3 origin;
+      if (auto e = to_world(cloud, s.world, origin)) return s.refuse(*e);
+      const InsertStats stats = s.mapper.insert(s.world, origin);
+      if (stats.non_finite > 0) {
+        s.dropped_points += stats.non_finite;
+        s.refuse(std::to_string(stats.non_finite) + " non-finite points of a cloud");
+      }
+      s.mapper.trim(origin.x, origin.y);
+      project(s.mapper, origin.x, origin.y, params_.size_cells, s.inflation, s.inflator, s.map);
+      const std::int64_t ns =
+          std::int64_t{cloud.stamp().sec()} * 1'000'000'000 + cloud.stamp().nanosec();
+      s.publish(ns, ns);
+      ++s.clouds;
+      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      s.ms_sum += ms;
+      s.ms_max = std::max(s.ms_max, ms);
+    });
+    if (mode_ == rt::Mode::kRealtime) {
+      // Between scans the window follows the robot at the odometry rate.
+      s.odom.take_latest([&](const gpmppi_msgs::msg::Odometry& o, const rt::SampleMeta&) {
+        if (s.clouds == 0 || !std::isfinite(o.x()) || !std::isfinite(o.y())) return;
+        project(s.mapper, o.x(), o.y(), params_.size_cells, s.inflation, s.inflator, s.map);
+        const std::int64_t ns = std::int64_t{o.stamp().sec()} * 1'000'000'000 + o.stamp().nanosec();
+        s.publish(ns, ns);
+      });
+    } else {
+      s.odom.take([](const gpmppi_msgs::msg::Odometry&, const rt::SampleMeta&) {});
+    }
+  }
+}
+
+}  // namespace gpmppi::costmap
