@@ -129,8 +129,8 @@ InsertStats OctoMapper::insert(const std::vector<Point3>& points, const Point3& 
     if (t <= 0) continue;
     clear_ray(o, octomap::point3d(origin.x + t * dx, origin.y + t * dy, origin.z + t * dz));
   }
-  // Lazy updates above touch leaves only; bring the inner nodes up to date once per scan.
-  tree_.updateInnerOccupancy();
+  // The updates are lazy: they touch leaves only. Searches and leaf iteration do not need the
+  // inner nodes, so they are brought up to date only for a snapshot (write()).
   return stats;
 }
 
@@ -162,7 +162,6 @@ std::size_t OctoMapper::trim(double x, double y) {
       kept.setNodeValue(it.getKey(), it->getLogOdds(), true);
     }
   }
-  kept.updateInnerOccupancy();
   tree_.swapContent(kept);
   // Forget the columns out there too (by the same test, so counts stay true to the tree).
   for (Column& c : columns_) {
@@ -173,7 +172,10 @@ std::size_t OctoMapper::trim(double x, double y) {
   return dropped;
 }
 
-bool OctoMapper::write(const std::string& path) const { return tree_.writeBinaryConst(path); }
+bool OctoMapper::write(const std::string& path) {
+  tree_.updateInnerOccupancy();
+  return tree_.writeBinaryConst(path);
+}
 
 std::size_t OctoMapper::memory_bytes() const {
   return tree_.memoryUsage() + columns_.size() * sizeof(Column);

@@ -59,7 +59,7 @@ class OctoMapper {
   std::size_t trim(double x, double y);
 
   /// Writes the tree as an OctoMap binary .bt file (octovis reads it). False on failure.
-  bool write(const std::string& path) const;
+  bool write(const std::string& path);
 
   const octomap::OcTree& tree() const { return tree_; }
   std::size_t memory_bytes() const;

@@ -1,5 +1,6 @@
 add_executable(gpmppi
   main.cpp
+  bench_costmap.cpp
   bench_dds.cpp
   bench_lidar.cpp
   bench_mppi.cpp
@@ -8,5 +9,5 @@ add_executable(gpmppi
   signals.cpp
   topic_command.cpp
   world_command.cpp)
-target_link_libraries(gpmppi PRIVATE gpmppi::components gpmppi::render gpmppi::mppi CLI11::CLI11 gpmppi::flags)
+target_link_libraries(gpmppi PRIVATE gpmppi::components gpmppi::render gpmppi::mppi gpmppi::costmap CLI11::CLI11 gpmppi::flags)
 target_compile_definitions(gpmppi PRIVATE GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

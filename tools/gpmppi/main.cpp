@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "bench_costmap.hpp"
 #include "bench_dds.hpp"
 #include "bench_lidar.hpp"
 #include "bench_mppi.hpp"
@@ -123,6 +124,11 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--trajectory,-t", render.trajectory, "CSV with x, y (and mode) columns");
   render_cmd->add_option("--start", render_start, "x y yaw")->expected(3);
   render_cmd->add_option("--goal", render_goal, "x y yaw")->expected(3);
+  std::vector<double> render_costmap;
+  render_cmd
+      ->add_option("--costmap-at", render_costmap,
+                   "x y yaw: overlay the costmap of one simulated scan from there")
+      ->expected(3);
   render_cmd->add_option("--scale", render.pixels_per_meter, "pixels per metre")
       ->check(CLI::Range(1.0, 200.0));
   render_cmd->add_option("--title", render.title, "caption");
@@ -136,6 +142,14 @@ int main(int argc, char** argv) {
   mppi_cmd->add_option("--cycles", mppi_cycles, "cycles per configuration")
       ->check(CLI::PositiveNumber);
   mppi_cmd->add_option("--threads", mppi_threads, "worker threads")->check(CLI::Range(1, 64));
+
+  int costmap_scans = 50;
+  double drive_minutes = 10;
+  auto* costmap_cmd =
+      bench_cmd->add_subcommand("costmap", "costmap stages per scan, memory on a long drive");
+  costmap_cmd->add_option("--scans", costmap_scans, "scans per world")->check(CLI::PositiveNumber);
+  costmap_cmd->add_option("--drive-minutes", drive_minutes, "simulated minutes of driving")
+      ->check(CLI::NonNegativeNumber);
 
   // components
   auto* components_cmd = app.add_subcommand("components", "list component types and their params");
@@ -159,6 +173,7 @@ int main(int argc, char** argv) {
   if (*hz_cmd) return gpmppi::tools::topic_hz(topic);
   if (*dds_cmd) return gpmppi::tools::bench_dds(bench_dds);
   if (*lidar_cmd) return gpmppi::tools::bench_lidar(lidar_scans);
+  if (*costmap_cmd) return gpmppi::tools::bench_costmap(costmap_scans, drive_minutes);
   if (*mppi_cmd) return gpmppi::tools::bench_mppi(mppi_cycles, mppi_threads);
   if (*info_cmd) return gpmppi::tools::world_info(world_in);
   if (*convert_cmd) return gpmppi::tools::world_convert(world_in, world_out);
@@ -167,6 +182,9 @@ int main(int argc, char** argv) {
     if (render_start.size() == 3)
       render.start = {render_start[0], render_start[1], render_start[2]};
     if (render_goal.size() == 3) render.goal = {render_goal[0], render_goal[1], render_goal[2]};
+    if (render_costmap.size() == 3) {
+      render.costmap_at = {render_costmap[0], render_costmap[1], render_costmap[2]};
+    }
     return gpmppi::tools::render(render);
   }
   if (*components_cmd) {

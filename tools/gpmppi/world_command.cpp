@@ -1,11 +1,14 @@
 #include "world_command.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "costmap/local_costmap.hpp"
 #include "render/map_image.hpp"
+#include "sim/lidar.hpp"
 #include "sim/world_file.hpp"
 
 namespace gpmppi::tools {
@@ -86,6 +89,24 @@ int render(const RenderOptions& o) {
     const sim::World w = sim::load_world(o.world);
     render::MapImage image(render::view_of(w, 1.0, o.pixels_per_meter));
     image.draw_world(w);
+    if (o.costmap_at) {
+      const auto [x, y, yaw] = *o.costmap_at;
+      const sim::Scene scene(w);
+      sim::Lidar lidar(sim::LidarParams{}, 1);
+      std::vector<sim::LidarPoint> cloud;
+      lidar.scan(scene, x, y, yaw, 0, cloud);
+      std::vector<costmap::Point3> points;
+      const double c = std::cos(yaw), s = std::sin(yaw);
+      for (const auto& p : cloud)
+        points.push_back({x + c * p.x - s * p.y, y + s * p.x + c * p.y, 0.385 + p.z});
+      costmap::OctoMapper mapper(costmap::MapperParams{});
+      mapper.insert(points, {x, y, 0.385});
+      costmap::Inflator inflator;
+      costmap::LocalCostmap map;
+      costmap::project(mapper, x, y, 200, {0.22, 0.22, 3.0}, inflator, map);
+      image.draw_costmap(map.origin_x, map.origin_y, map.resolution, map.width, map.height,
+                         map.cells.data());
+    }
     if (!o.trajectory.empty()) {
       std::vector<std::array<double, 2>> xy;
       std::vector<int> mode;

@@ -18,6 +18,8 @@ struct RenderOptions {
   std::string output = "world.png";
   std::string trajectory;  ///< CSV with columns x, y (and optionally mode)
   std::optional<std::array<double, 3>> start, goal;
+  /// Draw the costmap built from one simulated VLP-16 scan taken at this pose.
+  std::optional<std::array<double, 3>> costmap_at;
   double pixels_per_meter = 20;
   std::string title;
 };

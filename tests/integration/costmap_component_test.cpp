@@ -1,0 +1,119 @@
+// The costmap component over DDS in one process: a cloud in, a costmap out with the cloud's stamp
+// as source_stamp; a cloud with a bad pose or count is refused whole and the component goes on.
+#include "costmap/costmap_component.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "runtime/reader.hpp"
+#include "runtime/worker.hpp"
+#include "runtime/writer.hpp"
+#include "sim/lidar.hpp"
+
+namespace gpmppi::costmap {
+namespace {
+
+namespace rt = gpmppi::runtime;
+using namespace std::chrono_literals;
+
+struct Harness {
+  explicit Harness(int domain)
+      : runtime([&] {
+          rt::RuntimeOptions o;
+          o.domain_id = domain;
+          o.name = "costmap_test";
+          return o;
+        }()),
+        points(runtime, rt::topics::kPoints),
+        costmap(runtime, rt::topics::kCostmap, wakeup.waker()) {}
+
+  // Publishes a scan of a box 2.5 m ahead, taken at (x, 0) heading +x, stamped at `sec`.
+  void publish(std::int32_t sec, float pose_x, std::uint32_t count_override = 0) {
+    sim::World w;
+    w.boxes.push_back({"box", 2.5, 0, 0.5, 0, 0.4, 0.4, 1.0});
+    const sim::Scene scene(w);
+    sim::Lidar lidar(sim::LidarParams{}, 1);
+    std::vector<sim::LidarPoint> cloud;
+    lidar.scan(scene, 0, 0, 0, 0, cloud);
+    points.publish([&](gpmppi_msgs::msg::PointCloud& c) {
+      c.stamp().sec(sec);
+      c.stamp().nanosec(0);
+      c.seq(static_cast<std::uint32_t>(sec));
+      c.count(count_override ? count_override : static_cast<std::uint32_t>(cloud.size()));
+      c.sensor_pose().x(pose_x);
+      c.sensor_pose().y(0);
+      c.sensor_pose().z(0.385f);
+      c.sensor_pose().qx(0);
+      c.sensor_pose().qy(0);
+      c.sensor_pose().qz(0);
+      c.sensor_pose().qw(1);
+      for (std::size_t i = 0; i < cloud.size(); ++i) {
+        c.points()[i].x(cloud[i].x);
+        c.points()[i].y(cloud[i].y);
+        c.points()[i].z(cloud[i].z);
+        c.points()[i].intensity(1);
+      }
+      if (cloud.size() > 10) c.points()[10].x(NAN);  // one bad point: dropped, counted
+    });
+  }
+
+  // The next costmap's source stamp [s] and its cell at world (x, y), or nothing within 10 s.
+  std::optional<std::pair<std::int32_t, int>> next(double x, double y) {
+    std::optional<std::pair<std::int32_t, int>> got;
+    for (int i = 0; i < 100 && !got; ++i) {
+      wakeup.wait_for(100ms);
+      costmap.take([&](const gpmppi_msgs::msg::Costmap& m, const rt::SampleMeta&) {
+        const int ci = static_cast<int>(std::floor((x - m.origin_x()) / m.resolution()));
+        const int cj = static_cast<int>(std::floor((y - m.origin_y()) / m.resolution()));
+        got = {m.source_stamp().sec(), m.cells()[static_cast<std::size_t>(cj) * m.width() + ci]};
+      });
+    }
+    return got;
+  }
+
+  rt::Runtime runtime;
+  rt::Wakeup wakeup;
+  rt::Writer<gpmppi_msgs::msg::PointCloud> points;
+  rt::Reader<gpmppi_msgs::msg::Costmap> costmap;
+};
+
+TEST(CostmapComponent, OneCostmapPerCloudWithItsStampAndBadCloudsRefused) {
+  Harness h(161);
+  rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
+  CostmapComponent::Params p;
+  CostmapComponent component(context, p);
+  ::testing::internal::CaptureStderr();
+  component.start();
+  ASSERT_TRUE(h.points.wait_for_readers(1, 10s));
+
+  h.publish(7, 0);
+  auto got = h.next(2.32, 0.0);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got->first, 7);
+  EXPECT_EQ(got->second, 254);  // the box face is lethal
+
+  h.publish(8, NAN);       // a non-finite sensor pose: refused whole, no costmap
+  h.publish(9, 0, 70000);  // a count beyond capacity: refused whole
+  h.publish(10, 0);        // good again
+  got = h.next(1.0, 0.0);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got->first, 10);
+  EXPECT_EQ(got->second, 0);  // free in front of the box
+  component.stop();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("costmap: refused 1 non-finite points of a cloud"), std::string::npos) << err;
+}
+
+TEST(CostmapComponent, ParamsAreValidated) {
+  CostmapComponent::Params p;
+  p.size_cells = 1000;
+  p.inflation_radius = 0.1;
+  const auto v = p.validate();
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0], "costmap.size_cells (1000) must be in 8..512 (Costmap capacity)");
+  EXPECT_EQ(v[1], "costmap.inflation_radius (0.1) must be >= inscribed_radius");
+}
+
+}  // namespace
+}  // namespace gpmppi::costmap

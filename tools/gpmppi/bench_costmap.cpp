@@ -1,0 +1,134 @@
+#include "bench_costmap.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "costmap/local_costmap.hpp"
+#include "sim/lidar.hpp"
+#include "sim/world_file.hpp"
+
+namespace gpmppi::tools {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+void to_world(const std::vector<sim::LidarPoint>& cloud, double x, double y, double yaw,
+              std::vector<costmap::Point3>& out) {
+  out.clear();
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  for (const auto& p : cloud)
+    out.push_back({x + c * p.x - s * p.y, y + s * p.x + c * p.y, 0.385 + p.z});
+}
+
+long rss_kb() {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  long value = 0;
+  while (in >> key) {
+    if (key == "VmRSS:") {
+      in >> value;
+      return value;
+    }
+    in.ignore(256, '\n');
+  }
+  return 0;
+}
+
+}  // namespace
+
+int bench_costmap(int scans, double drive_minutes) {
+  std::printf(
+      "| world | insert (+ trim) ms | project ms | inflate ms | total ms | stock OctoMap insert ms "
+      "|\n"
+      "|---|---:|---:|---:|---:|---:|\n");
+  for (const char* name : {"maze1.yaml", "forest1.yaml"}) {
+    const sim::Scene scene(
+        sim::load_world(std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/" + name));
+    sim::Lidar lidar(sim::LidarParams{}, 1);
+    costmap::OctoMapper mapper(costmap::MapperParams{});
+    costmap::Inflator inflator;
+    costmap::LocalCostmap map;
+    std::vector<sim::LidarPoint> cloud;
+    std::vector<costmap::Point3> world;
+    std::vector<double> insert, project, inflate, stock;
+    for (int k = 0; k < scans; ++k) {
+      const double x = -5 + 0.1 * k, y = -8 + 0.05 * k, yaw = 0.4;
+      lidar.scan(scene, x, y, yaw, static_cast<std::uint64_t>(k), cloud);
+      to_world(cloud, x, y, yaw, world);
+      auto t0 = Clock::now();
+      mapper.insert(world, {x, y, 0.385});
+      mapper.trim(x, y);
+      insert.push_back(ms_since(t0));
+      t0 = Clock::now();
+      // Projection without inflation, then inflation alone, to time the stages apart.
+      costmap::project(mapper, x, y, 200, {0, 0, 3}, inflator, map);
+      project.push_back(ms_since(t0));
+      t0 = Clock::now();
+      inflator.inflate(map.cells.data(), 200, 200, 0.05, {0.22, 0.22, 3});
+      inflate.push_back(ms_since(t0));
+      if (k < 3) {  // stock insertion is slow: a few scans are enough
+        octomap::OcTree tree(0.05);
+        octomap::Pointcloud pc;
+        for (const auto& p : world) pc.push_back(float(p.x), float(p.y), float(p.z));
+        t0 = Clock::now();
+        tree.insertPointCloud(pc, octomap::point3d(x, y, 0.385));
+        stock.push_back(ms_since(t0));
+      }
+    }
+    std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.0f |\n", name, median(insert),
+                median(project), median(inflate),
+                median(insert) + median(project) + median(inflate), median(stock));
+    std::fflush(stdout);
+  }
+
+  // A long drive: circles of 15 m radius through Forest #1 at 1.2 m/s, a scan every 0.1 s.
+  const sim::Scene forest(
+      sim::load_world(std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/forest1.yaml"));
+  sim::Lidar lidar(sim::LidarParams{}, 2);
+  costmap::OctoMapper mapper(costmap::MapperParams{});
+  costmap::Inflator inflator;
+  costmap::LocalCostmap map;
+  std::vector<sim::LidarPoint> cloud;
+  std::vector<costmap::Point3> world;
+  const int total = static_cast<int>(drive_minutes * 600);
+  const long rss0 = rss_kb();
+  std::size_t peak = 0;
+  const auto t_start = Clock::now();
+  for (int k = 0; k < total; ++k) {
+    const double a = 1.2 * 0.1 * k / 15.0;
+    const double x = 15 * std::cos(a), y = 15 * std::sin(a), yaw = a + M_PI / 2;
+    lidar.scan(forest, x, y, yaw, static_cast<std::uint64_t>(k), cloud);
+    to_world(cloud, x, y, yaw, world);
+    mapper.insert(world, {x, y, 0.385});
+    mapper.trim(x, y);
+    costmap::project(mapper, x, y, 200, {0.22, 0.22, 3}, inflator, map);
+    peak = std::max(peak, mapper.memory_bytes());
+    if (k % 600 == 599) {
+      std::fprintf(stderr, "\rdrive: %d of %.0f simulated minutes", (k + 1) / 600, drive_minutes);
+    }
+  }
+  std::fprintf(stderr, "\n");
+  std::printf(
+      "\n%.0f-minute drive (%d scans, %.1f s of computing): map memory %.1f MB at the end, "
+      "%.1f MB at the peak; process RSS grew by %.1f MB\n",
+      drive_minutes, total, std::chrono::duration<double>(Clock::now() - t_start).count(),
+      mapper.memory_bytes() / 1e6, peak / 1e6, (rss_kb() - rss0) / 1024.0);
+  return 0;
+}
+
+}  // namespace gpmppi::tools

@@ -1,0 +1,9 @@
+#pragma once
+// `gpmppi bench costmap`: per-stage time of one VLP-16 scan into the costmap, stock OctoMap
+// insertion side by side, and memory after a long drive through Forest #1.
+
+namespace gpmppi::tools {
+
+int bench_costmap(int scans, double drive_minutes);
+
+}  // namespace gpmppi::tools
