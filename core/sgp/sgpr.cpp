@@ -1,0 +1,128 @@
+#include "sgp/sgpr.hpp"
+
+#include <cmath>
+
+namespace gpmppi::sgp {
+
+namespace {
+constexpr double kLog2Pi = 1.8378770664093453;
+}
+
+Eigen::MatrixXd rq_kernel(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Hyper& h) {
+  Eigen::MatrixXd K(A.rows(), B.rows());
+  const double i0 = 1.0 / (h.lengthscales[0] * h.lengthscales[0]);
+  const double i1 = 1.0 / (h.lengthscales[1] * h.lengthscales[1]);
+  for (Eigen::Index j = 0; j < B.rows(); ++j) {
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
+      const double d0 = A(i, 0) - B(j, 0), d1 = A(i, 1) - B(j, 1);
+      const double r2 = d0 * d0 * i0 + d1 * d1 * i1;
+      K(i, j) = h.var * std::pow(1.0 + r2 / (2 * h.alpha), -h.alpha);
+    }
+  }
+  return K;
+}
+
+bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::MatrixXd& Z,
+               const Hyper& hyper) {
+  hyper_ = hyper;
+  X_ = X;
+  Z_ = Z;
+  const Eigen::Index n = X.rows();
+  const double s = hyper.likelihood_variance;
+  Kuu_ = rq_kernel(Z, Z, hyper);
+  Kuu_.diagonal().array() += hyper.white + hyper.jitter;
+  Kuf_ = rq_kernel(Z, X, hyper);
+  luu_.compute(Kuu_);
+  if (luu_.info() != Eigen::Success) return false;
+  A_ = luu_.matrixL().solve(Kuf_) / std::sqrt(s);
+  Eigen::MatrixXd B = A_ * A_.transpose();
+  const double trace_aat = B.trace();
+  B.diagonal().array() += 1.0;
+  lb_.compute(B);
+  if (lb_.info() != Eigen::Success) return false;
+  err_ = y.array() - hyper.mean;
+  c_ = lb_.matrixL().solve(A_ * err_) / std::sqrt(s);
+  const double log_det_b = 2 * lb_.matrixLLT().diagonal().array().log().sum();
+  const double kff = n * (hyper.var + hyper.white);
+  elbo_ = -0.5 * n * kLog2Pi - 0.5 * log_det_b - 0.5 * n * std::log(s) -
+          0.5 * err_.squaredNorm() / s + 0.5 * c_.squaredNorm() - 0.5 * kff / s + 0.5 * trace_aat;
+  return true;
+}
+
+Gradient Sgpr::gradient() const {
+  const Hyper& h = hyper_;
+  const Eigen::Index n = X_.rows(), m = Z_.rows();
+  const double s = h.likelihood_variance;
+  // Sigma = Kuu + Kuf Kfu / s = L B L^T.
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(m, m);
+  const Eigen::MatrixXd kuu_inv = luu_.solve(I);
+  const Eigen::MatrixXd l_inv = luu_.matrixL().solve(I);
+  const Eigen::MatrixXd sigma_inv = l_inv.transpose() * lb_.solve(l_inv);
+  const Eigen::VectorXd b = Kuf_ * err_;
+  const Eigen::VectorXd v = sigma_inv * b;
+  const Eigen::MatrixXd P = Kuf_ * Kuf_.transpose();
+  const Eigen::MatrixXd kuu_inv_kuf = kuu_inv * Kuf_;
+
+  // dF/dKuu (symmetric), dF/dKuf, dF/d diag(Kff) = -1/(2s).
+  const Eigen::MatrixXd g_uu = 0.5 * kuu_inv - 0.5 * sigma_inv - v * v.transpose() / (2 * s * s) -
+                               kuu_inv_kuf * kuu_inv_kuf.transpose() / (2 * s);
+  const Eigen::MatrixXd g_uf = (kuu_inv_kuf - sigma_inv * Kuf_) / s +
+                               v * err_.transpose() / (s * s) -
+                               v * (Kuf_.transpose() * v).transpose() / (s * s * s);
+  const double g_kff = -0.5 / s;
+
+  Gradient g;
+  // The likelihood variance and the mean, directly.
+  const double e2 = err_.squaredNorm();
+  g.likelihood_variance = (sigma_inv.cwiseProduct(P)).sum() / (2 * s * s) - n / (2 * s) +
+                          e2 / (2 * s * s) + v.dot(P * v) / (2 * s * s * s * s) - b.dot(v) / (s * s * s) +
+                          n * (h.var + h.white) / (2 * s * s) - (kuu_inv.cwiseProduct(P)).sum() / (2 * s * s);
+  g.mean = err_.sum() / s - (Kuf_.transpose() * v).sum() / (s * s);
+  g.white = g_uu.trace() + n * g_kff;
+
+  // Kernel parameters and Z, through every entry of Kuu and Kuf.
+  const double i0 = 1.0 / (h.lengthscales[0] * h.lengthscales[0]);
+  const double i1 = 1.0 / (h.lengthscales[1] * h.lengthscales[1]);
+  const double l0 = h.lengthscales[0], l1 = h.lengthscales[1];
+  g.Z = Eigen::MatrixXd::Zero(m, 2);
+  double g_var = n * g_kff, g_l0 = 0, g_l1 = 0, g_alpha = 0;
+  auto accumulate = [&](double weight, double d0, double d1, Eigen::Index zi, double z_sign) {
+    const double r2 = d0 * d0 * i0 + d1 * d1 * i1;
+    const double u = 1.0 + r2 / (2 * h.alpha);
+    const double k = h.var * std::pow(u, -h.alpha);
+    const double k1 = k / u;  // var u^(-alpha-1)
+    g_var += weight * k / h.var;
+    g_l0 += weight * k1 * d0 * d0 / (l0 * l0 * l0);
+    g_l1 += weight * k1 * d1 * d1 / (l1 * l1 * l1);
+    g_alpha += weight * k * (-std::log(u) + r2 / (2 * h.alpha * u));
+    // d k / d z = -var u^(-alpha-1) (z - x) / l^2, with d = z - x.
+    g.Z(zi, 0) += z_sign * weight * -k1 * d0 * i0;
+    g.Z(zi, 1) += z_sign * weight * -k1 * d1 * i1;
+  };
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = 0; i < m; ++i) {
+      accumulate(g_uf(i, j), Z_(i, 0) - X_(j, 0), Z_(i, 1) - X_(j, 1), i, 1.0);
+    }
+  }
+  for (Eigen::Index j = 0; j < m; ++j) {
+    for (Eigen::Index i = 0; i < m; ++i) {
+      // Entry (i, j) moves with z_i and z_j; g_uu is symmetric, so z_i takes both: factor 2.
+      accumulate(g_uu(i, j), Z_(i, 0) - Z_(j, 0), Z_(i, 1) - Z_(j, 1), i, 2.0);
+    }
+  }
+  g.var = g_var;
+  g.lengthscales = {g_l0, g_l1};
+  g.alpha = g_alpha;
+  return g;
+}
+
+void Sgpr::predict(const Eigen::MatrixXd& Xs, Eigen::VectorXd& mean, Eigen::VectorXd& var) const {
+  const Eigen::MatrixXd kus = rq_kernel(Z_, Xs, hyper_);
+  const Eigen::MatrixXd tmp1 = luu_.matrixL().solve(kus);
+  const Eigen::MatrixXd tmp2 = lb_.matrixL().solve(tmp1);
+  mean = (tmp2.transpose() * c_).array() + hyper_.mean;
+  var = (hyper_.var + hyper_.white) + tmp2.colwise().squaredNorm().array() -
+        tmp1.colwise().squaredNorm().array();
+}
+
+}  // namespace gpmppi::sgp

@@ -1,0 +1,176 @@
+// The SGPR bound, its gradient and the predictions against the oracle cases of
+// ../shared/golden/sgpr (an independent implementation of GPflow's conventions), to 1e-6 relative,
+// and the gradient against finite differences.
+#include "sgp/sgpr.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace gpmppi::sgp {
+namespace {
+
+const std::string kGolden = std::string(GPMPPI_SHARED_DIR) + "/golden/sgpr/";
+
+struct Case {
+  Eigen::MatrixXd X, Z, Xtest;
+  Eigen::VectorXd y, pred_mean, pred_var;
+  Hyper hyper;
+  nlohmann::json json;
+};
+
+Eigen::MatrixXd matrix(const nlohmann::json& j) {
+  Eigen::MatrixXd m(j.size(), j[0].size());
+  for (std::size_t r = 0; r < j.size(); ++r) {
+    for (std::size_t c = 0; c < j[r].size(); ++c) m(r, c) = j[r][c].get<double>();
+  }
+  return m;
+}
+Eigen::VectorXd vector(const nlohmann::json& j) {
+  Eigen::VectorXd v(j.size());
+  for (std::size_t i = 0; i < j.size(); ++i) v[i] = j[i].get<double>();
+  return v;
+}
+
+std::optional<Case> load(const std::string& name) {
+  std::ifstream in(kGolden + name);
+  if (!in) return std::nullopt;
+  Case c;
+  in >> c.json;
+  c.X = matrix(c.json["X"]);
+  c.Z = matrix(c.json["Z"]);
+  c.Xtest = matrix(c.json["Xtest"]);
+  c.y = vector(c.json["y"]);
+  c.pred_mean = vector(c.json["pred_mean"]);
+  c.pred_var = vector(c.json["pred_var"]);
+  const auto& h = c.json["hyper"];
+  c.hyper.var = h["var"];
+  c.hyper.lengthscales = {h["lengthscales"][0].get<double>(), h["lengthscales"][1].get<double>()};
+  c.hyper.alpha = h["alpha"];
+  c.hyper.likelihood_variance = h["likelihood_variance"];
+  c.hyper.white = h["white"];
+  c.hyper.mean = h["mean"];
+  c.hyper.jitter = h["jitter"];
+  return c;
+}
+
+::testing::AssertionResult relative(double got, double want, double tol = 1e-6) {
+  const double err = std::abs(got - want) / std::max(1.0, std::abs(want));
+  if (err <= tol) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << got << " vs " << want << " (relative " << err << ")";
+}
+
+class Golden : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Golden, BoundGradientAndPredictionMatchTheOracle) {
+  const auto c = load(GetParam());
+  if (!c) GTEST_SKIP() << kGolden << GetParam() << " is not here";
+  Sgpr model;
+  ASSERT_TRUE(model.fit(c->X, c->y, c->Z, c->hyper));
+  EXPECT_TRUE(relative(model.elbo(), c->json["elbo"].get<double>()));
+  const Gradient g = model.gradient();
+  const auto& want = c->json["grad"];
+  EXPECT_TRUE(relative(g.var, want["var"]));
+  EXPECT_TRUE(relative(g.lengthscales[0], want["lengthscales"][0]));
+  EXPECT_TRUE(relative(g.lengthscales[1], want["lengthscales"][1]));
+  EXPECT_TRUE(relative(g.alpha, want["alpha"]));
+  EXPECT_TRUE(relative(g.likelihood_variance, want["likelihood_variance"]));
+  EXPECT_TRUE(relative(g.white, want["white"]));
+  EXPECT_TRUE(relative(g.mean, want["mean"]));
+  const Eigen::MatrixXd gz = matrix(want["Z"]);
+  for (Eigen::Index i = 0; i < gz.rows(); ++i) {
+    for (Eigen::Index d = 0; d < 2; ++d) EXPECT_TRUE(relative(g.Z(i, d), gz(i, d))) << i << " " << d;
+  }
+  Eigen::VectorXd mean, var;
+  model.predict(c->Xtest, mean, var);
+  for (Eigen::Index i = 0; i < mean.size(); ++i) {
+    ASSERT_TRUE(relative(mean[i], c->pred_mean[i])) << i;
+    ASSERT_TRUE(relative(var[i], c->pred_var[i])) << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sgpr, Golden,
+                         ::testing::Values("sgpr_n300_m30_seed2.json", "sgpr_n600_m60_seed1.json"));
+
+// A small problem of our own, so that this runs without ../shared.
+struct Small {
+  Eigen::MatrixXd X{40, 2}, Z{8, 2};
+  Eigen::VectorXd y{40};
+  Hyper h;
+  Small() {
+    for (int i = 0; i < 40; ++i) {
+      X(i, 0) = -1.5 + 3.0 * i / 39;
+      X(i, 1) = 0.3 * std::sin(1.3 * i);
+      y[i] = std::sin(2 * X(i, 0)) + 0.5 * X(i, 1) + 0.05 * std::cos(7.0 * i);
+    }
+    for (int i = 0; i < 8; ++i) {
+      Z(i, 0) = -1.4 + 2.8 * i / 7;
+      Z(i, 1) = 0.1 * std::cos(1.0 * i);
+    }
+    h.var = 0.9;
+    h.lengthscales = {0.7, 0.5};
+    h.alpha = 2.5;
+    h.likelihood_variance = 0.04;
+    h.white = 0.01;
+    h.mean = 0.1;
+  }
+  double elbo(const Hyper& hh, const Eigen::MatrixXd& zz) const {
+    Sgpr m;
+    EXPECT_TRUE(m.fit(X, y, zz, hh));
+    return m.elbo();
+  }
+};
+
+TEST(Sgpr, GradientMatchesFiniteDifferences) {
+  const Small s;
+  Sgpr model;
+  ASSERT_TRUE(model.fit(s.X, s.y, s.Z, s.h));
+  const Gradient g = model.gradient();
+  auto fd = [&](auto&& bump) {
+    const double e = 1e-6;
+    Hyper a = s.h, b = s.h;
+    Eigen::MatrixXd za = s.Z, zb = s.Z;
+    bump(a, za, e);
+    bump(b, zb, -e);
+    return (s.elbo(a, za) - s.elbo(b, zb)) / (2 * e);
+  };
+  EXPECT_NEAR(g.var, fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.var += e; }), 1e-4);
+  EXPECT_NEAR(g.lengthscales[0], fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.lengthscales[0] += e; }), 1e-4);
+  EXPECT_NEAR(g.lengthscales[1], fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.lengthscales[1] += e; }), 1e-4);
+  EXPECT_NEAR(g.alpha, fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.alpha += e; }), 1e-4);
+  EXPECT_NEAR(g.likelihood_variance,
+              fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.likelihood_variance += e; }), 1e-3);
+  EXPECT_NEAR(g.white, fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.white += e; }), 1e-3);
+  EXPECT_NEAR(g.mean, fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.mean += e; }), 1e-4);
+  for (int i = 0; i < 8; ++i) {
+    for (int d = 0; d < 2; ++d) {
+      EXPECT_NEAR(g.Z(i, d), fd([&](Hyper&, Eigen::MatrixXd& z, double e) { z(i, d) += e; }), 1e-4)
+          << i << " " << d;
+    }
+  }
+}
+
+TEST(Sgpr, InducingPointsAtTheDataGiveTheExactLogMarginalLikelihood) {
+  const Small s;
+  // With Z = X and no white term, Qff = Kff: the bound is exact. (The white term sits in Kff and
+  // Kuu but not in Kuf, as in GPflow, so it would leave a gap.)
+  Hyper h = s.h;
+  h.white = 0;
+  h.jitter = 1e-12;
+  Sgpr model;
+  ASSERT_TRUE(model.fit(s.X, s.y, s.X, h));
+  // Exact GP: log N(y | mean, K + white I + s I).
+  Eigen::MatrixXd K = rq_kernel(s.X, s.X, h);
+  K.diagonal().array() += h.likelihood_variance;
+  const Eigen::LLT<Eigen::MatrixXd> llt(K);
+  const Eigen::VectorXd e = s.y.array() - h.mean;
+  const double exact = -0.5 * e.dot(llt.solve(e)) -
+                       llt.matrixLLT().diagonal().array().log().sum() -
+                       0.5 * s.X.rows() * std::log(2 * M_PI);
+  EXPECT_NEAR(model.elbo(), exact, 1e-6 * std::abs(exact));
+}
+
+}  // namespace
+}  // namespace gpmppi::sgp
