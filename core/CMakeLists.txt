@@ -44,8 +44,18 @@ target_include_directories(gpmppi_costmap SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(gpmppi_costmap PUBLIC ${OCTOMAP_LIBRARIES} PRIVATE gpmppi::flags)
 add_library(gpmppi::costmap ALIAS gpmppi_costmap)
 
-add_library(gpmppi_sgp STATIC sgp/sgpr.cpp)
-set_source_files_properties(sgp/sgpr.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+add_library(gpmppi_sgp STATIC sgp/lbfgs.cpp sgp/sgpr.cpp)
 target_include_directories(gpmppi_sgp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_sgp PUBLIC Eigen3::Eigen PRIVATE gpmppi::flags)
+# GCC 12 warns inside its own AVX-512 intrinsics when Eigen inlines them (a false positive).
+target_compile_options(gpmppi_sgp PRIVATE -Wno-maybe-uninitialized)
 add_library(gpmppi::sgp ALIAS gpmppi_sgp)
+
+add_library(gpmppi_perception STATIC
+  perception/frontiers.cpp
+  perception/occupancy_surface.cpp
+  perception/recommender.cpp)
+target_include_directories(gpmppi_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gpmppi_perception PUBLIC gpmppi::sgp PRIVATE gpmppi::flags)
+target_compile_options(gpmppi_perception PRIVATE -Wno-maybe-uninitialized)
+add_library(gpmppi::perception ALIAS gpmppi_perception)

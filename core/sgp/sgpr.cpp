@@ -75,8 +75,9 @@ Gradient Sgpr::gradient() const {
   // The likelihood variance and the mean, directly.
   const double e2 = err_.squaredNorm();
   g.likelihood_variance = (sigma_inv.cwiseProduct(P)).sum() / (2 * s * s) - n / (2 * s) +
-                          e2 / (2 * s * s) + v.dot(P * v) / (2 * s * s * s * s) - b.dot(v) / (s * s * s) +
-                          n * (h.var + h.white) / (2 * s * s) - (kuu_inv.cwiseProduct(P)).sum() / (2 * s * s);
+                          e2 / (2 * s * s) + v.dot(P * v) / (2 * s * s * s * s) -
+                          b.dot(v) / (s * s * s) + n * (h.var + h.white) / (2 * s * s) -
+                          (kuu_inv.cwiseProduct(P)).sum() / (2 * s * s);
   g.mean = err_.sum() / s - (Kuf_.transpose() * v).sum() / (s * s);
   g.white = g_uu.trace() + n * g_kff;
 

@@ -81,7 +81,8 @@ TEST_P(Golden, BoundGradientAndPredictionMatchTheOracle) {
   EXPECT_TRUE(relative(g.mean, want["mean"]));
   const Eigen::MatrixXd gz = matrix(want["Z"]);
   for (Eigen::Index i = 0; i < gz.rows(); ++i) {
-    for (Eigen::Index d = 0; d < 2; ++d) EXPECT_TRUE(relative(g.Z(i, d), gz(i, d))) << i << " " << d;
+    for (Eigen::Index d = 0; d < 2; ++d)
+      EXPECT_TRUE(relative(g.Z(i, d), gz(i, d))) << i << " " << d;
   }
   Eigen::VectorXd mean, var;
   model.predict(c->Xtest, mean, var);
@@ -137,8 +138,10 @@ TEST(Sgpr, GradientMatchesFiniteDifferences) {
     return (s.elbo(a, za) - s.elbo(b, zb)) / (2 * e);
   };
   EXPECT_NEAR(g.var, fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.var += e; }), 1e-4);
-  EXPECT_NEAR(g.lengthscales[0], fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.lengthscales[0] += e; }), 1e-4);
-  EXPECT_NEAR(g.lengthscales[1], fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.lengthscales[1] += e; }), 1e-4);
+  EXPECT_NEAR(g.lengthscales[0],
+              fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.lengthscales[0] += e; }), 1e-4);
+  EXPECT_NEAR(g.lengthscales[1],
+              fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.lengthscales[1] += e; }), 1e-4);
   EXPECT_NEAR(g.alpha, fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.alpha += e; }), 1e-4);
   EXPECT_NEAR(g.likelihood_variance,
               fd([](Hyper& h, Eigen::MatrixXd&, double e) { h.likelihood_variance += e; }), 1e-3);
@@ -166,8 +169,7 @@ TEST(Sgpr, InducingPointsAtTheDataGiveTheExactLogMarginalLikelihood) {
   K.diagonal().array() += h.likelihood_variance;
   const Eigen::LLT<Eigen::MatrixXd> llt(K);
   const Eigen::VectorXd e = s.y.array() - h.mean;
-  const double exact = -0.5 * e.dot(llt.solve(e)) -
-                       llt.matrixLLT().diagonal().array().log().sum() -
+  const double exact = -0.5 * e.dot(llt.solve(e)) - llt.matrixLLT().diagonal().array().log().sum() -
                        0.5 * s.X.rows() * std::log(2 * M_PI);
   EXPECT_NEAR(model.elbo(), exact, 1e-6 * std::abs(exact));
 }

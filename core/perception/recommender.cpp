@@ -1,0 +1,178 @@
+#include "perception/recommender.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include "sgp/lbfgs.hpp"
+
+namespace gpmppi::perception {
+
+FitMode parse_fit_mode(const std::string& name) {
+  if (name == "fixed") return FitMode::kFixed;
+  if (name == "hyper") return FitMode::kHyper;
+  if (name == "full") return FitMode::kFull;
+  throw std::invalid_argument("mode (" + name + ") must be fixed, hyper or full");
+}
+
+std::vector<std::string> RecommenderParams::validate() const {
+  std::vector<std::string> out = surface.validate();
+  for (auto& e : frontiers.validate()) out.push_back(e);
+  auto require = [&](bool ok, const char* field, double v, const char* must) {
+    if (!ok) {
+      std::ostringstream s;
+      s << "recommender." << field << " (" << v << ") must be " << must;
+      out.push_back(s.str());
+    }
+  };
+  require(inducing >= 2, "inducing", inducing, ">= 2");
+  require(max_iterations >= 0, "max_iterations", max_iterations, ">= 0");
+  require(hyper.var > 0 && hyper.alpha > 0 && hyper.likelihood_variance > 0 &&
+              hyper.lengthscales.minCoeff() > 0 && hyper.white >= 0,
+          "hyper", hyper.var, "positive (var, lengthscales, alpha, likelihood_variance)");
+  require(grid.azimuths >= 3 && grid.elevations >= 1, "grid", grid.azimuths, "at least 3 x 1");
+  require(k_dst >= 0 && k_dir >= 0, "k_dst", k_dst, ">= 0 (and k_dir too)");
+  return out;
+}
+
+Recommender::Recommender(const RecommenderParams& params) : params_(params), hyper_(params.hyper) {
+  const Grid& g = params_.grid;
+  grid_points_.resize(g.size(), 2);
+  for (int a = 0; a < g.azimuths; ++a) {
+    for (int e = 0; e < g.elevations; ++e) {
+      grid_points_(a * g.elevations + e, 0) = g.azimuth(a);
+      grid_points_(a * g.elevations + e, 1) = g.elevation(e);
+    }
+  }
+}
+
+void Recommender::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen::MatrixXd& Z) {
+  out_.iterations = 0;
+  if (params_.mode == FitMode::kFixed || params_.max_iterations == 0) {
+    model_.fit(X, y, Z, hyper_);
+    return;
+  }
+  // Minimise -ELBO over log(var, l0, l1, alpha, s), and Z in full mode.
+  const bool full = params_.mode == FitMode::kFull;
+  const Eigen::Index m = Z.rows(), k = 5 + (full ? 2 * m : 0);
+  Eigen::VectorXd theta(k);
+  theta << std::log(hyper_.var), std::log(hyper_.lengthscales[0]), std::log(hyper_.lengthscales[1]),
+      std::log(hyper_.alpha), std::log(hyper_.likelihood_variance);
+  if (full) {
+    for (Eigen::Index i = 0; i < m; ++i) {
+      theta[5 + 2 * i] = Z(i, 0);
+      theta[6 + 2 * i] = Z(i, 1);
+    }
+  }
+  auto unpack = [&](const Eigen::VectorXd& t, sgp::Hyper& h, Eigen::MatrixXd& z) {
+    h = hyper_;
+    h.var = std::exp(t[0]);
+    h.lengthscales = {std::exp(t[1]), std::exp(t[2])};
+    h.alpha = std::exp(t[3]);
+    h.likelihood_variance = std::exp(t[4]);
+    z = Z;
+    if (full) {
+      for (Eigen::Index i = 0; i < m; ++i) z.row(i) << t[5 + 2 * i], t[6 + 2 * i];
+    }
+  };
+  auto objective = [&](const Eigen::VectorXd& t, Eigen::VectorXd& grad) {
+    sgp::Hyper h;
+    Eigen::MatrixXd z;
+    unpack(t, h, z);
+    if (!model_.fit(X, y, z, h)) return std::numeric_limits<double>::infinity();
+    const sgp::Gradient g = model_.gradient();
+    // d(-F)/d(log p) = -p dF/dp.
+    grad.resize(k);
+    grad << -h.var * g.var, -h.lengthscales[0] * g.lengthscales[0],
+        -h.lengthscales[1] * g.lengthscales[1], -h.alpha * g.alpha,
+        -h.likelihood_variance * g.likelihood_variance;
+    if (full) {
+      for (Eigen::Index i = 0; i < m; ++i) {
+        grad[5 + 2 * i] = -g.Z(i, 0);
+        grad[6 + 2 * i] = -g.Z(i, 1);
+      }
+    }
+    return -model_.elbo();
+  };
+  out_.iterations = sgp::minimize_lbfgs(objective, theta, params_.max_iterations);
+  unpack(theta, hyper_, Z);
+  model_.fit(X, y, Z, hyper_);
+}
+
+const Recommendation& Recommender::update(const std::vector<SensorPoint>& points, double x,
+                                          double y, double yaw, double goal_x, double goal_y) {
+  Recommendation& r = out_;
+  r.candidates.clear();
+  r.frontiers.clear();
+  r.status = Status::kNoFrontier;
+  r.selected = -1;
+  Eigen::MatrixXd X;
+  Eigen::VectorXd t;
+  r.points = occupancy_surface(points, params_.surface, X, t);
+  const int rows = static_cast<int>(X.rows());  // with the seam copies
+  const Grid& g = params_.grid;
+  r.mean.assign(static_cast<std::size_t>(g.size()), 0.0);
+  r.variance.assign(static_cast<std::size_t>(g.size()), hyper_.var + hyper_.white);
+  if (rows >= 2) {
+    // Inducing inputs: every floor(n / m)-th point in azimuth order (the authors' choice).
+    std::vector<int> order(static_cast<std::size_t>(rows));
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return X(a, 0) < X(b, 0); });
+    const int stride = std::max(1, rows / params_.inducing);
+    const int m = std::min(params_.inducing, (rows + stride - 1) / stride);
+    Eigen::MatrixXd Z(m, 2);
+    for (int i = 0; i < m; ++i) Z.row(i) = X.row(order[static_cast<std::size_t>(i * stride)]);
+    r.inducing = m;
+    fit(X, t, Z);
+    Eigen::VectorXd mean, var;
+    model_.predict(grid_points_, mean, var);
+    for (int i = 0; i < g.size(); ++i) {
+      r.mean[static_cast<std::size_t>(i)] = mean[i];
+      r.variance[static_cast<std::size_t>(i)] = var[i];
+    }
+  }
+  r.threshold = find_frontiers(g, r.variance, params_.frontiers, r.frontiers);
+
+  // The goal, when nothing stands between it and the robot within the free radius there.
+  const double goal_distance = std::hypot(goal_x - x, goal_y - y);
+  const double goal_azimuth = std::remainder(std::atan2(goal_y - y, goal_x - x) - yaw, 2 * M_PI);
+  const double r_oc = params_.surface.r_oc;
+  double free_radius = r_oc;
+  if (rows >= 2) {
+    Eigen::MatrixXd q(1, 2);
+    q << goal_azimuth, 0.0;
+    Eigen::VectorXd mean, var;
+    model_.predict(q, mean, var);
+    free_radius = std::clamp(r_oc - mean[0], 0.0, r_oc);
+  }
+  if (goal_distance < free_radius) {
+    r.status = Status::kGoalVisible;
+    r.x = goal_x;
+    r.y = goal_y;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (const Frontier& f : r.frontiers) {
+    Candidate c;
+    c.azimuth = f.azimuth;
+    const double world = yaw + f.azimuth, h = r_oc * std::cos(f.elevation);
+    c.x = x + h * std::cos(world);
+    c.y = y + h * std::sin(world);
+    c.cost = params_.k_dst * std::hypot(c.x - goal_x, c.y - goal_y) +
+             params_.k_dir * f.azimuth * f.azimuth;
+    if (c.cost < best) {
+      best = c.cost;
+      r.selected = static_cast<int>(r.candidates.size());
+    }
+    r.candidates.push_back(c);
+  }
+  if (r.status != Status::kGoalVisible && r.selected >= 0) {
+    r.status = Status::kFrontier;
+    r.x = r.candidates[static_cast<std::size_t>(r.selected)].x;
+    r.y = r.candidates[static_cast<std::size_t>(r.selected)].y;
+  }
+  return r;
+}
+
+}  // namespace gpmppi::perception

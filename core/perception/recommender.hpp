@@ -1,0 +1,77 @@
+#pragma once
+// The GP-subgoal recommender (Algorithm 1, GP-SubgoalRecommender): occupancy surface, SGP fit
+// (fixed, hyper-parameters, or hyper-parameters and inducing inputs, warm-started scan to scan),
+// variance surface, frontiers, subgoal by J_gp = k_dst d + k_dir theta^2, goal-visible shortcut.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "perception/frontiers.hpp"
+#include "perception/occupancy_surface.hpp"
+#include "sgp/sgpr.hpp"
+
+namespace gpmppi::perception {
+
+enum class FitMode {
+  kFixed,  ///< the authors' released code: no optimisation
+  kHyper,  ///< hyper-parameters only
+  kFull,   ///< hyper-parameters and inducing inputs (the paper)
+};
+/// "fixed", "hyper", "full"; throws std::invalid_argument otherwise.
+FitMode parse_fit_mode(const std::string& name);
+
+struct RecommenderParams {
+  SurfaceParams surface;
+  Grid grid;
+  FrontierParams frontiers;
+  int inducing = 400;  ///< inducing points m (every floor(n/m)-th azimuth-sorted point)
+  FitMode mode = FitMode::kFixed;
+  int max_iterations = 5;       ///< L-BFGS iterations per scan (hyper, full)
+  sgp::Hyper hyper;             ///< initial (fixed mode: constant) hyper-parameters
+  double k_dst = 5, k_dir = 4;  ///< J_gp weights
+
+  RecommenderParams() { hyper.lengthscales = {0.09, 0.11}; }
+  std::vector<std::string> validate() const;
+};
+
+struct Candidate {
+  double x = 0, y = 0;  ///< world [m]
+  double azimuth = 0;   ///< relative to the robot's heading [rad]
+  double cost = 0;      ///< J_gp
+};
+
+enum class Status { kNoFrontier = 0, kFrontier = 1, kGoalVisible = 2 };
+
+struct Recommendation {
+  Status status = Status::kNoFrontier;
+  double x = 0, y = 0;  ///< the subgoal (world) unless kNoFrontier
+  int selected = -1;    ///< index into candidates for kFrontier
+  std::vector<Candidate> candidates;
+  std::vector<Frontier> frontiers;
+  std::vector<double> mean, variance;  ///< over the grid
+  double threshold = 0;                ///< V_th
+  int points = 0, inducing = 0, iterations = 0;
+};
+
+class Recommender {
+ public:
+  explicit Recommender(const RecommenderParams& params);
+  /// One scan, points in the sensor frame, taken at the robot pose (x, y, yaw); the goal in the
+  /// world frame.
+  const Recommendation& update(const std::vector<SensorPoint>& points, double x, double y,
+                               double yaw, double goal_x, double goal_y);
+  const RecommenderParams& params() const { return params_; }
+  const sgp::Hyper& hyper() const { return hyper_; }
+
+ private:
+  void fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen::MatrixXd& Z);
+
+  RecommenderParams params_;
+  sgp::Hyper hyper_;  // warm start: the last scan's optimum
+  sgp::Sgpr model_;
+  Eigen::MatrixXd grid_points_;
+  Recommendation out_;
+};
+
+}  // namespace gpmppi::perception
