@@ -29,9 +29,15 @@ add_library(gpmppi_costmap_component STATIC costmap/conversions.cpp costmap/cost
 target_link_libraries(gpmppi_costmap_component PUBLIC gpmppi::runtime gpmppi::costmap PRIVATE gpmppi::flags)
 add_library(gpmppi::costmap_component ALIAS gpmppi_costmap_component)
 
+add_library(gpmppi_perception_component STATIC perception/perception_component.cpp)
+target_link_libraries(gpmppi_perception_component PUBLIC gpmppi::runtime gpmppi::perception
+                      PRIVATE gpmppi::flags)
+target_compile_options(gpmppi_perception_component PRIVATE -Wno-maybe-uninitialized)
+add_library(gpmppi::perception_component ALIAS gpmppi_perception_component)
+
 # Every component, registered by type name.
 add_library(gpmppi_components STATIC registry_all.cpp)
 target_link_libraries(gpmppi_components PUBLIC gpmppi::runtime gpmppi::demo gpmppi::sim_component
-                      gpmppi::planner gpmppi::costmap_component
+                      gpmppi::planner gpmppi::costmap_component gpmppi::perception_component
                       PRIVATE gpmppi::flags)
 add_library(gpmppi::components ALIAS gpmppi_components)

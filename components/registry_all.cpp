@@ -2,6 +2,7 @@
 #include "costmap/costmap_component.hpp"
 #include "demo/cloud_follower.hpp"
 #include "demo/cloud_source.hpp"
+#include "perception/perception_component.hpp"
 #include "planner/planner_component.hpp"
 #include "runtime/registry.hpp"
 #include "sim/sim_component.hpp"
@@ -18,6 +19,8 @@ const Registry& component_registry() {
     r.add<planner::PlannerComponent>("planner",
                                      "MPPI, log-MPPI and GP-MPPI (SM, RM) local planner");
     r.add<costmap::CostmapComponent>("costmap", "OctoMap mapping and the robot-centred 2D costmap");
+    r.add<perception::PerceptionComponent>("perception",
+                                           "SGP occupancy surface and GP-subgoal recommender");
     return r;
   }();
   return registry;

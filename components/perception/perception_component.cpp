@@ -1,0 +1,178 @@
+#include "perception/perception_component.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <optional>
+
+#include "perception/recommender.hpp"
+#include "runtime/reader.hpp"
+#include "runtime/writer.hpp"
+
+namespace gpmppi::perception {
+
+namespace rt = gpmppi::runtime;
+
+namespace {
+
+RecommenderParams recommender_params(const PerceptionComponent::Params& p) {
+  RecommenderParams r;
+  r.mode =
+      parse_fit_mode(p.mode == "fixed" || p.mode == "hyper" || p.mode == "full" ? p.mode : "fixed");
+  r.inducing = p.inducing_points;
+  r.max_iterations = p.max_iterations;
+  r.surface.r_oc = p.r_oc;
+  r.surface.columns = p.lidar_columns;
+  r.surface.azimuth_step = p.azimuth_step;
+  r.surface.min_elevation = p.min_elevation;
+  r.surface.max_elevation = p.max_elevation;
+  r.frontiers.k_m = p.k_m;
+  r.frontiers.min_cells = p.min_cells;
+  r.k_dst = p.k_dst;
+  r.k_dir = p.k_dir;
+  r.hyper.var = p.var;
+  r.hyper.lengthscales = {p.lengthscale_azimuth, p.lengthscale_elevation};
+  r.hyper.alpha = p.alpha;
+  r.hyper.white = p.white;
+  r.hyper.likelihood_variance = p.likelihood_variance;
+  return r;
+}
+
+void stamp(std::int64_t ns, builtin_interfaces::msg::Time& t) {
+  t.sec(static_cast<std::int32_t>(ns / 1'000'000'000));
+  t.nanosec(static_cast<std::uint32_t>(ns % 1'000'000'000));
+}
+
+}  // namespace
+
+std::vector<std::string> PerceptionComponent::Params::validate() const {
+  rt::Violations v("perception");
+  v.require(mode == "fixed" || mode == "hyper" || mode == "full", "mode", mode,
+            "fixed, hyper or full");
+  v.require(inducing_points >= 2 && inducing_points <= 4000, "inducing_points", inducing_points,
+            "in 2..4000");
+  std::vector<std::string> out = v.take();
+  for (auto& e : recommender_params(*this).validate()) out.push_back(std::move(e));
+  return out;
+}
+
+struct PerceptionComponent::Impl {
+  Impl(rt::Runtime& runtime, const Params& p, std::function<void()> wake)
+      : recommender(recommender_params(p)),
+        points(runtime, rt::topics::kPoints, wake),
+        goal(runtime, rt::topics::kGoal, wake),
+        subgoal(runtime, rt::topics::kSubgoal),
+        surface(runtime, rt::topics::kSurface) {}
+
+  void process(const gpmppi_msgs::msg::PointCloud& cloud) {
+    const std::int64_t ns =
+        std::int64_t{cloud.stamp().sec()} * 1'000'000'000 + cloud.stamp().nanosec();
+    const auto& pose = cloud.sensor_pose();
+    const bool pose_ok = std::isfinite(pose.x()) && std::isfinite(pose.y()) &&
+                         std::isfinite(pose.qz()) && std::isfinite(pose.qw()) &&
+                         cloud.count() <= cloud.points().size();
+    const Recommendation* r = nullptr;
+    if (pose_ok && goal_xy) {
+      const double yaw = 2 * std::atan2(pose.qz(), pose.qw());
+      sensor.clear();
+      for (std::uint32_t i = 0; i < cloud.count(); ++i) {
+        const auto& p = cloud.points()[i];
+        sensor.push_back({p.x(), p.y(), p.z()});
+      }
+      r = &recommender.update(sensor, pose.x(), pose.y(), yaw, goal_xy->first, goal_xy->second);
+    } else if (!pose_ok) {
+      std::fprintf(stderr, "perception: refused a cloud with a bad pose or count\n");
+    }
+    // Always one Subgoal per cloud, so that a lockstep planner never waits in vain.
+    subgoal.publish([&](gpmppi_msgs::msg::Subgoal& s) {
+      stamp(ns, s.stamp());
+      stamp(ns, s.source_stamp());
+      s.status(r ? static_cast<std::uint32_t>(r->status) : 0u);
+      s.selected(r && r->selected >= 0 ? static_cast<std::uint32_t>(r->selected) : 0u);
+      s.x(r ? static_cast<float>(r->x) : 0.f);
+      s.y(r ? static_cast<float>(r->y) : 0.f);
+      const std::size_t n =
+          r ? std::min<std::size_t>(r->candidates.size(), s.candidates().size()) : 0;
+      s.candidate_count(static_cast<std::uint32_t>(n));
+      for (std::size_t i = 0; i < n; ++i) {
+        const Candidate& c = r->candidates[i];
+        s.candidates()[i].x(static_cast<float>(c.x));
+        s.candidates()[i].y(static_cast<float>(c.y));
+        s.candidates()[i].azimuth(static_cast<float>(c.azimuth));
+        s.candidates()[i].cost(static_cast<float>(c.cost));
+      }
+    });
+    if (!r) return;
+    const Grid& g = recommender.params().grid;
+    surface.publish([&](gpmppi_msgs::msg::Surface& s) {
+      stamp(ns, s.stamp());
+      stamp(ns, s.source_stamp());
+      s.azimuth_count(static_cast<std::uint32_t>(g.azimuths));
+      s.elevation_count(static_cast<std::uint32_t>(g.elevations));
+      s.azimuth_min(static_cast<float>(g.azimuth_min));
+      s.azimuth_step(static_cast<float>(g.azimuth_step));
+      s.elevation_min(static_cast<float>(g.elevation_min));
+      s.elevation_step(static_cast<float>(g.elevation_step));
+      s.variance_threshold(static_cast<float>(r->threshold));
+      const std::size_t cells = std::min<std::size_t>(r->mean.size(), s.mean().size());
+      for (std::size_t i = 0; i < cells; ++i) {
+        s.mean()[i] = static_cast<float>(r->mean[i]);
+        s.variance()[i] = static_cast<float>(r->variance[i]);
+      }
+      const std::size_t nf = std::min<std::size_t>(r->frontiers.size(), s.frontiers().size());
+      s.frontier_count(static_cast<std::uint32_t>(nf));
+      for (std::size_t i = 0; i < nf; ++i) {
+        s.frontiers()[i].azimuth(static_cast<float>(r->frontiers[i].azimuth));
+        s.frontiers()[i].elevation(static_cast<float>(r->frontiers[i].elevation));
+        s.frontiers()[i].variance(static_cast<float>(r->frontiers[i].variance));
+        s.frontiers()[i].cells(static_cast<std::uint32_t>(r->frontiers[i].cells));
+      }
+    });
+  }
+
+  Recommender recommender;
+  rt::Reader<gpmppi_msgs::msg::PointCloud> points;
+  rt::Reader<gpmppi_msgs::msg::Goal> goal;
+  rt::Writer<gpmppi_msgs::msg::Subgoal> subgoal;
+  rt::Writer<gpmppi_msgs::msg::Surface> surface;
+  std::optional<std::pair<double, double>> goal_xy;
+  std::vector<SensorPoint> sensor;
+};
+
+PerceptionComponent::PerceptionComponent(rt::Context& context, const Params& params)
+    : params_(params), mode_(context.mode) {
+  impl_ = std::make_unique<Impl>(context.runtime, params_, worker_.waker());
+}
+
+PerceptionComponent::~PerceptionComponent() { stop(); }
+
+void PerceptionComponent::start() {
+  worker_.start([this] { run(); });
+}
+
+void PerceptionComponent::stop() { worker_.stop(); }
+
+void PerceptionComponent::run() {
+  Impl& s = *impl_;
+  while (worker_.wait_for(std::chrono::milliseconds(200))) {
+    s.goal.take([&](const gpmppi_msgs::msg::Goal& g, const rt::SampleMeta&) {
+      if (std::isfinite(g.x()) && std::isfinite(g.y())) s.goal_xy = {{g.x(), g.y()}};
+    });
+    if (mode_ == rt::Mode::kLockstep) {
+      // The goal is latched and may arrive after the first cloud: wait for it briefly.
+      for (int i = 0; i < 50 && !s.goal_xy && s.points.matched_writers() > 0; ++i) {
+        if (!worker_.wait_for(std::chrono::milliseconds(20))) return;
+        s.goal.take([&](const gpmppi_msgs::msg::Goal& g, const rt::SampleMeta&) {
+          if (std::isfinite(g.x()) && std::isfinite(g.y())) s.goal_xy = {{g.x(), g.y()}};
+        });
+      }
+      s.points.take(
+          [&](const gpmppi_msgs::msg::PointCloud& c, const rt::SampleMeta&) { s.process(c); });
+    } else {
+      s.points.take_latest(
+          [&](const gpmppi_msgs::msg::PointCloud& c, const rt::SampleMeta&) { s.process(c); });
+    }
+  }
+}
+
+}  // namespace gpmppi::perception
