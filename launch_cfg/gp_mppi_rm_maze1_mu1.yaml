@@ -1,5 +1,5 @@
-# GP-MPPI in recovery mode on Maze #1, mission MU1, in lockstep: every component in its own process
-# when split, all in one with --composed.
+# GP-MPPI in recovery mode on Maze #1, mission MU1, in lockstep: what `gpmppi run` (tools/run)
+# runs, composed. Split (one process per entry) without --composed. The trajectory goes to out/.
 mode: lockstep
 processes:
   - name: nav
@@ -13,4 +13,5 @@ processes:
     components:
       - type: sim
         params: {world: worlds/maze1.yaml, start: [-5, -8, 60deg], goal: [4, 4, 45deg],
-                 time_limit: 120, stuck_time: 30, trajectory: /tmp/gp_rm_mu1.csv}
+                 time_limit: 120, stuck_time: 30, trajectory: ../out/gp_mppi_rm_maze1_mu1.csv,
+                 exit_on_end: true, progress: true}

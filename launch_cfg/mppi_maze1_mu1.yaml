@@ -9,4 +9,5 @@ processes:
     components:
       - type: sim
         params: {world: worlds/maze1.yaml, start: [-5, -8, 60deg], goal: [4, 4, 45deg],
-                 time_limit: 60, trajectory: /tmp/mppi_mu1.csv}
+                 time_limit: 60, trajectory: ../out/mppi_maze1_mu1.csv, exit_on_end: true,
+                 progress: true}

@@ -159,13 +159,9 @@ void PerceptionComponent::run() {
       if (std::isfinite(g.x()) && std::isfinite(g.y())) s.goal_xy = {{g.x(), g.y()}};
     });
     if (mode_ == rt::Mode::kLockstep) {
-      // The goal is latched and may arrive after the first cloud: wait for it briefly.
-      for (int i = 0; i < 50 && !s.goal_xy && s.points.matched_writers() > 0; ++i) {
-        if (!worker_.wait_for(std::chrono::milliseconds(20))) return;
-        s.goal.take([&](const gpmppi_msgs::msg::Goal& g, const rt::SampleMeta&) {
-          if (std::isfinite(g.x()) && std::isfinite(g.y())) s.goal_xy = {{g.x(), g.y()}};
-        });
-      }
+      // Every subgoal depends on the goal: take no cloud before it is here (the sim publishes it
+      // first, latched, and sends no second scan before this one is answered).
+      if (!s.goal_xy) continue;
       s.points.take(
           [&](const gpmppi_msgs::msg::PointCloud& c, const rt::SampleMeta&) { s.process(c); });
     } else {

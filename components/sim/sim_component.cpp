@@ -1,9 +1,13 @@
 #include "sim/sim_component.hpp"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -214,12 +218,22 @@ void SimComponent::run() {
       }
       drain(t);
     }
-    if ((k + 1) % ticks_per_second == 0) publish_diagnostics(k + 1, stamp_ns);
+    if ((k + 1) % ticks_per_second == 0) {
+      publish_diagnostics(k + 1, stamp_ns);
+      if (params_.progress) {
+        const double left = std::hypot(params_.goal.x - state.x, params_.goal.y - state.y);
+        const int filled = static_cast<int>(20 * std::min(1.0, t / params_.time_limit));
+        std::fprintf(stderr,
+                     "\rsim: [%-20.*s] t = %5.1f s, %5.1f m travelled, %4.1f m to the goal ",
+                     filled, "####################", t, s.distance, left);
+      }
+    }
     s.drive.step(t, dt);
     const BaseState& n = s.drive.state();
     s.distance += std::hypot(n.x - state.x, n.y - state.y);
   }
 
+  if (params_.progress) std::fprintf(stderr, "\n");
   const auto& last = s.trajectory.back();
   publish_diagnostics(s.trajectory.size(), static_cast<std::int64_t>(std::llround(last[0] * 1e9)));
   std::fprintf(stderr, "sim: %s at t = %.2f s, %.2f m travelled, %llu commands (%llu refused)\n",
@@ -227,6 +241,9 @@ void SimComponent::run() {
                static_cast<unsigned long long>(s.commands),
                static_cast<unsigned long long>(s.rejected));
   if (!params_.trajectory.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(params_.trajectory).parent_path(),
+                                        ec);
     std::ofstream out(params_.trajectory);
     out << "t,x,y,yaw,v,omega\n";
     out.precision(9);
@@ -234,6 +251,11 @@ void SimComponent::run() {
       out << r[0] << "," << r[1] << "," << r[2] << "," << r[3] << "," << r[4] << "," << r[5]
           << "\n";
     }
+  }
+  if (params_.exit_on_end && !worker_.cancelled()) {
+    // The launcher exports its pid to its children; alone, this process is the launcher.
+    const char* launcher = std::getenv("GPMPPI_LAUNCHER_PID");
+    ::kill(launcher ? static_cast<pid_t>(std::atol(launcher)) : ::getpid(), SIGTERM);
   }
 }
 

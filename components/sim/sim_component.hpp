@@ -31,6 +31,8 @@ class SimComponent : public runtime::Component {
     double stuck_time = 15;         ///< no progress toward the goal for this long: stuck [s]
     double lockstep_deadline = 10;  ///< wall seconds to wait for a command before giving up [s]
     std::string trajectory;         ///< CSV of the run (t, x, y, yaw, v, omega); "" for none
+    bool exit_on_end = false;       ///< end the launch (SIGTERM to the launcher) with the episode
+    bool progress = false;          ///< a progress line on stderr every simulated second
 
     template <class V>
     void visit(V& v) {
@@ -50,6 +52,8 @@ class SimComponent : public runtime::Component {
       v("stuck_time", stuck_time);
       v("lockstep_deadline", lockstep_deadline);
       v("trajectory", trajectory);
+      v("exit_on_end", exit_on_end);
+      v("progress", progress);
     }
     std::vector<std::string> validate() const;
   };

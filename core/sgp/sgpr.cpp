@@ -35,7 +35,9 @@ bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::
   luu_.compute(Kuu_);
   if (luu_.info() != Eigen::Success) return false;
   A_ = luu_.matrixL().solve(Kuf_) / std::sqrt(s);
-  Eigen::MatrixXd B = A_ * A_.transpose();
+  // B = I + A A^T, its lower half by a rank update (half the flops of a product).
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(A_.rows(), A_.rows());
+  B.selfadjointView<Eigen::Lower>().rankUpdate(A_);
   const double trace_aat = B.trace();
   B.diagonal().array() += 1.0;
   lb_.compute(B);

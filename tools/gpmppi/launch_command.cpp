@@ -221,6 +221,8 @@ int launch(const LaunchOptions& options) {
       return 2;
     }
     rt::clean_stale_shm();
+    // Children (and components that end the launch, such as a sim with exit_on_end) find us here.
+    setenv("GPMPPI_LAUNCHER_PID", std::to_string(getpid()).c_str(), 1);
     if (options.composed || file.processes.size() == 1) {
       std::vector<const rt::ProcessEntry*> all;
       for (const auto& p : file.processes) all.push_back(&p);

@@ -1,6 +1,7 @@
 // gpmppi: the one command-line program of the stack (DESIGN.md §7).
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 
 #include "bench_costmap.hpp"
@@ -59,9 +60,10 @@ int main(int argc, char** argv) {
       ->group("");  // internal: how the launcher starts its children
 
   // run
-  double run_duration = 5;
-  auto* run_cmd = app.add_subcommand("run", "the main job (for now: the composed demo stack)");
-  run_cmd->add_option("--duration", run_duration, "seconds to run");
+  double run_duration = 900;
+  auto* run_cmd = app.add_subcommand(
+      "run", "the main job: GP-MPPI RM on Maze #1 MU1, composed, in lockstep; a PNG of the run");
+  run_cmd->add_option("--duration", run_duration, "give up after this many wall seconds");
 
   // topic
   gpmppi::tools::TopicOptions topic;
@@ -163,10 +165,20 @@ int main(int argc, char** argv) {
   }
   if (*run_cmd) {
     gpmppi::tools::LaunchOptions o;
-    o.file = default_launch_dir() + "/composed.yaml";
+    o.file = default_launch_dir() + "/gp_mppi_rm_maze1_mu1.yaml";
     o.composed = true;
     o.duration = run_duration;
-    return gpmppi::tools::launch(o);
+    const int status = gpmppi::tools::launch(o);
+    if (status != 0) return status;
+    gpmppi::tools::RenderOptions r;
+    r.world = default_launch_dir() + "/worlds/maze1.yaml";
+    r.trajectory = default_launch_dir() + "/../out/gp_mppi_rm_maze1_mu1.csv";
+    r.output = default_launch_dir() + "/../out/gp_mppi_rm_maze1_mu1.png";
+    r.start = {-5, -8, M_PI / 3};
+    r.goal = {4, 4, M_PI / 4};
+    r.title = "GP-MPPI RM, Maze #1 MU1";
+    std::cout << "trajectory: " << r.trajectory << "\n";
+    return gpmppi::tools::render(r);
   }
   if (*list_cmd) return gpmppi::tools::topic_list(topic);
   if (*echo_cmd) return gpmppi::tools::topic_echo(topic);
