@@ -162,6 +162,21 @@ void SimComponent::run() {
   const auto ticks_per_second =
       static_cast<std::uint64_t>(std::max(1.0, std::round(params_.control_hz)));
 
+  if (mode_ == rt::Mode::kLockstep) {
+    // Tick 0 must not be published before the planner listens: a reader that matches later
+    // misses it (volatile QoS), never answers, and the run stalls. Wait for a cmd_vel writer,
+    // then a moment for the other matches to complete.
+    const auto give_up = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                            std::chrono::duration<double>(params_.lockstep_deadline));
+    while (s.cmd.matched_writers() < 1 && Clock::now() < give_up) {
+      if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
+    }
+    const auto settled = Clock::now() + std::chrono::milliseconds(300);
+    while (Clock::now() < settled) {
+      if (!worker_.wait_until(settled)) return;
+    }
+    s.cmd.take([](const geometry_msgs::msg::Twist&, const rt::SampleMeta&) {});  // none is ours yet
+  }
   auto next_tick = Clock::now();
   std::uint32_t scan_seq = 0;
   std::string ended;
