@@ -8,6 +8,7 @@
 
 #include "costmap/conversions.hpp"
 #include "runtime/reader.hpp"
+#include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
 
 namespace gpmppi::costmap {
@@ -58,10 +59,8 @@ struct CostmapComponent::Impl {
 
   void publish(std::int64_t stamp_ns, std::int64_t source_ns) {
     costmap.publish([&](gpmppi_msgs::msg::Costmap& m) {
-      m.stamp().sec(static_cast<std::int32_t>(stamp_ns / 1'000'000'000));
-      m.stamp().nanosec(static_cast<std::uint32_t>(stamp_ns % 1'000'000'000));
-      m.source_stamp().sec(static_cast<std::int32_t>(source_ns / 1'000'000'000));
-      m.source_stamp().nanosec(static_cast<std::uint32_t>(source_ns % 1'000'000'000));
+      rt::to_stamp(stamp_ns, m.stamp());
+      rt::to_stamp(source_ns, m.source_stamp());
       to_message(map, m);
     });
   }
@@ -132,8 +131,7 @@ void CostmapComponent::run() {
       }
       s.mapper.trim(origin.x, origin.y);
       project(s.mapper, origin.x, origin.y, params_.size_cells, s.inflation, s.inflator, s.map);
-      const std::int64_t ns =
-          std::int64_t{cloud.stamp().sec()} * 1'000'000'000 + cloud.stamp().nanosec();
+      const std::int64_t ns = rt::to_ns(cloud.stamp());
       s.publish(ns, ns);
       ++s.clouds;
       const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -145,7 +143,7 @@ void CostmapComponent::run() {
       s.odom.take_latest([&](const gpmppi_msgs::msg::Odometry& o, const rt::SampleMeta&) {
         if (s.clouds == 0 || !std::isfinite(o.x()) || !std::isfinite(o.y())) return;
         project(s.mapper, o.x(), o.y(), params_.size_cells, s.inflation, s.inflator, s.map);
-        const std::int64_t ns = std::int64_t{o.stamp().sec()} * 1'000'000'000 + o.stamp().nanosec();
+        const std::int64_t ns = rt::to_ns(o.stamp());
         s.publish(ns, ns);
       });
     } else {

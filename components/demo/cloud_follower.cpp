@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "runtime/reader.hpp"
+#include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
 
 namespace gpmppi::demo {
@@ -62,8 +63,7 @@ void CloudFollower::run() {
       const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                           std::chrono::system_clock::now().time_since_epoch())
                           .count();
-      d.stamp().sec(static_cast<std::int32_t>(ns / 1'000'000'000));
-      d.stamp().nanosec(static_cast<std::uint32_t>(ns % 1'000'000'000));
+      runtime::to_stamp(ns, d.stamp());
       d.name().fill(0);
       const char name[] = "cloud_follower";
       std::memcpy(d.name().data(), name, sizeof(name) - 1);

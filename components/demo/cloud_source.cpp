@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
 
 namespace gpmppi::demo {
@@ -75,8 +76,7 @@ void CloudSource::run() {
     const auto now = std::chrono::system_clock::now().time_since_epoch();
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
     const bool sent = impl_->writer.publish([&](PointCloud& cloud) {
-      cloud.stamp().sec(static_cast<std::int32_t>(ns / 1'000'000'000));
-      cloud.stamp().nanosec(static_cast<std::uint32_t>(ns % 1'000'000'000));
+      runtime::to_stamp(ns, cloud.stamp());
       cloud.seq(seq);
       cloud.count(static_cast<std::uint32_t>(impl_->ring.size()));
       auto& pose = cloud.sensor_pose();

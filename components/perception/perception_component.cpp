@@ -7,6 +7,7 @@
 
 #include "perception/recommender.hpp"
 #include "runtime/reader.hpp"
+#include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
 
 namespace gpmppi::perception {
@@ -38,11 +39,6 @@ RecommenderParams recommender_params(const PerceptionComponent::Params& p) {
   return r;
 }
 
-void stamp(std::int64_t ns, builtin_interfaces::msg::Time& t) {
-  t.sec(static_cast<std::int32_t>(ns / 1'000'000'000));
-  t.nanosec(static_cast<std::uint32_t>(ns % 1'000'000'000));
-}
-
 }  // namespace
 
 std::vector<std::string> PerceptionComponent::Params::validate() const {
@@ -65,8 +61,7 @@ struct PerceptionComponent::Impl {
         surface(runtime, rt::topics::kSurface) {}
 
   void process(const gpmppi_msgs::msg::PointCloud& cloud) {
-    const std::int64_t ns =
-        std::int64_t{cloud.stamp().sec()} * 1'000'000'000 + cloud.stamp().nanosec();
+    const std::int64_t ns = rt::to_ns(cloud.stamp());
     const auto& pose = cloud.sensor_pose();
     const bool pose_ok = std::isfinite(pose.x()) && std::isfinite(pose.y()) &&
                          std::isfinite(pose.qz()) && std::isfinite(pose.qw()) &&
@@ -85,8 +80,8 @@ struct PerceptionComponent::Impl {
     }
     // Always one Subgoal per cloud, so that a lockstep planner never waits in vain.
     subgoal.publish([&](gpmppi_msgs::msg::Subgoal& s) {
-      stamp(ns, s.stamp());
-      stamp(ns, s.source_stamp());
+      rt::to_stamp(ns, s.stamp());
+      rt::to_stamp(ns, s.source_stamp());
       s.status(r ? static_cast<std::uint32_t>(r->status) : 0u);
       s.selected(r && r->selected >= 0 ? static_cast<std::uint32_t>(r->selected) : 0u);
       s.x(r ? static_cast<float>(r->x) : 0.f);
@@ -105,8 +100,8 @@ struct PerceptionComponent::Impl {
     if (!r) return;
     const Grid& g = recommender.params().grid;
     surface.publish([&](gpmppi_msgs::msg::Surface& s) {
-      stamp(ns, s.stamp());
-      stamp(ns, s.source_stamp());
+      rt::to_stamp(ns, s.stamp());
+      rt::to_stamp(ns, s.source_stamp());
       s.azimuth_count(static_cast<std::uint32_t>(g.azimuths));
       s.elevation_count(static_cast<std::uint32_t>(g.elevations));
       s.azimuth_min(static_cast<float>(g.azimuth_min));

@@ -6,15 +6,6 @@
 
 namespace gpmppi::planner {
 
-std::int64_t to_ns(const builtin_interfaces::msg::Time& t) {
-  return std::int64_t{t.sec()} * 1'000'000'000 + t.nanosec();
-}
-
-void to_stamp(std::int64_t ns, builtin_interfaces::msg::Time& out) {
-  out.sec(static_cast<std::int32_t>(ns / 1'000'000'000));
-  out.nanosec(static_cast<std::uint32_t>(ns % 1'000'000'000));
-}
-
 namespace {
 bool finite(float v) { return std::isfinite(v); }
 }  // namespace

@@ -6,9 +6,6 @@
 
 #include "mppi/optimizer.hpp"
 
-namespace builtin_interfaces::msg {
-class Time;
-}
 namespace gpmppi_msgs::msg {
 class Odometry;
 class Costmap;
@@ -22,9 +19,6 @@ namespace gpmppi::planner {
 struct Pose {
   double x = 0, y = 0, yaw = 0;
 };
-
-std::int64_t to_ns(const builtin_interfaces::msg::Time& t);
-void to_stamp(std::int64_t ns, builtin_interfaces::msg::Time& out);
 
 /// Each returns an error text (what is wrong) or nothing when the message is usable.
 std::optional<std::string> check(const gpmppi_msgs::msg::Odometry& m);

@@ -11,11 +11,14 @@
 #include "mppi/optimizer.hpp"
 #include "planner/conversions.hpp"
 #include "runtime/reader.hpp"
+#include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
 
 namespace gpmppi::planner {
 
 namespace rt = gpmppi::runtime;
+using rt::to_ns;
+using rt::to_stamp;
 using Clock = std::chrono::steady_clock;
 
 std::vector<std::string> PlannerComponent::Params::validate() const {

@@ -3,13 +3,11 @@
 #include <cmath>
 
 #include "runtime/message_types.hpp"
+#include "runtime/stamp.hpp"
 
 namespace gpmppi::sim {
 
-void to_stamp(std::int64_t ns, builtin_interfaces::msg::Time& out) {
-  out.sec(static_cast<std::int32_t>(ns / 1'000'000'000));
-  out.nanosec(static_cast<std::uint32_t>(ns % 1'000'000'000));
-}
+using runtime::to_stamp;
 
 void to_message(const BaseState& s, std::int64_t stamp_ns, gpmppi_msgs::msg::Odometry& out) {
   to_stamp(stamp_ns, out.stamp());

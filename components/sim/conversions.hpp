@@ -7,9 +7,6 @@
 #include "sim/diff_drive.hpp"
 #include "sim/lidar.hpp"
 
-namespace builtin_interfaces::msg {
-class Time;
-}
 namespace gpmppi_msgs::msg {
 class Odometry;
 class PointCloud;
@@ -22,7 +19,6 @@ class Twist;
 
 namespace gpmppi::sim {
 
-void to_stamp(std::int64_t ns, builtin_interfaces::msg::Time& out);
 void to_message(const BaseState& state, std::int64_t stamp_ns, gpmppi_msgs::msg::Odometry& out);
 /// Fills a cloud taken by a sensor at (x, y, yaw) mount_height up; false when points exceed the
 /// message's capacity (nothing is then valid).

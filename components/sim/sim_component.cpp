@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "runtime/reader.hpp"
+#include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
 #include "sim/conversions.hpp"
 #include "sim/episode.hpp"
@@ -20,6 +21,7 @@
 namespace gpmppi::sim {
 
 namespace rt = gpmppi::runtime;
+using rt::to_stamp;
 using Clock = std::chrono::steady_clock;
 
 std::vector<std::string> SimComponent::Params::validate() const {
@@ -166,8 +168,9 @@ void SimComponent::run() {
     // Tick 0 must not be published before the planner listens: a reader that matches later
     // misses it (volatile QoS), never answers, and the run stalls. Wait for a cmd_vel writer,
     // then a moment for the other matches to complete.
-    const auto give_up = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                            std::chrono::duration<double>(params_.lockstep_deadline));
+    const auto give_up =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(params_.lockstep_deadline));
     while (s.cmd.matched_writers() < 1 && Clock::now() < give_up) {
       if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
     }

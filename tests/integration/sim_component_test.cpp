@@ -66,6 +66,7 @@ Recording drive(int domain, int ticks,
             fnv(c.points().data(), c.count() * sizeof(gpmppi_msgs::msg::PointXYZI), c.count()));
       });
       odom.take([&](const gpmppi_msgs::msg::Odometry& m, const rt::SampleMeta&) {
+        if (static_cast<int>(run.odometry.size()) >= ticks) return;  // the next tick may be in too
         run.odometry.push_back({m.x(), m.y(), m.yaw(), m.linear_velocity(), m.angular_velocity()});
         cmd.write(command(static_cast<int>(run.odometry.size()) - 1));
       });
