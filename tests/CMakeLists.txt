@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# The shared reference data (worlds, golden files); tests that need it skip when it is absent.
+set(GPMPPI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the project's shared folder")
 include(GoogleTest)
 
 # core/ must stay free of middleware (DESIGN.md §1).
@@ -24,7 +26,7 @@ foreach(t ray scene world_file lidar diff_drive episode)
   gpmppi_test(${t}_test unit/sim/${t}_test.cpp gpmppi::sim gpmppi::sim_component)
   gtest_discover_tests(${t}_test)
 endforeach()
-target_compile_definitions(world_file_test PRIVATE GPMPPI_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+target_compile_definitions(world_file_test PRIVATE GPMPPI_SHARED_DIR="${GPMPPI_SHARED_DIR}"
                            GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(t kernels savitzky_golay guidance optimizer)
   gpmppi_test(${t}_test unit/mppi/${t}_test.cpp gpmppi::mppi gpmppi::sim)
@@ -36,7 +38,7 @@ foreach(t inflation octo_mapper)
 endforeach()
 find_package(nlohmann_json REQUIRED)
 gpmppi_test(sgpr_test unit/sgp/sgpr_test.cpp gpmppi::sgp nlohmann_json::nlohmann_json)
-target_compile_definitions(sgpr_test PRIVATE GPMPPI_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_compile_definitions(sgpr_test PRIVATE GPMPPI_SHARED_DIR="${GPMPPI_SHARED_DIR}")
 target_compile_options(sgpr_test PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(sgpr_test)
 gpmppi_test(recommender_test unit/perception/recommender_test.cpp gpmppi::perception gpmppi::sim)
