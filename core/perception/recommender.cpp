@@ -1,6 +1,7 @@
 #include "perception/recommender.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -108,9 +109,16 @@ const Recommendation& Recommender::update(const std::vector<SensorPoint>& points
   r.frontiers.clear();
   r.status = Status::kNoFrontier;
   r.selected = -1;
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
+  auto t0 = Clock::now();
   Eigen::MatrixXd X;
   Eigen::VectorXd t;
   r.points = occupancy_surface(points, params_.surface, X, t);
+  r.surface_ms = since(t0);
+  r.fit_ms = r.predict_ms = 0;
   const int rows = static_cast<int>(X.rows());  // with the seam copies
   const Grid& g = params_.grid;
   r.mean.assign(static_cast<std::size_t>(g.size()), 0.0);
@@ -125,14 +133,19 @@ const Recommendation& Recommender::update(const std::vector<SensorPoint>& points
     Eigen::MatrixXd Z(m, 2);
     for (int i = 0; i < m; ++i) Z.row(i) = X.row(order[static_cast<std::size_t>(i * stride)]);
     r.inducing = m;
+    t0 = Clock::now();
     fit(X, t, Z);
+    r.fit_ms = since(t0);
+    t0 = Clock::now();
     Eigen::VectorXd mean, var;
     model_.predict(grid_points_, mean, var);
+    r.predict_ms = since(t0);
     for (int i = 0; i < g.size(); ++i) {
       r.mean[static_cast<std::size_t>(i)] = mean[i];
       r.variance[static_cast<std::size_t>(i)] = var[i];
     }
   }
+  t0 = Clock::now();
   r.threshold = find_frontiers(g, r.variance, params_.frontiers, r.frontiers);
 
   // The goal, when nothing stands between it and the robot within the free radius there.
@@ -167,6 +180,7 @@ const Recommendation& Recommender::update(const std::vector<SensorPoint>& points
     }
     r.candidates.push_back(c);
   }
+  r.frontiers_ms = since(t0);
   if (r.status != Status::kGoalVisible && r.selected >= 0) {
     r.status = Status::kFrontier;
     r.x = r.candidates[static_cast<std::size_t>(r.selected)].x;

@@ -52,6 +52,7 @@ struct Recommendation {
   std::vector<double> mean, variance;  ///< over the grid
   double threshold = 0;                ///< V_th
   int points = 0, inducing = 0, iterations = 0;
+  double surface_ms = 0, fit_ms = 0, predict_ms = 0, frontiers_ms = 0;  ///< stage times
 };
 
 class Recommender {

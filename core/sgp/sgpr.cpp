@@ -8,20 +8,6 @@ namespace {
 constexpr double kLog2Pi = 1.8378770664093453;
 }
 
-Eigen::MatrixXd rq_kernel(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Hyper& h) {
-  Eigen::MatrixXd K(A.rows(), B.rows());
-  const double i0 = 1.0 / (h.lengthscales[0] * h.lengthscales[0]);
-  const double i1 = 1.0 / (h.lengthscales[1] * h.lengthscales[1]);
-  for (Eigen::Index j = 0; j < B.rows(); ++j) {
-    for (Eigen::Index i = 0; i < A.rows(); ++i) {
-      const double d0 = A(i, 0) - B(j, 0), d1 = A(i, 1) - B(j, 1);
-      const double r2 = d0 * d0 * i0 + d1 * d1 * i1;
-      K(i, j) = h.var * std::pow(1.0 + r2 / (2 * h.alpha), -h.alpha);
-    }
-  }
-  return K;
-}
-
 bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::MatrixXd& Z,
                const Hyper& hyper) {
   hyper_ = hyper;
@@ -34,16 +20,19 @@ bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::
   Kuf_ = rq_kernel(Z, X, hyper);
   luu_.compute(Kuu_);
   if (luu_.info() != Eigen::Success) return false;
-  A_ = luu_.matrixL().solve(Kuf_) / std::sqrt(s);
-  // B = I + A A^T, its lower half by a rank update (half the flops of a product).
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(A_.rows(), A_.rows());
-  B.selfadjointView<Eigen::Lower>().rankUpdate(A_);
+  // B = I + L^-1 (Kuf Kfu) L^-T / s: a rank update on Kuf and two m x m triangular solves, not a
+  // triangular solve with n right-hand sides (Eigen's is slow for n in the thousands).
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(Kuu_.rows(), Kuu_.rows());
+  P.selfadjointView<Eigen::Lower>().rankUpdate(Kuf_);
+  P = P.selfadjointView<Eigen::Lower>();
+  Eigen::MatrixXd B = luu_.matrixL().solve(P);
+  B = luu_.matrixL().solve(B.transpose()) / s;
   const double trace_aat = B.trace();
   B.diagonal().array() += 1.0;
   lb_.compute(B);
   if (lb_.info() != Eigen::Success) return false;
   err_ = y.array() - hyper.mean;
-  c_ = lb_.matrixL().solve(A_ * err_) / std::sqrt(s);
+  c_ = lb_.matrixL().solve(luu_.matrixL().solve(Kuf_ * err_)) / s;
   const double log_det_b = 2 * lb_.matrixLLT().diagonal().array().log().sum();
   const double kff = n * (hyper.var + hyper.white);
   elbo_ = -0.5 * n * kLog2Pi - 0.5 * log_det_b - 0.5 * n * std::log(s) -

@@ -51,8 +51,7 @@ class Sgpr {
   Eigen::MatrixXd X_, Z_, Kuu_, Kuf_;
   Eigen::VectorXd err_;
   Eigen::LLT<Eigen::MatrixXd> luu_, lb_;
-  Eigen::MatrixXd A_;  // L^-1 Kuf / sqrt(s)
-  Eigen::VectorXd c_;  // LB^-1 A err / sqrt(s)
+  Eigen::VectorXd c_;  // LB^-1 L^-1 Kuf err / s
   double elbo_ = 0;
 };
 

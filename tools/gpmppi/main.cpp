@@ -8,6 +8,7 @@
 #include "bench_dds.hpp"
 #include "bench_lidar.hpp"
 #include "bench_mppi.hpp"
+#include "bench_sgp.hpp"
 #include "launch_command.hpp"
 #include "runtime/registry.hpp"
 #include "signals.hpp"
@@ -153,6 +154,10 @@ int main(int argc, char** argv) {
   costmap_cmd->add_option("--drive-minutes", drive_minutes, "simulated minutes of driving")
       ->check(CLI::NonNegativeNumber);
 
+  int sgp_scans = 3;
+  auto* sgp_cmd = bench_cmd->add_subcommand("sgp", "the GP-subgoal recommender's stages per scan");
+  sgp_cmd->add_option("--scans", sgp_scans, "scans per world and mode")->check(CLI::PositiveNumber);
+
   // components
   auto* components_cmd = app.add_subcommand("components", "list component types and their params");
 
@@ -186,6 +191,7 @@ int main(int argc, char** argv) {
   if (*dds_cmd) return gpmppi::tools::bench_dds(bench_dds);
   if (*lidar_cmd) return gpmppi::tools::bench_lidar(lidar_scans);
   if (*costmap_cmd) return gpmppi::tools::bench_costmap(costmap_scans, drive_minutes);
+  if (*sgp_cmd) return gpmppi::tools::bench_sgp(sgp_scans);
   if (*mppi_cmd) return gpmppi::tools::bench_mppi(mppi_cycles, mppi_threads);
   if (*info_cmd) return gpmppi::tools::world_info(world_in);
   if (*convert_cmd) return gpmppi::tools::world_convert(world_in, world_out);

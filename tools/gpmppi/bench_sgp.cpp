@@ -1,0 +1,60 @@
+#include "bench_sgp.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "perception/recommender.hpp"
+#include "sim/lidar.hpp"
+#include "sim/world_file.hpp"
+
+namespace gpmppi::tools {
+
+int bench_sgp(int scans) {
+  struct Case {
+    const char* world;
+    double x, y, yaw, gx, gy;
+  };
+  const Case cases[] = {{"forest1.yaml", -5, -8, 0, 20, 20}, {"maze1.yaml", -5, -8, 1.047, 4, 4}};
+  std::printf("| world | mode | n | m | iterations | surface ms | fit ms | predict ms | frontiers ms | total ms |\n"
+              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const Case& c : cases) {
+    const sim::Scene scene(sim::load_world(std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/" + c.world));
+    sim::Lidar lidar(sim::LidarParams{}, 1);
+    std::vector<sim::LidarPoint> cloud;
+    lidar.scan(scene, c.x, c.y, c.yaw, 0, cloud);
+    std::vector<perception::SensorPoint> points;
+    for (const auto& p : cloud) points.push_back({p.x, p.y, p.z});
+    for (auto mode : {perception::FitMode::kFixed, perception::FitMode::kHyper, perception::FitMode::kFull}) {
+      perception::RecommenderParams params;
+      params.mode = mode;
+      perception::Recommender rec(params);
+      std::vector<double> surface, fit, predict, frontiers;
+      int n = 0, m = 0, iterations = 0;
+      for (int k = 0; k < scans; ++k) {  // the same scan again: the warm start is exercised
+        const auto& r = rec.update(points, c.x, c.y, c.yaw, c.gx, c.gy);
+        surface.push_back(r.surface_ms);
+        fit.push_back(r.fit_ms);
+        predict.push_back(r.predict_ms);
+        frontiers.push_back(r.frontiers_ms);
+        n = r.points;
+        m = r.inducing;
+        iterations = r.iterations;
+      }
+      auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+      };
+      const double total = median(surface) + median(fit) + median(predict) + median(frontiers);
+      static const char* kNames[] = {"fixed", "hyper", "full"};
+      std::printf("| %s | %s | %d | %d | %d | %.1f | %.1f | %.1f | %.1f | %.1f |\n", c.world,
+                  kNames[static_cast<int>(mode)], n, m, iterations, median(surface), median(fit),
+                  median(predict), median(frontiers), total);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+}  // namespace gpmppi::tools
