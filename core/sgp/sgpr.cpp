@@ -22,10 +22,10 @@ bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::
   if (luu_.info() != Eigen::Success) return false;
   // B = I + L^-1 (Kuf Kfu) L^-T / s: a rank update on Kuf and two m x m triangular solves, not a
   // triangular solve with n right-hand sides (Eigen's is slow for n in the thousands).
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(Kuu_.rows(), Kuu_.rows());
-  P.selfadjointView<Eigen::Lower>().rankUpdate(Kuf_);
-  P = P.selfadjointView<Eigen::Lower>();
-  Eigen::MatrixXd B = luu_.matrixL().solve(P);
+  P_ = Eigen::MatrixXd::Zero(Kuu_.rows(), Kuu_.rows());
+  P_.selfadjointView<Eigen::Lower>().rankUpdate(Kuf_);
+  P_ = P_.selfadjointView<Eigen::Lower>();
+  Eigen::MatrixXd B = luu_.matrixL().solve(P_);
   B = luu_.matrixL().solve(B.transpose()) / s;
   const double trace_aat = B.trace();
   B.diagonal().array() += 1.0;
@@ -51,15 +51,15 @@ Gradient Sgpr::gradient() const {
   const Eigen::MatrixXd sigma_inv = l_inv.transpose() * lb_.solve(l_inv);
   const Eigen::VectorXd b = Kuf_ * err_;
   const Eigen::VectorXd v = sigma_inv * b;
-  const Eigen::MatrixXd P = Kuf_ * Kuf_.transpose();
-  const Eigen::MatrixXd kuu_inv_kuf = kuu_inv * Kuf_;
+  const Eigen::MatrixXd& P = P_;  // Kuf Kfu, from fit()
 
-  // dF/dKuu (symmetric), dF/dKuf, dF/d diag(Kff) = -1/(2s).
+  // dF/dKuu (symmetric), dF/dKuf, dF/d diag(Kff) = -1/(2s). Products are ordered so that only one
+  // costs m^2 n.
   const Eigen::MatrixXd g_uu = 0.5 * kuu_inv - 0.5 * sigma_inv - v * v.transpose() / (2 * s * s) -
-                               kuu_inv_kuf * kuu_inv_kuf.transpose() / (2 * s);
-  const Eigen::MatrixXd g_uf = (kuu_inv_kuf - sigma_inv * Kuf_) / s +
-                               v * err_.transpose() / (s * s) -
-                               v * (Kuf_.transpose() * v).transpose() / (s * s * s);
+                               kuu_inv * P * kuu_inv / (2 * s);
+  const Eigen::VectorXd kfu_v = Kuf_.transpose() * v;
+  Eigen::MatrixXd g_uf = (kuu_inv - sigma_inv) * Kuf_ / s;
+  g_uf.noalias() += v * (err_ / (s * s) - kfu_v / (s * s * s)).transpose();
   const double g_kff = -0.5 / s;
 
   Gradient g;
@@ -69,7 +69,7 @@ Gradient Sgpr::gradient() const {
                           e2 / (2 * s * s) + v.dot(P * v) / (2 * s * s * s * s) -
                           b.dot(v) / (s * s * s) + n * (h.var + h.white) / (2 * s * s) -
                           (kuu_inv.cwiseProduct(P)).sum() / (2 * s * s);
-  g.mean = err_.sum() / s - (Kuf_.transpose() * v).sum() / (s * s);
+  g.mean = err_.sum() / s - kfu_v.sum() / (s * s);
   g.white = g_uu.trace() + n * g_kff;
 
   // Kernel parameters and Z, through every entry of Kuu and Kuf.
@@ -78,30 +78,29 @@ Gradient Sgpr::gradient() const {
   const double l0 = h.lengthscales[0], l1 = h.lengthscales[1];
   g.Z = Eigen::MatrixXd::Zero(m, 2);
   double g_var = n * g_kff, g_l0 = 0, g_l1 = 0, g_alpha = 0;
-  auto accumulate = [&](double weight, double d0, double d1, Eigen::Index zi, double z_sign) {
-    const double r2 = d0 * d0 * i0 + d1 * d1 * i1;
-    const double u = 1.0 + r2 / (2 * h.alpha);
-    const double k = h.var * std::pow(u, -h.alpha);
-    const double k1 = k / u;  // var u^(-alpha-1)
-    g_var += weight * k / h.var;
-    g_l0 += weight * k1 * d0 * d0 / (l0 * l0 * l0);
-    g_l1 += weight * k1 * d1 * d1 / (l1 * l1 * l1);
-    g_alpha += weight * k * (-std::log(u) + r2 / (2 * h.alpha * u));
-    // d k / d z = -var u^(-alpha-1) (z - x) / l^2, with d = z - x.
-    g.Z(zi, 0) += z_sign * weight * -k1 * d0 * i0;
-    g.Z(zi, 1) += z_sign * weight * -k1 * d1 * i1;
+  // Column by column over the m inducing inputs: the same terms for every entry of Kuf and Kuu.
+  Eigen::ArrayXd d0(m), d1(m), r2(m), u(m), lu(m), k(m), k1(m), w(m);
+  auto column = [&](const Eigen::Ref<const Eigen::ArrayXd>& weight, double x0, double x1,
+                    double z_factor) {
+    d0 = Z_.col(0).array() - x0;
+    d1 = Z_.col(1).array() - x1;
+    r2 = d0.square() * i0 + d1.square() * i1;
+    u = 1.0 + r2 / (2 * h.alpha);
+    lu = u.log();
+    k = h.var * (-h.alpha * lu).exp();
+    k1 = k / u;  // var u^(-alpha-1)
+    w = weight;
+    g_var += (w * k).sum() / h.var;
+    g_l0 += (w * k1 * d0.square()).sum() / (l0 * l0 * l0);
+    g_l1 += (w * k1 * d1.square()).sum() / (l1 * l1 * l1);
+    g_alpha += (w * k * (-lu + r2 / (2 * h.alpha * u))).sum();
+    // d k / d z = -var u^(-alpha-1) (z - x) / l^2.
+    g.Z.col(0).array() -= z_factor * w * k1 * d0 * i0;
+    g.Z.col(1).array() -= z_factor * w * k1 * d1 * i1;
   };
-  for (Eigen::Index j = 0; j < n; ++j) {
-    for (Eigen::Index i = 0; i < m; ++i) {
-      accumulate(g_uf(i, j), Z_(i, 0) - X_(j, 0), Z_(i, 1) - X_(j, 1), i, 1.0);
-    }
-  }
-  for (Eigen::Index j = 0; j < m; ++j) {
-    for (Eigen::Index i = 0; i < m; ++i) {
-      // Entry (i, j) moves with z_i and z_j; g_uu is symmetric, so z_i takes both: factor 2.
-      accumulate(g_uu(i, j), Z_(i, 0) - Z_(j, 0), Z_(i, 1) - Z_(j, 1), i, 2.0);
-    }
-  }
+  for (Eigen::Index j = 0; j < n; ++j) column(g_uf.col(j).array(), X_(j, 0), X_(j, 1), 1.0);
+  // Entry (i, j) of Kuu moves with z_i and z_j; g_uu is symmetric, so z_i takes both: factor 2.
+  for (Eigen::Index j = 0; j < m; ++j) column(g_uu.col(j).array(), Z_(j, 0), Z_(j, 1), 2.0);
   g.var = g_var;
   g.lengthscales = {g_l0, g_l1};
   g.alpha = g_alpha;

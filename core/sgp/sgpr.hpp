@@ -48,7 +48,7 @@ class Sgpr {
 
  private:
   Hyper hyper_;
-  Eigen::MatrixXd X_, Z_, Kuu_, Kuf_;
+  Eigen::MatrixXd X_, Z_, Kuu_, Kuf_, P_;
   Eigen::VectorXd err_;
   Eigen::LLT<Eigen::MatrixXd> luu_, lb_;
   Eigen::VectorXd c_;  // LB^-1 L^-1 Kuf err / s

@@ -17,16 +17,20 @@ int bench_sgp(int scans) {
     double x, y, yaw, gx, gy;
   };
   const Case cases[] = {{"forest1.yaml", -5, -8, 0, 20, 20}, {"maze1.yaml", -5, -8, 1.047, 4, 4}};
-  std::printf("| world | mode | n | m | iterations | surface ms | fit ms | predict ms | frontiers ms | total ms |\n"
-              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf(
+      "| world | mode | n | m | iterations | surface ms | fit ms | predict ms | frontiers ms | "
+      "total ms |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Case& c : cases) {
-    const sim::Scene scene(sim::load_world(std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/" + c.world));
+    const sim::Scene scene(
+        sim::load_world(std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/" + c.world));
     sim::Lidar lidar(sim::LidarParams{}, 1);
     std::vector<sim::LidarPoint> cloud;
     lidar.scan(scene, c.x, c.y, c.yaw, 0, cloud);
     std::vector<perception::SensorPoint> points;
     for (const auto& p : cloud) points.push_back({p.x, p.y, p.z});
-    for (auto mode : {perception::FitMode::kFixed, perception::FitMode::kHyper, perception::FitMode::kFull}) {
+    for (auto mode :
+         {perception::FitMode::kFixed, perception::FitMode::kHyper, perception::FitMode::kFull}) {
       perception::RecommenderParams params;
       params.mode = mode;
       perception::Recommender rec(params);
