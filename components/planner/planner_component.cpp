@@ -121,7 +121,6 @@ struct PlannerComponent::Impl {
       if (auto e = check(m)) return refusals.add(*e);
       latest_subgoal = from_message(m);
       subgoal_source_ns = to_ns(m.source_stamp());
-      has_subgoal_message = true;
     });
     goal.take([&](const gpmppi_msgs::msg::Goal& m, const rt::SampleMeta&) {
       if (auto e = check(m)) {
@@ -229,7 +228,7 @@ struct PlannerComponent::Impl {
   rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
 
   mppi::CrashMap map;
-  bool has_map = false, has_subgoal_message = false;
+  bool has_map = false;
   std::int64_t map_source_ns = -1, subgoal_source_ns = -1, clock_ns = -1, scan_ns = -1;
   Clock::time_point map_received{}, odom_received{};
   std::optional<Pose> latest_pose;
