@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "costmap/conversions.hpp"
+#include "runtime/diagnostics.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
@@ -66,11 +67,11 @@ struct CostmapComponent::Impl {
   }
 
   void refuse(const std::string& what) {
-    ++rejected;
+    ++stats.rejected;
     const auto now = Clock::now();
     if (now - last_log > std::chrono::seconds(1)) {
       std::fprintf(stderr, "costmap: refused %s (%llu so far)\n", what.c_str(),
-                   static_cast<unsigned long long>(rejected));
+                   static_cast<unsigned long long>(stats.rejected));
       last_log = now;
     }
   }
@@ -84,9 +85,8 @@ struct CostmapComponent::Impl {
   rt::Reader<gpmppi_msgs::msg::Odometry> odom;
   rt::Writer<gpmppi_msgs::msg::Costmap> costmap;
   rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
-  std::uint64_t rejected = 0, dropped_points = 0, clouds = 0;
+  rt::CycleStats stats;  // cycles: clouds inserted; dropped: non-finite points
   Clock::time_point last_log{};
-  double ms_sum = 0, ms_max = 0;
 };
 
 CostmapComponent::CostmapComponent(rt::Context& context, const Params& params)
@@ -126,22 +126,24 @@ void CostmapComponent::run() {
       if (auto e = to_world(cloud, s.world, origin)) return s.refuse(*e);
       const InsertStats stats = s.mapper.insert(s.world, origin);
       if (stats.non_finite > 0) {
-        s.dropped_points += stats.non_finite;
+        s.stats.dropped += stats.non_finite;
         s.refuse(std::to_string(stats.non_finite) + " non-finite points of a cloud");
       }
       s.mapper.trim(origin.x, origin.y);
       project(s.mapper, origin.x, origin.y, params_.size_cells, s.inflation, s.inflator, s.map);
       const std::int64_t ns = rt::to_ns(cloud.stamp());
       s.publish(ns, ns);
-      ++s.clouds;
-      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      s.ms_sum += ms;
-      s.ms_max = std::max(s.ms_max, ms);
+      s.stats.add_cycle(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      if (s.stats.cycles % 10 == 0) {
+        s.diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
+          rt::fill_diagnostics("costmap", ns, s.stats, d);
+        });
+      }
     });
     if (mode_ == rt::Mode::kRealtime) {
       // Between scans the window follows the robot at the odometry rate.
       s.odom.take_latest([&](const gpmppi_msgs::msg::Odometry& o, const rt::SampleMeta&) {
-        if (s.clouds == 0 || !std::isfinite(o.x()) || !std::isfinite(o.y())) return;
+        if (s.stats.cycles == 0 || !std::isfinite(o.x()) || !std::isfinite(o.y())) return;
         project(s.mapper, o.x(), o.y(), params_.size_cells, s.inflation, s.inflator, s.map);
         const std::int64_t ns = rt::to_ns(o.stamp());
         s.publish(ns, ns);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "runtime/diagnostics.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
@@ -32,12 +33,8 @@ struct CloudFollower::Impl {
   runtime::Reader<PointCloud> points;
   runtime::Writer<geometry_msgs::msg::Twist> cmd;
   runtime::Writer<Diagnostics> diagnostics;
-  std::uint32_t received = 0;
-  std::uint32_t gaps = 0;
-  std::uint32_t rejected = 0;
+  runtime::CycleStats stats;  // cycles: clouds received; dropped: seqs never seen
   std::int64_t last_seq = -1;
-  double cycle_ms_sum = 0;
-  double cycle_ms_max = 0;
 };
 
 CloudFollower::CloudFollower(runtime::Context& context, const Params& params)
@@ -63,15 +60,7 @@ void CloudFollower::run() {
       const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                           std::chrono::system_clock::now().time_since_epoch())
                           .count();
-      runtime::to_stamp(ns, d.stamp());
-      d.name().fill(0);
-      const char name[] = "cloud_follower";
-      std::memcpy(d.name().data(), name, sizeof(name) - 1);
-      d.cycles(s.received);
-      d.dropped(s.gaps);
-      d.rejected(s.rejected);
-      d.cycle_ms_mean(s.received ? static_cast<float>(s.cycle_ms_sum / s.received) : 0.f);
-      d.cycle_ms_max(static_cast<float>(s.cycle_ms_max));
+      runtime::fill_diagnostics("cloud_follower", ns, s.stats, d);
     });
   };
 
@@ -79,16 +68,15 @@ void CloudFollower::run() {
     s.points.take([&](const PointCloud& cloud, const runtime::SampleMeta&) {
       const auto t0 = clock::now();
       if (cloud.count() > cloud.points().size()) {
-        ++s.rejected;
+        ++s.stats.rejected;
         return;
       }
       // Counts every seq never seen, those before the first one received included. A lower seq
       // than the last means the source restarted.
       if (cloud.seq() > s.last_seq + 1) {
-        s.gaps += static_cast<std::uint32_t>(cloud.seq() - s.last_seq - 1);
+        s.stats.dropped += static_cast<std::uint64_t>(cloud.seq() - s.last_seq - 1);
       }
       s.last_seq = cloud.seq();
-      ++s.received;
       double cx = 0, cy = 0;
       for (std::uint32_t i = 0; i < cloud.count(); ++i) {
         cx += cloud.points()[i].x();
@@ -108,8 +96,7 @@ void CloudFollower::run() {
         twist.angular().z(distance > 1e-6 ? std::atan2(cy, cx) : 0.0);
       });
       const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
-      s.cycle_ms_sum += ms;
-      s.cycle_ms_max = std::max(s.cycle_ms_max, ms);
+      s.stats.add_cycle(ms);
     });
     if (clock::now() >= next_diag) {
       publish_diagnostics();
@@ -119,7 +106,9 @@ void CloudFollower::run() {
   publish_diagnostics();
   std::fprintf(stderr,
                "cloud_follower: %u clouds received, %u missing, %u rejected, %.3f ms mean\n",
-               s.received, s.gaps, s.rejected, s.received ? s.cycle_ms_sum / s.received : 0.0);
+               static_cast<unsigned>(s.stats.cycles), static_cast<unsigned>(s.stats.dropped),
+               static_cast<unsigned>(s.stats.rejected),
+               s.stats.cycles ? s.stats.ms_sum / s.stats.cycles : 0.0);
 }
 
 }  // namespace gpmppi::demo

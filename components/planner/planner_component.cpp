@@ -10,6 +10,7 @@
 #include "mppi/guidance.hpp"
 #include "mppi/optimizer.hpp"
 #include "planner/conversions.hpp"
+#include "runtime/diagnostics.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
@@ -195,23 +196,15 @@ struct PlannerComponent::Impl {
       });
     }
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    ++cycles;
-    ms_sum += ms;
-    ms_max = std::max(ms_max, ms);
-    if (cycles % 30 == 0) publish_diagnostics(stamp_ns);
+    stats.add_cycle(ms);
+    if (stats.cycles % 30 == 0) publish_diagnostics(stamp_ns);
   }
 
   void publish_diagnostics(std::int64_t stamp_ns) {
     diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
-      to_stamp(stamp_ns, d.stamp());
-      d.name().fill(0);
-      const char name[] = "planner";
-      std::memcpy(d.name().data(), name, sizeof(name) - 1);
-      d.cycles(static_cast<std::uint32_t>(cycles));
-      d.dropped(static_cast<std::uint32_t>(odom.skipped()));
-      d.rejected(static_cast<std::uint32_t>(refusals.total()));
-      d.cycle_ms_mean(static_cast<float>(ms_sum / std::max<std::uint64_t>(1, cycles)));
-      d.cycle_ms_max(static_cast<float>(ms_max));
+      stats.dropped = odom.skipped();
+      stats.rejected = refusals.total();
+      rt::fill_diagnostics("planner", stamp_ns, stats, d);
     });
   }
 
@@ -237,8 +230,7 @@ struct PlannerComponent::Impl {
   double goal_tolerance = 0.25, goal_yaw_tolerance = 0.15;
   std::vector<std::array<float, 3>> predicted;
   Refusals refusals;
-  std::uint64_t cycles = 0;
-  double ms_sum = 0, ms_max = 0;
+  rt::CycleStats stats;
 };
 
 PlannerComponent::PlannerComponent(rt::Context& context, const Params& params)

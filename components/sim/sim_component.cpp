@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "runtime/diagnostics.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
@@ -150,15 +151,10 @@ void SimComponent::run() {
   // Once per second of sim time and at the end: ticks done, commands refused.
   auto publish_diagnostics = [&](std::uint64_t ticks, std::int64_t stamp_ns) {
     s.diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
-      to_stamp(stamp_ns, d.stamp());
-      d.name().fill(0);
-      const char name[] = "sim";
-      std::copy(name, name + sizeof(name) - 1, d.name().begin());
-      d.cycles(static_cast<std::uint32_t>(ticks));
-      d.dropped(0);
-      d.rejected(static_cast<std::uint32_t>(s.rejected));
-      d.cycle_ms_mean(0);
-      d.cycle_ms_max(0);
+      rt::CycleStats stats;
+      stats.cycles = ticks;
+      stats.rejected = s.rejected;
+      rt::fill_diagnostics("sim", stamp_ns, stats, d);
     });
   };
   const auto ticks_per_second =
