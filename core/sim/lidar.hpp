@@ -38,8 +38,6 @@ class Lidar {
             std::vector<LidarPoint>& out);
 
   const LidarParams& params() const { return params_; }
-  /// Elevation of beam b [rad].
-  double elevation(int b) const { return elevations_[static_cast<std::size_t>(b)]; }
 
  private:
   LidarParams params_;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "bench_scenes.hpp"
 #include "costmap/local_costmap.hpp"
 #include "sim/lidar.hpp"
 #include "sim/world_file.hpp"
@@ -27,10 +28,7 @@ std::vector<Scan> scans(const char* file, double x, double y, double yaw, int n)
     lidar.scan(scene, px, py, yaw, static_cast<std::uint64_t>(k), cloud);
     Scan s;
     s.origin = {px, py, 0.385};
-    const double c = std::cos(yaw), sn = std::sin(yaw);
-    for (const auto& p : cloud) {
-      s.world.push_back({px + c * p.x - sn * p.y, py + sn * p.x + c * p.y, 0.385 + p.z});
-    }
+    gpmppi::tools::scan_to_world(cloud, px, py, yaw, 0.385, s.world);
     out.push_back(std::move(s));
   }
   return out;

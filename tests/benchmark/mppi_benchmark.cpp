@@ -2,25 +2,10 @@
 // costmap with obstacles, for M x N in {1000, 2528, 10000} x {56, 180}, MPPI and log-MPPI.
 #include <benchmark/benchmark.h>
 
+#include "bench_scenes.hpp"
 #include "mppi/optimizer.hpp"
 
 namespace {
-
-gpmppi::mppi::CrashMap obstacle_map() {
-  gpmppi::mppi::CrashMap map;
-  map.width = map.height = 200;
-  map.resolution = 0.05;
-  map.origin_x = map.origin_y = -5;
-  map.cells.assign(200 * 200, 0.f);
-  for (int j = 0; j < 200; ++j) {
-    for (int i = 0; i < 200; ++i) {
-      const bool wall = i > 120 && i < 126 && j > 40 && j < 160;
-      const bool post = (i - 60) * (i - 60) + (j - 150) * (j - 150) < 64;
-      map.cells[j * 200 + i] = wall || post ? 1.f : 0.f;
-    }
-  }
-  return map;
-}
 
 void run(benchmark::State& state, gpmppi::mppi::Sampler sampler) {
   gpmppi::mppi::MppiParams p;
@@ -30,7 +15,7 @@ void run(benchmark::State& state, gpmppi::mppi::Sampler sampler) {
   p.sampler = sampler;
   if (sampler == gpmppi::mppi::Sampler::kNormalLogNormal) p.lambda = 0.169;
   gpmppi::mppi::Optimizer optimizer(p);
-  const auto map = obstacle_map();
+  const auto map = gpmppi::tools::bench_crash_map();
   for (auto _ : state) {
     auto r = optimizer.step(0, 0, 0.3, {4, 1, 0}, map);
     benchmark::DoNotOptimize(r);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_scenes.hpp"
 #include "costmap/local_costmap.hpp"
 #include "sim/lidar.hpp"
 #include "sim/world_file.hpp"
@@ -25,14 +26,6 @@ double ms_since(Clock::time_point t0) {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0 : v[v.size() / 2];
-}
-
-void to_world(const std::vector<sim::LidarPoint>& cloud, double x, double y, double yaw,
-              std::vector<costmap::Point3>& out) {
-  out.clear();
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  for (const auto& p : cloud)
-    out.push_back({x + c * p.x - s * p.y, y + s * p.x + c * p.y, 0.385 + p.z});
 }
 
 long rss_kb() {
@@ -69,7 +62,7 @@ int bench_costmap(int scans, double drive_minutes) {
     for (int k = 0; k < scans; ++k) {
       const double x = -5 + 0.1 * k, y = -8 + 0.05 * k, yaw = 0.4;
       lidar.scan(scene, x, y, yaw, static_cast<std::uint64_t>(k), cloud);
-      to_world(cloud, x, y, yaw, world);
+      scan_to_world(cloud, x, y, yaw, 0.385, world);
       auto t0 = Clock::now();
       mapper.insert(world, {x, y, 0.385});
       mapper.trim(x, y);
@@ -113,7 +106,7 @@ int bench_costmap(int scans, double drive_minutes) {
     const double a = 1.2 * 0.1 * k / 15.0;
     const double x = 15 * std::cos(a), y = 15 * std::sin(a), yaw = a + M_PI / 2;
     lidar.scan(forest, x, y, yaw, static_cast<std::uint64_t>(k), cloud);
-    to_world(cloud, x, y, yaw, world);
+    scan_to_world(cloud, x, y, yaw, 0.385, world);
     mapper.insert(world, {x, y, 0.385});
     mapper.trim(x, y);
     costmap::project(mapper, x, y, 200, {0.22, 0.22, 3}, inflator, map);

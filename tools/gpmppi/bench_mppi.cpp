@@ -5,33 +5,13 @@
 #include <cstdio>
 #include <vector>
 
+#include "bench_scenes.hpp"
 #include "mppi/optimizer.hpp"
 
 namespace gpmppi::tools {
 
-namespace {
-
-// A 200 x 200 costmap at 0.05 m around the robot with a wall and a post in it.
-mppi::CrashMap bench_map() {
-  mppi::CrashMap map;
-  map.width = map.height = 200;
-  map.resolution = 0.05;
-  map.origin_x = map.origin_y = -5;
-  map.cells.assign(200 * 200, 0.f);
-  for (int j = 0; j < 200; ++j) {
-    for (int i = 0; i < 200; ++i) {
-      const bool wall = i > 120 && i < 126 && j > 40 && j < 160;
-      const bool post = (i - 60) * (i - 60) + (j - 150) * (j - 150) < 64;
-      map.cells[static_cast<std::size_t>(j) * 200 + i] = wall || post ? 1.f : 0.f;
-    }
-  }
-  return map;
-}
-
-}  // namespace
-
 int bench_mppi(int cycles, int threads) {
-  const auto map = bench_map();
+  const auto map = bench_crash_map();
   std::printf(
       "| sampler | M | N | threads | median ms/cycle | p90 ms | M rollout-steps/s |\n"
       "|---|---:|---:|---:|---:|---:|---:|\n");

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "bench_scenes.hpp"
 #include "costmap/local_costmap.hpp"
 #include "render/map_image.hpp"
 #include "sim/lidar.hpp"
@@ -96,9 +97,7 @@ int render(const RenderOptions& o) {
       std::vector<sim::LidarPoint> cloud;
       lidar.scan(scene, x, y, yaw, 0, cloud);
       std::vector<costmap::Point3> points;
-      const double c = std::cos(yaw), s = std::sin(yaw);
-      for (const auto& p : cloud)
-        points.push_back({x + c * p.x - s * p.y, y + s * p.x + c * p.y, 0.385 + p.z});
+      scan_to_world(cloud, x, y, yaw, lidar.params().mount_height, points);
       costmap::OctoMapper mapper(costmap::MapperParams{});
       mapper.insert(points, {x, y, 0.385});
       costmap::Inflator inflator;
