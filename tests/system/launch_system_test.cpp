@@ -5,7 +5,6 @@
 
 #include <atomic>
 #include <filesystem>
-#include <mutex>
 
 #include "process.hpp"
 #include "runtime/reader.hpp"
@@ -39,7 +38,9 @@ std::string demo_file(bool split, int count) {
   return "processes:\n  - {name: demo, components: [" + source + ", " + follower + "]}\n";
 }
 
-// Watches the follower's Diagnostics and the Twists on rt/cmd_vel.
+// Watches the follower's Diagnostics and the Twists on rt/cmd_vel. It takes on the test's own
+// thread: a listener that takes from another reader under a shared lock can deadlock against the
+// DDS thread delivering to that reader (the hang CI saw).
 struct Observer {
   explicit Observer(int domain)
       : runtime([&] {
@@ -49,15 +50,9 @@ struct Observer {
           o.name = "system_test";
           return o;
         }()),
-        diagnostics(runtime, runtime::topics::kDiagnostics, [this] { poll(); }),
-        cmd(runtime, runtime::topics::kCmdVel, [this] { poll(); }) {}
-  ~Observer() {
-    diagnostics.dds().set_listener(nullptr);
-    cmd.dds().set_listener(nullptr);
-  }
-  // Runs on DDS threads; only copies a few numbers.
+        diagnostics(runtime, runtime::topics::kDiagnostics),
+        cmd(runtime, runtime::topics::kCmdVel) {}
   void poll() {
-    std::lock_guard lock(mutex);
     diagnostics.take([&](const gpmppi_msgs::msg::Diagnostics& d, const runtime::SampleMeta&) {
       cycles = d.cycles();
       dropped = d.dropped();
@@ -69,13 +64,12 @@ struct Observer {
     });
   }
   std::uint32_t get_cycles() {
-    std::lock_guard lock(mutex);
+    poll();
     return cycles;
   }
   runtime::Runtime runtime;
   runtime::Reader<gpmppi_msgs::msg::Diagnostics> diagnostics;
   runtime::Reader<geometry_msgs::msg::Twist> cmd;
-  std::mutex mutex;
   std::uint32_t cycles = 0, dropped = 0, rejected = 0;
   std::uint64_t twists = 0;
   double last_speed = 0;
@@ -92,8 +86,8 @@ void delivers_every_cloud(bool split, int domain) {
   std::this_thread::sleep_for(500ms);
   launcher.signal(SIGTERM);
   const int status = launcher.wait();
+  observer.poll();
   {
-    std::lock_guard lock(observer.mutex);
     EXPECT_TRUE(all) << "follower received " << observer.cycles << "\n" << launcher.log();
     EXPECT_EQ(observer.cycles, 1000u);
     EXPECT_EQ(observer.dropped, 0u);
