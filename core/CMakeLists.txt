@@ -44,7 +44,6 @@ target_include_directories(gpmppi_costmap SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(gpmppi_costmap PUBLIC ${OCTOMAP_LIBRARIES} PRIVATE gpmppi::flags)
 add_library(gpmppi::costmap ALIAS gpmppi_costmap)
 
-set_source_files_properties(sgp/rq_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-O3")
 add_library(gpmppi_sgp STATIC sgp/lbfgs.cpp sgp/rq_kernel.cpp sgp/sgpr.cpp)
 target_include_directories(gpmppi_sgp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_sgp PUBLIC Eigen3::Eigen PRIVATE gpmppi::flags)

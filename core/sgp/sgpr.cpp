@@ -1,40 +1,107 @@
 #include "sgp/sgpr.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace gpmppi::sgp {
 
 namespace {
+
 constexpr double kLog2Pi = 1.8378770664093453;
+// Points per band: wide enough for an efficient rank update, narrow against the reach.
+constexpr Eigen::Index kBandCols = 128;
+// A failed factorisation is retried with ten times the jitter, this many times.
+constexpr int kJitterRetries = 4;
+
+// Rows of A sorted by the first column (ties by index, so the order is deterministic).
+std::vector<Eigen::Index> azimuth_order(const Eigen::MatrixXd& A) {
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(A.rows()));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return A(a, 0) < A(b, 0) || (A(a, 0) == A(b, 0) && a < b);
+  });
+  return order;
+}
+
+}  // namespace
+
+double Sgpr::band_fraction() const {
+  const double full = static_cast<double>(X_.rows()) * static_cast<double>(Z_.rows());
+  return full > 0 ? static_cast<double>(kuf_.size()) / full : 0.0;
 }
 
 bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::MatrixXd& Z,
                const Hyper& hyper) {
   hyper_ = hyper;
-  X_ = X;
-  Z_ = Z;
-  const Eigen::Index n = X.rows();
-  const double s = hyper.likelihood_variance;
-  Kuu_ = rq_kernel(Z, Z, hyper);
-  Kuu_.diagonal().array() += hyper.white + hyper.jitter;
-  Kuf_ = rq_kernel(Z, X, hyper);
-  luu_.compute(Kuu_);
-  if (luu_.info() != Eigen::Success) return false;
-  // B = I + L^-1 (Kuf Kfu) L^-T / s: a rank update on Kuf and two m x m triangular solves, not a
-  // triangular solve with n right-hand sides (Eigen's is slow for n in the thousands).
-  P_ = Eigen::MatrixXd::Zero(Kuu_.rows(), Kuu_.rows());
-  P_.selfadjointView<Eigen::Lower>().rankUpdate(Kuf_);
+  const Eigen::Index n = X.rows(), m = Z.rows();
+  const std::vector<Eigen::Index> x_order = azimuth_order(X);
+  X_.resize(n, 2);
+  err_.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Index k = x_order[static_cast<std::size_t>(i)];
+    X_.row(i) = X.row(k);
+    err_[i] = y[k] - hyper.mean;
+  }
+  z_order_ = azimuth_order(Z);
+  Z_.resize(m, 2);
+  for (Eigen::Index i = 0; i < m; ++i) Z_.row(i) = Z.row(z_order_[static_cast<std::size_t>(i)]);
+  Kuu_ = rq_kernel(Z_, Z_, hyper);
+
+  // The bands of Kuf, then P = Kuf Kfu and b = Kuf err from them.
+  const double reach = rq_reach(hyper, cutoff_);
+  const double* za = Z_.col(0).data();
+  bands_.clear();
+  std::size_t total = 0;
+  for (Eigen::Index col = 0; col < n; col += kBandCols) {
+    const Eigen::Index cols = std::min(kBandCols, n - col);
+    const Eigen::Index lo = std::lower_bound(za, za + m, X_(col, 0) - reach) - za;
+    const Eigen::Index hi = std::upper_bound(za, za + m, X_(col + cols - 1, 0) + reach) - za;
+    if (hi <= lo) continue;  // no inducing input near these points
+    bands_.push_back({col, cols, lo, hi - lo, total});
+    total += static_cast<std::size_t>((hi - lo) * cols);
+  }
+  kuf_.resize(total);
+  P_.setZero(m, m);
+  b_.setZero(m);
+  for (const Band& band : bands_) {
+    rq_block(Z_.col(0).data() + band.row, Z_.col(1).data() + band.row, band.rows,
+             X_.col(0).data() + band.col, X_.col(1).data() + band.col, band.cols, hyper,
+             kuf_.data() + band.offset, band.rows);
+    const auto K = block(band);
+    P_.block(band.row, band.row, band.rows, band.rows)
+        .selfadjointView<Eigen::Lower>()
+        .rankUpdate(K);
+    b_.segment(band.row, band.rows).noalias() += K * err_.segment(band.col, band.cols);
+  }
   P_ = P_.selfadjointView<Eigen::Lower>();
+
+  const double first = hyper.jitter > 0 ? hyper.jitter : 1e-10;
+  for (int attempt = 0; attempt <= kJitterRetries; ++attempt) {
+    if (factorise(attempt == 0 ? hyper.jitter : first * std::pow(10.0, attempt))) return true;
+  }
+  return false;
+}
+
+bool Sgpr::factorise(double jitter) {
+  const Hyper& h = hyper_;
+  jitter_ = jitter;
+  const double s = h.likelihood_variance;
+  Eigen::MatrixXd K = Kuu_;
+  K.diagonal().array() += h.white + jitter;
+  luu_.compute(K);
+  if (luu_.info() != Eigen::Success) return false;
+  // B = I + L^-1 (Kuf Kfu) L^-T / s from two m x m triangular solves.
   Eigen::MatrixXd B = luu_.matrixL().solve(P_);
   B = luu_.matrixL().solve(B.transpose()) / s;
   const double trace_aat = B.trace();
   B.diagonal().array() += 1.0;
   lb_.compute(B);
   if (lb_.info() != Eigen::Success) return false;
-  err_ = y.array() - hyper.mean;
-  c_ = lb_.matrixL().solve(luu_.matrixL().solve(Kuf_ * err_)) / s;
+  c_ = lb_.matrixL().solve(luu_.matrixL().solve(b_)) / s;
+  const double n = static_cast<double>(X_.rows());
   const double log_det_b = 2 * lb_.matrixLLT().diagonal().array().log().sum();
-  const double kff = n * (hyper.var + hyper.white);
+  const double kff = n * (h.var + h.white);
   elbo_ = -0.5 * n * kLog2Pi - 0.5 * log_det_b - 0.5 * n * std::log(s) -
           0.5 * err_.squaredNorm() / s + 0.5 * c_.squaredNorm() - 0.5 * kff / s + 0.5 * trace_aat;
   return true;
@@ -44,22 +111,25 @@ Gradient Sgpr::gradient() const {
   const Hyper& h = hyper_;
   const Eigen::Index n = X_.rows(), m = Z_.rows();
   const double s = h.likelihood_variance;
-  // Sigma = Kuu + Kuf Kfu / s = L B L^T.
-  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(m, m);
-  const Eigen::MatrixXd kuu_inv = luu_.solve(I);
-  const Eigen::MatrixXd l_inv = luu_.matrixL().solve(I);
-  const Eigen::MatrixXd sigma_inv = l_inv.transpose() * lb_.solve(l_inv);
-  const Eigen::VectorXd b = Kuf_ * err_;
-  const Eigen::VectorXd v = sigma_inv * b;
-  const Eigen::MatrixXd& P = P_;  // Kuf Kfu, from fit()
+  // Sigma = Kuu + Kuf Kfu / s = L B L^T, so Sigma^-1 = W^T W with W = LB^-1 L^-1.
+  const Eigen::MatrixXd l_inv = luu_.matrixL().solve(Eigen::MatrixXd::Identity(m, m));
+  const Eigen::MatrixXd kuu_inv = l_inv.transpose() * l_inv;
+  const Eigen::MatrixXd W = lb_.matrixL().solve(l_inv);
+  const Eigen::MatrixXd sigma_inv = W.transpose() * W;
+  const Eigen::VectorXd v = sigma_inv * b_;
+  const Eigen::MatrixXd& P = P_;
 
-  // dF/dKuu (symmetric), dF/dKuf, dF/d diag(Kff) = -1/(2s). Products are ordered so that only one
-  // costs m^2 n.
+  // dF/dKuu (symmetric), dF/dKuf = D Kuf + v w^T, dF/d diag(Kff) = -1/(2s).
+  const Eigen::MatrixXd kuu_inv_p = kuu_inv * P;
   const Eigen::MatrixXd g_uu = 0.5 * kuu_inv - 0.5 * sigma_inv - v * v.transpose() / (2 * s * s) -
-                               kuu_inv * P * kuu_inv / (2 * s);
-  const Eigen::VectorXd kfu_v = Kuf_.transpose() * v;
-  Eigen::MatrixXd g_uf = (kuu_inv - sigma_inv) * Kuf_ / s;
-  g_uf.noalias() += v * (err_ / (s * s) - kfu_v / (s * s * s)).transpose();
+                               kuu_inv_p * kuu_inv / (2 * s);
+  const Eigen::MatrixXd D = (kuu_inv - sigma_inv) / s;
+  Eigen::VectorXd kfu_v = Eigen::VectorXd::Zero(n);
+  for (const Band& band : bands_) {
+    kfu_v.segment(band.col, band.cols).noalias() =
+        block(band).transpose() * v.segment(band.row, band.rows);
+  }
+  const Eigen::VectorXd w = err_ / (s * s) - kfu_v / (s * s * s);
   const double g_kff = -0.5 / s;
 
   Gradient g;
@@ -67,43 +137,55 @@ Gradient Sgpr::gradient() const {
   const double e2 = err_.squaredNorm();
   g.likelihood_variance = (sigma_inv.cwiseProduct(P)).sum() / (2 * s * s) - n / (2 * s) +
                           e2 / (2 * s * s) + v.dot(P * v) / (2 * s * s * s * s) -
-                          b.dot(v) / (s * s * s) + n * (h.var + h.white) / (2 * s * s) -
-                          (kuu_inv.cwiseProduct(P)).sum() / (2 * s * s);
+                          b_.dot(v) / (s * s * s) + n * (h.var + h.white) / (2 * s * s) -
+                          kuu_inv_p.trace() / (2 * s * s);
   g.mean = err_.sum() / s - kfu_v.sum() / (s * s);
   g.white = g_uu.trace() + n * g_kff;
 
-  // Kernel parameters and Z, through every entry of Kuu and Kuf.
+  // Kernel parameters and Z, through every stored entry of Kuf and every entry of Kuu.
   const double i0 = 1.0 / (h.lengthscales[0] * h.lengthscales[0]);
   const double i1 = 1.0 / (h.lengthscales[1] * h.lengthscales[1]);
   const double l0 = h.lengthscales[0], l1 = h.lengthscales[1];
-  g.Z = Eigen::MatrixXd::Zero(m, 2);
+  Eigen::MatrixXd gz = Eigen::MatrixXd::Zero(m, 2);
   double g_var = n * g_kff, g_l0 = 0, g_l1 = 0, g_alpha = 0;
-  // Column by column over the m inducing inputs: the same terms for every entry of Kuf and Kuu.
-  Eigen::ArrayXd d0(m), d1(m), r2(m), u(m), lu(m), k(m), k1(m), w(m);
-  auto column = [&](const Eigen::Ref<const Eigen::ArrayXd>& weight, double x0, double x1,
-                    double z_factor) {
-    d0 = Z_.col(0).array() - x0;
-    d1 = Z_.col(1).array() - x1;
-    r2 = d0.square() * i0 + d1.square() * i1;
-    u = 1.0 + r2 / (2 * h.alpha);
-    lu = u.log();
-    k = h.var * (-h.alpha * lu).exp();
-    k1 = k / u;  // var u^(-alpha-1)
-    w = weight;
-    g_var += (w * k).sum() / h.var;
-    g_l0 += (w * k1 * d0.square()).sum() / (l0 * l0 * l0);
-    g_l1 += (w * k1 * d1.square()).sum() / (l1 * l1 * l1);
-    g_alpha += (w * k * (-lu + r2 / (2 * h.alpha * u))).sum();
+  Eigen::ArrayXd d0(m), d1(m), r2(m), u(m), lu(m), k(m), k1(m), wk(m);
+  // Inducing rows [row, row + rows) against one point x, weighted by dF/dk.
+  auto column = [&](const Eigen::Ref<const Eigen::ArrayXd>& weight, Eigen::Index row,
+                    Eigen::Index rows, double x0, double x1, double z_factor) {
+    auto D0 = d0.head(rows), D1 = d1.head(rows), R2 = r2.head(rows), U = u.head(rows);
+    auto LU = lu.head(rows), Kc = k.head(rows), K1 = k1.head(rows), WK = wk.head(rows);
+    D0 = Z_.col(0).segment(row, rows).array() - x0;
+    D1 = Z_.col(1).segment(row, rows).array() - x1;
+    R2 = D0.square() * i0 + D1.square() * i1;
+    U = 1.0 + R2 / (2 * h.alpha);
+    LU = U.log();
+    Kc = h.var * (-h.alpha * LU).exp();
+    K1 = weight * Kc / U;  // weight var u^(-alpha-1)
+    WK = weight * Kc;
+    g_var += WK.sum() / h.var;
+    g_l0 += (K1 * D0.square()).sum() / (l0 * l0 * l0);
+    g_l1 += (K1 * D1.square()).sum() / (l1 * l1 * l1);
+    g_alpha += (WK * (-LU + R2 / (2 * h.alpha * U))).sum();
     // d k / d z = -var u^(-alpha-1) (z - x) / l^2.
-    g.Z.col(0).array() -= z_factor * w * k1 * d0 * i0;
-    g.Z.col(1).array() -= z_factor * w * k1 * d1 * i1;
+    gz.col(0).segment(row, rows).array() -= z_factor * K1 * D0 * i0;
+    gz.col(1).segment(row, rows).array() -= z_factor * K1 * D1 * i1;
   };
-  for (Eigen::Index j = 0; j < n; ++j) column(g_uf.col(j).array(), X_(j, 0), X_(j, 1), 1.0);
+  Eigen::MatrixXd g_uf;
+  for (const Band& band : bands_) {
+    g_uf.noalias() = D.block(band.row, band.row, band.rows, band.rows) * block(band);
+    g_uf.noalias() += v.segment(band.row, band.rows) * w.segment(band.col, band.cols).transpose();
+    for (Eigen::Index j = 0; j < band.cols; ++j) {
+      const Eigen::Index x = band.col + j;
+      column(g_uf.col(j).array(), band.row, band.rows, X_(x, 0), X_(x, 1), 1.0);
+    }
+  }
   // Entry (i, j) of Kuu moves with z_i and z_j; g_uu is symmetric, so z_i takes both: factor 2.
-  for (Eigen::Index j = 0; j < m; ++j) column(g_uu.col(j).array(), Z_(j, 0), Z_(j, 1), 2.0);
+  for (Eigen::Index j = 0; j < m; ++j) column(g_uu.col(j).array(), 0, m, Z_(j, 0), Z_(j, 1), 2.0);
   g.var = g_var;
   g.lengthscales = {g_l0, g_l1};
   g.alpha = g_alpha;
+  g.Z.resize(m, 2);
+  for (Eigen::Index i = 0; i < m; ++i) g.Z.row(z_order_[static_cast<std::size_t>(i)]) = gz.row(i);
   return g;
 }
 

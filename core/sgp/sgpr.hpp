@@ -7,8 +7,14 @@
 //   y = mean + f + e,  e ~ N(0, s)
 //
 // ELBO = log N(y | mean, Qff + s I) - tr(Kff - Qff) / (2 s),  Qff = Kfu Kuu^-1 Kuf.
+//
+// Kuf is kept as bands along the first input (the azimuth): with X and Z sorted by it, a block of
+// consecutive points only sees the inducing inputs within the azimuth at which k falls under
+// cutoff x var. A LiDAR scan spans 2 pi in azimuth over some 70 lengthscales, so the bands hold a
+// third of Kuf and the m^2 n products shrink ninefold. cutoff 0 keeps every entry.
 
 #include <Eigen/Dense>
+#include <vector>
 
 namespace gpmppi::sgp {
 
@@ -33,8 +39,11 @@ struct Gradient {
 /// Builds the model on (X: n x 2, y: n, Z: m x 2). Keeps its factorisations for prediction.
 class Sgpr {
  public:
-  Sgpr() = default;
-  /// Returns false when Kuu or B is not positive definite (the model is then unusable).
+  /// cutoff: Kuf entries under cutoff x var are left out (module comment); 0 keeps them all.
+  explicit Sgpr(double cutoff = 1e-9) : cutoff_(cutoff) {}
+
+  /// Returns false when Kuu or B stays not positive definite after raising the jitter a bounded
+  /// number of times (the model is then unusable).
   bool fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::MatrixXd& Z,
            const Hyper& hyper);
 
@@ -45,11 +54,33 @@ class Sgpr {
   void predict(const Eigen::MatrixXd& Xs, Eigen::VectorXd& mean, Eigen::VectorXd& var) const;
 
   const Hyper& hyper() const { return hyper_; }
+  /// The jitter the last fit needed (hyper().jitter unless a factorisation failed with it).
+  double jitter() const { return jitter_; }
+  /// Kuf entries the last fit computed, over m n.
+  double band_fraction() const;
 
  private:
+  // Consecutive sorted points [col, col + cols) and the inducing rows [row, row + rows) they see;
+  // their Kuf block is stored column-major at kuf_[offset].
+  struct Band {
+    Eigen::Index col = 0, cols = 0, row = 0, rows = 0;
+    std::size_t offset = 0;
+  };
+  Eigen::Map<const Eigen::MatrixXd> block(const Band& b) const {
+    return {kuf_.data() + b.offset, b.rows, b.cols};
+  }
+  bool factorise(double jitter);
+
+  double cutoff_;
   Hyper hyper_;
-  Eigen::MatrixXd X_, Z_, Kuu_, Kuf_, P_;
-  Eigen::VectorXd err_;
+  double jitter_ = 0;
+  Eigen::MatrixXd X_, Z_;            // sorted by azimuth
+  std::vector<Eigen::Index> z_order_;  // Z_.row(i) is the caller's Z.row(z_order_[i])
+  Eigen::VectorXd err_;              // y - mean, in X_'s order
+  std::vector<Band> bands_;
+  std::vector<double> kuf_;
+  Eigen::MatrixXd Kuu_, P_;  // P = Kuf Kfu
+  Eigen::VectorXd b_;        // Kuf err
   Eigen::LLT<Eigen::MatrixXd> luu_, lb_;
   Eigen::VectorXd c_;  // LB^-1 L^-1 Kuf err / s
   double elbo_ = 0;
@@ -57,5 +88,13 @@ class Sgpr {
 
 /// The RQ kernel matrix between the rows of A and B (no white term).
 Eigen::MatrixXd rq_kernel(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Hyper& h);
+
+/// The RQ kernel between rows a (rows x 2 as two columns) and points b, column-major into out
+/// with leading dimension ld. Vectorised log and exp.
+void rq_block(const double* a0, const double* a1, Eigen::Index rows, const double* b0,
+              const double* b1, Eigen::Index cols, const Hyper& h, double* out, Eigen::Index ld);
+
+/// The azimuth distance beyond which k < cutoff var (infinite for cutoff 0).
+double rq_reach(const Hyper& h, double cutoff);
 
 }  // namespace gpmppi::sgp
