@@ -78,28 +78,35 @@ void Recommender::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen:
       for (Eigen::Index i = 0; i < m; ++i) z.row(i) << t[5 + 2 * i], t[6 + 2 * i];
     }
   };
-  auto objective = [&](const Eigen::VectorXd& t, Eigen::VectorXd& grad) {
+  Eigen::VectorXd fitted_at;  // the model holds the fit at this point
+  double fitted_value = 0;
+  auto objective = [&](const Eigen::VectorXd& t, Eigen::VectorXd* grad) {
     sgp::Hyper h;
     Eigen::MatrixXd z;
     unpack(t, h, z);
-    if (!model_.fit(X, y, z, h)) return std::numeric_limits<double>::infinity();
+    if (fitted_at.size() != t.size() || fitted_at != t) {
+      fitted_at = t;
+      fitted_value =
+          model_.fit(X, y, z, h) ? -model_.elbo() : std::numeric_limits<double>::infinity();
+    }
+    if (grad == nullptr || !std::isfinite(fitted_value)) return fitted_value;
     const sgp::Gradient g = model_.gradient();
     // d(-F)/d(log p) = -p dF/dp.
-    grad.resize(k);
-    grad << -h.var * g.var, -h.lengthscales[0] * g.lengthscales[0],
+    grad->resize(k);
+    *grad << -h.var * g.var, -h.lengthscales[0] * g.lengthscales[0],
         -h.lengthscales[1] * g.lengthscales[1], -h.alpha * g.alpha,
         -h.likelihood_variance * g.likelihood_variance;
     if (full) {
       for (Eigen::Index i = 0; i < m; ++i) {
-        grad[5 + 2 * i] = -g.Z(i, 0);
-        grad[6 + 2 * i] = -g.Z(i, 1);
+        (*grad)[5 + 2 * i] = -g.Z(i, 0);
+        (*grad)[6 + 2 * i] = -g.Z(i, 1);
       }
     }
-    return -model_.elbo();
+    return fitted_value;
   };
   out_.iterations = sgp::minimize_lbfgs(objective, theta, params_.max_iterations);
   unpack(theta, hyper_, Z);
-  model_.fit(X, y, Z, hyper_);
+  if (fitted_at != theta) model_.fit(X, y, Z, hyper_);
 }
 
 const Recommendation& Recommender::update(const std::vector<SensorPoint>& points, double x,

@@ -5,11 +5,11 @@
 
 namespace gpmppi::sgp {
 
-int minimize_lbfgs(const std::function<double(const Eigen::VectorXd&, Eigen::VectorXd&)>& f,
+int minimize_lbfgs(const std::function<double(const Eigen::VectorXd&, Eigen::VectorXd*)>& f,
                    Eigen::VectorXd& x, int max_iterations, double gradient_tolerance) {
   constexpr std::size_t kMemory = 6;
   Eigen::VectorXd g(x.size()), x_new(x.size()), g_new(x.size());
-  double fx = f(x, g);
+  double fx = f(x, &g);
   if (!std::isfinite(fx)) return 0;
   std::deque<Eigen::VectorXd> s_hist, y_hist;
   int it = 0;
@@ -43,7 +43,7 @@ int minimize_lbfgs(const std::function<double(const Eigen::VectorXd&, Eigen::Vec
     bool accepted = false;
     for (int tries = 0; tries < 30; ++tries) {
       x_new = x + step * d;
-      f_new = f(x_new, g_new);
+      f_new = f(x_new, nullptr);  // the gradient only where a step is taken
       if (std::isfinite(f_new) && f_new <= fx + 1e-4 * step * slope) {
         accepted = true;
         break;
@@ -51,6 +51,7 @@ int minimize_lbfgs(const std::function<double(const Eigen::VectorXd&, Eigen::Vec
       step *= 0.5;
     }
     if (!accepted) break;
+    f(x_new, &g_new);
     const Eigen::VectorXd s = x_new - x, y = g_new - g;
     if (s.dot(y) > 1e-12) {
       s_hist.push_back(s);

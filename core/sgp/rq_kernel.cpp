@@ -14,10 +14,10 @@ void rq_block(const double* a0, const double* a1, Eigen::Index rows, const doubl
   const Eigen::Map<const Eigen::ArrayXd> z0(a0, rows), z1(a1, rows);
   for (Eigen::Index j = 0; j < cols; ++j) {
     Eigen::Map<Eigen::ArrayXd>(out + j * ld, rows) =
-        h.var * (-h.alpha * (1.0 + ((z0 - b0[j]).square() * i0 + (z1 - b1[j]).square() * i1) *
-                                       half_inv_alpha)
-                                .log())
-                    .exp();
+        h.var *
+        (-h.alpha *
+         (1.0 + ((z0 - b0[j]).square() * i0 + (z1 - b1[j]).square() * i1) * half_inv_alpha).log())
+            .exp();
   }
 }
 

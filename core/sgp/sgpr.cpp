@@ -11,6 +11,8 @@ namespace {
 constexpr double kLog2Pi = 1.8378770664093453;
 // Points per band: wide enough for an efficient rank update, narrow against the reach.
 constexpr Eigen::Index kBandCols = 128;
+// Queries per predictive solve.
+constexpr Eigen::Index kPredictCols = 32;
 // A failed factorisation is retried with ten times the jitter, this many times.
 constexpr int kJitterRetries = 4;
 
@@ -148,18 +150,19 @@ Gradient Sgpr::gradient() const {
   const double l0 = h.lengthscales[0], l1 = h.lengthscales[1];
   Eigen::MatrixXd gz = Eigen::MatrixXd::Zero(m, 2);
   double g_var = n * g_kff, g_l0 = 0, g_l1 = 0, g_alpha = 0;
-  Eigen::ArrayXd d0(m), d1(m), r2(m), u(m), lu(m), k(m), k1(m), wk(m);
-  // Inducing rows [row, row + rows) against one point x, weighted by dF/dk.
-  auto column = [&](const Eigen::Ref<const Eigen::ArrayXd>& weight, Eigen::Index row,
-                    Eigen::Index rows, double x0, double x1, double z_factor) {
+  Eigen::ArrayXd d0(m), d1(m), r2(m), u(m), lu(m), k1(m), wk(m);
+  // Inducing rows [row, row + rows) against one point x whose kernel values are kc, weighted by
+  // dF/dk. The kernel is reused, so only the log of u is left to compute.
+  auto column = [&](const Eigen::Ref<const Eigen::ArrayXd>& weight, const double* kc,
+                    Eigen::Index row, Eigen::Index rows, double x0, double x1, double z_factor) {
     auto D0 = d0.head(rows), D1 = d1.head(rows), R2 = r2.head(rows), U = u.head(rows);
-    auto LU = lu.head(rows), Kc = k.head(rows), K1 = k1.head(rows), WK = wk.head(rows);
+    auto LU = lu.head(rows), K1 = k1.head(rows), WK = wk.head(rows);
+    const Eigen::Map<const Eigen::ArrayXd> Kc(kc, rows);
     D0 = Z_.col(0).segment(row, rows).array() - x0;
     D1 = Z_.col(1).segment(row, rows).array() - x1;
     R2 = D0.square() * i0 + D1.square() * i1;
     U = 1.0 + R2 / (2 * h.alpha);
     LU = U.log();
-    Kc = h.var * (-h.alpha * LU).exp();
     K1 = weight * Kc / U;  // weight var u^(-alpha-1)
     WK = weight * Kc;
     g_var += WK.sum() / h.var;
@@ -176,11 +179,14 @@ Gradient Sgpr::gradient() const {
     g_uf.noalias() += v.segment(band.row, band.rows) * w.segment(band.col, band.cols).transpose();
     for (Eigen::Index j = 0; j < band.cols; ++j) {
       const Eigen::Index x = band.col + j;
-      column(g_uf.col(j).array(), band.row, band.rows, X_(x, 0), X_(x, 1), 1.0);
+      column(g_uf.col(j).array(), kuf_.data() + band.offset + j * band.rows, band.row, band.rows,
+             X_(x, 0), X_(x, 1), 1.0);
     }
   }
   // Entry (i, j) of Kuu moves with z_i and z_j; g_uu is symmetric, so z_i takes both: factor 2.
-  for (Eigen::Index j = 0; j < m; ++j) column(g_uu.col(j).array(), 0, m, Z_(j, 0), Z_(j, 1), 2.0);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    column(g_uu.col(j).array(), Kuu_.col(j).data(), 0, m, Z_(j, 0), Z_(j, 1), 2.0);
+  }
   g.var = g_var;
   g.lengthscales = {g_l0, g_l1};
   g.alpha = g_alpha;
@@ -190,12 +196,35 @@ Gradient Sgpr::gradient() const {
 }
 
 void Sgpr::predict(const Eigen::MatrixXd& Xs, Eigen::VectorXd& mean, Eigen::VectorXd& var) const {
-  const Eigen::MatrixXd kus = rq_kernel(Z_, Xs, hyper_);
-  const Eigen::MatrixXd tmp1 = luu_.matrixL().solve(kus);
-  const Eigen::MatrixXd tmp2 = lb_.matrixL().solve(tmp1);
-  mean = (tmp2.transpose() * c_).array() + hyper_.mean;
-  var = (hyper_.var + hyper_.white) + tmp2.colwise().squaredNorm().array() -
-        tmp1.colwise().squaredNorm().array();
+  // In azimuth order, groups of queries see the inducing rows [lo, hi) only, so L^-1 k and
+  // LB^-1 L^-1 k are zero above lo: both solves run on the trailing blocks.
+  const Eigen::Index q = Xs.rows(), m = Z_.rows();
+  mean.resize(q);
+  var.resize(q);
+  const std::vector<Eigen::Index> order = azimuth_order(Xs);
+  const double reach = rq_reach(hyper_, cutoff_);
+  const double* za = Z_.col(0).data();
+  const auto& L = luu_.matrixLLT();
+  const auto& LB = lb_.matrixLLT();
+  Eigen::MatrixXd xs(kPredictCols, 2), t1, t2;
+  for (Eigen::Index first = 0; first < q; first += kPredictCols) {
+    const Eigen::Index cols = std::min(kPredictCols, q - first);
+    for (Eigen::Index j = 0; j < cols; ++j) xs.row(j) = Xs.row(order[std::size_t(first + j)]);
+    const Eigen::Index lo = std::lower_bound(za, za + m, xs(0, 0) - reach) - za;
+    const Eigen::Index hi = std::upper_bound(za, za + m, xs(cols - 1, 0) + reach) - za;
+    const Eigen::Index tail = m - lo;
+    t1.setZero(tail, cols);
+    rq_block(Z_.col(0).data() + lo, Z_.col(1).data() + lo, hi - lo, xs.col(0).data(),
+             xs.col(1).data(), cols, hyper_, t1.data(), tail);
+    L.bottomRightCorner(tail, tail).triangularView<Eigen::Lower>().solveInPlace(t1);
+    t2 = t1;
+    LB.bottomRightCorner(tail, tail).triangularView<Eigen::Lower>().solveInPlace(t2);
+    for (Eigen::Index j = 0; j < cols; ++j) {
+      const Eigen::Index k = order[std::size_t(first + j)];
+      mean[k] = t2.col(j).dot(c_.tail(tail)) + hyper_.mean;
+      var[k] = (hyper_.var + hyper_.white) + t2.col(j).squaredNorm() - t1.col(j).squaredNorm();
+    }
+  }
 }
 
 }  // namespace gpmppi::sgp

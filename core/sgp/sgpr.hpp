@@ -74,9 +74,9 @@ class Sgpr {
   double cutoff_;
   Hyper hyper_;
   double jitter_ = 0;
-  Eigen::MatrixXd X_, Z_;            // sorted by azimuth
+  Eigen::MatrixXd X_, Z_;              // sorted by azimuth
   std::vector<Eigen::Index> z_order_;  // Z_.row(i) is the caller's Z.row(z_order_[i])
-  Eigen::VectorXd err_;              // y - mean, in X_'s order
+  Eigen::VectorXd err_;                // y - mean, in X_'s order
   std::vector<Band> bands_;
   std::vector<double> kuf_;
   Eigen::MatrixXd Kuu_, P_;  // P = Kuf Kfu
