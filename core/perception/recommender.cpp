@@ -38,6 +38,39 @@ std::vector<std::string> RecommenderParams::validate() const {
   return out;
 }
 
+void sort_by_azimuth(Eigen::MatrixXd& X, Eigen::VectorXd& y) {
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(X.rows()));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return X(a, 0) < X(b, 0) || (X(a, 0) == X(b, 0) && a < b);
+  });
+  Eigen::MatrixXd Xs(X.rows(), 2);
+  Eigen::VectorXd ys(X.rows());
+  for (Eigen::Index i = 0; i < X.rows(); ++i) {
+    Xs.row(i) = X.row(order[static_cast<std::size_t>(i)]);
+    ys[i] = y[order[static_cast<std::size_t>(i)]];
+  }
+  X.swap(Xs);
+  y.swap(ys);
+}
+
+Eigen::MatrixXd pick_inducing(const Eigen::MatrixXd& sorted, int m) {
+  const Eigen::Index n = sorted.rows();
+  const Eigen::Index stride = std::max<Eigen::Index>(1, n / std::max(1, m));
+  const Eigen::Index count = std::min<Eigen::Index>(m, (n + stride - 1) / stride);
+  Eigen::MatrixXd Z(count, 2);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    // The points sharing the azimuth of the i-th pick (one column's beams), and one of them by the
+    // golden-ratio sequence, so that successive picks spread over the elevations.
+    Eigen::Index lo = i * stride, hi = lo + 1;
+    while (lo > 0 && sorted(lo - 1, 0) == sorted(lo, 0)) --lo;
+    while (hi < n && sorted(hi, 0) == sorted(lo, 0)) ++hi;
+    const double phase = std::fmod(0.6180339887498949 * static_cast<double>(i), 1.0);
+    Z.row(i) = sorted.row(lo + static_cast<Eigen::Index>(phase * static_cast<double>(hi - lo)));
+  }
+  return Z;
+}
+
 Recommender::Recommender(const RecommenderParams& params) : params_(params), hyper_(params.hyper) {
   const Grid& g = params_.grid;
   grid_points_.resize(g.size(), 2);
@@ -131,14 +164,9 @@ const Recommendation& Recommender::update(const std::vector<SensorPoint>& points
   r.mean.assign(static_cast<std::size_t>(g.size()), 0.0);
   r.variance.assign(static_cast<std::size_t>(g.size()), hyper_.var + hyper_.white);
   if (rows >= 2) {
-    // Inducing inputs: every floor(n / m)-th point in azimuth order (the authors' choice).
-    std::vector<int> order(static_cast<std::size_t>(rows));
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return X(a, 0) < X(b, 0); });
-    const int stride = std::max(1, rows / params_.inducing);
-    const int m = std::min(params_.inducing, (rows + stride - 1) / stride);
-    Eigen::MatrixXd Z(m, 2);
-    for (int i = 0; i < m; ++i) Z.row(i) = X.row(order[static_cast<std::size_t>(i * stride)]);
+    sort_by_azimuth(X, t);  // once, so that no fit of the optimiser sorts again
+    Eigen::MatrixXd Z = pick_inducing(X, params_.inducing);
+    const int m = static_cast<int>(Z.rows());
     r.inducing = m;
     t0 = Clock::now();
     fit(X, t, Z);

@@ -35,6 +35,15 @@ struct RecommenderParams {
   std::vector<std::string> validate() const;
 };
 
+/// Sorts the rows of X (and y with them) by azimuth, ties by position.
+void sort_by_azimuth(Eigen::MatrixXd& X, Eigen::VectorXd& y);
+
+/// Inducing inputs from points in azimuth order: one in every floor(n / m) (the authors' choice).
+/// The points of one column share their azimuth, and which of them a pick takes is left to the
+/// order of ties, which would take the same beam in every column and leave the other elevations
+/// without inducing inputs; so each pick takes a beam of its column by the golden-ratio sequence.
+Eigen::MatrixXd pick_inducing(const Eigen::MatrixXd& sorted, int m);
+
 struct Candidate {
   double x = 0, y = 0;  ///< world [m]
   double azimuth = 0;   ///< relative to the robot's heading [rad]

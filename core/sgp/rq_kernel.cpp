@@ -12,12 +12,12 @@ void rq_block(const double* a0, const double* a1, Eigen::Index rows, const doubl
   const double i1 = 1.0 / (h.lengthscales[1] * h.lengthscales[1]);
   const double half_inv_alpha = 0.5 / h.alpha;
   const Eigen::Map<const Eigen::ArrayXd> z0(a0, rows), z1(a1, rows);
+  // Staged through u: Eigen evaluates the fused log-exp expression at half the speed.
+  Eigen::ArrayXd u(rows);
   for (Eigen::Index j = 0; j < cols; ++j) {
-    Eigen::Map<Eigen::ArrayXd>(out + j * ld, rows) =
-        h.var *
-        (-h.alpha *
-         (1.0 + ((z0 - b0[j]).square() * i0 + (z1 - b1[j]).square() * i1) * half_inv_alpha).log())
-            .exp();
+    u = 1.0 + ((z0 - b0[j]).square() * i0 + (z1 - b1[j]).square() * i1) * half_inv_alpha;
+    u = u.log();
+    Eigen::Map<Eigen::ArrayXd>(out + j * ld, rows) = h.var * (-h.alpha * u).exp();
   }
 }
 

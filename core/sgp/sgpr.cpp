@@ -37,13 +37,19 @@ bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::
                const Hyper& hyper) {
   hyper_ = hyper;
   const Eigen::Index n = X.rows(), m = Z.rows();
-  const std::vector<Eigen::Index> x_order = azimuth_order(X);
-  X_.resize(n, 2);
-  err_.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::Index k = x_order[static_cast<std::size_t>(i)];
-    X_.row(i) = X.row(k);
-    err_[i] = y[k] - hyper.mean;
+  const double* x0 = X.col(0).data();
+  if (std::is_sorted(x0, x0 + n)) {  // the recommender sorts once per scan, not per fit
+    X_ = X;
+    err_ = y.array() - hyper.mean;
+  } else {
+    const std::vector<Eigen::Index> x_order = azimuth_order(X);
+    X_.resize(n, 2);
+    err_.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Eigen::Index k = x_order[static_cast<std::size_t>(i)];
+      X_.row(i) = X.row(k);
+      err_[i] = y[k] - hyper.mean;
+    }
   }
   z_order_ = azimuth_order(Z);
   Z_.resize(m, 2);
@@ -85,6 +91,19 @@ bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::
   return false;
 }
 
+namespace {
+
+// The inverse of L L^T from the lower factor L: (L^-1)^T L^-1.
+Eigen::MatrixXd inverse_from_factor(const Eigen::MatrixXd& L) {
+  Eigen::MatrixXd l_inv = Eigen::MatrixXd::Identity(L.rows(), L.cols());
+  L.triangularView<Eigen::Lower>().solveInPlace(l_inv);
+  Eigen::MatrixXd inv = Eigen::MatrixXd::Zero(L.rows(), L.cols());
+  inv.selfadjointView<Eigen::Lower>().rankUpdate(l_inv.transpose());
+  return inv.selfadjointView<Eigen::Lower>();
+}
+
+}  // namespace
+
 bool Sgpr::factorise(double jitter) {
   const Hyper& h = hyper_;
   jitter_ = jitter;
@@ -93,39 +112,48 @@ bool Sgpr::factorise(double jitter) {
   K.diagonal().array() += h.white + jitter;
   luu_.compute(K);
   if (luu_.info() != Eigen::Success) return false;
-  // B = I + L^-1 (Kuf Kfu) L^-T / s from two m x m triangular solves.
-  Eigen::MatrixXd B = luu_.matrixL().solve(P_);
-  B = luu_.matrixL().solve(B.transpose()) / s;
-  const double trace_aat = B.trace();
-  B.diagonal().array() += 1.0;
-  lb_.compute(B);
-  if (lb_.info() != Eigen::Success) return false;
-  c_ = lb_.matrixL().solve(luu_.matrixL().solve(b_)) / s;
+  // Sigma = Kuu + Kuf Kfu / s. GPflow factors B = L^-1 Sigma L^-T instead; with both inverses
+  // kept for the gradient and the predictions, Sigma's own factor saves two m^3 solves, and the
+  // golden cases hold to 1e-6 either way.
+  K += P_ / s;
+  lsigma_.compute(K);
+  if (lsigma_.info() != Eigen::Success) return false;
+  kuu_inv_ = inverse_from_factor(luu_.matrixLLT());
+  sigma_inv_ready_ = false;  // a line search asks for the bound alone
+  v_ = lsigma_.solve(b_);
   const double n = static_cast<double>(X_.rows());
-  const double log_det_b = 2 * lb_.matrixLLT().diagonal().array().log().sum();
+  // log det B = log det Sigma - log det Kuu; tr(L^-1 P L^-T) = tr(Kuu^-1 P).
+  const double log_det_b = 2 * (lsigma_.matrixLLT().diagonal().array().log().sum() -
+                                luu_.matrixLLT().diagonal().array().log().sum());
+  const double trace_aat = kuu_inv_.cwiseProduct(P_).sum() / s;
   const double kff = n * (h.var + h.white);
   elbo_ = -0.5 * n * kLog2Pi - 0.5 * log_det_b - 0.5 * n * std::log(s) -
-          0.5 * err_.squaredNorm() / s + 0.5 * c_.squaredNorm() - 0.5 * kff / s + 0.5 * trace_aat;
+          0.5 * err_.squaredNorm() / s + 0.5 * b_.dot(v_) / (s * s) - 0.5 * kff / s +
+          0.5 * trace_aat;
   return true;
+}
+
+const Eigen::MatrixXd& Sgpr::sigma_inv() const {
+  if (!sigma_inv_ready_) {
+    sigma_inv_ = inverse_from_factor(lsigma_.matrixLLT());
+    sigma_inv_ready_ = true;
+  }
+  return sigma_inv_;
 }
 
 Gradient Sgpr::gradient() const {
   const Hyper& h = hyper_;
   const Eigen::Index n = X_.rows(), m = Z_.rows();
   const double s = h.likelihood_variance;
-  // Sigma = Kuu + Kuf Kfu / s = L B L^T, so Sigma^-1 = W^T W with W = LB^-1 L^-1.
-  const Eigen::MatrixXd l_inv = luu_.matrixL().solve(Eigen::MatrixXd::Identity(m, m));
-  const Eigen::MatrixXd kuu_inv = l_inv.transpose() * l_inv;
-  const Eigen::MatrixXd W = lb_.matrixL().solve(l_inv);
-  const Eigen::MatrixXd sigma_inv = W.transpose() * W;
-  const Eigen::VectorXd v = sigma_inv * b_;
+  const Eigen::MatrixXd &kuu_inv = kuu_inv_, &s_inv = sigma_inv();
+  const Eigen::VectorXd& v = v_;  // Sigma^-1 Kuf err
   const Eigen::MatrixXd& P = P_;
 
   // dF/dKuu (symmetric), dF/dKuf = D Kuf + v w^T, dF/d diag(Kff) = -1/(2s).
   const Eigen::MatrixXd kuu_inv_p = kuu_inv * P;
-  const Eigen::MatrixXd g_uu = 0.5 * kuu_inv - 0.5 * sigma_inv - v * v.transpose() / (2 * s * s) -
-                               kuu_inv_p * kuu_inv / (2 * s);
-  const Eigen::MatrixXd D = (kuu_inv - sigma_inv) / s;
+  const Eigen::MatrixXd g_uu =
+      0.5 * kuu_inv - 0.5 * s_inv - v * v.transpose() / (2 * s * s) - kuu_inv_p * kuu_inv / (2 * s);
+  const Eigen::MatrixXd D = (kuu_inv - s_inv) / s;
   Eigen::VectorXd kfu_v = Eigen::VectorXd::Zero(n);
   for (const Band& band : bands_) {
     kfu_v.segment(band.col, band.cols).noalias() =
@@ -137,7 +165,7 @@ Gradient Sgpr::gradient() const {
   Gradient g;
   // The likelihood variance and the mean, directly.
   const double e2 = err_.squaredNorm();
-  g.likelihood_variance = (sigma_inv.cwiseProduct(P)).sum() / (2 * s * s) - n / (2 * s) +
+  g.likelihood_variance = (s_inv.cwiseProduct(P)).sum() / (2 * s * s) - n / (2 * s) +
                           e2 / (2 * s * s) + v.dot(P * v) / (2 * s * s * s * s) -
                           b_.dot(v) / (s * s * s) + n * (h.var + h.white) / (2 * s * s) -
                           kuu_inv_p.trace() / (2 * s * s);
@@ -196,33 +224,29 @@ Gradient Sgpr::gradient() const {
 }
 
 void Sgpr::predict(const Eigen::MatrixXd& Xs, Eigen::VectorXd& mean, Eigen::VectorXd& var) const {
-  // In azimuth order, groups of queries see the inducing rows [lo, hi) only, so L^-1 k and
-  // LB^-1 L^-1 k are zero above lo: both solves run on the trailing blocks.
+  // mean = k^T Sigma^-1 Kuf err / s, var = kss - k^T (Kuu^-1 - Sigma^-1) k. In azimuth order, a
+  // group of queries sees the inducing rows [lo, hi) only.
   const Eigen::Index q = Xs.rows(), m = Z_.rows();
   mean.resize(q);
   var.resize(q);
   const std::vector<Eigen::Index> order = azimuth_order(Xs);
   const double reach = rq_reach(hyper_, cutoff_);
   const double* za = Z_.col(0).data();
-  const auto& L = luu_.matrixLLT();
-  const auto& LB = lb_.matrixLLT();
-  Eigen::MatrixXd xs(kPredictCols, 2), t1, t2;
+  Eigen::MatrixXd xs(kPredictCols, 2), k, mk;
   for (Eigen::Index first = 0; first < q; first += kPredictCols) {
     const Eigen::Index cols = std::min(kPredictCols, q - first);
     for (Eigen::Index j = 0; j < cols; ++j) xs.row(j) = Xs.row(order[std::size_t(first + j)]);
     const Eigen::Index lo = std::lower_bound(za, za + m, xs(0, 0) - reach) - za;
-    const Eigen::Index hi = std::upper_bound(za, za + m, xs(cols - 1, 0) + reach) - za;
-    const Eigen::Index tail = m - lo;
-    t1.setZero(tail, cols);
-    rq_block(Z_.col(0).data() + lo, Z_.col(1).data() + lo, hi - lo, xs.col(0).data(),
-             xs.col(1).data(), cols, hyper_, t1.data(), tail);
-    L.bottomRightCorner(tail, tail).triangularView<Eigen::Lower>().solveInPlace(t1);
-    t2 = t1;
-    LB.bottomRightCorner(tail, tail).triangularView<Eigen::Lower>().solveInPlace(t2);
+    const Eigen::Index rows = (std::upper_bound(za, za + m, xs(cols - 1, 0) + reach) - za) - lo;
+    k.resize(rows, cols);
+    rq_block(Z_.col(0).data() + lo, Z_.col(1).data() + lo, rows, xs.col(0).data(), xs.col(1).data(),
+             cols, hyper_, k.data(), rows);
+    mk.noalias() = kuu_inv_.block(lo, lo, rows, rows) * k;
+    mk.noalias() -= sigma_inv().block(lo, lo, rows, rows) * k;
     for (Eigen::Index j = 0; j < cols; ++j) {
-      const Eigen::Index k = order[std::size_t(first + j)];
-      mean[k] = t2.col(j).dot(c_.tail(tail)) + hyper_.mean;
-      var[k] = (hyper_.var + hyper_.white) + t2.col(j).squaredNorm() - t1.col(j).squaredNorm();
+      const Eigen::Index i = order[std::size_t(first + j)];
+      mean[i] = k.col(j).dot(v_.segment(lo, rows)) / hyper_.likelihood_variance + hyper_.mean;
+      var[i] = (hyper_.var + hyper_.white) - k.col(j).dot(mk.col(j));
     }
   }
 }

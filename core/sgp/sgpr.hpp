@@ -11,7 +11,8 @@
 // Kuf is kept as bands along the first input (the azimuth): with X and Z sorted by it, a block of
 // consecutive points only sees the inducing inputs within the azimuth at which k falls under
 // cutoff x var. A LiDAR scan spans 2 pi in azimuth over some 70 lengthscales, so the bands hold a
-// third of Kuf and the m^2 n products shrink ninefold. cutoff 0 keeps every entry.
+// quarter of Kuf (cutoff 1e-6) and the m^2 n products shrink by more. cutoff 0 keeps every
+// entry (GPflow exactly).
 
 #include <Eigen/Dense>
 #include <vector>
@@ -40,7 +41,7 @@ struct Gradient {
 class Sgpr {
  public:
   /// cutoff: Kuf entries under cutoff x var are left out (module comment); 0 keeps them all.
-  explicit Sgpr(double cutoff = 1e-9) : cutoff_(cutoff) {}
+  explicit Sgpr(double cutoff = 1e-6) : cutoff_(cutoff) {}
 
   /// Returns false when Kuu or B stays not positive definite after raising the jitter a bounded
   /// number of times (the model is then unusable).
@@ -79,10 +80,15 @@ class Sgpr {
   Eigen::VectorXd err_;                // y - mean, in X_'s order
   std::vector<Band> bands_;
   std::vector<double> kuf_;
-  Eigen::MatrixXd Kuu_, P_;  // P = Kuf Kfu
-  Eigen::VectorXd b_;        // Kuf err
-  Eigen::LLT<Eigen::MatrixXd> luu_, lb_;
-  Eigen::VectorXd c_;  // LB^-1 L^-1 Kuf err / s
+  Eigen::MatrixXd Kuu_, P_;                   // P = Kuf Kfu
+  Eigen::VectorXd b_;                         // Kuf err
+  Eigen::LLT<Eigen::MatrixXd> luu_, lsigma_;  // Kuu (white, jitter), Sigma = Kuu + P / s
+  Eigen::MatrixXd kuu_inv_;
+  // Sigma^-1, made on the first gradient or prediction after a fit.
+  const Eigen::MatrixXd& sigma_inv() const;
+  mutable Eigen::MatrixXd sigma_inv_;
+  mutable bool sigma_inv_ready_ = false;
+  Eigen::VectorXd v_;  // Sigma^-1 b
   double elbo_ = 0;
 };
 

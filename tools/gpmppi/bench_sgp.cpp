@@ -11,7 +11,7 @@
 
 namespace gpmppi::tools {
 
-int bench_sgp(int scans) {
+int bench_sgp(int scans, const std::vector<std::string>& modes) {
   struct Case {
     const char* world;
     double x, y, yaw, gx, gy;
@@ -29,8 +29,8 @@ int bench_sgp(int scans) {
     lidar.scan(scene, c.x, c.y, c.yaw, 0, cloud);
     std::vector<perception::SensorPoint> points;
     for (const auto& p : cloud) points.push_back({p.x, p.y, p.z});
-    for (auto mode :
-         {perception::FitMode::kFixed, perception::FitMode::kHyper, perception::FitMode::kFull}) {
+    for (const std::string& name : modes) {
+      const perception::FitMode mode = perception::parse_fit_mode(name);
       perception::RecommenderParams params;
       params.mode = mode;
       perception::Recommender rec(params);
@@ -51,10 +51,9 @@ int bench_sgp(int scans) {
         return v[v.size() / 2];
       };
       const double total = median(surface) + median(fit) + median(predict) + median(frontiers);
-      static const char* kNames[] = {"fixed", "hyper", "full"};
       std::printf("| %s | %s | %d | %d | %d | %.1f | %.1f | %.1f | %.1f | %.1f |\n", c.world,
-                  kNames[static_cast<int>(mode)], n, m, iterations, median(surface), median(fit),
-                  median(predict), median(frontiers), total);
+                  name.c_str(), n, m, iterations, median(surface), median(fit), median(predict),
+                  median(frontiers), total);
       std::fflush(stdout);
     }
   }

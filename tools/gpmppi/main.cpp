@@ -157,6 +157,9 @@ int main(int argc, char** argv) {
   int sgp_scans = 3;
   auto* sgp_cmd = bench_cmd->add_subcommand("sgp", "the GP-subgoal recommender's stages per scan");
   sgp_cmd->add_option("--scans", sgp_scans, "scans per world and mode")->check(CLI::PositiveNumber);
+  std::vector<std::string> sgp_modes{"fixed", "hyper", "full"};
+  sgp_cmd->add_option("--modes", sgp_modes, "fit modes to run")
+      ->check(CLI::IsMember({"fixed", "hyper", "full"}));
 
   // components
   auto* components_cmd = app.add_subcommand("components", "list component types and their params");
@@ -191,7 +194,7 @@ int main(int argc, char** argv) {
   if (*dds_cmd) return gpmppi::tools::bench_dds(bench_dds);
   if (*lidar_cmd) return gpmppi::tools::bench_lidar(lidar_scans);
   if (*costmap_cmd) return gpmppi::tools::bench_costmap(costmap_scans, drive_minutes);
-  if (*sgp_cmd) return gpmppi::tools::bench_sgp(sgp_scans);
+  if (*sgp_cmd) return gpmppi::tools::bench_sgp(sgp_scans, sgp_modes);
   if (*mppi_cmd) return gpmppi::tools::bench_mppi(mppi_cycles, mppi_threads);
   if (*info_cmd) return gpmppi::tools::world_info(world_in);
   if (*convert_cmd) return gpmppi::tools::world_convert(world_in, world_out);

@@ -108,13 +108,9 @@ TEST(Recommender, ReconstructsTheSurfaceAtTheTrainingPoints) {
     occupancy_surface(points, p.surface, X, y);
     sgp::Sgpr model;
     // Fit the final hyper-parameters again on inducing points as the recommender picks them.
-    std::vector<int> order(static_cast<std::size_t>(X.rows()));
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return X(a, 0) < X(b, 0); });
-    const int stride = std::max<int>(1, static_cast<int>(X.rows()) / p.inducing);  // as it does
-    const int m = std::min<int>(p.inducing, (static_cast<int>(X.rows()) + stride - 1) / stride);
-    Eigen::MatrixXd Z(m, 2);
-    for (int i = 0; i < m; ++i) Z.row(i) = X.row(order[i * stride]);
+    sort_by_azimuth(X, y);
+    const Eigen::MatrixXd Z = pick_inducing(X, p.inducing);
+    const int m = static_cast<int>(Z.rows());
     ASSERT_TRUE(model.fit(X, y, Z, rec.hyper()));
     Eigen::VectorXd mean, var;
     model.predict(X, mean, var);

@@ -67,7 +67,7 @@ class Golden : public ::testing::TestWithParam<const char*> {};
 TEST_P(Golden, BoundGradientAndPredictionMatchTheOracle) {
   const auto c = load(GetParam());
   if (!c) GTEST_SKIP() << kGolden << GetParam() << " is not here";
-  Sgpr model;
+  Sgpr model(0.0);  // every entry of Kuf, as GPflow
   ASSERT_TRUE(model.fit(c->X, c->y, c->Z, c->hyper));
   EXPECT_TRUE(relative(model.elbo(), c->json["elbo"].get<double>()));
   const Gradient g = model.gradient();
@@ -172,6 +172,55 @@ TEST(Sgpr, InducingPointsAtTheDataGiveTheExactLogMarginalLikelihood) {
   const double exact = -0.5 * e.dot(llt.solve(e)) - llt.matrixLLT().diagonal().array().log().sum() -
                        0.5 * s.X.rows() * std::log(2 * M_PI);
   EXPECT_NEAR(model.elbo(), exact, 1e-6 * std::abs(exact));
+}
+
+// A scan-like problem: the whole circle of azimuth over many lengthscales, so the bands of Kuf hold
+// a fraction of it. Banded and dense must agree to well under a millimetre; the gradient in alpha
+// feels the dropped tails most (1e-4 relative here), which an optimiser does not notice.
+struct Wide {
+  Eigen::MatrixXd X{3000, 2}, Z{200, 2}, Xs{127 * 11, 2};
+  Eigen::VectorXd y{3000};
+  Hyper h;
+  Wide() {
+    for (int i = 0; i < 3000; ++i) {
+      X(i, 0) = -M_PI + 2 * M_PI * ((i * 7919) % 3000) / 3000.0;  // not in azimuth order
+      X(i, 1) = -0.26 + 0.52 * (i % 16) / 15.0;
+      y[i] = 1.5 + std::sin(3 * X(i, 0)) * std::cos(4 * X(i, 1)) + 0.3 * std::sin(17 * X(i, 0));
+    }
+    for (int i = 0; i < 200; ++i) Z.row(i) = X.row(i * 15);
+    for (int a = 0; a < 127; ++a) {
+      for (int e = 0; e < 11; ++e)
+        Xs.row(a * 11 + e) << -M_PI + 2 * M_PI * a / 126, -0.26 + 0.052 * e;
+    }
+    h.lengthscales = {0.09, 0.11};
+    h.likelihood_variance = 0.05;
+  }
+};
+
+TEST(Sgpr, BandedKufAgreesWithTheDenseOne) {
+  const Wide w;
+  Sgpr banded, dense(0.0);
+  ASSERT_TRUE(banded.fit(w.X, w.y, w.Z, w.h));
+  ASSERT_TRUE(dense.fit(w.X, w.y, w.Z, w.h));
+  EXPECT_LT(banded.band_fraction(), 0.5);  // the bands are what the test is about
+  EXPECT_EQ(dense.band_fraction(), 1.0);
+  EXPECT_NEAR(banded.elbo(), dense.elbo(), 1e-6 * std::abs(dense.elbo()));
+  const Gradient gb = banded.gradient(), gd = dense.gradient();
+  EXPECT_NEAR(gb.var, gd.var, 1e-4 * std::max(1.0, std::abs(gd.var)));
+  EXPECT_NEAR(gb.lengthscales[0], gd.lengthscales[0], 1e-4 * std::abs(gd.lengthscales[0]));
+  EXPECT_NEAR(gb.lengthscales[1], gd.lengthscales[1], 1e-4 * std::abs(gd.lengthscales[1]));
+  EXPECT_NEAR(gb.alpha, gd.alpha, 1e-3 * std::max(1.0, std::abs(gd.alpha)));
+  EXPECT_LT((gb.Z - gd.Z).cwiseAbs().maxCoeff(), 1e-4 * std::max(1.0, gd.Z.cwiseAbs().maxCoeff()));
+  Eigen::VectorXd mb, vb, md, vd;
+  banded.predict(w.Xs, mb, vb);
+  dense.predict(w.Xs, md, vd);
+  EXPECT_LT((mb - md).cwiseAbs().maxCoeff(), 1e-4);  // 0.1 mm
+  EXPECT_LT((vb - vd).cwiseAbs().maxCoeff(), 1e-5);
+  std::printf(
+      "band fraction %.3f, ELBO %.9g vs %.9g, alpha gradient %.6g vs %.6g, mean %.2g, "
+      "variance %.2g\n",
+      banded.band_fraction(), banded.elbo(), dense.elbo(), gb.alpha, gd.alpha,
+      (mb - md).cwiseAbs().maxCoeff(), (vb - vd).cwiseAbs().maxCoeff());
 }
 
 }  // namespace
