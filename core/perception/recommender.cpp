@@ -84,11 +84,14 @@ Recommender::Recommender(const RecommenderParams& params) : params_(params), hyp
 
 void Recommender::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen::MatrixXd& Z) {
   out_.iterations = 0;
+  out_.fits = 1;
+  out_.gradients = 0;
   if (params_.mode == FitMode::kFixed || params_.max_iterations == 0) {
     model_.fit(X, y, Z, hyper_);
     return;
   }
   // Minimise -ELBO over log(var, l0, l1, alpha, s), and Z in full mode.
+  out_.fits = 0;
   const bool full = params_.mode == FitMode::kFull;
   const Eigen::Index m = Z.rows(), k = 5 + (full ? 2 * m : 0);
   Eigen::VectorXd theta(k);
@@ -119,11 +122,13 @@ void Recommender::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen:
     unpack(t, h, z);
     if (fitted_at.size() != t.size() || fitted_at != t) {
       fitted_at = t;
+      ++out_.fits;
       fitted_value =
           model_.fit(X, y, z, h) ? -model_.elbo() : std::numeric_limits<double>::infinity();
     }
     if (grad == nullptr || !std::isfinite(fitted_value)) return fitted_value;
     const sgp::Gradient g = model_.gradient();
+    ++out_.gradients;
     // d(-F)/d(log p) = -p dF/dp.
     grad->resize(k);
     *grad << -h.var * g.var, -h.lengthscales[0] * g.lengthscales[0],
@@ -139,7 +144,10 @@ void Recommender::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen:
   };
   out_.iterations = sgp::minimize_lbfgs(objective, theta, params_.max_iterations);
   unpack(theta, hyper_, Z);
-  if (fitted_at != theta) model_.fit(X, y, Z, hyper_);
+  if (fitted_at != theta) {
+    ++out_.fits;
+    model_.fit(X, y, Z, hyper_);
+  }
 }
 
 const Recommendation& Recommender::update(const std::vector<SensorPoint>& points, double x,

@@ -61,6 +61,7 @@ struct Recommendation {
   std::vector<double> mean, variance;  ///< over the grid
   double threshold = 0;                ///< V_th
   int points = 0, inducing = 0, iterations = 0;
+  int fits = 0, gradients = 0;  ///< evaluations of the bound, and of its gradient, this scan
   double surface_ms = 0, fit_ms = 0, predict_ms = 0, frontiers_ms = 0;  ///< stage times
 };
 

@@ -41,7 +41,7 @@ int minimize_lbfgs(const std::function<double(const Eigen::VectorXd&, Eigen::Vec
     }
     double step = 1.0, f_new = 0;
     bool accepted = false;
-    for (int tries = 0; tries < 30; ++tries) {
+    for (int tries = 0; tries < 10; ++tries) {  // steps down to 1/512: bounded time
       x_new = x + step * d;
       f_new = f(x_new, nullptr);  // the gradient only where a step is taken
       if (std::isfinite(f_new) && f_new <= fx + 1e-4 * step * slope) {
@@ -51,6 +51,11 @@ int minimize_lbfgs(const std::function<double(const Eigen::VectorXd&, Eigen::Vec
       step *= 0.5;
     }
     if (!accepted) break;
+    if (it + 1 == max_iterations) {  // the last step: its gradient would go unused
+      x = x_new;
+      ++it;
+      break;
+    }
     f(x_new, &g_new);
     const Eigen::VectorXd s = x_new - x, y = g_new - g;
     if (s.dot(y) > 1e-12) {

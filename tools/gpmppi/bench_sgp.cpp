@@ -18,9 +18,10 @@ int bench_sgp(int scans, const std::vector<std::string>& modes) {
   };
   const Case cases[] = {{"forest1.yaml", -5, -8, 0, 20, 20}, {"maze1.yaml", -5, -8, 1.047, 4, 4}};
   std::printf(
-      "| world | mode | n | m | iterations | surface ms | fit ms | predict ms | frontiers ms | "
+      "| world | mode | n | m | iterations | fits | gradients | surface ms | fit ms | predict ms | "
+      "frontiers ms | "
       "total ms |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Case& c : cases) {
     const sim::Scene scene(
         sim::load_world(std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/" + c.world));
@@ -35,7 +36,7 @@ int bench_sgp(int scans, const std::vector<std::string>& modes) {
       params.mode = mode;
       perception::Recommender rec(params);
       std::vector<double> surface, fit, predict, frontiers;
-      int n = 0, m = 0, iterations = 0;
+      int n = 0, m = 0, iterations = 0, fits = 0, gradients = 0;
       for (int k = 0; k < scans; ++k) {  // the same scan again: the warm start is exercised
         const auto& r = rec.update(points, c.x, c.y, c.yaw, c.gx, c.gy);
         surface.push_back(r.surface_ms);
@@ -45,15 +46,17 @@ int bench_sgp(int scans, const std::vector<std::string>& modes) {
         n = r.points;
         m = r.inducing;
         iterations = r.iterations;
+        fits = r.fits;
+        gradients = r.gradients;
       }
       auto median = [](std::vector<double> v) {
         std::sort(v.begin(), v.end());
         return v[v.size() / 2];
       };
       const double total = median(surface) + median(fit) + median(predict) + median(frontiers);
-      std::printf("| %s | %s | %d | %d | %d | %.1f | %.1f | %.1f | %.1f | %.1f |\n", c.world,
-                  name.c_str(), n, m, iterations, median(surface), median(fit), median(predict),
-                  median(frontiers), total);
+      std::printf("| %s | %s | %d | %d | %d | %d | %d | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
+                  c.world, name.c_str(), n, m, iterations, fits, gradients, median(surface),
+                  median(fit), median(predict), median(frontiers), total);
       std::fflush(stdout);
     }
   }
