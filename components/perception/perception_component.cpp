@@ -16,6 +16,13 @@ namespace rt = gpmppi::runtime;
 
 namespace {
 
+namespace k = gpmppi_msgs::msg::Subgoal_Constants;
+static_assert(static_cast<std::uint32_t>(Status::kFrontier) == k::FRONTIER &&
+              static_cast<std::uint32_t>(Status::kGoalVisible) == k::GOAL_VISIBLE &&
+              static_cast<std::uint32_t>(Status::kBadInput) == k::BAD_INPUT &&
+              static_cast<std::uint32_t>(Status::kTooFewPoints) == k::TOO_FEW_POINTS &&
+              static_cast<std::uint32_t>(Status::kFitFailed) == k::FIT_FAILED);
+
 RecommenderParams recommender_params(const PerceptionComponent::Params& p) {
   RecommenderParams r;
   r.mode =
@@ -78,11 +85,14 @@ struct PerceptionComponent::Impl {
     } else if (!pose_ok) {
       std::fprintf(stderr, "perception: refused a cloud with a bad pose or count\n");
     }
-    // Always one Subgoal per cloud, so that a lockstep planner never waits in vain.
+    // Always one Subgoal per cloud, so that a lockstep planner never waits in vain; without a
+    // recommendation it says why.
+    const std::uint32_t status =
+        r ? static_cast<std::uint32_t>(r->status) : (pose_ok ? k::NO_GOAL : k::BAD_INPUT);
     subgoal.publish([&](gpmppi_msgs::msg::Subgoal& s) {
       rt::to_stamp(ns, s.stamp());
       rt::to_stamp(ns, s.source_stamp());
-      s.status(r ? static_cast<std::uint32_t>(r->status) : 0u);
+      s.status(status);
       s.selected(r && r->selected >= 0 ? static_cast<std::uint32_t>(r->selected) : 0u);
       s.x(r ? static_cast<float>(r->x) : 0.f);
       s.y(r ? static_cast<float>(r->y) : 0.f);

@@ -30,8 +30,9 @@ std::optional<std::string> check(const gpmppi_msgs::msg::Costmap& m) {
 }
 
 std::optional<std::string> check(const gpmppi_msgs::msg::Subgoal& m) {
-  if (m.status() > 2) return "subgoal with an unknown status";
-  if (m.status() != 0 && (!finite(m.x()) || !finite(m.y())))
+  namespace k = gpmppi_msgs::msg::Subgoal_Constants;
+  if (m.status() > k::FIT_FAILED) return "subgoal with an unknown status";
+  if (from_message(m) && (!finite(m.x()) || !finite(m.y())))
     return "subgoal with a non-finite position";
   return std::nullopt;
 }
@@ -49,7 +50,8 @@ Pose from_message(const gpmppi_msgs::msg::Odometry& m) { return {m.x(), m.y(), m
 mppi::Target from_message(const gpmppi_msgs::msg::Goal& m) { return {m.x(), m.y(), m.yaw()}; }
 
 std::optional<mppi::Target> from_message(const gpmppi_msgs::msg::Subgoal& m) {
-  if (m.status() == 0) return std::nullopt;
+  namespace k = gpmppi_msgs::msg::Subgoal_Constants;
+  if (m.status() != k::FRONTIER && m.status() != k::GOAL_VISIBLE) return std::nullopt;
   return mppi::Target{m.x(), m.y(), 0.0};
 }
 

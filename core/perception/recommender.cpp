@@ -82,13 +82,12 @@ Recommender::Recommender(const RecommenderParams& params) : params_(params), hyp
   }
 }
 
-void Recommender::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen::MatrixXd& Z) {
+bool Recommender::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen::MatrixXd& Z) {
   out_.iterations = 0;
   out_.fits = 1;
   out_.gradients = 0;
   if (params_.mode == FitMode::kFixed || params_.max_iterations == 0) {
-    model_.fit(X, y, Z, hyper_);
-    return;
+    return model_.fit(X, y, Z, hyper_);
   }
   // Minimise -ELBO over log(var, l0, l1, alpha, s), and Z in full mode.
   out_.fits = 0;
@@ -146,8 +145,9 @@ void Recommender::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen:
   unpack(theta, hyper_, Z);
   if (fitted_at != theta) {
     ++out_.fits;
-    model_.fit(X, y, Z, hyper_);
+    return model_.fit(X, y, Z, hyper_);
   }
+  return std::isfinite(fitted_value);
 }
 
 const Recommendation& Recommender::update(const std::vector<SensorPoint>& points, double x,
@@ -166,44 +166,61 @@ const Recommendation& Recommender::update(const std::vector<SensorPoint>& points
   Eigen::VectorXd t;
   r.points = occupancy_surface(points, params_.surface, X, t);
   r.surface_ms = since(t0);
-  r.fit_ms = r.predict_ms = 0;
+  r.fit_ms = r.predict_ms = r.frontiers_ms = 0;
+  r.inducing = r.iterations = r.fits = r.gradients = 0;
+  r.threshold = 0;
   const int rows = static_cast<int>(X.rows());  // with the seam copies
   const Grid& g = params_.grid;
   r.mean.assign(static_cast<std::size_t>(g.size()), 0.0);
   r.variance.assign(static_cast<std::size_t>(g.size()), hyper_.var + hyper_.white);
-  if (rows >= 2) {
-    sort_by_azimuth(X, t);  // once, so that no fit of the optimiser sorts again
-    Eigen::MatrixXd Z = pick_inducing(X, params_.inducing);
-    const int m = static_cast<int>(Z.rows());
-    r.inducing = m;
-    t0 = Clock::now();
-    fit(X, t, Z);
-    r.fit_ms = since(t0);
-    t0 = Clock::now();
-    Eigen::VectorXd mean, var;
-    model_.predict(grid_points_, mean, var);
-    r.predict_ms = since(t0);
-    for (int i = 0; i < g.size(); ++i) {
-      r.mean[static_cast<std::size_t>(i)] = mean[i];
-      r.variance[static_cast<std::size_t>(i)] = var[i];
+  const bool finite_input = std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw) &&
+                            std::isfinite(goal_x) && std::isfinite(goal_y);
+  if (!finite_input) {
+    r.status = Status::kBadInput;
+    return r;
+  }
+  const double goal_distance = std::hypot(goal_x - x, goal_y - y);
+  const double goal_azimuth = std::remainder(std::atan2(goal_y - y, goal_x - x) - yaw, 2 * M_PI);
+  const double r_oc = params_.surface.r_oc;
+  if (rows < 2) {
+    // Nothing within r_oc: free all round, so a goal that near is in sight; nothing to learn.
+    r.status = Status::kTooFewPoints;
+    if (goal_distance < r_oc) {
+      r.status = Status::kGoalVisible;
+      r.x = goal_x;
+      r.y = goal_y;
     }
+    return r;
+  }
+  sort_by_azimuth(X, t);  // once, so that no fit of the optimiser sorts again
+  Eigen::MatrixXd Z = pick_inducing(X, params_.inducing);
+  const int m = static_cast<int>(Z.rows());
+  r.inducing = m;
+  t0 = Clock::now();
+  const bool fitted = fit(X, t, Z);
+  r.fit_ms = since(t0);
+  t0 = Clock::now();
+  Eigen::VectorXd mean, var;
+  if (fitted) model_.predict(grid_points_, mean, var);
+  r.predict_ms = since(t0);
+  if (!fitted || !mean.allFinite() || !var.allFinite()) {
+    hyper_ = params_.hyper;  // start the next scan afresh rather than from where this failed
+    r.status = Status::kFitFailed;
+    return r;
+  }
+  for (int i = 0; i < g.size(); ++i) {
+    r.mean[static_cast<std::size_t>(i)] = mean[i];
+    r.variance[static_cast<std::size_t>(i)] = var[i];
   }
   t0 = Clock::now();
   r.threshold = find_frontiers(g, r.variance, params_.frontiers, r.frontiers);
 
   // The goal, when nothing stands between it and the robot within the free radius there.
-  const double goal_distance = std::hypot(goal_x - x, goal_y - y);
-  const double goal_azimuth = std::remainder(std::atan2(goal_y - y, goal_x - x) - yaw, 2 * M_PI);
-  const double r_oc = params_.surface.r_oc;
-  double free_radius = r_oc;
-  if (rows >= 2) {
-    Eigen::MatrixXd q(1, 2);
-    q << goal_azimuth, 0.0;
-    Eigen::VectorXd mean, var;
-    model_.predict(q, mean, var);
-    free_radius = std::clamp(r_oc - mean[0], 0.0, r_oc);
-  }
-  if (goal_distance < free_radius) {
+  Eigen::MatrixXd q(1, 2);
+  q << goal_azimuth, 0.0;
+  Eigen::VectorXd q_mean, q_var;
+  model_.predict(q, q_mean, q_var);
+  if (goal_distance < std::clamp(r_oc - q_mean[0], 0.0, r_oc)) {
     r.status = Status::kGoalVisible;
     r.x = goal_x;
     r.y = goal_y;

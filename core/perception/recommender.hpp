@@ -50,7 +50,16 @@ struct Candidate {
   double cost = 0;      ///< J_gp
 };
 
-enum class Status { kNoFrontier = 0, kFrontier = 1, kGoalVisible = 2 };
+/// The values of Subgoal's status (idl/gpmppi_msgs/msg/Subgoal.idl); from kBadInput on there is
+/// no subgoal, for the reason named.
+enum class Status {
+  kNoFrontier = 0,
+  kFrontier = 1,
+  kGoalVisible = 2,
+  kBadInput = 4,      ///< a non-finite pose or goal
+  kTooFewPoints = 5,  ///< fewer than two returns within r_oc
+  kFitFailed = 6,     ///< the SGP stayed singular with its jitter raised, or gave non-finite values
+};
 
 struct Recommendation {
   Status status = Status::kNoFrontier;
@@ -76,7 +85,8 @@ class Recommender {
   const sgp::Hyper& hyper() const { return hyper_; }
 
  private:
-  void fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen::MatrixXd& Z);
+  // False when the model is unusable (the factorisations failed).
+  bool fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen::MatrixXd& Z);
 
   RecommenderParams params_;
   sgp::Hyper hyper_;  // warm start: the last scan's optimum

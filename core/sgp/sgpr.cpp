@@ -37,6 +37,15 @@ bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::
                const Hyper& hyper) {
   hyper_ = hyper;
   const Eigen::Index n = X.rows(), m = Z.rows();
+  // A NaN would break the sort's ordering and every factorisation after it.
+  const bool hyper_finite = std::isfinite(hyper.var) && hyper.lengthscales.allFinite() &&
+                            std::isfinite(hyper.alpha) &&
+                            std::isfinite(hyper.likelihood_variance) &&
+                            std::isfinite(hyper.white) && std::isfinite(hyper.mean);
+  if (n == 0 || m == 0 || y.size() != n || !X.allFinite() || !y.allFinite() || !Z.allFinite() ||
+      !hyper_finite) {
+    return false;
+  }
   const double* x0 = X.col(0).data();
   if (std::is_sorted(x0, x0 + n)) {  // the recommender sorts once per scan, not per fit
     X_ = X;
@@ -69,7 +78,7 @@ bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::
     bands_.push_back({col, cols, lo, hi - lo, total});
     total += static_cast<std::size_t>((hi - lo) * cols);
   }
-  kuf_.resize(total);
+  kuf_.resize(static_cast<Eigen::Index>(total));
   P_.setZero(m, m);
   b_.setZero(m);
   for (const Band& band : bands_) {
@@ -130,7 +139,7 @@ bool Sgpr::factorise(double jitter) {
   elbo_ = -0.5 * n * kLog2Pi - 0.5 * log_det_b - 0.5 * n * std::log(s) -
           0.5 * err_.squaredNorm() / s + 0.5 * b_.dot(v_) / (s * s) - 0.5 * kff / s +
           0.5 * trace_aat;
-  return true;
+  return std::isfinite(elbo_);
 }
 
 const Eigen::MatrixXd& Sgpr::sigma_inv() const {

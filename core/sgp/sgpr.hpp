@@ -43,8 +43,8 @@ class Sgpr {
   /// cutoff: Kuf entries under cutoff x var are left out (module comment); 0 keeps them all.
   explicit Sgpr(double cutoff = 1e-6) : cutoff_(cutoff) {}
 
-  /// Returns false when Kuu or B stays not positive definite after raising the jitter a bounded
-  /// number of times (the model is then unusable).
+  /// Returns false for empty or non-finite input, and when Kuu or Sigma stays not positive definite
+  /// after raising the jitter a bounded number of times (the model is then unusable).
   bool fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::MatrixXd& Z,
            const Hyper& hyper);
 
@@ -79,7 +79,9 @@ class Sgpr {
   std::vector<Eigen::Index> z_order_;  // Z_.row(i) is the caller's Z.row(z_order_[i])
   Eigen::VectorXd err_;                // y - mean, in X_'s order
   std::vector<Band> bands_;
-  std::vector<double> kuf_;
+  // Eigen-aligned: a reduction over a block starts where the address says, and a heap-placed
+  // std::vector would make the sums (and so the results) differ from run to run in the last bit.
+  Eigen::VectorXd kuf_;
   Eigen::MatrixXd Kuu_, P_;                   // P = Kuf Kfu
   Eigen::VectorXd b_;                         // Kuf err
   Eigen::LLT<Eigen::MatrixXd> luu_, lsigma_;  // Kuu (white, jitter), Sigma = Kuu + P / s

@@ -77,9 +77,10 @@ std::string to_text(const gpmppi_msgs::msg::Costmap& m) {
 
 std::string to_text(const gpmppi_msgs::msg::Subgoal& m) {
   std::ostringstream o;
-  static const char* kStatus[] = {"NO_FRONTIER", "FRONTIER", "GOAL_VISIBLE"};
+  static const char* kStatus[] = {"NO_FRONTIER", "FRONTIER",       "GOAL_VISIBLE", "NO_GOAL",
+                                  "BAD_INPUT",   "TOO_FEW_POINTS", "FIT_FAILED"};
   o << "stamp: " << stamp(m.stamp()) << "\nsource_stamp: " << stamp(m.source_stamp())
-    << "\nstatus: " << (m.status() < 3 ? kStatus[m.status()] : "?") << "\nx: " << m.x()
+    << "\nstatus: " << (m.status() < 7 ? kStatus[m.status()] : "?") << "\nx: " << m.x()
     << "\ny: " << m.y() << "\nselected: " << m.selected() << "\ncandidates:";
   for (std::size_t i = 0; i < std::min<std::size_t>(m.candidate_count(), m.candidates().size());
        ++i) {

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "sim/lidar.hpp"
@@ -87,11 +88,89 @@ TEST(Recommender, GoalInFreeSightIsSentItself) {
   EXPECT_EQ(r.x, 2.5);
 }
 
-TEST(Recommender, NoReturnsAtAllMeansNoFrontier) {
+TEST(Recommender, NoReturnsAtAllMeanNoSubgoalForTooFewPoints) {
   Recommender rec(RecommenderParams{});
   const auto& r = rec.update({}, 0, 0, 0, 9, 9);
-  // Everywhere the prior variance: nothing stands out above the mean.
-  EXPECT_EQ(r.status, Status::kNoFrontier);
+  EXPECT_EQ(r.status, Status::kTooFewPoints);
+  EXPECT_EQ(rec.update({}, 0, 0, 0, 3, 0).status, Status::kGoalVisible);  // free all round
+}
+
+// Every number a recommendation carries is finite.
+void expect_finite(const Recommendation& r) {
+  for (double v : r.mean) ASSERT_TRUE(std::isfinite(v));
+  for (double v : r.variance) ASSERT_TRUE(std::isfinite(v));
+  for (const Candidate& c : r.candidates) {
+    ASSERT_TRUE(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.cost));
+  }
+  EXPECT_TRUE(std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.threshold));
+}
+
+TEST(Recommender, FewerPointsThanInducingPointsStillFit) {
+  sim::World w;
+  w.cylinders.push_back({"post", 2, 0, 1, 0.1, 2});
+  std::vector<SensorPoint> points;  // the post alone, without the ground
+  for (const SensorPoint& q : scan(w, 0, 0, 0)) {
+    if (q.z > -0.2f) points.push_back(q);
+  }
+  for (FitMode mode : {FitMode::kFixed, FitMode::kFull}) {
+    RecommenderParams p;
+    p.mode = mode;
+    Recommender rec(p);
+    const auto& r = rec.update(points, 0, 0, 0, 9, 0);
+    ASSERT_GT(r.points, 2);
+    ASSERT_LT(r.points, p.inducing);
+    EXPECT_EQ(r.inducing, r.points);
+    EXPECT_TRUE(r.status == Status::kFrontier || r.status == Status::kNoFrontier);
+    expect_finite(r);
+  }
+}
+
+TEST(Recommender, PointsAllAtOneAzimuthGiveFiniteOutput) {
+  std::vector<SensorPoint> points;
+  for (int i = 0; i < 300; ++i) {
+    const double r = 1 + 0.01 * i, e = -0.2 + 0.4 * (i % 16) / 15.0;
+    points.push_back({static_cast<float>(r * std::cos(e) * std::cos(0.3)),
+                      static_cast<float>(r * std::cos(e) * std::sin(0.3)),
+                      static_cast<float>(r * std::sin(e))});
+  }
+  for (FitMode mode : {FitMode::kFixed, FitMode::kHyper}) {
+    RecommenderParams p;
+    p.mode = mode;
+    Recommender rec(p);
+    const auto& r = rec.update(points, 0, 0, 0, 9, 0);
+    EXPECT_NE(r.status, Status::kBadInput);
+    expect_finite(r);
+  }
+}
+
+// Bit for bit: a playback of recorded clouds must give the recorded subgoals.
+TEST(Recommender, NonFinitePointsAreDroppedAndChangeNothing) {
+  const auto clean = scan(corridor(), 0, 0, 0);
+  auto dirty = clean;
+  const float inf = std::numeric_limits<float>::infinity();
+  dirty.insert(dirty.begin() + 100, {NAN, 1, 0});
+  dirty.insert(dirty.begin() + 2000, {1, inf, 0});
+  dirty.push_back({1, 1, -inf});
+  Recommender a(RecommenderParams{}), b(RecommenderParams{});
+  const Recommendation ra = a.update(clean, 0, 0, 0, 20, 0);
+  const Recommendation& rb = b.update(dirty, 0, 0, 0, 20, 0);
+  EXPECT_EQ(ra.points, rb.points);
+  EXPECT_EQ(ra.mean, rb.mean);
+  EXPECT_EQ(ra.variance, rb.variance);
+  EXPECT_EQ(ra.x, rb.x);
+  EXPECT_EQ(ra.y, rb.y);
+}
+
+TEST(Recommender, NonFiniteGoalOrPoseIsBadInput) {
+  const auto points = scan(corridor(), 0, 0, 0);
+  Recommender rec(RecommenderParams{});
+  for (auto [x, gx] : {std::pair{0.0, double(NAN)}, {0.0, INFINITY}, {double(NAN), 20.0}}) {
+    const auto& r = rec.update(points, x, 0, 0, gx, 0);
+    EXPECT_EQ(r.status, Status::kBadInput);
+    EXPECT_TRUE(r.candidates.empty());
+    expect_finite(r);
+  }
+  EXPECT_EQ(rec.update(points, 0, 0, 0, 20, 0).status, Status::kFrontier);  // and it goes on
 }
 
 TEST(Recommender, ReconstructsTheSurfaceAtTheTrainingPoints) {

@@ -174,6 +174,27 @@ TEST(Sgpr, InducingPointsAtTheDataGiveTheExactLogMarginalLikelihood) {
   EXPECT_NEAR(model.elbo(), exact, 1e-6 * std::abs(exact));
 }
 
+TEST(Sgpr, SingularKuuRaisesTheJitterAndRetries) {
+  const Small s;
+  Eigen::MatrixXd Z(6, 2);
+  Z << 0, 0, 0, 0, 0.5, 0.1, 0.5, 0.1, 1, 0, 1, 0;  // every inducing input twice
+  Hyper h = s.h;
+  h.white = 0;
+  h.jitter = 0;
+  Sgpr model;
+  ASSERT_TRUE(model.fit(s.X, s.y, Z, h));
+  EXPECT_GT(model.jitter(), 0);
+  EXPECT_LE(model.jitter(), 1e-6);
+  EXPECT_TRUE(std::isfinite(model.elbo()));
+}
+
+TEST(Sgpr, NonFiniteInputFailsAfterBoundedRetries) {
+  Small s;
+  s.X(3, 0) = NAN;
+  Sgpr model;
+  EXPECT_FALSE(model.fit(s.X, s.y, s.Z, s.h));
+}
+
 // A scan-like problem: the whole circle of azimuth over many lengthscales, so the bands of Kuf hold
 // a fraction of it. Banded and dense must agree to well under a millimetre; the gradient in alpha
 // feels the dropped tails most (1e-4 relative here), which an optimiser does not notice.
