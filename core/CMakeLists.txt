@@ -59,3 +59,12 @@ target_include_directories(gpmppi_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_perception PUBLIC gpmppi::sgp PRIVATE gpmppi::flags)
 target_compile_options(gpmppi_perception PRIVATE -Wno-maybe-uninitialized)
 add_library(gpmppi::perception ALIAS gpmppi_perception)
+
+# MCAP (mcap.dev): writer and reader, zstd and lz4 chunks.
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(ZLIB REQUIRED)
+add_library(gpmppi_mcap STATIC mcap/records.cpp mcap/reader.cpp mcap/writer.cpp)
+target_include_directories(gpmppi_mcap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gpmppi_mcap PRIVATE gpmppi::flags PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB)
+add_library(gpmppi::mcap ALIAS gpmppi_mcap)

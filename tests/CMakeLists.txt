@@ -41,6 +41,7 @@ gpmppi_test(sgpr_test unit/sgp/sgpr_test.cpp gpmppi::sgp nlohmann_json::nlohmann
 target_compile_definitions(sgpr_test PRIVATE GPMPPI_SHARED_DIR="${GPMPPI_SHARED_DIR}")
 target_compile_options(sgpr_test PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(sgpr_test)
+gpmppi_test(mcap_test unit/mcap/mcap_test.cpp gpmppi::mcap)
 gpmppi_test(recommender_test unit/perception/recommender_test.cpp gpmppi::perception gpmppi::sim)
 target_compile_options(recommender_test PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(recommender_test)
