@@ -35,9 +35,14 @@ target_link_libraries(gpmppi_perception_component PUBLIC gpmppi::runtime gpmppi:
 target_compile_options(gpmppi_perception_component PRIVATE -Wno-maybe-uninitialized)
 add_library(gpmppi::perception_component ALIAS gpmppi_perception_component)
 
+add_library(gpmppi_recorder_component STATIC recorder/recorder_component.cpp)
+target_link_libraries(gpmppi_recorder_component PUBLIC gpmppi::runtime
+                      PRIVATE gpmppi::mcap gpmppi::idl_schema gpmppi::flags)
+add_library(gpmppi::recorder_component ALIAS gpmppi_recorder_component)
+
 # Every component, registered by type name.
 add_library(gpmppi_components STATIC registry_all.cpp)
 target_link_libraries(gpmppi_components PUBLIC gpmppi::runtime gpmppi::demo gpmppi::sim_component
                       gpmppi::planner gpmppi::costmap_component gpmppi::perception_component
-                      PRIVATE gpmppi::flags)
+                      gpmppi::recorder_component PRIVATE gpmppi::flags)
 add_library(gpmppi::components ALIAS gpmppi_components)

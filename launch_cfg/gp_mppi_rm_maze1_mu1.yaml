@@ -15,3 +15,6 @@ processes:
         params: {world: worlds/maze1.yaml, start: [-5, -8, 60deg], goal: [4, 4, 45deg],
                  time_limit: 120, stuck_time: 30, trajectory: ../out/gp_mppi_rm_maze1_mu1.csv,
                  exit_on_end: true, progress: true}
+  - name: recorder
+    components:
+      - {type: recorder, params: {output: ../out/gp_mppi_rm_maze1_mu1.mcap}}

@@ -7,9 +7,10 @@ add_executable(gpmppi
   bench_sgp.cpp
   launch_command.cpp
   message_text.cpp
+  record_command.cpp
   signals.cpp
   topic_command.cpp
   world_command.cpp)
-target_link_libraries(gpmppi PRIVATE gpmppi::components gpmppi::render gpmppi::mppi gpmppi::costmap gpmppi::perception CLI11::CLI11 gpmppi::flags)
+target_link_libraries(gpmppi PRIVATE gpmppi::components gpmppi::render gpmppi::mppi gpmppi::costmap gpmppi::perception gpmppi::mcap CLI11::CLI11 gpmppi::flags)
 target_compile_definitions(gpmppi PRIVATE GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(gpmppi PRIVATE -Wno-maybe-uninitialized)

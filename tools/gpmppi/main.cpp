@@ -10,6 +10,7 @@
 #include "bench_mppi.hpp"
 #include "bench_sgp.hpp"
 #include "launch_command.hpp"
+#include "record_command.hpp"
 #include "runtime/registry.hpp"
 #include "signals.hpp"
 #include "topic_command.hpp"
@@ -161,6 +162,45 @@ int main(int argc, char** argv) {
   sgp_cmd->add_option("--modes", sgp_modes, "fit modes to run")
       ->check(CLI::IsMember({"fixed", "hyper", "full"}));
 
+  // record, play
+  gpmppi::tools::RecordOptions rec;
+  auto* record_cmd =
+      app.add_subcommand("record", "record topics to an MCAP file (Foxglove opens it)");
+  record_cmd->add_option("topics", rec.topics,
+                         "topics to record (/gpmppi/points or rt/gpmppi/points)");
+  record_cmd->add_option("-o,--output", rec.output, "the MCAP file");
+  record_cmd->add_flag("--all", rec.all, "every topic of the stack (the default without topics)");
+  record_cmd->add_option("--regex", rec.regex, "topics whose name matches");
+  record_cmd->add_option("--compression", rec.compression, "chunk compression")
+      ->check(CLI::IsMember({"zstd", "lz4", "none"}));
+  record_cmd->add_option("--max-size", rec.max_size_mb, "start a new file beyond this many MB")
+      ->check(CLI::NonNegativeNumber);
+  record_cmd->add_option("--max-duration", rec.max_duration_s, "start a new file after this many s")
+      ->check(CLI::NonNegativeNumber);
+  record_cmd->add_option("--duration", rec.duration, "stop after this many seconds (0: on Ctrl-C)");
+  add_domain_options(record_cmd, rec.domain, rec.transport);
+
+  gpmppi::tools::PlayOptions play;
+  auto* play_cmd =
+      app.add_subcommand("play", "publish the topics of an MCAP file with their timing");
+  play_cmd->add_option("file", play.file, "the MCAP file")->required()->check(CLI::ExistingFile);
+  play_cmd->add_option("--rate", play.rate, "speed factor")->check(CLI::PositiveNumber);
+  play_cmd->add_flag("--loop", play.loop, "start again at the end");
+  play_cmd->add_option("--start-offset", play.start_offset, "seconds into the recording")
+      ->check(CLI::NonNegativeNumber);
+  play_cmd->add_option("--topics", play.topics, "only these topics (as the file names them)");
+  play_cmd->add_flag("--clock", play.clock, "publish rt/gpmppi/clock from the log times");
+  play_cmd->add_flag("--pause", play.paused, "start paused: Enter publishes one message, r runs");
+  add_domain_options(play_cmd, play.domain, play.transport);
+
+  std::string mcap_file;
+  auto* mcap_cmd = app.add_subcommand("mcap", "look into MCAP files");
+  mcap_cmd->require_subcommand(1);
+  auto* mcap_info_cmd = mcap_cmd->add_subcommand("info", "topics, counts, time range, chunks");
+  mcap_info_cmd->add_option("file", mcap_file, "the MCAP file")
+      ->required()
+      ->check(CLI::ExistingFile);
+
   // components
   auto* components_cmd = app.add_subcommand("components", "list component types and their params");
 
@@ -185,9 +225,17 @@ int main(int argc, char** argv) {
     r.start = {-5, -8, M_PI / 3};
     r.goal = {4, 4, M_PI / 4};
     r.title = "GP-MPPI RM, Maze #1 MU1";
-    std::cout << "trajectory: " << r.trajectory << "\n";
+    std::cout << "trajectory: " << r.trajectory << "\n"
+              << "recording (MCAP, opens in Foxglove): " << default_launch_dir()
+              << "/../out/gp_mppi_rm_maze1_mu1.mcap\n";
     return gpmppi::tools::render(r);
   }
+  if (*record_cmd) {
+    if (rec.all) rec.topics.clear();
+    return gpmppi::tools::record(rec);
+  }
+  if (*play_cmd) return gpmppi::tools::play(play);
+  if (*mcap_info_cmd) return gpmppi::tools::mcap_info(mcap_file);
   if (*list_cmd) return gpmppi::tools::topic_list(topic);
   if (*echo_cmd) return gpmppi::tools::topic_echo(topic);
   if (*hz_cmd) return gpmppi::tools::topic_hz(topic);

@@ -1,0 +1,238 @@
+#include "recorder/recorder_component.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+
+#include "idl_schema.hpp"
+#include "mcap/writer.hpp"
+#include "runtime/message_types.hpp"
+#include "runtime/reader.hpp"
+
+namespace gpmppi::recorder {
+
+namespace rt = gpmppi::runtime;
+
+namespace {
+
+const char* qos_name(rt::QosProfile q) {
+  switch (q) {
+    case rt::QosProfile::kStream:
+      return "stream";
+    case rt::QosProfile::kLatched:
+      return "latched";
+    case rt::QosProfile::kCommand:
+      return "command";
+  }
+  return "?";
+}
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+template <class T>
+std::uint64_t stamp_ns(const T& m, std::uint64_t otherwise) {
+  if constexpr (requires { m.stamp().sec(); }) {
+    return static_cast<std::uint64_t>(m.stamp().sec()) * 1'000'000'000ull + m.stamp().nanosec();
+  } else {
+    return otherwise;
+  }
+}
+
+std::vector<std::string> split_words(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+}  // namespace
+
+std::string RecorderComponent::mcap_topic(const std::string& dds_name) {
+  return dds_name.rfind("rt/", 0) == 0 ? dds_name.substr(2) : dds_name;
+}
+
+std::vector<std::string> RecorderComponent::Params::validate() const {
+  rt::Violations v("recorder");
+  v.require(!output.empty(), "output", output, "a file name");
+  v.require(compression == "zstd" || compression == "lz4" || compression == "none", "compression",
+            compression, "zstd, lz4 or none");
+  v.require(max_size_mb >= 0, "max_size_mb", max_size_mb, ">= 0");
+  v.require(max_duration_s >= 0, "max_duration_s", max_duration_s, ">= 0");
+  bool regex_ok = true;
+  try {
+    std::regex r(regex);
+  } catch (const std::regex_error&) {
+    regex_ok = false;
+  }
+  v.require(regex_ok, "regex", regex, "a valid regular expression");
+  std::vector<std::string> unknown;
+  for (const std::string& t : split_words(topics)) {
+    bool found = false;
+    rt::for_each_topic([&](const auto& spec) {
+      found = found || t == std::string(spec.name) || t == mcap_topic(std::string(spec.name));
+    });
+    if (!found) unknown.push_back(t);
+  }
+  v.require(unknown.empty(), "topics", unknown.empty() ? topics : unknown.front(),
+            "topics of the stack (gpmppi topics lists them)");
+  return v.take();
+}
+
+struct RecorderComponent::Impl {
+  struct Tap {
+    virtual ~Tap() = default;
+    virtual void drain(Impl& impl) = 0;
+    std::string topic, type, qos;
+    std::uint16_t channel = 0;
+    std::uint32_t sequence = 0;
+    TopicStatus status;
+  };
+  template <class T>
+  struct TypedTap : Tap {
+    TypedTap(rt::Runtime& runtime, const rt::TopicSpec<T>& spec, std::function<void()> wake)
+        : reader(runtime, spec, std::move(wake)) {}
+    void drain(Impl& impl) override {
+      reader.take([&](const T& m, const rt::SampleMeta&) {
+        const std::uint64_t received = now_ns();
+        const std::uint32_t need = pubsub.getSerializedSizeProvider(const_cast<T*>(&m))();
+        if (payload.max_size < need) payload.reserve(need);
+        payload.length = 0;
+        payload.pos = 0;
+        if (!pubsub.serialize(const_cast<T*>(&m), &payload)) {
+          std::fprintf(stderr, "recorder: cannot serialize a message on %s\n", topic.c_str());
+          return;
+        }
+        impl.write(*this, received, stamp_ns(m, received), payload.data, payload.length);
+      });
+    }
+    rt::Reader<T> reader;
+    typename rt::PubSubTypeOf<T>::Type pubsub;
+    eprosima::fastrtps::rtps::SerializedPayload_t payload;
+  };
+
+  Impl(rt::Runtime& runtime, const Params& p, std::function<void()> wake) : params(p) {
+    const auto wanted = split_words(p.topics);
+    const std::regex re(p.regex);
+#define GPMPPI_RECORD_TOPIC(constant, name, msg_type, qos_profile)                             \
+  {                                                                                            \
+    const std::string dds(name), topic = mcap_topic(dds);                                      \
+    const bool pick = wanted.empty() && p.regex.empty()                                        \
+                          ? true                                                               \
+                          : (std::find(wanted.begin(), wanted.end(), dds) != wanted.end() ||   \
+                             std::find(wanted.begin(), wanted.end(), topic) != wanted.end() || \
+                             (!p.regex.empty() && std::regex_search(topic, re)));              \
+    if (pick) {                                                                                \
+      auto tap = std::make_unique<TypedTap<msg_type>>(runtime, rt::topics::constant, wake);    \
+      tap->topic = topic;                                                                      \
+      tap->type = #msg_type;                                                                   \
+      tap->qos = qos_name(rt::QosProfile::qos_profile);                                        \
+      tap->status.topic = topic;                                                               \
+      taps.push_back(std::move(tap));                                                          \
+    }                                                                                          \
+  }
+    GPMPPI_TOPICS(GPMPPI_RECORD_TOPIC)
+#undef GPMPPI_RECORD_TOPIC
+  }
+
+  void open_file() {
+    std::string path = params.output;
+    if (!files.empty()) {  // a split: name_001.mcap, name_002.mcap, ...
+      const std::filesystem::path p(params.output);
+      char suffix[16];
+      std::snprintf(suffix, sizeof suffix, "_%03zu", files.size());
+      path = (p.parent_path() / (p.stem().string() + suffix + p.extension().string())).string();
+    }
+    const auto parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+    mcap::WriterOptions o;
+    o.compression = mcap::parse_compression(params.compression);
+    writer = std::make_unique<mcap::Writer>(path, o);
+    files.push_back(path);
+    opened = std::chrono::steady_clock::now();
+    std::map<std::string, std::uint16_t> schema_ids;
+    for (auto& tap : taps) {
+      auto [it, added] = schema_ids.try_emplace(tap->type, 0);
+      if (added) {
+        it->second =
+            writer->add_schema(tap->type, "omgidl", std::string(msgs::idl_schema(tap->type)));
+      }
+      tap->channel =
+          writer->add_channel(it->second, tap->topic, "cdr", {{"qos_profile", tap->qos}});
+    }
+  }
+
+  void write(Tap& tap, std::uint64_t log_time, std::uint64_t publish_time, const void* data,
+             std::size_t size) {
+    const bool too_big = params.max_size_mb > 0 && writer->file_bytes() > params.max_size_mb * 1e6;
+    const bool too_long =
+        params.max_duration_s > 0 && std::chrono::steady_clock::now() - opened >
+                                         std::chrono::duration<double>(params.max_duration_s);
+    if (too_big || too_long) {
+      writer->close();
+      open_file();
+    }
+    writer->write(tap.channel, tap.sequence++, log_time, publish_time, data, size);
+    std::lock_guard<std::mutex> lock(mutex);
+    ++tap.status.messages;
+    tap.status.bytes += size;
+    file_bytes = writer->file_bytes();
+  }
+
+  Params params;
+  std::vector<std::unique_ptr<Tap>> taps;
+  std::unique_ptr<mcap::Writer> writer;
+  std::vector<std::string> files;
+  std::chrono::steady_clock::time_point opened;
+  mutable std::mutex mutex;  // guards the status figures
+  std::uint64_t file_bytes = 0;
+};
+
+RecorderComponent::RecorderComponent(rt::Context& context, const Params& params) : params_(params) {
+  if (std::filesystem::path(params_.output).is_relative() && !context.base_dir.empty()) {
+    params_.output = (std::filesystem::path(context.base_dir) / params_.output).string();
+  }
+  impl_ = std::make_unique<Impl>(context.runtime, params_, worker_.waker());
+  try {
+    impl_->open_file();
+  } catch (const std::exception& e) {
+    throw rt::ConfigError(std::string("recorder: ") + e.what());
+  }
+}
+
+RecorderComponent::~RecorderComponent() { stop(); }
+
+void RecorderComponent::start() {
+  worker_.start([this] { run(); });
+}
+
+void RecorderComponent::stop() {
+  worker_.stop();
+  if (impl_ && impl_->writer) {
+    for (auto& tap : impl_->taps) tap->drain(*impl_);  // what came before the stop
+    impl_->writer->close();
+    impl_->writer.reset();
+  }
+}
+
+void RecorderComponent::run() {
+  while (worker_.wait_for(std::chrono::milliseconds(100))) {
+    for (auto& tap : impl_->taps) tap->drain(*impl_);
+  }
+}
+
+RecorderComponent::Status RecorderComponent::status() const {
+  Status s;
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  for (const auto& tap : impl_->taps) s.topics.push_back(tap->status);
+  s.files = impl_->files;
+  s.file_bytes = impl_->file_bytes;
+  return s;
+}
+
+}  // namespace gpmppi::recorder

@@ -1,0 +1,68 @@
+#pragma once
+// Records topics to MCAP: each message serialized as the wire has it (CDR with its encapsulation
+// header), log time = receive time, publish time = the message's stamp, an omgidl schema per
+// type and the QoS profile in each channel's metadata. In a composed launch it takes loans like
+// any reader, so recording costs no copy before the serialization. Splits by size or duration.
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "runtime/component.hpp"
+#include "runtime/params.hpp"
+#include "runtime/worker.hpp"
+
+namespace gpmppi::recorder {
+
+class RecorderComponent : public runtime::Component {
+ public:
+  struct Params {
+    std::string output = "out/recording.mcap";
+    std::string topics;  ///< space-separated topic names (/gpmppi/points or rt/gpmppi/points)
+    std::string regex;   ///< topics whose name matches; with neither, every topic of the stack
+    std::string compression = "zstd";  ///< zstd, lz4, none
+    double max_size_mb = 0;            ///< start a new file beyond this size (0: never)
+    double max_duration_s = 0;         ///< start a new file after this long (0: never)
+
+    template <class V>
+    void visit(V& v) {
+      v("output", output);
+      v("topics", topics);
+      v("regex", regex);
+      v("compression", compression);
+      v("max_size_mb", max_size_mb);
+      v("max_duration_s", max_duration_s);
+    }
+    std::vector<std::string> validate() const;
+  };
+
+  struct TopicStatus {
+    std::string topic;
+    std::uint64_t messages = 0, bytes = 0;
+  };
+  struct Status {
+    std::vector<TopicStatus> topics;
+    std::vector<std::string> files;  ///< written so far, the open one last
+    std::uint64_t file_bytes = 0;    ///< of the open file
+  };
+
+  RecorderComponent(runtime::Context& context, const Params& params);
+  ~RecorderComponent() override;
+  void start() override;
+  void stop() override;  ///< drains what has come and closes the file
+  Status status() const;
+
+  /// The MCAP topic name of a DDS topic: "rt/gpmppi/points" -> "/gpmppi/points".
+  static std::string mcap_topic(const std::string& dds_name);
+
+ private:
+  struct Impl;
+  void run();
+  Params params_;
+  std::unique_ptr<Impl> impl_;
+  runtime::Worker worker_;
+};
+
+}  // namespace gpmppi::recorder

@@ -1,0 +1,237 @@
+#include "record_command.hpp"
+
+#include <poll.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include "mcap/reader.hpp"
+#include "recorder/recorder_component.hpp"
+#include "runtime/message_types.hpp"
+#include "runtime/stamp.hpp"
+#include "runtime/writer.hpp"
+#include "signals.hpp"
+
+namespace gpmppi::tools {
+
+namespace rt = gpmppi::runtime;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+rt::RuntimeOptions runtime_options(int domain, const std::string& transport, const char* role) {
+  rt::RuntimeOptions ro;
+  ro.domain_id = domain;
+  ro.transport = rt::parse_transport(transport);
+  ro.data_sharing = true;  // the system runs in other processes
+  ro.name = std::string("gpmppi/") + role;
+  return ro;
+}
+
+std::string megabytes(std::uint64_t bytes) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.1f MB", static_cast<double>(bytes) / 1e6);
+  return s;
+}
+
+}  // namespace
+
+int record(const RecordOptions& o) {
+  recorder::RecorderComponent::Params p;
+  p.output = o.output;
+  for (const auto& t : o.topics) p.topics += t + " ";
+  p.regex = o.regex;
+  p.compression = o.compression;
+  p.max_size_mb = o.max_size_mb;
+  p.max_duration_s = o.max_duration_s;
+  if (const auto errors = p.validate(); !errors.empty()) {
+    for (const auto& e : errors) std::cerr << "gpmppi record: " << e << "\n";
+    return 2;
+  }
+  try {
+    rt::Runtime runtime(runtime_options(o.domain, o.transport, "record"));
+    rt::Context context{runtime, rt::Mode::kRealtime, "record", ""};
+    recorder::RecorderComponent rec(context, p);
+    rec.start();
+    const auto status = rec.status();
+    std::fprintf(stderr, "recording %zu topics to %s (Ctrl-C to stop)\n", status.topics.size(),
+                 o.output.c_str());
+    const auto start = Clock::now(), deadline = deadline_after(o.duration);
+    std::map<std::string, std::uint64_t> last;
+    while (!shutdown_requested(std::chrono::seconds(1)) && Clock::now() < deadline) {
+      const auto s = rec.status();
+      const double t = std::chrono::duration<double>(Clock::now() - start).count();
+      std::fprintf(stderr, "\r%6.0f s  %s  ", t, megabytes(s.file_bytes).c_str());
+      for (const auto& ts : s.topics) {
+        if (ts.messages == 0) continue;
+        std::fprintf(stderr, "%s %lu (%.0f/s)  ", ts.topic.c_str(),
+                     static_cast<unsigned long>(ts.messages),
+                     static_cast<double>(ts.messages - last[ts.topic]));
+        last[ts.topic] = ts.messages;
+      }
+      std::fflush(stderr);
+    }
+    rec.stop();
+    const auto s = rec.status();
+    std::fprintf(stderr, "\n");
+    for (const auto& ts : s.topics) {
+      std::printf("%-24s %8lu messages  %s\n", ts.topic.c_str(),
+                  static_cast<unsigned long>(ts.messages), megabytes(ts.bytes).c_str());
+    }
+    for (const auto& f : s.files) std::printf("wrote %s\n", f.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "gpmppi record: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+namespace {
+
+// Publishes the recorded CDR bytes of one topic as typed samples.
+struct Outlet {
+  virtual ~Outlet() = default;
+  virtual bool publish(const mcap::MessageView& m) = 0;
+};
+
+template <class T>
+struct TypedOutlet : Outlet {
+  TypedOutlet(rt::Runtime& runtime, const rt::TopicSpec<T>& spec) : writer(runtime, spec) {}
+  bool publish(const mcap::MessageView& m) override {
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(m.size));
+    std::memcpy(payload.data, m.data, m.size);
+    payload.length = static_cast<std::uint32_t>(m.size);
+    bool ok = false;
+    writer.publish([&](T& sample) { ok = pubsub.deserialize(&payload, &sample); });
+    return ok;
+  }
+  rt::Writer<T> writer;
+  typename rt::PubSubTypeOf<T>::Type pubsub;
+};
+
+}  // namespace
+
+int play(const PlayOptions& o) {
+  try {
+    mcap::Reader reader(o.file);
+    if (!reader.indexed()) {
+      std::cerr << "gpmppi play: " << o.file << " has no summary (" << reader.recovery_note()
+                << "); playing its complete chunks\n";
+    }
+    rt::Runtime runtime(runtime_options(o.domain, o.transport, "play"));
+    std::map<std::string, std::unique_ptr<Outlet>> outlets;  // by MCAP topic
+    std::vector<std::string> skipped;
+    for (const auto& [id, ch] : reader.channels()) {
+      const bool wanted = o.topics.empty() ||
+                          std::find(o.topics.begin(), o.topics.end(), ch.topic) != o.topics.end();
+      if (!wanted) continue;
+      bool known = false;
+      rt::for_each_topic([&](const auto& spec) {
+        if (recorder::RecorderComponent::mcap_topic(std::string(spec.name)) == ch.topic) {
+          outlets[ch.topic] =
+              std::make_unique<TypedOutlet<typename std::decay_t<decltype(spec)>::Message>>(runtime,
+                                                                                            spec);
+          known = true;
+        }
+      });
+      if (!known) skipped.push_back(ch.topic);
+    }
+    for (const auto& t : skipped)
+      std::cerr << "gpmppi play: " << t << " is not a topic of the stack: skipped\n";
+    std::unique_ptr<rt::Writer<gpmppi_msgs::msg::Clock>> clock;
+    if (o.clock)
+      clock = std::make_unique<rt::Writer<gpmppi_msgs::msg::Clock>>(runtime, rt::topics::kClock);
+    const auto& stats = reader.statistics();
+    const std::uint64_t first =
+        stats.message_start_time + static_cast<std::uint64_t>(o.start_offset * 1e9);
+    std::fprintf(stderr, "playing %s: %lu messages over %.1f s at %.2fx%s\n", o.file.c_str(),
+                 static_cast<unsigned long>(stats.message_count),
+                 static_cast<double>(stats.message_end_time - stats.message_start_time) / 1e9,
+                 o.rate, o.paused ? " (paused: Enter steps, r + Enter runs)" : "");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
+    bool paused = o.paused, stop = false;
+    std::uint64_t published = 0;
+    do {
+      const auto wall0 = Clock::now();
+      mcap::ReadOptions ro;
+      ro.start = first;
+      reader.read(ro, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
+        if (stop) return;
+        const auto out = outlets.find(ch.topic);
+        if (out == outlets.end()) return;
+        if (paused) {
+          std::string line;
+          if (!std::getline(std::cin, line)) paused = false;
+          if (line == "r") paused = false;
+        } else {
+          const auto due = wall0 + std::chrono::nanoseconds(static_cast<std::int64_t>(
+                                       static_cast<double>(m.log_time - first) / o.rate));
+          if (wait_signal(due) != 0) {
+            stop = true;
+            return;
+          }
+        }
+        if (clock) {
+          clock->publish([&](gpmppi_msgs::msg::Clock& c) {
+            rt::to_stamp(static_cast<std::int64_t>(m.log_time), c.stamp());
+          });
+        }
+        if (!out->second->publish(m)) {
+          std::cerr << "gpmppi play: a message on " << ch.topic << " does not decode\n";
+        }
+        ++published;
+      });
+    } while (o.loop && !stop);
+    std::fprintf(stderr, "published %lu messages\n", static_cast<unsigned long>(published));
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "gpmppi play: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int mcap_info(const std::string& file) {
+  try {
+    mcap::Reader r(file);
+    if (!r.indexed()) {
+      std::printf("%s: no summary (%s); counting its complete chunks\n", file.c_str(),
+                  r.recovery_note().c_str());
+      r.read({}, [](const mcap::Channel&, const mcap::MessageView&) {});
+    }
+    const auto& s = r.statistics();
+    std::map<std::string, std::uint64_t> compressed;
+    std::uint64_t packed = 0, unpacked = 0;
+    for (const auto& c : r.chunk_indexes()) {
+      ++compressed[c.compression.empty() ? "none" : c.compression];
+      packed += c.compressed_size;
+      unpacked += c.uncompressed_size;
+    }
+    std::printf("file:      %s (%s)\n", file.c_str(), megabytes(r.file_size()).c_str());
+    std::printf("messages:  %lu over %.3f s\n", static_cast<unsigned long>(s.message_count),
+                static_cast<double>(s.message_end_time - s.message_start_time) / 1e9);
+    std::printf("chunks:    %u", s.chunk_count);
+    for (const auto& [name, n] : compressed)
+      std::printf(", %lu %s", static_cast<unsigned long>(n), name.c_str());
+    if (unpacked > 0)
+      std::printf(" (%s of %s)", megabytes(packed).c_str(), megabytes(unpacked).c_str());
+    std::printf("\nchannels:\n");
+    for (const auto& [id, ch] : r.channels()) {
+      const auto n = s.channel_message_counts.count(id) ? s.channel_message_counts.at(id) : 0;
+      const auto schema = r.schemas().find(ch.schema_id);
+      std::printf("  %-24s %8lu  %s [%s]\n", ch.topic.c_str(), static_cast<unsigned long>(n),
+                  schema == r.schemas().end() ? "?" : schema->second.name.c_str(),
+                  ch.message_encoding.c_str());
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "gpmppi mcap info: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace gpmppi::tools
