@@ -35,14 +35,14 @@ target_link_libraries(gpmppi_perception_component PUBLIC gpmppi::runtime gpmppi:
 target_compile_options(gpmppi_perception_component PRIVATE -Wno-maybe-uninitialized)
 add_library(gpmppi::perception_component ALIAS gpmppi_perception_component)
 
-add_library(gpmppi_recorder_component STATIC recorder/recorder_component.cpp)
-target_link_libraries(gpmppi_recorder_component PUBLIC gpmppi::runtime
-                      PRIVATE gpmppi::mcap gpmppi::idl_schema gpmppi::flags)
-add_library(gpmppi::recorder_component ALIAS gpmppi_recorder_component)
+add_library(gpmppi_recording STATIC recording/recorder_component.cpp recording/player.cpp)
+target_link_libraries(gpmppi_recording PUBLIC gpmppi::runtime gpmppi::mcap
+                      PRIVATE gpmppi::idl_schema gpmppi::flags)
+add_library(gpmppi::recording ALIAS gpmppi_recording)
 
 # Every component, registered by type name.
 add_library(gpmppi_components STATIC registry_all.cpp)
 target_link_libraries(gpmppi_components PUBLIC gpmppi::runtime gpmppi::demo gpmppi::sim_component
                       gpmppi::planner gpmppi::costmap_component gpmppi::perception_component
-                      gpmppi::recorder_component PRIVATE gpmppi::flags)
+                      gpmppi::recording PRIVATE gpmppi::flags)
 add_library(gpmppi::components ALIAS gpmppi_components)

@@ -4,7 +4,7 @@
 #include "demo/cloud_source.hpp"
 #include "perception/perception_component.hpp"
 #include "planner/planner_component.hpp"
-#include "recorder/recorder_component.hpp"
+#include "recording/recorder_component.hpp"
 #include "runtime/registry.hpp"
 #include "sim/sim_component.hpp"
 
@@ -22,7 +22,7 @@ const Registry& component_registry() {
     r.add<costmap::CostmapComponent>("costmap", "OctoMap mapping and the robot-centred 2D costmap");
     r.add<perception::PerceptionComponent>("perception",
                                            "SGP occupancy surface and GP-subgoal recommender");
-    r.add<recorder::RecorderComponent>("recorder", "records topics to an MCAP file (Foxglove)");
+    r.add<recording::RecorderComponent>("recorder", "records topics to an MCAP file (Foxglove)");
     return r;
   }();
   return registry;

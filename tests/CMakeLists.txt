@@ -78,7 +78,7 @@ gpmppi_test(perception_component_test integration/perception_component_test.cpp
 target_sources(perception_component_test PRIVATE support/shm_cleanup.cpp)
 gtest_discover_tests(perception_component_test PROPERTIES RESOURCE_LOCK dev_shm)
 
-gpmppi_test(recorder_test integration/recorder_test.cpp gpmppi::recorder_component gpmppi::mcap
+gpmppi_test(recorder_test integration/recorder_test.cpp gpmppi::recording gpmppi::mcap
             nlohmann_json::nlohmann_json)
 target_sources(recorder_test PRIVATE support/shm_cleanup.cpp)
 target_compile_definitions(recorder_test PRIVATE GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,11 +11,11 @@
 #include <thread>
 
 #include "mcap/reader.hpp"
-#include "recorder/recorder_component.hpp"
+#include "recording/recorder_component.hpp"
 #include "runtime/message_types.hpp"
 #include "runtime/writer.hpp"
 
-namespace gpmppi::recorder {
+namespace gpmppi::recording {
 namespace {
 
 namespace rt = gpmppi::runtime;
@@ -189,4 +189,4 @@ TEST_F(Recorder, FoxgloveLibrariesDecodeTheSameValues) {
 }
 
 }  // namespace
-}  // namespace gpmppi::recorder
+}  // namespace gpmppi::recording

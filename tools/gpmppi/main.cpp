@@ -191,6 +191,9 @@ int main(int argc, char** argv) {
   play_cmd->add_option("--topics", play.topics, "only these topics (as the file names them)");
   play_cmd->add_flag("--clock", play.clock, "publish rt/gpmppi/clock from the log times");
   play_cmd->add_flag("--pause", play.paused, "start paused: Enter publishes one message, r runs");
+  play_cmd->add_flag("--lockstep", play.lockstep,
+                     "stand in for the sim: Goal, then each tick's Clock, Odometry, PointCloud, "
+                     "waiting for rt/cmd_vel between ticks");
   add_domain_options(play_cmd, play.domain, play.transport);
 
   std::string mcap_file;

@@ -11,7 +11,8 @@
 #include <thread>
 
 #include "mcap/reader.hpp"
-#include "recorder/recorder_component.hpp"
+#include "recording/player.hpp"
+#include "recording/recorder_component.hpp"
 #include "runtime/message_types.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
@@ -42,7 +43,7 @@ std::string megabytes(std::uint64_t bytes) {
 }  // namespace
 
 int record(const RecordOptions& o) {
-  recorder::RecorderComponent::Params p;
+  recording::RecorderComponent::Params p;
   p.output = o.output;
   for (const auto& t : o.topics) p.topics += t + " ";
   p.regex = o.regex;
@@ -56,7 +57,7 @@ int record(const RecordOptions& o) {
   try {
     rt::Runtime runtime(runtime_options(o.domain, o.transport, "record"));
     rt::Context context{runtime, rt::Mode::kRealtime, "record", ""};
-    recorder::RecorderComponent rec(context, p);
+    recording::RecorderComponent rec(context, p);
     rec.start();
     const auto status = rec.status();
     std::fprintf(stderr, "recording %zu topics to %s (Ctrl-C to stop)\n", status.topics.size(),
@@ -91,89 +92,54 @@ int record(const RecordOptions& o) {
   }
 }
 
-namespace {
-
-// Publishes the recorded CDR bytes of one topic as typed samples.
-struct Outlet {
-  virtual ~Outlet() = default;
-  virtual bool publish(const mcap::MessageView& m) = 0;
-};
-
-template <class T>
-struct TypedOutlet : Outlet {
-  TypedOutlet(rt::Runtime& runtime, const rt::TopicSpec<T>& spec) : writer(runtime, spec) {}
-  bool publish(const mcap::MessageView& m) override {
-    eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(m.size));
-    std::memcpy(payload.data, m.data, m.size);
-    payload.length = static_cast<std::uint32_t>(m.size);
-    bool ok = false;
-    writer.publish([&](T& sample) { ok = pubsub.deserialize(&payload, &sample); });
-    return ok;
-  }
-  rt::Writer<T> writer;
-  typename rt::PubSubTypeOf<T>::Type pubsub;
-};
-
-}  // namespace
-
 int play(const PlayOptions& o) {
   try {
-    mcap::Reader reader(o.file);
+    rt::Runtime runtime(runtime_options(o.domain, o.transport, "play"));
+    recording::Player player(runtime, o.file, o.topics);
+    mcap::Reader& reader = player.reader();
     if (!reader.indexed()) {
       std::cerr << "gpmppi play: " << o.file << " has no summary (" << reader.recovery_note()
                 << "); playing its complete chunks\n";
     }
-    rt::Runtime runtime(runtime_options(o.domain, o.transport, "play"));
-    std::map<std::string, std::unique_ptr<Outlet>> outlets;  // by MCAP topic
-    std::vector<std::string> skipped;
-    for (const auto& [id, ch] : reader.channels()) {
-      const bool wanted = o.topics.empty() ||
-                          std::find(o.topics.begin(), o.topics.end(), ch.topic) != o.topics.end();
-      if (!wanted) continue;
-      bool known = false;
-      rt::for_each_topic([&](const auto& spec) {
-        if (recorder::RecorderComponent::mcap_topic(std::string(spec.name)) == ch.topic) {
-          outlets[ch.topic] =
-              std::make_unique<TypedOutlet<typename std::decay_t<decltype(spec)>::Message>>(runtime,
-                                                                                            spec);
-          known = true;
-        }
-      });
-      if (!known) skipped.push_back(ch.topic);
-    }
-    for (const auto& t : skipped)
+    for (const auto& t : player.unknown_topics()) {
       std::cerr << "gpmppi play: " << t << " is not a topic of the stack: skipped\n";
+    }
+    if (o.lockstep) {
+      std::fprintf(stderr, "playing %s in lockstep: waiting for a planner on rt/cmd_vel\n",
+                   o.file.c_str());
+      const auto ticks =
+          player.play_lockstep(std::chrono::duration<double>(o.lockstep_deadline),
+                               [](std::uint64_t) { return !shutdown_requested({}); });
+      std::fprintf(stderr, "played %lu ticks\n", static_cast<unsigned long>(ticks));
+      return 0;
+    }
     std::unique_ptr<rt::Writer<gpmppi_msgs::msg::Clock>> clock;
-    if (o.clock)
+    if (o.clock) {
       clock = std::make_unique<rt::Writer<gpmppi_msgs::msg::Clock>>(runtime, rt::topics::kClock);
+    }
     const auto& stats = reader.statistics();
     const std::uint64_t first =
         stats.message_start_time + static_cast<std::uint64_t>(o.start_offset * 1e9);
     std::fprintf(stderr, "playing %s: %lu messages over %.1f s at %.2fx%s\n", o.file.c_str(),
                  static_cast<unsigned long>(stats.message_count),
                  static_cast<double>(stats.message_end_time - stats.message_start_time) / 1e9,
-                 o.rate, o.paused ? " (paused: Enter steps, r + Enter runs)" : "");
+                 o.rate, o.paused ? " (paused: Enter publishes one message, r + Enter runs)" : "");
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
-    bool paused = o.paused, stop = false;
+    bool paused = o.paused, stopped = false;
     std::uint64_t published = 0;
     do {
       const auto wall0 = Clock::now();
-      mcap::ReadOptions ro;
-      ro.start = first;
-      reader.read(ro, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
-        if (stop) return;
-        const auto out = outlets.find(ch.topic);
-        if (out == outlets.end()) return;
+      published += player.play(first, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
+        if (o.clock && ch.topic == "/gpmppi/clock") return false;  // ours replaces it
         if (paused) {
           std::string line;
-          if (!std::getline(std::cin, line)) paused = false;
-          if (line == "r") paused = false;
+          if (!std::getline(std::cin, line) || line == "r") paused = false;
         } else {
           const auto due = wall0 + std::chrono::nanoseconds(static_cast<std::int64_t>(
                                        static_cast<double>(m.log_time - first) / o.rate));
           if (wait_signal(due) != 0) {
-            stop = true;
-            return;
+            stopped = true;
+            return false;
           }
         }
         if (clock) {
@@ -181,12 +147,9 @@ int play(const PlayOptions& o) {
             rt::to_stamp(static_cast<std::int64_t>(m.log_time), c.stamp());
           });
         }
-        if (!out->second->publish(m)) {
-          std::cerr << "gpmppi play: a message on " << ch.topic << " does not decode\n";
-        }
-        ++published;
+        return true;
       });
-    } while (o.loop && !stop);
+    } while (o.loop && !stopped);
     std::fprintf(stderr, "published %lu messages\n", static_cast<unsigned long>(published));
     return 0;
   } catch (const std::exception& e) {

@@ -28,6 +28,8 @@ struct PlayOptions {
   std::vector<std::string> topics;  ///< empty: every topic the file has and the stack knows
   bool clock = false;               ///< publish rt/gpmppi/clock from the recording's log time
   bool paused = false;              ///< start paused: Enter steps one message, "r" + Enter runs
+  bool lockstep = false;            ///< stand in for the sim: a tick per rt/cmd_vel answer
+  double lockstep_deadline = 10;    ///< seconds to wait for an answer
 };
 
 int record(const RecordOptions& options);

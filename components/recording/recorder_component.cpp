@@ -1,4 +1,4 @@
-#include "recorder/recorder_component.hpp"
+#include "recording/recorder_component.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -11,7 +11,7 @@
 #include "runtime/message_types.hpp"
 #include "runtime/reader.hpp"
 
-namespace gpmppi::recorder {
+namespace gpmppi::recording {
 
 namespace rt = gpmppi::runtime;
 
@@ -235,4 +235,4 @@ RecorderComponent::Status RecorderComponent::status() const {
   return s;
 }
 
-}  // namespace gpmppi::recorder
+}  // namespace gpmppi::recording

@@ -14,7 +14,7 @@
 #include "runtime/params.hpp"
 #include "runtime/worker.hpp"
 
-namespace gpmppi::recorder {
+namespace gpmppi::recording {
 
 class RecorderComponent : public runtime::Component {
  public:
@@ -65,4 +65,4 @@ class RecorderComponent : public runtime::Component {
   runtime::Worker worker_;
 };
 
-}  // namespace gpmppi::recorder
+}  // namespace gpmppi::recording
