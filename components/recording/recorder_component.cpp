@@ -17,6 +17,10 @@ namespace rt = gpmppi::runtime;
 
 namespace {
 
+// Samples each reader keeps until the recorder takes them: a topic's own depth (1 for cmd_vel)
+// would drop messages whenever a take comes late.
+constexpr int kHistory = 64;
+
 const char* qos_name(rt::QosProfile q) {
   switch (q) {
     case rt::QosProfile::kStream:
@@ -96,7 +100,7 @@ struct RecorderComponent::Impl {
   template <class T>
   struct TypedTap : Tap {
     TypedTap(rt::Runtime& runtime, const rt::TopicSpec<T>& spec, std::function<void()> wake)
-        : reader(runtime, spec, std::move(wake)) {}
+        : reader(runtime, spec, std::move(wake), kHistory) {}
     void drain(Impl& impl) override {
       reader.take([&](const T& m, const rt::SampleMeta&) {
         const std::uint64_t received = now_ns();

@@ -48,13 +48,14 @@ dds::DataWriterQos writer_qos(QosProfile profile, bool data_sharing) {
   return qos;
 }
 
-dds::DataReaderQos reader_qos(QosProfile profile, bool data_sharing) {
+dds::DataReaderQos reader_qos(QosProfile profile, bool data_sharing, int history) {
   dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
   common(qos, profile, data_sharing);
-  const int d = depth(profile);
+  const int d = history > 0 ? history : depth(profile);
+  qos.history().depth = d;
   qos.resource_limits().max_samples = d;
   qos.resource_limits().max_samples_per_instance = d;
-  qos.resource_limits().allocated_samples = d;
+  qos.resource_limits().allocated_samples = depth(profile);  // a deeper history grows on use
   return qos;
 }
 

@@ -18,6 +18,9 @@ int depth(QosProfile profile);
 /// Writer QoS with a bounded loan pool: depth + loans in flight, never the KEEP_ALL default of
 /// 5,000.
 eprosima::fastdds::dds::DataWriterQos writer_qos(QosProfile profile, bool data_sharing);
-eprosima::fastdds::dds::DataReaderQos reader_qos(QosProfile profile, bool data_sharing);
+/// history > 0 keeps that many samples instead of the profile's depth (a recorder must not lose
+/// what a slow take lets pile up).
+eprosima::fastdds::dds::DataReaderQos reader_qos(QosProfile profile, bool data_sharing,
+                                                 int history = 0);
 
 }  // namespace gpmppi::runtime

@@ -36,12 +36,14 @@ template <class T>
 class Reader {
  public:
   /// on_data, if set, is called from a DDS thread when samples arrive: it must only signal (notify
-  /// a condition variable), never compute or throw. Throws std::runtime_error on failure.
-  Reader(Runtime& runtime, const TopicSpec<T>& topic, std::function<void()> on_data = {})
+  /// a condition variable), never compute or throw. history > 0 keeps that many samples instead of
+  /// the topic profile's depth. Throws std::runtime_error on failure.
+  Reader(Runtime& runtime, const TopicSpec<T>& topic, std::function<void()> on_data = {},
+         int history = 0)
       : runtime_(runtime), listener_(std::move(on_data)) {
     auto& dds_topic = runtime.topic(std::string(topic.name), make_type_support<T>());
     reader_ = runtime.subscriber().create_datareader(
-        &dds_topic, reader_qos(topic.qos, runtime.options().data_sharing), &listener_);
+        &dds_topic, reader_qos(topic.qos, runtime.options().data_sharing, history), &listener_);
     if (reader_ == nullptr) {
       throw std::runtime_error("cannot create a reader on " + std::string(topic.name));
     }

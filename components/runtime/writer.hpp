@@ -3,6 +3,7 @@
 // own pool and handed to DDS without a copy or serialization.
 
 #include <chrono>
+#include <cstring>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -33,9 +34,11 @@ class Writer {
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  /// Loans a sample, lets fill(T&) write it in place, and publishes it. The loaned memory holds
-  /// whatever an earlier sample left there: fill sets every field readers use. Returns false when
-  /// no loan is available (all in flight) or the write fails; the sample is then not published.
+  /// Loans a sample, lets fill(T&) write it in place, and publishes it. The loan starts zeroed:
+  /// what fill leaves alone (the unused tail of a bounded array) is zero on the wire, not what an
+  /// earlier sample left in that memory, so the same fills give the same bytes whichever loan
+  /// they get (a recording replays bit for bit). Returns false when no loan is available (all in
+  /// flight) or the write fails; the sample is then not published.
   template <class Fill>
   bool publish(Fill&& fill) {
     static_assert(kIsPlain<T>, "publish() loans; use write() for types that are not plain");
@@ -43,6 +46,7 @@ class Writer {
     if (writer_->loan_sample(memory) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       return false;
     }
+    std::memset(memory, 0, sizeof(T));
     T& sample = *static_cast<T*>(memory);
     fill(sample);
     last_loan_ = memory;

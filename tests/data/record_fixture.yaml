@@ -1,0 +1,26 @@
+# Makes tests/data/gp_mppi_rm_mu1_1s.mcap, the playback regression fixture: the first second of
+# GP-MPPI RM on Maze #1 MU1 in lockstep (as launch_cfg/gp_mppi_rm_maze1_mu1.yaml), the sim's
+# inputs to the stack and the stack's outputs. After a change that is meant to change what the
+# stack does, make it again and say why in the commit. The floating-point results depend on the
+# instructions the build uses (-march=native here): a build for another CPU makes it again too.
+#   build/tools/gpmppi/gpmppi launch tests/data/record_fixture.yaml --composed -d 9
+mode: lockstep
+processes:
+  - name: nav
+    components:
+      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}
+      - {type: planner, params: {controller: gp_mppi_rm, samples: 2528, horizon_steps: 180}}
+  - name: perception
+    components:
+      - {type: perception, params: {inducing_points: 400, mode: fixed}}
+  - name: sim
+    components:
+      - type: sim
+        params: {world: ../../launch_cfg/worlds/maze1.yaml, start: [-5, -8, 60deg],
+                 goal: [4, 4, 45deg], time_limit: 1.0, exit_on_end: true}
+  - name: recorder
+    components:
+      - type: recorder
+        params: {output: gp_mppi_rm_mu1_1s.mcap,
+                 topics: /gpmppi/goal /gpmppi/clock /gpmppi/odom /gpmppi/points /gpmppi/costmap
+                         /gpmppi/subgoal /cmd_vel}

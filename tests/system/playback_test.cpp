@@ -1,0 +1,159 @@
+// Recorded-topic playback: the sim's inputs of a recording (Goal, Clock, Odometry, PointCloud)
+// played in lockstep into the costmap, perception and planner components give the Costmap,
+// Subgoal and Twist of the recording, bit for bit. Once on a recording made here and now (a few
+// seconds of GP-MPPI RM on Maze #1 MU1), once on the regression fixture in tests/data.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "process.hpp"
+#include "recording/player.hpp"
+#include "runtime/message_types.hpp"
+#include "runtime/reader.hpp"
+
+namespace gpmppi {
+namespace {
+
+namespace fs = std::filesystem;
+namespace rt = gpmppi::runtime;
+using testing::Process;
+
+const std::string kGpmppi = GPMPPI_BIN;
+const std::string kSource = GPMPPI_SOURCE_DIR;
+
+fs::path temp_dir() {
+  const fs::path dir = fs::temp_directory_path() / ("gpmppi_playback_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+// The stack of launch_cfg/gp_mppi_rm_maze1_mu1.yaml; with the sim and a recorder when recording.
+std::string stack_file(const std::string& recording, double seconds) {
+  std::string f =
+      "mode: lockstep\nprocesses:\n"
+      "  - name: nav\n    components:\n"
+      "      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}\n"
+      "      - {type: planner, params: {controller: gp_mppi_rm, samples: 2528, "
+      "horizon_steps: 180}}\n"
+      "  - name: perception\n    components:\n"
+      "      - {type: perception, params: {inducing_points: 400, mode: fixed}}\n";
+  if (!recording.empty()) {
+    f += "  - name: sim\n    components:\n      - type: sim\n        params: {world: " + kSource +
+         "/launch_cfg/worlds/maze1.yaml, start: [-5, -8, 60deg], goal: [4, 4, 45deg], "
+         "time_limit: " +
+         std::to_string(seconds) +
+         ", exit_on_end: true}\n"
+         "  - name: recorder\n    components:\n      - {type: recorder, params: {output: " +
+         recording + "}}\n";
+  }
+  return f;
+}
+
+std::string write(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+using Bytes = std::map<std::string, std::vector<std::string>>;  // by MCAP topic, in order
+
+const std::vector<std::string> kOutputs{"/gpmppi/costmap", "/gpmppi/subgoal", "/cmd_vel"};
+
+Bytes recorded_outputs(const std::string& file) {
+  Bytes out;
+  mcap::Reader r(file);
+  mcap::ReadOptions o;
+  o.topics = kOutputs;
+  r.read(o, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
+    out[ch.topic].emplace_back(reinterpret_cast<const char*>(m.data), m.size);
+  });
+  return out;
+}
+
+// Takes the outputs of a stack as CDR bytes, serialized as the recorder serializes them.
+struct Outputs {
+  explicit Outputs(rt::Runtime& runtime)
+      : costmap(runtime, rt::topics::kCostmap, {}, 64),
+        subgoal(runtime, rt::topics::kSubgoal, {}, 64),
+        twist(runtime, rt::topics::kCmdVel, {}, 64) {}  // cmd_vel's own depth is 1
+  template <class T>
+  void take(rt::Reader<T>& reader, const std::string& topic) {
+    reader.take([&](const T& m, const rt::SampleMeta&) {
+      typename rt::PubSubTypeOf<T>::Type pubsub;
+      eprosima::fastrtps::rtps::SerializedPayload_t payload(
+          pubsub.getSerializedSizeProvider(const_cast<T*>(&m))());
+      ASSERT_TRUE(pubsub.serialize(const_cast<T*>(&m), &payload));
+      got[topic].emplace_back(reinterpret_cast<const char*>(payload.data), payload.length);
+    });
+  }
+  void take_all() {
+    take(costmap, "/gpmppi/costmap");
+    take(subgoal, "/gpmppi/subgoal");
+    take(twist, "/cmd_vel");
+  }
+  rt::Reader<gpmppi_msgs::msg::Costmap> costmap;
+  rt::Reader<gpmppi_msgs::msg::Subgoal> subgoal;
+  rt::Reader<geometry_msgs::msg::Twist> twist;
+  Bytes got;
+};
+
+// Replays the recording into a fresh stack on `domain` and compares its outputs with the
+// recording's: every recorded output, in order, byte for byte (the recording may lack the last
+// tick's outputs, which the sim's end cut off).
+void expect_replay_matches(const std::string& recording, int domain) {
+  const Bytes want = recorded_outputs(recording);
+  ASSERT_GT(want.at("/gpmppi/subgoal").size(), 5u);
+  const fs::path dir = temp_dir();
+  Process stack({kGpmppi, "launch", write(dir / "replay.yaml", stack_file("", 0)), "--composed",
+                 "--domain", std::to_string(domain)},
+                (dir / ("replay_" + std::to_string(domain) + ".log")).string());
+  rt::RuntimeOptions o;
+  o.domain_id = domain;
+  o.name = "playback_test";
+  o.data_sharing = true;
+  rt::Runtime runtime(o);
+  Outputs outputs(runtime);
+  recording::Player player(runtime, recording,
+                           {"/gpmppi/goal", "/gpmppi/clock", "/gpmppi/odom", "/gpmppi/points"});
+  const auto ticks = player.play_lockstep(std::chrono::seconds(60), [&](std::uint64_t) {
+    outputs.take_all();
+    return true;
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  outputs.take_all();
+  stack.signal(SIGINT);
+  stack.wait();
+  ASSERT_GE(ticks, want.at("/cmd_vel").size()) << stack.log();
+  for (const std::string& topic : kOutputs) {
+    const auto& w = want.at(topic);
+    const auto& g = outputs.got[topic];
+    ASSERT_GE(g.size(), w.size()) << topic;
+    ASSERT_LE(g.size(), w.size() + 1) << topic;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      ASSERT_EQ(g[i].size(), w[i].size()) << topic << " " << i;
+      EXPECT_TRUE(g[i] == w[i]) << topic << " message " << i << " differs";
+    }
+    std::printf("%s: %zu recorded, %zu replayed, equal\n", topic.c_str(), w.size(), g.size());
+  }
+}
+
+TEST(Playback, AFreshRecordingReplaysBitForBit) {
+  const fs::path dir = temp_dir();
+  const std::string recording = (dir / "run.mcap").string();
+  Process run({kGpmppi, "launch", write(dir / "record.yaml", stack_file(recording, 3.0)),
+               "--composed", "--domain", "171"},
+              (dir / "record.log").string());
+  const int status = run.wait(std::chrono::seconds(300));
+  ASSERT_TRUE(WIFEXITED(status)) << run.log();
+  ASSERT_TRUE(fs::exists(recording)) << run.log();
+  expect_replay_matches(recording, 172);
+  fs::remove_all(dir);
+}
+
+TEST(Playback, TheFixtureReplaysBitForBit) {
+  expect_replay_matches(kSource + "/tests/data/gp_mppi_rm_mu1_1s.mcap", 173);
+}
+
+}  // namespace
+}  // namespace gpmppi
