@@ -173,7 +173,11 @@ struct RecorderComponent::Impl {
 
   void write(Tap& tap, std::uint64_t log_time, std::uint64_t publish_time, const void* data,
              std::size_t size) {
-    const bool too_big = params.max_size_mb > 0 && writer->file_bytes() > params.max_size_mb * 1e6;
+    // The open chunk counts uncompressed: a split comes early rather than late.
+    const bool too_big = params.max_size_mb > 0 &&
+                         static_cast<double>(writer->file_bytes() + writer->pending_bytes()) +
+                                 static_cast<double>(size) >
+                             params.max_size_mb * 1e6;
     const bool too_long =
         params.max_duration_s > 0 && std::chrono::steady_clock::now() - opened >
                                          std::chrono::duration<double>(params.max_duration_s);

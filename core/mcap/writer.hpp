@@ -41,6 +41,8 @@ class Writer {
 
   /// Bytes in the file so far (the open chunk not counted).
   std::uint64_t file_bytes() const { return offset_; }
+  /// Uncompressed bytes in the open chunk.
+  std::uint64_t pending_bytes() const { return chunk_.size(); }
   const Statistics& statistics() const { return stats_; }
   const std::string& path() const { return path_; }
 

@@ -41,9 +41,10 @@ struct Recorder : ::testing::Test {
   ~Recorder() override { std::filesystem::remove(path); }
 
   // Publishes the messages, recorded by a recorder of these topics; returns when it has them all.
-  void record() {
+  void record(double max_size_mb = 0) {
     RecorderComponent::Params p;
     p.output = path;
+    p.max_size_mb = max_size_mb;
     p.topics = "/gpmppi/odom /gpmppi/points rt/cmd_vel";
     ASSERT_TRUE(p.validate().empty());
     rt::Context context{runtime, rt::Mode::kRealtime, "test", ""};
@@ -99,10 +100,12 @@ struct Recorder : ::testing::Test {
       std::this_thread::sleep_for(100ms);
     }
     recorder.stop();
+    files = recorder.status().files;
   }
 
   rt::Runtime runtime;
   std::string path;
+  std::vector<std::string> files;
 };
 
 TEST_F(Recorder, EveryMessageIsRecordedAndDecodesToWhatWasPublished) {
@@ -140,6 +143,21 @@ TEST_F(Recorder, EveryMessageIsRecordedAndDecodesToWhatWasPublished) {
     EXPECT_EQ(s.encoding, "omgidl");
     EXPECT_NE(s.data.find("struct"), std::string::npos) << s.name;
   }
+}
+
+TEST_F(Recorder, SplitsBySizeAndEveryPartIsAWholeFile) {
+  record(1.5);  // a cloud is 1 MB before compression: one or two in each part
+  ASSERT_GE(files.size(), 2u);
+  std::uint64_t messages = 0;
+  for (const std::string& f : files) {
+    mcap::Reader r(f);
+    EXPECT_TRUE(r.indexed()) << f;
+    EXPECT_EQ(r.channels().size(), 3u) << f;  // each part stands alone
+    messages += r.statistics().message_count;
+    if (f != path) std::filesystem::remove(f);
+  }
+  EXPECT_EQ(messages, static_cast<std::uint64_t>(kOdom + kClouds + kTwists));
+  EXPECT_NE(files[1].find("_001.mcap"), std::string::npos) << files[1];
 }
 
 TEST_F(Recorder, FoxgloveLibrariesDecodeTheSameValues) {

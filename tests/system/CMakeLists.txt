@@ -5,11 +5,11 @@ target_compile_definitions(launch_system_test PRIVATE GPMPPI_BIN="$<TARGET_FILE:
 add_dependencies(launch_system_test gpmppi)
 gtest_discover_tests(launch_system_test PROPERTIES RESOURCE_LOCK dev_shm TIMEOUT 600)
 
-add_executable(playback_test playback_test.cpp ../support/shm_cleanup.cpp)
-target_include_directories(playback_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-target_link_libraries(playback_test PRIVATE gpmppi::recording GTest::gtest GTest::gtest_main
+add_executable(recording_system_test recording_system_test.cpp ../support/shm_cleanup.cpp)
+target_include_directories(recording_system_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(recording_system_test PRIVATE gpmppi::recording GTest::gtest GTest::gtest_main
                       gpmppi::flags)
-target_compile_definitions(playback_test PRIVATE GPMPPI_BIN="$<TARGET_FILE:gpmppi>"
+target_compile_definitions(recording_system_test PRIVATE GPMPPI_BIN="$<TARGET_FILE:gpmppi>"
                            GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(playback_test gpmppi)
-gtest_discover_tests(playback_test PROPERTIES RESOURCE_LOCK dev_shm TIMEOUT 600)
+add_dependencies(recording_system_test gpmppi)
+gtest_discover_tests(recording_system_test PROPERTIES RESOURCE_LOCK dev_shm TIMEOUT 600)

@@ -3,6 +3,7 @@ add_executable(gpmppi
   bench_costmap.cpp
   bench_dds.cpp
   bench_lidar.cpp
+  bench_mcap.cpp
   bench_mppi.cpp
   bench_sgp.cpp
   launch_command.cpp

@@ -7,6 +7,7 @@
 #include "bench_costmap.hpp"
 #include "bench_dds.hpp"
 #include "bench_lidar.hpp"
+#include "bench_mcap.hpp"
 #include "bench_mppi.hpp"
 #include "bench_sgp.hpp"
 #include "launch_command.hpp"
@@ -155,6 +156,15 @@ int main(int argc, char** argv) {
   costmap_cmd->add_option("--drive-minutes", drive_minutes, "simulated minutes of driving")
       ->check(CLI::NonNegativeNumber);
 
+  double mcap_seconds = 60, mcap_big_gb = 1.0;
+  auto* mcap_bench_cmd =
+      bench_cmd->add_subcommand("mcap", "recording cost per compression, read speed, index time");
+  mcap_bench_cmd->add_option("--seconds", mcap_seconds, "seconds of recorded traffic")
+      ->check(CLI::PositiveNumber);
+  mcap_bench_cmd
+      ->add_option("--big-gb", mcap_big_gb, "size of the file whose index is timed (0: skip)")
+      ->check(CLI::NonNegativeNumber);
+
   int sgp_scans = 3;
   auto* sgp_cmd = bench_cmd->add_subcommand("sgp", "the GP-subgoal recommender's stages per scan");
   sgp_cmd->add_option("--scans", sgp_scans, "scans per world and mode")->check(CLI::PositiveNumber);
@@ -245,6 +255,7 @@ int main(int argc, char** argv) {
   if (*dds_cmd) return gpmppi::tools::bench_dds(bench_dds);
   if (*lidar_cmd) return gpmppi::tools::bench_lidar(lidar_scans);
   if (*costmap_cmd) return gpmppi::tools::bench_costmap(costmap_scans, drive_minutes);
+  if (*mcap_bench_cmd) return gpmppi::tools::bench_mcap(mcap_seconds, mcap_big_gb);
   if (*sgp_cmd) return gpmppi::tools::bench_sgp(sgp_scans, sgp_modes);
   if (*mppi_cmd) return gpmppi::tools::bench_mppi(mppi_cycles, mppi_threads);
   if (*info_cmd) return gpmppi::tools::world_info(world_in);

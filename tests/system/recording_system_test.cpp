@@ -1,3 +1,6 @@
+// `gpmppi record` against a running demo: closed by SIGINT, an indexed file; killed by SIGKILL, a
+// file whose complete chunks the reader recovers.
+//
 // Recorded-topic playback: the sim's inputs of a recording (Goal, Clock, Odometry, PointCloud)
 // played in lockstep into the costmap, perception and planner components give the Costmap,
 // Subgoal and Twist of the recording, bit for bit. Once on a recording made here and now (a few
@@ -153,6 +156,57 @@ TEST(Playback, AFreshRecordingReplaysBitForBit) {
 
 TEST(Playback, TheFixtureReplaysBitForBit) {
   expect_replay_matches(kSource + "/tests/data/gp_mppi_rm_mu1_1s.mcap", 173);
+}
+
+// A demo publishing 10 clouds/s on `domain`, and `gpmppi record` of its clouds into file; the
+// recorder gets `sig` once it has written at least two chunks (4 MB each before compression).
+void record_demo(int domain, int sig, const std::string& file) {
+  const fs::path dir = temp_dir();
+  const std::string demo = write(dir / ("demo_" + std::to_string(domain) + ".yaml"),
+                                 "processes:\n  - {name: demo, components: [{type: cloud_source, "
+                                 "params: {rate_hz: 10, points: 28800, count: 0}}]}\n");
+  Process source({kGpmppi, "launch", demo, "--domain", std::to_string(domain)},
+                 (dir / ("demo_" + std::to_string(domain) + ".log")).string());
+  Process rec({kGpmppi, "record", "-o", file, "/gpmppi/points", "--domain", std::to_string(domain)},
+              (dir / ("record_" + std::to_string(domain) + ".log")).string());
+  // Until the file holds two chunks (a chunk closes every 4 clouds): at most 60 s.
+  for (int i = 0; i < 600 && (!fs::exists(file) || fs::file_size(file) < 300'000); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  rec.signal(sig);
+  const int status = rec.wait();
+  if (sig == SIGINT) {
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << rec.log();
+  } else {
+    EXPECT_TRUE(WIFSIGNALED(status)) << rec.log();
+  }
+  source.signal(SIGINT);
+  source.wait();
+}
+
+TEST(Record, SigintClosesTheFileWithItsSummary) {
+  const std::string file = (temp_dir() / "sigint.mcap").string();
+  record_demo(174, SIGINT, file);
+  mcap::Reader r(file);
+  EXPECT_TRUE(r.indexed()) << r.recovery_note();
+  EXPECT_GE(r.statistics().message_count, 8u);
+  EXPECT_EQ(r.channels().begin()->second.topic, "/gpmppi/points");
+  fs::remove(file);
+}
+
+TEST(Record, SigkillLeavesItsCompleteChunksReadable) {
+  const std::string file = (temp_dir() / "sigkill.mcap").string();
+  record_demo(175, SIGKILL, file);
+  mcap::Reader r(file);
+  EXPECT_FALSE(r.indexed());
+  std::uint64_t n = 0;
+  r.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
+    EXPECT_EQ(ch.topic, "/gpmppi/points");
+    EXPECT_GT(m.size, 28800u * 16);
+    ++n;
+  });
+  EXPECT_GE(n, 8u);  // two chunks of four clouds at least
+  fs::remove(file);
 }
 
 }  // namespace
