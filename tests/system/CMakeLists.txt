@@ -8,7 +8,7 @@ gtest_discover_tests(launch_system_test PROPERTIES RESOURCE_LOCK dev_shm TIMEOUT
 add_executable(recording_system_test recording_system_test.cpp ../support/shm_cleanup.cpp)
 target_include_directories(recording_system_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_link_libraries(recording_system_test PRIVATE gpmppi::recording GTest::gtest GTest::gtest_main
-                      gpmppi::flags)
+                      nlohmann_json::nlohmann_json gpmppi::flags)
 target_compile_definitions(recording_system_test PRIVATE GPMPPI_BIN="$<TARGET_FILE:gpmppi>"
                            GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(recording_system_test gpmppi)

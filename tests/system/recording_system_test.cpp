@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "process.hpp"
 #include "recording/player.hpp"
@@ -141,6 +143,68 @@ void expect_replay_matches(const std::string& recording, int domain) {
   }
 }
 
+// Every message of the recording as Foxglove's npm packages decode it (tools/foxglove_check),
+// against our own decoding of the same bytes: counts per topic, and the fields the stack steers by.
+void expect_foxglove_decodes(const std::string& recording) {
+  const std::string check = kSource + "/tools/foxglove_check";
+  if (!fs::exists(check + "/node_modules/@mcap/core") ||
+      std::system("node --version > /dev/null 2>&1") != 0) {
+    std::printf("node or %s/node_modules is missing: the Foxglove check is skipped\n",
+                check.c_str());
+    return;
+  }
+  std::map<std::string, std::vector<std::string>> ours;  // topic -> a key field per message
+  mcap::Reader r(recording);
+  r.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(m.size));
+    std::memcpy(payload.data, m.data, m.size);
+    payload.length = static_cast<std::uint32_t>(m.size);
+    std::ostringstream key;
+    key.precision(17);
+    if (ch.topic == "/gpmppi/odom") {
+      gpmppi_msgs::msg::Odometry o;
+      gpmppi_msgs::msg::OdometryPubSubType().deserialize(&payload, &o);
+      key << o.x() << " " << o.y();
+    } else if (ch.topic == "/cmd_vel") {
+      geometry_msgs::msg::Twist t;
+      geometry_msgs::msg::TwistPubSubType().deserialize(&payload, &t);
+      key << t.linear().x() << " " << t.angular().z();
+    } else if (ch.topic == "/gpmppi/subgoal") {
+      auto g = std::make_unique<gpmppi_msgs::msg::Subgoal>();
+      gpmppi_msgs::msg::SubgoalPubSubType().deserialize(&payload, g.get());
+      key << g->status() << " " << g->x() << " " << g->y();
+    }
+    ours[ch.topic].push_back(key.str());
+  });
+  std::FILE* pipe = ::popen(("node " + check + "/check_recording.mjs " + recording).c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buffer[1 << 16];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  ASSERT_EQ(::pclose(pipe), 0) << out.substr(0, 2000);
+  std::map<std::string, std::vector<std::string>> theirs;
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);) {
+    const auto j = nlohmann::json::parse(line);
+    if (j.contains("summary")) continue;
+    const std::string topic = j["topic"];
+    const auto& m = j["message"];
+    std::ostringstream key;
+    key.precision(17);
+    if (topic == "/gpmppi/odom") {
+      key << m["x"].get<float>() << " " << m["y"].get<float>();
+    } else if (topic == "/cmd_vel") {
+      key << m["linear"]["x"].get<double>() << " " << m["angular"]["z"].get<double>();
+    } else if (topic == "/gpmppi/subgoal") {
+      key << m["status"].get<unsigned>() << " " << m["x"].get<float>() << " "
+          << m["y"].get<float>();
+    }
+    theirs[topic].push_back(key.str());
+  }
+  EXPECT_EQ(theirs.size(), ours.size());
+  for (const auto& [topic, keys] : ours) EXPECT_EQ(theirs[topic], keys) << topic;
+}
+
 TEST(Playback, AFreshRecordingReplaysBitForBit) {
   const fs::path dir = temp_dir();
   const std::string recording = (dir / "run.mcap").string();
@@ -150,11 +214,13 @@ TEST(Playback, AFreshRecordingReplaysBitForBit) {
   const int status = run.wait(std::chrono::seconds(300));
   ASSERT_TRUE(WIFEXITED(status)) << run.log();
   ASSERT_TRUE(fs::exists(recording)) << run.log();
+  expect_foxglove_decodes(recording);
   expect_replay_matches(recording, 172);
   fs::remove_all(dir);
 }
 
 TEST(Playback, TheFixtureReplaysBitForBit) {
+  expect_foxglove_decodes(kSource + "/tests/data/gp_mppi_rm_mu1_1s.mcap");
   expect_replay_matches(kSource + "/tests/data/gp_mppi_rm_mu1_1s.mcap", 173);
 }
 
