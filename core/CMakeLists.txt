@@ -15,7 +15,7 @@ target_link_libraries(gpmppi_sim PRIVATE tinyxml2::tinyxml2 gpmppi::flags)
 add_library(gpmppi::sim ALIAS gpmppi_sim)
 
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(gpmppi_render STATIC render/map_image.cpp)
+add_library(gpmppi_render STATIC render/chart.cpp render/map_image.cpp)
 target_include_directories(gpmppi_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_render PUBLIC gpmppi::sim PRIVATE PkgConfig::CAIRO gpmppi::flags)
 add_library(gpmppi::render ALIAS gpmppi_render)

@@ -265,6 +265,12 @@ void SimComponent::run() {
       out << r[0] << "," << r[1] << "," << r[2] << "," << r[3] << "," << r[4] << "," << r[5]
           << "\n";
     }
+    // The episode's end beside it, for tools that score runs (gpmppi run, bench table1).
+    std::ofstream end(std::filesystem::path(params_.trajectory).replace_extension(".json"));
+    end.precision(9);
+    end << "{\"outcome\": \"" << (ended.empty() ? "stopped" : ended) << "\", \"time\": " << last[0]
+        << ", \"distance\": " << s.distance << ", \"commands\": " << s.commands
+        << ", \"refused\": " << s.rejected << "}\n";
   }
   if (params_.exit_on_end && !worker_.cancelled()) {
     // The launcher exports its pid to its children; alone, this process is the launcher.

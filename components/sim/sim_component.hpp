@@ -30,9 +30,10 @@ class SimComponent : public runtime::Component {
     double time_limit = 300;        ///< episode time-out [s of sim time]
     double stuck_time = 15;         ///< no progress toward the goal for this long: stuck [s]
     double lockstep_deadline = 10;  ///< wall seconds to wait for a command before giving up [s]
-    std::string trajectory;         ///< CSV of the run (t, x, y, yaw, v, omega); "" for none
-    bool exit_on_end = false;       ///< end the launch (SIGTERM to the launcher) with the episode
-    bool progress = false;          ///< a progress line on stderr every simulated second
+    std::string trajectory;    ///< CSV of the run (t, x, y, yaw, v, omega), and its end in .json
+                               ///< beside it; "" for none
+    bool exit_on_end = false;  ///< end the launch (SIGTERM to the launcher) with the episode
+    bool progress = false;     ///< a progress line on stderr every simulated second
 
     template <class V>
     void visit(V& v) {

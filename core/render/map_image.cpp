@@ -120,6 +120,39 @@ void MapImage::draw_path(const std::vector<std::array<double, 2>>& xy, const std
   }
 }
 
+void MapImage::draw_path(const std::vector<std::array<double, 2>>& xy, const Color& color,
+                         double width_m) {
+  Impl& m = *impl_;
+  if (xy.size() < 2) return;
+  cairo_set_line_width(m.cr, std::max(1.5, width_m * m.view.pixels_per_meter));
+  cairo_set_line_cap(m.cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(m.cr, CAIRO_LINE_JOIN_ROUND);
+  m.set(color);
+  cairo_move_to(m.cr, m.px(xy[0][0]), m.py(xy[0][1]));
+  for (std::size_t i = 1; i < xy.size(); ++i) cairo_line_to(m.cr, m.px(xy[i][0]), m.py(xy[i][1]));
+  cairo_stroke(m.cr);
+}
+
+void MapImage::draw_legend(const std::vector<std::pair<std::string, Color>>& entries) {
+  Impl& m = *impl_;
+  const double w = (m.view.max_x - m.view.min_x) * m.view.pixels_per_meter;
+  cairo_select_font_face(m.cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(m.cr, 13);
+  double y = 40;
+  for (const auto& [label, color] : entries) {
+    cairo_set_source_rgba(m.cr, 1, 1, 1, 0.85);
+    cairo_rectangle(m.cr, w - 170, y - 13, 162, 18);
+    cairo_fill(m.cr);
+    m.set(color);
+    cairo_rectangle(m.cr, w - 165, y - 8, 22, 6);
+    cairo_fill(m.cr);
+    cairo_set_source_rgb(m.cr, 0.1, 0.1, 0.1);
+    cairo_move_to(m.cr, w - 137, y);
+    cairo_show_text(m.cr, label.c_str());
+    y += 20;
+  }
+}
+
 void MapImage::draw_pose(double x, double y, double yaw, const Color& color,
                          const std::string& label) {
   Impl& m = *impl_;

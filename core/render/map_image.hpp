@@ -47,11 +47,16 @@ class MapImage {
   /// A trajectory; mode[i] (when given) picks the colour of the segment from point i.
   void draw_path(const std::vector<std::array<double, 2>>& xy, const std::vector<int>& mode = {},
                  double width_m = 0.06);
+  /// A trajectory in one colour.
+  void draw_path(const std::vector<std::array<double, 2>>& xy, const Color& color,
+                 double width_m = 0.06);
   /// A pose marker: a disc with a heading tick, and a label.
   void draw_pose(double x, double y, double yaw, const Color& color, const std::string& label);
   void draw_points(const std::vector<std::array<double, 2>>& xy, const Color& color,
                    double radius_m = 0.12);
   void draw_title(const std::string& text);
+  /// Coloured entries, top right.
+  void draw_legend(const std::vector<std::pair<std::string, Color>>& entries);
   /// Throws std::runtime_error when the file cannot be written.
   void save_png(const std::string& path) const;
 

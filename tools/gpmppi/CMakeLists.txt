@@ -1,3 +1,4 @@
+find_package(nlohmann_json REQUIRED)
 add_executable(gpmppi
   main.cpp
   bench_costmap.cpp
@@ -6,12 +7,14 @@ add_executable(gpmppi
   bench_mcap.cpp
   bench_mppi.cpp
   bench_sgp.cpp
+  bench_table1.cpp
   launch_command.cpp
   message_text.cpp
+  missions.cpp
   record_command.cpp
   signals.cpp
   topic_command.cpp
   world_command.cpp)
-target_link_libraries(gpmppi PRIVATE gpmppi::components gpmppi::render gpmppi::mppi gpmppi::costmap gpmppi::perception gpmppi::mcap CLI11::CLI11 gpmppi::flags)
+target_link_libraries(gpmppi PRIVATE gpmppi::components gpmppi::render gpmppi::mppi gpmppi::costmap gpmppi::perception gpmppi::mcap nlohmann_json::nlohmann_json CLI11::CLI11 gpmppi::flags)
 target_compile_definitions(gpmppi PRIVATE GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(gpmppi PRIVATE -Wno-maybe-uninitialized)

@@ -85,6 +85,10 @@ pid_t spawn(const LaunchOptions& options, const rt::ProcessEntry& entry, int dom
       "gpmppi",         "launch",   options.file,           "--process",
       entry.name,       "--domain", std::to_string(domain), "--transport",
       options.transport};
+  if (options.mode) {
+    args.push_back("--mode");
+    args.push_back(*options.mode);
+  }
   const pid_t pid = fork();
   if (pid != 0) return pid;
   // Child: receive signals normally again, and die with the launcher.
@@ -189,6 +193,7 @@ int launch(const LaunchOptions& options) {
   rt::LaunchFile file;
   try {
     file = rt::load_launch_file(options.file, rt::component_registry());
+    if (options.mode) file.mode = rt::parse_mode(*options.mode);
   } catch (const rt::LaunchError& e) {
     for (const auto& line : e.lines()) std::cerr << line << "\n";
     return 2;

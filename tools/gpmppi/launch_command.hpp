@@ -13,6 +13,7 @@ struct LaunchOptions {
   std::optional<std::string> process;  ///< run only this entry (how the launcher starts children)
   std::string transport = "loopback";  ///< loopback, loopback-udp or udp
   double duration = 0;                 ///< stop after this many seconds; 0 = until SIGINT/SIGTERM
+  std::optional<std::string> mode;     ///< realtime or lockstep: overrides the file
 };
 
 /// Returns the process exit status: 0 clean shutdown, 1 a component or child failed, 2 bad input.

@@ -10,7 +10,9 @@
 #include "bench_mcap.hpp"
 #include "bench_mppi.hpp"
 #include "bench_sgp.hpp"
+#include "bench_table1.hpp"
 #include "launch_command.hpp"
+#include "missions.hpp"
 #include "record_command.hpp"
 #include "runtime/registry.hpp"
 #include "signals.hpp"
@@ -59,6 +61,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"loopback", "loopback-udp", "udp"}));
   launch_cmd->add_option("--duration", launch.duration,
                          "stop after this many seconds (0: on SIGINT)");
+  std::string launch_mode;
+  launch_cmd->add_option("--mode", launch_mode, "realtime or lockstep, overrides the file")
+      ->check(CLI::IsMember({"realtime", "lockstep"}));
   launch_cmd->add_option("--process", launch_process, "run only this process entry")
       ->group("");  // internal: how the launcher starts its children
 
@@ -165,6 +170,18 @@ int main(int argc, char** argv) {
       ->add_option("--big-gb", mcap_big_gb, "size of the file whose index is timed (0: skip)")
       ->check(CLI::NonNegativeNumber);
 
+  gpmppi::tools::Table1Options table1;
+  auto* table1_cmd = bench_cmd->add_subcommand(
+      "table1", "the paper's Table I: trials of every controller on every mission, lockstep");
+  table1_cmd->add_option("--trials", table1.trials, "trials per mission and controller")
+      ->check(CLI::PositiveNumber);
+  table1_cmd->add_option("--missions", table1.missions, "forest1 maze1_mu1 maze1_mu2")
+      ->check(CLI::IsMember({"forest1", "maze1_mu1", "maze1_mu2"}));
+  table1_cmd->add_option("--controllers", table1.controllers, "mppi log_mppi gp_mppi_sm gp_mppi_rm")
+      ->check(CLI::IsMember({"mppi", "log_mppi", "gp_mppi_sm", "gp_mppi_rm"}));
+  table1_cmd->add_option("--jobs,-j", table1.jobs, "trials run at once")->check(CLI::Range(1, 32));
+  table1_cmd->add_option("-o,--output", table1.output, "folder (default out/table1)");
+
   int sgp_scans = 3;
   auto* sgp_cmd = bench_cmd->add_subcommand("sgp", "the GP-subgoal recommender's stages per scan");
   sgp_cmd->add_option("--scans", sgp_scans, "scans per world and mode")->check(CLI::PositiveNumber);
@@ -214,6 +231,11 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
 
+  auto* write_launch_cmd =
+      app.add_subcommand("write-mission-launch-files",
+                         "launch_cfg/<mission>_<controller>.yaml, as bench table1 runs them");
+  write_launch_cmd->group("");  // for maintainers
+
   // components
   auto* components_cmd = app.add_subcommand("components", "list component types and their params");
 
@@ -222,26 +244,44 @@ int main(int argc, char** argv) {
   if (*launch_cmd) {
     if (launch_domain >= 0) launch.domain = launch_domain;
     if (!launch_process.empty()) launch.process = launch_process;
+    if (!launch_mode.empty()) launch.mode = launch_mode;
     return gpmppi::tools::launch(launch);
   }
   if (*run_cmd) {
+    // GP-MPPI RM on Maze #1 MU1, as launch_cfg/maze1_mu1_gp_mppi_rm.yaml, scored and drawn.
+    const std::string dir = default_launch_dir() + "/";
     gpmppi::tools::LaunchOptions o;
-    o.file = default_launch_dir() + "/gp_mppi_rm_maze1_mu1.yaml";
+    o.file = dir + "maze1_mu1_gp_mppi_rm.yaml";
     o.composed = true;
     o.duration = run_duration;
     const int status = gpmppi::tools::launch(o);
     if (status != 0) return status;
-    gpmppi::tools::RenderOptions r;
-    r.world = default_launch_dir() + "/worlds/maze1.yaml";
-    r.trajectory = default_launch_dir() + "/../out/gp_mppi_rm_maze1_mu1.csv";
-    r.output = default_launch_dir() + "/../out/gp_mppi_rm_maze1_mu1.png";
-    r.start = {-5, -8, M_PI / 3};
-    r.goal = {4, 4, M_PI / 4};
-    r.title = "GP-MPPI RM, Maze #1 MU1";
-    std::cout << "trajectory: " << r.trajectory << "\n"
-              << "recording (MCAP, opens in Foxglove): " << default_launch_dir()
-              << "/../out/gp_mppi_rm_maze1_mu1.mcap\n";
-    return gpmppi::tools::render(r);
+    gpmppi::tools::Trial trial{gpmppi::tools::find_mission("maze1_mu1"), "gp_mppi_rm", 1,
+                               dir + "../out/maze1_mu1_gp_mppi_rm"};
+    try {
+      const auto r = gpmppi::tools::score(trial);
+      std::printf(
+          "\n%s, GP-MPPI RM: %s\n  distance %.2f m, time %.2f s, mean speed %.2f m/s, "
+          "A_gp %.1f %% (control steps steered by a GP subgoal), T_c %.1f %%\n",
+          trial.mission.title.c_str(), r.outcome.c_str(), r.distance, r.time, r.mean_speed, r.a_gp,
+          r.t_c);
+      gpmppi::tools::render_trial(trial, r, dir, trial.output + ".png");
+      gpmppi::tools::render_velocity_profile(trial, r, 0.55, trial.output + "_velocity.png");
+      std::printf(
+          "  picture:    %s.png (orange: steering to a GP subgoal)\n"
+          "  velocity:   %s_velocity.png\n"
+          "  trajectory: %s.csv\n"
+          "  recording:  %s.mcap (every topic; opens in Foxglove)\n",
+          trial.output.c_str(), trial.output.c_str(), trial.output.c_str(), trial.output.c_str());
+      return r.reached ? 0 : 1;
+    } catch (const std::exception& e) {
+      std::cerr << "gpmppi run: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  if (*table1_cmd) return gpmppi::tools::bench_table1(table1, default_launch_dir() + "/");
+  if (*write_launch_cmd) {
+    return gpmppi::tools::write_mission_launch_files(default_launch_dir() + "/");
   }
   if (*record_cmd) {
     if (rec.all) rec.topics.clear();

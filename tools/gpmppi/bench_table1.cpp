@@ -1,0 +1,300 @@
+#include "bench_table1.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <numeric>
+
+#include "missions.hpp"
+#include "render/map_image.hpp"
+#include "signals.hpp"
+#include "sim/world_file.hpp"
+
+extern char** environ;
+
+namespace gpmppi::tools {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Running {
+  pid_t pid = -1;
+  std::size_t trial = 0;
+  int slot = 0;
+};
+
+pid_t spawn_launch(const std::string& yaml, int domain, const std::string& log) {
+  std::vector<std::string> args{"gpmppi",     "launch",   yaml,
+                                "--composed", "--domain", std::to_string(domain)};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+struct Stat {
+  double mean = 0, std = 0;
+};
+Stat stat(const std::vector<double>& v) {
+  Stat s;
+  if (v.empty()) return s;
+  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  double ss = 0;
+  for (double x : v) ss += (x - s.mean) * (x - s.mean);
+  s.std = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0;
+  return s;
+}
+std::string pm(const Stat& s) {
+  char t[64];
+  std::snprintf(t, sizeof t, "%.2f ± %.2f", s.mean, s.std);
+  return t;
+}
+
+// The paper's Table I (PAPER_NOTES.md): [mission][controller] = {T_c, R_lm, d_av, v_av, A_gp}.
+struct PaperCell {
+  const char* t_c;
+  const char* d_av;
+  const char* v_av;
+  const char* a_gp;
+};
+const std::map<std::string, std::map<std::string, PaperCell>>& paper() {
+  static const std::map<std::string, std::map<std::string, PaperCell>> kPaper{
+      {"forest1",
+       {{"mppi", {"86.87 (6)", "38.60 ± 0.04", "1.29 ± 0.01", "–"}},
+        {"log_mppi", {"95.72 (2)", "38.62 ± 0.39", "1.18 ± 0.24", "–"}},
+        {"gp_mppi_sm", {"100 (0)", "40.19 ± 0.54", "1.29 ± 0.01", "–"}},
+        {"gp_mppi_rm", {"100 (0)", "39.16 ± 0.35", "1.30 ± 0.01", "11.04 ± 3.58"}}}},
+      {"maze1_mu1",
+       {{"mppi", {"10.93 (10)", "3.58 ± 0.03", "–", "–"}},
+        {"log_mppi", {"10.96 (10)", "3.59 ± 0.06", "–", "–"}},
+        {"gp_mppi_sm", {"100 (0)", "34.48 ± 1.85", "–", "–"}},
+        {"gp_mppi_rm", {"100 (0)", "32.74 ± 0.41", "–", "46.82 ± 5.33"}}}},
+      {"maze1_mu2",
+       {{"mppi", {"22.66 (10)", "8.82 ± 0.08", "–", "–"}},
+        {"log_mppi", {"22.76 (10)", "8.86 ± 0.09", "–", "–"}},
+        {"gp_mppi_sm", {"100 (0)", "38.92 ± 1.11", "–", "–"}},
+        {"gp_mppi_rm", {"100 (0)", "41.74 ± 1.36", "–", "45.88 ± 4.89"}}}},
+  };
+  return kPaper;
+}
+
+const render::Color kControllerColors[] = {{0.85, 0.15, 0.15, 0.8},
+                                           {0.55, 0.30, 0.05, 0.8},
+                                           {0.15, 0.55, 0.20, 0.8},
+                                           {0.10, 0.35, 0.85, 0.8}};
+
+}  // namespace
+
+int write_mission_launch_files(const std::string& launch_dir) {
+  for (const Mission& m : missions()) {
+    for (const std::string& c : controllers()) {
+      Trial t{m, c, 1, "../out/" + m.name + "_" + c, /*record_all=*/true, /*progress=*/true};
+      const std::string path = launch_dir + m.name + "_" + c + ".yaml";
+      std::ofstream(path) << launch_yaml(t, "");
+      std::printf("wrote %s\n", path.c_str());
+    }
+  }
+  return 0;
+}
+
+int bench_table1(const Table1Options& o, const std::string& launch_dir) {
+  const std::string out = o.output.empty() ? launch_dir + "../out/table1" : o.output;
+  fs::create_directories(out);
+  std::vector<Trial> trials;
+  try {
+    for (const std::string& m : o.missions) {
+      for (const std::string& c : o.controllers) {
+        if (std::find(controllers().begin(), controllers().end(), c) == controllers().end()) {
+          std::cerr << "gpmppi bench table1: controller (" << c << ") must be one of mppi, "
+                    << "log_mppi, gp_mppi_sm, gp_mppi_rm\n";
+          return 2;
+        }
+        for (int k = 1; k <= o.trials; ++k) {
+          const std::string name = m + "_" + c + "_" + std::to_string(k);
+          trials.push_back({find_mission(m), c, k, fs::absolute(out + "/" + name).string()});
+        }
+      }
+    }
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "gpmppi bench table1: " << e.what() << "\n";
+    return 2;
+  }
+
+  // Run them, jobs at a time, each on its own domain.
+  std::vector<Running> running;
+  std::vector<int> free_slots;
+  for (int s = o.jobs - 1; s >= 0; --s) free_slots.push_back(s);
+  std::size_t next = 0, done = 0;
+  std::vector<int> status(trials.size(), -1);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto progress = [&] {
+    const int filled = static_cast<int>(30 * done / std::max<std::size_t>(1, trials.size()));
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(stderr, "\rtable1: [%-30.*s] %zu/%zu trials, %.0f s ", filled,
+                 "##############################", done, trials.size(), s);
+    std::fflush(stderr);
+  };
+  bool interrupted = false;
+  progress();
+  while (done < trials.size() && !interrupted) {
+    while (next < trials.size() && !free_slots.empty()) {
+      const int slot = free_slots.back();
+      free_slots.pop_back();
+      const Trial& t = trials[next];
+      const std::string yaml = t.output + ".yaml";
+      std::ofstream(yaml) << launch_yaml(t, launch_dir);
+      fs::remove(t.output + ".json");
+      running.push_back({spawn_launch(yaml, 200 + slot, t.output + ".log"), next, slot});
+      ++next;
+    }
+    const int sig = wait_signal(std::chrono::steady_clock::now() + std::chrono::milliseconds(200));
+    if (sig == SIGINT || sig == SIGTERM) interrupted = true;
+    for (auto it = running.begin(); it != running.end();) {
+      int raw = 0;
+      if (it->pid > 0 && waitpid(it->pid, &raw, WNOHANG) != it->pid) {
+        ++it;
+        continue;
+      }
+      status[it->trial] = raw;
+      free_slots.push_back(it->slot);
+      ++done;
+      progress();
+      it = running.erase(it);
+    }
+  }
+  for (const Running& r : running) {
+    kill(r.pid, SIGTERM);
+    waitpid(r.pid, nullptr, 0);
+  }
+  std::fprintf(stderr, "\n");
+  if (interrupted) {
+    std::cerr << "gpmppi bench table1: interrupted\n";
+    return 130;
+  }
+
+  // Score, per trial and per (mission, controller).
+  std::ofstream csv(out + "/trials.csv");
+  csv << "mission,controller,trial,outcome,t_c,distance,time,mean_speed,a_gp\n";
+  std::map<std::pair<std::string, std::string>, std::vector<TrialResult>> cells;
+  std::map<std::string, std::vector<std::pair<std::string, TrialResult>>> by_mission;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const Trial& t = trials[i];
+    TrialResult r;
+    try {
+      r = score(t);
+    } catch (const std::exception& e) {
+      std::cerr << "gpmppi bench table1: " << e.what() << " (see " << t.output << ".log)\n";
+      r.outcome = "failed";
+    }
+    csv << t.mission.name << "," << t.controller << "," << t.seed << "," << r.outcome << ","
+        << r.t_c << "," << r.distance << "," << r.time << "," << r.mean_speed << "," << r.a_gp
+        << "\n";
+    cells[{t.mission.name, t.controller}].push_back(r);
+    if (!r.trajectory.empty()) by_mission[t.mission.name].push_back({t.controller, r});
+    if (t.seed == 1 && t.controller == "gp_mppi_rm" && !r.trajectory.empty()) {
+      render_velocity_profile(t, r, 0.55, out + "/" + t.mission.name + "_gp_mppi_rm_velocity.png");
+    }
+  }
+
+  // The table, ours beside the paper's.
+  std::ostringstream md;
+  md << "Table I, " << o.trials << " trials per cell (seeds 1.." << o.trials
+     << "); each cell: ours / the paper's.\n\n| mission | metric |";
+  for (const auto& c : o.controllers) md << " " << c << " |";
+  md << "\n|---|---|";
+  for (std::size_t i = 0; i < o.controllers.size(); ++i) md << "---|";
+  md << "\n";
+  for (const std::string& m : o.missions) {
+    const auto& title = find_mission(m).title;
+    auto row = [&](const char* metric, auto&& cell) {
+      md << "| " << (std::string(metric) == "T_c % (R_lm)" ? title : std::string()) << " | "
+         << metric << " |";
+      for (const auto& c : o.controllers)
+        md << " " << cell(cells[{m, c}], paper().at(m).at(c), c) << " |";
+      md << "\n";
+    };
+    row("T_c % (R_lm)",
+        [](const std::vector<TrialResult>& rs, const PaperCell& p, const std::string&) {
+          std::vector<double> tc;
+          int lm = 0;
+          for (const auto& r : rs) {
+            tc.push_back(r.t_c);
+            lm += r.outcome == "stuck";
+          }
+          char t[64];
+          std::snprintf(t, sizeof t, "%.2f (%d)", stat(tc).mean, lm);
+          return std::string(t) + " / " + p.t_c;
+        });
+    row("d_av m", [](const std::vector<TrialResult>& rs, const PaperCell& p, const std::string&) {
+      std::vector<double> d;
+      for (const auto& r : rs) d.push_back(r.distance);
+      return pm(stat(d)) + " / " + p.d_av;
+    });
+    row("v_av m/s", [](const std::vector<TrialResult>& rs, const PaperCell& p, const std::string&) {
+      std::vector<double> v;
+      for (const auto& r : rs) v.push_back(r.mean_speed);
+      return pm(stat(v)) + " / " + p.v_av;
+    });
+    row("A_gp %", [](const std::vector<TrialResult>& rs, const PaperCell& p, const std::string& c) {
+      if (c != "gp_mppi_rm") return std::string("– / ") + p.a_gp;
+      std::vector<double> a;
+      for (const auto& r : rs) a.push_back(r.a_gp);
+      return pm(stat(a)) + " / " + p.a_gp;
+    });
+  }
+  std::ofstream(out + "/table1.md") << md.str();
+  std::cout << md.str();
+
+  // Trajectories per mission, coloured by controller.
+  for (const auto& [m, runs] : by_mission) {
+    const Mission& mission = find_mission(m);
+    const sim::World world = sim::load_world(launch_dir + mission.world);
+    render::MapImage image(render::view_of(world));
+    image.draw_world(world);
+    std::vector<std::pair<std::string, render::Color>> legend;
+    for (std::size_t c = 0; c < controllers().size(); ++c) {
+      if (std::find(o.controllers.begin(), o.controllers.end(), controllers()[c]) ==
+          o.controllers.end()) {
+        continue;
+      }
+      legend.push_back({controllers()[c], kControllerColors[c]});
+    }
+    for (const auto& [c, r] : runs) {
+      const auto idx = static_cast<std::size_t>(
+          std::find(controllers().begin(), controllers().end(), c) - controllers().begin());
+      std::vector<std::array<double, 2>> xy;
+      for (const auto& row : r.trajectory) xy.push_back({row[1], row[2]});
+      image.draw_path(xy, kControllerColors[idx], 0.05);
+    }
+    image.draw_pose(mission.start[0], mission.start[1], mission.start[2], render::colors::kStart,
+                    "start");
+    image.draw_pose(mission.goal[0], mission.goal[1], mission.goal[2], render::colors::kGoal,
+                    "goal");
+    image.draw_legend(legend);
+    image.draw_title(mission.title + ": " + std::to_string(o.trials) + " trials per controller");
+    image.save_png(out + "/" + m + "_trajectories.png");
+  }
+  std::cout << "\nwrote " << out << "/table1.md, trials.csv, *_trajectories.png, "
+            << "*_gp_mppi_rm_velocity.png\n";
+  return 0;
+}
+
+}  // namespace gpmppi::tools

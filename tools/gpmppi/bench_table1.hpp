@@ -1,0 +1,24 @@
+#pragma once
+// `gpmppi bench table1`: the paper's Table I. Every (mission, controller, trial) runs as its own
+// composed lockstep launch (a child process, --jobs at a time, seeds differing per trial); then
+// per-trial CSV, the table in the paper's layout beside the paper's numbers, and pictures.
+
+#include <string>
+#include <vector>
+
+namespace gpmppi::tools {
+
+struct Table1Options {
+  int trials = 10;
+  std::vector<std::string> missions{"forest1", "maze1_mu1", "maze1_mu2"};
+  std::vector<std::string> controllers{"mppi", "log_mppi", "gp_mppi_sm", "gp_mppi_rm"};
+  int jobs = 1;
+  std::string output;  ///< folder (default out/table1 beside launch_cfg)
+};
+
+int bench_table1(const Table1Options& options, const std::string& launch_dir);
+
+/// Writes launch_cfg/<mission>_<controller>.yaml for every mission and controller.
+int write_mission_launch_files(const std::string& launch_dir);
+
+}  // namespace gpmppi::tools

@@ -1,0 +1,204 @@
+#include "missions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "mcap/reader.hpp"
+#include "render/chart.hpp"
+#include "render/map_image.hpp"
+#include "runtime/message_types.hpp"
+#include "sim/world_file.hpp"
+
+namespace gpmppi::tools {
+
+namespace {
+
+double deg(double rad) { return rad * 180.0 / M_PI; }
+
+std::string pose(const std::array<double, 3>& p) {
+  std::ostringstream s;
+  s << "[" << p[0] << ", " << p[1] << ", " << deg(p[2]) << "deg]";
+  return s.str();
+}
+
+template <class T>
+bool decode(const mcap::MessageView& m, T& out) {
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(m.size));
+  std::memcpy(payload.data, m.data, m.size);
+  payload.length = static_cast<std::uint32_t>(m.size);
+  return typename runtime::PubSubTypeOf<T>::Type().deserialize(&payload, &out);
+}
+
+}  // namespace
+
+const std::vector<Mission>& missions() {
+  static const std::vector<Mission> kMissions{
+      {"forest1", "Forest #1", "worlds/forest1.yaml", {-5, -8, 0}, {20, 20, M_PI / 4}},
+      {"maze1_mu1", "Maze #1 MU1", "worlds/maze1.yaml", {-5, -8, M_PI / 3}, {4, 4, M_PI / 4}},
+      {"maze1_mu2", "Maze #1 MU2", "worlds/maze1.yaml", {-6, 8, 0}, {8, -8, 170 * M_PI / 180}},
+  };
+  return kMissions;
+}
+
+const Mission& find_mission(const std::string& name) {
+  for (const Mission& m : missions()) {
+    if (m.name == name) return m;
+  }
+  throw std::invalid_argument("mission (" + name + ") must be forest1, maze1_mu1 or maze1_mu2");
+}
+
+const std::vector<std::string>& controllers() {
+  static const std::vector<std::string> kControllers{"mppi", "log_mppi", "gp_mppi_sm",
+                                                     "gp_mppi_rm"};
+  return kControllers;
+}
+
+bool uses_perception(const std::string& controller) { return controller.rfind("gp_", 0) == 0; }
+
+std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
+  std::ostringstream y;
+  y << "# " << t.mission.title << ", " << t.controller << ", in lockstep (--mode realtime for "
+    << "wall-clock time); split\n# without --composed. Made by gpmppi (tools/gpmppi/missions.cpp)."
+    << "\nmode: lockstep\nprocesses:\n"
+    << "  - name: nav\n    components:\n"
+    << "      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}\n"
+    << "      - {type: planner, params: {controller: " << t.controller
+    << ", samples: 2528, horizon_steps: 180, seed: " << t.seed << "}}\n";
+  if (uses_perception(t.controller)) {
+    y << "  - name: perception\n    components:\n"
+      << "      - {type: perception, params: {inducing_points: 400, mode: fixed}}\n";
+  }
+  y << "  - name: sim\n    components:\n      - type: sim\n"
+    << "        params: {world: " << launch_dir << t.mission.world
+    << ", start: " << pose(t.mission.start) << ", goal: " << pose(t.mission.goal)
+    << ",\n                 seed: " << t.seed << ", time_limit: " << kTimeLimit
+    << ", stuck_time: " << kStuckTime << ", trajectory: " << t.output << ".csv,\n"
+    << "                 exit_on_end: true, progress: " << (t.progress ? "true" : "false") << "}\n"
+    << "  - name: recorder\n    components:\n"
+    << "      - {type: recorder, params: {output: " << t.output << ".mcap"
+    << (t.record_all ? "" : ", topics: /gpmppi/plan /gpmppi/subgoal") << "}}\n";
+  return y.str();
+}
+
+TrialResult score(const Trial& trial) {
+  TrialResult r;
+  {
+    std::ifstream in(trial.output + ".json");
+    if (!in) throw std::runtime_error(trial.output + ".json is missing: the trial did not end");
+    const auto j = nlohmann::json::parse(in);
+    r.outcome = j.at("outcome").get<std::string>();
+    r.time = j.at("time").get<double>();
+    r.distance = j.at("distance").get<double>();
+  }
+  std::ifstream csv(trial.output + ".csv");
+  std::string line;
+  std::getline(csv, line);  // header
+  while (std::getline(csv, line)) {
+    std::array<double, 6> row{};
+    std::istringstream s(line);
+    char comma;
+    s >> row[0] >> comma >> row[1] >> comma >> row[2] >> comma >> row[3] >> comma >> row[4] >>
+        comma >> row[5];
+    r.trajectory.push_back(row);
+  }
+  if (r.trajectory.empty()) throw std::runtime_error(trial.output + ".csv has no rows");
+  r.reached = r.outcome == "reached";
+  const auto& g = trial.mission.goal;
+  const auto& s = trial.mission.start;
+  const auto& last = r.trajectory.back();
+  const double d0 = std::hypot(g[0] - s[0], g[1] - s[1]);
+  const double d1 = std::hypot(g[0] - last[1], g[1] - last[2]);
+  r.t_c = r.reached ? 100.0 : std::max(0.0, 100.0 * (d0 - d1) / d0);
+  r.mean_speed = r.time > 0 ? r.distance / r.time : 0;
+
+  // Plans: one per tick, matched to the trajectory by the odometry stamp they planned from.
+  r.mode.assign(r.trajectory.size(), 0);
+  r.mean_speed_plan.assign(r.trajectory.size(), 0.f);
+  mcap::Reader mcap(trial.output + ".mcap");
+  std::size_t plans = 0, guided = 0;
+  const double period =
+      r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
+  mcap.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
+    if (ch.topic == "/gpmppi/plan") {
+      auto p = std::make_unique<gpmppi_msgs::msg::Plan>();
+      if (!decode(m, *p)) return;
+      const double t = p->source_stamp().sec() + 1e-9 * p->source_stamp().nanosec();
+      const auto k = static_cast<std::size_t>(std::llround(t / period));
+      ++plans;
+      guided += p->mode() == gpmppi_msgs::msg::Plan_Constants::RM ||
+                p->mode() == gpmppi_msgs::msg::Plan_Constants::SM;
+      if (k < r.mode.size()) {
+        r.mode[k] = static_cast<int>(p->mode());
+        r.mean_speed_plan[k] = p->mean_speed();
+      }
+    } else if (ch.topic == "/gpmppi/subgoal") {
+      auto sg = std::make_unique<gpmppi_msgs::msg::Subgoal>();
+      if (decode(m, *sg) && sg->status() == gpmppi_msgs::msg::Subgoal_Constants::FRONTIER) {
+        r.subgoals.push_back({sg->x(), sg->y()});
+      }
+    }
+  });
+  r.a_gp = plans > 0 ? 100.0 * static_cast<double>(guided) / static_cast<double>(plans) : 0;
+  return r;
+}
+
+void render_trial(const Trial& trial, const TrialResult& result, const std::string& launch_dir,
+                  const std::string& png) {
+  const sim::World world = sim::load_world(launch_dir + trial.mission.world);
+  render::MapImage image(render::view_of(world));
+  image.draw_world(world);
+  image.draw_points(result.subgoals, render::colors::kSubgoal, 0.08);
+  std::vector<std::array<double, 2>> xy;
+  for (const auto& row : result.trajectory) xy.push_back({row[1], row[2]});
+  image.draw_path(xy, result.mode);
+  const auto& s = trial.mission.start;
+  const auto& g = trial.mission.goal;
+  image.draw_pose(s[0], s[1], s[2], render::colors::kStart, "start");
+  image.draw_pose(g[0], g[1], g[2], render::colors::kGoal, "goal");
+  image.draw_legend({{"to the goal", render::colors::kPath},
+                     {"to a GP subgoal", render::colors::kSubgoalPath},
+                     {"GP subgoals", render::colors::kSubgoal}});
+  image.draw_title(trial.mission.title + ", " + trial.controller + ": " + result.outcome);
+  image.save_png(png);
+}
+
+void render_velocity_profile(const Trial& trial, const TrialResult& result, double u_th,
+                             const std::string& png) {
+  render::Chart c;
+  c.title = trial.mission.title + ", " + trial.controller + ": velocity";
+  c.x_label = "t [s]";
+  c.y_label = "[m/s]";
+  c.max_x = std::max(1.0, result.trajectory.back()[0]);
+  c.min_y = -0.2;
+  c.max_y = 1.0;
+  for (const auto& row : result.trajectory) {
+    c.min_y = std::min(c.min_y, row[4] - 0.1);
+    c.max_y = std::max(c.max_y, row[4] + 0.2);
+  }
+  render::Series v{"v", render::colors::kPath, {}}, mu{"mu_u", render::colors::kSubgoal, {}};
+  for (std::size_t k = 0; k < result.trajectory.size(); ++k) {
+    v.xy.push_back({result.trajectory[k][0], result.trajectory[k][4]});
+    mu.xy.push_back({result.trajectory[k][0], result.mean_speed_plan[k]});
+  }
+  c.series = {v, mu};
+  c.hlines.push_back({u_th, {"u_th", render::colors::kGoal, {}}});
+  for (std::size_t k = 0; k < result.mode.size(); ++k) {
+    if (result.mode[k] == 0) continue;
+    const double t0 = result.trajectory[k][0];
+    if (!c.shaded.empty() && std::abs(c.shaded.back()[1] - t0) < 0.05) {
+      c.shaded.back()[1] = t0 + 1 / 30.0;
+    } else {
+      c.shaded.push_back({t0, t0 + 1 / 30.0});
+    }
+  }
+  c.shade_label = "GP subgoal";
+  c.save_png(png);
+}
+
+}  // namespace gpmppi::tools

@@ -1,0 +1,64 @@
+#pragma once
+// The paper's missions (Section IV), a trial of one controller on one as a launch file, and the
+// scoring of a finished trial from what it wrote (trajectory CSV and .json, MCAP of plans and
+// subgoals): outcome, T_c, distance, time, mean speed, A_gp. Shared by `gpmppi run` and
+// `gpmppi bench table1`.
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace gpmppi::tools {
+
+struct Mission {
+  std::string name;                   ///< forest1, maze1_mu1, maze1_mu2
+  std::string title;                  ///< "Forest #1", "Maze #1 MU1", ...
+  std::string world;                  ///< relative to launch_cfg/
+  std::array<double, 3> start, goal;  ///< x, y [m], yaw [rad]
+};
+const std::vector<Mission>& missions();
+/// Throws std::invalid_argument for an unknown name.
+const Mission& find_mission(const std::string& name);
+/// mppi, log_mppi, gp_mppi_sm, gp_mppi_rm
+const std::vector<std::string>& controllers();
+bool uses_perception(const std::string& controller);
+
+/// Episode limits shared by every trial.
+inline constexpr double kTimeLimit = 120;  ///< [s of sim time]
+inline constexpr double kStuckTime = 30;   ///< no progress toward the goal for this long: stuck
+
+struct Trial {
+  Mission mission;
+  std::string controller;
+  int seed = 1;             ///< the sim's LiDAR noise and the planner's sampling
+  std::string output;       ///< path without extension: .csv, .json and .mcap are written there
+  bool record_all = false;  ///< every topic to the MCAP, else plans and subgoals only
+  bool progress = false;
+};
+
+/// The launch file (lockstep) of a trial; paths in it are absolute or relative to base_dir.
+std::string launch_yaml(const Trial& trial, const std::string& launch_dir);
+
+struct TrialResult {
+  std::string outcome;  ///< reached, collided, stuck, timed out, stopped
+  bool reached = false;
+  double t_c = 0;  ///< task completion [%]: 100 when reached, else progress toward the goal
+  double distance = 0, time = 0, mean_speed = 0;  ///< [m], [s], [m/s]
+  double a_gp = 0;                                ///< control steps steered by a GP subgoal [%]
+  std::vector<std::array<double, 6>> trajectory;  ///< t, x, y, yaw, v, omega per tick
+  std::vector<int> mode;                          ///< per tick: 0 goal, 1 SM, 2 RM
+  std::vector<float> mean_speed_plan;             ///< per tick: mu_u
+  std::vector<std::array<double, 2>> subgoals;    ///< every FRONTIER subgoal
+};
+
+/// Reads a finished trial; throws std::runtime_error when its files are missing or malformed.
+TrialResult score(const Trial& trial);
+
+/// The trajectory over the world: RM (and SM) segments coloured, subgoals marked.
+void render_trial(const Trial& trial, const TrialResult& result, const std::string& launch_dir,
+                  const std::string& png);
+/// v and mu_u against time with u_th, RM spans shaded (the paper's Figs. 4-5).
+void render_velocity_profile(const Trial& trial, const TrialResult& result, double u_th,
+                             const std::string& png);
+
+}  // namespace gpmppi::tools
