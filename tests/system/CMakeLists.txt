@@ -13,3 +13,12 @@ target_compile_definitions(recording_system_test PRIVATE GPMPPI_BIN="$<TARGET_FI
                            GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(recording_system_test gpmppi)
 gtest_discover_tests(recording_system_test PROPERTIES RESOURCE_LOCK dev_shm TIMEOUT 600)
+
+add_executable(closed_loop_test closed_loop_test.cpp ../support/shm_cleanup.cpp)
+target_include_directories(closed_loop_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(closed_loop_test PRIVATE gpmppi::runtime GTest::gtest GTest::gtest_main
+                      gpmppi::flags)
+target_compile_definitions(closed_loop_test PRIVATE GPMPPI_BIN="$<TARGET_FILE:gpmppi>"
+                           GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(closed_loop_test gpmppi)
+gtest_discover_tests(closed_loop_test PROPERTIES RESOURCE_LOCK dev_shm TIMEOUT 900)

@@ -6,6 +6,7 @@ add_executable(gpmppi
   bench_lidar.cpp
   bench_mcap.cpp
   bench_mppi.cpp
+  bench_realtime.cpp
   bench_sgp.cpp
   bench_table1.cpp
   launch_command.cpp

@@ -9,6 +9,7 @@
 #include "bench_lidar.hpp"
 #include "bench_mcap.hpp"
 #include "bench_mppi.hpp"
+#include "bench_realtime.hpp"
 #include "bench_sgp.hpp"
 #include "bench_table1.hpp"
 #include "launch_command.hpp"
@@ -182,6 +183,12 @@ int main(int argc, char** argv) {
   table1_cmd->add_option("--jobs,-j", table1.jobs, "trials run at once")->check(CLI::Range(1, 32));
   table1_cmd->add_option("-o,--output", table1.output, "folder (default out/table1)");
 
+  double realtime_seconds = 150;
+  auto* realtime_cmd = bench_cmd->add_subcommand(
+      "realtime", "GP-MPPI RM on MU1 in realtime: missed cycles, per-stage latency p50/p99");
+  realtime_cmd->add_option("--seconds", realtime_seconds, "watch for at most this long")
+      ->check(CLI::PositiveNumber);
+
   int sgp_scans = 3;
   auto* sgp_cmd = bench_cmd->add_subcommand("sgp", "the GP-subgoal recommender's stages per scan");
   sgp_cmd->add_option("--scans", sgp_scans, "scans per world and mode")->check(CLI::PositiveNumber);
@@ -278,6 +285,9 @@ int main(int argc, char** argv) {
       std::cerr << "gpmppi run: " << e.what() << "\n";
       return 1;
     }
+  }
+  if (*realtime_cmd) {
+    return gpmppi::tools::bench_realtime(realtime_seconds, default_launch_dir() + "/");
   }
   if (*table1_cmd) return gpmppi::tools::bench_table1(table1, default_launch_dir() + "/");
   if (*write_launch_cmd) {

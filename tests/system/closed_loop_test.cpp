@@ -1,0 +1,93 @@
+// The closed loop through launch files as users run them (launch_cfg/maze1_mu1_*.yaml, outputs
+// moved to a temporary folder): GP-MPPI RM reaches the MU1 goal where plain MPPI is trapped in the
+// U (the paper's shape of result, one trial each), and a lockstep run is bit-identical composed
+// and split.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "process.hpp"
+
+namespace gpmppi {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::Process;
+
+const std::string kGpmppi = GPMPPI_BIN;
+const std::string kLaunch = std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/";
+
+fs::path temp_dir() {
+  const fs::path dir =
+      fs::temp_directory_path() / ("gpmppi_closed_loop_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void replace_all(std::string& s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+    s.replace(at, from.size(), to);
+  }
+}
+
+// launch_cfg/<name>.yaml with its worlds found and its outputs (and nothing else) moved to dir;
+// an optional time limit in place of the file's.
+std::string staged(const std::string& name, const fs::path& dir, const std::string& tag,
+                   const std::string& time_limit = "") {
+  std::string text = slurp(kLaunch + name + ".yaml");
+  replace_all(text, "world: worlds/", "world: " + kLaunch + "worlds/");
+  replace_all(text, "../out/" + name, (dir / (name + tag)).string());
+  replace_all(text, "progress: true", "progress: false");
+  if (!time_limit.empty()) replace_all(text, "time_limit: 120", "time_limit: " + time_limit);
+  const fs::path file = dir / (name + tag + ".yaml");
+  std::ofstream(file) << text;
+  return file.string();
+}
+
+// Runs a staged launch file to its end; returns the episode's .json.
+std::string run(const std::string& file, int domain, bool composed, const fs::path& log) {
+  std::vector<std::string> args{kGpmppi, "launch", file, "--domain", std::to_string(domain)};
+  if (composed) args.push_back("--composed");
+  Process p(args, log.string());
+  const int status = p.wait(std::chrono::seconds(400));
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << p.log();
+  return p.log();
+}
+
+TEST(ClosedLoop, GpMppiRmReachesTheMu1GoalWherePlainMppiIsTrapped) {
+  const fs::path dir = temp_dir();
+  run(staged("maze1_mu1_mppi", dir, ""), 181, true, dir / "mppi.log");
+  run(staged("maze1_mu1_gp_mppi_rm", dir, ""), 182, true, dir / "rm.log");
+  const std::string mppi = slurp(dir / "maze1_mu1_mppi.json");
+  const std::string rm = slurp(dir / "maze1_mu1_gp_mppi_rm.json");
+  std::printf("MPPI: %sGP-MPPI RM: %s", mppi.c_str(), rm.c_str());
+  EXPECT_NE(mppi.find("\"outcome\": \"stuck\""), std::string::npos) << mppi;
+  EXPECT_NE(rm.find("\"outcome\": \"reached\""), std::string::npos) << rm;
+  fs::remove_all(dir);
+}
+
+TEST(ClosedLoop, LockstepIsBitIdenticalComposedAndSplit) {
+  const fs::path dir = temp_dir();
+  const auto t0 = std::chrono::steady_clock::now();
+  run(staged("maze1_mu1_gp_mppi_rm", dir, "_composed", "6"), 183, true, dir / "composed.log");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run(staged("maze1_mu1_gp_mppi_rm", dir, "_split", "6"), 184, false, dir / "split.log");
+  const std::string composed = slurp(dir / "maze1_mu1_gp_mppi_rm_composed.csv");
+  const std::string split = slurp(dir / "maze1_mu1_gp_mppi_rm_split.csv");
+  ASSERT_GT(std::count(composed.begin(), composed.end(), '\n'), 150);  // 6 s at 30 Hz
+  EXPECT_TRUE(composed == split) << "the trajectories differ";
+  std::printf("6 s of sim time composed in %.1f s of wall time (with start-up)\n", wall);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gpmppi
