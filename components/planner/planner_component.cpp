@@ -58,6 +58,7 @@ mppi::MppiParams mppi_params(const PlannerComponent::Params& p) {
   m.seed = static_cast<std::uint64_t>(p.seed);
   m.threads = p.threads;
   m.dt_scaled_cost = p.dt_scaled_cost;
+  m.crash_persists = p.crash_persists;
   m.rollout_clamp = p.rollout_clamp;
   m.aim_heading = p.aim_heading;
   m.hold_last_control = p.hold_last_control;

@@ -33,6 +33,7 @@ class PlannerComponent : public runtime::Component {
         10;  ///< lockstep: wall seconds to wait for an input before saying so [s]
     // The authors' released code, as options (PAPER_NOTES.md):
     bool dt_scaled_cost = false;
+    bool crash_persists = false;  ///< a crashed rollout pays every step after (see README)
     double rollout_clamp = 1.0;
     bool aim_heading = false;
     bool hold_last_control = false;
@@ -54,6 +55,7 @@ class PlannerComponent : public runtime::Component {
       v("max_input_age", max_input_age);
       v("lockstep_deadline", lockstep_deadline);
       v("dt_scaled_cost", dt_scaled_cost);
+      v("crash_persists", crash_persists);
       v("rollout_clamp", rollout_clamp);
       v("aim_heading", aim_heading);
       v("hold_last_control", hold_last_control);

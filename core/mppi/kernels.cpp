@@ -115,13 +115,15 @@ void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* co
   const float step_scale = in.dt_scaled ? dt : 1.0f;
   for (int block = block_begin; block < block_end; ++block) {
     const int m0 = block * kLanes;
-    float x[kLanes], y[kLanes], th[kLanes], cost[kLanes];
+    float x[kLanes], y[kLanes], th[kLanes], cost[kLanes], crashed[kLanes];
     for (int i = 0; i < kLanes; ++i) {
       x[i] = in.x0;
       y[i] = in.y0;
       th[i] = in.yaw0;
       cost[i] = 0;
+      crashed[i] = 0;
     }
+    const float persists = in.crash_persists ? 1.0f : 0.0f;
     for (int k = 0; k < in.horizon; ++k) {
       const float uv = in.u_v[k], uw = in.u_w[k];
       float* dvk = in.dv + static_cast<std::size_t>(k) * in.padded + m0;
@@ -158,7 +160,8 @@ void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* co
           const float cell = grid[inside ? iy * gw + ix : 0];
           hit = (inside && cell > 0) ? 1.0f : hit;
         }
-        q += hit * in.crash_cost;
+        crashed[i] = hit > persists * crashed[i] ? hit : persists * crashed[i];
+        q += crashed[i] * in.crash_cost;
         const float control = in.gamma_u * (in.r_v * ev * ev + in.r_w * ew * ew) +
                               (in.r_v * uv * ev + in.r_w * uw * ew) + nominal;
         cost[i] += (q + control) * step_scale;

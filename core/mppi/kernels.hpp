@@ -32,6 +32,7 @@ struct RolloutInputs {
   CrashGrid grid;
   float r_v = 0, r_w = 0, gamma_u = 0;  ///< R = lambda / sigma per channel, gamma_u
   bool dt_scaled = false;
+  bool crash_persists = false;  ///< a rollout that has crashed pays the crash cost every step after
   float max_v = 0, max_w = 0;
   float clamp_factor = 1;  ///< an over-limit sample becomes clamp_factor * limit
 };

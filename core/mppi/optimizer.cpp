@@ -182,6 +182,7 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   in.r_w = static_cast<float>(lambda / sigma_w);
   in.gamma_u = static_cast<float>(p.gamma_u());
   in.dt_scaled = p.dt_scaled_cost;
+  in.crash_persists = p.crash_persists;
   in.max_v = static_cast<float>(p.max_linear);
   in.max_w = static_cast<float>(p.max_angular);
   in.clamp_factor = static_cast<float>(p.rollout_clamp);

@@ -38,9 +38,13 @@ struct MppiParams {
 
   // The authors' released code, as options (PAPER_NOTES.md):
   bool dt_scaled_cost = false;  ///< multiply each step's cost by dt
-  double rollout_clamp = 1.0;   ///< over-limit sampled controls become rollout_clamp * limit
-  bool aim_heading = false;     ///< yaw target = bearing to the target (flipped by pi when
-                                ///< behind), goal yaw within 0.35 m; yaw weight then q_yaw_heading
+  /// Once a rollout's footprint has hit, every later step of it pays the crash cost too (a crash
+  /// ends a real robot's run). Off: the paper's cost, under which a rollout that crosses a thin
+  /// wall pays only for the steps inside it.
+  bool crash_persists = false;
+  double rollout_clamp = 1.0;  ///< over-limit sampled controls become rollout_clamp * limit
+  bool aim_heading = false;    ///< yaw target = bearing to the target (flipped by pi when
+                               ///< behind), goal yaw within 0.35 m; yaw weight then q_yaw_heading
   double q_yaw_heading = 30;
   bool hold_last_control = false;  ///< re-initialise u_{N-1} to u_{N-2} instead of 0
 

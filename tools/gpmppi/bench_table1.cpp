@@ -129,7 +129,9 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
         }
         for (int k = 1; k <= o.trials; ++k) {
           const std::string name = m + "_" + c + "_" + std::to_string(k);
-          trials.push_back({find_mission(m), c, k, fs::absolute(out + "/" + name).string()});
+          Trial t{find_mission(m), c, k, fs::absolute(out + "/" + name).string()};
+          t.planner_params = o.planner_params;
+          trials.push_back(t);
         }
       }
     }
@@ -153,6 +155,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
     std::fflush(stderr);
   };
   bool interrupted = false;
+  if (o.score_only) done = trials.size();
   progress();
   while (done < trials.size() && !interrupted) {
     while (next < trials.size() && !free_slots.empty()) {
@@ -190,24 +193,43 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
     return 130;
   }
 
-  // Score, per trial and per (mission, controller).
+  // Score. T_c as the paper's figures imply (their MPPI on MU1: 3.58 m of RM's 32.74 m is
+  // 10.93 %): 100 when reached, else the distance travelled over the mean length of the runs that
+  // reached that goal (any controller; the straight line when none did).
+  std::vector<TrialResult> results(trials.size());
+  std::map<std::string, std::vector<double>> reached_lengths;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    try {
+      results[i] = score(trials[i]);
+    } catch (const std::exception& e) {
+      std::cerr << "gpmppi bench table1: " << e.what() << " (see " << trials[i].output << ".log)\n";
+      results[i].outcome = "failed";
+    }
+    if (results[i].reached) {
+      reached_lengths[trials[i].mission.name].push_back(results[i].distance);
+    }
+  }
+  auto t_c = [&](const Trial& t, const TrialResult& r) {
+    if (r.reached) return 100.0;
+    const auto& lengths = reached_lengths[t.mission.name];
+    const auto& s = t.mission.start;
+    const auto& g = t.mission.goal;
+    const double length =
+        lengths.empty() ? std::hypot(g[0] - s[0], g[1] - s[1]) : stat(lengths).mean;
+    return std::min(100.0, 100.0 * r.distance / length);
+  };
+  using Cell = std::vector<std::pair<double, TrialResult>>;  // (T_c, result) per trial
   std::ofstream csv(out + "/trials.csv");
   csv << "mission,controller,trial,outcome,t_c,distance,time,mean_speed,a_gp\n";
-  std::map<std::pair<std::string, std::string>, std::vector<TrialResult>> cells;
+  std::map<std::pair<std::string, std::string>, Cell> cells;
   std::map<std::string, std::vector<std::pair<std::string, TrialResult>>> by_mission;
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const Trial& t = trials[i];
-    TrialResult r;
-    try {
-      r = score(t);
-    } catch (const std::exception& e) {
-      std::cerr << "gpmppi bench table1: " << e.what() << " (see " << t.output << ".log)\n";
-      r.outcome = "failed";
-    }
+    const TrialResult& r = results[i];
     csv << t.mission.name << "," << t.controller << "," << t.seed << "," << r.outcome << ","
-        << r.t_c << "," << r.distance << "," << r.time << "," << r.mean_speed << "," << r.a_gp
+        << t_c(t, r) << "," << r.distance << "," << r.time << "," << r.mean_speed << "," << r.a_gp
         << "\n";
-    cells[{t.mission.name, t.controller}].push_back(r);
+    cells[{t.mission.name, t.controller}].push_back({t_c(t, r), r});
     if (!r.trajectory.empty()) by_mission[t.mission.name].push_back({t.controller, r});
     if (t.seed == 1 && t.controller == "gp_mppi_rm" && !r.trajectory.empty()) {
       render_velocity_profile(t, r, 0.55, out + "/" + t.mission.name + "_gp_mppi_rm_velocity.png");
@@ -227,37 +249,45 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
     auto row = [&](const char* metric, auto&& cell) {
       md << "| " << (std::string(metric) == "T_c % (R_lm)" ? title : std::string()) << " | "
          << metric << " |";
-      for (const auto& c : o.controllers)
+      for (const auto& c : o.controllers) {
         md << " " << cell(cells[{m, c}], paper().at(m).at(c), c) << " |";
+      }
       md << "\n";
     };
-    row("T_c % (R_lm)",
-        [](const std::vector<TrialResult>& rs, const PaperCell& p, const std::string&) {
-          std::vector<double> tc;
-          int lm = 0;
-          for (const auto& r : rs) {
-            tc.push_back(r.t_c);
-            lm += r.outcome == "stuck";
-          }
-          char t[64];
-          std::snprintf(t, sizeof t, "%.2f (%d)", stat(tc).mean, lm);
-          return std::string(t) + " / " + p.t_c;
-        });
-    row("d_av m", [](const std::vector<TrialResult>& rs, const PaperCell& p, const std::string&) {
+    row("T_c % (R_lm)", [](const Cell& rs, const PaperCell& p, const std::string&) {
+      std::vector<double> tc;
+      int lm = 0;
+      for (const auto& [c, r] : rs) {
+        tc.push_back(c);
+        lm += r.outcome == "stuck";
+      }
+      char t[64];
+      std::snprintf(t, sizeof t, "%.2f (%d)", stat(tc).mean, lm);
+      return std::string(t) + " / " + p.t_c;
+    });
+    row("d_av m", [](const Cell& rs, const PaperCell& p, const std::string&) {
       std::vector<double> d;
-      for (const auto& r : rs) d.push_back(r.distance);
+      for (const auto& [c, r] : rs) d.push_back(r.distance);
       return pm(stat(d)) + " / " + p.d_av;
     });
-    row("v_av m/s", [](const std::vector<TrialResult>& rs, const PaperCell& p, const std::string&) {
+    row("v_av m/s", [](const Cell& rs, const PaperCell& p, const std::string&) {
       std::vector<double> v;
-      for (const auto& r : rs) v.push_back(r.mean_speed);
+      for (const auto& [c, r] : rs) v.push_back(r.mean_speed);
       return pm(stat(v)) + " / " + p.v_av;
     });
-    row("A_gp %", [](const std::vector<TrialResult>& rs, const PaperCell& p, const std::string& c) {
-      if (c != "gp_mppi_rm") return std::string("– / ") + p.a_gp;
+    row("A_gp %", [](const Cell& rs, const PaperCell& p, const std::string& controller) {
+      if (controller != "gp_mppi_rm") return std::string("– / ") + p.a_gp;
       std::vector<double> a;
-      for (const auto& r : rs) a.push_back(r.a_gp);
+      for (const auto& [c, r] : rs) a.push_back(r.a_gp);
       return pm(stat(a)) + " / " + p.a_gp;
+    });
+    row("reached / collided", [](const Cell& rs, const PaperCell&, const std::string&) {
+      int reached = 0, collided = 0;
+      for (const auto& [c, r] : rs) {
+        reached += r.reached;
+        collided += r.outcome == "collided";
+      }
+      return std::to_string(reached) + " / " + std::to_string(collided);
     });
   }
   std::ofstream(out + "/table1.md") << md.str();

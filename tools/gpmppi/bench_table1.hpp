@@ -13,7 +13,9 @@ struct Table1Options {
   std::vector<std::string> missions{"forest1", "maze1_mu1", "maze1_mu2"};
   std::vector<std::string> controllers{"mppi", "log_mppi", "gp_mppi_sm", "gp_mppi_rm"};
   int jobs = 1;
-  std::string output;  ///< folder (default out/table1 beside launch_cfg)
+  std::string output;          ///< folder (default out/table1 beside launch_cfg)
+  bool score_only = false;     ///< score the trials already in the folder, run nothing
+  std::string planner_params;  ///< extra planner params for every trial, "key: value, ..."
 };
 
 int bench_table1(const Table1Options& options, const std::string& launch_dir);

@@ -182,6 +182,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"mppi", "log_mppi", "gp_mppi_sm", "gp_mppi_rm"}));
   table1_cmd->add_option("--jobs,-j", table1.jobs, "trials run at once")->check(CLI::Range(1, 32));
   table1_cmd->add_option("-o,--output", table1.output, "folder (default out/table1)");
+  table1_cmd->add_option("--planner", table1.planner_params,
+                         "extra planner params for every trial, e.g. \"crash_persists: true\"");
+  table1_cmd->add_flag("--score-only", table1.score_only,
+                       "score the trials already in the folder, run nothing");
 
   double realtime_seconds = 150;
   auto* realtime_cmd = bench_cmd->add_subcommand(
@@ -269,9 +273,8 @@ int main(int argc, char** argv) {
       const auto r = gpmppi::tools::score(trial);
       std::printf(
           "\n%s, GP-MPPI RM: %s\n  distance %.2f m, time %.2f s, mean speed %.2f m/s, "
-          "A_gp %.1f %% (control steps steered by a GP subgoal), T_c %.1f %%\n",
-          trial.mission.title.c_str(), r.outcome.c_str(), r.distance, r.time, r.mean_speed, r.a_gp,
-          r.t_c);
+          "A_gp %.1f %% (control steps steered by a GP subgoal)\n",
+          trial.mission.title.c_str(), r.outcome.c_str(), r.distance, r.time, r.mean_speed, r.a_gp);
       gpmppi::tools::render_trial(trial, r, dir, trial.output + ".png");
       gpmppi::tools::render_velocity_profile(trial, r, 0.55, trial.output + "_velocity.png");
       std::printf(

@@ -69,7 +69,8 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
     << "  - name: nav\n    components:\n"
     << "      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}\n"
     << "      - {type: planner, params: {controller: " << t.controller
-    << ", samples: 2528, horizon_steps: 180, seed: " << t.seed << "}}\n";
+    << ", samples: 2528, horizon_steps: 180, seed: " << t.seed
+    << (t.planner_params.empty() ? "" : ", " + t.planner_params) << "}}\n";
   if (uses_perception(t.controller)) {
     y << "  - name: perception\n    components:\n"
       << "      - {type: perception, params: {inducing_points: 400, mode: fixed}}\n";
@@ -109,12 +110,6 @@ TrialResult score(const Trial& trial) {
   }
   if (r.trajectory.empty()) throw std::runtime_error(trial.output + ".csv has no rows");
   r.reached = r.outcome == "reached";
-  const auto& g = trial.mission.goal;
-  const auto& s = trial.mission.start;
-  const auto& last = r.trajectory.back();
-  const double d0 = std::hypot(g[0] - s[0], g[1] - s[1]);
-  const double d1 = std::hypot(g[0] - last[1], g[1] - last[2]);
-  r.t_c = r.reached ? 100.0 : std::max(0.0, 100.0 * (d0 - d1) / d0);
   r.mean_speed = r.time > 0 ? r.distance / r.time : 0;
 
   // Plans: one per tick, matched to the trajectory by the odometry stamp they planned from.

@@ -1,7 +1,7 @@
 #pragma once
 // The paper's missions (Section IV), a trial of one controller on one as a launch file, and the
 // scoring of a finished trial from what it wrote (trajectory CSV and .json, MCAP of plans and
-// subgoals): outcome, T_c, distance, time, mean speed, A_gp. Shared by `gpmppi run` and
+// subgoals): outcome, distance, time, mean speed, A_gp. Shared by `gpmppi run` and
 // `gpmppi bench table1`.
 
 #include <array>
@@ -34,6 +34,7 @@ struct Trial {
   std::string output;       ///< path without extension: .csv, .json and .mcap are written there
   bool record_all = false;  ///< every topic to the MCAP, else plans and subgoals only
   bool progress = false;
+  std::string planner_params;  ///< extra "key: value, ..." for the planner
 };
 
 /// The launch file (lockstep) of a trial; paths in it are absolute or relative to base_dir.
@@ -42,7 +43,6 @@ std::string launch_yaml(const Trial& trial, const std::string& launch_dir);
 struct TrialResult {
   std::string outcome;  ///< reached, collided, stuck, timed out, stopped
   bool reached = false;
-  double t_c = 0;  ///< task completion [%]: 100 when reached, else progress toward the goal
   double distance = 0, time = 0, mean_speed = 0;  ///< [m], [s], [m/s]
   double a_gp = 0;                                ///< control steps steered by a GP subgoal [%]
   std::vector<std::array<double, 6>> trajectory;  ///< t, x, y, yaw, v, omega per tick

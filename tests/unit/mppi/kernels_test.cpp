@@ -68,6 +68,25 @@ TEST(Kernels, CrashCostPerStepOnAnOccupiedCell) {
   EXPECT_NEAR(b.costs[0], 2.5 * 0.25 + 0.5 + 0.5 + 1000, 1e-3);
 }
 
+TEST(Kernels, APersistingCrashPaysEveryStepAfterTheWall) {
+  // Three steps at 1.5 m/s through a wall one cell (1 m) thick: only the middle step is on it.
+  for (bool persists : {false, true}) {
+    OneBlock b;
+    std::vector<float> u(3, 1.5f), zero(3, 0.f), dv(3 * kLanes, 0.f), dw(3 * kLanes, 0.f);
+    b.in.horizon = 3;
+    b.in.u_v = u.data();
+    b.in.u_w = zero.data();
+    b.in.dv = dv.data();
+    b.in.dw = dw.data();
+    b.in.crash_persists = persists;
+    for (int j = 0; j < 10; ++j) b.grid[static_cast<std::size_t>(j) * 10 + 1] = 1;  // x in [1, 2)
+    rollouts(b.in, 0, 1, b.costs.data());
+    const double state = 2.5 * (0.25 * 0.25 + 0.5 * 0.5 + 1.25 * 1.25);
+    const double control = 3 * 0.5 * 1.5 * 1.5;
+    EXPECT_NEAR(b.costs[0], state + control + (persists ? 2000 : 1000), 1e-2) << persists;
+  }
+}
+
 TEST(Kernels, ControlLimitsAndTheAuthorsClamp) {
   OneBlock b;
   b.u_v = {1.4f, 1.4f};
