@@ -34,7 +34,7 @@ struct Trial {
   std::string output;       ///< path without extension: .csv, .json and .mcap are written there
   bool record_all = false;  ///< every topic to the MCAP, else plans and subgoals only
   bool progress = false;
-  std::string planner_params;  ///< extra "key: value, ..." for the planner
+  std::string planner_params = {};  ///< extra "key: value, ..." for the planner
 };
 
 /// The launch file (lockstep) of a trial; paths in it are absolute or relative to base_dir.
