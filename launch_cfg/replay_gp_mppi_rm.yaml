@@ -1,6 +1,6 @@
-# The stack of gp_mppi_rm_maze1_mu1.yaml without the sim, for a recorded run played back into it:
+# The stack of maze1_mu1_gp_mppi_rm.yaml without the sim, for a recorded run played back into it:
 #   gpmppi launch launch_cfg/replay_gp_mppi_rm.yaml --composed -d 7 &
-#   gpmppi play out/gp_mppi_rm_maze1_mu1.mcap --lockstep -d 7 \
+#   gpmppi play out/maze1_mu1_gp_mppi_rm.mcap --lockstep -d 7 \
 #       --topics /gpmppi/goal /gpmppi/clock /gpmppi/odom /gpmppi/points
 # Its outputs go to out/replay_gp_mppi_rm.mcap; in lockstep they equal the recorded ones.
 mode: lockstep

@@ -1,5 +1,5 @@
 # Makes tests/data/gp_mppi_rm_mu1_1s.mcap, the playback regression fixture: the first second of
-# GP-MPPI RM on Maze #1 MU1 in lockstep (as launch_cfg/gp_mppi_rm_maze1_mu1.yaml), the sim's
+# GP-MPPI RM on Maze #1 MU1 in lockstep (as launch_cfg/maze1_mu1_gp_mppi_rm.yaml), the sim's
 # inputs to the stack and the stack's outputs. After a change that is meant to change what the
 # stack does, make it again and say why in the commit. The floating-point results depend on the
 # instructions the build uses (-march=native here): a build for another CPU makes it again too.

@@ -34,7 +34,7 @@ fs::path temp_dir() {
   return dir;
 }
 
-// The stack of launch_cfg/gp_mppi_rm_maze1_mu1.yaml; with the sim and a recorder when recording.
+// The stack of launch_cfg/maze1_mu1_gp_mppi_rm.yaml; with the sim and a recorder when recording.
 std::string stack_file(const std::string& recording, double seconds) {
   std::string f =
       "mode: lockstep\nprocesses:\n"
