@@ -120,8 +120,8 @@ void MapImage::draw_path(const std::vector<std::array<double, 2>>& xy, const std
   }
 }
 
-void MapImage::draw_path(const std::vector<std::array<double, 2>>& xy, const Color& color,
-                         double width_m) {
+void MapImage::draw_path_colored(const std::vector<std::array<double, 2>>& xy, const Color& color,
+                                 double width_m) {
   Impl& m = *impl_;
   if (xy.size() < 2) return;
   cairo_set_line_width(m.cr, std::max(1.5, width_m * m.view.pixels_per_meter));

@@ -48,8 +48,8 @@ class MapImage {
   void draw_path(const std::vector<std::array<double, 2>>& xy, const std::vector<int>& mode = {},
                  double width_m = 0.06);
   /// A trajectory in one colour.
-  void draw_path(const std::vector<std::array<double, 2>>& xy, const Color& color,
-                 double width_m = 0.06);
+  void draw_path_colored(const std::vector<std::array<double, 2>>& xy, const Color& color,
+                         double width_m = 0.06);
   /// A pose marker: a disc with a heading tick, and a label.
   void draw_pose(double x, double y, double yaw, const Color& color, const std::string& label);
   void draw_points(const std::vector<std::array<double, 2>>& xy, const Color& color,

@@ -312,7 +312,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
           std::find(controllers().begin(), controllers().end(), c) - controllers().begin());
       std::vector<std::array<double, 2>> xy;
       for (const auto& row : r.trajectory) xy.push_back({row[1], row[2]});
-      image.draw_path(xy, kControllerColors[idx], 0.05);
+      image.draw_path_colored(xy, kControllerColors[idx], 0.05);
     }
     image.draw_pose(mission.start[0], mission.start[1], mission.start[2], render::colors::kStart,
                     "start");
