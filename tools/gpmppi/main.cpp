@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
   // run
   double run_duration = 900;
   auto* run_cmd = app.add_subcommand(
-      "run", "the main job: GP-MPPI RM on Maze #1 MU1, composed, in lockstep; a PNG of the run");
+      "run",
+      "the main job: GP-MPPI RM on Maze #1 MU1, composed, in lockstep; pictures and an MCAP");
   run_cmd->add_option("--duration", run_duration, "give up after this many wall seconds");
 
   // topic
