@@ -105,7 +105,7 @@ struct Outputs {
 
 // Replays the recording into a fresh stack on `domain` and compares its outputs with the
 // recording's: every recorded output, in order, byte for byte (the recording may lack the last
-// tick's outputs, which the sim's end cut off).
+// ticks' outputs, which the sim's end cut off).
 void expect_replay_matches(const std::string& recording, int domain) {
   const Bytes want = recorded_outputs(recording);
   ASSERT_GT(want.at("/gpmppi/subgoal").size(), 5u);
@@ -134,7 +134,9 @@ void expect_replay_matches(const std::string& recording, int domain) {
     const auto& w = want.at(topic);
     const auto& g = outputs.got[topic];
     ASSERT_GE(g.size(), w.size()) << topic;
-    ASSERT_LE(g.size(), w.size() + 1) << topic;
+    // The sim's end stops the recorder within a tick or two of the last outputs, so the
+    // recording may lack those; a message lost in between would shift and fail every compare.
+    ASSERT_LE(g.size(), w.size() + 2) << topic;
     for (std::size_t i = 0; i < w.size(); ++i) {
       ASSERT_EQ(g[i].size(), w[i].size()) << topic << " " << i;
       EXPECT_TRUE(g[i] == w[i]) << topic << " message " << i << " differs";
