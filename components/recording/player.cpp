@@ -26,16 +26,11 @@ template <class T>
 struct TypedOutlet : Player::Outlet {
   TypedOutlet(rt::Runtime& runtime, const rt::TopicSpec<T>& spec) : writer(runtime, spec) {}
   bool publish(const mcap::MessageView& m) override {
-    payload.reserve(static_cast<std::uint32_t>(m.size));
-    std::memcpy(payload.data, m.data, m.size);
-    payload.length = static_cast<std::uint32_t>(m.size);
-    payload.pos = 0;
     bool ok = false;
-    writer.publish([&](T& sample) { ok = pubsub.deserialize(&payload, &sample); });
+    writer.publish([&](T& sample) { ok = rt::from_cdr(m.data, m.size, sample, payload); });
     return ok;
   }
   rt::Writer<T> writer;
-  typename rt::PubSubTypeOf<T>::Type pubsub;
   eprosima::fastrtps::rtps::SerializedPayload_t payload;
 };
 

@@ -61,6 +61,15 @@ std::string RecorderComponent::mcap_topic(const std::string& dds_name) {
   return dds_name.rfind("rt/", 0) == 0 ? dds_name.substr(2) : dds_name;
 }
 
+namespace {
+
+// A topic given on the command line or in params: its DDS or its MCAP name.
+bool names_topic(const std::string& word, const std::string& dds_name) {
+  return word == dds_name || word == RecorderComponent::mcap_topic(dds_name);
+}
+
+}  // namespace
+
 std::vector<std::string> RecorderComponent::Params::validate() const {
   rt::Violations v("recorder");
   v.require(!output.empty(), "output", output, "a file name");
@@ -78,9 +87,8 @@ std::vector<std::string> RecorderComponent::Params::validate() const {
   std::vector<std::string> unknown;
   for (const std::string& t : split_words(topics)) {
     bool found = false;
-    rt::for_each_topic([&](const auto& spec) {
-      found = found || t == std::string(spec.name) || t == mcap_topic(std::string(spec.name));
-    });
+    rt::for_each_topic(
+        [&](const auto& spec) { found = found || names_topic(t, std::string(spec.name)); });
     if (!found) unknown.push_back(t);
   }
   v.require(unknown.empty(), "topics", unknown.empty() ? topics : unknown.front(),
@@ -104,11 +112,7 @@ struct RecorderComponent::Impl {
     void drain(Impl& impl) override {
       reader.take([&](const T& m, const rt::SampleMeta&) {
         const std::uint64_t received = now_ns();
-        const std::uint32_t need = pubsub.getSerializedSizeProvider(const_cast<T*>(&m))();
-        if (payload.max_size < need) payload.reserve(need);
-        payload.length = 0;
-        payload.pos = 0;
-        if (!pubsub.serialize(const_cast<T*>(&m), &payload)) {
+        if (!rt::to_cdr(m, payload)) {
           std::fprintf(stderr, "recorder: cannot serialize a message on %s\n", topic.c_str());
           return;
         }
@@ -116,29 +120,28 @@ struct RecorderComponent::Impl {
       });
     }
     rt::Reader<T> reader;
-    typename rt::PubSubTypeOf<T>::Type pubsub;
     eprosima::fastrtps::rtps::SerializedPayload_t payload;
   };
 
   Impl(rt::Runtime& runtime, const Params& p, std::function<void()> wake) : params(p) {
     const auto wanted = split_words(p.topics);
     const std::regex re(p.regex);
-#define GPMPPI_RECORD_TOPIC(constant, name, msg_type, qos_profile)                             \
-  {                                                                                            \
-    const std::string dds(name), topic = mcap_topic(dds);                                      \
-    const bool pick = wanted.empty() && p.regex.empty()                                        \
-                          ? true                                                               \
-                          : (std::find(wanted.begin(), wanted.end(), dds) != wanted.end() ||   \
-                             std::find(wanted.begin(), wanted.end(), topic) != wanted.end() || \
-                             (!p.regex.empty() && std::regex_search(topic, re)));              \
-    if (pick) {                                                                                \
-      auto tap = std::make_unique<TypedTap<msg_type>>(runtime, rt::topics::constant, wake);    \
-      tap->topic = topic;                                                                      \
-      tap->type = #msg_type;                                                                   \
-      tap->qos = qos_name(rt::QosProfile::qos_profile);                                        \
-      tap->status.topic = topic;                                                               \
-      taps.push_back(std::move(tap));                                                          \
-    }                                                                                          \
+#define GPMPPI_RECORD_TOPIC(constant, name, msg_type, qos_profile)                              \
+  {                                                                                             \
+    const std::string dds(name), topic = mcap_topic(dds);                                       \
+    const bool pick = wanted.empty() && p.regex.empty()                                         \
+                          ? true                                                                \
+                          : (std::any_of(wanted.begin(), wanted.end(),                          \
+                                         [&](const auto& w) { return names_topic(w, dds); }) || \
+                             (!p.regex.empty() && std::regex_search(topic, re)));               \
+    if (pick) {                                                                                 \
+      auto tap = std::make_unique<TypedTap<msg_type>>(runtime, rt::topics::constant, wake);     \
+      tap->topic = topic;                                                                       \
+      tap->type = #msg_type;                                                                    \
+      tap->qos = qos_name(rt::QosProfile::qos_profile);                                         \
+      tap->status.topic = topic;                                                                \
+      taps.push_back(std::move(tap));                                                           \
+    }                                                                                           \
   }
     GPMPPI_TOPICS(GPMPPI_RECORD_TOPIC)
 #undef GPMPPI_RECORD_TOPIC

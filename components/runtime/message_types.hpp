@@ -2,6 +2,7 @@
 // Maps each message type to its generated PubSubType and wraps it to count (de)serializations.
 // Includes every generated header: include it only from .cpp files.
 
+#include <cstring>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <stdexcept>
 #include <string>
@@ -95,6 +96,29 @@ eprosima::fastdds::dds::TypeSupport make_type_support() {
     }
   }
   return eprosima::fastdds::dds::TypeSupport(new CountingPubSubType<T>());
+}
+
+/// Serializes m as the wire has it (CDR with its encapsulation header) into payload, which grows
+/// as needed and can be reused message to message. False when serialization fails.
+template <class T>
+bool to_cdr(const T& m, eprosima::fastrtps::rtps::SerializedPayload_t& payload) {
+  typename PubSubTypeOf<T>::Type pubsub;
+  const std::uint32_t need = pubsub.getSerializedSizeProvider(const_cast<T*>(&m))();
+  if (payload.max_size < need) payload.reserve(need);
+  payload.length = 0;
+  payload.pos = 0;
+  return pubsub.serialize(const_cast<T*>(&m), &payload);
+}
+
+/// Deserializes CDR bytes (as to_cdr writes them) into out, through payload (reused, grows).
+template <class T>
+bool from_cdr(const void* data, std::size_t size, T& out,
+              eprosima::fastrtps::rtps::SerializedPayload_t& payload) {
+  if (payload.max_size < size) payload.reserve(static_cast<std::uint32_t>(size));
+  std::memcpy(payload.data, data, size);
+  payload.length = static_cast<std::uint32_t>(size);
+  payload.pos = 0;
+  return typename PubSubTypeOf<T>::Type().deserialize(&payload, &out);
 }
 
 }  // namespace gpmppi::runtime

@@ -39,11 +39,7 @@ std::vector<std::string> RecommenderParams::validate() const {
 }
 
 void sort_by_azimuth(Eigen::MatrixXd& X, Eigen::VectorXd& y) {
-  std::vector<Eigen::Index> order(static_cast<std::size_t>(X.rows()));
-  std::iota(order.begin(), order.end(), Eigen::Index{0});
-  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
-    return X(a, 0) < X(b, 0) || (X(a, 0) == X(b, 0) && a < b);
-  });
+  const std::vector<Eigen::Index> order = sgp::azimuth_order(X);
   Eigen::MatrixXd Xs(X.rows(), 2);
   Eigen::VectorXd ys(X.rows());
   for (Eigen::Index i = 0; i < X.rows(); ++i) {

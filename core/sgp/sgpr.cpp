@@ -16,7 +16,8 @@ constexpr Eigen::Index kPredictCols = 32;
 // A failed factorisation is retried with ten times the jitter, this many times.
 constexpr int kJitterRetries = 4;
 
-// Rows of A sorted by the first column (ties by index, so the order is deterministic).
+}  // namespace
+
 std::vector<Eigen::Index> azimuth_order(const Eigen::MatrixXd& A) {
   std::vector<Eigen::Index> order(static_cast<std::size_t>(A.rows()));
   std::iota(order.begin(), order.end(), Eigen::Index{0});
@@ -25,8 +26,6 @@ std::vector<Eigen::Index> azimuth_order(const Eigen::MatrixXd& A) {
   });
   return order;
 }
-
-}  // namespace
 
 double Sgpr::band_fraction() const {
   const double full = static_cast<double>(X_.rows()) * static_cast<double>(Z_.rows());

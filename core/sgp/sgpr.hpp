@@ -94,6 +94,9 @@ class Sgpr {
   double elbo_ = 0;
 };
 
+/// The rows of A in order of their first column (the azimuth), ties by row, so deterministic.
+std::vector<Eigen::Index> azimuth_order(const Eigen::MatrixXd& A);
+
 /// The RQ kernel matrix between the rows of A and B (no white term).
 Eigen::MatrixXd rq_kernel(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Hyper& h);
 

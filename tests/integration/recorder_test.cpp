@@ -115,23 +115,21 @@ TEST_F(Recorder, EveryMessageIsRecordedAndDecodesToWhatWasPublished) {
   std::map<std::string, int> counts;
   r.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
     const int i = counts[ch.topic]++;
-    eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(m.size));
-    std::memcpy(payload.data, m.data, m.size);
-    payload.length = static_cast<std::uint32_t>(m.size);
+    eprosima::fastrtps::rtps::SerializedPayload_t payload;
     if (ch.topic == "/gpmppi/odom") {
       auto msg = std::make_unique<gpmppi_msgs::msg::Odometry>();
-      ASSERT_TRUE(gpmppi_msgs::msg::OdometryPubSubType().deserialize(&payload, msg.get()));
+      ASSERT_TRUE(rt::from_cdr(m.data, m.size, *msg, payload));
       EXPECT_EQ(msg->x(), odom_x(i));
       EXPECT_EQ(m.publish_time, (100ull + static_cast<unsigned>(i)) * 1'000'000'000ull + 5);
     } else if (ch.topic == "/gpmppi/points") {
       auto msg = std::make_unique<gpmppi_msgs::msg::PointCloud>();
-      ASSERT_TRUE(gpmppi_msgs::msg::PointCloudPubSubType().deserialize(&payload, msg.get()));
+      ASSERT_TRUE(rt::from_cdr(m.data, m.size, *msg, payload));
       EXPECT_EQ(msg->count(), 100u);
       EXPECT_EQ(msg->points()[99].x(), point_x(i, 99));
     } else {
       EXPECT_EQ(ch.topic, "/cmd_vel");
       auto msg = std::make_unique<geometry_msgs::msg::Twist>();
-      ASSERT_TRUE(geometry_msgs::msg::TwistPubSubType().deserialize(&payload, msg.get()));
+      ASSERT_TRUE(rt::from_cdr(m.data, m.size, *msg, payload));
       EXPECT_EQ(msg->linear().x(), twist_v(i));
     }
   });

@@ -22,6 +22,22 @@ extern char** environ;
 
 namespace gpmppi::testing {
 
+/// A folder of this test process's own under the temporary directory: <prefix>_<pid>.
+inline std::filesystem::path test_dir(const std::string& prefix) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// A file's whole text ("" when it cannot be read).
+inline std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 /// A child process with its stderr (and stdout) in a log file.
 class Process {
  public:
@@ -63,12 +79,7 @@ class Process {
     }
     return raw_;
   }
-  std::string log() const {
-    std::ifstream in(log_);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+  std::string log() const { return read_file(log_); }
   /// Direct children, from /proc.
   std::vector<pid_t> children() const {
     std::ifstream in("/proc/" + std::to_string(pid_) + "/task/" + std::to_string(pid_) +

@@ -19,20 +19,6 @@ using testing::Process;
 const std::string kGpmppi = GPMPPI_BIN;
 const std::string kLaunch = std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/";
 
-fs::path temp_dir() {
-  const fs::path dir =
-      fs::temp_directory_path() / ("gpmppi_closed_loop_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void replace_all(std::string& s, const std::string& from, const std::string& to) {
   for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
     s.replace(at, from.size(), to);
@@ -43,7 +29,7 @@ void replace_all(std::string& s, const std::string& from, const std::string& to)
 // an optional time limit in place of the file's.
 std::string staged(const std::string& name, const fs::path& dir, const std::string& tag,
                    const std::string& time_limit = "") {
-  std::string text = slurp(kLaunch + name + ".yaml");
+  std::string text = testing::read_file(kLaunch + name + ".yaml");
   replace_all(text, "world: worlds/", "world: " + kLaunch + "worlds/");
   replace_all(text, "../out/" + name, (dir / (name + tag)).string());
   replace_all(text, "progress: true", "progress: false");
@@ -64,11 +50,11 @@ std::string run(const std::string& file, int domain, bool composed, const fs::pa
 }
 
 TEST(ClosedLoop, GpMppiRmReachesTheMu1GoalWherePlainMppiIsTrapped) {
-  const fs::path dir = temp_dir();
+  const fs::path dir = testing::test_dir("gpmppi_closed_loop");
   run(staged("maze1_mu1_mppi", dir, ""), 181, true, dir / "mppi.log");
   run(staged("maze1_mu1_gp_mppi_rm", dir, ""), 182, true, dir / "rm.log");
-  const std::string mppi = slurp(dir / "maze1_mu1_mppi.json");
-  const std::string rm = slurp(dir / "maze1_mu1_gp_mppi_rm.json");
+  const std::string mppi = testing::read_file(dir / "maze1_mu1_mppi.json");
+  const std::string rm = testing::read_file(dir / "maze1_mu1_gp_mppi_rm.json");
   std::printf("MPPI: %sGP-MPPI RM: %s", mppi.c_str(), rm.c_str());
   EXPECT_NE(mppi.find("\"outcome\": \"stuck\""), std::string::npos) << mppi;
   EXPECT_NE(rm.find("\"outcome\": \"reached\""), std::string::npos) << rm;
@@ -76,13 +62,13 @@ TEST(ClosedLoop, GpMppiRmReachesTheMu1GoalWherePlainMppiIsTrapped) {
 }
 
 TEST(ClosedLoop, LockstepIsBitIdenticalComposedAndSplit) {
-  const fs::path dir = temp_dir();
+  const fs::path dir = testing::test_dir("gpmppi_closed_loop");
   const auto t0 = std::chrono::steady_clock::now();
   run(staged("maze1_mu1_gp_mppi_rm", dir, "_composed", "6"), 183, true, dir / "composed.log");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run(staged("maze1_mu1_gp_mppi_rm", dir, "_split", "6"), 184, false, dir / "split.log");
-  const std::string composed = slurp(dir / "maze1_mu1_gp_mppi_rm_composed.csv");
-  const std::string split = slurp(dir / "maze1_mu1_gp_mppi_rm_split.csv");
+  const std::string composed = testing::read_file(dir / "maze1_mu1_gp_mppi_rm_composed.csv");
+  const std::string split = testing::read_file(dir / "maze1_mu1_gp_mppi_rm_split.csv");
   ASSERT_GT(std::count(composed.begin(), composed.end(), '\n'), 150);  // 6 s at 30 Hz
   EXPECT_TRUE(composed == split) << "the trajectories differ";
   std::printf("6 s of sim time composed in %.1f s of wall time (with start-up)\n", wall);

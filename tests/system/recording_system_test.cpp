@@ -28,12 +28,6 @@ using testing::Process;
 const std::string kGpmppi = GPMPPI_BIN;
 const std::string kSource = GPMPPI_SOURCE_DIR;
 
-fs::path temp_dir() {
-  const fs::path dir = fs::temp_directory_path() / ("gpmppi_playback_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
 // The stack of launch_cfg/maze1_mu1_gp_mppi_rm.yaml; with the sim and a recorder when recording.
 std::string stack_file(const std::string& recording, double seconds) {
   std::string f =
@@ -85,10 +79,8 @@ struct Outputs {
   template <class T>
   void take(rt::Reader<T>& reader, const std::string& topic) {
     reader.take([&](const T& m, const rt::SampleMeta&) {
-      typename rt::PubSubTypeOf<T>::Type pubsub;
-      eprosima::fastrtps::rtps::SerializedPayload_t payload(
-          pubsub.getSerializedSizeProvider(const_cast<T*>(&m))());
-      ASSERT_TRUE(pubsub.serialize(const_cast<T*>(&m), &payload));
+      eprosima::fastrtps::rtps::SerializedPayload_t payload;
+      ASSERT_TRUE(rt::to_cdr(m, payload));
       got[topic].emplace_back(reinterpret_cast<const char*>(payload.data), payload.length);
     });
   }
@@ -109,7 +101,7 @@ struct Outputs {
 void expect_replay_matches(const std::string& recording, int domain) {
   const Bytes want = recorded_outputs(recording);
   ASSERT_GT(want.at("/gpmppi/subgoal").size(), 5u);
-  const fs::path dir = temp_dir();
+  const fs::path dir = testing::test_dir("gpmppi_playback");
   Process stack({kGpmppi, "launch", write(dir / "replay.yaml", stack_file("", 0)), "--composed",
                  "--domain", std::to_string(domain)},
                 (dir / ("replay_" + std::to_string(domain) + ".log")).string());
@@ -158,22 +150,20 @@ void expect_foxglove_decodes(const std::string& recording) {
   std::map<std::string, std::vector<std::string>> ours;  // topic -> a key field per message
   mcap::Reader r(recording);
   r.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
-    eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(m.size));
-    std::memcpy(payload.data, m.data, m.size);
-    payload.length = static_cast<std::uint32_t>(m.size);
+    eprosima::fastrtps::rtps::SerializedPayload_t payload;
     std::ostringstream key;
     key.precision(17);
     if (ch.topic == "/gpmppi/odom") {
       gpmppi_msgs::msg::Odometry o;
-      gpmppi_msgs::msg::OdometryPubSubType().deserialize(&payload, &o);
+      rt::from_cdr(m.data, m.size, o, payload);
       key << o.x() << " " << o.y();
     } else if (ch.topic == "/cmd_vel") {
       geometry_msgs::msg::Twist t;
-      geometry_msgs::msg::TwistPubSubType().deserialize(&payload, &t);
+      rt::from_cdr(m.data, m.size, t, payload);
       key << t.linear().x() << " " << t.angular().z();
     } else if (ch.topic == "/gpmppi/subgoal") {
       auto g = std::make_unique<gpmppi_msgs::msg::Subgoal>();
-      gpmppi_msgs::msg::SubgoalPubSubType().deserialize(&payload, g.get());
+      rt::from_cdr(m.data, m.size, *g, payload);
       key << g->status() << " " << g->x() << " " << g->y();
     }
     ours[ch.topic].push_back(key.str());
@@ -208,7 +198,7 @@ void expect_foxglove_decodes(const std::string& recording) {
 }
 
 TEST(Playback, AFreshRecordingReplaysBitForBit) {
-  const fs::path dir = temp_dir();
+  const fs::path dir = testing::test_dir("gpmppi_playback");
   const std::string recording = (dir / "run.mcap").string();
   Process run({kGpmppi, "launch", write(dir / "record.yaml", stack_file(recording, 3.0)),
                "--composed", "--domain", "171"},
@@ -229,7 +219,7 @@ TEST(Playback, TheFixtureReplaysBitForBit) {
 // A demo publishing 10 clouds/s on `domain`, and `gpmppi record` of its clouds into file; the
 // recorder gets `sig` once it has written at least two chunks (4 MB each before compression).
 void record_demo(int domain, int sig, const std::string& file) {
-  const fs::path dir = temp_dir();
+  const fs::path dir = testing::test_dir("gpmppi_playback");
   const std::string demo = write(dir / ("demo_" + std::to_string(domain) + ".yaml"),
                                  "processes:\n  - {name: demo, components: [{type: cloud_source, "
                                  "params: {rate_hz: 10, points: 28800, count: 0}}]}\n");
@@ -253,7 +243,7 @@ void record_demo(int domain, int sig, const std::string& file) {
 }
 
 TEST(Record, SigintClosesTheFileWithItsSummary) {
-  const std::string file = (temp_dir() / "sigint.mcap").string();
+  const std::string file = (testing::test_dir("gpmppi_playback") / "sigint.mcap").string();
   record_demo(174, SIGINT, file);
   mcap::Reader r(file);
   EXPECT_TRUE(r.indexed()) << r.recovery_note();
@@ -263,7 +253,7 @@ TEST(Record, SigintClosesTheFileWithItsSummary) {
 }
 
 TEST(Record, SigkillLeavesItsCompleteChunksReadable) {
-  const std::string file = (temp_dir() / "sigkill.mcap").string();
+  const std::string file = (testing::test_dir("gpmppi_playback") / "sigkill.mcap").string();
   record_demo(175, SIGKILL, file);
   mcap::Reader r(file);
   EXPECT_FALSE(r.indexed());

@@ -12,7 +12,7 @@ add_executable(gpmppi
   launch_command.cpp
   message_text.cpp
   missions.cpp
-  record_command.cpp
+  mcap_commands.cpp
   signals.cpp
   topic_command.cpp
   world_command.cpp)

@@ -31,15 +31,10 @@ double thread_cpu_s() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// Serializes a message as the recorder does (the PubSubType) and hands the bytes to write.
+// Serializes a message as the recorder does and hands the bytes to write.
 template <class T, class Write>
 void serialize(const T& m, eprosima::fastrtps::rtps::SerializedPayload_t& payload, Write&& write) {
-  typename rt::PubSubTypeOf<T>::Type pubsub;
-  const std::uint32_t need = pubsub.getSerializedSizeProvider(const_cast<T*>(&m))();
-  if (payload.max_size < need) payload.reserve(need);
-  payload.length = 0;
-  payload.pos = 0;
-  pubsub.serialize(const_cast<T*>(&m), &payload);
+  rt::to_cdr(m, payload);
   write(payload.data, payload.length);
 }
 

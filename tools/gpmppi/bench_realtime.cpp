@@ -1,7 +1,5 @@
 #include "bench_realtime.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,12 +12,11 @@
 #include <thread>
 
 #include "missions.hpp"
+#include "observer_runtime.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/worker.hpp"
 #include "signals.hpp"
-
-extern char** environ;
 
 namespace gpmppi::tools {
 
@@ -51,34 +48,19 @@ int bench_realtime(double seconds, const std::string& launch_dir) {
   const std::string yaml = trial.output + ".yaml";
   std::ofstream(yaml) << launch_yaml(trial, launch_dir);
 
-  rt::RuntimeOptions o;
-  o.domain_id = kDomain;
-  o.data_sharing = true;
-  o.name = "gpmppi/bench_realtime";
-  rt::Runtime runtime(o);
+  rt::Runtime runtime(observer_options(kDomain, "loopback", "bench_realtime"));
   rt::Wakeup wake;
   rt::Reader<gpmppi_msgs::msg::PointCloud> points(runtime, rt::topics::kPoints, wake.waker(), 64);
   rt::Reader<gpmppi_msgs::msg::Costmap> costmap(runtime, rt::topics::kCostmap, wake.waker(), 64);
   rt::Reader<gpmppi_msgs::msg::Subgoal> subgoal(runtime, rt::topics::kSubgoal, wake.waker(), 64);
   rt::Reader<gpmppi_msgs::msg::Plan> plan(runtime, rt::topics::kPlan, wake.waker(), 64);
 
-  std::vector<std::string> args{"gpmppi", "launch",   yaml,       "--composed",
-                                "--mode", "realtime", "--domain", std::to_string(kDomain)};
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
   const std::string log = trial.output + ".log";
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t child = -1;
-  if (posix_spawn(&child, "/proc/self/exe", &actions, nullptr, argv.data(), environ) != 0) {
+  const pid_t child = spawn_launch(yaml, kDomain, log, {"--mode", "realtime"});
+  if (child < 0) {
     std::perror("gpmppi bench realtime: spawn");
     return 1;
   }
-  posix_spawn_file_actions_destroy(&actions);
   std::fprintf(stderr, "bench realtime: %s in realtime (pid %d), watching for up to %.0f s\n",
                trial.mission.title.c_str(), child, seconds);
 

@@ -1,7 +1,5 @@
 #include "bench_table1.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,8 +17,6 @@
 #include "signals.hpp"
 #include "sim/world_file.hpp"
 
-extern char** environ;
-
 namespace gpmppi::tools {
 
 namespace fs = std::filesystem;
@@ -29,26 +25,8 @@ namespace {
 
 struct Running {
   pid_t pid = -1;
-  std::size_t trial = 0;
-  int slot = 0;
+  int slot = 0;  // its domain is 200 + slot
 };
-
-pid_t spawn_launch(const std::string& yaml, int domain, const std::string& log) {
-  std::vector<std::string> args{"gpmppi",     "launch",   yaml,
-                                "--composed", "--domain", std::to_string(domain)};
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
 
 struct Stat {
   double mean = 0, std = 0;
@@ -103,18 +81,6 @@ const render::Color kControllerColors[] = {{0.85, 0.15, 0.15, 0.8},
 
 }  // namespace
 
-int write_mission_launch_files(const std::string& launch_dir) {
-  for (const Mission& m : missions()) {
-    for (const std::string& c : controllers()) {
-      Trial t{m, c, 1, "../out/" + m.name + "_" + c, /*record_all=*/true, /*progress=*/true};
-      const std::string path = launch_dir + m.name + "_" + c + ".yaml";
-      std::ofstream(path) << launch_yaml(t, "");
-      std::printf("wrote %s\n", path.c_str());
-    }
-  }
-  return 0;
-}
-
 int bench_table1(const Table1Options& o, const std::string& launch_dir) {
   const std::string out = o.output.empty() ? launch_dir + "../out/table1" : o.output;
   fs::create_directories(out);
@@ -145,7 +111,6 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
   std::vector<int> free_slots;
   for (int s = o.jobs - 1; s >= 0; --s) free_slots.push_back(s);
   std::size_t next = 0, done = 0;
-  std::vector<int> status(trials.size(), -1);
   const auto t0 = std::chrono::steady_clock::now();
   auto progress = [&] {
     const int filled = static_cast<int>(30 * done / std::max<std::size_t>(1, trials.size()));
@@ -165,18 +130,17 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
       const std::string yaml = t.output + ".yaml";
       std::ofstream(yaml) << launch_yaml(t, launch_dir);
       fs::remove(t.output + ".json");
-      running.push_back({spawn_launch(yaml, 200 + slot, t.output + ".log"), next, slot});
+      running.push_back({spawn_launch(yaml, 200 + slot, t.output + ".log"), slot});
       ++next;
     }
     const int sig = wait_signal(std::chrono::steady_clock::now() + std::chrono::milliseconds(200));
     if (sig == SIGINT || sig == SIGTERM) interrupted = true;
     for (auto it = running.begin(); it != running.end();) {
-      int raw = 0;
-      if (it->pid > 0 && waitpid(it->pid, &raw, WNOHANG) != it->pid) {
+      // The outcome is in the trial's files (scored below), not in the exit status.
+      if (it->pid > 0 && waitpid(it->pid, nullptr, WNOHANG) != it->pid) {
         ++it;
         continue;
       }
-      status[it->trial] = raw;
       free_slots.push_back(it->slot);
       ++done;
       progress();

@@ -20,7 +20,4 @@ struct Table1Options {
 
 int bench_table1(const Table1Options& options, const std::string& launch_dir);
 
-/// Writes launch_cfg/<mission>_<controller>.yaml for every mission and controller.
-int write_mission_launch_files(const std::string& launch_dir);
-
 }  // namespace gpmppi::tools

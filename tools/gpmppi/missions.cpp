@@ -1,5 +1,9 @@
 #include "missions.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -15,6 +19,8 @@
 #include "runtime/message_types.hpp"
 #include "sim/world_file.hpp"
 
+extern char** environ;
+
 namespace gpmppi::tools {
 
 namespace {
@@ -29,10 +35,8 @@ std::string pose(const std::array<double, 3>& p) {
 
 template <class T>
 bool decode(const mcap::MessageView& m, T& out) {
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(m.size));
-  std::memcpy(payload.data, m.data, m.size);
-  payload.length = static_cast<std::uint32_t>(m.size);
-  return typename runtime::PubSubTypeOf<T>::Type().deserialize(&payload, &out);
+  eprosima::fastrtps::rtps::SerializedPayload_t payload;
+  return runtime::from_cdr(m.data, m.size, out, payload);
 }
 
 }  // namespace
@@ -85,6 +89,37 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
     << "      - {type: recorder, params: {output: " << t.output << ".mcap"
     << (t.record_all ? "" : ", topics: /gpmppi/plan /gpmppi/subgoal") << "}}\n";
   return y.str();
+}
+
+int spawn_launch(const std::string& yaml, int domain, const std::string& log,
+                 const std::vector<std::string>& extra) {
+  std::vector<std::string> args{"gpmppi",     "launch",   yaml,
+                                "--composed", "--domain", std::to_string(domain)};
+  args.insert(args.end(), extra.begin(), extra.end());
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+int write_mission_launch_files(const std::string& launch_dir) {
+  for (const Mission& m : missions()) {
+    for (const std::string& c : controllers()) {
+      Trial t{m, c, 1, "../out/" + m.name + "_" + c, /*record_all=*/true, /*progress=*/true};
+      const std::string path = launch_dir + m.name + "_" + c + ".yaml";
+      std::ofstream(path) << launch_yaml(t, "");
+      std::printf("wrote %s\n", path.c_str());
+    }
+  }
+  return 0;
 }
 
 TrialResult score(const Trial& trial) {

@@ -51,6 +51,14 @@ struct TrialResult {
   std::vector<std::array<double, 2>> subgoals;    ///< every FRONTIER subgoal
 };
 
+/// Starts `gpmppi launch yaml --composed --domain domain [extra…]` as a child of this program,
+/// stdout and stderr to log; returns its pid, or -1.
+int spawn_launch(const std::string& yaml, int domain, const std::string& log,
+                 const std::vector<std::string>& extra = {});
+
+/// Writes launch_cfg/<mission>_<controller>.yaml for every mission and controller.
+int write_mission_launch_files(const std::string& launch_dir);
+
 /// Reads a finished trial; throws std::runtime_error when its files are missing or malformed.
 TrialResult score(const Trial& trial);
 

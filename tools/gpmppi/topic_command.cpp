@@ -13,6 +13,7 @@
 #include <numeric>
 
 #include "message_text.hpp"
+#include "observer_runtime.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/worker.hpp"
 #include "signals.hpp"
@@ -24,15 +25,6 @@ namespace dds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-rt::RuntimeOptions runtime_options(const TopicOptions& o, const char* role) {
-  rt::RuntimeOptions ro;
-  ro.domain_id = o.domain;
-  ro.transport = rt::parse_transport(o.transport);
-  ro.data_sharing = true;  // the system runs in other processes
-  ro.name = std::string("gpmppi/topic_") + role;
-  return ro;
-}
 
 // Accepts "rt/gpmppi/points", "/gpmppi/points" and "gpmppi/points".
 std::string dds_topic_name(std::string name) {
@@ -92,7 +84,7 @@ struct Discovery : dds::DomainParticipantListener {
 }  // namespace
 
 int topic_list(const TopicOptions& options) {
-  rt::Runtime runtime(runtime_options(options, "list"));
+  rt::Runtime runtime(observer_options(options.domain, options.transport, "topic_list"));
   Discovery discovery;
   runtime.participant().set_listener(&discovery, dds::StatusMask::none());
   shutdown_requested(
@@ -120,7 +112,8 @@ template <class Spec, class Handle>
 void read_until_done(const TopicOptions& options, const Spec& spec, const char* role,
                      Handle&& handle, std::function<void()> tick = {}) {
   using T = typename Spec::Message;
-  rt::Runtime runtime(runtime_options(options, role));
+  rt::Runtime runtime(
+      observer_options(options.domain, options.transport, std::string("topic_") + role));
   rt::Wakeup wakeup;
   rt::Reader<T> reader(runtime, spec, wakeup.waker());
   const auto end = deadline_after(options.duration);

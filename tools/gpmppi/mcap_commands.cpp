@@ -1,4 +1,4 @@
-#include "record_command.hpp"
+#include "mcap_commands.hpp"
 
 #include <poll.h>
 #include <unistd.h>
@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "mcap/reader.hpp"
+#include "observer_runtime.hpp"
 #include "recording/player.hpp"
 #include "recording/recorder_component.hpp"
 #include "runtime/message_types.hpp"
@@ -24,15 +25,6 @@ namespace rt = gpmppi::runtime;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-rt::RuntimeOptions runtime_options(int domain, const std::string& transport, const char* role) {
-  rt::RuntimeOptions ro;
-  ro.domain_id = domain;
-  ro.transport = rt::parse_transport(transport);
-  ro.data_sharing = true;  // the system runs in other processes
-  ro.name = std::string("gpmppi/") + role;
-  return ro;
-}
 
 std::string megabytes(std::uint64_t bytes) {
   char s[32];
@@ -55,7 +47,7 @@ int record(const RecordOptions& o) {
     return 2;
   }
   try {
-    rt::Runtime runtime(runtime_options(o.domain, o.transport, "record"));
+    rt::Runtime runtime(observer_options(o.domain, o.transport, "record"));
     rt::Context context{runtime, rt::Mode::kRealtime, "record", ""};
     recording::RecorderComponent rec(context, p);
     rec.start();
@@ -94,7 +86,7 @@ int record(const RecordOptions& o) {
 
 int play(const PlayOptions& o) {
   try {
-    rt::Runtime runtime(runtime_options(o.domain, o.transport, "play"));
+    rt::Runtime runtime(observer_options(o.domain, o.transport, "play"));
     recording::Player player(runtime, o.file, o.topics);
     mcap::Reader& reader = player.reader();
     if (!reader.indexed()) {

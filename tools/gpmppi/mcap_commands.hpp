@@ -1,5 +1,5 @@
 #pragma once
-// `gpmppi record` and `gpmppi play`: topics to an MCAP file and back.
+// `gpmppi record`, `gpmppi play` and `gpmppi mcap info`: topics to an MCAP file and back.
 
 #include <string>
 #include <vector>
