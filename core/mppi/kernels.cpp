@@ -105,7 +105,13 @@ void sincos_poly(float x, float& s, float& c) { sincos_f(x, s, c); }
 float log_poly(float x) { return log_f(x); }
 float exp_poly(float x) { return exp_f(x); }
 
-void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs) {
+namespace {
+
+// kPersists is a template parameter so that the paper's cost (false) compiles to exactly the loop
+// it had before the option existed: a run-time flag in the loop changed how the compiler fused
+// its floating-point operations, and with them every closed-loop trajectory in the last bits.
+template <bool kPersists>
+void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, float* costs) {
   const float dt = in.dt, h = in.footprint_half;
   const float lim_v = in.max_v, lim_w = in.max_w;
   const float set_v = in.clamp_factor * lim_v, set_w = in.clamp_factor * lim_w;
@@ -115,15 +121,15 @@ void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* co
   const float step_scale = in.dt_scaled ? dt : 1.0f;
   for (int block = block_begin; block < block_end; ++block) {
     const int m0 = block * kLanes;
-    float x[kLanes], y[kLanes], th[kLanes], cost[kLanes], crashed[kLanes];
+    float x[kLanes], y[kLanes], th[kLanes], cost[kLanes];
+    [[maybe_unused]] float crashed[kLanes];
     for (int i = 0; i < kLanes; ++i) {
       x[i] = in.x0;
       y[i] = in.y0;
       th[i] = in.yaw0;
       cost[i] = 0;
-      crashed[i] = 0;
+      if constexpr (kPersists) crashed[i] = 0;
     }
-    const float persists = in.crash_persists ? 1.0f : 0.0f;
     for (int k = 0; k < in.horizon; ++k) {
       const float uv = in.u_v[k], uw = in.u_w[k];
       float* dvk = in.dv + static_cast<std::size_t>(k) * in.padded + m0;
@@ -160,8 +166,12 @@ void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* co
           const float cell = grid[inside ? iy * gw + ix : 0];
           hit = (inside && cell > 0) ? 1.0f : hit;
         }
-        crashed[i] = hit > persists * crashed[i] ? hit : persists * crashed[i];
-        q += crashed[i] * in.crash_cost;
+        if constexpr (kPersists) {
+          crashed[i] = hit > crashed[i] ? hit : crashed[i];
+          q += crashed[i] * in.crash_cost;
+        } else {
+          q += hit * in.crash_cost;
+        }
         const float control = in.gamma_u * (in.r_v * ev * ev + in.r_w * ew * ew) +
                               (in.r_v * uv * ev + in.r_w * uw * ew) + nominal;
         cost[i] += (q + control) * step_scale;
@@ -170,6 +180,16 @@ void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* co
     for (int i = 0; i < kLanes; ++i) {
       costs[m0 + i] = m0 + i < in.samples ? cost[i] : 3.0e38f;  // padding: never weighted
     }
+  }
+}
+
+}  // namespace
+
+void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs) {
+  if (in.crash_persists) {
+    rollouts_impl<true>(in, block_begin, block_end, costs);
+  } else {
+    rollouts_impl<false>(in, block_begin, block_end, costs);
   }
 }
 

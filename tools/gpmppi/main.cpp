@@ -262,14 +262,15 @@ int main(int argc, char** argv) {
   if (*run_cmd) {
     // GP-MPPI RM on Maze #1 MU1, as launch_cfg/maze1_mu1_gp_mppi_rm.yaml, scored and drawn.
     const std::string dir = default_launch_dir() + "/";
+    const auto& mission = gpmppi::tools::find_mission("maze1_mu1");
+    gpmppi::tools::Trial trial = gpmppi::tools::launch_file_trial(mission, "gp_mppi_rm");
+    trial.output = dir + trial.output;
     gpmppi::tools::LaunchOptions o;
-    o.file = dir + "maze1_mu1_gp_mppi_rm.yaml";
+    o.file = dir + gpmppi::tools::launch_file_stem(mission, "gp_mppi_rm") + ".yaml";
     o.composed = true;
     o.duration = run_duration;
     const int status = gpmppi::tools::launch(o);
     if (status != 0) return status;
-    gpmppi::tools::Trial trial{gpmppi::tools::find_mission("maze1_mu1"), "gp_mppi_rm", 1,
-                               dir + "../out/maze1_mu1_gp_mppi_rm"};
     try {
       const auto r = gpmppi::tools::score(trial);
       std::printf(

@@ -33,12 +33,6 @@ std::string pose(const std::array<double, 3>& p) {
   return s.str();
 }
 
-template <class T>
-bool decode(const mcap::MessageView& m, T& out) {
-  eprosima::fastrtps::rtps::SerializedPayload_t payload;
-  return runtime::from_cdr(m.data, m.size, out, payload);
-}
-
 }  // namespace
 
 const std::vector<Mission>& missions() {
@@ -110,12 +104,24 @@ int spawn_launch(const std::string& yaml, int domain, const std::string& log,
   return pid;
 }
 
+std::string launch_file_stem(const Mission& mission, const std::string& controller) {
+  return mission.name + "_" + controller;
+}
+
+Trial launch_file_trial(const Mission& mission, const std::string& controller) {
+  return {mission,
+          controller,
+          1,
+          "../out/" + launch_file_stem(mission, controller),
+          /*record_all=*/true,
+          /*progress=*/true};
+}
+
 int write_mission_launch_files(const std::string& launch_dir) {
   for (const Mission& m : missions()) {
     for (const std::string& c : controllers()) {
-      Trial t{m, c, 1, "../out/" + m.name + "_" + c, /*record_all=*/true, /*progress=*/true};
-      const std::string path = launch_dir + m.name + "_" + c + ".yaml";
-      std::ofstream(path) << launch_yaml(t, "");
+      const std::string path = launch_dir + launch_file_stem(m, c) + ".yaml";
+      std::ofstream(path) << launch_yaml(launch_file_trial(m, c), "");
       std::printf("wrote %s\n", path.c_str());
     }
   }
@@ -152,12 +158,13 @@ TrialResult score(const Trial& trial) {
   r.mean_speed_plan.assign(r.trajectory.size(), 0.f);
   mcap::Reader mcap(trial.output + ".mcap");
   std::size_t plans = 0, guided = 0;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload;  // reused message to message
   const double period =
       r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
   mcap.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
     if (ch.topic == "/gpmppi/plan") {
       auto p = std::make_unique<gpmppi_msgs::msg::Plan>();
-      if (!decode(m, *p)) return;
+      if (!runtime::from_cdr(m.data, m.size, *p, payload)) return;
       const double t = p->source_stamp().sec() + 1e-9 * p->source_stamp().nanosec();
       const auto k = static_cast<std::size_t>(std::llround(t / period));
       ++plans;
@@ -169,7 +176,8 @@ TrialResult score(const Trial& trial) {
       }
     } else if (ch.topic == "/gpmppi/subgoal") {
       auto sg = std::make_unique<gpmppi_msgs::msg::Subgoal>();
-      if (decode(m, *sg) && sg->status() == gpmppi_msgs::msg::Subgoal_Constants::FRONTIER) {
+      if (runtime::from_cdr(m.data, m.size, *sg, payload) &&
+          sg->status() == gpmppi_msgs::msg::Subgoal_Constants::FRONTIER) {
         r.subgoals.push_back({sg->x(), sg->y()});
       }
     }

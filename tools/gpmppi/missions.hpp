@@ -56,6 +56,10 @@ struct TrialResult {
 int spawn_launch(const std::string& yaml, int domain, const std::string& log,
                  const std::vector<std::string>& extra = {});
 
+/// launch_cfg/<stem>.yaml is the launch file of a mission and controller; it writes ../out/<stem>.*
+std::string launch_file_stem(const Mission& mission, const std::string& controller);
+/// The trial that file runs (seed 1, every topic recorded, output relative to launch_cfg/).
+Trial launch_file_trial(const Mission& mission, const std::string& controller);
 /// Writes launch_cfg/<mission>_<controller>.yaml for every mission and controller.
 int write_mission_launch_files(const std::string& launch_dir);
 
