@@ -1,5 +1,6 @@
 # DDS adapters: the runtime, then one folder per component.
 add_library(gpmppi_runtime STATIC
+  runtime/clear_loan.cpp
   runtime/component.cpp
   runtime/container.cpp
   runtime/launch_file.cpp

@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "clear_loan.hpp"
 #include "message_types.hpp"
 #include "runtime.hpp"
 #include "topics.hpp"
@@ -46,7 +47,7 @@ class Writer {
     if (writer_->loan_sample(memory) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       return false;
     }
-    std::memset(memory, 0, sizeof(T));
+    clear_loan(memory, sizeof(T));
     T& sample = *static_cast<T*>(memory);
     fill(sample);
     last_loan_ = memory;

@@ -10,6 +10,8 @@
 #include <future>
 #include <iostream>
 #include <sstream>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "runtime/reader.hpp"
@@ -27,6 +29,7 @@ namespace {
 constexpr std::uint32_t kEnd = 0xffffffffu;     // seq of the last sample of a run
 constexpr std::uint32_t kBurst = 0x80000000u;   // seq bit of throughput samples
 constexpr std::uint32_t kWarmUp = 0x40000000u;  // seq bit of samples not measured
+constexpr std::uint32_t kHot = 0x20000000u;     // seq bit of back-to-back latency samples
 constexpr double kBurstSeconds = 1.0;
 constexpr rt::TopicSpec<gpmppi_bench::msg::Blob4K> kTopic4K{"rt/gpmppi_bench/blob4k",
                                                             rt::QosProfile::kStream};
@@ -37,8 +40,9 @@ constexpr rt::TopicSpec<gpmppi_bench::msg::Blob1M> kTopic1M{"rt/gpmppi_bench/blo
 constexpr rt::TopicSpec<gpmppi_bench::msg::Blob4M> kTopic4M{"rt/gpmppi_bench/blob4m",
                                                             rt::QosProfile::kStream};
 
-// The reader acknowledges each throughput sample here, so the writer keeps at most kWindow samples
-// in flight: throughput is what the path sustains, not how fast a writer can overwrite a ring.
+// The reader acknowledges each throughput and back-to-back sample here, so the writer keeps at most
+// a window of samples in flight: throughput is what the path sustains, not how fast a writer can
+// overwrite a ring, and a back-to-back sample leaves only when the one before it has arrived.
 constexpr rt::TopicSpec<gpmppi_msgs::msg::Clock> kAckTopic{"rt/gpmppi_bench/ack",
                                                            rt::QosProfile::kStream};
 constexpr std::uint32_t kWindow = 2;
@@ -63,17 +67,31 @@ std::int64_t monotonic_ns() {
 }
 
 struct Result {
-  double p50_us = 0;
+  double p50_us = 0;  // paced: one sample every 2 (6) ms
   double p99_us = 0;
+  double hot_p50_us = 0;  // back-to-back: each sample sent when the one before it arrived
+  double hot_p99_us = 0;
   int received = 0;
   double mb_per_s = 0;
   std::uint64_t burst_samples = 0;
 };
 
 // Receives one run: latency samples, then a throughput burst, then the end marker.
+std::int64_t sent_ns(std::int32_t sec, std::uint32_t nanosec) {
+  return std::int64_t{sec} * 1'000'000'000 + nanosec;
+}
+
+// p50 and p99 of xs (sorted in place); zeros when empty.
+std::pair<double, double> percentiles(std::vector<double>& xs) {
+  if (xs.empty()) return {0.0, 0.0};
+  std::sort(xs.begin(), xs.end());
+  return {xs[xs.size() / 2], xs[std::min(xs.size() - 1, xs.size() * 99 / 100)]};
+}
+
 template <class Blob>
 struct Sink {
   std::vector<double> latencies_us;
+  std::vector<double> hot_latencies_us;
   std::int64_t burst_first_ns = 0, burst_last_ns = 0;
   std::uint64_t burst_count = 0;
   bool done = false;
@@ -87,19 +105,17 @@ struct Sink {
     } else if (b.seq() & kBurst) {
       if (burst_count++ == 0) burst_first_ns = now;
       burst_last_ns = now;
+    } else if (b.seq() & kHot) {
+      hot_latencies_us.push_back((now - sent_ns(b.sent_sec(), b.sent_nanosec())) / 1e3);
     } else {
-      const std::int64_t sent = std::int64_t{b.sent_sec()} * 1'000'000'000 + b.sent_nanosec();
-      latencies_us.push_back((now - sent) / 1e3);
+      latencies_us.push_back((now - sent_ns(b.sent_sec(), b.sent_nanosec())) / 1e3);
     }
   }
   Result result() {
     Result r;
-    std::sort(latencies_us.begin(), latencies_us.end());
     r.received = static_cast<int>(latencies_us.size());
-    if (!latencies_us.empty()) {
-      r.p50_us = latencies_us[latencies_us.size() / 2];
-      r.p99_us = latencies_us[std::min(latencies_us.size() - 1, latencies_us.size() * 99 / 100)];
-    }
+    std::tie(r.p50_us, r.p99_us) = percentiles(latencies_us);
+    std::tie(r.hot_p50_us, r.hot_p99_us) = percentiles(hot_latencies_us);
     r.burst_samples = burst_count;
     if (burst_count > 1) {
       const double s = (burst_last_ns - burst_first_ns) / 1e9;
@@ -124,8 +140,8 @@ Result read_run(rt::Runtime& runtime, const rt::TopicSpec<Blob>& topic,
     wakeup.wait_for(std::chrono::milliseconds(100));
     reader.take([&](const Blob& b, const rt::SampleMeta&) {
       sink.on(b);
-      if ((b.seq() & kBurst) && b.seq() != kEnd) {
-        ack.publish([&](gpmppi_msgs::msg::Clock& a) { a.tick(b.seq() & ~kBurst); });
+      if ((b.seq() & (kBurst | kHot)) && b.seq() != kEnd) {
+        ack.publish([&](gpmppi_msgs::msg::Clock& a) { a.tick(b.seq() & ~(kBurst | kHot)); });
       }
     });
   }
@@ -159,18 +175,35 @@ void write_run(rt::Runtime& runtime, rt::Writer<Blob>& writer, int samples, bool
     writer.publish([&](Blob& b) { stamp(b, static_cast<std::uint32_t>(i)); });
     std::this_thread::sleep_for(gap);
   }
-  const auto burst_end = Clock::now() + std::chrono::duration<double>(kBurstSeconds);
-  std::uint32_t seq = 0;
-  while (Clock::now() < burst_end) {
-    acks.take([&](const gpmppi_msgs::msg::Clock& a, const rt::SampleMeta&) {
-      acked = std::max<std::int64_t>(acked, a.tick());
-    });
-    if (std::int64_t{seq} - acked > kWindow) {
-      ack_wakeup.wait_for(std::chrono::milliseconds(50));
-      continue;
+  // Sends flag|seq while fewer than window samples are unacknowledged, until done(seq).
+  auto acked_run = [&](std::uint32_t flag, std::int64_t window, auto&& done) {
+    acked = -1;
+    std::uint32_t seq = 0;
+    while (!done(seq)) {
+      acks.take([&](const gpmppi_msgs::msg::Clock& a, const rt::SampleMeta&) {
+        acked = std::max<std::int64_t>(acked, a.tick());
+      });
+      if (std::int64_t{seq} - acked > window) {
+        ack_wakeup.wait_for(std::chrono::milliseconds(50));
+        continue;
+      }
+      if (writer.publish([&](Blob& b) { stamp(b, flag | seq); })) ++seq;
     }
-    if (writer.publish([&](Blob& b) { stamp(b, kBurst | seq); })) ++seq;
-  }
+    // The next run must not count this one's late acknowledgements as its own.
+    const auto give_up = Clock::now() + std::chrono::seconds(2);
+    while (acked + 1 < std::int64_t{seq} && Clock::now() < give_up) {
+      ack_wakeup.wait_for(std::chrono::milliseconds(50));
+      acks.take([&](const gpmppi_msgs::msg::Clock& a, const rt::SampleMeta&) {
+        acked = std::max<std::int64_t>(acked, a.tick());
+      });
+    }
+  };
+  const auto hot_end = Clock::now() + std::chrono::seconds(10);
+  acked_run(kHot, 1, [&](std::uint32_t seq) {
+    return seq >= static_cast<std::uint32_t>(samples) || Clock::now() > hot_end;
+  });
+  const auto burst_end = Clock::now() + std::chrono::duration<double>(kBurstSeconds);
+  acked_run(kBurst, kWindow, [&](std::uint32_t) { return Clock::now() >= burst_end; });
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   writer.publish([&](Blob& b) { stamp(b, kEnd); });
 }
@@ -233,8 +266,8 @@ Result run_cross_process(int path_index, const rt::TopicSpec<Blob>& topic, int d
     while ((n = read(pipe_fd[0], buf, sizeof(buf))) > 0)
       text.append(buf, static_cast<std::size_t>(n));
     close(pipe_fd[0]);
-    std::istringstream(text) >> result.p50_us >> result.p99_us >> result.received >>
-        result.mb_per_s >> result.burst_samples;
+    std::istringstream(text) >> result.p50_us >> result.p99_us >> result.hot_p50_us >>
+        result.hot_p99_us >> result.received >> result.mb_per_s >> result.burst_samples;
   }
   int status = 0;
   waitpid(pid, &status, 0);
@@ -245,8 +278,8 @@ template <class Blob>
 int child_reader(const Path& path, const rt::TopicSpec<Blob>& topic, int domain) {
   rt::Runtime runtime(runtime_options(path, domain, "reader"));
   Result r = read_run<Blob>(runtime, topic);
-  std::printf("%.3f %.3f %d %.3f %lu\n", r.p50_us, r.p99_us, r.received, r.mb_per_s,
-              static_cast<unsigned long>(r.burst_samples));
+  std::printf("%.3f %.3f %.3f %.3f %d %.3f %lu\n", r.p50_us, r.p99_us, r.hot_p50_us, r.hot_p99_us,
+              r.received, r.mb_per_s, static_cast<unsigned long>(r.burst_samples));
   std::fflush(stdout);
   return 0;
 }
@@ -279,8 +312,9 @@ int bench_dds(const BenchDdsOptions& options) {
   }
   const std::size_t sizes[] = {4096, 65536, 1u << 20, 4u << 20};
   std::ostringstream table;
-  table << "| path | payload | p50 µs | p99 µs | received | throughput MB/s (samples/s) |\n"
-        << "|---|---|---:|---:|---:|---:|\n";
+  table << "| path | payload | paced p50 µs | paced p99 µs | received | back-to-back p50 µs | "
+           "back-to-back p99 µs | throughput MB/s (samples/s) |\n"
+        << "|---|---|---:|---:|---:|---:|---:|---:|\n";
   std::cout << table.str() << std::flush;
   int domain = options.domain;
   for (int p = 0; p < 4; ++p) {
@@ -291,9 +325,11 @@ int bench_dds(const BenchDdsOptions& options) {
                                  : run_cross_process(p, topic, domain, options.samples);
       });
       char line[256];
-      std::snprintf(line, sizeof(line), "| %s | %s | %.1f | %.1f | %d/%d | %.0f (%lu) |\n",
+      std::snprintf(line, sizeof(line),
+                    "| %s | %s | %.1f | %.1f | %d/%d | %.1f | %.1f | %.0f (%lu) |\n",
                     kPaths[p].name, size_name(bytes).c_str(), r.p50_us, r.p99_us, r.received,
-                    options.samples, r.mb_per_s, static_cast<unsigned long>(r.burst_samples));
+                    options.samples, r.hot_p50_us, r.hot_p99_us, r.mb_per_s,
+                    static_cast<unsigned long>(r.burst_samples));
       table << line;
       std::cout << line << std::flush;
       if (shutdown_requested(Clock::duration::zero())) return 130;
