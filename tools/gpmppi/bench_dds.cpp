@@ -325,11 +325,10 @@ int bench_dds(const BenchDdsOptions& options) {
                                  : run_cross_process(p, topic, domain, options.samples);
       });
       char line[256];
-      std::snprintf(line, sizeof(line),
-                    "| %s | %s | %.1f | %.1f | %d/%d | %.1f | %.1f | %.0f (%lu) |\n",
-                    kPaths[p].name, size_name(bytes).c_str(), r.p50_us, r.p99_us, r.received,
-                    options.samples, r.hot_p50_us, r.hot_p99_us, r.mb_per_s,
-                    static_cast<unsigned long>(r.burst_samples));
+      std::snprintf(
+          line, sizeof(line), "| %s | %s | %.1f | %.1f | %d/%d | %.1f | %.1f | %.0f (%lu) |\n",
+          kPaths[p].name, size_name(bytes).c_str(), r.p50_us, r.p99_us, r.received, options.samples,
+          r.hot_p50_us, r.hot_p99_us, r.mb_per_s, static_cast<unsigned long>(r.burst_samples));
       table << line;
       std::cout << line << std::flush;
       if (shutdown_requested(Clock::duration::zero())) return 130;
