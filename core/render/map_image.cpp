@@ -21,7 +21,10 @@ struct MapImage::Impl {
 
 View view_of(const sim::World& world, double margin, double pixels_per_meter) {
   const sim::Bounds b = sim::bounds(world);
-  return {b.min_x - margin, b.min_y - margin, b.max_x + margin, b.max_y + margin, pixels_per_meter};
+  // The caption band must not hide the world's top edge (Maze #1's north wall at 20 px/m).
+  const double band = kTitleBandPixels / pixels_per_meter;
+  return {b.min_x - margin, b.min_y - margin, b.max_x + margin, b.max_y + margin + band,
+          pixels_per_meter};
 }
 
 MapImage::MapImage(const View& view) : impl_(std::make_unique<Impl>()) {
@@ -186,7 +189,7 @@ void MapImage::draw_points(const std::vector<std::array<double, 2>>& xy, const C
 void MapImage::draw_title(const std::string& text) {
   Impl& m = *impl_;
   cairo_set_source_rgba(m.cr, 1, 1, 1, 0.8);
-  cairo_rectangle(m.cr, 0, 0, m.width, 26);
+  cairo_rectangle(m.cr, 0, 0, m.width, kTitleBandPixels);
   cairo_fill(m.cr);
   cairo_set_source_rgb(m.cr, 0, 0, 0);
   cairo_select_font_face(m.cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);

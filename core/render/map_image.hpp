@@ -30,7 +30,9 @@ struct View {
   double min_x = -10, min_y = -10, max_x = 10, max_y = 10;
   double pixels_per_meter = 20;
 };
-/// The world's bounds with a margin [m].
+/// Height of the caption band draw_title paints across the top of the picture [px].
+inline constexpr int kTitleBandPixels = 26;
+/// The world's bounds with a margin [m], and room above for the caption band.
 View view_of(const sim::World& world, double margin = 1.0, double pixels_per_meter = 20);
 
 class MapImage {
