@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <functional>
@@ -16,6 +17,8 @@ namespace gpmppi::mppi {
 
 // Persistent workers: run(f) calls f(t) for t in [0, size) on size threads (t = 0 on the caller)
 // and returns when all are done. Work is split by t alone, so results never depend on timing.
+// A cycle runs three jobs a few hundred microseconds apart, and waking a sleeping thread costs
+// 10-50 us on a VM: so each side spins briefly for the other before it sleeps.
 struct Optimizer::Team {
   explicit Team(int size) : size(size) {
     for (int t = 1; t < size; ++t) workers.emplace_back([this, t] { loop(t); });
@@ -23,8 +26,8 @@ struct Optimizer::Team {
   ~Team() {
     {
       std::lock_guard lock(mutex);
-      quit = true;
-      ++generation;
+      quit.store(true);
+      generation.fetch_add(1, std::memory_order_release);
     }
     start.notify_all();
     for (auto& w : workers) w.join();
@@ -36,41 +39,53 @@ struct Optimizer::Team {
     }
     {
       std::lock_guard lock(mutex);
-      job = &f;
-      pending = size - 1;
-      ++generation;
+      job.store(&f, std::memory_order_relaxed);
+      pending.store(size - 1, std::memory_order_relaxed);
+      generation.fetch_add(1, std::memory_order_release);
     }
     start.notify_all();
     f(0);
-    std::unique_lock lock(mutex);
-    done.wait(lock, [&] { return pending == 0; });
+    const auto finished = [&] { return pending.load(std::memory_order_acquire) == 0; };
+    if (!spin_until(finished)) {
+      std::unique_lock lock(mutex);
+      done.wait(lock, finished);
+    }
   }
   void loop(int t) {
     std::uint64_t seen = 0;
     for (;;) {
-      const std::function<void(int)>* f;
-      {
+      const auto posted = [&] { return generation.load(std::memory_order_acquire) != seen; };
+      if (!spin_until(posted)) {
         std::unique_lock lock(mutex);
-        start.wait(lock, [&] { return generation != seen; });
-        seen = generation;
-        if (quit) return;
-        f = job;
+        start.wait(lock, posted);
       }
-      (*f)(t);
-      {
-        std::lock_guard lock(mutex);
-        if (--pending == 0) done.notify_one();
+      seen = generation.load(std::memory_order_acquire);
+      if (quit.load()) return;
+      (*job.load(std::memory_order_relaxed))(t);
+      if (pending.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+        std::lock_guard lock(mutex);  // so that the caller cannot miss the notification
+        done.notify_one();
       }
+    }
+  }
+  // Polls ready() for up to about 100 us; false if it never held.
+  template <class Ready>
+  static bool spin_until(const Ready& ready) {
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::microseconds(100);
+    for (int i = 0;; ++i) {
+      if (ready()) return true;
+      if (i % 64 == 63 && std::chrono::steady_clock::now() > give_up) return false;
+      __builtin_ia32_pause();
     }
   }
   int size;
   std::vector<std::thread> workers;
   std::mutex mutex;
   std::condition_variable start, done;
-  const std::function<void(int)>* job = nullptr;
-  int pending = 0;
-  std::uint64_t generation = 0;
-  bool quit = false;
+  std::atomic<const std::function<void(int)>*> job{nullptr};
+  std::atomic<int> pending{0};
+  std::atomic<std::uint64_t> generation{0};
+  std::atomic<bool> quit{false};
 };
 
 namespace {
