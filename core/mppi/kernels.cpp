@@ -194,14 +194,15 @@ void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* co
 }
 
 void gaussian_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded, int k_begin,
-                    int k_end, float sigma_v, float sigma_w, float* dv, float* dw) {
+                    int k_end, int m_begin, int m_end, float sigma_v, float sigma_w, float* dv,
+                    float* dw) {
   const std::uint32_t a = key(seed, cycle, 1), b = key(seed, cycle, 2);
   for (int k = k_begin; k < k_end; ++k) {
     float* rv = dv + static_cast<std::size_t>(k) * padded;
     float* rw = dw + static_cast<std::size_t>(k) * padded;
     const std::uint32_t base = static_cast<std::uint32_t>(k) * static_cast<std::uint32_t>(padded);
 #pragma GCC ivdep
-    for (int m = 0; m < padded; ++m) {
+    for (int m = m_begin; m < m_end; ++m) {
       float z0, z1;
       normal_pair(base + static_cast<std::uint32_t>(m), a, b, z0, z1);
       const bool live = m > 0 && m < samples;
@@ -212,8 +213,8 @@ void gaussian_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int pa
 }
 
 void log_normal_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded, int k_begin,
-                      int k_end, float sigma_v, float sigma_w, float mu_y, float s_y, float* dv,
-                      float* dw) {
+                      int k_end, int m_begin, int m_end, float sigma_v, float sigma_w, float mu_y,
+                      float s_y, float* dv, float* dw) {
   const std::uint32_t a = key(seed, cycle, 3), b = key(seed, cycle, 4);
   const std::uint32_t c = key(seed, cycle, 5), d = key(seed, cycle, 6);
   for (int k = k_begin; k < k_end; ++k) {
@@ -221,7 +222,7 @@ void log_normal_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int 
     float* rw = dw + static_cast<std::size_t>(k) * padded;
     const std::uint32_t base = static_cast<std::uint32_t>(k) * static_cast<std::uint32_t>(padded);
 #pragma GCC ivdep
-    for (int m = 0; m < padded; ++m) {
+    for (int m = m_begin; m < m_end; ++m) {
       float z0, z1, y0, y1;
       normal_pair(base + static_cast<std::uint32_t>(m), a, b, z0, z1);
       normal_pair(base + static_cast<std::uint32_t>(m), c, d, y0, y1);

@@ -41,15 +41,17 @@ struct RolloutInputs {
 /// Rollouts beyond `samples` (padding) get 3e38.
 void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs);
 
-/// Gaussian noise for rows [k_begin, k_end): dv = sigma_v z, dw = sigma_w z'. Rollout 0 and the
-/// padding get 0. Counter-based: the value at (seed, cycle, k, m) depends on nothing else.
+/// Gaussian noise for rows [k_begin, k_end) and rollouts [m_begin, m_end): dv = sigma_v z,
+/// dw = sigma_w z'. Rollout 0 and the padding get 0. Counter-based: the value at
+/// (seed, cycle, k, m) depends on nothing else.
 void gaussian_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded, int k_begin,
-                    int k_end, float sigma_v, float sigma_w, float* dv, float* dw);
+                    int k_end, int m_begin, int m_end, float sigma_v, float sigma_w, float* dv,
+                    float* dw);
 
 /// Normal–log-normal noise: du = sigma_n z exp(y), y ~ N(mu_y, s_y), per channel.
 void log_normal_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded, int k_begin,
-                      int k_end, float sigma_v, float sigma_w, float mu_y, float s_y, float* dv,
-                      float* dw);
+                      int k_end, int m_begin, int m_end, float sigma_v, float sigma_w, float mu_y,
+                      float s_y, float* dv, float* dw);
 
 /// out[k] = sum_m w[m] * noise[k * padded + m] for rows [k_begin, k_end).
 void weighted_sum(const float* w, const float* noise, int padded, int k_begin, int k_end,

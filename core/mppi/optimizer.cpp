@@ -139,15 +139,17 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   const int blocks = padded_ / kernels::kLanes;
   const bool log_normal = p.sampler == Sampler::kNormalLogNormal;
 
-  // 1. Noise.
+  // 1. Noise, split as the rollouts are, so that each thread's noise is still in its own cache
+  // when it rolls out.
   team_->run([&](int t) {
-    const auto [k0, k1] = share(n, threads, t);
+    const auto [b0, b1] = share(blocks, threads, t);
+    const int m0 = b0 * kernels::kLanes, m1 = b1 * kernels::kLanes;
     if (log_normal) {
       kernels::log_normal_noise(
-          p.seed, cycle_, p.samples, padded_, k0, k1, static_cast<float>(p.log_sigma_v),
+          p.seed, cycle_, p.samples, padded_, 0, n, m0, m1, static_cast<float>(p.log_sigma_v),
           static_cast<float>(p.log_sigma_w), mu_y_, s_y_, dv_.data(), dw_.data());
     } else {
-      kernels::gaussian_noise(p.seed, cycle_, p.samples, padded_, k0, k1,
+      kernels::gaussian_noise(p.seed, cycle_, p.samples, padded_, 0, n, m0, m1,
                               static_cast<float>(p.sigma_v), static_cast<float>(p.sigma_w),
                               dv_.data(), dw_.data());
     }

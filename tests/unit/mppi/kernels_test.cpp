@@ -137,7 +137,7 @@ Moments moments(const std::vector<float>& x, int padded, int samples, int rows) 
 TEST(Kernels, GaussianNoiseHasTheConfiguredStd) {
   const int padded = 2528, rows = 180;
   std::vector<float> dv(padded * rows), dw(padded * rows);
-  gaussian_noise(7, 0, 2528, padded, 0, rows, 0.152f, 0.166f, dv.data(), dw.data());
+  gaussian_noise(7, 0, 2528, padded, 0, rows, 0, padded, 0.152f, 0.166f, dv.data(), dw.data());
   const Moments v = moments(dv, padded, 2528, rows), w = moments(dw, padded, 2528, rows);
   // 455k samples: the standard error of the std is about sigma / 950.
   EXPECT_NEAR(v.mean, 0, 0.001);
@@ -150,7 +150,8 @@ TEST(Kernels, NormalLogNormalMixtureMeanAndVariance) {
   const int padded = 2528, rows = 180;
   std::vector<float> dv(padded * rows), dw(padded * rows);
   const float mu = 1.0233f, s = 0.2220f;
-  log_normal_noise(7, 0, 2528, padded, 0, rows, 0.045f, 0.047f, mu, s, dv.data(), dw.data());
+  log_normal_noise(7, 0, 2528, padded, 0, rows, 0, padded, 0.045f, 0.047f, mu, s, dv.data(),
+                   dw.data());
   const Moments v = moments(dv, padded, 2528, rows), w = moments(dw, padded, 2528, rows);
   // E[du] = 0; Var[du] = sigma^2 E[exp(2y)] = sigma^2 exp(2 mu + 2 s^2).
   const double factor = std::exp(mu + s * s);
@@ -162,11 +163,16 @@ TEST(Kernels, NormalLogNormalMixtureMeanAndVariance) {
 TEST(Kernels, NoiseIsCounterBasedWhateverTheSplit) {
   const int padded = 32, rows = 10;
   std::vector<float> a(padded * rows), b(padded * rows), aw(padded * rows), bw(padded * rows);
-  gaussian_noise(3, 5, 30, padded, 0, rows, 1, 1, a.data(), aw.data());
-  gaussian_noise(3, 5, 30, padded, 0, 4, 1, 1, b.data(), bw.data());
-  gaussian_noise(3, 5, 30, padded, 4, rows, 1, 1, b.data(), bw.data());
+  gaussian_noise(3, 5, 30, padded, 0, rows, 0, padded, 1, 1, a.data(), aw.data());
+  gaussian_noise(3, 5, 30, padded, 0, 4, 0, padded, 1, 1, b.data(), bw.data());
+  gaussian_noise(3, 5, 30, padded, 4, rows, 0, padded, 1, 1, b.data(), bw.data());
   EXPECT_EQ(a, b);
   EXPECT_EQ(aw, bw);
+  std::vector<float> c(padded * rows), cw(padded * rows);  // split by rollouts instead
+  gaussian_noise(3, 5, 30, padded, 0, rows, 0, 16, 1, 1, c.data(), cw.data());
+  gaussian_noise(3, 5, 30, padded, 0, rows, 16, padded, 1, 1, c.data(), cw.data());
+  EXPECT_EQ(a, c);
+  EXPECT_EQ(aw, cw);
   EXPECT_EQ(a[31], 0.f);  // padding
 }
 
