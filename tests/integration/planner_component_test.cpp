@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
+#include "planner/conversions.hpp"
+#include "runtime/message_types.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/worker.hpp"
 #include "runtime/writer.hpp"
@@ -162,6 +165,52 @@ TEST(PlannerComponent, BadInputsAreRefusedCountedAndGiveZeroVelocity) {
             std::string::npos)
       << err;
   EXPECT_NE(err.find("planner: refused costmap of zero size (1 so far)"), std::string::npos) << err;
+}
+
+// Every input check the component applies before a message reaches MPPI, one bad field at a time.
+TEST(PlannerInputs, EachBadFieldIsRefusedWithItsReason) {
+  gpmppi_msgs::msg::Odometry odom;
+  EXPECT_FALSE(check(odom));
+  odom.yaw(NAN);
+  EXPECT_EQ(check(odom), "odometry with a non-finite value");
+  odom.yaw(0);
+  odom.linear_velocity(INFINITY);
+  EXPECT_EQ(check(odom), "odometry with a non-finite value");
+
+  auto map = std::make_unique<gpmppi_msgs::msg::Costmap>();
+  map->width(200);
+  map->height(200);
+  map->resolution(0.05f);
+  EXPECT_FALSE(check(*map));
+  map->origin_y(NAN);
+  EXPECT_EQ(check(*map), "costmap with a non-finite origin or resolution");
+  map->origin_y(0);
+  map->resolution(0);
+  EXPECT_EQ(check(*map), "costmap with a non-finite origin or resolution");
+  map->resolution(0.05f);
+  map->height(0);
+  EXPECT_EQ(check(*map), "costmap of zero size");
+  map->height(100000);
+  EXPECT_EQ(check(*map), "costmap larger than its capacity");
+
+  namespace k = gpmppi_msgs::msg::Subgoal_Constants;
+  gpmppi_msgs::msg::Subgoal sub;
+  sub.status(k::FRONTIER);
+  EXPECT_FALSE(check(sub));
+  sub.x(NAN);
+  EXPECT_EQ(check(sub), "subgoal with a non-finite position");
+  sub.status(k::NO_FRONTIER);  // no position to use: a NaN there is harmless
+  EXPECT_FALSE(check(sub));
+  sub.status(k::FIT_FAILED + 1);
+  EXPECT_EQ(check(sub), "subgoal with an unknown status");
+
+  gpmppi_msgs::msg::Goal goal;
+  EXPECT_FALSE(check(goal));
+  goal.x(2e6f);
+  EXPECT_EQ(check(goal), "goal not finite or beyond 1,000 km");
+  goal.x(0);
+  goal.yaw(NAN);
+  EXPECT_EQ(check(goal), "goal not finite or beyond 1,000 km");
 }
 
 TEST(PlannerComponent, GoalAtInfinityIsRefused) {
