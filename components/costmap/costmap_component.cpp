@@ -107,12 +107,23 @@ void CostmapComponent::start() {
 void CostmapComponent::stop() {
   worker_.stop();
   if (impl_ && !params_.snapshot.empty()) {
-    if (impl_->mapper.write(params_.snapshot)) {
-      std::fprintf(stderr, "costmap: OctoMap written to %s\n", params_.snapshot.c_str());
-    } else {
-      std::fprintf(stderr, "costmap: cannot write %s\n", params_.snapshot.c_str());
-    }
+    write_snapshot();
     params_.snapshot.clear();
+  }
+}
+
+void CostmapComponent::save() {
+  save_requested_ = true;
+  worker_.wake();
+}
+
+void CostmapComponent::write_snapshot() {
+  if (params_.snapshot.empty()) {
+    std::fprintf(stderr, "costmap: asked to save, but no snapshot file is set\n");
+  } else if (impl_->mapper.write(params_.snapshot)) {
+    std::fprintf(stderr, "costmap: OctoMap written to %s\n", params_.snapshot.c_str());
+  } else {
+    std::fprintf(stderr, "costmap: cannot write %s\n", params_.snapshot.c_str());
   }
 }
 
@@ -151,6 +162,7 @@ void CostmapComponent::run() {
     } else {
       s.odom.take([](const gpmppi_msgs::msg::Odometry&, const rt::SampleMeta&) {});
     }
+    if (save_requested_.exchange(false)) write_snapshot();
   }
 }
 

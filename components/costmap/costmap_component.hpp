@@ -3,6 +3,7 @@
 // Lockstep: one costmap per cloud, centred on the sensor, source_stamp = the cloud's stamp.
 // Realtime: clouds are inserted as they come; the window follows odometry at its rate.
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,7 +30,7 @@ class CostmapComponent : public runtime::Component {
     double inscribed_radius = 0.22;  ///< [m]
     double inflation_radius = 0.22;  ///< [m]; the paper inflates by 0.22 m
     double cost_scaling_factor = 3.0;
-    std::string snapshot;  ///< write the OctoMap here (.bt) on stop; "" for none
+    std::string snapshot;  ///< write the OctoMap here (.bt) on save() and on stop; "" for none
 
     template <class V>
     void visit(V& v) {
@@ -55,14 +56,18 @@ class CostmapComponent : public runtime::Component {
   ~CostmapComponent() override;
   void start() override;
   void stop() override;
+  /// Writes the OctoMap snapshot from the worker thread, between two clouds.
+  void save() override;
 
  private:
   struct Impl;
   void run();
+  void write_snapshot();
 
   Params params_;
   runtime::Mode mode_;
   runtime::Worker worker_;
+  std::atomic<bool> save_requested_{false};
   std::unique_ptr<Impl> impl_;
 };
 

@@ -39,6 +39,9 @@ class Component {
   virtual void start() = 0;
   /// Stops and joins the worker thread; safe to call twice.
   virtual void stop() = 0;
+  /// Asks the component to write what it keeps to the files its params name (SIGUSR1 to the
+  /// process); it does so on its own thread, soon. Most components keep nothing to write.
+  virtual void save() {}
 };
 
 }  // namespace gpmppi::runtime

@@ -31,4 +31,8 @@ void Container::stop() {
   while (started_ > 0) components_[--started_]->stop();
 }
 
+void Container::save() {
+  for (std::size_t i = 0; i < started_; ++i) components_[i]->save();
+}
+
 }  // namespace gpmppi::runtime

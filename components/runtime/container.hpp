@@ -24,6 +24,8 @@ class Container {
   void start();
   /// Stops the components in reverse order.
   void stop();
+  /// Asks every started component to save (Component::save).
+  void save();
 
  private:
   Context context_;

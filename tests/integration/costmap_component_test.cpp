@@ -3,8 +3,11 @@
 #include "costmap/costmap_component.hpp"
 
 #include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
 #include <cmath>
+#include <filesystem>
+#include <thread>
 
 #include "runtime/reader.hpp"
 #include "runtime/worker.hpp"
@@ -103,6 +106,38 @@ TEST(CostmapComponent, OneCostmapPerCloudWithItsStampAndBadCloudsRefused) {
   component.stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("costmap: refused 1 non-finite points of a cloud"), std::string::npos) << err;
+}
+
+TEST(CostmapComponent, SavesTheOctoMapOnRequestAsOctoMapReadsIt) {
+  Harness h(165);
+  rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
+  CostmapComponent::Params p;
+  const auto bt = std::filesystem::temp_directory_path() / "gpmppi_costmap_snapshot_test.bt";
+  std::filesystem::remove(bt);
+  p.snapshot = bt.string();
+  CostmapComponent component(context, p);
+  ::testing::internal::CaptureStderr();
+  component.start();
+  ASSERT_TRUE(h.points.wait_for_readers(1, 10s));
+  h.publish(1, 0);
+  ASSERT_TRUE(h.next(2.32, 0.0));
+  component.save();  // what SIGUSR1 to `gpmppi launch` does
+  for (int i = 0; i < 100 && !std::filesystem::exists(bt); ++i) std::this_thread::sleep_for(50ms);
+  ASSERT_TRUE(std::filesystem::exists(bt));
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("costmap: OctoMap written to " + bt.string()), std::string::npos) << err;
+
+  // Read as octovis and the octomap tools read it: the box face occupied, the ray before it free.
+  octomap::OcTree tree(bt.string());
+  EXPECT_DOUBLE_EQ(tree.getResolution(), 0.05);
+  const octomap::OcTreeNode* face = tree.search(2.32, 0.0, 0.5);
+  ASSERT_NE(face, nullptr);
+  EXPECT_TRUE(tree.isNodeOccupied(face));
+  const octomap::OcTreeNode* before = tree.search(1.0, 0.0, 0.5);
+  ASSERT_NE(before, nullptr);
+  EXPECT_FALSE(tree.isNodeOccupied(before));
+  component.stop();
+  std::filesystem::remove(bt);
 }
 
 TEST(CostmapComponent, ParamsAreValidated) {

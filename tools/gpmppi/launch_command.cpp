@@ -64,6 +64,9 @@ int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::Proce
     const auto end = deadline_after(options.duration);
     for (;;) {
       const int sig = wait_signal(std::min(end, Clock::now() + std::chrono::seconds(1)));
+      if (sig == SIGUSR1) {
+        for (auto& c : containers) c->save();
+      }
       if (sig == SIGINT || sig == SIGTERM || Clock::now() >= end) break;
     }
     for (auto it = containers.rbegin(); it != containers.rend(); ++it) (*it)->stop();
@@ -123,6 +126,11 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
   while (live() > 0) {
     const auto wake = std::min({end, kill_at, Clock::now() + std::chrono::seconds(1)});
     const int sig = wait_signal(wake);
+    if (sig == SIGUSR1) {
+      for (auto& c : children) {
+        if (c.running) kill(c.pid, SIGUSR1);
+      }
+    }
     if (!stopping && (sig == SIGINT || sig == SIGTERM || Clock::now() >= end)) {
       stopping = true;
       log("stopping");

@@ -12,6 +12,7 @@ sigset_t shutdown_set() {
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
   sigaddset(&set, SIGCHLD);
+  sigaddset(&set, SIGUSR1);
   return set;
 }
 }  // namespace

@@ -6,7 +6,8 @@
 
 namespace gpmppi::tools {
 
-/// Blocks SIGINT, SIGTERM and SIGCHLD in the calling thread (and the threads it starts later).
+/// Blocks SIGINT, SIGTERM, SIGCHLD and SIGUSR1 (a save request) in the calling thread (and the
+/// threads it starts later).
 void block_shutdown_signals();
 /// Unblocks them again (in a forked child before exec).
 void unblock_shutdown_signals();
