@@ -129,7 +129,7 @@ int play(const PlayOptions& o) {
         } else {
           const auto due = wall0 + std::chrono::nanoseconds(static_cast<std::int64_t>(
                                        static_cast<double>(m.log_time - first) / o.rate));
-          if (wait_signal(due) != 0) {
+          if (shutdown_requested(due - std::chrono::steady_clock::now())) {
             stopped = true;
             return false;
           }
