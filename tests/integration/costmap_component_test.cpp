@@ -136,6 +136,8 @@ TEST(CostmapComponent, SavesTheOctoMapOnRequestAsOctoMapReadsIt) {
   const octomap::OcTreeNode* before = tree.search(1.0, 0.0, 0.5);
   ASSERT_NE(before, nullptr);
   EXPECT_FALSE(tree.isNodeOccupied(before));
+  h.publish(2, 0.5);  // the map goes on after a snapshot, and is written again on stop
+  ASSERT_TRUE(h.next(2.32, 0.0));
   component.stop();
   std::filesystem::remove(bt);
 }

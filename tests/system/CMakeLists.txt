@@ -1,7 +1,8 @@
 add_executable(launch_system_test launch_system_test.cpp ../support/shm_cleanup.cpp)
 target_include_directories(launch_system_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_link_libraries(launch_system_test PRIVATE gpmppi::runtime GTest::gtest GTest::gtest_main gpmppi::flags)
-target_compile_definitions(launch_system_test PRIVATE GPMPPI_BIN="$<TARGET_FILE:gpmppi>")
+target_compile_definitions(launch_system_test PRIVATE GPMPPI_BIN="$<TARGET_FILE:gpmppi>"
+                           GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(launch_system_test gpmppi)
 gtest_discover_tests(launch_system_test PROPERTIES RESOURCE_LOCK dev_shm TIMEOUT 600)
 

@@ -1,5 +1,6 @@
 // The launcher end to end: composed and split layouts deliver every cloud, a killed child is
-// restarted and traffic resumes, shutdown leaves no shared-memory files, bad files start nothing.
+// restarted and traffic resumes, SIGUSR1 reaches a child's component as a save request, shutdown
+// leaves no shared-memory files, bad files start nothing.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 
@@ -141,6 +142,46 @@ TEST(LaunchSystem, KilledChildIsRestartedAndTrafficResumes) {
   EXPECT_NE(launcher.log().find("source exited (signal Killed); restart 1/5"), std::string::npos)
       << launcher.log();
   EXPECT_EQ(testing::leftover_shm_files(before), std::vector<std::string>{});
+}
+
+TEST(LaunchSystem, SigusrOneMakesTheCostmapInItsChildSaveItsOctoMap) {
+  constexpr int kDomain = 123;
+  const auto before = testing::fastdds_shm_files();
+  const fs::path bt = fs::path(write_file("save_request.bt", "")).string();
+  fs::remove(bt);
+  const std::string file = write_file(
+      "save_request.yaml",
+      "mode: realtime\nprocesses:\n  - {name: sim, components: [{type: sim, params: {world: " +
+          std::string(GPMPPI_SOURCE_DIR) +
+          "/launch_cfg/worlds/maze1.yaml, start: [-5, -8, 60deg], goal: [4, 4, 45deg]}}]}\n"
+          "  - {name: costmap, components: [{type: costmap, params: {snapshot: " +
+          bt.string() + "}}]}\n");
+  runtime::RuntimeOptions o;
+  o.domain_id = kDomain;
+  o.data_sharing = true;
+  o.name = "system_test";
+  runtime::Runtime runtime(o);
+  runtime::Reader<gpmppi_msgs::msg::Costmap> costmaps(runtime, runtime::topics::kCostmap);
+  Process launcher({kGpmppi, "launch", file, "--domain", std::to_string(kDomain)}, file + ".log");
+  // A costmap out means the costmap child is up (and its signals are blocked, as main does first).
+  ASSERT_TRUE(testing::eventually(
+      [&] { return costmaps.take([](const auto&, const runtime::SampleMeta&) {}) > 0; }, 60s))
+      << launcher.log();
+  EXPECT_FALSE(fs::exists(bt));
+  launcher.signal(SIGUSR1);
+  EXPECT_TRUE(testing::eventually([&] { return fs::exists(bt) && fs::file_size(bt) > 0; }, 30s))
+      << launcher.log();
+  launcher.signal(SIGINT);
+  const int status = launcher.wait();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << "\n" << launcher.log();
+  const std::string log = launcher.log();
+  const std::string written = "costmap: OctoMap written to " + bt.string();
+  const auto first = log.find(written);
+  ASSERT_NE(first, std::string::npos) << log;
+  EXPECT_NE(log.find(written, first + 1), std::string::npos) << log;  // and again on exit
+  EXPECT_EQ(log.find("restart"), std::string::npos) << log;           // no child died of it
+  EXPECT_EQ(testing::leftover_shm_files(before), std::vector<std::string>{});
+  fs::remove(bt);
 }
 
 TEST(LaunchSystem, BadFilesExitWithStatusTwoAndStartNothing) {

@@ -81,6 +81,7 @@ struct Child {
   int restarts = 0;
   int last_status = 0;
   bool running = false;
+  bool told_to_stop = false;
 };
 
 pid_t spawn(const LaunchOptions& options, const rt::ProcessEntry& entry, int domain) {
@@ -122,6 +123,20 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
   bool failed = false;
   bool config_error = false;
   Clock::time_point kill_at = Clock::time_point::max();
+  // Children stop one at a time, the last of the file first: a reader must not hold a zero-copy
+  // loan when the writer's process goes, for its segment is unmapped then (the costmap crashed
+  // reading a stamp of the sim's that had just stopped). Files list producers first.
+  auto stop_next = [&] {
+    for (auto it = children.rbegin(); it != children.rend(); ++it) {
+      if (!it->running) continue;
+      if (!it->told_to_stop) {
+        kill(it->pid, SIGTERM);
+        it->told_to_stop = true;
+        kill_at = Clock::now() + kStopGrace;
+      }
+      return;
+    }
+  };
   const auto end = deadline_after(options.duration);
   while (live() > 0) {
     const auto wake = std::min({end, kill_at, Clock::now() + std::chrono::seconds(1)});
@@ -134,14 +149,11 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
     if (!stopping && (sig == SIGINT || sig == SIGTERM || Clock::now() >= end)) {
       stopping = true;
       log("stopping");
-      for (auto& c : children) {
-        if (c.running) kill(c.pid, SIGTERM);
-      }
-      kill_at = Clock::now() + kStopGrace;
+      stop_next();
     }
     if (stopping && Clock::now() >= kill_at) {
       for (auto& c : children) {
-        if (c.running) {
+        if (c.running && c.told_to_stop) {
           log(c.entry->name + " did not stop in time: SIGKILL");
           kill(c.pid, SIGKILL);
         }
@@ -161,15 +173,13 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
           log(c.entry->name + " refused its configuration; stopping");
           config_error = true;
           stopping = true;
-          for (auto& o : children) {
-            if (o.running) kill(o.pid, SIGTERM);
-          }
-          kill_at = Clock::now() + kStopGrace;
+          stop_next();
           break;
         }
         if (stopping) {
           if (!ok) failed = true;
           log(c.entry->name + " stopped (" + describe_status(status) + ")");
+          stop_next();
           break;
         }
         const bool restart = c.entry->restart == rt::Restart::kAlways ||
