@@ -130,9 +130,12 @@ void CostmapComponent::write_snapshot() {
 void CostmapComponent::run() {
   Impl& s = *impl_;
   while (worker_.wait_for(std::chrono::milliseconds(200))) {
-    // Every cloud is inserted, oldest first: the map is the sum of what was seen.
+    // Every cloud is inserted, oldest first: the map is the sum of what was seen. The loaned
+    // cloud is read first and only then (to_world copies it): its writer's segment may be gone
+    // by the end of the insertion if the writer's process stops meanwhile.
     s.points.take([&](const gpmppi_msgs::msg::PointCloud& cloud, const rt::SampleMeta&) {
       const auto t0 = Clock::now();
+      const std::int64_t ns = rt::to_ns(cloud.stamp());
       Point3 origin;
       if (auto e = to_world(cloud, s.world, origin)) return s.refuse(*e);
       const InsertStats stats = s.mapper.insert(s.world, origin);
@@ -142,7 +145,6 @@ void CostmapComponent::run() {
       }
       s.mapper.trim(origin.x, origin.y);
       project(s.mapper, origin.x, origin.y, params_.size_cells, s.inflation, s.inflator, s.map);
-      const std::int64_t ns = rt::to_ns(cloud.stamp());
       s.publish(ns, ns);
       s.stats.add_cycle(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       if (s.stats.cycles % 10 == 0) {
@@ -154,9 +156,10 @@ void CostmapComponent::run() {
     if (mode_ == rt::Mode::kRealtime) {
       // Between scans the window follows the robot at the odometry rate.
       s.odom.take_latest([&](const gpmppi_msgs::msg::Odometry& o, const rt::SampleMeta&) {
-        if (s.stats.cycles == 0 || !std::isfinite(o.x()) || !std::isfinite(o.y())) return;
-        project(s.mapper, o.x(), o.y(), params_.size_cells, s.inflation, s.inflator, s.map);
+        const float x = o.x(), y = o.y();
         const std::int64_t ns = rt::to_ns(o.stamp());
+        if (s.stats.cycles == 0 || !std::isfinite(x) || !std::isfinite(y)) return;
+        project(s.mapper, x, y, params_.size_cells, s.inflation, s.inflator, s.map);
         s.publish(ns, ns);
       });
     } else {
