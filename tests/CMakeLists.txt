@@ -71,6 +71,7 @@ gtest_discover_tests(planner_component_test PROPERTIES RESOURCE_LOCK dev_shm)
 gpmppi_test(costmap_component_test integration/costmap_component_test.cpp gpmppi::costmap_component
             gpmppi::sim)
 target_sources(costmap_component_test PRIVATE support/shm_cleanup.cpp)
+target_include_directories(costmap_component_test PRIVATE support)
 gtest_discover_tests(costmap_component_test PROPERTIES RESOURCE_LOCK dev_shm)
 
 gpmppi_test(perception_component_test integration/perception_component_test.cpp

@@ -7,8 +7,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <thread>
 
+#include "process.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/worker.hpp"
 #include "runtime/writer.hpp"
@@ -112,7 +112,7 @@ TEST(CostmapComponent, SavesTheOctoMapOnRequestAsOctoMapReadsIt) {
   Harness h(165);
   rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
   CostmapComponent::Params p;
-  const auto bt = std::filesystem::temp_directory_path() / "gpmppi_costmap_snapshot_test.bt";
+  const auto bt = gpmppi::testing::test_dir("gpmppi_costmap_test") / "snapshot.bt";
   std::filesystem::remove(bt);
   p.snapshot = bt.string();
   CostmapComponent component(context, p);
@@ -122,8 +122,7 @@ TEST(CostmapComponent, SavesTheOctoMapOnRequestAsOctoMapReadsIt) {
   h.publish(1, 0);
   ASSERT_TRUE(h.next(2.32, 0.0));
   component.save();  // what SIGUSR1 to `gpmppi launch` does
-  for (int i = 0; i < 100 && !std::filesystem::exists(bt); ++i) std::this_thread::sleep_for(50ms);
-  ASSERT_TRUE(std::filesystem::exists(bt));
+  ASSERT_TRUE(gpmppi::testing::eventually([&] { return std::filesystem::exists(bt); }, 5s));
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("costmap: OctoMap written to " + bt.string()), std::string::npos) << err;
 

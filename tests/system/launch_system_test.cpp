@@ -20,8 +20,7 @@ using namespace std::chrono_literals;
 const std::string kGpmppi = GPMPPI_BIN;
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("gpmppi_system_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = testing::test_dir("gpmppi_system");
   std::ofstream(dir / name) << text;
   return (dir / name).string();
 }
@@ -147,7 +146,7 @@ TEST(LaunchSystem, KilledChildIsRestartedAndTrafficResumes) {
 TEST(LaunchSystem, SigusrOneMakesTheCostmapInItsChildSaveItsOctoMap) {
   constexpr int kDomain = 123;
   const auto before = testing::fastdds_shm_files();
-  const fs::path bt = fs::path(write_file("save_request.bt", "")).string();
+  const fs::path bt = testing::test_dir("gpmppi_system") / "save_request.bt";
   fs::remove(bt);
   const std::string file = write_file(
       "save_request.yaml",
@@ -156,12 +155,8 @@ TEST(LaunchSystem, SigusrOneMakesTheCostmapInItsChildSaveItsOctoMap) {
           "/launch_cfg/worlds/maze1.yaml, start: [-5, -8, 60deg], goal: [4, 4, 45deg]}}]}\n"
           "  - {name: costmap, components: [{type: costmap, params: {snapshot: " +
           bt.string() + "}}]}\n");
-  runtime::RuntimeOptions o;
-  o.domain_id = kDomain;
-  o.data_sharing = true;
-  o.name = "system_test";
-  runtime::Runtime runtime(o);
-  runtime::Reader<gpmppi_msgs::msg::Costmap> costmaps(runtime, runtime::topics::kCostmap);
+  Observer observer(kDomain);
+  runtime::Reader<gpmppi_msgs::msg::Costmap> costmaps(observer.runtime, runtime::topics::kCostmap);
   Process launcher({kGpmppi, "launch", file, "--domain", std::to_string(kDomain)}, file + ".log");
   // A costmap out means the costmap child is up (and its signals are blocked, as main does first).
   ASSERT_TRUE(testing::eventually(

@@ -153,7 +153,6 @@ Result read_run(rt::Runtime& runtime, const rt::TopicSpec<Blob>& topic,
 // compare like with like (a longer idle lets the reader's core fall asleep and adds wake-up time).
 template <class Blob>
 void write_run(rt::Runtime& runtime, rt::Writer<Blob>& writer, int samples, bool copies) {
-  std::int64_t acked = -1;
   rt::Wakeup ack_wakeup;
   rt::Reader<gpmppi_msgs::msg::Clock> acks(runtime, kAckTopic, ack_wakeup.waker());
   acks.wait_for_writers(1, std::chrono::seconds(20));
@@ -177,12 +176,15 @@ void write_run(rt::Runtime& runtime, rt::Writer<Blob>& writer, int samples, bool
   }
   // Sends flag|seq while fewer than window samples are unacknowledged, until done(seq).
   auto acked_run = [&](std::uint32_t flag, std::int64_t window, auto&& done) {
-    acked = -1;
-    std::uint32_t seq = 0;
-    while (!done(seq)) {
+    std::int64_t acked = -1;
+    auto take_acks = [&] {
       acks.take([&](const gpmppi_msgs::msg::Clock& a, const rt::SampleMeta&) {
         acked = std::max<std::int64_t>(acked, a.tick());
       });
+    };
+    std::uint32_t seq = 0;
+    while (!done(seq)) {
+      take_acks();
       if (std::int64_t{seq} - acked > window) {
         ack_wakeup.wait_for(std::chrono::milliseconds(50));
         continue;
@@ -193,9 +195,7 @@ void write_run(rt::Runtime& runtime, rt::Writer<Blob>& writer, int samples, bool
     const auto give_up = Clock::now() + std::chrono::seconds(2);
     while (acked + 1 < std::int64_t{seq} && Clock::now() < give_up) {
       ack_wakeup.wait_for(std::chrono::milliseconds(50));
-      acks.take([&](const gpmppi_msgs::msg::Clock& a, const rt::SampleMeta&) {
-        acked = std::max<std::int64_t>(acked, a.tick());
-      });
+      take_acks();
     }
   };
   const auto hot_end = Clock::now() + std::chrono::seconds(10);
