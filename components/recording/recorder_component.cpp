@@ -10,6 +10,7 @@
 #include "mcap/writer.hpp"
 #include "runtime/message_types.hpp"
 #include "runtime/reader.hpp"
+#include "runtime/stamp.hpp"
 
 namespace gpmppi::recording {
 
@@ -42,7 +43,7 @@ std::uint64_t now_ns() {
 template <class T>
 std::uint64_t stamp_ns(const T& m, std::uint64_t otherwise) {
   if constexpr (requires { m.stamp().sec(); }) {
-    return static_cast<std::uint64_t>(m.stamp().sec()) * 1'000'000'000ull + m.stamp().nanosec();
+    return static_cast<std::uint64_t>(rt::to_ns(m.stamp()));
   } else {
     return otherwise;
   }
@@ -126,25 +127,21 @@ struct RecorderComponent::Impl {
   Impl(rt::Runtime& runtime, const Params& p, std::function<void()> wake) : params(p) {
     const auto wanted = split_words(p.topics);
     const std::regex re(p.regex);
-#define GPMPPI_RECORD_TOPIC(constant, name, msg_type, qos_profile)                              \
-  {                                                                                             \
-    const std::string dds(name), topic = mcap_topic(dds);                                       \
-    const bool pick = wanted.empty() && p.regex.empty()                                         \
-                          ? true                                                                \
-                          : (std::any_of(wanted.begin(), wanted.end(),                          \
-                                         [&](const auto& w) { return names_topic(w, dds); }) || \
-                             (!p.regex.empty() && std::regex_search(topic, re)));               \
-    if (pick) {                                                                                 \
-      auto tap = std::make_unique<TypedTap<msg_type>>(runtime, rt::topics::constant, wake);     \
-      tap->topic = topic;                                                                       \
-      tap->type = #msg_type;                                                                    \
-      tap->qos = qos_name(rt::QosProfile::qos_profile);                                         \
-      tap->status.topic = topic;                                                                \
-      taps.push_back(std::move(tap));                                                           \
-    }                                                                                           \
-  }
-    GPMPPI_TOPICS(GPMPPI_RECORD_TOPIC)
-#undef GPMPPI_RECORD_TOPIC
+    rt::for_each_topic([&](const auto& spec) {
+      using T = typename std::decay_t<decltype(spec)>::Message;
+      const std::string dds(spec.name), topic = mcap_topic(dds);
+      const bool pick = (wanted.empty() && p.regex.empty()) ||
+                        std::any_of(wanted.begin(), wanted.end(),
+                                    [&](const auto& w) { return names_topic(w, dds); }) ||
+                        (!p.regex.empty() && std::regex_search(topic, re));
+      if (!pick) return;
+      auto tap = std::make_unique<TypedTap<T>>(runtime, spec, wake);
+      tap->topic = topic;
+      tap->type = std::string(spec.type_name);
+      tap->qos = qos_name(spec.qos);
+      tap->status.topic = topic;
+      taps.push_back(std::move(tap));
+    });
   }
 
   void open_file() {

@@ -27,6 +27,7 @@ struct TopicSpec {
   using Message = T;
   std::string_view name;
   QosProfile qos;
+  std::string_view type_name = {};  ///< the C++/IDL name of T, as an MCAP schema names it
 };
 
 // X(constant, DDS topic name, message type, QoS profile)
@@ -44,7 +45,7 @@ struct TopicSpec {
 
 namespace topics {
 #define GPMPPI_DECLARE_TOPIC(constant, name, type, qos) \
-  inline constexpr TopicSpec<type> constant{name, QosProfile::qos};
+  inline constexpr TopicSpec<type> constant{name, QosProfile::qos, #type};
 GPMPPI_TOPICS(GPMPPI_DECLARE_TOPIC)
 #undef GPMPPI_DECLARE_TOPIC
 }  // namespace topics
