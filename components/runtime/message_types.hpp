@@ -102,7 +102,9 @@ eprosima::fastdds::dds::TypeSupport make_type_support() {
 /// as needed and can be reused message to message. False when serialization fails.
 template <class T>
 bool to_cdr(const T& m, eprosima::fastrtps::rtps::SerializedPayload_t& payload) {
-  typename PubSubTypeOf<T>::Type pubsub;
+  // One per thread: constructing the type support allocates, and the recorder calls this for
+  // every message.
+  thread_local typename PubSubTypeOf<T>::Type pubsub;
   const std::uint32_t need = pubsub.getSerializedSizeProvider(const_cast<T*>(&m))();
   if (payload.max_size < need) payload.reserve(need);
   payload.length = 0;
@@ -118,7 +120,8 @@ bool from_cdr(const void* data, std::size_t size, T& out,
   std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);
   payload.pos = 0;
-  return typename PubSubTypeOf<T>::Type().deserialize(&payload, &out);
+  thread_local typename PubSubTypeOf<T>::Type pubsub;  // as in to_cdr
+  return pubsub.deserialize(&payload, &out);
 }
 
 }  // namespace gpmppi::runtime

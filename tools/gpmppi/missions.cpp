@@ -17,6 +17,7 @@
 #include "render/chart.hpp"
 #include "render/map_image.hpp"
 #include "runtime/message_types.hpp"
+#include "runtime/stamp.hpp"
 #include "sim/world_file.hpp"
 
 extern char** environ;
@@ -158,14 +159,16 @@ TrialResult score(const Trial& trial) {
   r.mean_speed_plan.assign(r.trajectory.size(), 0.f);
   mcap::Reader mcap(trial.output + ".mcap");
   std::size_t plans = 0, guided = 0;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload;  // reused message to message
+  // Reused message to message (a Plan holds its whole horizon).
+  eprosima::fastrtps::rtps::SerializedPayload_t payload;
+  auto p = std::make_unique<gpmppi_msgs::msg::Plan>();
+  auto sg = std::make_unique<gpmppi_msgs::msg::Subgoal>();
   const double period =
       r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
   mcap.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
     if (ch.topic == "/gpmppi/plan") {
-      auto p = std::make_unique<gpmppi_msgs::msg::Plan>();
       if (!runtime::from_cdr(m.data, m.size, *p, payload)) return;
-      const double t = p->source_stamp().sec() + 1e-9 * p->source_stamp().nanosec();
+      const double t = 1e-9 * static_cast<double>(runtime::to_ns(p->source_stamp()));
       const auto k = static_cast<std::size_t>(std::llround(t / period));
       ++plans;
       guided += p->mode() == gpmppi_msgs::msg::Plan_Constants::RM ||
@@ -175,7 +178,6 @@ TrialResult score(const Trial& trial) {
         r.mean_speed_plan[k] = p->mean_speed();
       }
     } else if (ch.topic == "/gpmppi/subgoal") {
-      auto sg = std::make_unique<gpmppi_msgs::msg::Subgoal>();
       if (runtime::from_cdr(m.data, m.size, *sg, payload) &&
           sg->status() == gpmppi_msgs::msg::Subgoal_Constants::FRONTIER) {
         r.subgoals.push_back({sg->x(), sg->y()});
