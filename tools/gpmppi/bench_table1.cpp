@@ -190,13 +190,13 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const Trial& t = trials[i];
     const TrialResult& r = results[i];
-    csv << t.mission.name << "," << t.controller << "," << t.seed << "," << r.outcome << ","
-        << t_c(t, r) << "," << r.distance << "," << r.time << "," << r.mean_speed << "," << r.a_gp
-        << "\n";
-    cells[{t.mission.name, t.controller}].push_back({t_c(t, r), r});
+    const double tc = t_c(t, r);
+    csv << t.mission.name << "," << t.controller << "," << t.seed << "," << r.outcome << "," << tc
+        << "," << r.distance << "," << r.time << "," << r.mean_speed << "," << r.a_gp << "\n";
+    cells[{t.mission.name, t.controller}].push_back({tc, r});
     if (!r.trajectory.empty()) by_mission[t.mission.name].push_back({t.controller, r});
     if (t.seed == 1 && t.controller == "gp_mppi_rm" && !r.trajectory.empty()) {
-      render_velocity_profile(t, r, 0.55, out + "/" + t.mission.name + "_gp_mppi_rm_velocity.png");
+      render_velocity_profile(t, r, out + "/" + t.mission.name + "_gp_mppi_rm_velocity.png");
     }
   }
 

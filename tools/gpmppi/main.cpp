@@ -278,7 +278,7 @@ int main(int argc, char** argv) {
           "A_gp %.1f %% (control steps steered by a GP subgoal)\n",
           trial.mission.title.c_str(), r.outcome.c_str(), r.distance, r.time, r.mean_speed, r.a_gp);
       gpmppi::tools::render_trial(trial, r, dir, trial.output + ".png");
-      gpmppi::tools::render_velocity_profile(trial, r, 0.55, trial.output + "_velocity.png");
+      gpmppi::tools::render_velocity_profile(trial, r, trial.output + "_velocity.png");
       std::printf(
           "  picture:    %s.png (orange: steering to a GP subgoal)\n"
           "  velocity:   %s_velocity.png\n"

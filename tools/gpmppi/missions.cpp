@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "mcap/reader.hpp"
+#include "planner/planner_component.hpp"
 #include "render/chart.hpp"
 #include "render/map_image.hpp"
 #include "runtime/message_types.hpp"
@@ -208,8 +209,9 @@ void render_trial(const Trial& trial, const TrialResult& result, const std::stri
   image.save_png(png);
 }
 
-void render_velocity_profile(const Trial& trial, const TrialResult& result, double u_th,
+void render_velocity_profile(const Trial& trial, const TrialResult& result,
                              const std::string& png) {
+  const double u_th = planner::PlannerComponent::Params{}.u_th;  // the missions' planners keep it
   render::Chart c;
   c.title = trial.mission.title + ", " + trial.controller + ": velocity";
   c.x_label = "t [s]";

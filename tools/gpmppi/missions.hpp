@@ -69,8 +69,7 @@ TrialResult score(const Trial& trial);
 /// The trajectory over the world: RM (and SM) segments coloured, subgoals marked.
 void render_trial(const Trial& trial, const TrialResult& result, const std::string& launch_dir,
                   const std::string& png);
-/// v and mu_u against time with u_th, RM spans shaded (the paper's Figs. 4-5).
-void render_velocity_profile(const Trial& trial, const TrialResult& result, double u_th,
-                             const std::string& png);
+/// v and mu_u against time with the planner's u_th, RM spans shaded (the paper's Figs. 4-5).
+void render_velocity_profile(const Trial& trial, const TrialResult& result, const std::string& png);
 
 }  // namespace gpmppi::tools
