@@ -287,10 +287,12 @@ void PlannerComponent::run() {
     }
     const auto [stamp, pose] = queue[head];
     auto missing = [&]() -> const char* {
-      if (!s.target_goal) return "rt/gpmppi/goal";
-      if (s.clock_ns < stamp) return "rt/gpmppi/clock";
-      if (s.map_source_ns != s.scan_ns) return "rt/gpmppi/costmap";
-      if (s.uses_subgoal() && s.subgoal_source_ns != s.scan_ns) return "rt/gpmppi/subgoal";
+      if (!s.target_goal) return rt::topics::kGoal.name.data();
+      if (s.clock_ns < stamp) return rt::topics::kClock.name.data();
+      if (s.map_source_ns != s.scan_ns) return rt::topics::kCostmap.name.data();
+      if (s.uses_subgoal() && s.subgoal_source_ns != s.scan_ns) {
+        return rt::topics::kSubgoal.name.data();
+      }
       return nullptr;
     };
     const auto deadline =

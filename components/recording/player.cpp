@@ -45,7 +45,7 @@ Player::Player(rt::Runtime& runtime, const std::string& file, std::vector<std::s
     bool known = false;
     rt::for_each_topic([&](const auto& spec) {
       using T = typename std::decay_t<decltype(spec)>::Message;
-      if (RecorderComponent::mcap_topic(std::string(spec.name)) == ch.topic) {
+      if (rt::ros_name(spec.name) == ch.topic) {
         outlets_.emplace_back(ch.topic, std::make_unique<TypedOutlet<T>>(runtime, spec));
         known = true;
       }
@@ -95,12 +95,15 @@ std::uint64_t Player::play_lockstep(std::chrono::duration<double> deadline,
     std::string topic, bytes;
     mcap::MessageView view;
   };
-  const std::vector<std::string> order{"/gpmppi/clock", "/gpmppi/odom", "/gpmppi/points"};
+  const std::vector<std::string_view> order{rt::ros_name(rt::topics::kClock.name),
+                                            rt::ros_name(rt::topics::kOdom.name),
+                                            rt::ros_name(rt::topics::kPoints.name)};
+  const std::string goal_topic(rt::ros_name(rt::topics::kGoal.name));
   std::vector<Input> inputs;
   std::string goal;
   mcap::MessageView goal_view;
   reader_->read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
-    if (ch.topic == "/gpmppi/goal" && goal.empty()) {
+    if (ch.topic == goal_topic && goal.empty()) {
       goal.assign(reinterpret_cast<const char*>(m.data), m.size);
       goal_view = m;
       return;
@@ -130,7 +133,7 @@ std::uint64_t Player::play_lockstep(std::chrono::duration<double> deadline,
   while (cmd.matched_writers() < 1 && Clock::now() < give_up) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  if (!goal.empty()) publish("/gpmppi/goal", goal, goal_view);
+  if (!goal.empty()) publish(goal_topic, goal, goal_view);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   cmd.take([](const geometry_msgs::msg::Twist&, const rt::SampleMeta&) {});
 

@@ -58,15 +58,11 @@ std::vector<std::string> split_words(const std::string& s) {
 
 }  // namespace
 
-std::string RecorderComponent::mcap_topic(const std::string& dds_name) {
-  return dds_name.rfind("rt/", 0) == 0 ? dds_name.substr(2) : dds_name;
-}
-
 namespace {
 
 // A topic given on the command line or in params: its DDS or its MCAP name.
-bool names_topic(const std::string& word, const std::string& dds_name) {
-  return word == dds_name || word == RecorderComponent::mcap_topic(dds_name);
+bool names_topic(const std::string& word, std::string_view dds_name) {
+  return word == dds_name || word == rt::ros_name(dds_name);
 }
 
 }  // namespace
@@ -88,8 +84,7 @@ std::vector<std::string> RecorderComponent::Params::validate() const {
   std::vector<std::string> unknown;
   for (const std::string& t : split_words(topics)) {
     bool found = false;
-    rt::for_each_topic(
-        [&](const auto& spec) { found = found || names_topic(t, std::string(spec.name)); });
+    rt::for_each_topic([&](const auto& spec) { found = found || names_topic(t, spec.name); });
     if (!found) unknown.push_back(t);
   }
   v.require(unknown.empty(), "topics", unknown.empty() ? topics : unknown.front(),
@@ -129,10 +124,10 @@ struct RecorderComponent::Impl {
     const std::regex re(p.regex);
     rt::for_each_topic([&](const auto& spec) {
       using T = typename std::decay_t<decltype(spec)>::Message;
-      const std::string dds(spec.name), topic = mcap_topic(dds);
+      const std::string topic(rt::ros_name(spec.name));
       const bool pick = (wanted.empty() && p.regex.empty()) ||
                         std::any_of(wanted.begin(), wanted.end(),
-                                    [&](const auto& w) { return names_topic(w, dds); }) ||
+                                    [&](const auto& w) { return names_topic(w, spec.name); }) ||
                         (!p.regex.empty() && std::regex_search(topic, re));
       if (!pick) return;
       auto tap = std::make_unique<TypedTap<T>>(runtime, spec, wake);

@@ -54,9 +54,6 @@ class RecorderComponent : public runtime::Component {
   void stop() override;  ///< drains what has come and closes the file
   Status status() const;
 
-  /// The MCAP topic name of a DDS topic: "rt/gpmppi/points" -> "/gpmppi/points".
-  static std::string mcap_topic(const std::string& dds_name);
-
  private:
   struct Impl;
   void run();

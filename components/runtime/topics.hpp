@@ -50,6 +50,11 @@ GPMPPI_TOPICS(GPMPPI_DECLARE_TOPIC)
 #undef GPMPPI_DECLARE_TOPIC
 }  // namespace topics
 
+/// The name ROS 2 tools and MCAP recordings use: "rt/gpmppi/points" -> "/gpmppi/points".
+constexpr std::string_view ros_name(std::string_view dds_name) {
+  return dds_name.substr(0, 3) == "rt/" ? dds_name.substr(2) : dds_name;
+}
+
 /// Calls f(spec) for every topic of the stack.
 template <class F>
 void for_each_topic(F&& f) {

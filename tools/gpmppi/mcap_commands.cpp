@@ -122,7 +122,7 @@ int play(const PlayOptions& o) {
     do {
       const auto wall0 = Clock::now();
       published += player.play(first, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
-        if (o.clock && ch.topic == "/gpmppi/clock") return false;  // ours replaces it
+        if (o.clock && ch.topic == rt::ros_name(rt::topics::kClock.name)) return false;  // ours
         if (paused) {
           std::string line;
           if (!std::getline(std::cin, line) || line == "r") paused = false;

@@ -19,6 +19,7 @@
 #include "render/map_image.hpp"
 #include "runtime/message_types.hpp"
 #include "runtime/stamp.hpp"
+#include "runtime/topics.hpp"
 #include "sim/world_file.hpp"
 
 extern char** environ;
@@ -83,7 +84,10 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
     << "                 exit_on_end: true, progress: " << (t.progress ? "true" : "false") << "}\n"
     << "  - name: recorder\n    components:\n"
     << "      - {type: recorder, params: {output: " << t.output << ".mcap"
-    << (t.record_all ? "" : ", topics: /gpmppi/plan /gpmppi/subgoal") << "}}\n";
+    << (t.record_all ? ""
+                     : ", topics: " + std::string(runtime::ros_name(runtime::topics::kPlan.name)) +
+                           " " + std::string(runtime::ros_name(runtime::topics::kSubgoal.name)))
+    << "}}\n";
   return y.str();
 }
 
@@ -167,7 +171,7 @@ TrialResult score(const Trial& trial) {
   const double period =
       r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
   mcap.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
-    if (ch.topic == "/gpmppi/plan") {
+    if (ch.topic == runtime::ros_name(runtime::topics::kPlan.name)) {
       if (!runtime::from_cdr(m.data, m.size, *p, payload)) return;
       const double t = 1e-9 * static_cast<double>(runtime::to_ns(p->source_stamp()));
       const auto k = static_cast<std::size_t>(std::llround(t / period));
@@ -178,7 +182,7 @@ TrialResult score(const Trial& trial) {
         r.mode[k] = static_cast<int>(p->mode());
         r.mean_speed_plan[k] = p->mean_speed();
       }
-    } else if (ch.topic == "/gpmppi/subgoal") {
+    } else if (ch.topic == runtime::ros_name(runtime::topics::kSubgoal.name)) {
       if (runtime::from_cdr(m.data, m.size, *sg, payload) &&
           sg->status() == gpmppi_msgs::msg::Subgoal_Constants::FRONTIER) {
         r.subgoals.push_back({sg->x(), sg->y()});
