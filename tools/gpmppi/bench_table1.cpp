@@ -84,26 +84,16 @@ const render::Color kControllerColors[] = {{0.85, 0.15, 0.15, 0.8},
 int bench_table1(const Table1Options& o, const std::string& launch_dir) {
   const std::string out = o.output.empty() ? launch_dir + "../out/table1" : o.output;
   fs::create_directories(out);
-  std::vector<Trial> trials;
-  try {
-    for (const std::string& m : o.missions) {
-      for (const std::string& c : o.controllers) {
-        if (std::find(controllers().begin(), controllers().end(), c) == controllers().end()) {
-          std::cerr << "gpmppi bench table1: controller (" << c << ") must be one of mppi, "
-                    << "log_mppi, gp_mppi_sm, gp_mppi_rm\n";
-          return 2;
-        }
-        for (int k = 1; k <= o.trials; ++k) {
-          const std::string name = m + "_" + c + "_" + std::to_string(k);
-          Trial t{find_mission(m), c, k, fs::absolute(out + "/" + name).string()};
-          t.planner_params = o.planner_params;
-          trials.push_back(t);
-        }
+  std::vector<Trial> trials;  // names are checked on the command line
+  for (const std::string& m : o.missions) {
+    for (const std::string& c : o.controllers) {
+      for (int k = 1; k <= o.trials; ++k) {
+        const std::string name = m + "_" + c + "_" + std::to_string(k);
+        Trial t{find_mission(m), c, k, fs::absolute(out + "/" + name).string()};
+        t.planner_params = o.planner_params;
+        trials.push_back(t);
       }
     }
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "gpmppi bench table1: " << e.what() << "\n";
-    return 2;
   }
 
   // Run them, jobs at a time, each on its own domain.

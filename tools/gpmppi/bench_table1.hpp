@@ -6,12 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "missions.hpp"
+
 namespace gpmppi::tools {
 
 struct Table1Options {
   int trials = 10;
-  std::vector<std::string> missions{"forest1", "maze1_mu1", "maze1_mu2"};
-  std::vector<std::string> controllers{"mppi", "log_mppi", "gp_mppi_sm", "gp_mppi_rm"};
+  std::vector<std::string> missions = mission_names();          ///< each one of mission_names()
+  std::vector<std::string> controllers = tools::controllers();  ///< each one of controllers()
   int jobs = 1;
   std::string output;          ///< folder (default out/table1 beside launch_cfg)
   bool score_only = false;     ///< score the trials already in the folder, run nothing

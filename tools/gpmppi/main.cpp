@@ -177,10 +177,10 @@ int main(int argc, char** argv) {
       "table1", "the paper's Table I: trials of every controller on every mission, lockstep");
   table1_cmd->add_option("--trials", table1.trials, "trials per mission and controller")
       ->check(CLI::PositiveNumber);
-  table1_cmd->add_option("--missions", table1.missions, "forest1 maze1_mu1 maze1_mu2")
-      ->check(CLI::IsMember({"forest1", "maze1_mu1", "maze1_mu2"}));
-  table1_cmd->add_option("--controllers", table1.controllers, "mppi log_mppi gp_mppi_sm gp_mppi_rm")
-      ->check(CLI::IsMember({"mppi", "log_mppi", "gp_mppi_sm", "gp_mppi_rm"}));
+  table1_cmd->add_option("--missions", table1.missions, "missions to run (default: all)")
+      ->check(CLI::IsMember(gpmppi::tools::mission_names()));
+  table1_cmd->add_option("--controllers", table1.controllers, "controllers to run (default: all)")
+      ->check(CLI::IsMember(gpmppi::tools::controllers()));
   table1_cmd->add_option("--jobs,-j", table1.jobs, "trials run at once")->check(CLI::Range(1, 32));
   table1_cmd->add_option("-o,--output", table1.output, "folder (default out/table1)");
   table1_cmd->add_option("--planner", table1.planner_params,

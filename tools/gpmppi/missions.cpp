@@ -51,7 +51,15 @@ const Mission& find_mission(const std::string& name) {
   for (const Mission& m : missions()) {
     if (m.name == name) return m;
   }
-  throw std::invalid_argument("mission (" + name + ") must be forest1, maze1_mu1 or maze1_mu2");
+  std::string known;
+  for (const std::string& n : mission_names()) known += " " + n;
+  throw std::invalid_argument("mission (" + name + ") must be one of:" + known);
+}
+
+std::vector<std::string> mission_names() {
+  std::vector<std::string> names;
+  for (const Mission& m : missions()) names.push_back(m.name);
+  return names;
 }
 
 const std::vector<std::string>& controllers() {

@@ -19,6 +19,8 @@ struct Mission {
 const std::vector<Mission>& missions();
 /// Throws std::invalid_argument for an unknown name.
 const Mission& find_mission(const std::string& name);
+/// The missions' names, in order.
+std::vector<std::string> mission_names();
 /// mppi, log_mppi, gp_mppi_sm, gp_mppi_rm
 const std::vector<std::string>& controllers();
 bool uses_perception(const std::string& controller);
