@@ -1,5 +1,7 @@
 # Build options, compiler flags and warnings for every gpmppi target.
-option(GPMPPI_PORTABLE "Build for x86-64-v3 instead of the host CPU" OFF)
+# The default build targets one fixed ISA level, so that one source gives one instruction stream
+# and bit-identical results on every CPU of that level (docs/design.md, "Determinism").
+option(GPMPPI_NATIVE "Build for the host CPU (-march=native) instead of x86-64-v3" OFF)
 option(GPMPPI_WERROR "Treat warnings as errors" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -17,10 +19,10 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-if(GPMPPI_PORTABLE)
-  set(GPMPPI_ARCH_FLAGS -march=x86-64-v3)
-else()
+if(GPMPPI_NATIVE)
   set(GPMPPI_ARCH_FLAGS -march=native)
+else()
+  set(GPMPPI_ARCH_FLAGS -march=x86-64-v3 -mtune=generic)
 endif()
 
 # Flags for the project's own code (not for generated IDL code, which has its own warnings).
@@ -30,3 +32,11 @@ add_library(gpmppi_flags INTERFACE)
 target_compile_options(gpmppi_flags INTERFACE ${GPMPPI_ARCH_FLAGS} -Wall -Wextra -Wpedantic
                        -Wno-restrict $<$<BOOL:${GPMPPI_WERROR}>:-Werror>)
 add_library(gpmppi::flags ALIAS gpmppi_flags)
+
+# The MPPI kernels vectorise once sqrt may skip errno and comparisons may not trap. No -ffast-math:
+# its reciprocal estimates (rcpps, rsqrtps) give different bits on different CPU makers, and its
+# reassociation and FMA contraction follow the vector width. With these flags every lane computes
+# exactly what the source says, whatever the ISA (docs/design.md, "Determinism"). GCC 12's generic
+# tuning avoids gather instructions; the footprint lookups need them (2528 x 180: 10.8 -> 3.0 ms).
+set(GPMPPI_KERNEL_FLAGS -O3 -fno-math-errno -fno-trapping-math -ffp-contract=off
+    -mtune-ctrl=use_gather)

@@ -1,4 +1,4 @@
-# Pure algorithms: no DDS, no generated types, no YAML (DESIGN.md §1; a test enforces it).
+# Pure algorithms: no DDS, no generated types, no YAML (docs/design.md, Layout; a test enforces it).
 find_package(PkgConfig REQUIRED)
 find_package(tinyxml2 REQUIRED)
 
@@ -20,8 +20,8 @@ target_include_directories(gpmppi_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_render PUBLIC gpmppi::sim PRIVATE PkgConfig::CAIRO gpmppi::flags)
 add_library(gpmppi::render ALIAS gpmppi_render)
 
-# The hot loops get fast-math semantics, and only they: elsewhere std::isnan must keep working.
-set_source_files_properties(mppi/kernels.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-O3")
+# The hot loops get their own flags (GPMPPI_KERNEL_FLAGS, cmake/options.cmake).
+set_source_files_properties(mppi/kernels.cpp PROPERTIES COMPILE_OPTIONS "${GPMPPI_KERNEL_FLAGS}")
 # GCC 12 warns inside its own AVX-512 intrinsics when Eigen's are inlined here (a false positive).
 set_source_files_properties(mppi/savitzky_golay.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 add_library(gpmppi_mppi STATIC

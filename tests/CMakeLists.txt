@@ -1,9 +1,9 @@
 find_package(GTest REQUIRED)
-# The shared reference data (worlds, golden files); tests that need it skip when it is absent.
-set(GPMPPI_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the project's shared folder")
+# Everything a test reads lives in tests/data (worlds, SGPR oracle cases, the playback fixture).
+set(GPMPPI_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 include(GoogleTest)
 
-# core/ must stay free of middleware (DESIGN.md §1).
+# core/ must stay free of middleware (docs/design.md, Layout).
 add_test(NAME core_has_no_middleware
          COMMAND sh -c "! grep -rnE '#include *[<\"](fastdds/|fastrtps/|fastcdr/|yaml-cpp/|dds/)|PubSubTypes' ${PROJECT_SOURCE_DIR}/core")
 
@@ -26,19 +26,37 @@ foreach(t ray scene world_file lidar diff_drive episode)
   gpmppi_test(${t}_test unit/sim/${t}_test.cpp gpmppi::sim gpmppi::sim_component)
   gtest_discover_tests(${t}_test)
 endforeach()
-target_compile_definitions(world_file_test PRIVATE GPMPPI_SHARED_DIR="${GPMPPI_SHARED_DIR}"
+target_compile_definitions(world_file_test PRIVATE GPMPPI_TEST_DATA_DIR="${GPMPPI_TEST_DATA_DIR}"
                            GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(t kernels savitzky_golay guidance optimizer)
   gpmppi_test(${t}_test unit/mppi/${t}_test.cpp gpmppi::mppi gpmppi::sim)
   gtest_discover_tests(${t}_test)
 endforeach()
+# The kernels compiled for each x86-64 level must agree bit for bit (docs/design.md, "Determinism").
+set(isa_probes)
+foreach(level x86-64 x86-64-v2 x86-64-v3 x86-64-v4)
+  set(probe kernel_isa_probe_${level})
+  add_executable(${probe} unit/mppi/kernel_isa_probe.cpp ${PROJECT_SOURCE_DIR}/core/mppi/kernels.cpp)
+  target_include_directories(${probe} PRIVATE ${PROJECT_SOURCE_DIR}/core)
+  target_compile_options(${probe} PRIVATE -march=${level} ${GPMPPI_KERNEL_FLAGS} -Wall -Wextra
+                         -Werror)
+  list(APPEND isa_probes $<TARGET_FILE:${probe}>)
+endforeach()
+add_test(NAME kernels_are_bit_identical_across_isa_levels
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/mppi/kernel_isa_test.sh ${isa_probes})
+# What the stack runs holds no instruction with a maker-specific result (rcpps and its kin).
+find_package(octomap REQUIRED)
+find_library(OCTOMAP_SO octomap)
+add_test(NAME no_cpu_specific_instructions
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/cpu_specific_instructions_test.sh
+                 $<TARGET_FILE:gpmppi> ${OCTOMAP_SO})
 foreach(t inflation octo_mapper)
   gpmppi_test(${t}_test unit/costmap/${t}_test.cpp gpmppi::costmap gpmppi::sim)
   gtest_discover_tests(${t}_test)
 endforeach()
 find_package(nlohmann_json REQUIRED)
 gpmppi_test(sgpr_test unit/sgp/sgpr_test.cpp gpmppi::sgp nlohmann_json::nlohmann_json)
-target_compile_definitions(sgpr_test PRIVATE GPMPPI_SHARED_DIR="${GPMPPI_SHARED_DIR}")
+target_compile_definitions(sgpr_test PRIVATE GPMPPI_TEST_DATA_DIR="${GPMPPI_TEST_DATA_DIR}")
 target_compile_options(sgpr_test PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(sgpr_test)
 gpmppi_test(mcap_test unit/mcap/mcap_test.cpp gpmppi::mcap)

@@ -31,7 +31,7 @@ class PlannerComponent : public runtime::Component {
     double max_input_age = 0.5;  ///< realtime: zero velocity when odometry or costmap is older [s]
     double lockstep_deadline =
         10;  ///< lockstep: wall seconds to wait for an input before saying so [s]
-    // The authors' released code, as options (PAPER_NOTES.md):
+    // The authors' released code, as options (docs/paper.md):
     bool dt_scaled_cost = false;
     bool crash_persists = false;  ///< a crashed rollout pays every step after (see README)
     double rollout_clamp = 1.0;

@@ -1,6 +1,6 @@
 #pragma once
-// The shape every component has (DESIGN.md §3): built from (context, validated params), start() and
-// stop(), its own worker thread, no main.
+// The shape every component has (docs/design.md, Launch files): built from (context, validated
+// params), start() and stop(), its own worker thread, no main.
 
 #include <stdexcept>
 #include <string>

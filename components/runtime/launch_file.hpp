@@ -1,5 +1,5 @@
 #pragma once
-// The launch-file format of DESIGN.md §3: which components run in which process.
+// The launch-file format of docs/design.md, Launch files: which components run in which process.
 
 #include <yaml-cpp/yaml.h>
 

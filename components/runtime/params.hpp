@@ -1,5 +1,5 @@
 #pragma once
-// Reading component params from YAML and reporting violations (CONVENTIONS.md 4).
+// Reading component params from YAML and reporting violations (docs/conventions.md 4).
 //
 // A params struct lists its fields once, in a visit() member:
 //   template <class V> void visit(V& v) { v("rate_hz", rate_hz); v("points", points); }

@@ -1,5 +1,6 @@
 #pragma once
-// Named QoS profiles (DESIGN.md §2). Every writer and reader takes its QoS from one of these.
+// Named QoS profiles (docs/design.md, Topics). Every writer and reader takes its QoS from one of
+// these.
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>

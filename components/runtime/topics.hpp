@@ -1,5 +1,5 @@
 #pragma once
-// Every topic name, type and QoS profile of the stack, defined once (DESIGN.md §2).
+// Every topic name, type and QoS profile of the stack, defined once (docs/design.md, Topics).
 
 #include <string_view>
 

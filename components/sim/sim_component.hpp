@@ -1,6 +1,6 @@
 #pragma once
 // The simulator as a component: publishes Clock, Odometry, PointCloud and the Goal, drives the
-// base from rt/cmd_vel, in realtime or lockstep (DESIGN.md §4).
+// base from rt/cmd_vel, in realtime or lockstep (docs/design.md, Lockstep).
 
 #include <memory>
 #include <string>

@@ -1,5 +1,6 @@
-// Compiled with -ffast-math -O3 (core/CMakeLists.txt): the loops over kLanes vectorise only when
-// min/max/rint lose their NaN rules. Inputs are validated before they reach this file.
+// Compiled with GPMPPI_KERNEL_FLAGS (cmake/options.cmake): vectorised, but every operation rounds
+// as written, so the results do not depend on the vector width or the CPU. Inputs are validated
+// before they reach this file.
 #include "mppi/kernels.hpp"
 
 #include <cstring>

@@ -1,6 +1,7 @@
 #pragma once
-// The hot loops of an MPPI cycle, in one translation unit compiled with fast-math semantics so
-// that they vectorise (DESIGN.md §8). Nothing here validates input: callers pass finite values.
+// The hot loops of an MPPI cycle, in one translation unit with its own flags so that they
+// vectorise while every lane rounds exactly as the source says (docs/design.md, "Determinism").
+// Nothing here validates input: callers pass finite values.
 // Layouts are structure-of-arrays, step-major: element (k, m) of an N x Mp array is [k * Mp + m],
 // with Mp = the rollout count rounded up to a multiple of kLanes.
 

@@ -1,5 +1,5 @@
 #pragma once
-// MPPI parameters (Section II-B and IV of the paper; PAPER_NOTES.md). Defaults are the paper's.
+// MPPI parameters (Section II-B and IV of the paper; docs/paper.md). Defaults are the paper's.
 
 #include <cstdint>
 #include <string>
@@ -22,7 +22,7 @@ struct MppiParams {
   double sigma_w = 0.166;  ///< noise std of omega [rad/s]
   /// log-MPPI: the normal part's std sigma_n, and the mean and std of y, the normal whose
   /// exponential multiplies it. The authors' code has mu_y 1.0233, s_y 0.2220: with these the std
-  /// of du is sigma_n exp(mu_y + s_y^2) = (0.131, 0.137), the figure PAPER_NOTES.md gives.
+  /// of du is sigma_n exp(mu_y + s_y^2) = (0.131, 0.137), the figure docs/paper.md gives.
   double log_sigma_v = 0.045, log_sigma_w = 0.047;
   double log_mu_y = 1.0233, log_s_y = 0.2220;
   double nu = 1200;                          ///< exploration variance; gamma_u = (nu - 1) / (2 nu)
@@ -36,7 +36,7 @@ struct MppiParams {
   int threads = 2;  ///< results do not depend on it
   std::uint64_t seed = 1;
 
-  // The authors' released code, as options (PAPER_NOTES.md):
+  // The authors' released code, as options (docs/paper.md):
   bool dt_scaled_cost = false;  ///< multiply each step's cost by dt
   /// Once a rollout's footprint has hit, every later step of it pays the crash cost too (a crash
   /// ends a real robot's run). Off: the paper's cost, under which a rollout that crosses a thin

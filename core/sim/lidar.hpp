@@ -1,5 +1,5 @@
 #pragma once
-// A spinning multi-beam LiDAR (VLP-16 by default, DESIGN.md §5).
+// A spinning multi-beam LiDAR (VLP-16 by default, docs/design.md, Robot and sensor).
 
 #include <cstdint>
 #include <string>

@@ -1,4 +1,4 @@
-# Forest #1 of the paper: 500 trunks from ../shared/worlds/forest1_trees.csv by `gpmppi world convert`.
+# Forest #1 of the paper: 500 trunks from tests/data/worlds/forest1_trees.csv by `gpmppi world convert`.
 # gpmppi world: primitives on the ground plane z = 0; poses [m, rad], sizes [m]
 name: forest1
 cylinders:

@@ -1,4 +1,4 @@
-# Maze #1 of the paper, from ../shared/worlds/maze1.world (its saved-state poses) by `gpmppi world convert`.
+# Maze #1 of the paper, from tests/data/worlds/maze1.world (its saved-state poses) by `gpmppi world convert`.
 # gpmppi world: primitives on the ground plane z = 0; poses [m, rad], sizes [m]
 name: maze1
 boxes:

@@ -1,8 +1,8 @@
 # Makes tests/data/gp_mppi_rm_mu1_1s.mcap, the playback regression fixture: the first second of
 # GP-MPPI RM on Maze #1 MU1 in lockstep (as launch_cfg/maze1_mu1_gp_mppi_rm.yaml), the sim's
 # inputs to the stack and the stack's outputs. After a change that is meant to change what the
-# stack does, make it again and say why in the commit. The floating-point results depend on the
-# instructions the build uses (-march=native here): a build for another CPU makes it again too.
+# stack does, make it again and say why in the commit. Record it with the default (portable,
+# x86-64-v3) build: its bytes then hold on every CPU of that level (docs/design.md, Determinism).
 #   build/tools/gpmppi/gpmppi launch tests/data/record_fixture.yaml --composed -d 9
 mode: lockstep
 processes:

@@ -46,7 +46,7 @@ std::string pm(const Stat& s) {
   return t;
 }
 
-// The paper's Table I (PAPER_NOTES.md): [mission][controller] = {T_c, R_lm, d_av, v_av, A_gp}.
+// The paper's Table I (docs/paper.md): [mission][controller] = {T_c, R_lm, d_av, v_av, A_gp}.
 struct PaperCell {
   const char* t_c;
   const char* d_av;

@@ -1,4 +1,4 @@
-// gpmppi: the one command-line program of the stack (DESIGN.md §7).
+// gpmppi: the one command-line program of the stack (README.md, The command line).
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
   int launch_domain = -1;
   std::string launch_process;
   auto* launch_cmd = app.add_subcommand("launch", "run a launch file, composed or split");
-  launch_cmd->add_option("file", launch.file, "launch file (YAML, DESIGN.md §3)")->required();
+  launch_cmd->add_option("file", launch.file, "launch file (YAML, docs/design.md, Launch files)")
+      ->required();
   launch_cmd->add_flag("--composed", launch.composed, "run every process entry in this process");
   launch_cmd
       ->add_option("--domain,-d", launch_domain,

@@ -1,5 +1,5 @@
 // The SGPR bound, its gradient and the predictions against the oracle cases of
-// ../shared/golden/sgpr (an independent implementation of GPflow's conventions), to 1e-6 relative,
+// tests/data/sgpr (an independent implementation of GPflow's conventions), to 1e-6 relative,
 // and the gradient against finite differences.
 #include "sgp/sgpr.hpp"
 
@@ -12,7 +12,7 @@
 namespace gpmppi::sgp {
 namespace {
 
-const std::string kGolden = std::string(GPMPPI_SHARED_DIR) + "/golden/sgpr/";
+const std::string kGolden = GPMPPI_TEST_DATA_DIR "/sgpr/";
 
 struct Case {
   Eigen::MatrixXd X, Z, Xtest;
@@ -66,7 +66,7 @@ class Golden : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Golden, BoundGradientAndPredictionMatchTheOracle) {
   const auto c = load(GetParam());
-  if (!c) GTEST_SKIP() << kGolden << GetParam() << " is not here";
+  ASSERT_TRUE(c) << kGolden << GetParam() << " is missing";
   Sgpr model(0.0);  // every entry of Kuf, as GPflow
   ASSERT_TRUE(model.fit(c->X, c->y, c->Z, c->hyper));
   EXPECT_TRUE(relative(model.elbo(), c->json["elbo"].get<double>()));
@@ -95,7 +95,7 @@ TEST_P(Golden, BoundGradientAndPredictionMatchTheOracle) {
 INSTANTIATE_TEST_SUITE_P(Sgpr, Golden,
                          ::testing::Values("sgpr_n300_m30_seed2.json", "sgpr_n600_m60_seed1.json"));
 
-// A small problem of our own, so that this runs without ../shared.
+// A small problem of our own, beside the oracle cases.
 struct Small {
   Eigen::MatrixXd X{40, 2}, Z{8, 2};
   Eigen::VectorXd y{40};

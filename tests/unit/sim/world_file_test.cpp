@@ -13,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kShared = GPMPPI_SHARED_DIR;
+const std::string kWorlds = GPMPPI_TEST_DATA_DIR "/worlds";
 
 std::string write(const std::string& name, const std::string& text) {
   const fs::path dir = fs::temp_directory_path() / "gpmppi_world_test";
@@ -32,8 +32,7 @@ std::string error_of(const std::string& path) {
 }
 
 TEST(WorldFile, Maze1SdfHas23WallsWhereTheStateBlockSays) {
-  const std::string path = kShared + "/worlds/maze1.world";
-  if (!fs::exists(path)) GTEST_SKIP() << path << " is not here";
+  const std::string path = kWorlds + "/maze1.world";
   const World w = load_world(path);
   int walls = 0;
   for (const Box& b : w.boxes) walls += b.name.rfind("grey_wall", 0) == 0;
@@ -89,8 +88,7 @@ TEST(WorldFile, SdfWithAMeshIsRefusedNamingTheModel) {
 }
 
 TEST(WorldFile, Forest1TreeTableHas500Trunks) {
-  const std::string path = kShared + "/worlds/forest1_trees.csv";
-  if (!fs::exists(path)) GTEST_SKIP() << path << " is not here";
+  const std::string path = kWorlds + "/forest1_trees.csv";
   const World w = load_world(path);
   EXPECT_EQ(w.cylinders.size(), 500u);
   EXPECT_EQ(w.cylinders[0].name, "tree0");
