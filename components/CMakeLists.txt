@@ -10,7 +10,7 @@ add_library(gpmppi_runtime STATIC
   runtime/runtime.cpp
   runtime/shm_cleaner.cpp)
 target_include_directories(gpmppi_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gpmppi_runtime PUBLIC gpmppi::msgs fastrtps fastcdr yaml-cpp Threads::Threads
+target_link_libraries(gpmppi_runtime PUBLIC gpmppi::msgs gpmppi::config fastrtps fastcdr yaml-cpp Threads::Threads
                       PRIVATE gpmppi::flags)
 add_library(gpmppi::runtime ALIAS gpmppi_runtime)
 

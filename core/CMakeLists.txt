@@ -2,6 +2,11 @@
 find_package(PkgConfig REQUIRED)
 find_package(tinyxml2 REQUIRED)
 
+# Range checks shared by every params struct (header only).
+add_library(gpmppi_config INTERFACE)
+target_include_directories(gpmppi_config INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(gpmppi::config ALIAS gpmppi_config)
+
 add_library(gpmppi_sim STATIC
   sim/diff_drive.cpp
   sim/episode.cpp
@@ -29,9 +34,11 @@ add_library(gpmppi_mppi STATIC
   mppi/kernels.cpp
   mppi/optimizer.cpp
   mppi/params.cpp
+  mppi/presets.cpp
   mppi/savitzky_golay.cpp)
 target_include_directories(gpmppi_mppi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gpmppi_mppi PUBLIC Eigen3::Eigen Threads::Threads PRIVATE gpmppi::flags)
+target_link_libraries(gpmppi_mppi PUBLIC Eigen3::Eigen Threads::Threads gpmppi::config
+                      PRIVATE gpmppi::flags)
 add_library(gpmppi::mppi ALIAS gpmppi_mppi)
 
 find_package(octomap REQUIRED)

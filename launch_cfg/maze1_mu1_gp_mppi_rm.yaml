@@ -5,7 +5,7 @@ processes:
   - name: nav
     components:
       - {type: costmap, params: {resolution: 0.05, size_cells: 200}}
-      - {type: planner, params: {controller: gp_mppi_rm, samples: 2528, horizon_steps: 180, seed: 1}}
+      - {type: planner, params: {controller: gp_mppi_rm, mppi: {seed: 1}}}
   - name: perception
     components:
       - {type: perception, params: {inducing_points: 400, mode: fixed}}

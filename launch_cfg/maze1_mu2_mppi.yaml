@@ -5,7 +5,7 @@ processes:
   - name: nav
     components:
       - {type: costmap, params: {resolution: 0.05, size_cells: 200}}
-      - {type: planner, params: {controller: mppi, samples: 2528, horizon_steps: 180, seed: 1}}
+      - {type: planner, params: {controller: mppi, mppi: {seed: 1}}}
   - name: sim
     components:
       - type: sim

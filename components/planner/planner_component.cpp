@@ -1,5 +1,6 @@
 #include "planner/planner_component.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 
 #include "mppi/guidance.hpp"
 #include "mppi/optimizer.hpp"
+#include "mppi/presets.hpp"
 #include "planner/conversions.hpp"
 #include "runtime/diagnostics.hpp"
 #include "runtime/reader.hpp"
@@ -24,44 +26,35 @@ using Clock = std::chrono::steady_clock;
 
 std::vector<std::string> PlannerComponent::Params::validate() const {
   rt::Violations v("planner");
-  const bool known = controller == "mppi" || controller == "log_mppi" ||
-                     controller == "gp_mppi_sm" || controller == "gp_mppi_rm";
-  v.require(known, "controller", controller, "mppi, log_mppi, gp_mppi_sm or gp_mppi_rm");
-  v.require(samples >= 2 && samples <= 65536, "samples", samples, "in 2..65536");
-  v.require(horizon_steps >= 2 && horizon_steps <= 512, "horizon_steps", horizon_steps,
-            "in 2..512 (Plan capacity)");
-  v.require(lambda >= 0, "lambda", lambda, ">= 0 (0: the paper's value)");
-  v.require(threads >= 1 && threads <= 64, "threads", threads, "in 1..64");
-  v.require(control_hz > 0 && control_hz <= 1000, "control_hz", control_hz, "in (0, 1000]");
-  v.require(u_th >= 0, "u_th", u_th, ">= 0");
-  v.require(rm_goal_radius >= 0, "rm_goal_radius", rm_goal_radius, ">= 0");
-  v.require(rm_hysteresis >= 0, "rm_hysteresis", rm_hysteresis, ">= 0");
+  const auto& names = mppi::controller_names();
+  v.require(std::find(names.begin(), names.end(), controller) != names.end(), "controller",
+            controller, "mppi, log_mppi, gp_mppi_sm or gp_mppi_rm");
+  const auto& presets = mppi::preset_names();
+  v.require(std::find(presets.begin(), presets.end(), preset) != presets.end(), "preset", preset,
+            "gpmppi, paper or authors");
   v.require(goal_tolerance > 0, "goal_tolerance", goal_tolerance, "> 0");
   v.require(goal_yaw_tolerance > 0, "goal_yaw_tolerance", goal_yaw_tolerance, "> 0");
   v.require(max_input_age > 0, "max_input_age", max_input_age, "> 0");
   v.require(lockstep_deadline > 0, "lockstep_deadline", lockstep_deadline, "> 0");
-  v.require(rollout_clamp > 0 && rollout_clamp <= 1, "rollout_clamp", rollout_clamp, "in (0, 1]");
+  v.require(mppi.horizon <= 512, "mppi.horizon", mppi.horizon, "<= 512 (Plan capacity)");
+  v.nested(mppi.validate());
+  v.nested(guidance.validate());
   return v.take();
+}
+
+PlannerComponent::Params PlannerComponent::Params::with_preset() const {
+  Params p;
+  p.controller = controller;
+  p.preset = preset;
+  mppi::apply_preset(preset, p.mppi, p.guidance);
+  return p;
 }
 
 namespace {
 
-mppi::MppiParams mppi_params(const PlannerComponent::Params& p) {
-  mppi::MppiParams m;
-  const mppi::Controller c = mppi::parse_controller(p.controller);
-  m.sampler =
-      c == mppi::Controller::kLogMppi ? mppi::Sampler::kNormalLogNormal : mppi::Sampler::kGaussian;
-  m.lambda = p.lambda > 0 ? p.lambda : (c == mppi::Controller::kLogMppi ? 0.169 : 0.572);
-  m.samples = p.samples;
-  m.horizon = p.horizon_steps;
-  m.dt = 1.0 / p.control_hz;
-  m.seed = static_cast<std::uint64_t>(p.seed);
-  m.threads = p.threads;
-  m.dt_scaled_cost = p.dt_scaled_cost;
-  m.crash_persists = p.crash_persists;
-  m.rollout_clamp = p.rollout_clamp;
-  m.aim_heading = p.aim_heading;
-  m.hold_last_control = p.hold_last_control;
+// The controller decides the sampler; every other optimiser parameter comes from the file.
+mppi::MppiParams optimizer_params(mppi::MppiParams m, mppi::Controller controller) {
+  m.sampler = mppi::sampler_of(controller);
   return m;
 }
 
@@ -95,8 +88,8 @@ class Refusals {
 struct PlannerComponent::Impl {
   Impl(rt::Runtime& runtime, const Params& p, std::function<void()> wake)
       : controller(mppi::parse_controller(p.controller)),
-        optimizer(mppi_params(p)),
-        guidance(controller, {p.u_th, p.rm_goal_radius, p.rm_hysteresis}),
+        optimizer(optimizer_params(p.mppi, controller)),
+        guidance(controller, p.guidance),
         odom(runtime, rt::topics::kOdom, wake),
         costmap(runtime, rt::topics::kCostmap, wake),
         subgoal(runtime, rt::topics::kSubgoal, wake),
@@ -239,7 +232,7 @@ PlannerComponent::PlannerComponent(rt::Context& context, const Params& params)
   impl_ = std::make_unique<Impl>(context.runtime, params_, worker_.waker());
   impl_->goal_tolerance = params_.goal_tolerance;
   impl_->goal_yaw_tolerance = params_.goal_yaw_tolerance;
-  impl_->predicted.reserve(static_cast<std::size_t>(params_.horizon_steps));
+  impl_->predicted.reserve(static_cast<std::size_t>(params_.mppi.horizon));
 }
 
 PlannerComponent::~PlannerComponent() { stop(); }
@@ -253,8 +246,8 @@ void PlannerComponent::stop() { worker_.stop(); }
 void PlannerComponent::run() {
   Impl& s = *impl_;
   if (mode_ == rt::Mode::kRealtime) {
-    const auto period = std::chrono::duration_cast<Clock::duration>(
-        std::chrono::duration<double>(1.0 / params_.control_hz));
+    const auto period =
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.mppi.dt));
     const auto max_age = std::chrono::duration<double>(params_.max_input_age);
     auto next = Clock::now();
     while (!worker_.cancelled()) {

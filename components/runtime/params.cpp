@@ -6,14 +6,6 @@
 
 namespace gpmppi::runtime {
 
-std::string format_value(double value) {
-  std::ostringstream out;
-  out << std::setprecision(10) << value;
-  return out.str();
-}
-
-std::string format_value(std::int64_t value) { return std::to_string(value); }
-
 std::string format_value(const Pose2D& value) {
   return "[" + format_value(value.x) + ", " + format_value(value.y) + ", " +
          format_value(value.yaw) + "]";
@@ -116,6 +108,11 @@ void ParamReader::operator()(const char* key, Pose2D& field) {
     v[i] *= scale;
   }
   field = {v[0], v[1], v[2]};
+}
+
+void ParamReader::adopt(const char* key, ParamReader& child) {
+  for (ParamError& e : child.finish()) errors_.push_back(std::move(e));
+  for (const auto& [k, line] : child.lines_) lines_[std::string(key) + "." + k] = line;
 }
 
 std::vector<ParamError> ParamReader::finish() {

@@ -18,6 +18,8 @@
 #include <string_view>
 #include <vector>
 
+#include "config/violations.hpp"
+
 namespace gpmppi::runtime {
 
 /// A planar pose parameter, written [x, y, yaw] in metres and radians, or with a unit on the
@@ -32,30 +34,14 @@ struct ParamError {
   std::string message;
 };
 
-/// Formats a value the way error messages show it.
-std::string format_value(double value);
-std::string format_value(std::int64_t value);
-inline std::string format_value(int value) { return format_value(std::int64_t{value}); }
-inline std::string format_value(bool value) { return value ? "true" : "false"; }
-inline std::string format_value(const std::string& value) { return value; }
+using config::format_value;
+using config::Violations;
 std::string format_value(const Pose2D& value);
 
-/// Collects range violations for validate().
-class Violations {
- public:
-  explicit Violations(std::string component) : component_(std::move(component)) {}
-  template <class V>
-  void require(bool ok, std::string_view field, const V& value, std::string_view must) {
-    if (!ok) {
-      messages_.push_back(component_ + "." + std::string(field) + " (" + format_value(value) +
-                          ") must be " + std::string(must));
-    }
-  }
-  std::vector<std::string> take() { return std::move(messages_); }
-
- private:
-  std::string component_;
-  std::vector<std::string> messages_;
+/// A params struct nested in another: it lists its own fields with visit().
+template <class S, class V>
+concept Visitable = requires(S& s, V& v) {
+  s.visit(v);
 };
 
 /// Fills a params struct from a YAML map. Missing keys keep their in-class defaults.
@@ -68,6 +54,17 @@ class ParamReader {
   void operator()(const char* key, bool& field);
   void operator()(const char* key, std::string& field);
   void operator()(const char* key, Pose2D& field);
+  /// A nested struct, written as a map under key; its keys are checked as this struct's are.
+  template <class S>
+  requires Visitable<S, ParamReader>
+  void operator()(const char* key, S& nested) {
+    const std::optional<YAML::Node> node = find(key);
+    if (!node) return;
+    if (!node->IsMap()) return error(*node, key, "a map of name: value");
+    ParamReader child(*node, component_ + "." + key);
+    nested.visit(child);
+    adopt(key, child);
+  }
 
   /// Errors so far plus one per unknown key. Call after visit().
   std::vector<ParamError> finish();
@@ -76,6 +73,7 @@ class ParamReader {
 
  private:
   std::optional<YAML::Node> find(const char* key);
+  void adopt(const char* key, ParamReader& child);
   void error(const YAML::Node& node, const char* key, const std::string& must);
 
   YAML::Node map_;
@@ -99,6 +97,15 @@ class ParamPrinter {
   void operator()(const char* key, const Pose2D& field) {
     out_ << "  " << key << ": " << format_value(field) << "\n";
   }
+  template <class S>
+  requires Visitable<S, ParamPrinter>
+  void operator()(const char* key, S& nested) {
+    ParamPrinter child;
+    nested.visit(child);
+    out_ << "  " << key << ":\n";
+    std::istringstream lines(child.str());
+    for (std::string line; std::getline(lines, line);) out_ << "  " << line << "\n";
+  }
   std::string str() const { return out_.str(); }
 
  private:
@@ -113,6 +120,14 @@ std::vector<ParamError> parse_params(const YAML::Node& map, const std::string& c
   out.visit(reader);
   std::vector<ParamError> errors = reader.finish();
   if (!errors.empty()) return errors;
+  if constexpr (requires { out.with_preset(); }) {
+    // A preset chosen in the file sets the defaults; the keys the file gives still win.
+    P preset = out.with_preset();
+    ParamReader again(map, component);
+    preset.visit(again);
+    again.finish();
+    out = std::move(preset);
+  }
   for (std::string& message : out.validate()) {
     // "<component>.<field> (" names the field; place the error on its line.
     const auto dot = message.find('.');

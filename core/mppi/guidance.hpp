@@ -12,18 +12,33 @@
 namespace gpmppi::mppi {
 
 enum class Controller { kMppi, kLogMppi, kGpMppiSm, kGpMppiRm };
-/// "mppi", "log_mppi", "gp_mppi_sm", "gp_mppi_rm"; throws std::invalid_argument otherwise.
+/// "mppi", "log_mppi", "gp_mppi_sm", "gp_mppi_rm", in the order of Controller.
+const std::vector<std::string>& controller_names();
+/// One of controller_names(); throws std::invalid_argument otherwise.
 Controller parse_controller(const std::string& name);
 
 enum class Mode { kDirect = 0, kSimple = 1, kRecovery = 2 };  ///< as Plan.mode
 
+/// The sampler a controller uses: log-MPPI's normal–log-normal mixture, else Gaussian.
+Sampler sampler_of(Controller controller);
+
 struct GuidanceParams {
   double u_th = 0.55;  ///< RM engages while the mean |v| of the optimal sequence is below [m/s]
   double goal_radius = 1.0;  ///< RM never engages this close to the goal [m]
-  int hysteresis =
-      0;  ///< once engaged, RM stays for at least this many cycles (0: none, as the paper)
+  /// Once engaged, RM stays for at least this many cycles (0: none, as the paper): without it the
+  /// target flips between goal and subgoal every few cycles while mu_u hovers about u_th.
+  int hysteresis = 30;
+  /// SM steers to the goal itself this close to it (0: always to the subgoal, as the paper) [m].
+  double sm_goal_radius = 1.5;
 
   std::vector<std::string> validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("u_th", u_th);
+    v("goal_radius", goal_radius);
+    v("hysteresis", hysteresis);
+    v("sm_goal_radius", sm_goal_radius);
+  }
 };
 
 class Guidance {

@@ -108,10 +108,8 @@ float exp_poly(float x) { return exp_f(x); }
 
 namespace {
 
-// kPersists is a template parameter so that the paper's cost (false) compiles to exactly the loop
-// it had before the option existed: a run-time flag in the loop changed how the compiler fused
-// its floating-point operations, and with them every closed-loop trajectory in the last bits.
-template <bool kPersists>
+// kStops is a template parameter so that the paper's cost keeps a loop without the latches.
+template <bool kStops>
 void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, float* costs) {
   const float dt = in.dt, h = in.footprint_half;
   const float lim_v = in.max_v, lim_w = in.max_w;
@@ -123,13 +121,15 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
   for (int block = block_begin; block < block_end; ++block) {
     const int m0 = block * kLanes;
     float x[kLanes], y[kLanes], th[kLanes], cost[kLanes];
-    [[maybe_unused]] float crashed[kLanes];
+    bool brake[kLanes];
+    [[maybe_unused]] float crashed[kLanes], armed[kLanes];
     for (int i = 0; i < kLanes; ++i) {
       x[i] = in.x0;
       y[i] = in.y0;
       th[i] = in.yaw0;
       cost[i] = 0;
-      if constexpr (kPersists) crashed[i] = 0;
+      brake[i] = m0 + i >= 1 && m0 + i <= in.brake_samples;
+      if constexpr (kStops) crashed[i] = armed[i] = 0;
     }
     for (int k = 0; k < in.horizon; ++k) {
       const float uv = in.u_v[k], uw = in.u_w[k];
@@ -142,14 +142,23 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
         float v = uv + dvk[i], w = uw + dwk[i];
         v = v > lim_v ? set_v : (v < -lim_v ? -set_v : v);
         w = w > lim_w ? set_w : (w < -lim_w ? -set_w : w);
+        v = brake[i] ? 0.0f : v;
         const float ev = v - uv, ew = w - uw;  // the noise actually applied
         dvk[i] = ev;
         dwk[i] = ew;
         float s, c;
         sincos_f(th[i], s, c);
-        x[i] += v * c * dt;
-        y[i] += v * s * dt;
-        th[i] += w * dt;
+        if constexpr (kStops) {
+          // A crashed rollout stays where it hit.
+          const float go = 1.0f - crashed[i];
+          x[i] += go * (v * c * dt);
+          y[i] += go * (v * s * dt);
+          th[i] += go * (w * dt);
+        } else {
+          x[i] += v * c * dt;
+          y[i] += v * s * dt;
+          th[i] += w * dt;
+        }
         sincos_f(th[i], s, c);
         const float ex = x[i] - in.goal_x, ey = y[i] - in.goal_y;
         float eth = th[i] - in.goal_yaw;
@@ -167,9 +176,13 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
           const float cell = grid[inside ? iy * gw + ix : 0];
           hit = (inside && cell > 0) ? 1.0f : hit;
         }
-        if constexpr (kPersists) {
-          crashed[i] = hit > crashed[i] ? hit : crashed[i];
-          q += crashed[i] * in.crash_cost;
+        if constexpr (kStops) {
+          // Only a touch after a free step stops the rollout: one that starts in contact (the
+          // robot inside an inflated band) pays while in contact and may leave.
+          const float touch = hit * armed[i];
+          crashed[i] = touch > crashed[i] ? touch : crashed[i];
+          armed[i] = hit > 0 ? armed[i] : 1.0f;
+          q += (crashed[i] > 0 ? 1.0f : hit) * in.crash_cost;
         } else {
           q += hit * in.crash_cost;
         }
@@ -187,7 +200,7 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
 }  // namespace
 
 void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs) {
-  if (in.crash_persists) {
+  if (in.crash_stops) {
     rollouts_impl<true>(in, block_begin, block_end, costs);
   } else {
     rollouts_impl<false>(in, block_begin, block_end, costs);

@@ -33,7 +33,9 @@ struct RolloutInputs {
   CrashGrid grid;
   float r_v = 0, r_w = 0, gamma_u = 0;  ///< R = lambda / sigma per channel, gamma_u
   bool dt_scaled = false;
-  bool crash_persists = false;  ///< a rollout that has crashed pays the crash cost every step after
+  bool crash_stops = false;  ///< a rollout stops where it hits and pays the crash cost every step
+                             ///< after (MppiParams::crash_stops)
+  int brake_samples = 0;     ///< rollouts 1..brake_samples hold v = 0
   float max_v = 0, max_w = 0;
   float clamp_factor = 1;  ///< an over-limit sample becomes clamp_factor * limit
 };

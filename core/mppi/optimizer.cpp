@@ -156,14 +156,8 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   });
   ++cycle_;
 
-  // 2. Rollouts with their costs.
-  double goal_yaw = target.yaw, q_yaw = p.q_yaw;
-  if (p.aim_heading && std::hypot(target.x - x, target.y - y) > 0.35) {
-    // The authors' variant: face the target, or back toward it when it is behind.
-    goal_yaw = std::atan2(target.y - y, target.x - x);
-    if (std::abs(std::remainder(goal_yaw - yaw, 2 * M_PI)) > M_PI / 2) goal_yaw += M_PI;
-    q_yaw = p.q_yaw_heading;
-  }
+  // 2. Rollouts with their costs, toward the target's yaw, or its bearing (yaw_target()).
+  const auto [goal_yaw, q_yaw] = yaw_target(x, y, yaw, target);
   kernels::RolloutInputs in;
   in.samples = p.samples;
   in.padded = padded_;
@@ -192,14 +186,15 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   in.grid.origin_x = static_cast<float>(map.origin_x);
   in.grid.origin_y = static_cast<float>(map.origin_y);
   in.grid.inv_resolution = static_cast<float>(1.0 / map.resolution);
-  const double lambda = p.lambda;
+  const double lambda = p.temperature();
   const double sigma_v = log_normal ? p.log_sigma_v : p.sigma_v;
   const double sigma_w = log_normal ? p.log_sigma_w : p.sigma_w;
   in.r_v = static_cast<float>(lambda / sigma_v);  // R = lambda Sigma^(-1/2)
   in.r_w = static_cast<float>(lambda / sigma_w);
   in.gamma_u = static_cast<float>(p.gamma_u());
   in.dt_scaled = p.dt_scaled_cost;
-  in.crash_persists = p.crash_persists;
+  in.crash_stops = p.crash_stops;
+  in.brake_samples = p.brake_samples;
   in.max_v = static_cast<float>(p.max_linear);
   in.max_w = static_cast<float>(p.max_angular);
   in.clamp_factor = static_cast<float>(p.rollout_clamp);
@@ -254,6 +249,21 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   u_v_[n - 1] = p.hold_last_control ? u_v_[n - 2] : 0.f;
   u_w_[n - 1] = p.hold_last_control ? u_w_[n - 2] : 0.f;
   return result;
+}
+
+std::pair<double, double> Optimizer::yaw_target(double x, double y, double yaw,
+                                                const Target& target) const {
+  const MppiParams& p = params_;
+  const double distance = std::hypot(target.x - x, target.y - y);
+  // The authors' variant aims at the target everywhere beyond 0.35 m; the final approach only
+  // near it, so that the last metres are driven facing where the robot still has to go.
+  const bool aim =
+      p.aim_heading ? distance > 0.35 : distance < p.approach_radius && distance > p.align_radius;
+  if (!aim) return {target.yaw, p.q_yaw};
+  double bearing = std::atan2(target.y - y, target.x - x);
+  // Face the target, or back toward it when it is behind.
+  if (std::abs(std::remainder(bearing - yaw, 2 * M_PI)) > M_PI / 2) bearing += M_PI;
+  return {bearing, p.aim_heading ? p.q_yaw_heading : p.q_yaw};
 }
 
 void Optimizer::predict(double x, double y, double yaw,

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "mppi/params.hpp"
@@ -59,6 +60,8 @@ class Optimizer {
 
  private:
   struct Team;
+  /// The yaw the state cost pulls toward from (x, y, yaw), and its weight.
+  std::pair<double, double> yaw_target(double x, double y, double yaw, const Target& target) const;
   MppiParams params_;
   int padded_ = 0;
   std::uint64_t cycle_ = 0;

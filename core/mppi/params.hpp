@@ -1,5 +1,6 @@
 #pragma once
-// MPPI parameters (Section II-B and IV of the paper; docs/paper.md). Defaults are the paper's.
+// MPPI parameters (Section II-B and IV of the paper; docs/paper.md). Defaults are the paper's
+// except where a field says otherwise; presets.hpp names the paper's and the authors' sets.
 
 #include <cstdint>
 #include <string>
@@ -15,11 +16,13 @@ enum class Sampler {
 struct MppiParams {
   int samples = 2528;    ///< rollouts M (a multiple of 16 is fastest)
   int horizon = 180;     ///< steps N
-  double dt = 1.0 / 30;  ///< [s]
+  double dt = 1.0 / 30;  ///< control period [s]; the planner's realtime rate is 1 / dt
+  /// Which noise; not a parameter of its own: the controller decides it (sampler_of()).
   Sampler sampler = Sampler::kGaussian;
-  double lambda = 0.572;   ///< inverse temperature (log-MPPI: 0.169)
-  double sigma_v = 0.152;  ///< noise std of v [m/s] (Sigma_u = diag(0.023, 0.028))
-  double sigma_w = 0.166;  ///< noise std of omega [rad/s]
+  double lambda = 0.572;      ///< inverse temperature of MPPI's Gaussian sampler
+  double log_lambda = 0.169;  ///< inverse temperature of log-MPPI's normal–log-normal sampler
+  double sigma_v = 0.152;     ///< noise std of v [m/s] (Sigma_u = diag(0.023, 0.028))
+  double sigma_w = 0.166;     ///< noise std of omega [rad/s]
   /// log-MPPI: the normal part's std sigma_n, and the mean and std of y, the normal whose
   /// exponential multiplies it. The authors' code has mu_y 1.0233, s_y 0.2220: with these the std
   /// of du is sigma_n exp(mu_y + s_y^2) = (0.131, 0.137), the figure docs/paper.md gives.
@@ -27,29 +30,79 @@ struct MppiParams {
   double log_mu_y = 1.0233, log_s_y = 0.2220;
   double nu = 1200;                          ///< exploration variance; gamma_u = (nu - 1) / (2 nu)
   double q_x = 2.5, q_y = 2.5, q_yaw = 5.0;  ///< Q
-  double crash_cost = 1000;      ///< added per step while a footprint point is on an occupied cell
-  double footprint_half = 0.22;  ///< footprint points at +-this along the body axes [m]
-  double max_linear = 1.5;       ///< [m/s]
-  double max_angular = 2.0;      ///< [rad/s]
-  int sg_window = 51;            ///< Savitzky–Golay window (odd), 0 = no smoothing
+  double crash_cost = 1000;                  ///< paid per step in collision
+  double footprint_half = 0.22;              ///< footprint points at +-this along the body axes [m]
+  double max_linear = 1.5;                   ///< [m/s]
+  double max_angular = 2.0;                  ///< [rad/s]
+  int sg_window = 51;                        ///< Savitzky–Golay window (odd), 0 = no smoothing
   int sg_order = 2;
   int threads = 2;  ///< results do not depend on it
-  std::uint64_t seed = 1;
+  int seed = 1;     ///< of the noise stream (>= 0)
 
-  // The authors' released code, as options (docs/paper.md):
+  // Beyond the paper (docs/paper.md; the preset "paper" turns them off):
+  /// A rollout stops where its footprint first touches an occupied cell and pays crash_cost for
+  /// that step and every later one, as a robot's run ends at a crash. Off: the paper's cost, a
+  /// rollout goes on through the wall and pays only for the steps inside it. A rollout that starts
+  /// in contact is free to leave: only a touch after a free step stops it.
+  bool crash_stops = true;
+  /// Rollouts 1..brake_samples hold v = 0 over the whole horizon (their omega is sampled): when
+  /// every moving rollout crashes, one of these wins and the robot stops instead of averaging
+  /// crashes. Small noise alone cannot brake within a second.
+  int brake_samples = 16;
+  /// Within this distance of the target, and beyond align_radius, the yaw target is the bearing to
+  /// the target (so the robot faces where it still has to go); within align_radius it is the
+  /// target's own yaw. 0: the target's yaw everywhere (the paper).
+  double approach_radius = 1.5;  ///< [m]
+  double align_radius = 0.15;    ///< [m]
+
+  // The authors' released code, as options (docs/paper.md; the preset "authors"):
   bool dt_scaled_cost = false;  ///< multiply each step's cost by dt
-  /// Once a rollout's footprint has hit, every later step of it pays the crash cost too (a crash
-  /// ends a real robot's run). Off: the paper's cost, under which a rollout that crosses a thin
-  /// wall pays only for the steps inside it.
-  bool crash_persists = false;
-  double rollout_clamp = 1.0;  ///< over-limit sampled controls become rollout_clamp * limit
-  bool aim_heading = false;    ///< yaw target = bearing to the target (flipped by pi when
-                               ///< behind), goal yaw within 0.35 m; yaw weight then q_yaw_heading
+  double rollout_clamp = 1.0;   ///< over-limit sampled controls become rollout_clamp * limit
+  bool aim_heading = false;     ///< yaw target = bearing to the target (flipped by pi when
+                                ///< behind) beyond 0.35 m; yaw weight then q_yaw_heading
   double q_yaw_heading = 30;
   bool hold_last_control = false;  ///< re-initialise u_{N-1} to u_{N-2} instead of 0
 
   double gamma_u() const { return (nu - 1) / (2 * nu); }
+  /// lambda or log_lambda, as the sampler needs.
+  double temperature() const { return sampler == Sampler::kNormalLogNormal ? log_lambda : lambda; }
   std::vector<std::string> validate() const;
+
+  template <class V>
+  void visit(V& v) {
+    v("samples", samples);
+    v("horizon", horizon);
+    v("dt", dt);
+    v("lambda", lambda);
+    v("log_lambda", log_lambda);
+    v("sigma_v", sigma_v);
+    v("sigma_w", sigma_w);
+    v("log_sigma_v", log_sigma_v);
+    v("log_sigma_w", log_sigma_w);
+    v("log_mu_y", log_mu_y);
+    v("log_s_y", log_s_y);
+    v("nu", nu);
+    v("q_x", q_x);
+    v("q_y", q_y);
+    v("q_yaw", q_yaw);
+    v("crash_cost", crash_cost);
+    v("footprint_half", footprint_half);
+    v("max_linear", max_linear);
+    v("max_angular", max_angular);
+    v("sg_window", sg_window);
+    v("sg_order", sg_order);
+    v("threads", threads);
+    v("seed", seed);
+    v("crash_stops", crash_stops);
+    v("brake_samples", brake_samples);
+    v("approach_radius", approach_radius);
+    v("align_radius", align_radius);
+    v("dt_scaled_cost", dt_scaled_cost);
+    v("rollout_clamp", rollout_clamp);
+    v("aim_heading", aim_heading);
+    v("q_yaw_heading", q_yaw_heading);
+    v("hold_last_control", hold_last_control);
+  }
 };
 
 }  // namespace gpmppi::mppi

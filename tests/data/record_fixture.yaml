@@ -9,7 +9,7 @@ processes:
   - name: nav
     components:
       - {type: costmap, params: {resolution: 0.05, size_cells: 200}}
-      - {type: planner, params: {controller: gp_mppi_rm, samples: 2528, horizon_steps: 180}}
+      - {type: planner, params: {controller: gp_mppi_rm}}
   - name: perception
     components:
       - {type: perception, params: {inducing_points: 400, mode: fixed}}

@@ -34,8 +34,7 @@ std::string stack_file(const std::string& recording, double seconds) {
       "mode: lockstep\nprocesses:\n"
       "  - name: nav\n    components:\n"
       "      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}\n"
-      "      - {type: planner, params: {controller: gp_mppi_rm, samples: 2528, "
-      "horizon_steps: 180}}\n"
+      "      - {type: planner, params: {controller: gp_mppi_rm}}\n"
       "  - name: perception\n    components:\n"
       "      - {type: perception, params: {inducing_points: 400, mode: fixed}}\n";
   if (!recording.empty()) {

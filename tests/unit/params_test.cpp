@@ -101,5 +101,76 @@ TEST(Params, PrinterListsDefaults) {
   EXPECT_EQ(p.str(), "  rate_hz: 10\n  points: 100\n  enabled: true\n  name: a\n");
 }
 
+// An outer struct nesting Example under its own name (as validate() names it), with a preset
+// that changes one nested default.
+struct Outer {
+  std::string preset = "plain";
+  int level = 1;
+  Example inner;
+  template <class V>
+  void visit(V& v) {
+    v("preset", preset);
+    v("level", level);
+    v("example", inner);
+  }
+  std::vector<std::string> validate() const {
+    Violations v("outer");
+    v.require(level >= 0, "level", level, ">= 0");
+    v.nested(inner.validate());
+    return v.take();
+  }
+  Outer with_preset() const {
+    Outer o;
+    o.preset = preset;
+    if (preset == "fast") o.inner.rate_hz = 50;
+    return o;
+  }
+};
+
+TEST(Params, NestedStructsAreMapsWhoseKeysAndValuesAreChecked) {
+  Outer o;
+  auto errors = parse_params(YAML::Load("level: 2\nexample: {points: 7, name: b}\n"), "outer", o);
+  EXPECT_TRUE(errors.empty());
+  EXPECT_EQ(o.level, 2);
+  EXPECT_EQ(o.inner.points, 7);
+  EXPECT_EQ(o.inner.name, "b");
+  EXPECT_EQ(o.inner.rate_hz, 10);
+
+  Outer bad;
+  errors = parse_params(YAML::Load("example:\n  points: 0\n  colour: red\n"), "outer", bad);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].line, 3);
+  EXPECT_EQ(errors[0].message,
+            "outer.example.colour (red) must be one of the known parameters: enabled, name, "
+            "points, rate_hz");
+  errors = parse_params(YAML::Load("example:\n  points: 0\n"), "outer", bad);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message, "outer.example.points (0) must be in 1..1000");
+  EXPECT_EQ(errors[0].line, 2);
+  errors = parse_params(YAML::Load("example: 3\n"), "outer", bad);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message, "outer.example (3) must be a map of name: value");
+}
+
+TEST(Params, APresetSetsTheDefaultsAndTheFileStillWins) {
+  Outer o;
+  EXPECT_TRUE(parse_params(YAML::Load("preset: fast\n"), "outer", o).empty());
+  EXPECT_EQ(o.inner.rate_hz, 50);
+  Outer p;
+  EXPECT_TRUE(
+      parse_params(YAML::Load("preset: fast\nexample: {rate_hz: 20}\n"), "outer", p).empty());
+  EXPECT_EQ(p.inner.rate_hz, 20);
+  EXPECT_EQ(p.preset, "fast");
+}
+
+TEST(Params, PrinterIndentsNestedStructs) {
+  Outer o;
+  ParamPrinter p;
+  o.visit(p);
+  EXPECT_EQ(p.str(),
+            "  preset: plain\n  level: 1\n  example:\n    rate_hz: 10\n    points: 100\n"
+            "    enabled: true\n    name: a\n");
+}
+
 }  // namespace
 }  // namespace gpmppi::runtime

@@ -30,7 +30,6 @@ int bench_mppi(int cycles, int threads) {
     p.samples = c.m;
     p.horizon = c.n;
     p.threads = threads;
-    if (c.sampler == mppi::Sampler::kNormalLogNormal) p.lambda = 0.169;
     mppi::Optimizer optimizer(p);
     std::vector<double> ms;
     for (int i = 0; i < cycles + 5; ++i) {

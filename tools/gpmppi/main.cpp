@@ -185,7 +185,8 @@ int main(int argc, char** argv) {
   table1_cmd->add_option("--jobs,-j", table1.jobs, "trials run at once")->check(CLI::Range(1, 32));
   table1_cmd->add_option("-o,--output", table1.output, "folder (default out/table1)");
   table1_cmd->add_option("--planner", table1.planner_params,
-                         "extra planner params for every trial, e.g. \"crash_persists: true\"");
+                         "extra planner params for every trial, e.g. \"preset: paper\" or \"mppi: "
+                         "{crash_cost: 2000}\"");
   table1_cmd->add_flag("--score-only", table1.score_only,
                        "score the trials already in the folder, run nothing");
 

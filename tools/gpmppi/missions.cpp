@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <stdexcept>
 
 #include "mcap/reader.hpp"
+#include "mppi/guidance.hpp"
 #include "planner/planner_component.hpp"
 #include "render/chart.hpp"
 #include "render/map_image.hpp"
@@ -62,11 +64,35 @@ std::vector<std::string> mission_names() {
   return names;
 }
 
-const std::vector<std::string>& controllers() {
-  static const std::vector<std::string> kControllers{"mppi", "log_mppi", "gp_mppi_sm",
-                                                     "gp_mppi_rm"};
-  return kControllers;
+const std::vector<std::string>& controllers() { return mppi::controller_names(); }
+
+namespace {
+
+// b's keys into a, maps merged key by key, anything else replaced.
+void merge(YAML::Node a, const YAML::Node& b) {
+  for (const auto& entry : b) {
+    const std::string key = entry.first.as<std::string>();
+    if (a[key] && a[key].IsMap() && entry.second.IsMap()) {
+      merge(a[key], entry.second);
+    } else {
+      a[key] = entry.second;
+    }
+  }
 }
+
+// The planner's params of a trial, on one line: the controller, the trial's seed, then the extra
+// params (a YAML map's contents, "preset: paper, mppi: {crash_cost: 2000}") over them.
+std::string planner_params(const Trial& t) {
+  YAML::Node p;
+  p["controller"] = t.controller;
+  p["mppi"]["seed"] = t.seed;
+  if (!t.planner_params.empty()) merge(p, YAML::Load("{" + t.planner_params + "}"));
+  YAML::Emitter out;
+  out << YAML::Flow << p;
+  return out.c_str();
+}
+
+}  // namespace
 
 bool uses_perception(const std::string& controller) { return controller.rfind("gp_", 0) == 0; }
 
@@ -77,9 +103,7 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
     << "\nmode: lockstep\nprocesses:\n"
     << "  - name: nav\n    components:\n"
     << "      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}\n"
-    << "      - {type: planner, params: {controller: " << t.controller
-    << ", samples: 2528, horizon_steps: 180, seed: " << t.seed
-    << (t.planner_params.empty() ? "" : ", " + t.planner_params) << "}}\n";
+    << "      - {type: planner, params: " << planner_params(t) << "}\n";
   if (uses_perception(t.controller)) {
     y << "  - name: perception\n    components:\n"
       << "      - {type: perception, params: {inducing_points: 400, mode: fixed}}\n";
@@ -223,7 +247,8 @@ void render_trial(const Trial& trial, const TrialResult& result, const std::stri
 
 void render_velocity_profile(const Trial& trial, const TrialResult& result,
                              const std::string& png) {
-  const double u_th = planner::PlannerComponent::Params{}.u_th;  // the missions' planners keep it
+  const double u_th =
+      planner::PlannerComponent::Params{}.guidance.u_th;  // the missions' planners keep it
   render::Chart c;
   c.title = trial.mission.title + ", " + trial.controller + ": velocity";
   c.x_label = "t [s]";

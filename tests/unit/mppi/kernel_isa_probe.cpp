@@ -51,7 +51,7 @@ int main() {
   std::vector<float> dv(grid_size), dw(grid_size), costs(padded), weights(padded);
   std::vector<float> sum_v(horizon), sum_w(horizon);
   for (int sampler = 0; sampler < 2; ++sampler) {
-    for (int persists = 0; persists < 2; ++persists) {
+    for (int stops = 0; stops < 2; ++stops) {
       const std::uint64_t cycle = 7 + static_cast<std::uint64_t>(sampler);
       if (sampler == 0) {
         k::gaussian_noise(42, cycle, samples, padded, 0, horizon, 0, padded, 0.152f, 0.166f,
@@ -85,7 +85,8 @@ int main() {
       in.r_w = 0.572f / 0.166f;
       in.gamma_u = (1200.f - 1) / 2400.f;
       in.dt_scaled = sampler == 1;
-      in.crash_persists = persists == 1;
+      in.crash_stops = stops == 1;
+      in.brake_samples = stops == 1 ? 16 : 0;
       in.max_v = 1.5f;
       in.max_w = 2.0f;
       in.clamp_factor = sampler == 1 ? 0.6f : 1.0f;

@@ -68,23 +68,60 @@ TEST(Kernels, CrashCostPerStepOnAnOccupiedCell) {
   EXPECT_NEAR(b.costs[0], 2.5 * 0.25 + 0.5 + 0.5 + 1000, 1e-3);
 }
 
-TEST(Kernels, APersistingCrashPaysEveryStepAfterTheWall) {
-  // Three steps at 1.5 m/s through a wall one cell (1 m) thick: only the middle step is on it.
-  for (bool persists : {false, true}) {
-    OneBlock b;
-    std::vector<float> u(3, 1.5f), zero(3, 0.f), dv(3 * kLanes, 0.f), dw(3 * kLanes, 0.f);
-    b.in.horizon = 3;
-    b.in.u_v = u.data();
-    b.in.u_w = zero.data();
-    b.in.dv = dv.data();
-    b.in.dw = dw.data();
-    b.in.crash_persists = persists;
-    for (int j = 0; j < 10; ++j) b.grid[static_cast<std::size_t>(j) * 10 + 1] = 1;  // x in [1, 2)
-    rollouts(b.in, 0, 1, b.costs.data());
-    const double state = 2.5 * (0.25 * 0.25 + 0.5 * 0.5 + 1.25 * 1.25);
-    const double control = 3 * 0.5 * 1.5 * 1.5;
-    EXPECT_NEAR(b.costs[0], state + control + (persists ? 2000 : 1000), 1e-2) << persists;
+// Three steps of 1.5 m/s (0.75 m each) through a wall one cell thick at x in [1, 2): only the
+// second step's front point is on it.
+struct ThroughAWall : OneBlock {
+  std::vector<float> u = std::vector<float>(3, 1.5f), zero = std::vector<float>(3, 0.f);
+  std::vector<float> noise_v = std::vector<float>(3 * kLanes, 0.f);
+  std::vector<float> noise_w = std::vector<float>(3 * kLanes, 0.f);
+  explicit ThroughAWall(int wall_column) {
+    in.horizon = 3;
+    in.u_v = u.data();
+    in.u_w = zero.data();
+    in.dv = noise_v.data();
+    in.dw = noise_w.data();
+    for (int j = 0; j < 10; ++j) grid[static_cast<std::size_t>(j) * 10 + wall_column] = 1;
   }
+};
+
+TEST(Kernels, AStoppingCrashHoldsTheRolloutAtTheWallAndPaysEveryStepAfter) {
+  const double control = 3 * 0.5 * 1.5 * 1.5;
+  ThroughAWall paper(1);
+  rollouts(paper.in, 0, 1, paper.costs.data());
+  // x = 0.75, 1.5, 2.25 toward x = 1: the rollout goes on through the wall.
+  EXPECT_NEAR(paper.costs[0], 2.5 * (0.0625 + 0.25 + 1.5625) + control + 1000, 1e-2);
+  ThroughAWall stops(1);
+  stops.in.crash_stops = true;
+  rollouts(stops.in, 0, 1, stops.costs.data());
+  // x = 0.75, 1.5 (the hit), then held at 1.5, paying the crash cost for both last steps.
+  EXPECT_NEAR(stops.costs[0], 2.5 * (0.0625 + 0.25 + 0.25) + control + 2000, 1e-2);
+}
+
+TEST(Kernels, ARolloutThatStartsInContactIsFreeToLeave) {
+  // The wall is the robot's own cell, x in [0, 1): step one's front point (0.97) is still on it.
+  ThroughAWall paper(0), stops(0);
+  stops.in.crash_stops = true;
+  rollouts(paper.in, 0, 1, paper.costs.data());
+  rollouts(stops.in, 0, 1, stops.costs.data());
+  EXPECT_NEAR(paper.costs[0], 2.5 * (0.0625 + 0.25 + 1.5625) + 3 * 0.5 * 2.25 + 1000, 1e-2);
+  EXPECT_EQ(stops.costs[0], paper.costs[0]);  // paid while in contact, then drove on
+}
+
+TEST(Kernels, BrakeRolloutsHoldZeroSpeed) {
+  OneBlock b;
+  b.in.brake_samples = 2;
+  b.dv[3] = 0.25f;
+  b.dw[1] = 0.5f;
+  rollouts(b.in, 0, 1, b.costs.data());
+  EXPECT_EQ(b.dv[0], 0.f);   // rollout 0 is the nominal sequence
+  EXPECT_EQ(b.dv[1], -1.f);  // rollouts 1 and 2 brake at every step: v = 0
+  EXPECT_EQ(b.dv[2], -1.f);
+  EXPECT_EQ(b.dv[kLanes + 2], -1.f);
+  EXPECT_EQ(b.dv[3], 0.25f);  // rollout 3 is sampled as usual
+  EXPECT_EQ(b.dw[1], 0.5f);   // a brake rollout's omega is still sampled
+  // Rollout 2 stays at the origin: 2.5 * 1 per step; control gamma R ev^2 - R u^2 + R u^2 / 2.
+  const double gamma = 1199.0 / 2400.0;
+  EXPECT_NEAR(b.costs[2], 2 * (2.5 + gamma - 1 + 0.5), 1e-5);
 }
 
 TEST(Kernels, ControlLimitsAndTheAuthorsClamp) {

@@ -127,7 +127,7 @@ TEST(Optimizer, RefusesBadParams) {
     EXPECT_EQ(
         std::string(e.what()),
         "mppi.samples (1) must be in 2..65536; mppi.sg_window (50) must be 0 or odd, >= 3 and "
-        "< 2 * horizon");
+        "< 2 * horizon; mppi.brake_samples (16) must be >= 0 and < samples");
   }
 }
 
@@ -135,7 +135,6 @@ TEST(Optimizer, ReachesAGoalFiveMetresAwayOnAnEmptyMap) {
   for (Sampler sampler : {Sampler::kGaussian, Sampler::kNormalLogNormal}) {
     MppiParams p;
     p.sampler = sampler;
-    if (sampler == Sampler::kNormalLogNormal) p.lambda = 0.169;
     Optimizer opt(p);
     Guidance g(Controller::kMppi, {});
     const Outcome o = drive(opt, g, empty_map(), {}, {5, 0, 0}, std::nullopt, 300);

@@ -1,0 +1,40 @@
+#include "mppi/presets.hpp"
+
+namespace gpmppi::mppi {
+
+const std::vector<std::string>& preset_names() {
+  static const std::vector<std::string> names{"gpmppi", "paper", "authors"};
+  return names;
+}
+
+namespace {
+
+void paper(MppiParams& m, GuidanceParams& g) {
+  m.crash_stops = false;
+  m.brake_samples = 0;
+  m.approach_radius = 0;
+  m.align_radius = 0;
+  g.hysteresis = 0;
+  g.sm_goal_radius = 0;
+}
+
+}  // namespace
+
+bool apply_preset(const std::string& name, MppiParams& mppi, GuidanceParams& guidance) {
+  if (name == "gpmppi") return true;  // the structs' own defaults
+  if (name == "paper") {
+    paper(mppi, guidance);
+    return true;
+  }
+  if (name == "authors") {
+    paper(mppi, guidance);
+    mppi.dt_scaled_cost = true;
+    mppi.rollout_clamp = 0.6;
+    mppi.aim_heading = true;
+    mppi.q_yaw_heading = 30;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace gpmppi::mppi

@@ -1,0 +1,21 @@
+#pragma once
+// Named sets of planner parameters, defined here once (docs/paper.md):
+//   gpmppi   the defaults: the paper's method plus this project's navigation changes
+//            (crash_stops, brake_samples, approach_radius, RM hysteresis, sm_goal_radius)
+//   paper    the paper's method and nothing else
+//   authors  the paper plus the released code's choices (dt-scaled cost, 0.6 clamp, heading aim)
+
+#include <string>
+#include <vector>
+
+#include "mppi/guidance.hpp"
+#include "mppi/params.hpp"
+
+namespace gpmppi::mppi {
+
+const std::vector<std::string>& preset_names();
+/// Sets, on structs holding their defaults, the fields preset `name` changes; false for an
+/// unknown name.
+bool apply_preset(const std::string& name, MppiParams& mppi, GuidanceParams& guidance);
+
+}  // namespace gpmppi::mppi
