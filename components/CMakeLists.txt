@@ -23,7 +23,7 @@ target_link_libraries(gpmppi_sim_component PUBLIC gpmppi::runtime gpmppi::sim PR
 add_library(gpmppi::sim_component ALIAS gpmppi_sim_component)
 
 add_library(gpmppi_planner STATIC planner/conversions.cpp planner/planner_component.cpp)
-target_link_libraries(gpmppi_planner PUBLIC gpmppi::runtime gpmppi::mppi PRIVATE gpmppi::flags)
+target_link_libraries(gpmppi_planner PUBLIC gpmppi::runtime gpmppi::mppi PRIVATE gpmppi::costmap gpmppi::flags)
 add_library(gpmppi::planner ALIAS gpmppi_planner)
 
 add_library(gpmppi_costmap_component STATIC costmap/conversions.cpp costmap/costmap_component.cpp)

@@ -28,7 +28,9 @@ class CostmapComponent : public runtime::Component {
     double clamp_min = 0.1192;
     double clamp_max = 0.971;
     double inscribed_radius = 0.22;  ///< [m]
-    double inflation_radius = 0.22;  ///< [m]; the paper inflates by 0.22 m
+    /// [m]; the paper inflates by 0.22 m. Beyond the inscribed radius the cost decays
+    /// (nav2's formula); the planner pays it as proximity, and crashes only within 0.22 m.
+    double inflation_radius = 0.6;
     double cost_scaling_factor = 3.0;
     std::string snapshot;  ///< write the OctoMap here (.bt) on save() and on stop; "" for none
 

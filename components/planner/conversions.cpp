@@ -1,7 +1,9 @@
 #include "planner/conversions.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "costmap/inflation.hpp"
 #include "runtime/message_types.hpp"
 
 namespace gpmppi::planner {
@@ -65,7 +67,8 @@ void to_crash_map(const gpmppi_msgs::msg::Costmap& m, mppi::CrashMap& out) {
   out.cells.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t c = m.cells()[i];
-    out.cells[i] = c > 0 && c != 255 ? 1.f : 0.f;
+    out.cells[i] =
+        c == costmap::kUnknown ? 0.f : std::min(1.f, static_cast<float>(c) / costmap::kInscribed);
   }
 }
 

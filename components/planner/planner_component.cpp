@@ -157,9 +157,7 @@ struct PlannerComponent::Impl {
       if (d <= goal_tolerance && dyaw <= goal_yaw_tolerance) {
         optimizer.reset();
       } else {
-        std::optional<mppi::Target> sub = latest_subgoal;
-        if (sub) sub->yaw = std::atan2(sub->y - pose->y, sub->x - pose->x);
-        target = guidance.choose(pose->x, pose->y, *target_goal, sub, mean_speed_prev);
+        target = guidance.choose(pose->x, pose->y, *target_goal, latest_subgoal, mean_speed_prev);
         mode = guidance.mode();
         const mppi::StepResult r = optimizer.step(pose->x, pose->y, pose->yaw, target, map);
         mean_speed_prev = mean_speed = r.mean_speed;

@@ -32,6 +32,9 @@ std::vector<std::string> GuidanceParams::validate() const {
   v.require(hysteresis >= 0, "hysteresis", hysteresis, ">= 0");
   v.require(std::isfinite(sm_goal_radius) && sm_goal_radius >= 0, "sm_goal_radius", sm_goal_radius,
             ">= 0");
+  v.require(subgoal_hold >= 0, "subgoal_hold", subgoal_hold, ">= 0");
+  v.require(std::isfinite(subgoal_reached) && subgoal_reached >= 0, "subgoal_reached",
+            subgoal_reached, ">= 0");
   return v.take();
 }
 
@@ -48,23 +51,50 @@ Target Guidance::choose(double x, double y, const Target& goal,
     case Controller::kGpMppiSm: {
       const bool near = std::hypot(goal.x - x, goal.y - y) < params_.sm_goal_radius;
       mode_ = subgoal && !near ? Mode::kSimple : Mode::kDirect;
-      return mode_ == Mode::kSimple ? *subgoal : goal;
+      if (mode_ == Mode::kSimple) return commit(x, y, *subgoal);
+      held_.reset();
+      return goal;
     }
     case Controller::kGpMppiRm: {
       const bool far = std::hypot(goal.x - x, goal.y - y) > params_.goal_radius;
-      const bool slow = mean_speed < params_.u_th;
-      const bool held = mode_ == Mode::kRecovery && engaged_for_ < params_.hysteresis;
+      // mu_u says whether the way to the goal stalls only after a cycle toward the goal: a plan
+      // toward a subgoal r_oc away is slow by nature (it ends there), so with a subgoal held it
+      // would keep RM engaged for ever. Once engaged, RM stays for the hysteresis and while it
+      // holds its subgoal, then gives the goal a cycle.
+      const bool measured = mode_ == Mode::kDirect || !params_.stall_on_goal_only;
+      const bool slow = measured && mean_speed < params_.u_th;
+      const bool held =
+          mode_ == Mode::kRecovery && (engaged_for_ < params_.hysteresis || holding(x, y));
       if (subgoal && far && (slow || held)) {
         engaged_for_ = mode_ == Mode::kRecovery ? engaged_for_ + 1 : 1;
         mode_ = Mode::kRecovery;
-        return *subgoal;
+        return commit(x, y, *subgoal);
       }
       mode_ = Mode::kDirect;
       engaged_for_ = 0;
+      held_.reset();
       return goal;
     }
   }
   return goal;
+}
+
+bool Guidance::holding(double x, double y) const {
+  return held_ && held_for_ < params_.subgoal_hold &&
+         std::hypot(held_->x - x, held_->y - y) > params_.subgoal_reached;
+}
+
+Target Guidance::commit(double x, double y, const Target& fresh) {
+  // A recommendation that flips between two frontiers would turn the robot back and forth: keep
+  // the chosen subgoal until the robot is near it or subgoal_hold cycles have passed.
+  if (!holding(x, y)) {
+    held_ = fresh;
+    held_for_ = 0;
+  }
+  ++held_for_;
+  Target t = *held_;
+  t.yaw = std::atan2(t.y - y, t.x - x);  // a subgoal is a direction: face it
+  return t;
 }
 
 }  // namespace gpmppi::mppi

@@ -30,6 +30,12 @@ struct GuidanceParams {
   int hysteresis = 30;
   /// SM steers to the goal itself this close to it (0: always to the subgoal, as the paper) [m].
   double sm_goal_radius = 1.5;
+  /// A subgoal once chosen is kept for this many cycles, unless the robot comes within
+  /// subgoal_reached of it (0: each cycle takes the latest recommendation, as the paper).
+  int subgoal_hold = 90;
+  double subgoal_reached = 1.5;  ///< [m]
+  /// RM engages on mu_u only after a cycle toward the goal (false: after any cycle, the paper).
+  bool stall_on_goal_only = true;
 
   std::vector<std::string> validate() const;
   template <class V>
@@ -38,6 +44,9 @@ struct GuidanceParams {
     v("goal_radius", goal_radius);
     v("hysteresis", hysteresis);
     v("sm_goal_radius", sm_goal_radius);
+    v("subgoal_hold", subgoal_hold);
+    v("subgoal_reached", subgoal_reached);
+    v("stall_on_goal_only", stall_on_goal_only);
   }
 };
 
@@ -53,8 +62,15 @@ class Guidance {
  private:
   Controller controller_;
   GuidanceParams params_;
+  /// True while a chosen subgoal is still kept (see GuidanceParams::subgoal_hold).
+  bool holding(double x, double y) const;
+  /// The subgoal to steer to now: the held one, or fresh.
+  Target commit(double x, double y, const Target& fresh);
+
   Mode mode_ = Mode::kDirect;
   int engaged_for_ = 0;
+  std::optional<Target> held_;
+  int held_for_ = 0;
 };
 
 }  // namespace gpmppi::mppi

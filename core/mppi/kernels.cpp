@@ -121,14 +121,22 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
   for (int block = block_begin; block < block_end; ++block) {
     const int m0 = block * kLanes;
     float x[kLanes], y[kLanes], th[kLanes], cost[kLanes];
-    bool brake[kLanes];
+    // Motion primitives: rollouts 1..primitive_samples() hold a fixed speed and turn rate.
+    bool primitive[kLanes];
+    float prim_v[kLanes], prim_w[kLanes];
     [[maybe_unused]] float crashed[kLanes], armed[kLanes];
     for (int i = 0; i < kLanes; ++i) {
       x[i] = in.x0;
       y[i] = in.y0;
       th[i] = in.yaw0;
       cost[i] = 0;
-      brake[i] = m0 + i >= 1 && m0 + i <= in.brake_samples;
+      const int j = m0 + i - 1;
+      primitive[i] = j >= 0 && j < in.primitive_speeds * kPrimitiveTurns;
+      const int level = primitive[i] ? j / kPrimitiveTurns : 0;
+      const int turn = primitive[i] ? j % kPrimitiveTurns : kPrimitiveTurns / 2;
+      prim_v[i] = lim_v * static_cast<float>(level) / static_cast<float>(in.primitive_speeds);
+      prim_w[i] = lim_w * static_cast<float>(turn - kPrimitiveTurns / 2) /
+                  static_cast<float>(kPrimitiveTurns / 2);
       if constexpr (kStops) crashed[i] = armed[i] = 0;
     }
     for (int k = 0; k < in.horizon; ++k) {
@@ -142,7 +150,8 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
         float v = uv + dvk[i], w = uw + dwk[i];
         v = v > lim_v ? set_v : (v < -lim_v ? -set_v : v);
         w = w > lim_w ? set_w : (w < -lim_w ? -set_w : w);
-        v = brake[i] ? 0.0f : v;
+        v = primitive[i] ? prim_v[i] : v;
+        w = primitive[i] ? (k < in.primitive_turn_steps ? prim_w[i] : 0.0f) : w;
         const float ev = v - uv, ew = w - uw;  // the noise actually applied
         dvk[i] = ev;
         dwk[i] = ew;
@@ -163,10 +172,11 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
         const float ex = x[i] - in.goal_x, ey = y[i] - in.goal_y;
         float eth = th[i] - in.goal_yaw;
         eth -= kTwoPi * rint_f(eth * (1.0f / kTwoPi));
-        float q = in.q_x * ex * ex + in.q_y * ey * ey + in.q_yaw * eth * eth;
+        float q = in.q_x * ex * ex + in.q_y * ey * ey + in.q_yaw * eth * eth +
+                  in.q_distance * __builtin_sqrtf(ex * ex + ey * ey);
         // Four footprint points at +-h along the body axes.
         const float hx = h * c, hy = h * s;
-        float hit = 0;
+        float hit = 0, near = 0;
         const float px[4] = {x[i] + hx, x[i] - hx, x[i] - hy, x[i] + hy};
         const float py[4] = {y[i] + hy, y[i] - hy, y[i] + hx, y[i] - hx};
         for (int p = 0; p < 4; ++p) {
@@ -174,18 +184,22 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
           const int iy = static_cast<int>(__builtin_floorf((py[p] - in.grid.origin_y) * inv_res));
           const bool inside = ix >= 0 && iy >= 0 && ix < gw && iy < gh;
           const float cell = grid[inside ? iy * gw + ix : 0];
-          hit = (inside && cell > 0) ? 1.0f : hit;
+          const bool lethal = inside && cell >= in.crash_level;
+          hit = lethal ? 1.0f : hit;
+          near += inside && !lethal ? cell : 0.0f;
         }
         if constexpr (kStops) {
-          // Only a touch after a free step stops the rollout: one that starts in contact (the
-          // robot inside an inflated band) pays while in contact and may leave.
-          const float touch = hit * armed[i];
+          // Only a touch within the first crash_stop_steps, after a free step, stops the
+          // rollout: one that starts in contact pays while in contact and may leave, and a touch
+          // later on pays per step, as in the paper.
+          const float touch = k < in.crash_stop_steps ? hit * armed[i] : 0.0f;
           crashed[i] = touch > crashed[i] ? touch : crashed[i];
           armed[i] = hit > 0 ? armed[i] : 1.0f;
           q += (crashed[i] > 0 ? 1.0f : hit) * in.crash_cost;
         } else {
           q += hit * in.crash_cost;
         }
+        q += near * in.proximity_cost;
         const float control = in.gamma_u * (in.r_v * ev * ev + in.r_w * ew * ew) +
                               (in.r_v * uv * ev + in.r_w * uw * ew) + nominal;
         cost[i] += (q + control) * step_scale;
@@ -200,7 +214,7 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
 }  // namespace
 
 void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs) {
-  if (in.crash_stops) {
+  if (in.crash_stop_steps > 0) {
     rollouts_impl<true>(in, block_begin, block_end, costs);
   } else {
     rollouts_impl<false>(in, block_begin, block_end, costs);

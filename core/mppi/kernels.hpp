@@ -9,9 +9,11 @@
 
 namespace gpmppi::mppi::kernels {
 
-inline constexpr int kLanes = 16;  ///< rollouts advanced together
+inline constexpr int kLanes = 16;           ///< rollouts advanced together
+inline constexpr int kPrimitiveTurns = 17;  ///< turn rates per primitive speed, -max..max
 
-/// An occupancy grid for crash checks: cell (i, j) at [j * width + i] > 0 is occupied.
+/// An occupancy grid for crash checks: cell (i, j) at [j * width + i] in [0, 1], its cost as a
+/// fraction of nav2's inscribed cost (1: lethal or inscribed, 0: free or unknown).
 struct CrashGrid {
   const float* cells = nullptr;
   int width = 0, height = 0;
@@ -29,13 +31,21 @@ struct RolloutInputs {
   float x0 = 0, y0 = 0, yaw0 = 0;
   float goal_x = 0, goal_y = 0, goal_yaw = 0;
   float q_x = 0, q_y = 0, q_yaw = 0;
+  float q_distance = 0;  ///< times the distance to the goal, per step
   float crash_cost = 0, footprint_half = 0;
+  float crash_level = 1;     ///< a footprint point on a cell >= this is a crash
+  float proximity_cost = 0;  ///< per step and point, times the cell, below crash_level
   CrashGrid grid;
   float r_v = 0, r_w = 0, gamma_u = 0;  ///< R = lambda / sigma per channel, gamma_u
   bool dt_scaled = false;
-  bool crash_stops = false;  ///< a rollout stops where it hits and pays the crash cost every step
-                             ///< after (MppiParams::crash_stops)
-  int brake_samples = 0;     ///< rollouts 1..brake_samples hold v = 0
+  /// A touch within the first crash_stop_steps stops the rollout where it hit, and it pays the
+  /// crash cost every step after (MppiParams::crash_stop_time); 0: the paper's cost.
+  int crash_stop_steps = 0;
+  /// Speed levels of the motion primitives (0: none). Rollout 1 + l * kPrimitiveTurns + t holds
+  /// v = max_v * l / primitive_speeds over the whole horizon, and turns at
+  /// omega = max_w * (t - 8) / 8 for its first primitive_turn_steps steps, then drives straight.
+  int primitive_speeds = 0;
+  int primitive_turn_steps = 0;
   float max_v = 0, max_w = 0;
   float clamp_factor = 1;  ///< an over-limit sample becomes clamp_factor * limit
 };

@@ -176,7 +176,13 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   in.q_x = static_cast<float>(p.q_x);
   in.q_y = static_cast<float>(p.q_y);
   in.q_yaw = static_cast<float>(q_yaw);
+  in.q_distance = static_cast<float>(p.q_distance);
   in.crash_cost = static_cast<float>(p.crash_cost);
+  in.crash_level = static_cast<float>(p.crash_level);
+  // Near its target the robot has to come close to whatever stands there: proximity fades out.
+  const double to_target = std::hypot(target.x - x, target.y - y);
+  const double fade = p.approach_radius > 0 ? std::min(1.0, to_target / p.approach_radius) : 1.0;
+  in.proximity_cost = static_cast<float>(p.proximity_cost * fade);
   in.footprint_half = static_cast<float>(p.footprint_half);
   const bool has_map = map.width > 0 && map.height > 0 &&
                        map.cells.size() == static_cast<std::size_t>(map.width) * map.height;
@@ -193,8 +199,9 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   in.r_w = static_cast<float>(lambda / sigma_w);
   in.gamma_u = static_cast<float>(p.gamma_u());
   in.dt_scaled = p.dt_scaled_cost;
-  in.crash_stops = p.crash_stops;
-  in.brake_samples = p.brake_samples;
+  in.crash_stop_steps = static_cast<int>(std::lround(p.crash_stop_time / p.dt));
+  in.primitive_speeds = p.primitive_speeds;
+  in.primitive_turn_steps = static_cast<int>(std::lround(p.primitive_turn_time / p.dt));
   in.max_v = static_cast<float>(p.max_linear);
   in.max_w = static_cast<float>(p.max_angular);
   in.clamp_factor = static_cast<float>(p.rollout_clamp);

@@ -12,7 +12,8 @@
 
 namespace gpmppi::mppi {
 
-/// A robot-centred obstacle grid: cells > 0 are occupied (unknown counts as free, as in the paper).
+/// A robot-centred cost grid: each cell's cost as a fraction of nav2's inscribed cost, in [0, 1]
+/// (1: lethal or inscribed; unknown counts as free, as in the paper).
 struct CrashMap {
   std::vector<float> cells;  ///< [j * width + i]
   int width = 0, height = 0;

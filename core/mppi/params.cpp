@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "config/violations.hpp"
+#include "mppi/kernels.hpp"
 
 namespace gpmppi::mppi {
 
@@ -41,8 +42,15 @@ std::vector<std::string> MppiParams::validate() const {
             ">= 0 and < sg_window");
   v.require(threads >= 1 && threads <= 64, "threads", threads, "in 1..64");
   v.require(seed >= 0, "seed", seed, ">= 0");
-  v.require(brake_samples >= 0 && brake_samples < samples, "brake_samples", brake_samples,
-            ">= 0 and < samples");
+  v.require(primitive_speeds >= 0 && 1 + primitive_speeds * kernels::kPrimitiveTurns < samples,
+            "primitive_speeds", primitive_speeds,
+            ">= 0 and leave room: 1 + 17 * primitive_speeds < samples");
+  non_negative("crash_stop_time", crash_stop_time);
+  non_negative("primitive_turn_time", primitive_turn_time);
+  v.require(std::isfinite(crash_level) && crash_level > 0 && crash_level <= 1, "crash_level",
+            crash_level, "in (0, 1]");
+  non_negative("proximity_cost", proximity_cost);
+  non_negative("q_distance", q_distance);
   non_negative("approach_radius", approach_radius);
   v.require(std::isfinite(align_radius) && align_radius >= 0 && align_radius <= approach_radius,
             "align_radius", align_radius, "in [0, approach_radius]");

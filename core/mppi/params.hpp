@@ -40,20 +40,40 @@ struct MppiParams {
   int seed = 1;     ///< of the noise stream (>= 0)
 
   // Beyond the paper (docs/paper.md; the preset "paper" turns them off):
-  /// A rollout stops where its footprint first touches an occupied cell and pays crash_cost for
-  /// that step and every later one, as a robot's run ends at a crash. Off: the paper's cost, a
-  /// rollout goes on through the wall and pays only for the steps inside it. A rollout that starts
-  /// in contact is free to leave: only a touch after a free step stops it.
-  bool crash_stops = true;
-  /// Rollouts 1..brake_samples hold v = 0 over the whole horizon (their omega is sampled): when
-  /// every moving rollout crashes, one of these wins and the robot stops instead of averaging
-  /// crashes. Small noise alone cannot brake within a second.
-  int brake_samples = 16;
+  /// A rollout whose footprint touches a lethal cell within this time [s] stops there and pays
+  /// crash_cost for that step and every later one, as a robot's run ends at a crash: a plan may
+  /// not go through a wall it is about to meet. 0: the paper's cost (a rollout goes on through
+  /// the wall and pays only for the steps inside it), which is also how later touches pay: a
+  /// crash seconds ahead will be planned again, and pricing it as final makes the robot stand
+  /// still in a forest. A rollout that starts in contact is free to leave: only a touch after a
+  /// free step stops it.
+  double crash_stop_time = 2.0;
+  /// Motion primitives: 17 * primitive_speeds rollouts after rollout 0 hold a fixed speed
+  /// (0, 1/n, … (n-1)/n of max_linear) over the horizon; they turn at one of 17 rates over
+  /// -max..max angular for primitive_turn_time, then drive straight. The sampled noise (std 0.15
+  /// m/s, 0.17 rad/s per step) moves a rollout's heading by about 0.03 rad in a second: alone it
+  /// can neither brake before a wall seen late nor find the turn around a corner. The primitives
+  /// can, and when every other rollout crashes one of them (at worst standing still) wins instead
+  /// of an average of crashes.
+  int primitive_speeds = 3;
+  /// A footprint point on a cell whose cost (as a fraction of the inscribed cost) is at least
+  /// crash_level is a crash. The paper counts any cell > 0 (its costmap inflates no further than
+  /// the inscribed radius); 1 counts lethal and inscribed cells, so that the inflation beyond is a
+  /// gradient, not a wall.
+  double crash_level = 1.0;
+  /// Below crash_level, each footprint point pays proximity_cost times its cell per step: the
+  /// robot keeps away from walls instead of grazing their lethal band, where every move crashes.
+  /// Within approach_radius of the target it fades out in proportion to the distance.
+  double proximity_cost = 20;
+  /// Per step, times the distance to the target [1/m]: the quadratic state cost is flat at the
+  /// target, and with it alone the robot stalls a few centimetres short of the goal tolerance.
+  double q_distance = 10;
+  double primitive_turn_time = 1.0;  ///< [s]
   /// Within this distance of the target, and beyond align_radius, the yaw target is the bearing to
   /// the target (so the robot faces where it still has to go); within align_radius it is the
   /// target's own yaw. 0: the target's yaw everywhere (the paper).
   double approach_radius = 1.5;  ///< [m]
-  double align_radius = 0.15;    ///< [m]
+  double align_radius = 0.25;    ///< [m]; the planner's goal_tolerance: there, only the yaw is left
 
   // The authors' released code, as options (docs/paper.md; the preset "authors"):
   bool dt_scaled_cost = false;  ///< multiply each step's cost by dt
@@ -93,8 +113,12 @@ struct MppiParams {
     v("sg_order", sg_order);
     v("threads", threads);
     v("seed", seed);
-    v("crash_stops", crash_stops);
-    v("brake_samples", brake_samples);
+    v("crash_stop_time", crash_stop_time);
+    v("primitive_speeds", primitive_speeds);
+    v("crash_level", crash_level);
+    v("proximity_cost", proximity_cost);
+    v("q_distance", q_distance);
+    v("primitive_turn_time", primitive_turn_time);
     v("approach_radius", approach_radius);
     v("align_radius", align_radius);
     v("dt_scaled_cost", dt_scaled_cost);

@@ -10,12 +10,17 @@ const std::vector<std::string>& preset_names() {
 namespace {
 
 void paper(MppiParams& m, GuidanceParams& g) {
-  m.crash_stops = false;
-  m.brake_samples = 0;
+  m.crash_stop_time = 0;
+  m.primitive_speeds = 0;
+  m.crash_level = 1e-6;  // any cell above 0
+  m.proximity_cost = 0;
+  m.q_distance = 0;
   m.approach_radius = 0;
   m.align_radius = 0;
   g.hysteresis = 0;
   g.sm_goal_radius = 0;
+  g.subgoal_hold = 0;
+  g.stall_on_goal_only = false;
 }
 
 }  // namespace

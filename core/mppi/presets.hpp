@@ -1,7 +1,9 @@
 #pragma once
 // Named sets of planner parameters, defined here once (docs/paper.md):
 //   gpmppi   the defaults: the paper's method plus this project's navigation changes
-//            (crash_stops, brake_samples, approach_radius, RM hysteresis, sm_goal_radius)
+//            (crash_stop_time, primitive_speeds, crash_level, proximity_cost, q_distance,
+//            approach_radius,
+//            RM hysteresis, sm_goal_radius; the costmap's inflation_radius of 0.6 m)
 //   paper    the paper's method and nothing else
 //   authors  the paper plus the released code's choices (dt-scaled cost, 0.6 clamp, heading aim)
 

@@ -85,8 +85,9 @@ int main() {
       in.r_w = 0.572f / 0.166f;
       in.gamma_u = (1200.f - 1) / 2400.f;
       in.dt_scaled = sampler == 1;
-      in.crash_stops = stops == 1;
-      in.brake_samples = stops == 1 ? 16 : 0;
+      in.crash_stop_steps = stops == 1 ? 60 : 0;
+      in.primitive_speeds = stops == 1 ? 3 : 0;
+      in.primitive_turn_steps = 30;
       in.max_v = 1.5f;
       in.max_w = 2.0f;
       in.clamp_factor = sampler == 1 ? 0.6f : 1.0f;

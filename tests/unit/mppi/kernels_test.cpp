@@ -91,7 +91,7 @@ TEST(Kernels, AStoppingCrashHoldsTheRolloutAtTheWallAndPaysEveryStepAfter) {
   // x = 0.75, 1.5, 2.25 toward x = 1: the rollout goes on through the wall.
   EXPECT_NEAR(paper.costs[0], 2.5 * (0.0625 + 0.25 + 1.5625) + control + 1000, 1e-2);
   ThroughAWall stops(1);
-  stops.in.crash_stops = true;
+  stops.in.crash_stop_steps = 3;
   rollouts(stops.in, 0, 1, stops.costs.data());
   // x = 0.75, 1.5 (the hit), then held at 1.5, paying the crash cost for both last steps.
   EXPECT_NEAR(stops.costs[0], 2.5 * (0.0625 + 0.25 + 0.25) + control + 2000, 1e-2);
@@ -100,28 +100,35 @@ TEST(Kernels, AStoppingCrashHoldsTheRolloutAtTheWallAndPaysEveryStepAfter) {
 TEST(Kernels, ARolloutThatStartsInContactIsFreeToLeave) {
   // The wall is the robot's own cell, x in [0, 1): step one's front point (0.97) is still on it.
   ThroughAWall paper(0), stops(0);
-  stops.in.crash_stops = true;
+  stops.in.crash_stop_steps = 3;
   rollouts(paper.in, 0, 1, paper.costs.data());
   rollouts(stops.in, 0, 1, stops.costs.data());
   EXPECT_NEAR(paper.costs[0], 2.5 * (0.0625 + 0.25 + 1.5625) + 3 * 0.5 * 2.25 + 1000, 1e-2);
   EXPECT_EQ(stops.costs[0], paper.costs[0]);  // paid while in contact, then drove on
 }
 
-TEST(Kernels, BrakeRolloutsHoldZeroSpeed) {
+TEST(Kernels, MotionPrimitivesHoldTheirSpeedAndTurnRate) {
   OneBlock b;
-  b.in.brake_samples = 2;
-  b.dv[3] = 0.25f;
-  b.dw[1] = 0.5f;
-  rollouts(b.in, 0, 1, b.costs.data());
-  EXPECT_EQ(b.dv[0], 0.f);   // rollout 0 is the nominal sequence
-  EXPECT_EQ(b.dv[1], -1.f);  // rollouts 1 and 2 brake at every step: v = 0
-  EXPECT_EQ(b.dv[2], -1.f);
-  EXPECT_EQ(b.dv[kLanes + 2], -1.f);
-  EXPECT_EQ(b.dv[3], 0.25f);  // rollout 3 is sampled as usual
-  EXPECT_EQ(b.dw[1], 0.5f);   // a brake rollout's omega is still sampled
-  // Rollout 2 stays at the origin: 2.5 * 1 per step; control gamma R ev^2 - R u^2 + R u^2 / 2.
+  b.in.primitive_speeds = 1;      // rollouts 1..17: v = 0, omega = 2 * (t - 8) / 8 for t = 0..16
+  b.in.primitive_turn_steps = 1;  // for the first step, then 0
+  b.in.samples = b.in.padded = 2 * kLanes;
+  b.dv.assign(2 * 2 * kLanes, 0.25f);
+  b.dw.assign(2 * 2 * kLanes, 0.5f);
+  b.in.dv = b.dv.data();
+  b.in.dw = b.dw.data();
+  b.costs.assign(2 * kLanes, 0.f);
+  rollouts(b.in, 0, 2, b.costs.data());
+  const int padded = 2 * kLanes;
+  EXPECT_EQ(b.dv[0], 0.25f);          // rollout 0 is sampled here as any other
+  EXPECT_EQ(b.dv[1], -1.f);           // primitive 0: v = 0 against u = 1
+  EXPECT_EQ(b.dw[1], -2.f);           // and omega = -2
+  EXPECT_EQ(b.dw[9], 0.f);            // primitive 8: omega = 0
+  EXPECT_EQ(b.dw[17], 2.f);           // primitive 16: omega = 2
+  EXPECT_EQ(b.dw[padded + 17], 0.f);  // … and 0 after the turn
+  EXPECT_EQ(b.dv[18], 0.25f);         // rollout 18 is sampled as usual
+  // Primitive 8 stands still: 2.5 * 1 per step; control gamma R ev^2 - R u^2 + R u^2 / 2.
   const double gamma = 1199.0 / 2400.0;
-  EXPECT_NEAR(b.costs[2], 2 * (2.5 + gamma - 1 + 0.5), 1e-5);
+  EXPECT_NEAR(b.costs[9], 2 * (2.5 + gamma - 1 + 0.5), 1e-5);
 }
 
 TEST(Kernels, ControlLimitsAndTheAuthorsClamp) {

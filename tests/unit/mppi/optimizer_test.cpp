@@ -127,7 +127,8 @@ TEST(Optimizer, RefusesBadParams) {
     EXPECT_EQ(
         std::string(e.what()),
         "mppi.samples (1) must be in 2..65536; mppi.sg_window (50) must be 0 or odd, >= 3 and "
-        "< 2 * horizon; mppi.brake_samples (16) must be >= 0 and < samples");
+        "< 2 * horizon; mppi.primitive_speeds (3) must be >= 0 and leave room: 1 + 17 * "
+        "primitive_speeds < samples");
   }
 }
 
