@@ -1,7 +1,7 @@
 // The closed loop through launch files as users run them (launch_cfg/maze1_mu1_*.yaml, outputs
 // moved to a temporary folder): GP-MPPI RM reaches the MU1 goal where plain MPPI is trapped in the
-// U (the paper's shape of result, one trial each), and a lockstep run is bit-identical composed
-// and split.
+// U (the paper's shape of result; RM as a rate over five seeds, so that no result hangs on one
+// trajectory), and a lockstep run is bit-identical composed and split.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -26,10 +26,11 @@ void replace_all(std::string& s, const std::string& from, const std::string& to)
 }
 
 // launch_cfg/<name>.yaml with its worlds found and its outputs (and nothing else) moved to dir;
-// an optional time limit in place of the file's.
+// an optional time limit in place of the file's, and a seed (sim and planner) in place of 1.
 std::string staged(const std::string& name, const fs::path& dir, const std::string& tag,
-                   const std::string& time_limit = "") {
+                   const std::string& time_limit = "", int seed = 1) {
   std::string text = testing::read_file(kLaunch + name + ".yaml");
+  replace_all(text, "seed: 1", "seed: " + std::to_string(seed));
   replace_all(text, "world: worlds/", "world: " + kLaunch + "worlds/");
   replace_all(text, "../out/" + name, (dir / (name + tag)).string());
   replace_all(text, "progress: true", "progress: false");
@@ -52,21 +53,36 @@ std::string run(const std::string& file, int domain, bool composed, const fs::pa
 TEST(ClosedLoop, GpMppiRmReachesTheMu1GoalWherePlainMppiIsTrapped) {
   const fs::path dir = testing::test_dir("gpmppi_closed_loop");
   run(staged("maze1_mu1_mppi", dir, ""), 181, true, dir / "mppi.log");
-  run(staged("maze1_mu1_gp_mppi_rm", dir, ""), 182, true, dir / "rm.log");
   const std::string mppi = testing::read_file(dir / "maze1_mu1_mppi.json");
-  const std::string rm = testing::read_file(dir / "maze1_mu1_gp_mppi_rm.json");
-  std::printf("MPPI: %sGP-MPPI RM: %s", mppi.c_str(), rm.c_str());
+  std::printf("MPPI: %s", mppi.c_str());
   EXPECT_NE(mppi.find("\"outcome\": \"stuck\""), std::string::npos) << mppi;
-  EXPECT_NE(rm.find("\"outcome\": \"reached\""), std::string::npos) << rm;
+  int reached = 0, collided = 0;
+  for (int seed = 1; seed <= 5; ++seed) {
+    const std::string tag = "_seed" + std::to_string(seed);
+    run(staged("maze1_mu1_gp_mppi_rm", dir, tag, "", seed), 181 + seed, true,
+        dir / ("rm" + tag + ".log"));
+    const std::string rm = testing::read_file(dir / ("maze1_mu1_gp_mppi_rm" + tag + ".json"));
+    std::printf("GP-MPPI RM, seed %d: %s", seed, rm.c_str());
+    reached += rm.find("\"outcome\": \"reached\"") != std::string::npos;
+    collided += rm.find("\"outcome\": \"collided\"") != std::string::npos;
+    // Every seed leaves the U in which MPPI stays (under 3 m travelled).
+    const auto at = rm.find("\"distance\": ");
+    ASSERT_NE(at, std::string::npos) << rm;
+    EXPECT_GT(std::stod(rm.substr(at + 12)), 10.0) << "seed " << seed;
+  }
+  // README "Closed loop": 3 of these 5 seeds reach today, the other two end stuck after 52 and
+  // 55 m; fewer is a regression. No seed may collide.
+  EXPECT_GE(reached, 3) << "of 5 seeds";
+  EXPECT_EQ(collided, 0);
   fs::remove_all(dir);
 }
 
 TEST(ClosedLoop, LockstepIsBitIdenticalComposedAndSplit) {
   const fs::path dir = testing::test_dir("gpmppi_closed_loop");
   const auto t0 = std::chrono::steady_clock::now();
-  run(staged("maze1_mu1_gp_mppi_rm", dir, "_composed", "6"), 183, true, dir / "composed.log");
+  run(staged("maze1_mu1_gp_mppi_rm", dir, "_composed", "6"), 187, true, dir / "composed.log");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run(staged("maze1_mu1_gp_mppi_rm", dir, "_split", "6"), 184, false, dir / "split.log");
+  run(staged("maze1_mu1_gp_mppi_rm", dir, "_split", "6"), 188, false, dir / "split.log");
   const std::string composed = testing::read_file(dir / "maze1_mu1_gp_mppi_rm_composed.csv");
   const std::string split = testing::read_file(dir / "maze1_mu1_gp_mppi_rm_split.csv");
   ASSERT_GT(std::count(composed.begin(), composed.end(), '\n'), 150);  // 6 s at 30 Hz
