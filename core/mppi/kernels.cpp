@@ -134,7 +134,8 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
       primitive[i] = j >= 0 && j < in.primitive_speeds * kPrimitiveTurns;
       const int level = primitive[i] ? j / kPrimitiveTurns : 0;
       const int turn = primitive[i] ? j % kPrimitiveTurns : kPrimitiveTurns / 2;
-      prim_v[i] = lim_v * static_cast<float>(level) / static_cast<float>(in.primitive_speeds);
+      prim_v[i] = lim_v * static_cast<float>(level) /
+                  static_cast<float>(in.primitive_speeds > 0 ? in.primitive_speeds : 1);
       prim_w[i] = lim_w * static_cast<float>(turn - kPrimitiveTurns / 2) /
                   static_cast<float>(kPrimitiveTurns / 2);
       if constexpr (kStops) crashed[i] = armed[i] = 0;
