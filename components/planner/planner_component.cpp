@@ -28,10 +28,10 @@ std::vector<std::string> PlannerComponent::Params::validate() const {
   rt::Violations v("planner");
   const auto& names = mppi::controller_names();
   v.require(std::find(names.begin(), names.end(), controller) != names.end(), "controller",
-            controller, "mppi, log_mppi, gp_mppi_sm or gp_mppi_rm");
+            controller, config::one_of(names));
   const auto& presets = mppi::preset_names();
   v.require(std::find(presets.begin(), presets.end(), preset) != presets.end(), "preset", preset,
-            "gpmppi, paper or authors");
+            config::one_of(presets));
   v.require(goal_tolerance > 0, "goal_tolerance", goal_tolerance, "> 0");
   v.require(goal_yaw_tolerance > 0, "goal_yaw_tolerance", goal_yaw_tolerance, "> 0");
   v.require(max_input_age > 0, "max_input_age", max_input_age, "> 0");

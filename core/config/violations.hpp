@@ -23,6 +23,15 @@ inline std::string format_value(int value) { return std::to_string(value); }
 inline std::string format_value(bool value) { return value ? "true" : "false"; }
 inline std::string format_value(const std::string& value) { return value; }
 
+/// "a, b, c or d": the allowed names in a message, from the list that defines them.
+inline std::string one_of(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    out += (i == 0 ? "" : (i + 1 == names.size() ? " or " : ", ")) + names[i];
+  }
+  return out;
+}
+
 class Violations {
  public:
   /// prefix: the struct's name in messages ("mppi", "planner").

@@ -17,8 +17,7 @@ Controller parse_controller(const std::string& name) {
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (names[i] == name) return static_cast<Controller>(i);
   }
-  throw std::invalid_argument("controller (" + name +
-                              ") must be mppi, log_mppi, gp_mppi_sm or gp_mppi_rm");
+  throw std::invalid_argument("controller (" + name + ") must be " + config::one_of(names));
 }
 
 Sampler sampler_of(Controller controller) {

@@ -157,7 +157,8 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   ++cycle_;
 
   // 2. Rollouts with their costs, toward the target's yaw, or its bearing (yaw_target()).
-  const auto [goal_yaw, q_yaw] = yaw_target(x, y, yaw, target);
+  const double to_target = std::hypot(target.x - x, target.y - y);
+  const auto [goal_yaw, q_yaw] = yaw_target(x, y, yaw, to_target, target);
   kernels::RolloutInputs in;
   in.samples = p.samples;
   in.padded = padded_;
@@ -180,7 +181,6 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   in.crash_cost = static_cast<float>(p.crash_cost);
   in.crash_level = static_cast<float>(p.crash_level);
   // Near its target the robot has to come close to whatever stands there: proximity fades out.
-  const double to_target = std::hypot(target.x - x, target.y - y);
   const double fade = p.approach_radius > 0 ? std::min(1.0, to_target / p.approach_radius) : 1.0;
   in.proximity_cost = static_cast<float>(p.proximity_cost * fade);
   in.footprint_half = static_cast<float>(p.footprint_half);
@@ -258,10 +258,9 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   return result;
 }
 
-std::pair<double, double> Optimizer::yaw_target(double x, double y, double yaw,
+std::pair<double, double> Optimizer::yaw_target(double x, double y, double yaw, double distance,
                                                 const Target& target) const {
   const MppiParams& p = params_;
-  const double distance = std::hypot(target.x - x, target.y - y);
   // The authors' variant aims at the target everywhere beyond 0.35 m; the final approach only
   // near it, so that the last metres are driven facing where the robot still has to go.
   const bool aim =

@@ -61,8 +61,9 @@ class Optimizer {
 
  private:
   struct Team;
-  /// The yaw the state cost pulls toward from (x, y, yaw), and its weight.
-  std::pair<double, double> yaw_target(double x, double y, double yaw, const Target& target) const;
+  /// The yaw the state cost pulls toward from (x, y, yaw), distance from target, and its weight.
+  std::pair<double, double> yaw_target(double x, double y, double yaw, double distance,
+                                       const Target& target) const;
   MppiParams params_;
   int padded_ = 0;
   std::uint64_t cycle_ = 0;
