@@ -122,7 +122,8 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
     const int m0 = block * kLanes;
     float x[kLanes], y[kLanes], th[kLanes], cost[kLanes];
     // Motion primitives: rollouts 1..primitive_samples() hold a fixed speed and turn rate.
-    bool primitive[kLanes];
+    // Floats, not bools: a bool array in the lane loop stops GCC from vectorising it.
+    float primitive[kLanes];
     float prim_v[kLanes], prim_w[kLanes];
     [[maybe_unused]] float crashed[kLanes], armed[kLanes];
     for (int i = 0; i < kLanes; ++i) {
@@ -131,9 +132,10 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
       th[i] = in.yaw0;
       cost[i] = 0;
       const int j = m0 + i - 1;
-      primitive[i] = j >= 0 && j < in.primitive_speeds * kPrimitiveTurns;
-      const int level = primitive[i] ? j / kPrimitiveTurns : 0;
-      const int turn = primitive[i] ? j % kPrimitiveTurns : kPrimitiveTurns / 2;
+      const bool is_primitive = j >= 0 && j < in.primitive_speeds * kPrimitiveTurns;
+      primitive[i] = is_primitive ? 1.0f : 0.0f;
+      const int level = is_primitive ? j / kPrimitiveTurns : 0;
+      const int turn = is_primitive ? j % kPrimitiveTurns : kPrimitiveTurns / 2;
       prim_v[i] = lim_v * static_cast<float>(level) /
                   static_cast<float>(in.primitive_speeds > 0 ? in.primitive_speeds : 1);
       prim_w[i] = lim_w * static_cast<float>(turn - kPrimitiveTurns / 2) /
@@ -151,8 +153,9 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
         float v = uv + dvk[i], w = uw + dwk[i];
         v = v > lim_v ? set_v : (v < -lim_v ? -set_v : v);
         w = w > lim_w ? set_w : (w < -lim_w ? -set_w : w);
-        v = primitive[i] ? prim_v[i] : v;
-        w = primitive[i] ? (k < in.primitive_turn_steps ? prim_w[i] : 0.0f) : w;
+        const bool held = primitive[i] > 0;
+        v = held ? prim_v[i] : v;
+        w = held ? (k < in.primitive_turn_steps ? prim_w[i] : 0.0f) : w;
         const float ev = v - uv, ew = w - uw;  // the noise actually applied
         dvk[i] = ev;
         dwk[i] = ew;
@@ -184,10 +187,13 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
           const int ix = static_cast<int>(__builtin_floorf((px[p] - in.grid.origin_x) * inv_res));
           const int iy = static_cast<int>(__builtin_floorf((py[p] - in.grid.origin_y) * inv_res));
           const bool inside = ix >= 0 && iy >= 0 && ix < gw && iy < gh;
-          const float cell = grid[inside ? iy * gw + ix : 0];
-          const bool lethal = inside && cell >= in.crash_level;
+          // Read every lane's cell (index 0 outside) and select after: a load under a condition
+          // becomes a masked load, and the loop no longer vectorises with gathers.
+          const float read = grid[inside ? iy * gw + ix : 0];
+          const float cell = inside ? read : 0.0f;
+          const bool lethal = cell >= in.crash_level;
           hit = lethal ? 1.0f : hit;
-          near += inside && !lethal ? cell : 0.0f;
+          near += lethal ? 0.0f : cell;
         }
         if constexpr (kStops) {
           // Only a touch within the first crash_stop_steps, after a free step, stops the
