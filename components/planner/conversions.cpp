@@ -34,7 +34,7 @@ std::optional<std::string> check(const gpmppi_msgs::msg::Costmap& m) {
 std::optional<std::string> check(const gpmppi_msgs::msg::Subgoal& m) {
   namespace k = gpmppi_msgs::msg::Subgoal_Constants;
   if (m.status() > k::FIT_FAILED) return "subgoal with an unknown status";
-  if (from_message(m) && (!finite(m.x()) || !finite(m.y())))
+  if (!from_message(m).empty() && (!finite(m.x()) || !finite(m.y())))
     return "subgoal with a non-finite position";
   return std::nullopt;
 }
@@ -51,10 +51,23 @@ Pose from_message(const gpmppi_msgs::msg::Odometry& m) { return {m.x(), m.y(), m
 
 mppi::Target from_message(const gpmppi_msgs::msg::Goal& m) { return {m.x(), m.y(), m.yaw()}; }
 
-std::optional<mppi::Target> from_message(const gpmppi_msgs::msg::Subgoal& m) {
+std::vector<mppi::Target> from_message(const gpmppi_msgs::msg::Subgoal& m) {
   namespace k = gpmppi_msgs::msg::Subgoal_Constants;
-  if (m.status() != k::FRONTIER && m.status() != k::GOAL_VISIBLE) return std::nullopt;
-  return mppi::Target{m.x(), m.y(), 0.0};
+  if (m.status() != k::FRONTIER && m.status() != k::GOAL_VISIBLE) return {};
+  // The goal in sight is recommended over every frontier, and they stay the alternatives.
+  std::vector<mppi::Target> out{{m.x(), m.y(), 0.0}};
+  std::vector<std::pair<float, std::uint32_t>> others;
+  const std::uint32_t n = std::min<std::uint32_t>(m.candidate_count(), m.candidates().size());
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const auto& c = m.candidates()[i];
+    const bool recommended = m.status() == k::FRONTIER && i == m.selected();
+    if (!recommended && finite(c.x()) && finite(c.y())) others.push_back({c.cost(), i});
+  }
+  std::sort(others.begin(), others.end());
+  for (const auto& [cost, i] : others) {
+    out.push_back({m.candidates()[i].x(), m.candidates()[i].y(), 0.0});
+  }
+  return out;
 }
 
 void to_crash_map(const gpmppi_msgs::msg::Costmap& m, mppi::CrashMap& out) {

@@ -28,9 +28,10 @@ std::optional<std::string> check(const gpmppi_msgs::msg::Goal& m);
 
 Pose from_message(const gpmppi_msgs::msg::Odometry& m);
 mppi::Target from_message(const gpmppi_msgs::msg::Goal& m);
-/// The subgoal's position (yaw 0: the planner faces it along its bearing), or nothing when the
-/// message says no frontier was found.
-std::optional<mppi::Target> from_message(const gpmppi_msgs::msg::Subgoal& m);
+/// The recommended subgoal (a frontier, or the goal in sight), then the other candidates by
+/// ascending cost (yaw 0: the planner faces a subgoal along its bearing); empty when the message
+/// says neither was found.
+std::vector<mppi::Target> from_message(const gpmppi_msgs::msg::Subgoal& m);
 /// Occupied = any cell > 0 but unknown (255), which counts as free (the paper's rule).
 void to_crash_map(const gpmppi_msgs::msg::Costmap& m, mppi::CrashMap& out);
 

@@ -52,6 +52,9 @@ PlannerComponent::Params PlannerComponent::Params::with_preset() const {
 
 namespace {
 
+// Sampled rollouts each Plan carries for pictures (Plan.idl).
+constexpr int kShownRollouts = 32;
+
 // The controller decides the sampler; every other optimiser parameter comes from the file.
 mppi::MppiParams optimizer_params(mppi::MppiParams m, mppi::Controller controller) {
   m.sampler = mppi::sampler_of(controller);
@@ -172,6 +175,8 @@ struct PlannerComponent::Impl {
     cmd.write(twist);
     if (planned) {
       optimizer.predict(pose->x, pose->y, pose->yaw, predicted);
+      optimizer.sampled_rollouts(pose->x, pose->y, pose->yaw, kShownRollouts, rollout_stride,
+                                 rollouts);
       plan.publish([&](gpmppi_msgs::msg::Plan& p) {
         to_stamp(stamp_ns, p.stamp());
         to_stamp(stamp_ns, p.source_stamp());
@@ -184,6 +189,17 @@ struct PlannerComponent::Impl {
           p.poses()[i].x(predicted[i][0]);
           p.poses()[i].y(predicted[i][1]);
           p.poses()[i].yaw(predicted[i][2]);
+        }
+        const std::size_t steps = static_cast<std::size_t>(
+            (predicted.size() + static_cast<std::size_t>(rollout_stride) - 1) /
+            static_cast<std::size_t>(rollout_stride));
+        const std::size_t shown = std::min(rollouts.size(), p.rollouts().size());
+        p.rollout_count(static_cast<std::uint32_t>(steps > 0 ? shown / steps : 0));
+        p.rollout_steps(static_cast<std::uint32_t>(steps));
+        for (std::size_t i = 0; i < shown; ++i) {
+          p.rollouts()[i].x(rollouts[i][0]);
+          p.rollouts()[i].y(rollouts[i][1]);
+          p.rollouts()[i].yaw(rollouts[i][2]);
         }
       });
     }
@@ -217,10 +233,12 @@ struct PlannerComponent::Impl {
   std::int64_t map_source_ns = -1, subgoal_source_ns = -1, clock_ns = -1, scan_ns = -1;
   Clock::time_point map_received{}, odom_received{};
   std::optional<Pose> latest_pose;
-  std::optional<mppi::Target> latest_subgoal, target_goal;
+  std::optional<mppi::Target> target_goal;
+  std::vector<mppi::Target> latest_subgoal;  // the candidates, recommended first
   double mean_speed_prev = 0;
   double goal_tolerance = 0.25, goal_yaw_tolerance = 0.15;
-  std::vector<std::array<float, 3>> predicted;
+  std::vector<std::array<float, 3>> predicted, rollouts;
+  int rollout_stride = 1;
   Refusals refusals;
   rt::CycleStats stats;
 };
@@ -231,6 +249,11 @@ PlannerComponent::PlannerComponent(rt::Context& context, const Params& params)
   impl_->goal_tolerance = params_.goal_tolerance;
   impl_->goal_yaw_tolerance = params_.goal_yaw_tolerance;
   impl_->predicted.reserve(static_cast<std::size_t>(params_.mppi.horizon));
+  // Every stride-th step, so that kShownRollouts whole rollouts fit the message.
+  const int steps_per_rollout =
+      static_cast<int>(gpmppi_msgs::msg::Plan_Constants::ROLLOUT_CAPACITY) / kShownRollouts;
+  impl_->rollout_stride = (params_.mppi.horizon + steps_per_rollout - 1) / steps_per_rollout;
+  impl_->rollouts.reserve(gpmppi_msgs::msg::Plan_Constants::ROLLOUT_CAPACITY);
 }
 
 PlannerComponent::~PlannerComponent() { stop(); }

@@ -34,6 +34,12 @@ std::vector<std::string> GuidanceParams::validate() const {
   v.require(subgoal_hold >= 0, "subgoal_hold", subgoal_hold, ">= 0");
   v.require(std::isfinite(subgoal_reached) && subgoal_reached >= 0, "subgoal_reached",
             subgoal_reached, ">= 0");
+  v.require(subgoal_stall >= 0, "subgoal_stall", subgoal_stall, ">= 0");
+  v.require(std::isfinite(subgoal_progress) && subgoal_progress >= 0, "subgoal_progress",
+            subgoal_progress, ">= 0");
+  v.require(subgoal_ban >= 0, "subgoal_ban", subgoal_ban, ">= 0");
+  v.require(std::isfinite(subgoal_ban_radius) && subgoal_ban_radius >= 0, "subgoal_ban_radius",
+            subgoal_ban_radius, ">= 0");
   return v.take();
 }
 
@@ -41,7 +47,10 @@ Guidance::Guidance(Controller controller, const GuidanceParams& params)
     : controller_(controller), params_(params) {}
 
 Target Guidance::choose(double x, double y, const Target& goal,
-                        const std::optional<Target>& subgoal, double mean_speed) {
+                        const std::vector<Target>& subgoals, double mean_speed) {
+  for (Ban& b : bans_) --b.cycles_left;
+  std::erase_if(bans_, [](const Ban& b) { return b.cycles_left <= 0; });
+  const bool subgoal = !subgoals.empty();
   switch (controller_) {
     case Controller::kMppi:
     case Controller::kLogMppi:
@@ -50,7 +59,7 @@ Target Guidance::choose(double x, double y, const Target& goal,
     case Controller::kGpMppiSm: {
       const bool near = std::hypot(goal.x - x, goal.y - y) < params_.sm_goal_radius;
       mode_ = subgoal && !near ? Mode::kSimple : Mode::kDirect;
-      if (mode_ == Mode::kSimple) return commit(x, y, *subgoal);
+      if (mode_ == Mode::kSimple) return commit(x, y, subgoals);
       held_.reset();
       return goal;
     }
@@ -67,7 +76,7 @@ Target Guidance::choose(double x, double y, const Target& goal,
       if (subgoal && far && (slow || held)) {
         engaged_for_ = mode_ == Mode::kRecovery ? engaged_for_ + 1 : 1;
         mode_ = Mode::kRecovery;
-        return commit(x, y, *subgoal);
+        return commit(x, y, subgoals);
       }
       mode_ = Mode::kDirect;
       engaged_for_ = 0;
@@ -83,17 +92,51 @@ bool Guidance::holding(double x, double y) const {
          std::hypot(held_->x - x, held_->y - y) > params_.subgoal_reached;
 }
 
-Target Guidance::commit(double x, double y, const Target& fresh) {
+Target Guidance::commit(double x, double y, const std::vector<Target>& subgoals) {
   // A recommendation that flips between two frontiers would turn the robot back and forth: keep
   // the chosen subgoal until the robot is near it or subgoal_hold cycles have passed.
+  // Progress is measured to the subgoal across RM's engagements, which a stall near the goal
+  // toggles; cycles toward the goal do not count.
+  if (tracked_ && params_.subgoal_stall > 0) {
+    const double d = std::hypot(tracked_->x - x, tracked_->y - y);
+    if (d < closest_ - params_.subgoal_progress) {
+      closest_ = d;
+      no_progress_for_ = 0;
+    } else if (++no_progress_for_ >= params_.subgoal_stall) {
+      bans_.push_back({tracked_->x, tracked_->y, params_.subgoal_ban});
+      tracked_.reset();
+      held_.reset();
+    }
+  }
   if (!holding(x, y)) {
-    held_ = fresh;
+    const Target* fresh = &subgoals.front();
+    for (const Target& t : subgoals) {
+      if (!banned(t)) {
+        fresh = &t;
+        break;
+      }
+    }
+    held_ = *fresh;
     held_for_ = 0;
+    // The same frontier recommended again keeps its progress count.
+    if (!tracked_ || std::hypot(fresh->x - tracked_->x, fresh->y - tracked_->y) >=
+                         params_.subgoal_ban_radius) {
+      tracked_ = *fresh;
+      closest_ = std::hypot(fresh->x - x, fresh->y - y);
+      no_progress_for_ = 0;
+    }
   }
   ++held_for_;
   Target t = *held_;
   t.yaw = std::atan2(t.y - y, t.x - x);  // a subgoal is a direction: face it
   return t;
+}
+
+bool Guidance::banned(const Target& t) const {
+  for (const Ban& b : bans_) {
+    if (std::hypot(t.x - b.x, t.y - b.y) < params_.subgoal_ban_radius) return true;
+  }
+  return false;
 }
 
 }  // namespace gpmppi::mppi

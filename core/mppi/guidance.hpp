@@ -36,6 +36,13 @@ struct GuidanceParams {
   double subgoal_reached = 1.5;  ///< [m]
   /// RM engages on mu_u only after a cycle toward the goal (false: after any cycle, the paper).
   bool stall_on_goal_only = true;
+  /// A held subgoal the robot came no subgoal_progress closer to in subgoal_stall cycles is given
+  /// up (a frontier seen through a gap the robot does not fit): for subgoal_ban cycles no
+  /// candidate within subgoal_ban_radius of it is chosen; the next best is (0: never, the paper).
+  int subgoal_stall = 60;
+  double subgoal_progress = 0.25;  ///< [m]
+  int subgoal_ban = 300;
+  double subgoal_ban_radius = 1.5;  ///< [m]
 
   std::vector<std::string> validate() const;
   template <class V>
@@ -47,15 +54,19 @@ struct GuidanceParams {
     v("subgoal_hold", subgoal_hold);
     v("subgoal_reached", subgoal_reached);
     v("stall_on_goal_only", stall_on_goal_only);
+    v("subgoal_stall", subgoal_stall);
+    v("subgoal_progress", subgoal_progress);
+    v("subgoal_ban", subgoal_ban);
+    v("subgoal_ban_radius", subgoal_ban_radius);
   }
 };
 
 class Guidance {
  public:
   Guidance(Controller controller, const GuidanceParams& params);
-  /// The target of the next cycle. mean_speed is mu_u of the previous cycle; subgoal is the latest
-  /// GP recommendation, if any.
-  Target choose(double x, double y, const Target& goal, const std::optional<Target>& subgoal,
+  /// The target of the next cycle. mean_speed is mu_u of the previous cycle; subgoals are the
+  /// latest GP recommendation's candidates, the recommended one first (empty: none).
+  Target choose(double x, double y, const Target& goal, const std::vector<Target>& subgoals,
                 double mean_speed);
   Mode mode() const { return mode_; }
 
@@ -64,13 +75,22 @@ class Guidance {
   GuidanceParams params_;
   /// True while a chosen subgoal is still kept (see GuidanceParams::subgoal_hold).
   bool holding(double x, double y) const;
-  /// The subgoal to steer to now: the held one, or fresh.
-  Target commit(double x, double y, const Target& fresh);
+  /// The subgoal to steer to now: the held one, or the best of subgoals not given up.
+  Target commit(double x, double y, const std::vector<Target>& subgoals);
+  bool banned(const Target& t) const;
 
   Mode mode_ = Mode::kDirect;
   int engaged_for_ = 0;
   std::optional<Target> held_;
   int held_for_ = 0;
+  std::optional<Target> tracked_;  ///< the subgoal progress is measured to
+  double closest_ = 0;             ///< the robot's closest approach to it [m]
+  int no_progress_for_ = 0;  ///< cycles since it last came subgoal_progress closer
+  struct Ban {
+    double x, y;
+    int cycles_left;
+  };
+  std::vector<Ban> bans_;
 };
 
 }  // namespace gpmppi::mppi

@@ -108,6 +108,8 @@ Optimizer::Optimizer(const MppiParams& params) : params_(params) {
   u_w_.assign(n, 0);
   optimal_v_.assign(n, 0);
   optimal_w_.assign(n, 0);
+  sampled_v_.assign(n, 0);
+  sampled_w_.assign(n, 0);
   delta_v_.assign(n, 0);
   delta_w_.assign(n, 0);
   smooth_.assign(n, 0);
@@ -222,6 +224,8 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   std::fill(weights_.begin() + p.samples, weights_.end(), 0.f);
 
   // 4. Update u_k += sum_m w_m du_{k,m}.
+  std::copy(u_v_.begin(), u_v_.end(), sampled_v_.begin());
+  std::copy(u_w_.begin(), u_w_.end(), sampled_w_.begin());
   team_->run([&](int t) {
     const auto [k0, k1] = share(n, threads, t);
     kernels::weighted_sum(weights_.data(), dv_.data(), padded_, k0, k1, delta_v_.data());
@@ -280,6 +284,29 @@ void Optimizer::predict(double x, double y, double yaw,
     y += optimal_v_[k] * std::sin(yaw) * params_.dt;
     yaw += optimal_w_[k] * params_.dt;
     out.push_back({static_cast<float>(x), static_cast<float>(y), static_cast<float>(yaw)});
+  }
+}
+
+void Optimizer::sampled_rollouts(double x0, double y0, double yaw0, int count, int stride,
+                                 std::vector<std::array<float, 3>>& out) const {
+  out.clear();
+  const int n = params_.horizon, samples = params_.samples;
+  count = std::clamp(count, 0, samples);
+  stride = std::max(1, stride);
+  for (int r = 0; r < count; ++r) {
+    const std::size_t m = static_cast<std::size_t>(r) * static_cast<std::size_t>(samples) /
+                          static_cast<std::size_t>(count);
+    double x = x0, y = y0, yaw = yaw0;
+    for (int k = 0; k < n; ++k) {
+      const std::size_t i = static_cast<std::size_t>(k) * static_cast<std::size_t>(padded_) + m;
+      const double v = sampled_v_[k] + dv_[i], w = sampled_w_[k] + dw_[i];
+      x += v * std::cos(yaw) * params_.dt;
+      y += v * std::sin(yaw) * params_.dt;
+      yaw += w * params_.dt;
+      if ((k + 1) % stride == 0 || k == n - 1) {
+        out.push_back({static_cast<float>(x), static_cast<float>(y), static_cast<float>(yaw)});
+      }
+    }
   }
 }
 

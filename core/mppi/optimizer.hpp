@@ -52,6 +52,12 @@ class Optimizer {
   const std::vector<float>& optimal_w() const { return optimal_w_; }
   /// Poses the optimal sequence leads to from (x, y, yaw), one per step.
   void predict(double x, double y, double yaw, std::vector<std::array<float, 3>>& out) const;
+  /// Poses of `count` of the last cycle's rollouts, evenly spread over the samples, from
+  /// (x, y, yaw): rollout r's pose after step k at out[r * steps + s] for every `stride`-th step
+  /// (the last step always included), steps = ceil(horizon / stride). For pictures: a rollout that
+  /// crashed is drawn on as its controls would drive it.
+  void sampled_rollouts(double x, double y, double yaw, int count, int stride,
+                        std::vector<std::array<float, 3>>& out) const;
   /// Costs of the last cycle's rollouts, [samples].
   const std::vector<float>& costs() const { return costs_; }
   /// Normalised weights of the last cycle, [samples].
@@ -69,6 +75,7 @@ class Optimizer {
   std::uint64_t cycle_ = 0;
   std::vector<float> u_v_, u_w_, dv_, dw_, costs_, weights_, delta_v_, delta_w_, smooth_;
   std::vector<float> optimal_v_, optimal_w_;
+  std::vector<float> sampled_v_, sampled_w_;  ///< the nominal the last cycle's noise was added to
   std::vector<float> empty_grid_;
   float mu_y_ = 0, s_y_ = 0;
   std::unique_ptr<class SavitzkyGolay> filter_;

@@ -21,6 +21,7 @@ void paper(MppiParams& m, GuidanceParams& g) {
   g.sm_goal_radius = 0;
   g.subgoal_hold = 0;
   g.stall_on_goal_only = false;
+  g.subgoal_stall = 0;
 }
 
 }  // namespace

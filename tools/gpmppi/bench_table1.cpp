@@ -87,7 +87,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
   std::vector<Trial> trials;  // names are checked on the command line
   for (const std::string& m : o.missions) {
     for (const std::string& c : o.controllers) {
-      for (int k = 1; k <= o.trials; ++k) {
+      for (int k = o.first_seed; k < o.first_seed + o.trials; ++k) {
         const std::string name = m + "_" + c + "_" + std::to_string(k);
         Trial t{find_mission(m), c, k, fs::absolute(out + "/" + name).string()};
         t.planner_params = o.planner_params;
@@ -185,6 +185,9 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
         << "," << r.distance << "," << r.time << "," << r.mean_speed << "," << r.a_gp << "\n";
     cells[{t.mission.name, t.controller}].push_back({tc, r});
     if (!r.trajectory.empty()) by_mission[t.mission.name].push_back({t.controller, r});
+    if (!r.reached && !r.trajectory.empty()) {
+      render_last_seconds(t, r, launch_dir, t.output + "_last_seconds.png");
+    }
     if (t.seed == 1 && t.controller == "gp_mppi_rm" && !r.trajectory.empty()) {
       render_velocity_profile(t, r, out + "/" + t.mission.name + "_gp_mppi_rm_velocity.png");
     }
@@ -192,7 +195,8 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
 
   // The table, ours beside the paper's.
   std::ostringstream md;
-  md << "Table I, " << o.trials << " trials per cell (seeds 1.." << o.trials
+  md << "Table I, " << o.trials << " trials per cell (seeds " << o.first_seed << ".."
+     << o.first_seed + o.trials - 1
      << "); each cell: ours / the paper's.\n\n| mission | metric |";
   for (const auto& c : o.controllers) md << " " << c << " |";
   md << "\n|---|---|";
@@ -277,7 +281,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
     image.save_png(out + "/" + m + "_trajectories.png");
   }
   std::cout << "\nwrote " << out << "/table1.md, trials.csv, *_trajectories.png, "
-            << "*_gp_mppi_rm_velocity.png\n";
+            << "*_gp_mppi_rm_velocity.png, and <trial>_last_seconds.png of each that did not reach\n";
   return 0;
 }
 

@@ -12,6 +12,7 @@ namespace gpmppi::tools {
 
 struct Table1Options {
   int trials = 10;
+  int first_seed = 1;  ///< trial k (1..trials) runs seed first_seed + k - 1
   std::vector<std::string> missions = mission_names();          ///< each one of mission_names()
   std::vector<std::string> controllers = tools::controllers();  ///< each one of controllers()
   int jobs = 1;

@@ -178,6 +178,8 @@ int main(int argc, char** argv) {
       "table1", "the paper's Table I: trials of every controller on every mission, lockstep");
   table1_cmd->add_option("--trials", table1.trials, "trials per mission and controller")
       ->check(CLI::PositiveNumber);
+  table1_cmd->add_option("--first-seed", table1.first_seed, "seed of the first trial")
+      ->check(CLI::PositiveNumber);
   table1_cmd->add_option("--missions", table1.missions, "missions to run (default: all)")
       ->check(CLI::IsMember(gpmppi::tools::mission_names()));
   table1_cmd->add_option("--controllers", table1.controllers, "controllers to run (default: all)")

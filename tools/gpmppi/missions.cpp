@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -118,7 +119,8 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
     << "      - {type: recorder, params: {output: " << t.output << ".mcap"
     << (t.record_all ? ""
                      : ", topics: " + std::string(runtime::ros_name(runtime::topics::kPlan.name)) +
-                           " " + std::string(runtime::ros_name(runtime::topics::kSubgoal.name)))
+                           " " + std::string(runtime::ros_name(runtime::topics::kSubgoal.name)) +
+                           " " + std::string(runtime::ros_name(runtime::topics::kCostmap.name)))
     << "}}\n";
   return y.str();
 }
@@ -200,6 +202,8 @@ TrialResult score(const Trial& trial) {
   eprosima::fastrtps::rtps::SerializedPayload_t payload;
   auto p = std::make_unique<gpmppi_msgs::msg::Plan>();
   auto sg = std::make_unique<gpmppi_msgs::msg::Subgoal>();
+  auto cm = std::make_unique<gpmppi_msgs::msg::Costmap>();
+  TrialResult::LastCycle& last = r.last;
   const double period =
       r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
   mcap.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
@@ -214,11 +218,45 @@ TrialResult score(const Trial& trial) {
         r.mode[k] = static_cast<int>(p->mode());
         r.mean_speed_plan[k] = p->mean_speed();
       }
-    } else if (ch.topic == runtime::ros_name(runtime::topics::kSubgoal.name)) {
-      if (runtime::from_cdr(m.data, m.size, *sg, payload) &&
-          sg->status() == gpmppi_msgs::msg::Subgoal_Constants::FRONTIER) {
-        r.subgoals.push_back({sg->x(), sg->y()});
+      last.time = t;
+      last.mode = static_cast<int>(p->mode());
+      last.target = {p->target_x(), p->target_y()};
+      last.plan.clear();
+      for (std::uint32_t i = 0; i < std::min<std::uint32_t>(p->count(), p->poses().size()); ++i) {
+        last.plan.push_back({p->poses()[i].x(), p->poses()[i].y()});
       }
+      last.rollouts.clear();
+      const std::uint32_t steps = p->rollout_steps();
+      for (std::uint32_t j = 0; steps > 0 && j < p->rollout_count() &&
+                                (j + 1) * steps <= p->rollouts().size();
+           ++j) {
+        auto& path = last.rollouts.emplace_back();
+        for (std::uint32_t i = 0; i < steps; ++i) {
+          const auto& q = p->rollouts()[j * steps + i];
+          path.push_back({q.x(), q.y()});
+        }
+      }
+    } else if (ch.topic == runtime::ros_name(runtime::topics::kSubgoal.name)) {
+      if (!runtime::from_cdr(m.data, m.size, *sg, payload)) return;
+      const bool frontier = sg->status() == gpmppi_msgs::msg::Subgoal_Constants::FRONTIER;
+      if (frontier) r.subgoals.push_back({sg->x(), sg->y()});
+      last.candidates.clear();
+      for (std::uint32_t i = 0;
+           i < std::min<std::uint32_t>(sg->candidate_count(), sg->candidates().size()); ++i) {
+        const auto& c = sg->candidates()[i];
+        last.candidates.push_back({c.x(), c.y(), c.cost()});
+      }
+      last.selected = frontier ? static_cast<int>(sg->selected()) : -1;
+    } else if (ch.topic == runtime::ros_name(runtime::topics::kCostmap.name)) {
+      if (!runtime::from_cdr(m.data, m.size, *cm, payload)) return;
+      const std::size_t n = static_cast<std::size_t>(cm->width()) * cm->height();
+      if (n == 0 || n > cm->cells().size()) return;
+      last.costmap.assign(cm->cells().begin(), cm->cells().begin() + static_cast<std::ptrdiff_t>(n));
+      last.costmap_origin_x = cm->origin_x();
+      last.costmap_origin_y = cm->origin_y();
+      last.costmap_resolution = cm->resolution();
+      last.costmap_width = static_cast<int>(cm->width());
+      last.costmap_height = static_cast<int>(cm->height());
     }
   });
   r.a_gp = plans > 0 ? 100.0 * static_cast<double>(guided) / static_cast<double>(plans) : 0;
@@ -242,6 +280,65 @@ void render_trial(const Trial& trial, const TrialResult& result, const std::stri
                      {"to a GP subgoal", render::colors::kSubgoalPath},
                      {"GP subgoals", render::colors::kSubgoal}});
   image.draw_title(trial.mission.title + ", " + trial.controller + ": " + result.outcome);
+  image.save_png(png);
+}
+
+void render_last_seconds(const Trial& trial, const TrialResult& result,
+                         const std::string& launch_dir, const std::string& png) {
+  constexpr double kSeconds = 10;  // of trajectory drawn
+  constexpr double kHalfWidth = 6;  // [m] of the picture around where the robot ended
+  const sim::World world = sim::load_world(launch_dir + trial.mission.world);
+  const auto& end = result.trajectory.back();
+  render::View view{end[1] - kHalfWidth, end[2] - kHalfWidth, end[1] + kHalfWidth,
+                    end[2] + kHalfWidth + render::kTitleBandPixels / 50.0, 50};
+  render::MapImage image(view);
+  const TrialResult::LastCycle& last = result.last;
+  if (!last.costmap.empty()) {
+    image.draw_costmap(last.costmap_origin_x, last.costmap_origin_y, last.costmap_resolution,
+                       last.costmap_width, last.costmap_height, last.costmap.data());
+  }
+  image.draw_world(world);
+  const render::Color rollout{0.35, 0.35, 0.35, 0.35}, plan{0.0, 0.75, 0.75, 1},
+      candidate{0.60, 0.10, 0.70, 0.45};
+  for (const auto& path : last.rollouts) image.draw_path_colored(path, rollout, 0.015);
+  std::vector<std::array<double, 2>> tail;
+  std::vector<int> mode;
+  for (std::size_t k = 0; k < result.trajectory.size(); ++k) {
+    if (result.trajectory[k][0] < end[0] - kSeconds) continue;
+    tail.push_back({result.trajectory[k][1], result.trajectory[k][2]});
+    mode.push_back(k < result.mode.size() ? result.mode[k] : 0);
+  }
+  image.draw_path(tail, mode, 0.05);
+  image.draw_path_colored(last.plan, plan, 0.04);
+  std::vector<std::array<double, 2>> others;
+  for (std::size_t i = 0; i < last.candidates.size(); ++i) {
+    if (static_cast<int>(i) != last.selected) {
+      others.push_back({last.candidates[i][0], last.candidates[i][1]});
+    }
+  }
+  image.draw_points(others, candidate, 0.06);
+  if (last.selected >= 0 && last.selected < static_cast<int>(last.candidates.size())) {
+    const auto& c = last.candidates[static_cast<std::size_t>(last.selected)];
+    image.draw_points({{c[0], c[1]}}, render::colors::kSubgoal, 0.12);
+  }
+  image.draw_points({last.target}, render::colors::kGoal, 0.08);
+  const auto& g = trial.mission.goal;
+  image.draw_pose(g[0], g[1], g[2], render::colors::kGoal, "goal");
+  image.draw_pose(end[1], end[2], end[3], render::colors::kStart, "robot");
+  static const char* const kModes[] = {"to the goal", "SM: to the subgoal", "RM: to the subgoal"};
+  const std::string mode_name = last.mode >= 0 && last.mode < 3 ? kModes[last.mode] : "?";
+  image.draw_legend({{"sampled rollouts", rollout},
+                     {"plan", plan},
+                     {"last 10 s, to the goal", render::colors::kPath},
+                     {"last 10 s, to a subgoal", render::colors::kSubgoalPath},
+                     {"subgoal candidates", candidate},
+                     {"chosen subgoal", render::colors::kSubgoal},
+                     {"target", render::colors::kGoal}});
+  char title[256];
+  std::snprintf(title, sizeof title, "%s, %s, seed %d: %s at t = %.1f s, %s",
+                trial.mission.title.c_str(), trial.controller.c_str(), trial.seed,
+                result.outcome.c_str(), end[0], mode_name.c_str());
+  image.draw_title(title);
   image.save_png(png);
 }
 

@@ -5,6 +5,7 @@
 // `gpmppi bench table1`.
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,7 @@ struct Trial {
   std::string controller;
   int seed = 1;             ///< the sim's LiDAR noise and the planner's sampling
   std::string output;       ///< path without extension: .csv, .json and .mcap are written there
-  bool record_all = false;  ///< every topic to the MCAP, else plans and subgoals only
+  bool record_all = false;  ///< every topic to the MCAP, else plans, subgoals and costmaps
   bool progress = false;
   std::string planner_params = {};  ///< extra "key: value, ..." for the planner
 };
@@ -51,6 +52,19 @@ struct TrialResult {
   std::vector<int> mode;                          ///< per tick: 0 goal, 1 SM, 2 RM
   std::vector<float> mean_speed_plan;             ///< per tick: mu_u
   std::vector<std::array<double, 2>> subgoals;    ///< every FRONTIER subgoal
+  /// What the planner saw and did last (a failure's picture), from the MCAP.
+  struct LastCycle {
+    double time = 0;  ///< of the last plan [s]
+    double costmap_origin_x = 0, costmap_origin_y = 0, costmap_resolution = 0;
+    int costmap_width = 0, costmap_height = 0;
+    std::vector<std::uint8_t> costmap;             ///< nav2 values; empty when none was recorded
+    std::vector<std::array<double, 2>> plan;       ///< the predicted optimal trajectory
+    std::vector<std::vector<std::array<double, 2>>> rollouts;  ///< sampled rollouts
+    int mode = 0;
+    std::array<double, 2> target{};
+    std::vector<std::array<double, 3>> candidates;  ///< the last subgoal's: x, y, J_gp
+    int selected = -1;                              ///< index of the chosen one, else -1
+  } last;
 };
 
 /// Starts `gpmppi launch yaml --composed --domain domain [extra…]` as a child of this program,
@@ -71,6 +85,10 @@ TrialResult score(const Trial& trial);
 /// The trajectory over the world: RM (and SM) segments coloured, subgoals marked.
 void render_trial(const Trial& trial, const TrialResult& result, const std::string& launch_dir,
                   const std::string& png);
+/// The last seconds of a trial, close up: the last costmap, the trajectory, the plan and the
+/// sampled rollouts, the subgoal candidates and the target, with the mode and outcome.
+void render_last_seconds(const Trial& trial, const TrialResult& result,
+                         const std::string& launch_dir, const std::string& png);
 /// v and mu_u against time with the planner's u_th, RM spans shaded (the paper's Figs. 4-5).
 void render_velocity_profile(const Trial& trial, const TrialResult& result, const std::string& png);
 

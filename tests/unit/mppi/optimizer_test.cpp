@@ -54,7 +54,7 @@ struct Outcome {
 };
 
 Outcome drive(Optimizer& opt, Guidance& guidance, const CrashMap& map, const sim::World& world,
-              const Target& goal, const std::optional<Target>& subgoal, int steps,
+              const Target& goal, const std::vector<Target>& subgoal, int steps,
               sim::BaseState start = {}) {
   sim::DiffDrive base(sim::DiffDriveParams{}, start);
   const sim::Scene scene(world);
@@ -138,7 +138,7 @@ TEST(Optimizer, ReachesAGoalFiveMetresAwayOnAnEmptyMap) {
     p.sampler = sampler;
     Optimizer opt(p);
     Guidance g(Controller::kMppi, {});
-    const Outcome o = drive(opt, g, empty_map(), {}, {5, 0, 0}, std::nullopt, 300);
+    const Outcome o = drive(opt, g, empty_map(), {}, {5, 0, 0}, {}, 300);
     EXPECT_LT(o.closest, 0.25) << static_cast<int>(sampler);
     EXPECT_FALSE(o.collided);
   }
@@ -151,7 +151,7 @@ TEST(Optimizer, DoesNotCrashIntoAWallAhead) {
   MppiParams p;
   Optimizer opt(p);
   Guidance g(Controller::kMppi, {});
-  const Outcome o = drive(opt, g, map, world, {5, 0, 0}, std::nullopt, 300);
+  const Outcome o = drive(opt, g, map, world, {5, 0, 0}, {}, 300);
   EXPECT_FALSE(o.collided);
   EXPECT_LT(o.max_x, 2.0);
 }
@@ -173,7 +173,7 @@ TEST(Optimizer, PlainMppiStallsInAUShapedTrap) {
   MppiParams p;
   Optimizer opt(p);
   Guidance g(Controller::kMppi, {});
-  const Outcome o = drive(opt, g, trap.map, trap.world, {6, 0, 0}, std::nullopt, 600);
+  const Outcome o = drive(opt, g, trap.map, trap.world, {6, 0, 0}, {}, 600);
   EXPECT_FALSE(o.collided);
   EXPECT_GT(o.closest, 2.5);  // never past the bottom of the U
   EXPECT_GT(o.end.x, 0.5);    // still inside it after 20 s
@@ -187,7 +187,7 @@ TEST(Optimizer, RecoveryModeLeavesTheTrapTowardASubgoalAroundIt) {
   Optimizer opt(p);
   Guidance g(Controller::kGpMppiRm, {});
   const Target subgoal{0.0, 4.0, M_PI / 2};  // beside the trap's mouth, as a GP frontier would be
-  const Outcome o = drive(opt, g, trap.map, trap.world, {6, 0, 0}, subgoal, 600);
+  const Outcome o = drive(opt, g, trap.map, trap.world, {6, 0, 0}, {subgoal}, 600);
   EXPECT_FALSE(o.collided);
   EXPECT_GT(o.recovery_steps, 0);
   EXPECT_TRUE(std::abs(o.end.y) > 2.0 || o.end.x > 3.3 || o.end.x < 0.5)

@@ -1,5 +1,7 @@
-# The planner's predicted optimal trajectory and what it was steering to.
+# The planner's predicted optimal trajectory, what it was steering to, and a few of the cycle's
+# sampled rollouts (evenly spread over the samples), so a picture shows how wide it searched.
 uint32 CAPACITY=512
+uint32 ROLLOUT_CAPACITY=2048  # poses of the sampled rollouts shown
 uint32 DIRECT=0
 uint32 SM=1
 uint32 RM=2
@@ -11,3 +13,6 @@ float32 mean_speed # mean |v| of the nominal control sequence (mu_u) [m/s]
 float32 target_x   # [m]
 float32 target_y
 Pose2f[512] poses
+uint32 rollout_count  # rollout_count * rollout_steps <= ROLLOUT_CAPACITY
+uint32 rollout_steps  # poses per rollout: every k-th step of the horizon, the last included
+Pose2f[2048] rollouts # rollout r's pose s at [r * rollout_steps + s]
