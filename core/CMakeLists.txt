@@ -14,7 +14,8 @@ add_library(gpmppi_sim STATIC
   sim/ray.cpp
   sim/scene.cpp
   sim/world.cpp
-  sim/world_loaders.cpp)
+  sim/world_loaders.cpp
+  sim/world_generators.cpp)
 target_include_directories(gpmppi_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_sim PRIVATE tinyxml2::tinyxml2 gpmppi::flags)
 add_library(gpmppi::sim ALIAS gpmppi_sim)

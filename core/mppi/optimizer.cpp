@@ -182,8 +182,13 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   in.q_distance = static_cast<float>(p.q_distance);
   in.crash_cost = static_cast<float>(p.crash_cost);
   in.crash_level = static_cast<float>(p.crash_level);
-  // Near its target the robot has to come close to whatever stands there: proximity fades out.
-  const double fade = p.approach_radius > 0 ? std::min(1.0, to_target / p.approach_radius) : 1.0;
+  // Near its target the robot has to come close to whatever stands there: proximity fades out,
+  // and is gone within align_radius, where only turning to the target's yaw is left (a corner
+  // swinging into the inflation would cost more than the yaw it gains).
+  const double fade =
+      p.approach_radius > p.align_radius
+          ? std::clamp((to_target - p.align_radius) / (p.approach_radius - p.align_radius), 0.0, 1.0)
+          : 1.0;
   in.proximity_cost = static_cast<float>(p.proximity_cost * fade);
   in.footprint_half = static_cast<float>(p.footprint_half);
   const bool has_map = map.width > 0 && map.height > 0 &&

@@ -63,7 +63,7 @@ struct MppiParams {
   double crash_level = 1.0;
   /// Below crash_level, each footprint point pays proximity_cost times its cell per step: the
   /// robot keeps away from walls instead of grazing their lethal band, where every move crashes.
-  /// Within approach_radius of the target it fades out in proportion to the distance.
+  /// Within approach_radius of the target it fades out linearly, to nothing at align_radius.
   double proximity_cost = 20;
   /// Per step, times the distance to the target [1/m]: the quadratic state cost is flat at the
   /// target, and with it alone the robot stalls a few centimetres short of the goal tolerance.

@@ -205,4 +205,46 @@ void MapImage::save_png(const std::string& path) const {
   }
 }
 
+void contact_sheet(const std::vector<std::string>& pngs, int columns, int tile_width,
+                   const std::string& out) {
+  std::vector<cairo_surface_t*> tiles;
+  auto release = [&] {
+    for (cairo_surface_t* t : tiles) cairo_surface_destroy(t);
+  };
+  int tile_height = 1;
+  for (const std::string& path : pngs) {
+    cairo_surface_t* t = cairo_image_surface_create_from_png(path.c_str());
+    tiles.push_back(t);
+    if (cairo_surface_status(t) != CAIRO_STATUS_SUCCESS) {
+      release();
+      throw std::runtime_error("render: cannot read " + path);
+    }
+    const double scale = static_cast<double>(tile_width) / cairo_image_surface_get_width(t);
+    tile_height = std::max(tile_height,
+                           static_cast<int>(std::ceil(cairo_image_surface_get_height(t) * scale)));
+  }
+  columns = std::max(1, std::min<int>(columns, static_cast<int>(std::max<std::size_t>(1, pngs.size()))));
+  const int rows = (static_cast<int>(pngs.size()) + columns - 1) / columns;
+  cairo_surface_t* sheet = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, columns * tile_width,
+                                                      std::max(1, rows) * tile_height);
+  cairo_t* cr = cairo_create(sheet);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    const double scale = static_cast<double>(tile_width) / cairo_image_surface_get_width(tiles[i]);
+    cairo_save(cr);
+    cairo_translate(cr, static_cast<double>(static_cast<int>(i) % columns * tile_width),
+                    static_cast<double>(static_cast<int>(i) / columns * tile_height));
+    cairo_scale(cr, scale, scale);
+    cairo_set_source_surface(cr, tiles[i], 0, 0);
+    cairo_paint(cr);
+    cairo_restore(cr);
+  }
+  cairo_destroy(cr);
+  const bool ok = cairo_surface_write_to_png(sheet, out.c_str()) == CAIRO_STATUS_SUCCESS;
+  cairo_surface_destroy(sheet);
+  release();
+  if (!ok) throw std::runtime_error("render: cannot write " + out);
+}
+
 }  // namespace gpmppi::render

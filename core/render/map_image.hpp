@@ -67,4 +67,9 @@ class MapImage {
   std::unique_ptr<Impl> impl_;
 };
 
+/// One picture of several: the PNGs scaled to tile_width pixels wide, columns per row, in order.
+/// Throws std::runtime_error when one cannot be read or the result cannot be written.
+void contact_sheet(const std::vector<std::string>& pngs, int columns, int tile_width,
+                   const std::string& out);
+
 }  // namespace gpmppi::render

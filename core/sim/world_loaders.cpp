@@ -200,36 +200,4 @@ World load_tree_table(const std::string& path, double trunk_height) {
   return w;
 }
 
-World generate_forest(const ForestParams& p) {
-  if (!(p.max_x > p.min_x && p.max_y > p.min_y && p.density > 0 && p.min_radius > 0 &&
-        p.max_radius >= p.min_radius && p.trunk_height > 0)) {
-    throw WorldError("forest: area, density, radii and height must be positive and ordered");
-  }
-  std::mt19937_64 rng(p.seed);
-  std::uniform_real_distribution<double> ux(p.min_x, p.max_x), uy(p.min_y, p.max_y),
-      ur(p.min_radius, p.max_radius);
-  const auto target =
-      static_cast<std::size_t>(std::llround(p.density * (p.max_x - p.min_x) * (p.max_y - p.min_y)));
-  World w;
-  w.name = "forest";
-  std::size_t attempts = 0;
-  while (w.cylinders.size() < target && attempts++ < target * 100) {
-    Cylinder k{"tree" + std::to_string(w.cylinders.size()),
-               ux(rng),
-               uy(rng),
-               p.trunk_height / 2,
-               ur(rng),
-               p.trunk_height};
-    bool free = true;
-    for (const Cylinder& o : w.cylinders) {
-      if (std::hypot(o.x - k.x, o.y - k.y) < o.radius + k.radius + 0.05) {
-        free = false;
-        break;
-      }
-    }
-    if (free) w.cylinders.push_back(k);
-  }
-  return w;
-}
-
 }  // namespace gpmppi::sim

@@ -9,6 +9,7 @@ add_executable(gpmppi
   bench_realtime.cpp
   bench_sgp.cpp
   bench_table1.cpp
+  bench_worlds.cpp
   launch_command.cpp
   message_text.cpp
   missions.cpp

@@ -1,7 +1,5 @@
 #include "bench_table1.hpp"
 
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +12,6 @@
 
 #include "missions.hpp"
 #include "render/map_image.hpp"
-#include "signals.hpp"
 #include "sim/world_file.hpp"
 
 namespace gpmppi::tools {
@@ -22,11 +19,6 @@ namespace gpmppi::tools {
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Running {
-  pid_t pid = -1;
-  int slot = 0;  // its domain is 200 + slot
-};
 
 struct Stat {
   double mean = 0, std = 0;
@@ -96,53 +88,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
     }
   }
 
-  // Run them, jobs at a time, each on its own domain.
-  std::vector<Running> running;
-  std::vector<int> free_slots;
-  for (int s = o.jobs - 1; s >= 0; --s) free_slots.push_back(s);
-  std::size_t next = 0, done = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto progress = [&] {
-    const int filled = static_cast<int>(30 * done / std::max<std::size_t>(1, trials.size()));
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "\rtable1: [%-30.*s] %zu/%zu trials, %.0f s ", filled,
-                 "##############################", done, trials.size(), s);
-    std::fflush(stderr);
-  };
-  bool interrupted = false;
-  if (o.score_only) done = trials.size();
-  progress();
-  while (done < trials.size() && !interrupted) {
-    while (next < trials.size() && !free_slots.empty()) {
-      const int slot = free_slots.back();
-      free_slots.pop_back();
-      const Trial& t = trials[next];
-      const std::string yaml = t.output + ".yaml";
-      std::ofstream(yaml) << launch_yaml(t, launch_dir);
-      fs::remove(t.output + ".json");
-      running.push_back({spawn_launch(yaml, 200 + slot, t.output + ".log"), slot});
-      ++next;
-    }
-    const int sig = wait_signal(std::chrono::steady_clock::now() + std::chrono::milliseconds(200));
-    if (sig == SIGINT || sig == SIGTERM) interrupted = true;
-    for (auto it = running.begin(); it != running.end();) {
-      // The outcome is in the trial's files (scored below), not in the exit status.
-      if (it->pid > 0 && waitpid(it->pid, nullptr, WNOHANG) != it->pid) {
-        ++it;
-        continue;
-      }
-      free_slots.push_back(it->slot);
-      ++done;
-      progress();
-      it = running.erase(it);
-    }
-  }
-  for (const Running& r : running) {
-    kill(r.pid, SIGTERM);
-    waitpid(r.pid, nullptr, 0);
-  }
-  std::fprintf(stderr, "\n");
-  if (interrupted) {
+  if (!o.score_only && !run_trials(trials, o.jobs, "table1", launch_dir)) {
     std::cerr << "gpmppi bench table1: interrupted\n";
     return 130;
   }
@@ -254,7 +200,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
   // Trajectories per mission, coloured by controller.
   for (const auto& [m, runs] : by_mission) {
     const Mission& mission = find_mission(m);
-    const sim::World world = sim::load_world(launch_dir + mission.world);
+    const sim::World world = sim::load_world(world_path(mission, launch_dir));
     render::MapImage image(render::view_of(world));
     image.draw_world(world);
     std::vector<std::pair<std::string, render::Color>> legend;

@@ -12,6 +12,7 @@
 #include "bench_realtime.hpp"
 #include "bench_sgp.hpp"
 #include "bench_table1.hpp"
+#include "bench_worlds.hpp"
 #include "launch_command.hpp"
 #include "mcap_commands.hpp"
 #include "missions.hpp"
@@ -127,6 +128,15 @@ int main(int argc, char** argv) {
   forest_cmd->add_option("--min-radius", forest.min_radius, "[m]")->check(CLI::PositiveNumber);
   forest_cmd->add_option("--max-radius", forest.max_radius, "[m]")->check(CLI::PositiveNumber);
   forest_cmd->add_option("--seed", forest.seed, "random seed");
+  gpmppi::sim::MazeParams maze;
+  auto* maze_cmd = world_cmd->add_subcommand(
+      "maze", "generate a walled maze with U-shaped dead ends, one across the way to the goal");
+  maze_cmd->add_option("output", world_out, "the .yaml to write")->required();
+  maze_cmd->add_option("--size", maze.size, "side of the square arena [m]")
+      ->check(CLI::PositiveNumber);
+  maze_cmd->add_option("--traps", maze.traps, "U-shaped dead ends")->check(CLI::PositiveNumber);
+  maze_cmd->add_option("--walls", maze.walls, "straight walls")->check(CLI::NonNegativeNumber);
+  maze_cmd->add_option("--seed", maze.seed, "random seed");
 
   // render
   gpmppi::tools::RenderOptions render;
@@ -191,6 +201,18 @@ int main(int argc, char** argv) {
                          "{crash_cost: 2000}\"");
   table1_cmd->add_flag("--score-only", table1.score_only,
                        "score the trials already in the folder, run nothing");
+
+  gpmppi::tools::WorldsOptions worlds;
+  auto* worlds_cmd = bench_cmd->add_subcommand(
+      "worlds", "generated forests and mazes with U dead ends: success rate, failures pictured");
+  worlds_cmd->add_option("--worlds", worlds.worlds, "worlds to generate and run")
+      ->check(CLI::PositiveNumber);
+  worlds_cmd->add_option("--first-seed", worlds.first_seed, "seed of the first world")
+      ->check(CLI::PositiveNumber);
+  worlds_cmd->add_option("--controllers", worlds.controllers, "controllers to run")
+      ->check(CLI::IsMember(gpmppi::tools::controllers()));
+  worlds_cmd->add_option("--jobs,-j", worlds.jobs, "trials run at once")->check(CLI::Range(1, 32));
+  worlds_cmd->add_option("-o,--output", worlds.output, "folder (default out/worlds)");
 
   double realtime_seconds = 150;
   auto* realtime_cmd = bench_cmd->add_subcommand(
@@ -299,6 +321,7 @@ int main(int argc, char** argv) {
     return gpmppi::tools::bench_realtime(realtime_seconds, default_launch_dir() + "/");
   }
   if (*table1_cmd) return gpmppi::tools::bench_table1(table1, default_launch_dir() + "/");
+  if (*worlds_cmd) return gpmppi::tools::bench_worlds(worlds, default_launch_dir() + "/");
   if (*write_launch_cmd) {
     return gpmppi::tools::write_mission_launch_files(default_launch_dir() + "/");
   }
@@ -320,6 +343,7 @@ int main(int argc, char** argv) {
   if (*info_cmd) return gpmppi::tools::world_info(world_in);
   if (*convert_cmd) return gpmppi::tools::world_convert(world_in, world_out);
   if (*forest_cmd) return gpmppi::tools::world_forest(forest, world_out);
+  if (*maze_cmd) return gpmppi::tools::world_maze(maze, world_out);
   if (*render_cmd) {
     if (render_start.size() == 3)
       render.start = {render_start[0], render_start[1], render_start[2]};

@@ -2,10 +2,14 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -23,6 +27,7 @@
 #include "runtime/message_types.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/topics.hpp"
+#include "signals.hpp"
 #include "sim/world_file.hpp"
 
 extern char** environ;
@@ -97,6 +102,11 @@ std::string planner_params(const Trial& t) {
 
 bool uses_perception(const std::string& controller) { return controller.rfind("gp_", 0) == 0; }
 
+std::string world_path(const Mission& mission, const std::string& launch_dir) {
+  return !mission.world.empty() && mission.world[0] == '/' ? mission.world
+                                                           : launch_dir + mission.world;
+}
+
 std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
   std::ostringstream y;
   y << "# " << t.mission.title << ", " << t.controller << ", in lockstep (--mode realtime for "
@@ -110,7 +120,7 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
       << "      - {type: perception, params: {inducing_points: 400, mode: fixed}}\n";
   }
   y << "  - name: sim\n    components:\n      - type: sim\n"
-    << "        params: {world: " << launch_dir << t.mission.world
+    << "        params: {world: " << world_path(t.mission, launch_dir)
     << ", start: " << pose(t.mission.start) << ", goal: " << pose(t.mission.goal)
     << ",\n                 seed: " << t.seed << ", time_limit: " << kTimeLimit
     << ", stuck_time: " << kStuckTime << ", trajectory: " << t.output << ".csv,\n"
@@ -142,6 +152,59 @@ int spawn_launch(const std::string& yaml, int domain, const std::string& log,
   if (posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ) != 0) pid = -1;
   posix_spawn_file_actions_destroy(&actions);
   return pid;
+}
+
+bool run_trials(const std::vector<Trial>& trials, int jobs, const std::string& label,
+                const std::string& launch_dir) {
+  struct Running {
+    pid_t pid = -1;
+    int slot = 0;  // its domain is 200 + slot
+  };
+  std::vector<Running> running;
+  std::vector<int> free_slots;
+  for (int s = jobs - 1; s >= 0; --s) free_slots.push_back(s);
+  std::size_t next = 0, done = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto progress = [&] {
+    const int filled = static_cast<int>(30 * done / std::max<std::size_t>(1, trials.size()));
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(stderr, "\r%s: [%-30.*s] %zu/%zu trials, %.0f s ", label.c_str(), filled,
+                 "##############################", done, trials.size(), s);
+    std::fflush(stderr);
+  };
+  bool interrupted = false;
+  progress();
+  while (done < trials.size() && !interrupted) {
+    while (next < trials.size() && !free_slots.empty()) {
+      const int slot = free_slots.back();
+      free_slots.pop_back();
+      const Trial& t = trials[next];
+      const std::string yaml = t.output + ".yaml";
+      std::ofstream(yaml) << launch_yaml(t, launch_dir);
+      std::filesystem::remove(t.output + ".json");
+      running.push_back({spawn_launch(yaml, 200 + slot, t.output + ".log"), slot});
+      ++next;
+    }
+    const int sig = wait_signal(std::chrono::steady_clock::now() + std::chrono::milliseconds(200));
+    if (sig == SIGINT || sig == SIGTERM) interrupted = true;
+    for (auto it = running.begin(); it != running.end();) {
+      // The outcome is in the trial's files (scored after), not in the exit status.
+      if (it->pid > 0 && waitpid(it->pid, nullptr, WNOHANG) != it->pid) {
+        ++it;
+        continue;
+      }
+      free_slots.push_back(it->slot);
+      ++done;
+      progress();
+      it = running.erase(it);
+    }
+  }
+  for (const Running& r : running) {
+    kill(r.pid, SIGTERM);
+    waitpid(r.pid, nullptr, 0);
+  }
+  std::fprintf(stderr, "\n");
+  return !interrupted;
 }
 
 std::string launch_file_stem(const Mission& mission, const std::string& controller) {
@@ -265,7 +328,7 @@ TrialResult score(const Trial& trial) {
 
 void render_trial(const Trial& trial, const TrialResult& result, const std::string& launch_dir,
                   const std::string& png) {
-  const sim::World world = sim::load_world(launch_dir + trial.mission.world);
+  const sim::World world = sim::load_world(world_path(trial.mission, launch_dir));
   render::MapImage image(render::view_of(world));
   image.draw_world(world);
   image.draw_points(result.subgoals, render::colors::kSubgoal, 0.08);
@@ -287,7 +350,7 @@ void render_last_seconds(const Trial& trial, const TrialResult& result,
                          const std::string& launch_dir, const std::string& png) {
   constexpr double kSeconds = 10;  // of trajectory drawn
   constexpr double kHalfWidth = 6;  // [m] of the picture around where the robot ended
-  const sim::World world = sim::load_world(launch_dir + trial.mission.world);
+  const sim::World world = sim::load_world(world_path(trial.mission, launch_dir));
   const auto& end = result.trajectory.back();
   render::View view{end[1] - kHalfWidth, end[2] - kHalfWidth, end[1] + kHalfWidth,
                     end[2] + kHalfWidth + render::kTitleBandPixels / 50.0, 50};

@@ -14,7 +14,7 @@ namespace gpmppi::tools {
 struct Mission {
   std::string name;                   ///< forest1, maze1_mu1, maze1_mu2
   std::string title;                  ///< "Forest #1", "Maze #1 MU1", ...
-  std::string world;                  ///< relative to launch_cfg/
+  std::string world;                  ///< absolute, or relative to launch_cfg/
   std::array<double, 3> start, goal;  ///< x, y [m], yaw [rad]
 };
 const std::vector<Mission>& missions();
@@ -25,6 +25,8 @@ std::vector<std::string> mission_names();
 /// mppi, log_mppi, gp_mppi_sm, gp_mppi_rm
 const std::vector<std::string>& controllers();
 bool uses_perception(const std::string& controller);
+/// The mission's world file: as it is when absolute, else under launch_dir.
+std::string world_path(const Mission& mission, const std::string& launch_dir);
 
 /// Episode limits shared by every trial.
 inline constexpr double kTimeLimit = 120;  ///< [s of sim time]
@@ -71,6 +73,11 @@ struct TrialResult {
 /// stdout and stderr to log; returns its pid, or -1.
 int spawn_launch(const std::string& yaml, int domain, const std::string& log,
                  const std::vector<std::string>& extra = {});
+
+/// Runs the trials, jobs at a time, each a child on its own domain (200 + slot), with a progress
+/// bar labelled label; false when SIGINT or SIGTERM stopped them (the running ones are ended).
+bool run_trials(const std::vector<Trial>& trials, int jobs, const std::string& label,
+                const std::string& launch_dir);
 
 /// launch_cfg/<stem>.yaml is the launch file of a mission and controller; it writes ../out/<stem>.*
 std::string launch_file_stem(const Mission& mission, const std::string& controller);

@@ -1,17 +1,19 @@
 #pragma once
-// `gpmppi world info|convert|forest` and `gpmppi render`.
+// `gpmppi world info|convert|forest|maze` and `gpmppi render`.
 
 #include <array>
 #include <optional>
 #include <string>
 
-#include "sim/world_loaders.hpp"
+#include "sim/world_generators.hpp"
 
 namespace gpmppi::tools {
 
 int world_info(const std::string& path);
 int world_convert(const std::string& in, const std::string& out);
 int world_forest(const sim::ForestParams& params, const std::string& out);
+/// Writes the maze and prints its start and goal.
+int world_maze(const sim::MazeParams& params, const std::string& out);
 
 struct RenderOptions {
   std::string world;

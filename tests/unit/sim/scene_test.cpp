@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "sim/random.hpp"
-#include "sim/world_loaders.hpp"
+#include "sim/world_generators.hpp"
 
 namespace gpmppi::sim {
 namespace {

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/world_loaders.hpp"
 
 namespace gpmppi::sim {
 namespace {
@@ -142,24 +141,6 @@ TEST(WorldFile, BadInputNamesTheFileAndTheElement) {
   const std::string text =
       write("text.yaml", "boxes:\n  - {name: w, x: left, y: 0, size: [1, 1, 1]}\n");
   EXPECT_EQ(error_of(text), text + ":2: boxes[0] (w).x (left) must be a number");
-}
-
-TEST(WorldFile, ForestGeneratorIsSeededAndKeepsTreesApart) {
-  ForestParams p{-10, -10, 10, 10, 0.2, 0.1, 0.3, 3.0, 42};
-  const World a = generate_forest(p), b = generate_forest(p);
-  ASSERT_EQ(a.cylinders.size(), 80u);  // 0.2 trees/m^2 over 400 m^2
-  EXPECT_EQ(a.cylinders[17].x, b.cylinders[17].x);
-  p.seed = 43;
-  EXPECT_NE(generate_forest(p).cylinders[17].x, a.cylinders[17].x);
-  for (std::size_t i = 0; i < a.cylinders.size(); ++i) {
-    const Cylinder& c = a.cylinders[i];
-    EXPECT_GE(c.radius, 0.1);
-    EXPECT_LE(c.radius, 0.3);
-    for (std::size_t j = 0; j < i; ++j) {
-      const Cylinder& o = a.cylinders[j];
-      EXPECT_GT(std::hypot(c.x - o.x, c.y - o.y), c.radius + o.radius);
-    }
-  }
 }
 
 }  // namespace

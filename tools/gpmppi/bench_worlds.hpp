@@ -1,0 +1,22 @@
+#pragma once
+// `gpmppi bench worlds`: how the planner generalises. Generated worlds, half forests of 0.1–0.4
+// trees/m^2, half walled mazes with a U-shaped dead end across the way, each with a start and a
+// goal 15–30 m apart that a robot can drive between; one lockstep trial per world and
+// controller; the success rate, and pictures of every failure.
+
+#include <string>
+#include <vector>
+
+namespace gpmppi::tools {
+
+struct WorldsOptions {
+  int worlds = 30;
+  int first_seed = 1;  ///< world k (0..worlds-1) is generated and run with seed first_seed + k
+  std::vector<std::string> controllers = {"gp_mppi_rm"};  ///< each one of controllers()
+  int jobs = 1;
+  std::string output;  ///< folder (default out/worlds beside launch_cfg)
+};
+
+int bench_worlds(const WorldsOptions& options, const std::string& launch_dir);
+
+}  // namespace gpmppi::tools
