@@ -160,10 +160,12 @@ struct PlannerComponent::Impl {
       if (d <= goal_tolerance && dyaw <= goal_yaw_tolerance) {
         optimizer.reset();
       } else {
-        target = guidance.choose(pose->x, pose->y, *target_goal, latest_subgoal, mean_speed_prev);
+        target = guidance.choose(pose->x, pose->y, *target_goal, latest_subgoal, mean_speed_prev,
+                                 blocked_prev);
         mode = guidance.mode();
         const mppi::StepResult r = optimizer.step(pose->x, pose->y, pose->yaw, target, map);
         mean_speed_prev = mean_speed = r.mean_speed;
+        blocked_prev = r.plan_blocked;
         v = r.v;
         w = r.omega;
         planned = true;
@@ -236,6 +238,7 @@ struct PlannerComponent::Impl {
   std::optional<mppi::Target> target_goal;
   std::vector<mppi::Target> latest_subgoal;  // the candidates, recommended first
   double mean_speed_prev = 0;
+  bool blocked_prev = false;
   double goal_tolerance = 0.25, goal_yaw_tolerance = 0.15;
   std::vector<std::array<float, 3>> predicted, rollouts;
   int rollout_stride = 1;

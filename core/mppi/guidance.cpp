@@ -47,7 +47,8 @@ Guidance::Guidance(Controller controller, const GuidanceParams& params)
     : controller_(controller), params_(params) {}
 
 Target Guidance::choose(double x, double y, const Target& goal,
-                        const std::vector<Target>& subgoals, double mean_speed) {
+                        const std::vector<Target>& subgoals, double mean_speed,
+                        bool plan_blocked) {
   for (Ban& b : bans_) --b.cycles_left;
   std::erase_if(bans_, [](const Ban& b) { return b.cycles_left <= 0; });
   const bool subgoal = !subgoals.empty();
@@ -70,7 +71,8 @@ Target Guidance::choose(double x, double y, const Target& goal,
       // would keep RM engaged for ever. Once engaged, RM stays for the hysteresis and while it
       // holds its subgoal, then gives the goal a cycle.
       const bool measured = mode_ == Mode::kDirect || !params_.stall_on_goal_only;
-      const bool slow = measured && mean_speed < params_.u_th;
+      const bool slow = measured && (mean_speed < params_.u_th ||
+                                     (params_.engage_on_blocked_plan && plan_blocked));
       const bool held =
           mode_ == Mode::kRecovery && (engaged_for_ < params_.hysteresis || holding(x, y));
       if (subgoal && far && (slow || held)) {

@@ -36,6 +36,10 @@ struct GuidanceParams {
   double subgoal_reached = 1.5;  ///< [m]
   /// RM engages on mu_u only after a cycle toward the goal (false: after any cycle, the paper).
   bool stall_on_goal_only = true;
+  /// RM engages also when the best plan toward the goal goes through an obstacle
+  /// (StepResult::plan_blocked): such a plan may keep mu_u high while the robot waits at a wall
+  /// (false: on mu_u alone, the paper).
+  bool engage_on_blocked_plan = true;
   /// A held subgoal the robot came no subgoal_progress closer to in subgoal_stall cycles is given
   /// up (a frontier seen through a gap the robot does not fit): for subgoal_ban cycles no
   /// candidate within subgoal_ban_radius of it is chosen; the next best is (0: never, the paper).
@@ -54,6 +58,7 @@ struct GuidanceParams {
     v("subgoal_hold", subgoal_hold);
     v("subgoal_reached", subgoal_reached);
     v("stall_on_goal_only", stall_on_goal_only);
+    v("engage_on_blocked_plan", engage_on_blocked_plan);
     v("subgoal_stall", subgoal_stall);
     v("subgoal_progress", subgoal_progress);
     v("subgoal_ban", subgoal_ban);
@@ -64,10 +69,11 @@ struct GuidanceParams {
 class Guidance {
  public:
   Guidance(Controller controller, const GuidanceParams& params);
-  /// The target of the next cycle. mean_speed is mu_u of the previous cycle; subgoals are the
-  /// latest GP recommendation's candidates, the recommended one first (empty: none).
+  /// The target of the next cycle. mean_speed is mu_u of the previous cycle, plan_blocked its
+  /// StepResult::plan_blocked; subgoals are the latest GP recommendation's candidates, the
+  /// recommended one first (empty: none).
   Target choose(double x, double y, const Target& goal, const std::vector<Target>& subgoals,
-                double mean_speed);
+                double mean_speed, bool plan_blocked);
   Mode mode() const { return mode_; }
 
  private:

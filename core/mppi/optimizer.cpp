@@ -257,7 +257,7 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   }
   std::copy(u_v_.begin(), u_v_.end(), optimal_v_.begin());
   std::copy(u_w_.begin(), u_w_.end(), optimal_w_.begin());
-  StepResult result{u_v_[0], u_w_[0], s_min, speed / n};
+  StepResult result{u_v_[0], u_w_[0], s_min, speed / n, has_map && blocked(x, y, yaw, map)};
 
   // 6. Shift, and re-initialise the last control.
   std::copy(u_v_.begin() + 1, u_v_.end(), u_v_.begin());
@@ -279,6 +279,33 @@ std::pair<double, double> Optimizer::yaw_target(double x, double y, double yaw, 
   // Face the target, or back toward it when it is behind.
   if (std::abs(std::remainder(bearing - yaw, 2 * M_PI)) > M_PI / 2) bearing += M_PI;
   return {bearing, p.aim_heading ? p.q_yaw_heading : p.q_yaw};
+}
+
+bool Optimizer::blocked(double x, double y, double yaw, const CrashMap& map) const {
+  const double h = params_.footprint_half;
+  auto touches = [&](double px, double py, double th) {
+    const double c = std::cos(th) * h, s = std::sin(th) * h;
+    const double fx[4] = {px + c, px - c, px - s, px + s}, fy[4] = {py + s, py - s, py + c, py - c};
+    for (int i = 0; i < 4; ++i) {
+      const int ix = static_cast<int>(std::floor((fx[i] - map.origin_x) / map.resolution));
+      const int iy = static_cast<int>(std::floor((fy[i] - map.origin_y) / map.resolution));
+      if (ix < 0 || iy < 0 || ix >= map.width || iy >= map.height) continue;
+      if (map.cells[static_cast<std::size_t>(iy) * map.width + ix] >= params_.crash_level) {
+        return true;
+      }
+    }
+    return false;
+  };
+  bool was_free = !touches(x, y, yaw);
+  for (int k = 0; k < params_.horizon; ++k) {
+    x += optimal_v_[k] * std::cos(yaw) * params_.dt;
+    y += optimal_v_[k] * std::sin(yaw) * params_.dt;
+    yaw += optimal_w_[k] * params_.dt;
+    const bool hit = touches(x, y, yaw);
+    if (hit && was_free) return true;
+    was_free = was_free || !hit;
+  }
+  return false;
 }
 
 void Optimizer::predict(double x, double y, double yaw,

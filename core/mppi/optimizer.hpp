@@ -30,6 +30,9 @@ struct StepResult {
   double v = 0, omega = 0;  ///< the first control of the optimal sequence
   double min_cost = 0;      ///< S_min
   double mean_speed = 0;    ///< mean |v| of the optimal sequence, mu_u (before the shift)
+  /// The optimal sequence drives the footprint onto a crash cell (>= crash_level) after a free
+  /// pose: the best plan toward the target goes through an obstacle (the paper's cost lets it).
+  bool plan_blocked = false;
 };
 
 class Optimizer {
@@ -70,6 +73,8 @@ class Optimizer {
   /// The yaw the state cost pulls toward from (x, y, yaw), distance from target, and its weight.
   std::pair<double, double> yaw_target(double x, double y, double yaw, double distance,
                                        const Target& target) const;
+  /// Whether the optimal sequence from (x, y, yaw) touches a crash cell after a free pose.
+  bool blocked(double x, double y, double yaw, const CrashMap& map) const;
   MppiParams params_;
   int padded_ = 0;
   std::uint64_t cycle_ = 0;

@@ -22,6 +22,7 @@ void paper(MppiParams& m, GuidanceParams& g) {
   g.subgoal_hold = 0;
   g.stall_on_goal_only = false;
   g.subgoal_stall = 0;
+  g.engage_on_blocked_plan = false;
 }
 
 }  // namespace

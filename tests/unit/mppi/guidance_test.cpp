@@ -12,25 +12,25 @@ const Target kSub{2, 3, 1};
 
 TEST(Guidance, MppiAlwaysTheGoal) {
   Guidance g(Controller::kMppi, {});
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.0).x, 10);
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.0, false).x, 10);
   EXPECT_EQ(g.mode(), Mode::kDirect);
 }
 
 TEST(Guidance, SimpleModeAlwaysTheSubgoalWhenThereIsOne) {
   Guidance g(Controller::kGpMppiSm, {});
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.2).x, 2);
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.2, false).x, 2);
   EXPECT_EQ(g.mode(), Mode::kSimple);
-  EXPECT_EQ(g.choose(0, 0, kGoal, {}, 1.2).x, 10);
+  EXPECT_EQ(g.choose(0, 0, kGoal, {}, 1.2, false).x, 10);
   EXPECT_EQ(g.mode(), Mode::kDirect);
 }
 
 TEST(Guidance, RecoveryModeWhileSlowAndFarFromTheGoal) {
   Guidance g(Controller::kGpMppiRm, {});
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.8).x, 10);  // fast: the goal
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.5).x, 2);   // under u_th = 0.55: the subgoal
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.8, false).x, 10);  // fast: the goal
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.5, false).x, 2);   // under u_th = 0.55: the subgoal
   EXPECT_EQ(g.mode(), Mode::kRecovery);
-  EXPECT_EQ(g.choose(9.5, 0, kGoal, {kSub}, 0.1).x, 10);        // within 1 m of the goal
-  EXPECT_EQ(g.choose(0, 0, kGoal, {}, 0.1).x, 10);  // no subgoal
+  EXPECT_EQ(g.choose(9.5, 0, kGoal, {kSub}, 0.1, false).x, 10);        // within 1 m of the goal
+  EXPECT_EQ(g.choose(0, 0, kGoal, {}, 0.1, false).x, 10);  // no subgoal
 }
 
 TEST(Guidance, HysteresisHoldsRecoveryForSomeCycles) {
@@ -38,10 +38,10 @@ TEST(Guidance, HysteresisHoldsRecoveryForSomeCycles) {
   p.hysteresis = 3;
   p.subgoal_hold = 0;
   Guidance g(Controller::kGpMppiRm, p);
-  g.choose(0, 0, kGoal, {kSub}, 0.1);
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.0).x, 2);  // fast again, but held
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.0).x, 2);
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.0).x, 10);  // released after 3 cycles
+  g.choose(0, 0, kGoal, {kSub}, 0.1, false);
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.0, false).x, 2);  // fast again, but held
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.0, false).x, 2);
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.0, false).x, 10);  // released after 3 cycles
 }
 
 TEST(Guidance, AChosenSubgoalIsHeldUntilNearOrExpired) {
@@ -50,22 +50,22 @@ TEST(Guidance, AChosenSubgoalIsHeldUntilNearOrExpired) {
   p.subgoal_reached = 1.0;
   Guidance g(Controller::kGpMppiSm, p);
   const Target other{-2, 3, 0};
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.0).x, 2);
-  EXPECT_EQ(g.choose(0, 0, kGoal, {other}, 1.0).x, 2);  // the recommendation flipped: held
-  EXPECT_EQ(g.choose(0, 0, kGoal, {other}, 1.0).x, 2);
-  EXPECT_EQ(g.choose(0, 0, kGoal, {other}, 1.0).x, -2);  // held for 3 cycles, then the new one
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.0, false).x, 2);
+  EXPECT_EQ(g.choose(0, 0, kGoal, {other}, 1.0, false).x, 2);  // the recommendation flipped: held
+  EXPECT_EQ(g.choose(0, 0, kGoal, {other}, 1.0, false).x, 2);
+  EXPECT_EQ(g.choose(0, 0, kGoal, {other}, 1.0, false).x, -2);  // held for 3 cycles, then the new one
   Guidance h(Controller::kGpMppiSm, p);
-  h.choose(0, 0, kGoal, {kSub}, 1.0);
-  EXPECT_EQ(h.choose(1.5, 2.5, kGoal, {other}, 1.0).x, -2);  // within 1 m of the held one
+  h.choose(0, 0, kGoal, {kSub}, 1.0, false);
+  EXPECT_EQ(h.choose(1.5, 2.5, kGoal, {other}, 1.0, false).x, -2);  // within 1 m of the held one
   // A subgoal is a direction: its yaw is the bearing from the robot.
-  EXPECT_NEAR(h.choose(0, 0, kGoal, {other}, 1.0).yaw, std::atan2(3, -2), 1e-12);
+  EXPECT_NEAR(h.choose(0, 0, kGoal, {other}, 1.0, false).yaw, std::atan2(3, -2), 1e-12);
 }
 
 TEST(Guidance, SimpleModeTakesTheGoalNearIt) {
   GuidanceParams p;
   p.sm_goal_radius = 1.5;
   Guidance g(Controller::kGpMppiSm, p);
-  EXPECT_EQ(g.choose(9, 0, kGoal, {kSub}, 1.0).x, 10);
+  EXPECT_EQ(g.choose(9, 0, kGoal, {kSub}, 1.0, false).x, 10);
   EXPECT_EQ(g.mode(), Mode::kDirect);
 }
 
@@ -74,13 +74,13 @@ TEST(Guidance, RecoveryMeasuresTheStallOnlyAfterACycleTowardTheGoal) {
   p.hysteresis = 1;
   p.subgoal_hold = 1;
   Guidance g(Controller::kGpMppiRm, p);
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1).x, 2);   // slow toward the goal: RM
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1).x, 10);  // slow toward the subgoal: says nothing
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1).x, 2);   // slow toward the goal again: RM
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 2);   // slow toward the goal: RM
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 10);  // slow toward the subgoal: says nothing
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 2);   // slow toward the goal again: RM
   p.stall_on_goal_only = false;                       // the paper: any cycle counts
   Guidance paper(Controller::kGpMppiRm, p);
-  paper.choose(0, 0, kGoal, {kSub}, 0.1);
-  EXPECT_EQ(paper.choose(0, 0, kGoal, {kSub}, 0.1).x, 2);
+  paper.choose(0, 0, kGoal, {kSub}, 0.1, false);
+  EXPECT_EQ(paper.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 2);
 }
 
 TEST(Guidance, ASubgoalTheRobotGetsNoCloserToIsGivenUpForTheNextCandidate) {
@@ -94,17 +94,17 @@ TEST(Guidance, ASubgoalTheRobotGetsNoCloserToIsGivenUpForTheNextCandidate) {
   const Target next{-2, 3, 0};
   const std::vector<Target> both{kSub, next};
   // Creeping toward it, 0.1 m a cycle: progress, kept.
-  for (int k = 0; k < 10; ++k) EXPECT_EQ(g.choose(0.06 * k, 0.08 * k, kGoal, both, 1.0).x, 2);
+  for (int k = 0; k < 10; ++k) EXPECT_EQ(g.choose(0.06 * k, 0.08 * k, kGoal, both, 1.0, false).x, 2);
   // Standing still: given up after 5 cycles, and the next candidate taken.
   int cycles = 0;
-  while (g.choose(0.54, 0.72, kGoal, both, 1.0).x == 2) ASSERT_LT(++cycles, 10);
+  while (g.choose(0.54, 0.72, kGoal, both, 1.0, false).x == 2) ASSERT_LT(++cycles, 10);
   EXPECT_EQ(cycles, 4);
   // A recommendation near the given-up one is passed over while the ban lasts.
   const Target near_it{2.3, 3.2, 0};
-  EXPECT_EQ(g.choose(0.54, 0.72, kGoal, {near_it, next}, 1.0).x, -2);
+  EXPECT_EQ(g.choose(0.54, 0.72, kGoal, {near_it, next}, 1.0, false).x, -2);
   p.subgoal_stall = 0;  // off, as the paper: held however long the robot stands
   Guidance paper(Controller::kGpMppiSm, p);
-  for (int k = 0; k < 50; ++k) EXPECT_EQ(paper.choose(0, 0, kGoal, both, 1.0).x, 2);
+  for (int k = 0; k < 50; ++k) EXPECT_EQ(paper.choose(0, 0, kGoal, both, 1.0, false).x, 2);
 }
 
 TEST(Guidance, ABanEndsAfterItsCycles) {
@@ -115,13 +115,13 @@ TEST(Guidance, ABanEndsAfterItsCycles) {
   Guidance g(Controller::kGpMppiSm, p);
   const Target next{-2, 3, 0};
   int k = 0;
-  while (g.choose(0, 0, kGoal, {kSub, next}, 1.0).x == 2) ASSERT_LT(++k, 10);
+  while (g.choose(0, 0, kGoal, {kSub, next}, 1.0, false).x == 2) ASSERT_LT(++k, 10);
   EXPECT_EQ(k, 3);
   // Driving toward the next one, 0.3 m a cycle: it is kept until the ban on kSub ends.
   const double ux = -2 / std::hypot(2, 3), uy = 3 / std::hypot(2, 3);
   int banned_for = 0;
   while (g.choose(0.3 * (banned_for + 1) * ux, 0.3 * (banned_for + 1) * uy, kGoal, {kSub, next},
-                  1.0)
+                  1.0, false)
              .x == -2) {
     ASSERT_LT(++banned_for, 20);
   }
@@ -136,8 +136,18 @@ TEST(Guidance, RecoveryGivesUpASubgoalEvenWhileItsEngagementsToggle) {
   Guidance g(Controller::kGpMppiRm, p);
   const Target next{-2, 3, 0};
   int k = 0;
-  while (g.choose(0, 0, kGoal, {kSub, next}, 0.1).x != -2) ASSERT_LT(++k, 30);
+  while (g.choose(0, 0, kGoal, {kSub, next}, 0.1, false).x != -2) ASSERT_LT(++k, 30);
   EXPECT_GT(k, 5);  // the cycles toward the goal in between do not count
+}
+
+TEST(Guidance, RecoveryEngagesWhenThePlanToTheGoalGoesThroughAnObstacle) {
+  Guidance g(Controller::kGpMppiRm, {});
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.2, false).x, 10);  // fast and free: the goal
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.2, true).x, 2);    // fast into a wall: RM
+  GuidanceParams p;
+  p.engage_on_blocked_plan = false;  // the paper: mu_u alone
+  Guidance paper(Controller::kGpMppiRm, p);
+  EXPECT_EQ(paper.choose(0, 0, kGoal, {kSub}, 1.2, true).x, 10);
 }
 
 }  // namespace

@@ -61,13 +61,14 @@ Outcome drive(Optimizer& opt, Guidance& guidance, const CrashMap& map, const sim
   sim::EpisodeParams ep;
   sim::Episode episode(ep);
   Outcome o;
-  double mean_speed = 0;
+  StepResult last;
   for (int k = 0; k < steps; ++k) {
     const auto& s = base.state();
-    const Target target = guidance.choose(s.x, s.y, goal, subgoal, mean_speed);
+    const Target target =
+        guidance.choose(s.x, s.y, goal, subgoal, last.mean_speed, last.plan_blocked);
     o.recovery_steps += guidance.mode() == Mode::kRecovery;
     const StepResult r = opt.step(s.x, s.y, s.yaw, target, map);
-    mean_speed = r.mean_speed;
+    last = r;
     const double t = k / 30.0;
     base.command(r.v, r.omega, t);
     base.step(t, 1.0 / 30);
@@ -167,6 +168,23 @@ struct Trap {
     world = as_world(walls);
   }
 };
+
+TEST(Optimizer, SaysWhenTheBestPlanGoesThroughAWall) {
+  // A wide wall 1.5 m ahead, the target 6 m behind it: the paper's cost prices the wall per step,
+  // so the optimal plan crosses it; on an open map it does not touch anything.
+  CrashMap wall = empty_map();
+  add_box(wall, 1.5, -9, 1.7, 9, 0.1);
+  MppiParams p;
+  p.crash_stop_time = 0;
+  Optimizer through(p), open(p);
+  bool blocked = false, blocked_open = false;
+  for (int k = 0; k < 60; ++k) {
+    blocked = through.step(0, 0, 0, {8, 0, 0}, wall).plan_blocked;
+    blocked_open |= open.step(0, 0, 0, {8, 0, 0}, empty_map()).plan_blocked;
+  }
+  EXPECT_TRUE(blocked);
+  EXPECT_FALSE(blocked_open);
+}
 
 TEST(Optimizer, PlainMppiStallsInAUShapedTrap) {
   Trap trap;
