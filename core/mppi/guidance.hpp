@@ -31,8 +31,10 @@ struct GuidanceParams {
   /// SM steers to the goal itself this close to it (0: always to the subgoal, as the paper) [m].
   double sm_goal_radius = 1.5;
   /// A subgoal once chosen is kept for this many cycles, unless the robot comes within
-  /// subgoal_reached of it (0: each cycle takes the latest recommendation, as the paper).
-  int subgoal_hold = 90;
+  /// subgoal_reached of it or gives it up (subgoal_stall) (0: each cycle takes the latest
+  /// recommendation, as the paper). Long: a fresh pick after a turn favours the frontier the robot
+  /// now faces (J_gp's k_dir term), and in MU1 that sent it back the way it came.
+  int subgoal_hold = 300;
   double subgoal_reached = 1.5;  ///< [m]
   /// RM engages on mu_u only after a cycle toward the goal (false: after any cycle, the paper).
   bool stall_on_goal_only = true;
@@ -43,7 +45,7 @@ struct GuidanceParams {
   /// A held subgoal the robot came no subgoal_progress closer to in subgoal_stall cycles is given
   /// up (a frontier seen through a gap the robot does not fit): for subgoal_ban cycles no
   /// candidate within subgoal_ban_radius of it is chosen; the next best is (0: never, the paper).
-  int subgoal_stall = 60;
+  int subgoal_stall = 150;
   double subgoal_progress = 0.25;  ///< [m]
   int subgoal_ban = 300;
   double subgoal_ban_radius = 1.5;  ///< [m]
