@@ -70,9 +70,9 @@ TEST(ClosedLoop, GpMppiRmReachesTheMu1GoalWherePlainMppiIsTrapped) {
     ASSERT_NE(at, std::string::npos) << rm;
     EXPECT_GT(std::stod(rm.substr(at + 12)), 10.0) << "seed " << seed;
   }
-  // README "Closed loop": 3 of these 5 seeds reach today, the other two end stuck after 52 and
-  // 55 m; fewer is a regression. No seed may collide.
-  EXPECT_GE(reached, 3) << "of 5 seeds";
+  // A rate, not one trajectory (README "Closed loop": all 5 reach today, as do 20 of seeds
+  // 1-20 in bench table1): at least 4 of 5, and none may collide.
+  EXPECT_GE(reached, 4) << "of 5 seeds";
   EXPECT_EQ(collided, 0);
   fs::remove_all(dir);
 }

@@ -83,6 +83,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
         const std::string name = m + "_" + c + "_" + std::to_string(k);
         Trial t{find_mission(m), c, k, fs::absolute(out + "/" + name).string()};
         t.planner_params = o.planner_params;
+        t.costmap_params = o.costmap_params;
         trials.push_back(t);
       }
     }

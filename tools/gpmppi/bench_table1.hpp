@@ -19,6 +19,7 @@ struct Table1Options {
   std::string output;          ///< folder (default out/table1 beside launch_cfg)
   bool score_only = false;     ///< score the trials already in the folder, run nothing
   std::string planner_params;  ///< extra planner params for every trial, "key: value, ..."
+  std::string costmap_params;  ///< extra costmap params for every trial
 };
 
 int bench_table1(const Table1Options& options, const std::string& launch_dir);

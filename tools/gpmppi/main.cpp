@@ -199,6 +199,8 @@ int main(int argc, char** argv) {
   table1_cmd->add_option("--planner", table1.planner_params,
                          "extra planner params for every trial, e.g. \"preset: paper\" or \"mppi: "
                          "{crash_cost: 2000}\"");
+  table1_cmd->add_option("--costmap", table1.costmap_params,
+                         "extra costmap params for every trial, e.g. \"inflation_radius: 0.22\"");
   table1_cmd->add_flag("--score-only", table1.score_only,
                        "score the trials already in the folder, run nothing");
 

@@ -86,16 +86,25 @@ void merge(YAML::Node a, const YAML::Node& b) {
   }
 }
 
-// The planner's params of a trial, on one line: the controller, the trial's seed, then the extra
-// params (a YAML map's contents, "preset: paper, mppi: {crash_cost: 2000}") over them.
+// Params on one line: base, then the extra params (a YAML map's contents, "preset: paper, mppi:
+// {crash_cost: 2000}") over them.
+std::string flow_params(YAML::Node base, const std::string& extra) {
+  if (!extra.empty()) merge(base, YAML::Load("{" + extra + "}"));
+  YAML::Emitter out;
+  out << YAML::Flow << base;
+  return out.c_str();
+}
+
+// The planner's: the controller and the trial's seed under the extra params.
 std::string planner_params(const Trial& t) {
   YAML::Node p;
   p["controller"] = t.controller;
   p["mppi"]["seed"] = t.seed;
-  if (!t.planner_params.empty()) merge(p, YAML::Load("{" + t.planner_params + "}"));
-  YAML::Emitter out;
-  out << YAML::Flow << p;
-  return out.c_str();
+  return flow_params(p, t.planner_params);
+}
+
+std::string costmap_params(const Trial& t) {
+  return flow_params(YAML::Load("{resolution: 0.05, size_cells: 200}"), t.costmap_params);
 }
 
 }  // namespace
@@ -113,7 +122,7 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
     << "wall-clock time); split\n# without --composed. Made by gpmppi (tools/gpmppi/missions.cpp)."
     << "\nmode: lockstep\nprocesses:\n"
     << "  - name: nav\n    components:\n"
-    << "      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}\n"
+    << "      - {type: costmap, params: " << costmap_params(t) << "}\n"
     << "      - {type: planner, params: " << planner_params(t) << "}\n";
   if (uses_perception(t.controller)) {
     y << "  - name: perception\n    components:\n"

@@ -40,6 +40,7 @@ struct Trial {
   bool record_all = false;  ///< every topic to the MCAP, else plans, subgoals and costmaps
   bool progress = false;
   std::string planner_params = {};  ///< extra "key: value, ..." for the planner
+  std::string costmap_params = {};  ///< and for the costmap
 };
 
 /// The launch file (lockstep) of a trial; paths in it are absolute or relative to base_dir.
