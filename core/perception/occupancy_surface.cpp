@@ -1,26 +1,20 @@
 #include "perception/occupancy_surface.hpp"
 
 #include <cmath>
-#include <sstream>
+
+#include "config/violations.hpp"
 
 namespace gpmppi::perception {
 
 std::vector<std::string> SurfaceParams::validate() const {
-  std::vector<std::string> out;
-  auto require = [&](bool ok, const char* field, double v, const char* must) {
-    if (!ok) {
-      std::ostringstream s;
-      s << "surface." << field << " (" << v << ") must be " << must;
-      out.push_back(s.str());
-    }
-  };
-  require(r_oc > 0, "r_oc", r_oc, "> 0");
-  require(columns >= 1, "columns", columns, ">= 1");
-  require(azimuth_step >= 1, "azimuth_step", azimuth_step, ">= 1");
-  require(max_elevation > min_elevation, "max_elevation", max_elevation, "> min_elevation");
-  require(min_range >= 0 && min_range < r_oc, "min_range", min_range, "in [0, r_oc)");
-  require(seam >= 0 && seam < M_PI, "seam", seam, "in [0, pi)");
-  return out;
+  config::Violations check("surface");
+  check.require(r_oc > 0, "r_oc", r_oc, "> 0");
+  check.require(columns >= 1, "columns", columns, ">= 1");
+  check.require(azimuth_step >= 1, "azimuth_step", azimuth_step, ">= 1");
+  check.require(max_elevation > min_elevation, "max_elevation", max_elevation, "> min_elevation");
+  check.require(min_range >= 0 && min_range < r_oc, "min_range", min_range, "in [0, r_oc)");
+  check.require(seam >= 0 && seam < M_PI, "seam", seam, "in [0, pi)");
+  return check.take();
 }
 
 int occupancy_surface(const std::vector<SensorPoint>& points, const SurfaceParams& p,

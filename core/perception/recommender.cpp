@@ -4,8 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
-#include <sstream>
 #include <stdexcept>
+
+#include "config/violations.hpp"
 
 #include "sgp/lbfgs.hpp"
 
@@ -21,20 +22,15 @@ FitMode parse_fit_mode(const std::string& name) {
 std::vector<std::string> RecommenderParams::validate() const {
   std::vector<std::string> out = surface.validate();
   for (auto& e : frontiers.validate()) out.push_back(e);
-  auto require = [&](bool ok, const char* field, double v, const char* must) {
-    if (!ok) {
-      std::ostringstream s;
-      s << "recommender." << field << " (" << v << ") must be " << must;
-      out.push_back(s.str());
-    }
-  };
-  require(inducing >= 2, "inducing", inducing, ">= 2");
-  require(max_iterations >= 0, "max_iterations", max_iterations, ">= 0");
-  require(hyper.var > 0 && hyper.alpha > 0 && hyper.likelihood_variance > 0 &&
+  config::Violations check("recommender");
+  check.require(inducing >= 2, "inducing", inducing, ">= 2");
+  check.require(max_iterations >= 0, "max_iterations", max_iterations, ">= 0");
+  check.require(hyper.var > 0 && hyper.alpha > 0 && hyper.likelihood_variance > 0 &&
               hyper.lengthscales.minCoeff() > 0 && hyper.white >= 0,
           "hyper", hyper.var, "positive (var, lengthscales, alpha, likelihood_variance)");
-  require(grid.azimuths >= 3 && grid.elevations >= 1, "grid", grid.azimuths, "at least 3 x 1");
-  require(k_dst >= 0 && k_dir >= 0, "k_dst", k_dst, ">= 0 (and k_dir too)");
+  check.require(grid.azimuths >= 3 && grid.elevations >= 1, "grid", grid.azimuths, "at least 3 x 1");
+  check.require(k_dst >= 0 && k_dir >= 0, "k_dst", k_dst, ">= 0 (and k_dir too)");
+  for (auto& e : check.take()) out.push_back(e);
   return out;
 }
 

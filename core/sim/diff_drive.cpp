@@ -2,25 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+
+#include "config/violations.hpp"
 
 namespace gpmppi::sim {
 
 std::vector<std::string> DiffDriveParams::validate() const {
-  std::vector<std::string> out;
-  auto require = [&](bool ok, const char* field, double v) {
-    if (!ok) {
-      std::ostringstream s;
-      s << "base." << field << " (" << v << ") must be > 0";
-      out.push_back(s.str());
-    }
-  };
-  require(max_linear > 0, "max_linear", max_linear);
-  require(max_angular > 0, "max_angular", max_angular);
-  require(max_linear_accel > 0, "max_linear_accel", max_linear_accel);
-  require(max_angular_accel > 0, "max_angular_accel", max_angular_accel);
-  require(command_timeout > 0, "command_timeout", command_timeout);
-  return out;
+  config::Violations check("base");
+  check.require(max_linear > 0, "max_linear", max_linear, "> 0");
+  check.require(max_angular > 0, "max_angular", max_angular, "> 0");
+  check.require(max_linear_accel > 0, "max_linear_accel", max_linear_accel, "> 0");
+  check.require(max_angular_accel > 0, "max_angular_accel", max_angular_accel, "> 0");
+  check.require(command_timeout > 0, "command_timeout", command_timeout, "> 0");
+  return check.take();
 }
 
 DiffDrive::DiffDrive(const DiffDriveParams& params, const BaseState& start)

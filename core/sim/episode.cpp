@@ -1,7 +1,8 @@
 #include "sim/episode.hpp"
 
 #include <cmath>
-#include <sstream>
+
+#include "config/violations.hpp"
 
 namespace gpmppi::sim {
 
@@ -22,25 +23,18 @@ const char* to_string(Outcome outcome) {
 }
 
 std::vector<std::string> EpisodeParams::validate() const {
-  std::vector<std::string> out;
-  auto require = [&](bool ok, const char* field, double v, const char* must) {
-    if (!ok) {
-      std::ostringstream s;
-      s << "episode." << field << " (" << v << ") must be " << must;
-      out.push_back(s.str());
-    }
-  };
-  require(std::isfinite(goal_x), "goal_x", goal_x, "finite");
-  require(std::isfinite(goal_y), "goal_y", goal_y, "finite");
-  require(std::isfinite(goal_yaw), "goal_yaw", goal_yaw, "finite");
-  require(reach_distance > 0, "reach_distance", reach_distance, "> 0");
-  require(reach_yaw > 0, "reach_yaw", reach_yaw, "> 0");
-  require(stuck_time > 0, "stuck_time", stuck_time, "> 0");
-  require(stuck_progress > 0, "stuck_progress", stuck_progress, "> 0");
-  require(time_limit > 0, "time_limit", time_limit, "> 0");
-  require(footprint_half > 0, "footprint_half", footprint_half, "> 0");
-  require(body_height > 0.05, "body_height", body_height, "> 0.05");
-  return out;
+  config::Violations check("episode");
+  check.require(std::isfinite(goal_x), "goal_x", goal_x, "finite");
+  check.require(std::isfinite(goal_y), "goal_y", goal_y, "finite");
+  check.require(std::isfinite(goal_yaw), "goal_yaw", goal_yaw, "finite");
+  check.require(reach_distance > 0, "reach_distance", reach_distance, "> 0");
+  check.require(reach_yaw > 0, "reach_yaw", reach_yaw, "> 0");
+  check.require(stuck_time > 0, "stuck_time", stuck_time, "> 0");
+  check.require(stuck_progress > 0, "stuck_progress", stuck_progress, "> 0");
+  check.require(time_limit > 0, "time_limit", time_limit, "> 0");
+  check.require(footprint_half > 0, "footprint_half", footprint_half, "> 0");
+  check.require(body_height > 0.05, "body_height", body_height, "> 0.05");
+  return check.take();
 }
 
 Episode::Episode(const EpisodeParams& params) : params_(params) {}

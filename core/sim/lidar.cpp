@@ -1,35 +1,29 @@
 #include "sim/lidar.hpp"
 
 #include <cmath>
-#include <sstream>
+
+#include "config/violations.hpp"
 
 #include "sim/random.hpp"
 
 namespace gpmppi::sim {
 
 std::vector<std::string> LidarParams::validate() const {
-  std::vector<std::string> out;
-  auto require = [&](bool ok, const char* field, double v, const char* must) {
-    if (!ok) {
-      std::ostringstream s;
-      s << "lidar." << field << " (" << v << ") must be " << must;
-      out.push_back(s.str());
-    }
-  };
-  require(beams >= 1 && beams <= 128, "beams", beams, "in 1..128");
-  require(std::isfinite(min_elevation_deg) && min_elevation_deg >= -89, "min_elevation_deg",
+  config::Violations check("lidar");
+  check.require(beams >= 1 && beams <= 128, "beams", beams, "in 1..128");
+  check.require(std::isfinite(min_elevation_deg) && min_elevation_deg >= -89, "min_elevation_deg",
           min_elevation_deg, ">= -89");
-  require(std::isfinite(max_elevation_deg) && max_elevation_deg <= 89 &&
+  check.require(std::isfinite(max_elevation_deg) && max_elevation_deg <= 89 &&
               max_elevation_deg >= min_elevation_deg,
           "max_elevation_deg", max_elevation_deg, "in [min_elevation_deg, 89]");
-  require(columns >= 1 && columns <= 8192, "columns", columns, "in 1..8192");
-  require(beams * columns <= 65536, "columns", columns, "such that beams * columns <= 65536");
-  require(min_range >= 0, "min_range", min_range, ">= 0");
-  require(max_range > min_range, "max_range", max_range, "> min_range");
-  require(mount_height > 0, "mount_height", mount_height, "> 0");
-  require(noise_std >= 0, "noise_std", noise_std, ">= 0");
-  require(rate_hz > 0, "rate_hz", rate_hz, "> 0");
-  return out;
+  check.require(columns >= 1 && columns <= 8192, "columns", columns, "in 1..8192");
+  check.require(beams * columns <= 65536, "columns", columns, "such that beams * columns <= 65536");
+  check.require(min_range >= 0, "min_range", min_range, ">= 0");
+  check.require(max_range > min_range, "max_range", max_range, "> min_range");
+  check.require(mount_height > 0, "mount_height", mount_height, "> 0");
+  check.require(noise_std >= 0, "noise_std", noise_std, ">= 0");
+  check.require(rate_hz > 0, "rate_hz", rate_hz, "> 0");
+  return check.take();
 }
 
 Lidar::Lidar(const LidarParams& params, std::uint64_t seed) : params_(params), seed_(seed) {
