@@ -17,42 +17,21 @@ namespace gpmppi::costmap {
 namespace rt = gpmppi::runtime;
 using Clock = std::chrono::steady_clock;
 
-namespace {
-
-MapperParams mapper_params(const CostmapComponent::Params& p) {
-  MapperParams m;
-  m.resolution = p.resolution;
-  m.band_min = p.band_min;
-  m.band_max = p.band_max;
-  m.max_range = p.max_range;
-  m.keep_radius = p.keep_radius;
-  m.prob_hit = p.prob_hit;
-  m.prob_miss = p.prob_miss;
-  m.clamp_min = p.clamp_min;
-  m.clamp_max = p.clamp_max;
-  return m;
-}
-
-}  // namespace
-
 std::vector<std::string> CostmapComponent::Params::validate() const {
+  // The core structs word their messages as costmap.<field> too.
+  std::vector<std::string> out = mapper.validate();
   rt::Violations v("costmap");
   v.require(size_cells >= 8 && size_cells <= 512, "size_cells", size_cells,
             "in 8..512 (Costmap capacity)");
-  v.require(inscribed_radius >= 0, "inscribed_radius", inscribed_radius, ">= 0");
-  v.require(inflation_radius >= inscribed_radius, "inflation_radius", inflation_radius,
-            ">= inscribed_radius");
-  v.require(cost_scaling_factor > 0, "cost_scaling_factor", cost_scaling_factor, "> 0");
-  // MapperParams words its messages as costmap.<field> too.
-  std::vector<std::string> out = mapper_params(*this).validate();
   for (std::string& e : v.take()) out.push_back(std::move(e));
+  for (std::string& e : inflation.validate()) out.push_back(std::move(e));
   return out;
 }
 
 struct CostmapComponent::Impl {
   Impl(rt::Runtime& runtime, const Params& p, std::function<void()> wake)
-      : mapper(mapper_params(p)),
-        inflation{p.inscribed_radius, p.inflation_radius, p.cost_scaling_factor},
+      : mapper(p.mapper),
+        inflation(p.inflation),
         points(runtime, rt::topics::kPoints, wake),
         odom(runtime, rt::topics::kOdom, wake),
         costmap(runtime, rt::topics::kCostmap),

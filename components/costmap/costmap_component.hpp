@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "costmap/inflation.hpp"
+#include "costmap/octo_mapper.hpp"
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
 #include "runtime/worker.hpp"
@@ -16,39 +18,18 @@ namespace gpmppi::costmap {
 
 class CostmapComponent : public runtime::Component {
  public:
+  /// The core's mapper and inflation params, read flat (costmap.resolution, …), and the window.
   struct Params {
-    double resolution = 0.05;  ///< [m]
-    int size_cells = 200;      ///< window side [cells] (120 for the paper's real robot)
-    double band_min = 0.4;     ///< obstacle band [m]
-    double band_max = 0.6;
-    double max_range = 5.0;    ///< [m]
-    double keep_radius = 8.0;  ///< the OctoMap is trimmed beyond this [m]
-    double prob_hit = 0.7;
-    double prob_miss = 0.4;
-    double clamp_min = 0.1192;
-    double clamp_max = 0.971;
-    double inscribed_radius = 0.22;  ///< [m]
-    /// [m]; the paper inflates by 0.22 m. Beyond the inscribed radius the cost decays
-    /// (nav2's formula); the planner pays it as proximity, and crashes only within 0.22 m.
-    double inflation_radius = 0.6;
-    double cost_scaling_factor = 3.0;
+    MapperParams mapper;
+    InflationParams inflation;
+    int size_cells = 200;  ///< window side [cells] (120 for the paper's real robot)
     std::string snapshot;  ///< write the OctoMap here (.bt) on save() and on stop; "" for none
 
     template <class V>
     void visit(V& v) {
-      v("resolution", resolution);
+      mapper.visit(v);
       v("size_cells", size_cells);
-      v("band_min", band_min);
-      v("band_max", band_max);
-      v("max_range", max_range);
-      v("keep_radius", keep_radius);
-      v("prob_hit", prob_hit);
-      v("prob_miss", prob_miss);
-      v("clamp_min", clamp_min);
-      v("clamp_max", clamp_max);
-      v("inscribed_radius", inscribed_radius);
-      v("inflation_radius", inflation_radius);
-      v("cost_scaling_factor", cost_scaling_factor);
+      inflation.visit(v);
       v("snapshot", snapshot);
     }
     std::vector<std::string> validate() const;

@@ -4,7 +4,19 @@
 #include <cmath>
 #include <limits>
 
+#include "config/violations.hpp"
+
 namespace gpmppi::costmap {
+
+std::vector<std::string> InflationParams::validate() const {
+  config::Violations check("costmap");
+  check.require(std::isfinite(inscribed_radius) && inscribed_radius >= 0, "inscribed_radius",
+                inscribed_radius, ">= 0");
+  check.require(inflation_radius >= inscribed_radius, "inflation_radius", inflation_radius,
+                ">= inscribed_radius");
+  check.require(cost_scaling_factor > 0, "cost_scaling_factor", cost_scaling_factor, "> 0");
+  return check.take();
+}
 
 std::uint8_t inflation_cost(double distance, const InflationParams& p) {
   if (distance <= 0) return kLethal;

@@ -3,6 +3,7 @@
 // distance transform instead of a per-cell search.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace gpmppi::costmap {
@@ -13,9 +14,20 @@ inline constexpr std::uint8_t kLethal = 254;
 inline constexpr std::uint8_t kUnknown = 255;
 
 struct InflationParams {
-  double inscribed_radius = 0.22;    ///< [m]
-  double inflation_radius = 0.55;    ///< [m]
+  double inscribed_radius = 0.22;  ///< [m]
+  /// [m]; the paper inflates by 0.22 m. Beyond the inscribed radius the cost decays (nav2's
+  /// formula); the planner pays it as proximity, and crashes only within 0.22 m.
+  double inflation_radius = 0.6;
   double cost_scaling_factor = 3.0;  ///< [1/m]
+
+  /// Messages worded costmap.<field>: the costmap component reads these keys flat.
+  std::vector<std::string> validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("inscribed_radius", inscribed_radius);
+    v("inflation_radius", inflation_radius);
+    v("cost_scaling_factor", cost_scaling_factor);
+  }
 };
 
 /// nav2's cost at a distance [m] from the nearest lethal cell: 254 at 0, 253 within the inscribed

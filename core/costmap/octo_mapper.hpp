@@ -28,7 +28,23 @@ struct MapperParams {
   double clamp_max = 0.971;
   double occupancy_threshold = 0.5;
 
+  /// Messages worded costmap.<field>: the costmap component reads these keys flat.
   std::vector<std::string> validate() const;
+  template <class V>
+  void visit(V& v) {
+    v("resolution", resolution);
+    v("band_min", band_min);
+    v("band_max", band_max);
+    v("band_margin", band_margin);
+    v("max_range", max_range);
+    v("keep_radius", keep_radius);
+    v("trim_every", trim_every);
+    v("prob_hit", prob_hit);
+    v("prob_miss", prob_miss);
+    v("clamp_min", clamp_min);
+    v("clamp_max", clamp_max);
+    v("occupancy_threshold", occupancy_threshold);
+  }
 };
 
 struct Point3 {

@@ -144,7 +144,7 @@ TEST(CostmapComponent, SavesTheOctoMapOnRequestAsOctoMapReadsIt) {
 TEST(CostmapComponent, ParamsAreValidated) {
   CostmapComponent::Params p;
   p.size_cells = 1000;
-  p.inflation_radius = 0.1;
+  p.inflation.inflation_radius = 0.1;
   const auto v = p.validate();
   ASSERT_EQ(v.size(), 2u);
   EXPECT_EQ(v[0], "costmap.size_cells (1000) must be in 8..512 (Costmap capacity)");
