@@ -46,9 +46,8 @@ std::vector<std::string> GuidanceParams::validate() const {
 Guidance::Guidance(Controller controller, const GuidanceParams& params)
     : controller_(controller), params_(params) {}
 
-Target Guidance::choose(double x, double y, const Target& goal,
-                        const std::vector<Target>& subgoals, double mean_speed,
-                        bool plan_blocked) {
+Target Guidance::choose(double x, double y, const Target& goal, const std::vector<Target>& subgoals,
+                        double mean_speed, bool plan_blocked) {
   for (Ban& b : bans_) --b.cycles_left;
   std::erase_if(bans_, [](const Ban& b) { return b.cycles_left <= 0; });
   const bool subgoal = !subgoals.empty();
@@ -121,8 +120,8 @@ Target Guidance::commit(double x, double y, const std::vector<Target>& subgoals)
     held_ = *fresh;
     held_for_ = 0;
     // The same frontier recommended again keeps its progress count.
-    if (!tracked_ || std::hypot(fresh->x - tracked_->x, fresh->y - tracked_->y) >=
-                         params_.subgoal_ban_radius) {
+    if (!tracked_ ||
+        std::hypot(fresh->x - tracked_->x, fresh->y - tracked_->y) >= params_.subgoal_ban_radius) {
       tracked_ = *fresh;
       closest_ = std::hypot(fresh->x - x, fresh->y - y);
       no_progress_for_ = 0;

@@ -93,7 +93,7 @@ class Guidance {
   int held_for_ = 0;
   std::optional<Target> tracked_;  ///< the subgoal progress is measured to
   double closest_ = 0;             ///< the robot's closest approach to it [m]
-  int no_progress_for_ = 0;  ///< cycles since it last came subgoal_progress closer
+  int no_progress_for_ = 0;        ///< cycles since it last came subgoal_progress closer
   struct Ban {
     double x, y;
     int cycles_left;

@@ -187,7 +187,8 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   // swinging into the inflation would cost more than the yaw it gains).
   const double fade =
       p.approach_radius > p.align_radius
-          ? std::clamp((to_target - p.align_radius) / (p.approach_radius - p.align_radius), 0.0, 1.0)
+          ? std::clamp((to_target - p.align_radius) / (p.approach_radius - p.align_radius), 0.0,
+                       1.0)
           : 1.0;
   in.proximity_cost = static_cast<float>(p.proximity_cost * fade);
   in.footprint_half = static_cast<float>(p.footprint_half);

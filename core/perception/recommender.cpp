@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "config/violations.hpp"
-
 #include "sgp/lbfgs.hpp"
 
 namespace gpmppi::perception {
@@ -26,9 +25,10 @@ std::vector<std::string> RecommenderParams::validate() const {
   check.require(inducing >= 2, "inducing", inducing, ">= 2");
   check.require(max_iterations >= 0, "max_iterations", max_iterations, ">= 0");
   check.require(hyper.var > 0 && hyper.alpha > 0 && hyper.likelihood_variance > 0 &&
-              hyper.lengthscales.minCoeff() > 0 && hyper.white >= 0,
-          "hyper", hyper.var, "positive (var, lengthscales, alpha, likelihood_variance)");
-  check.require(grid.azimuths >= 3 && grid.elevations >= 1, "grid", grid.azimuths, "at least 3 x 1");
+                    hyper.lengthscales.minCoeff() > 0 && hyper.white >= 0,
+                "hyper", hyper.var, "positive (var, lengthscales, alpha, likelihood_variance)");
+  check.require(grid.azimuths >= 3 && grid.elevations >= 1, "grid", grid.azimuths,
+                "at least 3 x 1");
   check.require(k_dst >= 0 && k_dir >= 0, "k_dst", k_dst, ">= 0 (and k_dir too)");
   for (auto& e : check.take()) out.push_back(e);
   return out;

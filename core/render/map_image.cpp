@@ -223,7 +223,8 @@ void contact_sheet(const std::vector<std::string>& pngs, int columns, int tile_w
     tile_height = std::max(tile_height,
                            static_cast<int>(std::ceil(cairo_image_surface_get_height(t) * scale)));
   }
-  columns = std::max(1, std::min<int>(columns, static_cast<int>(std::max<std::size_t>(1, pngs.size()))));
+  columns =
+      std::max(1, std::min<int>(columns, static_cast<int>(std::max<std::size_t>(1, pngs.size()))));
   const int rows = (static_cast<int>(pngs.size()) + columns - 1) / columns;
   cairo_surface_t* sheet = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, columns * tile_width,
                                                       std::max(1, rows) * tile_height);

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "config/violations.hpp"
-
 #include "sim/random.hpp"
 
 namespace gpmppi::sim {
@@ -12,10 +11,10 @@ std::vector<std::string> LidarParams::validate() const {
   config::Violations check("lidar");
   check.require(beams >= 1 && beams <= 128, "beams", beams, "in 1..128");
   check.require(std::isfinite(min_elevation_deg) && min_elevation_deg >= -89, "min_elevation_deg",
-          min_elevation_deg, ">= -89");
+                min_elevation_deg, ">= -89");
   check.require(std::isfinite(max_elevation_deg) && max_elevation_deg <= 89 &&
-              max_elevation_deg >= min_elevation_deg,
-          "max_elevation_deg", max_elevation_deg, "in [min_elevation_deg, 89]");
+                    max_elevation_deg >= min_elevation_deg,
+                "max_elevation_deg", max_elevation_deg, "in [min_elevation_deg, 89]");
   check.require(columns >= 1 && columns <= 8192, "columns", columns, "in 1..8192");
   check.require(beams * columns <= 65536, "columns", columns, "such that beams * columns <= 65536");
   check.require(min_range >= 0, "min_range", min_range, ">= 0");

@@ -160,11 +160,12 @@ Box wall(const std::string& name, double x, double y, double yaw, double length,
 void add_trap(World& w, double x, double y, double facing, double width, double depth,
               const MazeParams& p) {
   const double cx = std::cos(facing), cy = std::sin(facing);  // toward the opening
-  const double px = -cy, py = cx;                               // across it
+  const double px = -cy, py = cx;                             // across it
   const std::string n = "trap" + std::to_string(w.boxes.size());
   w.boxes.push_back(wall(n + "_back", x, y, facing + M_PI / 2, width, p));
   for (double side : {-1.0, 1.0}) {
-    w.boxes.push_back(wall(n + (side < 0 ? "_right" : "_left"), x + side * width / 2 * px + depth / 2 * cx,
+    w.boxes.push_back(wall(n + (side < 0 ? "_right" : "_left"),
+                           x + side * width / 2 * px + depth / 2 * cx,
                            y + side * width / 2 * py + depth / 2 * cy, facing, depth, p));
   }
 }
@@ -246,8 +247,8 @@ Maze generate_maze(const MazeParams& p) {
     const Scene scene(m.world);
     if (!clear_of(scene, ends->start_x, ends->start_y, p.rules.clearance) ||
         !clear_of(scene, ends->goal_x, ends->goal_y, p.rules.clearance) ||
-        !connected(blocked_grid(scene, area, p.rules.drive_clearance), ends->start_x,
-                   ends->start_y, ends->goal_x, ends->goal_y)) {
+        !connected(blocked_grid(scene, area, p.rules.drive_clearance), ends->start_x, ends->start_y,
+                   ends->goal_x, ends->goal_y)) {
       continue;
     }
     m.ends = *ends;

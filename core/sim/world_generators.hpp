@@ -29,9 +29,9 @@ struct Endpoints {
 /// What a start and goal must satisfy.
 struct EndpointRules {
   double min_distance = 15, max_distance = 30;  ///< between start and goal [m]
-  double clearance = 1.0;  ///< of start and goal from every obstacle [m]
+  double clearance = 1.0;                       ///< of start and goal from every obstacle [m]
   double drive_clearance = 0.35;  ///< of the path between them from every obstacle [m]
-  double margin = 2.0;     ///< of start and goal from the area's edge [m]
+  double margin = 2.0;            ///< of start and goal from the area's edge [m]
 };
 
 /// True when a disc of radius clearance can move from (x0, y0) to (x1, y1) inside the area
@@ -48,9 +48,9 @@ std::optional<Endpoints> pick_endpoints(const World& world, const Bounds& area,
 /// start to the goal with its open side toward the start (the trap MPPI alone drives into, as
 /// the paper's MU1), the others and some straight walls elsewhere. Deterministic for a seed.
 struct MazeParams {
-  double size = 30;  ///< side of the arena, centred on the origin [m]
-  int traps = 3;     ///< U-shaped dead ends, >= 1
-  int walls = 5;     ///< straight walls beside them
+  double size = 30;                                ///< side of the arena, centred on the origin [m]
+  int traps = 3;                                   ///< U-shaped dead ends, >= 1
+  int walls = 5;                                   ///< straight walls beside them
   double wall_thickness = 0.2, wall_height = 2.8;  ///< [m]
   EndpointRules rules;
   std::uint64_t seed = 1;

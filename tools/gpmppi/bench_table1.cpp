@@ -1,6 +1,5 @@
 #include "bench_table1.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -143,8 +142,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
   // The table, ours beside the paper's.
   std::ostringstream md;
   md << "Table I, " << o.trials << " trials per cell (seeds " << o.first_seed << ".."
-     << o.first_seed + o.trials - 1
-     << "); each cell: ours / the paper's.\n\n| mission | metric |";
+     << o.first_seed + o.trials - 1 << "); each cell: ours / the paper's.\n\n| mission | metric |";
   for (const auto& c : o.controllers) md << " " << c << " |";
   md << "\n|---|---|";
   for (std::size_t i = 0; i < o.controllers.size(); ++i) md << "---|";
@@ -227,8 +225,9 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
     image.draw_title(mission.title + ": " + std::to_string(o.trials) + " trials per controller");
     image.save_png(out + "/" + m + "_trajectories.png");
   }
-  std::cout << "\nwrote " << out << "/table1.md, trials.csv, *_trajectories.png, "
-            << "*_gp_mppi_rm_velocity.png, and <trial>_last_seconds.png of each that did not reach\n";
+  std::cout
+      << "\nwrote " << out << "/table1.md, trials.csv, *_trajectories.png, "
+      << "*_gp_mppi_rm_velocity.png, and <trial>_last_seconds.png of each that did not reach\n";
   return 0;
 }
 

@@ -32,10 +32,9 @@ Mission generate(int k, int worlds, int seed, const std::string& folder) {
     const int forests = (worlds + 1) / 2;
     const double density = forests > 1 ? 0.1 + 0.3 * (k / 2) / (forests - 1) : 0.25;
     const double h = kForestHalfSide;
-    world = sim::generate_forest({-h, -h, h, h, density, 0.1, 0.3, 3.0,
-                                  static_cast<std::uint64_t>(seed)});
-    const auto e = sim::pick_endpoints(world, {-h, -h, h, h}, {},
-                                       static_cast<std::uint64_t>(seed));
+    world = sim::generate_forest(
+        {-h, -h, h, h, density, 0.1, 0.3, 3.0, static_cast<std::uint64_t>(seed)});
+    const auto e = sim::pick_endpoints(world, {-h, -h, h, h}, {}, static_cast<std::uint64_t>(seed));
     if (!e) {
       throw sim::WorldError(name + ": no start and goal with a drivable way between them");
     }
@@ -51,7 +50,10 @@ Mission generate(int k, int worlds, int seed, const std::string& folder) {
   }
   world.name = name;
   sim::save_world_yaml(world, file);
-  return {name, title, file, {ends.start_x, ends.start_y, ends.start_yaw},
+  return {name,
+          title,
+          file,
+          {ends.start_x, ends.start_y, ends.start_yaw},
           {ends.goal_x, ends.goal_y, ends.goal_yaw}};
 }
 
@@ -66,7 +68,8 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
     for (int k = 0; k < o.worlds; ++k) {
       const Mission m = generate(k, o.worlds, o.first_seed + k, out);
       for (const std::string& c : o.controllers) {
-        trials.push_back({m, c, o.first_seed + k, fs::absolute(out + "/" + m.name + "_" + c).string()});
+        trials.push_back(
+            {m, c, o.first_seed + k, fs::absolute(out + "/" + m.name + "_" + c).string()});
         kinds.push_back(k % 2 == 0 ? "forest" : "maze");
       }
     }
@@ -115,7 +118,8 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
     }
   }
   std::ostringstream md;
-  md << o.worlds << " generated worlds (seeds " << o.first_seed << ".." << o.first_seed + o.worlds - 1
+  md << o.worlds << " generated worlds (seeds " << o.first_seed << ".."
+     << o.first_seed + o.worlds - 1
      << "): forests of 0.1-0.4 trees/m^2 and mazes with a U-shaped dead end across the way; "
         "start and goal 15-30 m apart.\n\n| controller | worlds | reached | collided | success |\n"
         "|---|---|---|---|---|\n";

@@ -8,11 +8,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
-#include <filesystem>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -299,9 +299,8 @@ TrialResult score(const Trial& trial) {
       }
       last.rollouts.clear();
       const std::uint32_t steps = p->rollout_steps();
-      for (std::uint32_t j = 0; steps > 0 && j < p->rollout_count() &&
-                                (j + 1) * steps <= p->rollouts().size();
-           ++j) {
+      for (std::uint32_t j = 0;
+           steps > 0 && j < p->rollout_count() && (j + 1) * steps <= p->rollouts().size(); ++j) {
         auto& path = last.rollouts.emplace_back();
         for (std::uint32_t i = 0; i < steps; ++i) {
           const auto& q = p->rollouts()[j * steps + i];
@@ -323,7 +322,8 @@ TrialResult score(const Trial& trial) {
       if (!runtime::from_cdr(m.data, m.size, *cm, payload)) return;
       const std::size_t n = static_cast<std::size_t>(cm->width()) * cm->height();
       if (n == 0 || n > cm->cells().size()) return;
-      last.costmap.assign(cm->cells().begin(), cm->cells().begin() + static_cast<std::ptrdiff_t>(n));
+      last.costmap.assign(cm->cells().begin(),
+                          cm->cells().begin() + static_cast<std::ptrdiff_t>(n));
       last.costmap_origin_x = cm->origin_x();
       last.costmap_origin_y = cm->origin_y();
       last.costmap_resolution = cm->resolution();
@@ -357,7 +357,7 @@ void render_trial(const Trial& trial, const TrialResult& result, const std::stri
 
 void render_last_seconds(const Trial& trial, const TrialResult& result,
                          const std::string& launch_dir, const std::string& png) {
-  constexpr double kSeconds = 10;  // of trajectory drawn
+  constexpr double kSeconds = 10;   // of trajectory drawn
   constexpr double kHalfWidth = 6;  // [m] of the picture around where the robot ended
   const sim::World world = sim::load_world(world_path(trial.mission, launch_dir));
   const auto& end = result.trajectory.back();

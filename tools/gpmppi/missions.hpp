@@ -60,8 +60,8 @@ struct TrialResult {
     double time = 0;  ///< of the last plan [s]
     double costmap_origin_x = 0, costmap_origin_y = 0, costmap_resolution = 0;
     int costmap_width = 0, costmap_height = 0;
-    std::vector<std::uint8_t> costmap;             ///< nav2 values; empty when none was recorded
-    std::vector<std::array<double, 2>> plan;       ///< the predicted optimal trajectory
+    std::vector<std::uint8_t> costmap;        ///< nav2 values; empty when none was recorded
+    std::vector<std::array<double, 2>> plan;  ///< the predicted optimal trajectory
     std::vector<std::vector<std::array<double, 2>>> rollouts;  ///< sampled rollouts
     int mode = 0;
     std::array<double, 2> target{};

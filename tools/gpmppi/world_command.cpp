@@ -58,9 +58,10 @@ int world_maze(const sim::MazeParams& params, const std::string& out) {
     const sim::Maze m = sim::generate_maze(params);
     sim::save_world_yaml(m.world, out);
     const auto& e = m.ends;
-    std::printf("wrote %s (%zu walls)\n  start: [%.2f, %.2f, %.1fdeg]\n  goal: [%.2f, %.2f, %.1fdeg]\n",
-                out.c_str(), m.world.boxes.size(), e.start_x, e.start_y, e.start_yaw * 180 / M_PI,
-                e.goal_x, e.goal_y, e.goal_yaw * 180 / M_PI);
+    std::printf(
+        "wrote %s (%zu walls)\n  start: [%.2f, %.2f, %.1fdeg]\n  goal: [%.2f, %.2f, %.1fdeg]\n",
+        out.c_str(), m.world.boxes.size(), e.start_x, e.start_y, e.start_yaw * 180 / M_PI, e.goal_x,
+        e.goal_y, e.goal_yaw * 180 / M_PI);
     return 0;
   } catch (const sim::WorldError& e) {
     std::cerr << e.what() << "\n";

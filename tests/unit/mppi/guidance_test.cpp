@@ -29,8 +29,8 @@ TEST(Guidance, RecoveryModeWhileSlowAndFarFromTheGoal) {
   EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.8, false).x, 10);  // fast: the goal
   EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.5, false).x, 2);   // under u_th = 0.55: the subgoal
   EXPECT_EQ(g.mode(), Mode::kRecovery);
-  EXPECT_EQ(g.choose(9.5, 0, kGoal, {kSub}, 0.1, false).x, 10);        // within 1 m of the goal
-  EXPECT_EQ(g.choose(0, 0, kGoal, {}, 0.1, false).x, 10);  // no subgoal
+  EXPECT_EQ(g.choose(9.5, 0, kGoal, {kSub}, 0.1, false).x, 10);  // within 1 m of the goal
+  EXPECT_EQ(g.choose(0, 0, kGoal, {}, 0.1, false).x, 10);        // no subgoal
 }
 
 TEST(Guidance, HysteresisHoldsRecoveryForSomeCycles) {
@@ -53,7 +53,8 @@ TEST(Guidance, AChosenSubgoalIsHeldUntilNearOrExpired) {
   EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.0, false).x, 2);
   EXPECT_EQ(g.choose(0, 0, kGoal, {other}, 1.0, false).x, 2);  // the recommendation flipped: held
   EXPECT_EQ(g.choose(0, 0, kGoal, {other}, 1.0, false).x, 2);
-  EXPECT_EQ(g.choose(0, 0, kGoal, {other}, 1.0, false).x, -2);  // held for 3 cycles, then the new one
+  EXPECT_EQ(g.choose(0, 0, kGoal, {other}, 1.0, false).x,
+            -2);  // held for 3 cycles, then the new one
   Guidance h(Controller::kGpMppiSm, p);
   h.choose(0, 0, kGoal, {kSub}, 1.0, false);
   EXPECT_EQ(h.choose(1.5, 2.5, kGoal, {other}, 1.0, false).x, -2);  // within 1 m of the held one
@@ -74,10 +75,11 @@ TEST(Guidance, RecoveryMeasuresTheStallOnlyAfterACycleTowardTheGoal) {
   p.hysteresis = 1;
   p.subgoal_hold = 1;
   Guidance g(Controller::kGpMppiRm, p);
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 2);   // slow toward the goal: RM
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 10);  // slow toward the subgoal: says nothing
-  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 2);   // slow toward the goal again: RM
-  p.stall_on_goal_only = false;                       // the paper: any cycle counts
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 2);  // slow toward the goal: RM
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1, false).x,
+            10);  // slow toward the subgoal: says nothing
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 2);  // slow toward the goal again: RM
+  p.stall_on_goal_only = false;                               // the paper: any cycle counts
   Guidance paper(Controller::kGpMppiRm, p);
   paper.choose(0, 0, kGoal, {kSub}, 0.1, false);
   EXPECT_EQ(paper.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 2);
@@ -94,7 +96,8 @@ TEST(Guidance, ASubgoalTheRobotGetsNoCloserToIsGivenUpForTheNextCandidate) {
   const Target next{-2, 3, 0};
   const std::vector<Target> both{kSub, next};
   // Creeping toward it, 0.1 m a cycle: progress, kept.
-  for (int k = 0; k < 10; ++k) EXPECT_EQ(g.choose(0.06 * k, 0.08 * k, kGoal, both, 1.0, false).x, 2);
+  for (int k = 0; k < 10; ++k)
+    EXPECT_EQ(g.choose(0.06 * k, 0.08 * k, kGoal, both, 1.0, false).x, 2);
   // Standing still: given up after 5 cycles, and the next candidate taken.
   int cycles = 0;
   while (g.choose(0.54, 0.72, kGoal, both, 1.0, false).x == 2) ASSERT_LT(++cycles, 10);

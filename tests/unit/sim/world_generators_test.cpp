@@ -39,7 +39,7 @@ TEST(WorldGenerators, DrivableFindsTheWayAroundAWallAndNotThroughAClosedOne) {
   w.boxes.push_back({"wall", 0, 0, 1, 0, 0.2, 6, 2});  // across x = 0, y in [-3, 3]
   const Bounds area{-5, -5, 5, 5};
   EXPECT_TRUE(drivable(w, area, -3, 0, 3, 0, 0.3));
-  w.boxes.push_back({"top", 0, 4, 1, 0, 0.2, 2, 2});    // y in [3, 5]: the north way closed
+  w.boxes.push_back({"top", 0, 4, 1, 0, 0.2, 2, 2});      // y in [3, 5]: the north way closed
   w.boxes.push_back({"bottom", 0, -4, 1, 0, 0.2, 2, 2});  // and the south
   EXPECT_FALSE(drivable(w, area, -3, 0, 3, 0, 0.3));
   EXPECT_TRUE(drivable(w, area, -3, 0, -3, 3, 0.3));
