@@ -68,8 +68,9 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
     for (int k = 0; k < o.worlds; ++k) {
       const Mission m = generate(k, o.worlds, o.first_seed + k, out);
       for (const std::string& c : o.controllers) {
-        trials.push_back(
-            {m, c, o.first_seed + k, fs::absolute(out + "/" + m.name + "_" + c).string()});
+        Trial t{m, c, o.first_seed + k, fs::absolute(out + "/" + m.name + "_" + c).string()};
+        t.planner_params = o.planner_params;
+        trials.push_back(t);
         kinds.push_back(k % 2 == 0 ? "forest" : "maze");
       }
     }

@@ -14,7 +14,8 @@ struct WorldsOptions {
   int first_seed = 1;  ///< world k (0..worlds-1) is generated and run with seed first_seed + k
   std::vector<std::string> controllers = {"gp_mppi_rm"};  ///< each one of controllers()
   int jobs = 1;
-  std::string output;  ///< folder (default out/worlds beside launch_cfg)
+  std::string output;          ///< folder (default out/worlds beside launch_cfg)
+  std::string planner_params;  ///< extra planner params for every trial, "key: value, ..."
 };
 
 int bench_worlds(const WorldsOptions& options, const std::string& launch_dir);

@@ -215,6 +215,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(gpmppi::tools::controllers()));
   worlds_cmd->add_option("--jobs,-j", worlds.jobs, "trials run at once")->check(CLI::Range(1, 32));
   worlds_cmd->add_option("-o,--output", worlds.output, "folder (default out/worlds)");
+  worlds_cmd->add_option("--planner", worlds.planner_params,
+                         "extra planner params for every trial, as bench table1 takes them");
 
   double realtime_seconds = 150;
   auto* realtime_cmd = bench_cmd->add_subcommand(
