@@ -45,7 +45,7 @@ struct GuidanceParams {
   /// A held subgoal the robot came no subgoal_progress closer to in subgoal_stall cycles is given
   /// up (a frontier seen through a gap the robot does not fit): for subgoal_ban cycles no
   /// candidate within subgoal_ban_radius of it is chosen; the next best is (0: never, the paper).
-  int subgoal_stall = 150;
+  int subgoal_stall = 90;
   double subgoal_progress = 0.25;  ///< [m]
   int subgoal_ban = 300;
   double subgoal_ban_radius = 1.5;  ///< [m]

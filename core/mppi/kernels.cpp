@@ -124,7 +124,7 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
     // Motion primitives: rollouts 1..primitive_samples() hold a fixed speed and turn rate.
     // Floats, not bools: a bool array in the lane loop stops GCC from vectorising it.
     float primitive[kLanes];
-    float prim_v[kLanes], prim_w[kLanes];
+    float prim_v[kLanes], prim_w[kLanes], prim_stop[kLanes];
     [[maybe_unused]] float crashed[kLanes], armed[kLanes];
     for (int i = 0; i < kLanes; ++i) {
       x[i] = in.x0;
@@ -140,6 +140,7 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
                   static_cast<float>(in.primitive_speeds > 0 ? in.primitive_speeds : 1);
       prim_w[i] = lim_w * static_cast<float>(turn - kPrimitiveTurns / 2) /
                   static_cast<float>(kPrimitiveTurns / 2);
+      prim_stop[i] = prim_v[i] > 0 ? in.primitive_reach / (prim_v[i] * dt) : 0.0f;
       if constexpr (kStops) crashed[i] = armed[i] = 0;
     }
     for (int k = 0; k < in.horizon; ++k) {
@@ -154,7 +155,8 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
         v = v > lim_v ? set_v : (v < -lim_v ? -set_v : v);
         w = w > lim_w ? set_w : (w < -lim_w ? -set_w : w);
         const bool held = primitive[i] > 0;
-        v = held ? prim_v[i] : v;
+        const float kf = static_cast<float>(k);
+        v = held ? (kf < prim_stop[i] ? prim_v[i] : 0.0f) : v;
         w = held ? (k < in.primitive_turn_steps ? prim_w[i] : 0.0f) : w;
         const float ev = v - uv, ew = w - uw;  // the noise actually applied
         dvk[i] = ev;

@@ -43,9 +43,11 @@ struct RolloutInputs {
   int crash_stop_steps = 0;
   /// Speed levels of the motion primitives (0: none). Rollout 1 + l * kPrimitiveTurns + t holds
   /// v = max_v * l / primitive_speeds over the whole horizon, and turns at
-  /// omega = max_w * (t - 8) / 8 for its first primitive_turn_steps steps, then drives straight.
+  /// omega = max_w * (t - 8) / 8 for its first primitive_turn_steps steps, then drives straight,
+  /// until it has covered primitive_reach metres, where it stops.
   int primitive_speeds = 0;
   int primitive_turn_steps = 0;
+  float primitive_reach = 3.0e38f;  ///< [m]
   float max_v = 0, max_w = 0;
   float clamp_factor = 1;  ///< an over-limit sample becomes clamp_factor * limit
 };

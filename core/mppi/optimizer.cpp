@@ -210,6 +210,9 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   in.crash_stop_steps = static_cast<int>(std::lround(p.crash_stop_time / p.dt));
   in.primitive_speeds = p.primitive_speeds;
   in.primitive_turn_steps = static_cast<int>(std::lround(p.primitive_turn_time / p.dt));
+  // Primitives stop at the target's distance: near it, one that held its speed for the whole
+  // horizon would overshoot into whatever stands beyond, and standing still would win.
+  in.primitive_reach = static_cast<float>(to_target);
   in.max_v = static_cast<float>(p.max_linear);
   in.max_w = static_cast<float>(p.max_angular);
   in.clamp_factor = static_cast<float>(p.rollout_clamp);

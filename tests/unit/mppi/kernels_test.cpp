@@ -131,6 +131,28 @@ TEST(Kernels, MotionPrimitivesHoldTheirSpeedAndTurnRate) {
   EXPECT_NEAR(b.costs[9], 2 * (2.5 + gamma - 1 + 0.5), 1e-5);
 }
 
+TEST(Kernels, AMotionPrimitiveStopsOnceItHasCoveredItsReach) {
+  OneBlock b;
+  b.in.primitive_speeds = 2;  // rollouts 18..34: v = 0.75, 0.375 m per step of 0.5 s
+  b.in.samples = b.in.padded = 3 * kLanes;
+  b.dv.assign(2 * 3 * kLanes, 0.f);
+  b.dw.assign(2 * 3 * kLanes, 0.f);
+  b.in.dv = b.dv.data();
+  b.in.dw = b.dw.data();
+  b.costs.assign(3 * kLanes, 0.f);
+  RolloutInputs far = b.in;
+  b.in.primitive_reach = 0.3f;  // reached after the first step
+  rollouts(b.in, 0, 3, b.costs.data());
+  const int padded = 3 * kLanes, straight = 1 + kPrimitiveTurns + kPrimitiveTurns / 2;
+  EXPECT_EQ(b.dv[straight], -0.25f);         // step 0: v = 0.75 against u = 1
+  EXPECT_EQ(b.dv[padded + straight], -1.f);  // step 1: v = 0, the reach covered
+  std::vector<float> dv(2 * 3 * kLanes, 0.f), dw(2 * 3 * kLanes, 0.f);
+  far.dv = dv.data();
+  far.dw = dw.data();
+  rollouts(far, 0, 3, b.costs.data());
+  EXPECT_EQ(dv[padded + straight], -0.25f);  // without a reach it holds its speed
+}
+
 TEST(Kernels, ControlLimitsAndTheAuthorsClamp) {
   OneBlock b;
   b.u_v = {1.4f, 1.4f};

@@ -157,6 +157,20 @@ TEST(Optimizer, DoesNotCrashIntoAWallAhead) {
   EXPECT_LT(o.max_x, 2.0);
 }
 
+TEST(Optimizer, StopsAtAGoalJustShortOfAWall) {
+  // The goal 0.8 m ahead, a wall 0.5 m behind it: a plan that overshoots pays for the wall.
+  CrashMap map = empty_map();
+  add_box(map, 1.5, -3, 1.7, 3, 0.1);
+  const sim::World world = as_world({{1.5, -3, 1.7, 3}});
+  MppiParams p;
+  Optimizer opt(p);
+  Guidance g(Controller::kMppi, {});
+  const Outcome o = drive(opt, g, map, world, {0.8, 0, 0}, {}, 150);
+  EXPECT_FALSE(o.collided);
+  EXPECT_LT(o.closest, 0.1);
+  EXPECT_LT(std::hypot(o.end.x - 0.8, o.end.y), 0.1);
+}
+
 // A U open toward the robot (-x), the goal behind its bottom.
 struct Trap {
   CrashMap map = empty_map();
