@@ -51,11 +51,11 @@ struct MppiParams {
   /// Motion primitives: 17 * primitive_speeds rollouts after rollout 0 hold a fixed speed
   /// (0, 1/n, … (n-1)/n of max_linear) until they have covered the distance to the target, then
   /// stop; they turn at one of 17 rates over -max..max angular for primitive_turn_time, then drive
-  /// straight. (One that held its speed past a target in front of a trunk lost to standing still.) The sampled noise (std 0.15
-  /// m/s, 0.17 rad/s per step) moves a rollout's heading by about 0.03 rad in a second: alone it
-  /// can neither brake before a wall seen late nor find the turn around a corner. The primitives
-  /// can, and when every other rollout crashes one of them (at worst standing still) wins instead
-  /// of an average of crashes.
+  /// straight. (One that held its speed past a target in front of a trunk lost to standing still.)
+  /// The sampled noise (std 0.15 m/s, 0.17 rad/s per step) moves a rollout's heading by about 0.03
+  /// rad in a second: alone it can neither brake before a wall seen late nor find the turn around a
+  /// corner. The primitives can, and when every other rollout crashes one of them (at worst
+  /// standing still) wins instead of an average of crashes.
   int primitive_speeds = 3;
   /// A footprint point on a cell whose cost (as a fraction of the inscribed cost) is at least
   /// crash_level is a crash. The paper counts any cell > 0 (its costmap inflates no further than
