@@ -124,7 +124,7 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
     // Motion primitives: rollouts 1..primitive_samples() hold a fixed speed and turn rate.
     // Floats, not bools: a bool array in the lane loop stops GCC from vectorising it.
     float primitive[kLanes];
-    float prim_v[kLanes], prim_w[kLanes], prim_stop[kLanes];
+    float prim_v[kLanes], prim_w[kLanes], prim_start[kLanes], prim_stop[kLanes];
     [[maybe_unused]] float crashed[kLanes], armed[kLanes];
     for (int i = 0; i < kLanes; ++i) {
       x[i] = in.x0;
@@ -132,15 +132,18 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
       th[i] = in.yaw0;
       cost[i] = 0;
       const int j = m0 + i - 1;
-      const bool is_primitive = j >= 0 && j < in.primitive_speeds * kPrimitiveTurns;
+      const int levels = in.primitive_speeds > 0 ? in.primitive_speeds + in.primitive_pivots : 0;
+      const bool is_primitive = j >= 0 && j < levels * kPrimitiveTurns;
       primitive[i] = is_primitive ? 1.0f : 0.0f;
       const int level = is_primitive ? j / kPrimitiveTurns : 0;
       const int turn = is_primitive ? j % kPrimitiveTurns : kPrimitiveTurns / 2;
-      prim_v[i] = lim_v * static_cast<float>(level) /
-                  static_cast<float>(in.primitive_speeds > 0 ? in.primitive_speeds : 1);
+      const bool pivot = level == in.primitive_speeds;
+      const float speeds = static_cast<float>(in.primitive_speeds > 0 ? in.primitive_speeds : 1);
+      prim_v[i] = lim_v * static_cast<float>(pivot ? 1 : level) / speeds;
       prim_w[i] = lim_w * static_cast<float>(turn - kPrimitiveTurns / 2) /
                   static_cast<float>(kPrimitiveTurns / 2);
-      prim_stop[i] = prim_v[i] > 0 ? in.primitive_reach / (prim_v[i] * dt) : 0.0f;
+      prim_start[i] = pivot ? static_cast<float>(in.primitive_turn_steps) : 0.0f;
+      prim_stop[i] = prim_start[i] + (prim_v[i] > 0 ? in.primitive_reach / (prim_v[i] * dt) : 0.0f);
       if constexpr (kStops) crashed[i] = armed[i] = 0;
     }
     for (int k = 0; k < in.horizon; ++k) {
@@ -156,7 +159,8 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
         w = w > lim_w ? set_w : (w < -lim_w ? -set_w : w);
         const bool held = primitive[i] > 0;
         const float kf = static_cast<float>(k);
-        v = held ? (kf < prim_stop[i] ? prim_v[i] : 0.0f) : v;
+        const bool moving = kf >= prim_start[i] && kf < prim_stop[i];
+        v = held ? (moving ? prim_v[i] : 0.0f) : v;
         w = held ? (k < in.primitive_turn_steps ? prim_w[i] : 0.0f) : w;
         const float ev = v - uv, ew = w - uw;  // the noise actually applied
         dvk[i] = ev;

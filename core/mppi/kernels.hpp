@@ -44,8 +44,11 @@ struct RolloutInputs {
   /// Speed levels of the motion primitives (0: none). Rollout 1 + l * kPrimitiveTurns + t holds
   /// v = max_v * l / primitive_speeds over the whole horizon, and turns at
   /// omega = max_w * (t - 8) / 8 for its first primitive_turn_steps steps, then drives straight,
-  /// until it has covered primitive_reach metres, where it stops.
+  /// until it has covered primitive_reach metres, where it stops. With primitive_pivots, the
+  /// rollouts of level l = primitive_speeds turn in place for primitive_turn_steps, then drive at
+  /// max_v / primitive_speeds until they have covered primitive_reach.
   int primitive_speeds = 0;
+  bool primitive_pivots = false;
   int primitive_turn_steps = 0;
   float primitive_reach = 3.0e38f;  ///< [m]
   float max_v = 0, max_w = 0;

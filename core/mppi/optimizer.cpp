@@ -209,6 +209,7 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   in.dt_scaled = p.dt_scaled_cost;
   in.crash_stop_steps = static_cast<int>(std::lround(p.crash_stop_time / p.dt));
   in.primitive_speeds = p.primitive_speeds;
+  in.primitive_pivots = p.primitive_pivots;
   in.primitive_turn_steps = static_cast<int>(std::lround(p.primitive_turn_time / p.dt));
   // Primitives stop at the target's distance: near it, one that held its speed for the whole
   // horizon would overshoot into whatever stands beyond, and standing still would win.

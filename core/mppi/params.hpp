@@ -57,6 +57,10 @@ struct MppiParams {
   /// corner. The primitives can, and when every other rollout crashes one of them (at worst
   /// standing still) wins instead of an average of crashes.
   int primitive_speeds = 3;
+  /// 17 more primitives turn in place at one of the 17 rates for primitive_turn_time, then drive
+  /// at max_linear / primitive_speeds: between a wall ahead and one beside, every primitive that
+  /// turns while it drives touched one, and standing still won for 30 s.
+  bool primitive_pivots = true;
   /// A footprint point on a cell whose cost (as a fraction of the inscribed cost) is at least
   /// crash_level is a crash. The paper counts any cell > 0 (its costmap inflates no further than
   /// the inscribed radius); 1 counts lethal and inscribed cells, so that the inflation beyond is a
@@ -116,6 +120,7 @@ struct MppiParams {
     v("seed", seed);
     v("crash_stop_time", crash_stop_time);
     v("primitive_speeds", primitive_speeds);
+    v("primitive_pivots", primitive_pivots);
     v("crash_level", crash_level);
     v("proximity_cost", proximity_cost);
     v("q_distance", q_distance);

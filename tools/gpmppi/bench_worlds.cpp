@@ -22,13 +22,15 @@ namespace {
 constexpr double kForestHalfSide = 20;  // [m]: forests of 40 m x 40 m
 
 // World k: forests at even k, their densities spread evenly over [0.1, 0.4]; mazes at odd k.
+bool is_forest(int k) { return k % 2 == 0; }
+
 Mission generate(int k, int worlds, int seed, const std::string& folder) {
   const std::string name = "world_" + std::to_string(k + 1);
   const std::string file = fs::absolute(folder + "/" + name + ".yaml").string();
   char title[128];
   sim::World world;
   sim::Endpoints ends;
-  if (k % 2 == 0) {
+  if (is_forest(k)) {
     const int forests = (worlds + 1) / 2;
     const double density = forests > 1 ? 0.1 + 0.3 * (k / 2) / (forests - 1) : 0.25;
     const double h = kForestHalfSide;
@@ -63,7 +65,7 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
   const std::string out = o.output.empty() ? launch_dir + "../out/worlds" : o.output;
   fs::create_directories(out);
   std::vector<Trial> trials;
-  std::vector<std::string> kinds;
+  std::vector<std::string> kinds;  // of trials[i]'s world
   try {
     for (int k = 0; k < o.worlds; ++k) {
       const Mission m = generate(k, o.worlds, o.first_seed + k, out);
@@ -71,7 +73,7 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
         Trial t{m, c, o.first_seed + k, fs::absolute(out + "/" + m.name + "_" + c).string()};
         t.planner_params = o.planner_params;
         trials.push_back(t);
-        kinds.push_back(k % 2 == 0 ? "forest" : "maze");
+        kinds.push_back(is_forest(k) ? "forest" : "maze");
       }
     }
   } catch (const sim::WorldError& e) {

@@ -275,6 +275,7 @@ TrialResult score(const Trial& trial) {
   auto p = std::make_unique<gpmppi_msgs::msg::Plan>();
   auto sg = std::make_unique<gpmppi_msgs::msg::Subgoal>();
   auto cm = std::make_unique<gpmppi_msgs::msg::Costmap>();
+  std::vector<std::byte> last_costmap;
   TrialResult::LastCycle& last = r.last;
   const double period =
       r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
@@ -319,9 +320,14 @@ TrialResult score(const Trial& trial) {
       }
       last.selected = frontier ? static_cast<int>(sg->selected()) : -1;
     } else if (ch.topic == runtime::ros_name(runtime::topics::kCostmap.name)) {
-      if (!runtime::from_cdr(m.data, m.size, *cm, payload)) return;
-      const std::size_t n = static_cast<std::size_t>(cm->width()) * cm->height();
-      if (n == 0 || n > cm->cells().size()) return;
+      // Only the last one is drawn: keep its bytes, decode it once after the read.
+      last_costmap.assign(m.data, m.data + m.size);
+    }
+  });
+  if (!last_costmap.empty() &&
+      runtime::from_cdr(last_costmap.data(), last_costmap.size(), *cm, payload)) {
+    const std::size_t n = static_cast<std::size_t>(cm->width()) * cm->height();
+    if (n > 0 && n <= cm->cells().size()) {
       last.costmap.assign(cm->cells().begin(),
                           cm->cells().begin() + static_cast<std::ptrdiff_t>(n));
       last.costmap_origin_x = cm->origin_x();
@@ -330,7 +336,7 @@ TrialResult score(const Trial& trial) {
       last.costmap_width = static_cast<int>(cm->width());
       last.costmap_height = static_cast<int>(cm->height());
     }
-  });
+  }
   r.a_gp = plans > 0 ? 100.0 * static_cast<double>(guided) / static_cast<double>(plans) : 0;
   return r;
 }

@@ -153,6 +153,26 @@ TEST(Kernels, AMotionPrimitiveStopsOnceItHasCoveredItsReach) {
   EXPECT_EQ(dv[padded + straight], -0.25f);  // without a reach it holds its speed
 }
 
+TEST(Kernels, PivotPrimitivesTurnInPlaceThenDrive) {
+  OneBlock b;
+  b.in.primitive_speeds = 1;  // rollouts 1..17 stand and turn; 18..34 pivot, then drive at 1.5
+  b.in.primitive_pivots = true;
+  b.in.primitive_turn_steps = 1;
+  b.in.samples = b.in.padded = 3 * kLanes;
+  b.dv.assign(2 * 3 * kLanes, 0.f);
+  b.dw.assign(2 * 3 * kLanes, 0.f);
+  b.in.dv = b.dv.data();
+  b.in.dw = b.dw.data();
+  b.costs.assign(3 * kLanes, 0.f);
+  rollouts(b.in, 0, 3, b.costs.data());
+  const int padded = 3 * kLanes, pivot = 1 + kPrimitiveTurns;
+  EXPECT_EQ(b.dv[pivot + 16], -1.f);           // step 0: v = 0 against u = 1, turning
+  EXPECT_EQ(b.dw[pivot + 16], 2.f);            // at omega = 2
+  EXPECT_EQ(b.dv[padded + pivot + 16], 0.5f);  // step 1: v = 1.5, straight
+  EXPECT_EQ(b.dw[padded + pivot + 16], 0.f);
+  EXPECT_EQ(b.dv[pivot + kPrimitiveTurns], 0.f);  // rollout 35 is sampled as usual
+}
+
 TEST(Kernels, ControlLimitsAndTheAuthorsClamp) {
   OneBlock b;
   b.u_v = {1.4f, 1.4f};

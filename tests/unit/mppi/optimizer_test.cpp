@@ -82,17 +82,17 @@ Outcome drive(Optimizer& opt, Guidance& guidance, const CrashMap& map, const sim
 
 TEST(Optimizer, WeightsFollowTheCostsShiftedBySMin) {
   MppiParams p;
-  p.samples = 64;
+  p.samples = 80;  // room for the 68 primitives and some sampled rollouts
   p.horizon = 30;
   Optimizer opt(p);
   const CrashMap map = empty_map();
   opt.step(0, 0, 0, {3, 0, 0}, map);
   const auto& c = opt.costs();
   const auto& w = opt.weights();
-  const float s_min = *std::min_element(c.begin(), c.begin() + 64);
+  const float s_min = *std::min_element(c.begin(), c.begin() + p.samples);
   double eta = 0, total = 0;
-  for (int m = 0; m < 64; ++m) eta += std::exp(-(c[m] - s_min) / p.lambda);
-  for (int m = 0; m < 64; ++m) {
+  for (int m = 0; m < p.samples; ++m) eta += std::exp(-(c[m] - s_min) / p.lambda);
+  for (int m = 0; m < p.samples; ++m) {
     EXPECT_NEAR(w[m], std::exp(-(c[m] - s_min) / p.lambda) / eta, 1e-6);
     total += w[m];
   }
@@ -129,7 +129,7 @@ TEST(Optimizer, RefusesBadParams) {
         std::string(e.what()),
         "mppi.samples (1) must be in 2..65536; mppi.sg_window (50) must be 0 or odd, >= 3 and "
         "< 2 * horizon; mppi.primitive_speeds (3) must be >= 0 and leave room: 1 + 17 * "
-        "primitive_speeds < samples");
+        "(primitive_speeds + primitive_pivots) < samples");
   }
 }
 
