@@ -118,10 +118,11 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
   const int gw = in.grid.width, gh = in.grid.height;
   const float* grid = in.grid.cells;
   const float step_scale = in.dt_scaled ? dt : 1.0f;
+  const int primitives = primitive_rollouts(in.primitive_speeds, in.primitive_pivots);
   for (int block = block_begin; block < block_end; ++block) {
     const int m0 = block * kLanes;
     float x[kLanes], y[kLanes], th[kLanes], cost[kLanes];
-    // Motion primitives: rollouts 1..primitive_samples() hold a fixed speed and turn rate.
+    // Motion primitives: rollouts 1..primitive_rollouts() hold a fixed speed and turn rate.
     // Floats, not bools: a bool array in the lane loop stops GCC from vectorising it.
     float primitive[kLanes];
     float prim_v[kLanes], prim_w[kLanes], prim_start[kLanes], prim_stop[kLanes];
@@ -132,8 +133,7 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
       th[i] = in.yaw0;
       cost[i] = 0;
       const int j = m0 + i - 1;
-      const int levels = in.primitive_speeds > 0 ? in.primitive_speeds + in.primitive_pivots : 0;
-      const bool is_primitive = j >= 0 && j < levels * kPrimitiveTurns;
+      const bool is_primitive = j >= 0 && j < primitives;
       primitive[i] = is_primitive ? 1.0f : 0.0f;
       const int level = is_primitive ? j / kPrimitiveTurns : 0;
       const int turn = is_primitive ? j % kPrimitiveTurns : kPrimitiveTurns / 2;

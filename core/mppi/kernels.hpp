@@ -12,6 +12,11 @@ namespace gpmppi::mppi::kernels {
 inline constexpr int kLanes = 16;           ///< rollouts advanced together
 inline constexpr int kPrimitiveTurns = 17;  ///< turn rates per primitive speed, -max..max
 
+/// How many rollouts (after rollout 0) are motion primitives (RolloutInputs::primitive_speeds).
+inline constexpr int primitive_rollouts(int speeds, bool pivots) {
+  return speeds > 0 ? (speeds + (pivots ? 1 : 0)) * kPrimitiveTurns : 0;
+}
+
 /// An occupancy grid for crash checks: cell (i, j) at [j * width + i] in [0, 1], its cost as a
 /// fraction of nav2's inscribed cost (1: lethal or inscribed, 0: free or unknown).
 struct CrashGrid {

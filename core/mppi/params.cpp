@@ -42,8 +42,8 @@ std::vector<std::string> MppiParams::validate() const {
             ">= 0 and < sg_window");
   v.require(threads >= 1 && threads <= 64, "threads", threads, "in 1..64");
   v.require(seed >= 0, "seed", seed, ">= 0");
-  const int levels = primitive_speeds > 0 ? primitive_speeds + (primitive_pivots ? 1 : 0) : 0;
-  v.require(primitive_speeds >= 0 && 1 + levels * kernels::kPrimitiveTurns < samples,
+  v.require(primitive_speeds >= 0 &&
+                1 + kernels::primitive_rollouts(primitive_speeds, primitive_pivots) < samples,
             "primitive_speeds", primitive_speeds,
             ">= 0 and leave room: 1 + 17 * (primitive_speeds + primitive_pivots) < samples");
   non_negative("crash_stop_time", crash_stop_time);
