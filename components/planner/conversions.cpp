@@ -70,6 +70,8 @@ std::vector<mppi::Target> from_message(const gpmppi_msgs::msg::Subgoal& m) {
   return out;
 }
 
+static_assert(mppi::CrashMap::kInscribed == costmap::kInscribed);
+
 void to_crash_map(const gpmppi_msgs::msg::Costmap& m, mppi::CrashMap& out) {
   out.width = static_cast<int>(m.width());
   out.height = static_cast<int>(m.height());
@@ -80,8 +82,7 @@ void to_crash_map(const gpmppi_msgs::msg::Costmap& m, mppi::CrashMap& out) {
   out.cells.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t c = m.cells()[i];
-    out.cells[i] =
-        c == costmap::kUnknown ? 0.f : std::min(1.f, static_cast<float>(c) / costmap::kInscribed);
+    out.cells[i] = c == costmap::kUnknown ? 0.f : static_cast<float>(c);
   }
 }
 

@@ -17,8 +17,8 @@ inline constexpr int primitive_rollouts(int speeds, bool pivots) {
   return speeds > 0 ? (speeds + (pivots ? 1 : 0)) * kPrimitiveTurns : 0;
 }
 
-/// An occupancy grid for crash checks: cell (i, j) at [j * width + i] in [0, 1], its cost as a
-/// fraction of nav2's inscribed cost (1: lethal or inscribed, 0: free or unknown).
+/// A cost grid for crash checks: cell (i, j) at [j * width + i], its cost in costmap_2d's units
+/// (254 lethal, 253 inscribed, 0 free or unknown).
 struct CrashGrid {
   const float* cells = nullptr;
   int width = 0, height = 0;
@@ -39,7 +39,7 @@ struct RolloutInputs {
   float q_distance = 0;  ///< times the distance to the goal, per step
   float crash_cost = 0, footprint_half = 0;
   float crash_level = 1;     ///< a footprint point on a cell >= this is a crash
-  float proximity_cost = 0;  ///< per step and point, times the cell, below crash_level
+  float proximity_cost = 0;  ///< per step and point, times the cell's cost, below crash_level
   CrashGrid grid;
   float r_v = 0, r_w = 0, gamma_u = 0;  ///< R = lambda / sigma per channel, gamma_u
   bool dt_scaled = false;

@@ -190,7 +190,7 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
           ? std::clamp((to_target - p.align_radius) / (p.approach_radius - p.align_radius), 0.0,
                        1.0)
           : 1.0;
-  in.proximity_cost = static_cast<float>(p.proximity_cost * fade);
+  in.proximity_cost = static_cast<float>(p.proximity_cost / CrashMap::kInscribed * fade);
   in.footprint_half = static_cast<float>(p.footprint_half);
   const bool has_map = map.width > 0 && map.height > 0 &&
                        map.cells.size() == static_cast<std::size_t>(map.width) * map.height;

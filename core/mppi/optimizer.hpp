@@ -12,9 +12,10 @@
 
 namespace gpmppi::mppi {
 
-/// A robot-centred cost grid: each cell's cost as a fraction of nav2's inscribed cost, in [0, 1]
-/// (1: lethal or inscribed; unknown counts as free, as in the paper).
+/// A robot-centred cost grid in costmap_2d's units: 0 free, 253 inscribed, 254 lethal (unknown
+/// counts as free, as in the paper).
 struct CrashMap {
+  static constexpr float kInscribed = 253;
   std::vector<float> cells;  ///< [j * width + i]
   int width = 0, height = 0;
   double origin_x = 0, origin_y = 0;  ///< world position of the corner of cell (0, 0) [m]

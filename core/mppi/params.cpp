@@ -48,8 +48,8 @@ std::vector<std::string> MppiParams::validate() const {
             ">= 0 and leave room: 1 + 17 * (primitive_speeds + primitive_pivots) < samples");
   non_negative("crash_stop_time", crash_stop_time);
   non_negative("primitive_turn_time", primitive_turn_time);
-  v.require(std::isfinite(crash_level) && crash_level > 0 && crash_level <= 1, "crash_level",
-            crash_level, "in (0, 1]");
+  v.require(std::isfinite(crash_level) && crash_level > 0 && crash_level <= 254, "crash_level",
+            crash_level, "in (0, 254]");
   non_negative("proximity_cost", proximity_cost);
   non_negative("q_distance", q_distance);
   non_negative("approach_radius", approach_radius);

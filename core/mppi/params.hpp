@@ -61,14 +61,17 @@ struct MppiParams {
   /// at max_linear / primitive_speeds: between a wall ahead and one beside, every primitive that
   /// turns while it drives touched one, and standing still won for 30 s.
   bool primitive_pivots = true;
-  /// A footprint point on a cell whose cost (as a fraction of the inscribed cost) is at least
-  /// crash_level is a crash. The paper counts any cell > 0 (its costmap inflates no further than
-  /// the inscribed radius); 1 counts lethal and inscribed cells, so that the inflation beyond is a
-  /// gradient, not a wall.
-  double crash_level = 1.0;
-  /// Below crash_level, each footprint point pays proximity_cost times its cell per step: the
-  /// robot keeps away from walls instead of grazing their lethal band, where every move crashes.
-  /// Within approach_radius of the target it fades out linearly, to nothing at align_radius.
+  /// A footprint point on a cell whose cost (costmap_2d's units: 254 lethal, 253 inscribed) is
+  /// at least crash_level is a crash. The paper counts any cell > 0 (1; its costmap inflates no
+  /// further than the inscribed radius). 254 counts only lethal cells, the obstacles themselves, as
+  /// the episode judges a collision (a footprint point inside an obstacle); the inscribed band
+  /// then pays proximity. With 253 a point on that 0.22 m band was a crash too, and two
+  /// centimetres of pose decided from cycle to cycle whether the gap beside a pillar could be
+  /// driven through (MU1 RM seed 3).
+  double crash_level = 254;
+  /// Below crash_level, each footprint point pays proximity_cost times its cell's cost as a
+  /// fraction of the inscribed cost per step: the robot keeps away from walls instead of grazing
+  /// them. Within approach_radius of the target it fades out linearly, to nothing at align_radius.
   double proximity_cost = 20;
   /// Per step, times the distance to the target [1/m]: the quadratic state cost is flat at the
   /// target, and with it alone the robot stalls a few centimetres short of the goal tolerance.

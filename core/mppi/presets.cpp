@@ -13,7 +13,7 @@ void paper(MppiParams& m, GuidanceParams& g) {
   m.crash_stop_time = 0;
   m.primitive_speeds = 0;
   m.primitive_pivots = false;
-  m.crash_level = 1e-6;  // any cell above 0
+  m.crash_level = 1;  // any cell above 0
   m.proximity_cost = 0;
   m.q_distance = 0;
   m.approach_radius = 0;

@@ -22,7 +22,7 @@ inline mppi::CrashMap bench_crash_map() {
     for (int i = 0; i < 200; ++i) {
       const bool wall = i > 120 && i < 126 && j > 40 && j < 160;
       const bool post = (i - 60) * (i - 60) + (j - 150) * (j - 150) < 64;
-      map.cells[static_cast<std::size_t>(j) * 200 + i] = wall || post ? 1.f : 0.f;
+      map.cells[static_cast<std::size_t>(j) * 200 + i] = wall || post ? 254.f : 0.f;
     }
   }
   return map;

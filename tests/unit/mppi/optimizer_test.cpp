@@ -30,7 +30,7 @@ void add_box(CrashMap& m, double x0, double y0, double x1, double y1, double inf
       const double x = m.origin_x + (i + 0.5) * m.resolution,
                    y = m.origin_y + (j + 0.5) * m.resolution;
       if (x > x0 - inflate && x < x1 + inflate && y > y0 - inflate && y < y1 + inflate) {
-        m.cells[j * m.width + i] = 1;
+        m.cells[j * m.width + i] = 254;
       }
     }
   }
