@@ -67,9 +67,10 @@ Target Guidance::choose(double x, double y, const Target& goal, const std::vecto
       const bool far = std::hypot(goal.x - x, goal.y - y) > params_.goal_radius;
       // mu_u says whether the way to the goal stalls only after a cycle toward the goal: a plan
       // toward a subgoal r_oc away is slow by nature (it ends there), so with a subgoal held it
-      // would keep RM engaged for ever. Once engaged, RM stays for the hysteresis and while it
-      // holds its subgoal, then gives the goal a cycle.
-      const bool measured = mode_ == Mode::kDirect || !params_.stall_on_goal_only;
+      // would keep RM engaged for ever; the first cycle has none before it, and the robot at rest
+      // is no stall. Once engaged, RM stays for the hysteresis and while it holds its subgoal,
+      // then gives the goal a cycle.
+      const bool measured = toward_goal_ || !params_.stall_on_goal_only;
       const bool slow = measured && (mean_speed < params_.u_th ||
                                      (params_.engage_on_blocked_plan && plan_blocked));
       const bool held =
@@ -77,9 +78,11 @@ Target Guidance::choose(double x, double y, const Target& goal, const std::vecto
       if (subgoal && far && (slow || held)) {
         engaged_for_ = mode_ == Mode::kRecovery ? engaged_for_ + 1 : 1;
         mode_ = Mode::kRecovery;
+        toward_goal_ = false;
         return commit(x, y, subgoals);
       }
       mode_ = Mode::kDirect;
+      toward_goal_ = true;
       engaged_for_ = 0;
       held_.reset();
       return goal;

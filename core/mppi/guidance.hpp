@@ -36,7 +36,8 @@ struct GuidanceParams {
   /// now faces (J_gp's k_dir term), and in MU1 that sent it back the way it came.
   int subgoal_hold = 300;
   double subgoal_reached = 1.5;  ///< [m]
-  /// RM engages on mu_u only after a cycle toward the goal (false: after any cycle, the paper).
+  /// RM engages on mu_u only after a cycle toward the goal (false: after any cycle, the paper,
+  /// and so on the first, with the robot at rest).
   bool stall_on_goal_only = true;
   /// RM engages also when the best plan toward the goal goes through an obstacle
   /// (StepResult::plan_blocked): such a plan may keep mu_u high while the robot waits at a wall
@@ -89,6 +90,7 @@ class Guidance {
 
   Mode mode_ = Mode::kDirect;
   int engaged_for_ = 0;
+  bool toward_goal_ = false;    ///< the last cycle steered to the goal: its mu_u is a measure
   std::optional<Target> held_;
   int held_for_ = 0;
   std::optional<Target> tracked_;  ///< the subgoal progress is measured to

@@ -38,6 +38,7 @@ TEST(Guidance, HysteresisHoldsRecoveryForSomeCycles) {
   p.hysteresis = 3;
   p.subgoal_hold = 0;
   Guidance g(Controller::kGpMppiRm, p);
+  g.choose(0, 0, kGoal, {kSub}, 0.0, false);  // the first cycle: to the goal
   g.choose(0, 0, kGoal, {kSub}, 0.1, false);
   EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.0, false).x, 2);  // fast again, but held
   EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 1.0, false).x, 2);
@@ -75,13 +76,15 @@ TEST(Guidance, RecoveryMeasuresTheStallOnlyAfterACycleTowardTheGoal) {
   p.hysteresis = 1;
   p.subgoal_hold = 1;
   Guidance g(Controller::kGpMppiRm, p);
+  // The first cycle has no cycle toward the goal before it: the robot at rest is no stall.
+  EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.0, false).x, 10);
   EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 2);  // slow toward the goal: RM
   EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1, false).x,
             10);  // slow toward the subgoal: says nothing
   EXPECT_EQ(g.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 2);  // slow toward the goal again: RM
   p.stall_on_goal_only = false;                               // the paper: any cycle counts
   Guidance paper(Controller::kGpMppiRm, p);
-  paper.choose(0, 0, kGoal, {kSub}, 0.1, false);
+  EXPECT_EQ(paper.choose(0, 0, kGoal, {kSub}, 0.0, false).x, 2);  // from the first cycle
   EXPECT_EQ(paper.choose(0, 0, kGoal, {kSub}, 0.1, false).x, 2);
 }
 
