@@ -90,7 +90,7 @@ class Guidance {
 
   Mode mode_ = Mode::kDirect;
   int engaged_for_ = 0;
-  bool toward_goal_ = false;    ///< the last cycle steered to the goal: its mu_u is a measure
+  bool toward_goal_ = false;  ///< the last cycle steered to the goal: its mu_u is a measure
   std::optional<Target> held_;
   int held_for_ = 0;
   std::optional<Target> tracked_;  ///< the subgoal progress is measured to
