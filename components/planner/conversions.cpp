@@ -10,12 +10,17 @@ namespace gpmppi::planner {
 
 namespace {
 bool finite(float v) { return std::isfinite(v); }
+bool within(float v, double bound) { return std::abs(v) <= bound; }  // false for NaN
 }  // namespace
 
 std::optional<std::string> check(const gpmppi_msgs::msg::Odometry& m) {
   if (!finite(m.x()) || !finite(m.y()) || !finite(m.yaw()) || !finite(m.linear_velocity()) ||
       !finite(m.angular_velocity())) {
     return "odometry with a non-finite value";
+  }
+  if (!within(m.x(), kWorldExtent) || !within(m.y(), kWorldExtent) || !within(m.yaw(), kMaxYaw) ||
+      !within(m.linear_velocity(), kMaxSpeed) || !within(m.angular_velocity(), kMaxSpeed)) {
+    return "odometry beyond physical bounds";
   }
   return std::nullopt;
 }
@@ -28,21 +33,24 @@ std::optional<std::string> check(const gpmppi_msgs::msg::Costmap& m) {
       !(m.resolution() > 0)) {
     return "costmap with a non-finite origin or resolution";
   }
+  if (!within(m.origin_x(), kWorldExtent) || !within(m.origin_y(), kWorldExtent) ||
+      !within(m.resolution(), kMaxResolution)) {
+    return "costmap beyond physical bounds";
+  }
   return std::nullopt;
 }
 
 std::optional<std::string> check(const gpmppi_msgs::msg::Subgoal& m) {
   namespace k = gpmppi_msgs::msg::Subgoal_Constants;
   if (m.status() > k::FIT_FAILED) return "subgoal with an unknown status";
-  if (!from_message(m).empty() && (!finite(m.x()) || !finite(m.y())))
-    return "subgoal with a non-finite position";
+  if (!from_message(m).empty() && (!within(m.x(), kWorldExtent) || !within(m.y(), kWorldExtent)))
+    return "subgoal not finite or beyond the world extent";
   return std::nullopt;
 }
 
 std::optional<std::string> check(const gpmppi_msgs::msg::Goal& m) {
-  if (!finite(m.x()) || !finite(m.y()) || !finite(m.yaw()) || std::abs(m.x()) > 1e6 ||
-      std::abs(m.y()) > 1e6) {
-    return "goal not finite or beyond 1,000 km";
+  if (!within(m.x(), kWorldExtent) || !within(m.y(), kWorldExtent) || !within(m.yaw(), kMaxYaw)) {
+    return "goal not finite or beyond the world extent";
   }
   return std::nullopt;
 }

@@ -166,6 +166,7 @@ struct PlannerComponent::Impl {
         const mppi::StepResult r = optimizer.step(pose->x, pose->y, pose->yaw, target, map);
         mean_speed_prev = mean_speed = r.mean_speed;
         blocked_prev = r.plan_blocked;
+        if (r.reset) refusals.add("a non-finite optimiser update (the optimiser reset)");
         v = r.v;
         w = r.omega;
         planned = true;

@@ -254,11 +254,21 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
     std::copy(smooth_.begin(), smooth_.end(), u_w_.begin());
   }
   const float vmax = static_cast<float>(p.max_linear), wmax = static_cast<float>(p.max_angular);
-  double speed = 0;
+  double speed = 0, turn = 0;
   for (int k = 0; k < n; ++k) {
     u_v_[k] = std::clamp(u_v_[k], -vmax, vmax);
     u_w_[k] = std::clamp(u_w_[k], -wmax, wmax);
     speed += std::abs(u_v_[k]);
+    turn += std::abs(u_w_[k]);
+  }
+  // NaN passes std::clamp, and would stay in the sequence for every later cycle.
+  if (!std::isfinite(speed) || !std::isfinite(turn)) {
+    reset();
+    std::fill(optimal_v_.begin(), optimal_v_.end(), 0.f);
+    std::fill(optimal_w_.begin(), optimal_w_.end(), 0.f);
+    StepResult stop;
+    stop.reset = true;
+    return stop;
   }
   std::copy(u_v_.begin(), u_v_.end(), optimal_v_.begin());
   std::copy(u_w_.begin(), u_w_.end(), optimal_w_.begin());

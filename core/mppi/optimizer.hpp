@@ -34,6 +34,8 @@ struct StepResult {
   /// The optimal sequence drives the footprint onto a crash cell (>= crash_level) after a free
   /// pose: the best plan toward the target goes through an obstacle (the paper's cost lets it).
   bool plan_blocked = false;
+  /// The update was not finite (a cost overflowed): the optimiser reset, and v = omega = 0.
+  bool reset = false;
 };
 
 class Optimizer {

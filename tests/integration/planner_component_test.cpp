@@ -176,6 +176,19 @@ TEST(PlannerInputs, EachBadFieldIsRefusedWithItsReason) {
   odom.yaw(0);
   odom.linear_velocity(INFINITY);
   EXPECT_EQ(check(odom), "odometry with a non-finite value");
+  odom.linear_velocity(0);
+  // Finite but beyond what a robot does: each of these poisoned the optimiser.
+  odom.x(3e38f);
+  EXPECT_EQ(check(odom), "odometry beyond physical bounds");
+  odom.x(0);
+  odom.yaw(1e30f);
+  EXPECT_EQ(check(odom), "odometry beyond physical bounds");
+  odom.yaw(0);
+  odom.angular_velocity(1e20f);
+  EXPECT_EQ(check(odom), "odometry beyond physical bounds");
+  odom.angular_velocity(0);
+  odom.x(-9e5f);  // 900 km from the origin: still a pose
+  EXPECT_FALSE(check(odom));
 
   auto map = std::make_unique<gpmppi_msgs::msg::Costmap>();
   map->width(200);
@@ -184,6 +197,8 @@ TEST(PlannerInputs, EachBadFieldIsRefusedWithItsReason) {
   EXPECT_FALSE(check(*map));
   map->origin_y(NAN);
   EXPECT_EQ(check(*map), "costmap with a non-finite origin or resolution");
+  map->origin_y(2e6f);
+  EXPECT_EQ(check(*map), "costmap beyond physical bounds");
   map->origin_y(0);
   map->resolution(0);
   EXPECT_EQ(check(*map), "costmap with a non-finite origin or resolution");
@@ -198,7 +213,7 @@ TEST(PlannerInputs, EachBadFieldIsRefusedWithItsReason) {
   sub.status(k::FRONTIER);
   EXPECT_FALSE(check(sub));
   sub.x(NAN);
-  EXPECT_EQ(check(sub), "subgoal with a non-finite position");
+  EXPECT_EQ(check(sub), "subgoal not finite or beyond the world extent");
   sub.status(k::NO_FRONTIER);  // no position to use: a NaN there is harmless
   EXPECT_FALSE(check(sub));
   sub.status(k::FIT_FAILED + 1);
@@ -207,10 +222,10 @@ TEST(PlannerInputs, EachBadFieldIsRefusedWithItsReason) {
   gpmppi_msgs::msg::Goal goal;
   EXPECT_FALSE(check(goal));
   goal.x(2e6f);
-  EXPECT_EQ(check(goal), "goal not finite or beyond 1,000 km");
+  EXPECT_EQ(check(goal), "goal not finite or beyond the world extent");
   goal.x(0);
   goal.yaw(NAN);
-  EXPECT_EQ(check(goal), "goal not finite or beyond 1,000 km");
+  EXPECT_EQ(check(goal), "goal not finite or beyond the world extent");
 }
 
 TEST(PlannerComponent, GoalAtInfinityIsRefused) {
@@ -227,7 +242,7 @@ TEST(PlannerComponent, GoalAtInfinityIsRefused) {
   const std::string err = ::testing::internal::GetCapturedStderr();
   ASSERT_TRUE(c);
   EXPECT_EQ((*c)[0], 0.0);
-  EXPECT_NE(err.find("planner: refused goal not finite or beyond 1,000 km"), std::string::npos)
+  EXPECT_NE(err.find("planner: refused goal not finite or beyond the world extent"), std::string::npos)
       << err;
   EXPECT_NE(err.find("no rt/gpmppi/goal for it within 0.5 s; commanding zero"), std::string::npos)
       << err;

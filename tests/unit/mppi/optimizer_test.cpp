@@ -157,6 +157,24 @@ TEST(Optimizer, DoesNotCrashIntoAWallAhead) {
   EXPECT_LT(o.max_x, 2.0);
 }
 
+TEST(Optimizer, AnUpdateThatIsNotFiniteResetsAndCommandsZero) {
+  MppiParams p;
+  p.samples = 256;
+  p.horizon = 30;
+  p.sg_window = 0;
+  Optimizer opt(p);
+  const CrashMap map = empty_map();
+  // Finite in double, but its squared error overflows float: every rollout's cost is infinite.
+  const StepResult bad = opt.step(3e38, 0, 0, {0, 0, 0}, map);
+  EXPECT_TRUE(bad.reset);
+  EXPECT_EQ(bad.v, 0);
+  EXPECT_EQ(bad.omega, 0);
+  const StepResult next = opt.step(0, 0, 0, {2, 0, 0}, map);
+  EXPECT_FALSE(next.reset);
+  EXPECT_TRUE(std::isfinite(next.v) && std::isfinite(next.omega));
+  EXPECT_GT(next.v, 0);
+}
+
 TEST(Optimizer, StopsAtAGoalJustShortOfAWall) {
   // The goal 0.8 m ahead, a wall 0.5 m behind it: a plan that overshoots pays for the wall.
   CrashMap map = empty_map();
