@@ -24,9 +24,9 @@ struct Pose {
 /// positions are still good to 6 cm there), headings within kMaxYaw (an unwrapped yaw of 1,600
 /// turns), speeds within kMaxSpeed (m/s and rad/s), costmap cells up to kMaxResolution. Finite but
 /// larger values (x = 3e38, yaw = 1e30) made every rollout's cost non-finite.
-inline constexpr double kWorldExtent = 1e6;  ///< [m]
-inline constexpr double kMaxYaw = 1e4;       ///< [rad]
-inline constexpr double kMaxSpeed = 100;     ///< [m/s], [rad/s]
+inline constexpr double kWorldExtent = 1e6;   ///< [m]
+inline constexpr double kMaxYaw = 1e4;        ///< [rad]
+inline constexpr double kMaxSpeed = 100;      ///< [m/s], [rad/s]
 inline constexpr double kMaxResolution = 10;  ///< [m/cell]
 
 /// Each returns an error text (what is wrong) or nothing when the message is usable.

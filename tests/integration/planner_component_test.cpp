@@ -242,7 +242,8 @@ TEST(PlannerComponent, GoalAtInfinityIsRefused) {
   const std::string err = ::testing::internal::GetCapturedStderr();
   ASSERT_TRUE(c);
   EXPECT_EQ((*c)[0], 0.0);
-  EXPECT_NE(err.find("planner: refused goal not finite or beyond the world extent"), std::string::npos)
+  EXPECT_NE(err.find("planner: refused goal not finite or beyond the world extent"),
+            std::string::npos)
       << err;
   EXPECT_NE(err.find("no rt/gpmppi/goal for it within 0.5 s; commanding zero"), std::string::npos)
       << err;
