@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "runtime/schedule.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
 
@@ -72,7 +73,7 @@ void CloudSource::run() {
     while (clock::now() < next) {
       if (!worker_.wait_until(next)) return;
     }
-    next += period;
+    runtime::advance(next, period, clock::now());
     const auto now = std::chrono::system_clock::now().time_since_epoch();
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
     const bool sent = impl_->writer.publish([&](PointCloud& cloud) {

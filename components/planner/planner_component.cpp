@@ -14,6 +14,7 @@
 #include "planner/conversions.hpp"
 #include "runtime/diagnostics.hpp"
 #include "runtime/reader.hpp"
+#include "runtime/schedule.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
 
@@ -35,6 +36,7 @@ std::vector<std::string> PlannerComponent::Params::validate() const {
   v.require(goal_tolerance > 0, "goal_tolerance", goal_tolerance, "> 0");
   v.require(goal_yaw_tolerance > 0, "goal_yaw_tolerance", goal_yaw_tolerance, "> 0");
   v.require(max_input_age > 0, "max_input_age", max_input_age, "> 0");
+  v.require(max_subgoal_age > 0, "max_subgoal_age", max_subgoal_age, "> 0");
   v.require(lockstep_deadline > 0, "lockstep_deadline", lockstep_deadline, "> 0");
   v.require(mppi.horizon <= 512, "mppi.horizon", mppi.horizon, "<= 512 (Plan capacity)");
   v.nested(mppi.validate());
@@ -112,7 +114,6 @@ struct PlannerComponent::Impl {
       if (auto e = check(m)) return refusals.add(*e);
       to_crash_map(m, map);
       map_source_ns = to_ns(m.source_stamp());
-      map_received = Clock::now();
       has_map = true;
     });
     subgoal.take([&](const gpmppi_msgs::msg::Subgoal& m, const rt::SampleMeta&) {
@@ -140,6 +141,7 @@ struct PlannerComponent::Impl {
       } else {
         pose = from_message(m);
         latest_pose = pose;
+        odom_ns = to_ns(m.stamp());
         odom_received = Clock::now();
       }
       if (odometry) odometry->push_back({to_ns(m.stamp()), pose});
@@ -160,7 +162,8 @@ struct PlannerComponent::Impl {
       if (d <= goal_tolerance && dyaw <= goal_yaw_tolerance) {
         optimizer.reset();
       } else {
-        target = guidance.choose(pose->x, pose->y, *target_goal, latest_subgoal, mean_speed_prev,
+        target = guidance.choose(pose->x, pose->y, *target_goal,
+                                 subgoal_stale ? kNoSubgoal : latest_subgoal, mean_speed_prev,
                                  blocked_prev);
         mode = guidance.mode();
         const mppi::StepResult r = optimizer.step(pose->x, pose->y, pose->yaw, target, map);
@@ -234,10 +237,13 @@ struct PlannerComponent::Impl {
   mppi::CrashMap map;
   bool has_map = false;
   std::int64_t map_source_ns = -1, subgoal_source_ns = -1, clock_ns = -1, scan_ns = -1;
-  Clock::time_point map_received{}, odom_received{};
+  Clock::time_point odom_received{};
   std::optional<Pose> latest_pose;
   std::optional<mppi::Target> target_goal;
   std::vector<mppi::Target> latest_subgoal;  // the candidates, recommended first
+  const std::vector<mppi::Target> kNoSubgoal;
+  bool subgoal_stale = false;  // realtime: older than max_subgoal_age
+  std::int64_t odom_ns = -1;   // the last valid odometry's stamp
   double mean_speed_prev = 0;
   bool blocked_prev = false;
   double goal_tolerance = 0.25, goal_yaw_tolerance = 0.15;
@@ -276,14 +282,30 @@ void PlannerComponent::run() {
     const auto max_age = std::chrono::duration<double>(params_.max_input_age);
     auto next = Clock::now();
     while (!worker_.cancelled()) {
-      next += period;
+      if (const auto dropped = rt::advance(next, period, Clock::now())) {
+        std::fprintf(stderr,
+                     "planner: %llu cycles late (stopped or starved); dropped, not caught up\n",
+                     static_cast<unsigned long long>(dropped));
+      }
       while (Clock::now() < next) {
         if (!worker_.wait_until(next)) return;
         s.drain(nullptr);
       }
       s.drain(nullptr);
       const auto now = Clock::now();
-      const bool fresh = now - s.odom_received < max_age && now - s.map_received < max_age;
+      // Ages by the inputs' own stamps against the last odometry's.
+      const auto age = [&](std::int64_t source_ns) { return (s.odom_ns - source_ns) * 1e-9; };
+      const bool fresh = now - s.odom_received < max_age && s.has_map &&
+                         age(s.map_source_ns) < params_.max_input_age;
+      const bool stale = s.uses_subgoal() && !s.latest_subgoal.empty() &&
+                         age(s.subgoal_source_ns) > params_.max_subgoal_age;
+      if (stale && !s.subgoal_stale) {
+        std::fprintf(stderr,
+                     "planner: the subgoal is %.1f s old (max_subgoal_age %.1f s); steering to "
+                     "the goal until a fresh one arrives\n",
+                     age(s.subgoal_source_ns), params_.max_subgoal_age);
+      }
+      s.subgoal_stale = stale;
       const auto wall_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                std::chrono::system_clock::now().time_since_epoch())
                                .count();

@@ -24,7 +24,13 @@ class PlannerComponent : public runtime::Component {
     std::string preset = "gpmppi";
     double goal_tolerance = 0.25;      ///< stop within this of the goal [m] …
     double goal_yaw_tolerance = 0.15;  ///< … and this of its heading [rad]
-    double max_input_age = 0.5;  ///< realtime: zero velocity when odometry or costmap is older [s]
+    /// realtime: zero velocity when the last odometry came longer ago, or the costmap's scan is
+    /// older than the last odometry by more than this (by their stamps: a backlog delivered after
+    /// a stall arrives now but is old) [s]
+    double max_input_age = 0.5;
+    /// realtime: GP-MPPI steers to the goal, as MPPI does, while the latest subgoal's scan is
+    /// older than the last odometry by more than this (perception stopped or killed) [s]
+    double max_subgoal_age = 1.0;
     double lockstep_deadline =
         10;                 ///< lockstep: wall seconds to wait for an input before saying so [s]
     mppi::MppiParams mppi;  ///< the optimiser; its dt is also the realtime cycle period
@@ -37,6 +43,7 @@ class PlannerComponent : public runtime::Component {
       v("goal_tolerance", goal_tolerance);
       v("goal_yaw_tolerance", goal_yaw_tolerance);
       v("max_input_age", max_input_age);
+      v("max_subgoal_age", max_subgoal_age);
       v("lockstep_deadline", lockstep_deadline);
       v("mppi", mppi);
       v("guidance", guidance);

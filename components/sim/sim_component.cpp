@@ -13,6 +13,7 @@
 
 #include "runtime/diagnostics.hpp"
 #include "runtime/reader.hpp"
+#include "runtime/schedule.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
 #include "sim/conversions.hpp"
@@ -225,7 +226,11 @@ void SimComponent::run() {
         break;
       }
     } else {
-      next_tick += std::chrono::nanoseconds(period_ns);
+      if (const auto dropped =
+              rt::advance(next_tick, std::chrono::nanoseconds(period_ns), Clock::now())) {
+        std::fprintf(stderr, "sim: %llu ticks late (stopped or starved); dropped, not caught up\n",
+                     static_cast<unsigned long long>(dropped));
+      }
       while (Clock::now() < next_tick) {
         if (!worker_.wait_until(next_tick)) break;
         drain(t);

@@ -39,6 +39,7 @@ struct Harness {
         odom(runtime, rt::topics::kOdom),
         costmap(runtime, rt::topics::kCostmap),
         goal(runtime, rt::topics::kGoal),
+        subgoal(runtime, rt::topics::kSubgoal),
         cmd(runtime, rt::topics::kCmdVel, wakeup.waker()),
         plan(runtime, rt::topics::kPlan),
         diagnostics(runtime, rt::topics::kDiagnostics) {}
@@ -100,6 +101,7 @@ struct Harness {
   rt::Writer<gpmppi_msgs::msg::Odometry> odom;
   rt::Writer<gpmppi_msgs::msg::Costmap> costmap;
   rt::Writer<gpmppi_msgs::msg::Goal> goal;
+  rt::Writer<gpmppi_msgs::msg::Subgoal> subgoal;
   rt::Reader<geometry_msgs::msg::Twist> cmd;
   rt::Reader<gpmppi_msgs::msg::Plan> plan;
   rt::Reader<gpmppi_msgs::msg::Diagnostics> diagnostics;
@@ -165,6 +167,75 @@ TEST(PlannerComponent, BadInputsAreRefusedCountedAndGiveZeroVelocity) {
             std::string::npos)
       << err;
   EXPECT_NE(err.find("planner: refused costmap of zero size (1 so far)"), std::string::npos) << err;
+}
+
+// Realtime: what the planner steers to while odometry comes at 30 Hz with the costmap of a scan
+// scan_age_ns older and a subgoal (at 0, 3) of a scan subgoal_age_ns older; the last Plan's
+// target after the ticks, or nullopt when every command was zero.
+struct RealtimeRun {
+  std::optional<std::array<float, 2>> target;
+  int moving = 0;  // commands with v != 0
+};
+RealtimeRun run_realtime(Harness& h, std::int64_t& ns, std::int64_t scan_age_ns,
+                         std::int64_t subgoal_age_ns, int ticks) {
+  RealtimeRun out;
+  for (int k = 0; k < ticks; ++k, ns += 33'333'333) {
+    h.costmap.publish([&](gpmppi_msgs::msg::Costmap& m) {
+      stamp(ns, m.stamp());
+      stamp(ns - scan_age_ns, m.source_stamp());
+      m.width(200);
+      m.height(200);
+      m.resolution(0.05f);
+      m.origin_x(-5);
+      m.origin_y(-5);
+      std::fill(m.cells().begin(), m.cells().begin() + 200 * 200, 0);
+    });
+    h.subgoal.publish([&](gpmppi_msgs::msg::Subgoal& m) {
+      stamp(ns, m.stamp());
+      stamp(ns - subgoal_age_ns, m.source_stamp());
+      m.status(gpmppi_msgs::msg::Subgoal_Constants::GOAL_VISIBLE);
+      m.x(0);
+      m.y(3);
+    });
+    h.odom.publish([&](gpmppi_msgs::msg::Odometry& o) { stamp(ns, o.stamp()); });
+    h.wakeup.wait_for(33ms);
+    h.cmd.take([&](const geometry_msgs::msg::Twist& t, const rt::SampleMeta&) {
+      if (t.linear().x() != 0) ++out.moving;
+    });
+    h.plan.take([&](const gpmppi_msgs::msg::Plan& p, const rt::SampleMeta&) {
+      out.target = std::array<float, 2>{p.target_x(), p.target_y()};
+    });
+  }
+  return out;
+}
+
+TEST(PlannerComponent, RealtimeJudgesInputAgesByTheirStamps) {
+  Harness h(153);
+  rt::Context context{h.runtime, rt::Mode::kRealtime, "test", ""};
+  auto p = params();
+  p.controller = "gp_mppi_sm";
+  PlannerComponent planner(context, p);
+  ::testing::internal::CaptureStderr();
+  planner.start();
+  h.publish_goal(5, 0, 0);
+  std::int64_t ns = 10'000'000'000;
+  // Fresh costmap and subgoal: SM steers to the subgoal.
+  auto r = run_realtime(h, ns, 0, 100'000'000, 30);
+  ASSERT_TRUE(r.target);
+  EXPECT_EQ((*r.target)[1], 3.0f);
+  EXPECT_GT(r.moving, 0);
+  // The subgoal's scan 3 s old (perception stopped): the goal, as MPPI would.
+  r = run_realtime(h, ns, 0, 3'000'000'000, 30);
+  ASSERT_TRUE(r.target);
+  EXPECT_EQ((*r.target)[0], 5.0f);
+  EXPECT_EQ((*r.target)[1], 0.0f);
+  // The costmaps arrive now but are of a scan 0.8 s old (a backlog after a stall): zero.
+  run_realtime(h, ns, 800'000'000, 0, 10);  // the last fresh cycles' commands drain
+  r = run_realtime(h, ns, 800'000'000, 0, 30);
+  EXPECT_EQ(r.moving, 0);
+  planner.stop();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("planner: the subgoal is 3.0 s old"), std::string::npos) << err;
 }
 
 // Every input check the component applies before a message reaches MPPI, one bad field at a time.
