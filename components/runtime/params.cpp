@@ -118,8 +118,9 @@ void ParamReader::adopt(const char* key, ParamReader& child) {
 std::vector<ParamError> ParamReader::finish() {
   if (map_ && map_.IsMap()) {
     for (const auto& entry : map_) {
-      const std::string key = entry.first.as<std::string>();
-      if (!known_.count(key)) {
+      // A complex key ({? [a, b] : 1}) is no parameter name: it is shown as "?".
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
+      if (!entry.first.IsScalar() || !known_.count(key)) {
         std::string known;
         for (const auto& k : known_) known += (known.empty() ? "" : ", ") + k;
         errors_.push_back({entry.first.Mark().line + 1,

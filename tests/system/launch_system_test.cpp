@@ -188,6 +188,8 @@ TEST(LaunchSystem, BadFilesExitWithStatusTwoAndStartNothing) {
       {"bad_param.yaml",
        "processes:\n  - name: a\n    components:\n      - {type: cloud_source, params: {rate_hz: "
        "-1}}\n"},
+      {"complex_key.yaml",  // a key that is a list: once an abort (status 134)
+       "processes:\n  - {name: a, components: [{type: cloud_source, params: {? [a, b] : 1}}]}\n"},
   };
   for (const auto& [name, text] : cases) {
     SCOPED_TRACE(name);
@@ -206,6 +208,20 @@ TEST(LaunchSystem, BadFilesExitWithStatusTwoAndStartNothing) {
   Process p({kGpmppi, "launch", file}, file + ".log");
   p.wait();
   EXPECT_EQ(p.log(), file + ":4: cloud_source.rate_hz (-1) must be in (0, 1000]\n");
+}
+
+TEST(LaunchSystem, ABenchRefusesBadExtraParamsBeforeAnyTrial) {
+  const std::string out = testing::test_dir("gpmppi_bench_params").string();
+  for (const std::string extra : {"mppi: {foo: 1}", "? [a]: 1", "mppi: {"}) {
+    SCOPED_TRACE(extra);
+    Process p({kGpmppi, "bench", "table1", "--trials", "1", "--missions", "forest1",
+               "--controllers", "mppi", "--planner", extra, "-o", out},
+              out + "/bench.log");
+    const int status = p.wait();
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status << p.log();
+    EXPECT_NE(p.log().find("gpmppi bench table1: --planner: "), std::string::npos) << p.log();
+    EXPECT_FALSE(fs::exists(out + "/forest1_mppi_1.yaml"));  // no trial was started
+  }
 }
 
 }  // namespace

@@ -77,6 +77,14 @@ TEST(Params, UnknownKeyIsAnError) {
             "example.rate (5) must be one of the known parameters: enabled, name, points, rate_hz");
 }
 
+TEST(Params, AComplexKeyIsAnErrorNotACrash) {
+  Example e;
+  auto errors = parse("{? [a, b] : 1}", e);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message,
+            "example.? (1) must be one of the known parameters: enabled, name, points, rate_hz");
+}
+
 TEST(Params, ValidateReportsEveryViolationOnItsLine) {
   Example e;
   auto errors = parse("rate_hz: -1\npoints: 0\n", e);

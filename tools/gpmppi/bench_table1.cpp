@@ -88,6 +88,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
     }
   }
 
+  if (!params_ok(trials, "table1")) return 2;
   if (!o.score_only && !run_trials(trials, o.jobs, "table1", launch_dir)) {
     std::cerr << "gpmppi bench table1: interrupted\n";
     return 130;

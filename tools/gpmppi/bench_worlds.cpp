@@ -80,6 +80,7 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
     std::cerr << "gpmppi bench worlds: " << e.what() << "\n";
     return 2;
   }
+  if (!params_ok(trials, "worlds")) return 2;
   if (!run_trials(trials, o.jobs, "worlds", launch_dir)) {
     std::cerr << "gpmppi bench worlds: interrupted\n";
     return 130;

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -25,6 +26,7 @@
 #include "render/chart.hpp"
 #include "render/map_image.hpp"
 #include "runtime/message_types.hpp"
+#include "runtime/registry.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/topics.hpp"
 #include "signals.hpp"
@@ -77,7 +79,10 @@ namespace {
 // b's keys into a, maps merged key by key, anything else replaced.
 void merge(YAML::Node a, const YAML::Node& b) {
   for (const auto& entry : b) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) {
+      throw std::invalid_argument("params: a key must be a name, not a list or a map");
+    }
+    const std::string key = entry.first.Scalar();
     if (a[key] && a[key].IsMap() && entry.second.IsMap()) {
       merge(a[key], entry.second);
     } else {
@@ -108,6 +113,28 @@ std::string costmap_params(const Trial& t) {
 }
 
 }  // namespace
+
+bool params_ok(const std::vector<Trial>& trials, const std::string& label) {
+  for (const Trial& t : trials) {
+    std::vector<std::string> errors;
+    const auto check = [&](const std::string& type, const std::string& option,
+                           std::string (*params)(const Trial&)) {
+      try {
+        const auto* factory = runtime::component_registry().find(type);
+        for (const auto& e : factory->check(YAML::Load(params(t)))) {
+          errors.push_back(option + ": " + e.message);
+        }
+      } catch (const std::exception& e) {  // YAML syntax, or a key that is not a name
+        errors.push_back(option + ": " + e.what());
+      }
+    };
+    check("planner", "--planner", planner_params);
+    check("costmap", "--costmap", costmap_params);
+    for (const auto& e : errors) std::cerr << "gpmppi bench " << label << ": " << e << "\n";
+    if (!errors.empty()) return false;
+  }
+  return true;
+}
 
 bool uses_perception(const std::string& controller) { return controller.rfind("gp_", 0) == 0; }
 

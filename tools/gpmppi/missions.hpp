@@ -43,6 +43,11 @@ struct Trial {
   std::string costmap_params = {};  ///< and for the costmap
 };
 
+/// Checks every trial's planner and costmap params (the extra params over the base) before any
+/// trial starts; prints what is wrong, one line each after "gpmppi bench label: ", and returns
+/// false then.
+bool params_ok(const std::vector<Trial>& trials, const std::string& label);
+
 /// The launch file (lockstep) of a trial; paths in it are absolute or relative to base_dir.
 std::string launch_yaml(const Trial& trial, const std::string& launch_dir);
 
