@@ -1,5 +1,6 @@
 #include "launch_file.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -155,7 +156,8 @@ class Parser {
         continue;
       }
       ComponentEntry entry{type.Scalar(), c["params"], c.Mark().line + 1};
-      for (const ParamError& e : factory->check(entry.params)) error(e.line, e.message);
+      const std::string base_dir = std::filesystem::path(path_).parent_path().string();
+      for (const ParamError& e : factory->check(entry.params, base_dir)) error(e.line, e.message);
       p.components.push_back(std::move(entry));
     }
     return p;

@@ -16,8 +16,10 @@ namespace gpmppi::runtime {
 
 struct ComponentFactory {
   std::string summary;  ///< one line for --help
-  /// Parses and validates params; empty when they are good.
-  std::function<std::vector<ParamError>(const YAML::Node& params)> check;
+  /// Parses and validates params, and checks the files they name (relative to base_dir); empty
+  /// when they are good.
+  std::function<std::vector<ParamError>(const YAML::Node& params, const std::string& base_dir)>
+      check;
   /// Builds the component from params that passed check().
   std::function<std::unique_ptr<Component>(Context&, const YAML::Node& params)> create;
   /// The default params, one "name: value" per line.
@@ -27,15 +29,23 @@ struct ComponentFactory {
 class Registry {
  public:
   /// Registers component C, built as C(Context&, const C::Params&); C::Params has visit() and
-  /// validate().
+  /// validate(), and may have check_files(base_dir): what is wrong with the files it names (a
+  /// world that does not load), so that a launch refuses them before anything starts.
   template <class C>
   void add(const std::string& type, std::string summary) {
     using P = typename C::Params;
     ComponentFactory f;
     f.summary = std::move(summary);
-    f.check = [type](const YAML::Node& node) {
+    f.check = [type](const YAML::Node& node, const std::string& base_dir) {
       P params;
-      return parse_params(node, type, params);
+      std::vector<ParamError> errors = parse_params(node, type, params);
+      if constexpr (requires { params.check_files(base_dir); }) {
+        if (errors.empty()) {
+          const int line = node ? node.Mark().line + 1 : 0;
+          for (std::string& e : params.check_files(base_dir)) errors.push_back({line, e});
+        }
+      }
+      return errors;
     };
     f.create = [type](Context& context, const YAML::Node& node) -> std::unique_ptr<Component> {
       P params;

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -26,10 +28,36 @@ namespace rt = gpmppi::runtime;
 using rt::to_stamp;
 using Clock = std::chrono::steady_clock;
 
+namespace {
+
+// A robot's poses stay within this of the origin [m] (the planner refuses farther ones).
+constexpr double kWorldExtent = 1e6;
+
+std::string resolve(const std::string& path, const std::string& base_dir) {
+  std::filesystem::path p(path);
+  if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
+  return p.string();
+}
+
+World load(const std::string& path) {
+  try {
+    return load_world(path);
+  } catch (const WorldError& e) {
+    throw rt::ConfigError(std::string("sim.world: ") + e.what());
+  }
+}
+
+}  // namespace
+
 std::vector<std::string> SimComponent::Params::validate() const {
   rt::Violations v("sim");
   v.require(!world.empty(), "world", world, "a world file");
-  v.require(control_hz > 0 && control_hz <= 1000, "control_hz", control_hz, "in (0, 1000]");
+  // Below 1 Hz a tick is no control loop, and 1e-300 Hz overflowed the period.
+  v.require(control_hz >= 1 && control_hz <= 1000, "control_hz", control_hz, "in [1, 1000]");
+  for (const auto& [name, pose] : {std::pair{"start", start}, std::pair{"goal", goal}}) {
+    v.require(std::abs(pose.x) <= kWorldExtent && std::abs(pose.y) <= kWorldExtent, name, pose,
+              "within 1,000 km of the origin");
+  }
   v.require(scan_every >= 1, "scan_every", scan_every, ">= 1");
   v.require(lidar_beams >= 1 && lidar_beams <= 128, "lidar_beams", lidar_beams, "in 1..128");
   v.require(lidar_columns >= 1 && lidar_beams * lidar_columns <= 65536, "lidar_columns",
@@ -42,6 +70,33 @@ std::vector<std::string> SimComponent::Params::validate() const {
   v.require(stuck_time > 0, "stuck_time", stuck_time, "> 0");
   v.require(lockstep_deadline > 0, "lockstep_deadline", lockstep_deadline, "> 0");
   return v.take();
+}
+
+std::vector<std::string> SimComponent::Params::check_files(const std::string& base_dir) const {
+  std::vector<std::string> errors;
+  try {
+    load(resolve(world, base_dir));
+  } catch (const rt::ConfigError& e) {
+    errors.push_back(e.what());
+  }
+  if (!trajectory.empty()) {
+    // The folder is made at the end if missing: its nearest existing ancestor must be writable.
+    std::filesystem::path dir = std::filesystem::absolute(resolve(trajectory, base_dir));
+    do {
+      dir = dir.parent_path();
+    } while (!std::filesystem::exists(dir) && dir != dir.root_path());
+    // A file made and removed, not access(): root passes access() where nothing can be made.
+    std::string probe = (dir / ".gpmppi_write_probe_XXXXXX").string();
+    const int fd = std::filesystem::is_directory(dir) ? ::mkstemp(probe.data()) : -1;
+    if (fd >= 0) {
+      ::close(fd);
+      ::unlink(probe.c_str());
+    } else {
+      errors.push_back("sim.trajectory (" + trajectory + ") cannot be written: " + dir.string() +
+                       " is not writable");
+    }
+  }
+  return errors;
 }
 
 struct SimComponent::Impl {
@@ -100,18 +155,9 @@ struct SimComponent::Impl {
 
 SimComponent::SimComponent(rt::Context& context, const Params& params)
     : params_(params), mode_(context.mode) {
-  std::filesystem::path path(params_.world);
-  if (path.is_relative() && !context.base_dir.empty()) path = context.base_dir / path;
-  World world;
-  try {
-    world = load_world(path.string());
-  } catch (const WorldError& e) {
-    throw rt::ConfigError(std::string("sim.world: ") + e.what());
-  }
-  if (!params_.trajectory.empty() && std::filesystem::path(params_.trajectory).is_relative() &&
-      !context.base_dir.empty()) {
-    params_.trajectory = (std::filesystem::path(context.base_dir) / params_.trajectory).string();
-  }
+  World world = load(resolve(params_.world, context.base_dir));
+  if (!params_.trajectory.empty())
+    params_.trajectory = resolve(params_.trajectory, context.base_dir);
   impl_ = std::make_unique<Impl>(context.runtime, std::move(world), params_, worker_.waker());
 }
 
@@ -276,6 +322,12 @@ void SimComponent::run() {
     end << "{\"outcome\": \"" << (ended.empty() ? "stopped" : ended) << "\", \"time\": " << last[0]
         << ", \"distance\": " << s.distance << ", \"commands\": " << s.commands
         << ", \"refused\": " << s.rejected << "}\n";
+    out.close();
+    end.close();
+    if (!out || !end) {
+      std::fprintf(stderr, "sim: could not write the trajectory %s (or its .json): %s\n",
+                   params_.trajectory.c_str(), std::strerror(errno));
+    }
   }
   if (params_.exit_on_end && !worker_.cancelled()) {
     // The launcher exports its pid to its children; alone, this process is the launcher.

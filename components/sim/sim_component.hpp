@@ -57,6 +57,8 @@ class SimComponent : public runtime::Component {
       v("progress", progress);
     }
     std::vector<std::string> validate() const;
+    /// The world loads, and the trajectory's folder can be written (paths relative to base_dir).
+    std::vector<std::string> check_files(const std::string& base_dir) const;
   };
 
   /// Throws runtime::ConfigError when the world cannot be loaded.

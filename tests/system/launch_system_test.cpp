@@ -179,6 +179,12 @@ TEST(LaunchSystem, SigusrOneMakesTheCostmapInItsChildSaveItsOctoMap) {
   fs::remove(bt);
 }
 
+const std::string kWorld = std::string(GPMPPI_SOURCE_DIR) + "/tests/data/worlds/maze1.world";
+
+std::string sim(const std::string& params) {
+  return "processes:\n  - {name: a, components: [{type: sim, params: {" + params + "}}]}\n";
+}
+
 TEST(LaunchSystem, BadFilesExitWithStatusTwoAndStartNothing) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"bad_yaml.yaml", "processes: [\n"},
@@ -190,6 +196,12 @@ TEST(LaunchSystem, BadFilesExitWithStatusTwoAndStartNothing) {
        "-1}}\n"},
       {"complex_key.yaml",  // a key that is a list: once an abort (status 134)
        "processes:\n  - {name: a, components: [{type: cloud_source, params: {? [a, b] : 1}}]}\n"},
+      // Found by the launch, not by the sim once the processes run:
+      {"missing_world.yaml", sim("world: nope.yaml")},
+      {"garbage_world.yaml", sim("world: garbage_world.yaml")},  // a launch file is no world
+      {"unwritable.yaml", sim("world: " + kWorld + ", trajectory: /proc/gpmppi/t.csv")},
+      {"slow_clock.yaml", sim("world: " + kWorld + ", control_hz: 1e-300")},
+      {"far_start.yaml", sim("world: " + kWorld + ", start: [1e30, 1e30, 0]")},
   };
   for (const auto& [name, text] : cases) {
     SCOPED_TRACE(name);

@@ -121,7 +121,7 @@ bool params_ok(const std::vector<Trial>& trials, const std::string& label) {
                            std::string (*params)(const Trial&)) {
       try {
         const auto* factory = runtime::component_registry().find(type);
-        for (const auto& e : factory->check(YAML::Load(params(t)))) {
+        for (const auto& e : factory->check(YAML::Load(params(t)), "")) {
           errors.push_back(option + ": " + e.message);
         }
       } catch (const std::exception& e) {  // YAML syntax, or a key that is not a name
