@@ -236,5 +236,28 @@ TEST(LaunchSystem, ABenchRefusesBadExtraParamsBeforeAnyTrial) {
   }
 }
 
+TEST(LaunchSystem, TopicHzSaysNoNewMessagesOnceTheTopicStops) {
+  constexpr int kDomain = 123;
+  // 20 clouds at 10 Hz once hz (the one reader) is there, then nothing.
+  const std::string file = write_file(
+      "hz.yaml",
+      "processes:\n  - {name: source, components: [{type: cloud_source, params: {rate_hz: 10, "
+      "points: 1000, count: 20, wait_for_readers: 1}}]}\n");
+  const std::string log = fs::path(file).replace_extension(".hz.log").string();
+  Process hz({kGpmppi, "topic", "hz", "/gpmppi/points", "--domain", std::to_string(kDomain),
+              "--duration", "8"},
+             log);
+  Process source({kGpmppi, "launch", file, "--domain", std::to_string(kDomain)}, file + ".log");
+  hz.wait();
+  source.signal(SIGINT);
+  source.wait();
+  const std::string out = hz.log();
+  EXPECT_NE(out.find("average rate: "), std::string::npos) << out;
+  // Once the 20 clouds are through, the window's old rate is not repeated.
+  const std::string end = "no new messages\n";
+  ASSERT_GE(out.size(), end.size()) << out;
+  EXPECT_EQ(out.substr(out.size() - end.size()), end) << out;
+}
+
 }  // namespace
 }  // namespace gpmppi

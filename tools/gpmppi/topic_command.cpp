@@ -150,12 +150,14 @@ int topic_hz(const TopicOptions& options) {
   const std::string name = dds_topic_name(options.topic);
   std::deque<double> intervals;
   std::int64_t last = 0;
-  std::uint64_t total = 0;
+  std::uint64_t total = 0, reported = 0;
   auto report = [&] {
-    if (intervals.empty()) {
+    // As ros2 topic hz: during an outage the window's old rate is not the topic's.
+    if (intervals.empty() || total == reported) {
       std::cout << "no new messages" << std::endl;
       return;
     }
+    reported = total;
     const double mean = std::accumulate(intervals.begin(), intervals.end(), 0.0) / intervals.size();
     double var = 0;
     for (double d : intervals) var += (d - mean) * (d - mean);
