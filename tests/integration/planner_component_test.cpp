@@ -210,7 +210,7 @@ RealtimeRun run_realtime(Harness& h, std::int64_t& ns, std::int64_t scan_age_ns,
 }
 
 TEST(PlannerComponent, RealtimeJudgesInputAgesByTheirStamps) {
-  Harness h(153);
+  Harness h(154);
   rt::Context context{h.runtime, rt::Mode::kRealtime, "test", ""};
   auto p = params();
   p.controller = "gp_mppi_sm";

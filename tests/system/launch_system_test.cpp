@@ -237,7 +237,7 @@ TEST(LaunchSystem, ABenchRefusesBadExtraParamsBeforeAnyTrial) {
 }
 
 TEST(LaunchSystem, TopicHzSaysNoNewMessagesOnceTheTopicStops) {
-  constexpr int kDomain = 123;
+  constexpr int kDomain = 124;
   // 20 clouds at 10 Hz once hz (the one reader) is there, then nothing.
   const std::string file = write_file(
       "hz.yaml",
