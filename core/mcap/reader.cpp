@@ -264,6 +264,14 @@ void Reader::scan() {
     at += 9 + len;
   }
   note_ += "; scanned to offset " + std::to_string(at) + " (" + why + ")";
+  // The time range from the chunks' own headers (messages are counted as they are read): a
+  // player schedules from the first message's time, and 0 made it wait for decades.
+  for (std::size_t i = 0; i < chunks_.size(); ++i) {
+    const ChunkIndex& ci = chunks_[i];
+    stats_.message_start_time =
+        i == 0 ? ci.message_start_time : std::min(stats_.message_start_time, ci.message_start_time);
+    stats_.message_end_time = std::max(stats_.message_end_time, ci.message_end_time);
+  }
   stats_.chunk_count = static_cast<std::uint32_t>(chunks_.size());
   stats_.schema_count = static_cast<std::uint16_t>(schemas_.size());
   stats_.channel_count = static_cast<std::uint32_t>(channels_.size());

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -264,6 +265,32 @@ TEST(Record, SigkillLeavesItsCompleteChunksReadable) {
   });
   EXPECT_GE(n, 8u);  // two chunks of four clouds at least
   fs::remove(file);
+}
+
+// A recording cut short (a SIGKILLed recorder, a full disk) has no summary: play schedules from
+// its chunks' own times. It once waited from time 0, that is for decades.
+TEST(Playback, AFileWithoutASummaryPlaysItsCompleteChunksAndEnds) {
+  const fs::path dir = testing::test_dir("gpmppi_playback");
+  const std::string fixture = kSource + "/tests/data/gp_mppi_rm_mu1_1s.mcap";
+  const std::string cut = (dir / "cut.mcap").string();
+  {
+    std::ifstream in(fixture, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() * 6 / 10);
+  }
+  Process play({kGpmppi, "play", cut, "--rate", "4", "--domain", "176"}, cut + ".log");
+  const int status = play.wait(std::chrono::seconds(120));
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << play.log();
+  EXPECT_NE(play.log().find("has no summary"), std::string::npos) << play.log();
+  EXPECT_EQ(play.log().find("published 0 messages"), std::string::npos) << play.log();
+  EXPECT_NE(play.log().find("published "), std::string::npos) << play.log();
+  // Looping over nothing (every message before the offset) ends instead of spinning.
+  Process loop({kGpmppi, "play", cut, "--loop", "--start-offset", "1000", "--domain", "176"},
+               cut + ".loop.log");
+  const int loop_status = loop.wait(std::chrono::seconds(120));
+  EXPECT_TRUE(WIFEXITED(loop_status) && WEXITSTATUS(loop_status) == 0) << loop.log();
+  EXPECT_NE(loop.log().find("nothing to publish"), std::string::npos) << loop.log();
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -112,8 +112,10 @@ int play(const PlayOptions& o) {
     const auto& stats = reader.statistics();
     const std::uint64_t first =
         stats.message_start_time + static_cast<std::uint64_t>(o.start_offset * 1e9);
-    std::fprintf(stderr, "playing %s: %lu messages over %.1f s at %.2fx%s\n", o.file.c_str(),
-                 static_cast<unsigned long>(stats.message_count),
+    const std::string count = reader.indexed()
+                                  ? std::to_string(stats.message_count) + " messages"
+                                  : std::to_string(stats.chunk_count) + " complete chunks";
+    std::fprintf(stderr, "playing %s: %s over %.1f s at %.2fx%s\n", o.file.c_str(), count.c_str(),
                  static_cast<double>(stats.message_end_time - stats.message_start_time) / 1e9,
                  o.rate, o.paused ? " (paused: Enter publishes one message, r + Enter runs)" : "");
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // discovery
@@ -121,27 +123,35 @@ int play(const PlayOptions& o) {
     std::uint64_t published = 0;
     do {
       const auto wall0 = Clock::now();
-      published += player.play(first, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
-        if (o.clock && ch.topic == rt::ros_name(rt::topics::kClock.name)) return false;  // ours
-        if (paused) {
-          std::string line;
-          if (!std::getline(std::cin, line) || line == "r") paused = false;
-        } else {
-          const auto due = wall0 + std::chrono::nanoseconds(static_cast<std::int64_t>(
-                                       static_cast<double>(m.log_time - first) / o.rate));
-          if (shutdown_requested(due - std::chrono::steady_clock::now())) {
-            stopped = true;
-            return false;
-          }
-        }
-        if (clock) {
-          clock->publish([&](gpmppi_msgs::msg::Clock& c) {
-            rt::to_stamp(static_cast<std::int64_t>(m.log_time), c.stamp());
+      const std::uint64_t pass =
+          player.play(first, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
+            if (o.clock && ch.topic == rt::ros_name(rt::topics::kClock.name)) return false;  // ours
+            if (paused) {
+              std::string line;
+              if (!std::getline(std::cin, line) || line == "r") paused = false;
+            } else {
+              const auto due = wall0 + std::chrono::nanoseconds(static_cast<std::int64_t>(
+                                           static_cast<double>(m.log_time - first) / o.rate));
+              if (shutdown_requested(due - std::chrono::steady_clock::now())) {
+                stopped = true;
+                return false;
+              }
+            }
+            if (clock) {
+              clock->publish([&](gpmppi_msgs::msg::Clock& c) {
+                rt::to_stamp(static_cast<std::int64_t>(m.log_time), c.stamp());
+              });
+            }
+            return true;
           });
-        }
-        return true;
-      });
-    } while (o.loop && !stopped);
+      published += pass;
+      if (pass == 0 && !stopped) {
+        // A loop over nothing would spin at full speed and never see SIGINT.
+        std::cerr << "gpmppi play: nothing to publish (no message of a known topic after "
+                  << o.start_offset << " s)\n";
+        break;
+      }
+    } while (o.loop && !stopped && !shutdown_requested({}));
     std::fprintf(stderr, "published %lu messages\n", static_cast<unsigned long>(published));
     return 0;
   } catch (const std::exception& e) {
