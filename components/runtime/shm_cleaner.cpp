@@ -41,7 +41,8 @@ std::vector<std::string> held_files(const std::string& dir) {
   return {held.begin(), held.end()};
 }
 
-std::vector<std::string> clean_stale_shm(const std::string& dir, std::chrono::seconds min_age) {
+std::vector<std::string> clean_stale_shm(const std::string& dir, std::chrono::seconds min_age,
+                                         std::uintmax_t* bytes) {
   std::vector<std::string> removed;
   const auto held_list = held_files(dir);
   const std::set<std::string> held(held_list.begin(), held_list.end());
@@ -54,8 +55,12 @@ std::vector<std::string> clean_stale_shm(const std::string& dir, std::chrono::se
     std::error_code time_ec;
     const auto written = fs::last_write_time(entry.path(), time_ec);
     if (time_ec || now - written < min_age) continue;
-    std::error_code rm_ec;
-    if (fs::remove(entry.path(), rm_ec)) removed.push_back(name);
+    std::error_code size_ec, rm_ec;
+    const std::uintmax_t size = fs::file_size(entry.path(), size_ec);
+    if (fs::remove(entry.path(), rm_ec)) {
+      removed.push_back(name);
+      if (bytes != nullptr && !size_ec) *bytes += size;
+    }
   }
   std::sort(removed.begin(), removed.end());
   return removed;

@@ -15,8 +15,9 @@ bool is_fastdds_shm_name(const std::string& name);
 std::vector<std::string> held_files(const std::string& dir = "/dev/shm");
 
 /// Removes the Fast DDS files in dir that no process holds and that are older than min_age (a file
-/// being created has not been mapped yet). Returns the names removed.
+/// being created has not been mapped yet). Returns the names removed; adds their size to *bytes.
 std::vector<std::string> clean_stale_shm(const std::string& dir = "/dev/shm",
-                                         std::chrono::seconds min_age = std::chrono::seconds(1));
+                                         std::chrono::seconds min_age = std::chrono::seconds(1),
+                                         std::uintmax_t* bytes = nullptr);
 
 }  // namespace gpmppi::runtime

@@ -28,9 +28,11 @@ TEST(ShmCleaner, RemovesOnlyUnheldFastDdsFiles) {
   }
   const int held = open((dir / "fastrtps_port2").c_str(), O_RDONLY);
   ASSERT_GE(held, 0);
-  const auto removed = clean_stale_shm(dir.string(), std::chrono::seconds(0));
+  std::uintmax_t bytes = 0;
+  const auto removed = clean_stale_shm(dir.string(), std::chrono::seconds(0), &bytes);
   close(held);
   EXPECT_EQ(removed, (std::vector<std::string>{"fast_datasharing_dead", "fastrtps_port1"}));
+  EXPECT_EQ(bytes, 2u);  // one byte each, the held one not counted
   EXPECT_TRUE(fs::exists(dir / "fastrtps_port2"));
   EXPECT_TRUE(fs::exists(dir / "other"));
   fs::remove_all(dir);

@@ -38,10 +38,16 @@ std::string describe_status(int status) {
   return "status " + std::to_string(status);
 }
 
-void report_cleaned() {
-  const auto removed = rt::clean_stale_shm("/dev/shm", std::chrono::seconds(0));
-  if (!removed.empty())
-    log("removed " + std::to_string(removed.size()) + " stale shared-memory files");
+// Removes the Fast DDS files in /dev/shm that no process holds, and says so: a killed launch
+// leaves megabytes there.
+void clean_shm(std::chrono::seconds min_age, const std::string& whose) {
+  std::uintmax_t bytes = 0;
+  const auto removed = rt::clean_stale_shm("/dev/shm", min_age, &bytes);
+  if (removed.empty()) return;
+  char mb[32];
+  std::snprintf(mb, sizeof mb, "%.1f", static_cast<double>(bytes) / 1e6);
+  log("removed " + std::to_string(removed.size()) + " stale shared-memory files (" + mb + " MB) " +
+      whose);
 }
 
 int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::ProcessEntry*>& entries,
@@ -71,7 +77,7 @@ int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::Proce
     }
     for (auto it = containers.rbegin(); it != containers.rend(); ++it) (*it)->stop();
   }
-  if (!options.process) report_cleaned();
+  if (!options.process) clean_shm(std::chrono::seconds(0), "at the end");
   return status;
 }
 
@@ -189,7 +195,7 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
           log(c.entry->name + " exited (" + describe_status(status) + "); restart " +
               std::to_string(c.restarts) + "/" + std::to_string(c.entry->max_restarts));
           // A killed child leaves its segments behind; remove them before its successor starts.
-          rt::clean_stale_shm("/dev/shm", std::chrono::seconds(0));
+          clean_shm(std::chrono::seconds(0), "of " + c.entry->name);
           c.pid = spawn(options, *c.entry, domain);
           c.running = c.pid > 0;
         } else {
@@ -201,7 +207,7 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
       }
     }
   }
-  report_cleaned();
+  clean_shm(std::chrono::seconds(0), "at the end");
   return config_error ? 2 : failed ? 1 : 0;
 }
 
@@ -243,7 +249,7 @@ int launch(const LaunchOptions& options) {
                 << ") must name a process of the file\n";
       return 2;
     }
-    rt::clean_stale_shm();
+    clean_shm(std::chrono::seconds(1), "of an earlier launch");
     // Children (and components that end the launch, such as a sim with exit_on_end) find us here.
     setenv("GPMPPI_LAUNCHER_PID", std::to_string(getpid()).c_str(), 1);
     if (options.composed || file.processes.size() == 1) {
