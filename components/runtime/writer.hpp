@@ -3,11 +3,13 @@
 // own pool and handed to DDS without a copy or serialization.
 
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -23,7 +25,8 @@ template <class T>
 class Writer {
  public:
   /// Throws std::runtime_error when the writer cannot be created.
-  Writer(Runtime& runtime, const TopicSpec<T>& topic) : runtime_(runtime) {
+  Writer(Runtime& runtime, const TopicSpec<T>& topic)
+      : runtime_(runtime), name_(std::string(topic.name)) {
     auto& dds_topic = runtime.topic(std::string(topic.name), make_type_support<T>());
     writer_ = runtime.publisher().create_datawriter(
         &dds_topic, writer_qos(topic.qos, runtime.options().data_sharing));
@@ -38,14 +41,29 @@ class Writer {
   /// Loans a sample, lets fill(T&) write it in place, and publishes it. The loan starts zeroed:
   /// what fill leaves alone (the unused tail of a bounded array) is zero on the wire, not what an
   /// earlier sample left in that memory, so the same fills give the same bytes whichever loan
-  /// they get (a recording replays bit for bit). Returns false when no loan is available (all in
-  /// flight) or the write fails; the sample is then not published.
+  /// they get (a recording replays bit for bit). When Fast DDS refuses the loan, the sample is
+  /// filled in a buffer of this writer's and published as a copy, and the refusal is counted and
+  /// logged at most once a second: split realtime runs saw RETCODE_OUT_OF_RESOURCES on every
+  /// tick, and dropping the sample silently left the robot standing. Returns false when the
+  /// write fails; the sample is then not published.
   template <class Fill>
   bool publish(Fill&& fill) {
     static_assert(kIsPlain<T>, "publish() loans; use write() for types that are not plain");
     void* memory = nullptr;
-    if (writer_->loan_sample(memory) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      return false;
+    const auto loaned = writer_->loan_sample(memory);
+    if (loaned != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!copy_) copy_ = std::make_unique<T>();
+      clear_loan(copy_.get(), sizeof(T));
+      fill(*copy_);
+      ++refused_loans_;
+      const auto now = std::chrono::steady_clock::now();
+      if (now - refusal_logged_ > std::chrono::seconds(1)) {
+        std::fprintf(stderr, "writer %s: loan refused (return code %d, %llu so far); sent a copy\n",
+                     name_.c_str(), static_cast<int>(loaned()),
+                     static_cast<unsigned long long>(refused_loans_));
+        refusal_logged_ = now;
+      }
+      return writer_->write(copy_.get());
     }
     clear_loan(memory, sizeof(T));
     T& sample = *static_cast<T*>(memory);
@@ -63,6 +81,8 @@ class Writer {
 
   /// The address of the last loan published (for zero-copy tests).
   const void* last_loan() const { return last_loan_; }
+  /// How many samples went out as copies because Fast DDS refused the loan.
+  std::uint64_t refused_loans() const { return refused_loans_; }
 
   int matched_readers() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
@@ -85,7 +105,11 @@ class Writer {
  private:
   Runtime& runtime_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  std::string name_;
   const void* last_loan_ = nullptr;
+  std::unique_ptr<T> copy_;  // the sample when no loan is given
+  std::uint64_t refused_loans_ = 0;
+  std::chrono::steady_clock::time_point refusal_logged_{};
 };
 
 }  // namespace gpmppi::runtime

@@ -64,6 +64,35 @@ TEST(ZeroCopy, InProcessReaderSeesTheWritersLoan) {
   EXPECT_EQ(after.deserialized, before.deserialized);
 }
 
+TEST(ZeroCopy, ARefusedLoanStillPublishesACopy) {
+  Runtime runtime(options(109, false));
+  Wakeup waker;
+  Reader<PointCloud> reader(runtime, topics::kPoints, waker.waker());
+  Writer<PointCloud> writer(runtime, topics::kPoints);
+  ASSERT_TRUE(writer.wait_for_readers(1, std::chrono::seconds(10)));
+  // Hold loans until Fast DDS refuses one: its pool is bounded.
+  std::vector<void*> held;
+  for (void* m = nullptr; held.size() < 10000; held.push_back(m)) {
+    if (writer.dds().loan_sample(m) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) break;
+  }
+  ASSERT_LT(held.size(), 10000u) << "the loan pool did not run out";
+  ::testing::internal::CaptureStderr();
+  EXPECT_TRUE(writer.publish([&](PointCloud& c) { fill(c, 7); }));
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(writer.refused_loans(), 1u);
+  EXPECT_NE(err.find("writer rt/gpmppi/points: loan refused"), std::string::npos) << err;
+  int got = 0;
+  for (int tries = 0; got == 0 && tries < 50; ++tries) {
+    got = reader.take([&](const PointCloud& c, const SampleMeta&) {
+      EXPECT_EQ(c.seq(), 7u);
+      EXPECT_EQ(c.points()[2].x(), 72.0f);
+    });
+    if (got == 0) waker.wait_for(std::chrono::milliseconds(200));
+  }
+  EXPECT_EQ(got, 1);
+  for (void* m : held) writer.dds().discard_loan(m);
+}
+
 // The mapping of /proc/self/maps that contains address, or "".
 std::string mapping_of(const void* address) {
   std::ifstream maps("/proc/self/maps");
