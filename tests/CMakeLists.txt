@@ -62,6 +62,7 @@ target_compile_definitions(sgpr_test PRIVATE GPMPPI_TEST_DATA_DIR="${GPMPPI_TEST
 target_compile_options(sgpr_test PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(sgpr_test)
 gpmppi_test(mcap_test unit/mcap/mcap_test.cpp gpmppi::mcap)
+gtest_discover_tests(mcap_test)
 gpmppi_test(recommender_test unit/perception/recommender_test.cpp gpmppi::perception gpmppi::sim)
 target_compile_options(recommender_test PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(recommender_test)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "idl_schema.hpp"
+#include "mcap/reader.hpp"
 #include "mcap/writer.hpp"
 #include "runtime/message_types.hpp"
 #include "runtime/reader.hpp"
@@ -149,6 +150,23 @@ struct RecorderComponent::Impl {
     }
     const auto parent = std::filesystem::path(path).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
+    // A file cut short (its recorder killed, and now restarted) is kept, not emptied: the
+    // recording goes on in name.1.mcap, name.2.mcap, … A closed one is replaced, as a re-run
+    // expects.
+    const std::filesystem::path first(path);
+    for (int n = 1; std::filesystem::is_regular_file(path) &&
+                    std::filesystem::file_size(path) > 0 && !mcap::ends_with_magic(path);
+         ++n) {
+      const std::string next =
+          (first.parent_path() /
+           (first.stem().string() + "." + std::to_string(n) + first.extension().string()))
+              .string();
+      if (n == 1) {
+        std::fprintf(stderr, "recorder: %s was cut short (no summary): kept\n", path.c_str());
+      }
+      path = next;
+    }
+    if (path != first.string()) std::fprintf(stderr, "recorder: recording to %s\n", path.c_str());
     mcap::WriterOptions o;
     o.compression = mcap::parse_compression(params.compression);
     writer = std::make_unique<mcap::Writer>(path, o);
@@ -187,6 +205,22 @@ struct RecorderComponent::Impl {
     file_bytes = writer->file_bytes();
   }
 
+  // Takes every tap's samples into the file; on a write error (a full disk) stops recording and
+  // says why, instead of aborting the process (and the launcher restarting it in a loop).
+  bool drain_all() {
+    try {
+      for (auto& tap : taps) tap->drain(*this);
+      return true;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "recorder: %s; recording stopped (its complete chunks stay readable)\n",
+                   e.what());
+      writer.reset();  // its destructor closes what it can and throws nothing
+      std::lock_guard<std::mutex> lock(mutex);
+      error = e.what();
+      return false;
+    }
+  }
+
   Params params;
   std::vector<std::unique_ptr<Tap>> taps;
   std::unique_ptr<mcap::Writer> writer;
@@ -194,6 +228,7 @@ struct RecorderComponent::Impl {
   std::chrono::steady_clock::time_point opened;
   mutable std::mutex mutex;  // guards the status figures
   std::uint64_t file_bytes = 0;
+  std::string error;
 };
 
 RecorderComponent::RecorderComponent(rt::Context& context, const Params& params) : params_(params) {
@@ -216,16 +251,21 @@ void RecorderComponent::start() {
 
 void RecorderComponent::stop() {
   worker_.stop();
-  if (impl_ && impl_->writer) {
-    for (auto& tap : impl_->taps) tap->drain(*impl_);  // what came before the stop
-    impl_->writer->close();
+  if (impl_ && impl_->writer && impl_->drain_all()) {  // what came before the stop
+    try {
+      impl_->writer->close();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "recorder: %s\n", e.what());
+      std::lock_guard<std::mutex> lock(impl_->mutex);
+      impl_->error = e.what();
+    }
     impl_->writer.reset();
   }
 }
 
 void RecorderComponent::run() {
   while (worker_.wait_for(std::chrono::milliseconds(100))) {
-    for (auto& tap : impl_->taps) tap->drain(*impl_);
+    if (!impl_->drain_all()) return;
   }
 }
 
@@ -235,6 +275,7 @@ RecorderComponent::Status RecorderComponent::status() const {
   for (const auto& tap : impl_->taps) s.topics.push_back(tap->status);
   s.files = impl_->files;
   s.file_bytes = impl_->file_bytes;
+  s.error = impl_->error;
   return s;
 }
 

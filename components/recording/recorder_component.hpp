@@ -46,6 +46,8 @@ class RecorderComponent : public runtime::Component {
     std::vector<TopicStatus> topics;
     std::vector<std::string> files;  ///< written so far, the open one last
     std::uint64_t file_bytes = 0;    ///< of the open file
+    /// Why recording stopped (a full disk), else empty; what was written stays readable.
+    std::string error;
   };
 
   RecorderComponent(runtime::Context& context, const Params& params);

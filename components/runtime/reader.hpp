@@ -66,13 +66,13 @@ class Reader {
       if (reader_->take(data, infos, 1) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
         break;
       }
+      const LoanReturn loan{reader_, data, infos};
       for (eprosima::fastdds::dds::LoanableCollection::size_type i = 0; i < data.length(); ++i) {
         if (!infos[i].valid_data) continue;
         SampleMeta meta{infos[i].source_timestamp.to_ns(), infos[i].sample_identity.writer_guid()};
         call_aligned(data[i], meta, handle);
         ++handled;
       }
-      reader_->return_loan(data, infos);
     }
     return handled;
   }
@@ -86,6 +86,7 @@ class Reader {
     if (reader_->take(data, infos) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       return false;
     }
+    const LoanReturn loan{reader_, data, infos};
     bool handled = false;
     for (auto i = data.length(); i-- > 0;) {
       if (!infos[i].valid_data) continue;
@@ -97,7 +98,6 @@ class Reader {
         skipped_.fetch_add(1, std::memory_order_relaxed);
       }
     }
-    reader_->return_loan(data, infos);
     return handled;
   }
 
@@ -123,6 +123,15 @@ class Reader {
   eprosima::fastdds::dds::DataReader& dds() { return *reader_; }
 
  private:
+  // Returns a take's loan however the handler leaves, an exception included: a loan kept failed
+  // Fast DDS's pool assertion when the reader was deleted.
+  struct LoanReturn {
+    eprosima::fastdds::dds::DataReader* reader;
+    eprosima::fastdds::dds::LoanableSequence<T>& data;
+    eprosima::fastdds::dds::SampleInfoSeq& infos;
+    ~LoanReturn() { reader->return_loan(data, infos); }
+  };
+
   struct Listener : eprosima::fastdds::dds::DataReaderListener {
     explicit Listener(std::function<void()> f) : on_data(std::move(f)) {}
     void on_data_available(eprosima::fastdds::dds::DataReader*) override {

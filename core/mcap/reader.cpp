@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 namespace gpmppi::mcap {
@@ -89,6 +90,15 @@ Channel parse_channel(Cursor c) {
 }
 
 }  // namespace
+
+bool ends_with_magic(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in || in.tellg() < static_cast<std::streamoff>(sizeof kMagic)) return false;
+  in.seekg(-static_cast<std::streamoff>(sizeof kMagic), std::ios::end);
+  char tail[sizeof kMagic];
+  in.read(tail, sizeof tail);
+  return in && std::memcmp(tail, kMagic, sizeof kMagic) == 0;
+}
 
 Reader::Reader(const std::string& path) : path_(path) {
   fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);

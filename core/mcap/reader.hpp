@@ -22,6 +22,10 @@ struct ReadOptions {
   std::uint64_t end = std::numeric_limits<std::uint64_t>::max();
 };
 
+/// True when path ends with the MCAP magic, as a file its writer closed does (a killed writer's
+/// does not). Reads only the last 8 bytes.
+bool ends_with_magic(const std::string& path);
+
 class Reader {
  public:
   /// Throws std::runtime_error when the file cannot be opened, mcap::Error when it is not MCAP.

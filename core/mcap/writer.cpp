@@ -1,6 +1,10 @@
 #include "mcap/writer.hpp"
 
+#include <fcntl.h>
 #include <lz4frame.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <zstd.h>
 
 #include <algorithm>
@@ -56,9 +60,19 @@ std::string channel_record(const Channel& c) {
 
 Writer::Writer(const std::string& path, const WriterOptions& options)
     : path_(path), options_(options) {
-  file_ = std::fopen(path.c_str(), "wb");
-  if (file_ == nullptr) {
-    throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
+  // Locked before it is emptied: two recorders on one file wrote it in turn and corrupted it.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    throw std::runtime_error(path + " is being written by another process");
+  }
+  struct stat st {};
+  const bool regular = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+  if ((regular && ::ftruncate(fd, 0) != 0) || (file_ = ::fdopen(fd, "wb")) == nullptr) {
+    const std::string why = std::strerror(errno);
+    ::close(fd);
+    throw std::runtime_error("cannot create " + path + ": " + why);
   }
   emit(std::string(reinterpret_cast<const char*>(kMagic), sizeof kMagic));
   std::string header;

@@ -264,7 +264,36 @@ TEST(Record, SigkillLeavesItsCompleteChunksReadable) {
     ++n;
   });
   EXPECT_GE(n, 8u);  // two chunks of four clouds at least
+  // A recorder started again on it (a launcher's restart) keeps it and goes on in sigkill.1.mcap.
+  const auto size = fs::file_size(file);
+  const std::string next = fs::path(file).replace_extension(".1.mcap").string();
+  Process again(
+      {kGpmppi, "record", "-o", file, "/gpmppi/points", "--domain", "175", "--duration", "1"},
+      file + ".again.log");
+  const int status = again.wait();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << again.log();
+  EXPECT_EQ(fs::file_size(file), size);
+  EXPECT_TRUE(fs::exists(next)) << again.log();
+  EXPECT_NE(again.log().find("was cut short (no summary): kept"), std::string::npos) << again.log();
   fs::remove(file);
+  fs::remove(next);
+}
+
+// On a full disk (/dev/full) recording stops with an error and exit status 1: it was SIGABRT.
+TEST(Record, AFullDiskEndsTheRecordingWithAnErrorNotAnAbort) {
+  const fs::path dir = testing::test_dir("gpmppi_playback");
+  const std::string demo = write(dir / "demo_177.yaml",
+                                 "processes:\n  - {name: demo, components: [{type: cloud_source, "
+                                 "params: {rate_hz: 10, points: 28800, count: 0}}]}\n");
+  Process source({kGpmppi, "launch", demo, "--domain", "177"}, (dir / "demo_177.log").string());
+  Process rec({kGpmppi, "record", "-o", "/dev/full", "/gpmppi/points", "--domain", "177",
+               "--duration", "60"},
+              (dir / "full.log").string());
+  const int status = rec.wait(std::chrono::seconds(90));
+  source.signal(SIGINT);
+  source.wait();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << status << rec.log();
+  EXPECT_NE(rec.log().find("No space left on device"), std::string::npos) << rec.log();
 }
 
 // A recording cut short (a SIGKILLed recorder, a full disk) has no summary: play schedules from

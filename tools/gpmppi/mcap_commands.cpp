@@ -58,6 +58,7 @@ int record(const RecordOptions& o) {
     std::map<std::string, std::uint64_t> last;
     while (!shutdown_requested(std::chrono::seconds(1)) && Clock::now() < deadline) {
       const auto s = rec.status();
+      if (!s.error.empty()) break;
       const double t = std::chrono::duration<double>(Clock::now() - start).count();
       std::fprintf(stderr, "\r%6.0f s  %s  ", t, megabytes(s.file_bytes).c_str());
       for (const auto& ts : s.topics) {
@@ -77,6 +78,10 @@ int record(const RecordOptions& o) {
                   static_cast<unsigned long>(ts.messages), megabytes(ts.bytes).c_str());
     }
     for (const auto& f : s.files) std::printf("wrote %s\n", f.c_str());
+    if (!s.error.empty()) {
+      std::cerr << "gpmppi record: " << s.error << "\n";
+      return 1;
+    }
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "gpmppi record: " << e.what() << "\n";

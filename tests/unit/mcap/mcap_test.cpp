@@ -140,8 +140,31 @@ TEST(Mcap, KilledWriterLeavesItsCompleteChunksReadable) {
   EXPECT_EQ(got.size(), written.size() - last);
   for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].data, written[i].data) << i;
   EXPECT_EQ(r.statistics().message_count, got.size());
+  // The time range comes from the chunks' headers before any read: a player schedules from it.
+  Reader fresh(path);
+  EXPECT_EQ(fresh.statistics().message_start_time, got.front().log_time);
+  EXPECT_GE(fresh.statistics().message_end_time, got.back().log_time);
+  EXPECT_FALSE(ends_with_magic(path));
+  EXPECT_TRUE(ends_with_magic(closed_path));
   std::filesystem::remove(path);
   std::filesystem::remove(closed_path);
+}
+
+TEST(Mcap, AFileBeingWrittenCannotBeOpenedForWritingAgain) {
+  const std::string path = temp_path("held.mcap");
+  {
+    Writer first(path, {});
+    try {
+      Writer second(path, {});
+      ADD_FAILURE() << "a second writer opened " << path;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), path + " is being written by another process");
+    }
+    first.close();
+  }
+  Writer again(path, {});  // closed: free again
+  again.close();
+  std::filesystem::remove(path);
 }
 
 std::string slurp(const std::string& path) {
