@@ -138,7 +138,9 @@ TEST(LaunchSystem, KilledChildIsRestartedAndTrafficResumes) {
   launcher.signal(SIGTERM);
   const int status = launcher.wait();
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << "\n" << launcher.log();
-  EXPECT_NE(launcher.log().find("source exited (signal Killed); restart 1/5"), std::string::npos)
+  // Restarts back off (0.25 s, doubling up to 8 s): one that fails at once is not a tight loop.
+  EXPECT_NE(launcher.log().find("source exited (signal Killed); restart 1/5 in 0.25 s"),
+            std::string::npos)
       << launcher.log();
   EXPECT_EQ(testing::leftover_shm_files(before), std::vector<std::string>{});
 }

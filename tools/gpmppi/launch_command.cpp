@@ -88,7 +88,15 @@ struct Child {
   int last_status = 0;
   bool running = false;
   bool told_to_stop = false;
+  /// When an exited child is started again (max: not waiting for a restart).
+  Clock::time_point restart_at = Clock::time_point::max();
 };
+
+// The wait before the n-th restart (n >= 1): 0.25 s, doubling up to 8 s. A child that fails at
+// once (a full disk) was restarted in a tight loop.
+Clock::duration restart_delay(int n) {
+  return std::chrono::milliseconds(250) * (1 << std::min(n - 1, 5));
+}
 
 pid_t spawn(const LaunchOptions& options, const rt::ProcessEntry& entry, int domain) {
   std::vector<std::string> args = {
@@ -122,7 +130,7 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
   }
   auto live = [&] {
     int n = 0;
-    for (auto& c : children) n += c.running;
+    for (auto& c : children) n += c.running || c.restart_at != Clock::time_point::max();
     return n;
   };
   bool stopping = false;
@@ -145,7 +153,8 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
   };
   const auto end = deadline_after(options.duration);
   while (live() > 0) {
-    const auto wake = std::min({end, kill_at, Clock::now() + std::chrono::seconds(1)});
+    auto wake = std::min({end, kill_at, Clock::now() + std::chrono::seconds(1)});
+    for (const auto& c : children) wake = std::min(wake, c.restart_at);
     const int sig = wait_signal(wake);
     if (sig == SIGUSR1) {
       for (auto& c : children) {
@@ -156,6 +165,17 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
       stopping = true;
       log("stopping");
       stop_next();
+    }
+    for (auto& c : children) {
+      if (c.restart_at == Clock::time_point::max() || (!stopping && Clock::now() < c.restart_at)) {
+        continue;
+      }
+      c.restart_at = Clock::time_point::max();
+      if (stopping) continue;  // a restart still waiting when the launch stops: none
+      // A killed child leaves its segments behind; remove them before its successor starts.
+      clean_shm(std::chrono::seconds(0), "of " + c.entry->name);
+      c.pid = spawn(options, *c.entry, domain);
+      c.running = c.pid > 0;
     }
     if (stopping && Clock::now() >= kill_at) {
       for (auto& c : children) {
@@ -192,12 +212,12 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
                              (c.entry->restart == rt::Restart::kOnFailure && !ok);
         if (restart && c.restarts < c.entry->max_restarts) {
           ++c.restarts;
+          const auto delay = restart_delay(c.restarts);
+          char in[32];
+          std::snprintf(in, sizeof in, " in %.2f s", std::chrono::duration<double>(delay).count());
           log(c.entry->name + " exited (" + describe_status(status) + "); restart " +
-              std::to_string(c.restarts) + "/" + std::to_string(c.entry->max_restarts));
-          // A killed child leaves its segments behind; remove them before its successor starts.
-          clean_shm(std::chrono::seconds(0), "of " + c.entry->name);
-          c.pid = spawn(options, *c.entry, domain);
-          c.running = c.pid > 0;
+              std::to_string(c.restarts) + "/" + std::to_string(c.entry->max_restarts) + in);
+          c.restart_at = Clock::now() + delay;
         } else {
           if (!ok) failed = true;
           log(c.entry->name + " exited (" + describe_status(status) + ")" +
