@@ -4,8 +4,10 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include <condition_variable>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -105,10 +107,12 @@ Runtime::Runtime(RuntimeOptions options) : options_(std::move(options)) {
   factory->load_profiles();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(options_.name);
-  // ROS 2 reads the enclave from user_data; without it rmw drops our participant.
-  const std::string enclave = "enclave=/;";
+  // ROS 2 reads the enclave from user_data (key=value; pairs); without it rmw drops our
+  // participant.
+  std::string user_data = "enclave=/;";
+  if (!options_.stack.empty()) user_data += "gpmppi_stack=" + options_.stack + ";";
   qos.user_data().data_vec(
-      std::vector<eprosima::fastrtps::rtps::octet>(enclave.begin(), enclave.end()));
+      std::vector<eprosima::fastrtps::rtps::octet>(user_data.begin(), user_data.end()));
   qos.wire_protocol().builtin.typelookup_config.use_client = false;
   qos.wire_protocol().builtin.typelookup_config.use_server = false;
   switch (options_.transport) {
@@ -121,7 +125,8 @@ Runtime::Runtime(RuntimeOptions options) : options_(std::move(options)) {
     case Transport::kUdp:
       break;
   }
-  participant_ = factory->create_participant(options_.domain_id, qos);
+  participant_ = factory->create_participant(options_.domain_id, qos, options_.listener,
+                                             dds::StatusMask::none());
   if (participant_ == nullptr) {
     throw std::runtime_error("cannot create a DDS participant on domain " +
                              std::to_string(options_.domain_id));
@@ -131,6 +136,51 @@ Runtime::Runtime(RuntimeOptions options) : options_(std::move(options)) {
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     throw std::runtime_error("cannot create a DDS publisher or subscriber");
   }
+}
+
+std::string stack_of(const std::vector<unsigned char>& user_data) {
+  const std::string text(user_data.begin(), user_data.end());
+  const std::string key = "gpmppi_stack=";
+  const auto at = text.find(key);
+  if (at == std::string::npos || (at > 0 && text[at - 1] != ';')) return "";
+  const auto end = text.find(';', at);
+  return text.substr(at + key.size(), end == std::string::npos ? end : end - at - key.size());
+}
+
+namespace {
+
+struct StackProbe : dds::DomainParticipantListener {
+  void on_participant_discovery(
+      dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    if (info.status != S::DISCOVERED_PARTICIPANT) return;
+    const std::string s = stack_of(info.info.m_userData.data_vec());
+    if (s.empty()) return;
+    std::lock_guard lock(mutex);
+    if (found.empty()) found = s;
+    cv.notify_all();
+  }
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::string found;
+};
+
+}  // namespace
+
+std::string find_running_stack(const RuntimeOptions& probe,
+                               std::chrono::milliseconds participant_wait) {
+  StackProbe listener;
+  RuntimeOptions o = probe;
+  o.listener = &listener;
+  Runtime runtime(o);
+  std::string found;
+  {
+    std::unique_lock lock(listener.mutex);
+    listener.cv.wait_for(lock, participant_wait, [&] { return !listener.found.empty(); });
+    found = listener.found;
+  }
+  runtime.participant().set_listener(nullptr);
+  return found;
 }
 
 Runtime::~Runtime() {

@@ -3,14 +3,17 @@
 // share.
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
+class DomainParticipantListener;
 class Publisher;
 class Subscriber;
 class Topic;
@@ -38,7 +41,22 @@ struct RuntimeOptions {
   /// data-sharing on would copy. On when peers live in other processes on this host.
   bool data_sharing = false;
   std::string name = "gpmppi";  ///< participant name, shown by discovery tools
+  /// For a process of a launched stack: who launched it ("host pid N"), sent in the participant's
+  /// user_data as gpmppi_stack=…; so that a second launch on the domain can name it. Empty for
+  /// tools (record, play, topic).
+  std::string stack;
+  /// Set on the participant as it is created, so that it misses no discovery (StatusMask::none:
+  /// the participant's own events only).
+  eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;
 };
+
+/// The gpmppi_stack value of a participant's user_data, or "" (not a stack's process).
+std::string stack_of(const std::vector<unsigned char>& user_data);
+
+/// Listens on domain for participant_wait and returns the stack value of the first participant
+/// that belongs to a running stack, or "" when none answered.
+std::string find_running_stack(const RuntimeOptions& probe,
+                               std::chrono::milliseconds participant_wait);
 
 /// Counts of (de)serializations done by gpmppi's type supports in this process. A zero-copy path
 /// leaves both at zero; tests read them to prove it.

@@ -261,5 +261,39 @@ TEST(LaunchSystem, TopicHzSaysNoNewMessagesOnceTheTopicStops) {
   EXPECT_EQ(out.substr(out.size() - end.size()), end) << out;
 }
 
+TEST(LaunchSystem, ASecondStackOnTheDomainIsRefusedNamingTheFirst) {
+  constexpr int kDomain = 125;
+  const std::string file = write_file("first.yaml", demo_file(false, 0));
+  Process first({kGpmppi, "launch", file, "--domain", std::to_string(kDomain)}, file + ".log");
+  ASSERT_TRUE(
+      testing::eventually([&] { return first.log().find("composed: ") != std::string::npos; }, 60s))
+      << first.log();
+  // A tool on the domain is no stack: the probe ignores it.
+  Process tool({kGpmppi, "topic", "hz", "/gpmppi/points", "--domain", std::to_string(kDomain),
+                "--duration", "30"},
+               file + ".hz.log");
+  const std::string again = write_file("second.yaml", demo_file(false, 0));
+  // The first one's participant may take a moment to exist: ask until it is refused.
+  int status = 0;
+  std::string log;
+  for (int i = 0; i < 20; ++i) {
+    Process second(
+        {kGpmppi, "launch", again, "--domain", std::to_string(kDomain), "--duration", "1"},
+        again + ".log");
+    status = second.wait();
+    log = second.log();
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 2) break;
+  }
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status << log;
+  EXPECT_NE(log.find("a gpmppi stack already runs on domain 125 (launched on "), std::string::npos)
+      << log;
+  EXPECT_NE(log.find(" pid " + std::to_string(first.pid()) + ")"), std::string::npos) << log;
+  tool.signal(SIGINT);
+  tool.wait();
+  first.signal(SIGINT);
+  const int first_status = first.wait();
+  EXPECT_TRUE(WIFEXITED(first_status) && WEXITSTATUS(first_status) == 0) << first.log();
+}
+
 }  // namespace
 }  // namespace gpmppi

@@ -28,6 +28,18 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+// How long a launch listens for a stack already on its domain: discovery on one host answers in
+// a few milliseconds.
+constexpr auto kStackProbeWait = std::chrono::milliseconds(500);
+
+// Who launched this process, for the participants' user_data: "host pid N" of the launcher.
+std::string stack_id() {
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  const char* launcher = std::getenv("GPMPPI_LAUNCHER_PID");
+  return std::string(host) + " pid " + (launcher ? launcher : std::to_string(::getpid()));
+}
+
 constexpr auto kStopGrace = std::chrono::seconds(5);  // SIGTERM → SIGKILL
 
 void log(const std::string& line) { std::cerr << "[launch] " << line << std::endl; }
@@ -59,6 +71,7 @@ int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::Proce
     ro.transport = rt::parse_transport(options.transport);
     ro.data_sharing = data_sharing;
     ro.name = "gpmppi/" + (entries.size() == 1 ? entries[0]->name : std::string("composed"));
+    ro.stack = stack_id();
     rt::Runtime runtime(ro);
     const std::string base_dir = std::filesystem::path(file.path).parent_path().string();
     std::vector<std::unique_ptr<rt::Container>> containers;
@@ -267,6 +280,16 @@ int launch(const LaunchOptions& options) {
       }
       std::cerr << options.file << ": --process (" << *options.process
                 << ") must name a process of the file\n";
+      return 2;
+    }
+    // One stack per domain: two sims fed both planners and two recorders wrote one file.
+    rt::RuntimeOptions probe;
+    probe.domain_id = domain;
+    probe.transport = rt::parse_transport(options.transport);
+    probe.name = "gpmppi/launch_probe";
+    if (const std::string other = rt::find_running_stack(probe, kStackProbeWait); !other.empty()) {
+      std::cerr << options.file << ": a gpmppi stack already runs on domain " << domain
+                << " (launched on " << other << "); stop it or choose another --domain\n";
       return 2;
     }
     clean_shm(std::chrono::seconds(1), "of an earlier launch");
