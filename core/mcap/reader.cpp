@@ -111,7 +111,18 @@ Reader::Reader(const std::string& path) : path_(path) {
     if (head.size() < sizeof kMagic || std::memcmp(head.data(), kMagic, sizeof kMagic) != 0) {
       throw Error(path + ": not an MCAP file (no magic)", 0);
     }
-    if (!open_indexed()) scan();
+    bool indexed = false;
+    try {
+      indexed = open_indexed();
+    } catch (const Error& e) {
+      // One flipped bit in the summary made the whole file unreadable; its chunks may be whole.
+      schemas_.clear();
+      channels_.clear();
+      chunks_.clear();
+      stats_ = {};
+      note_ = std::string("summary unreadable: ") + e.what();
+    }
+    if (!indexed) scan();
   } catch (...) {
     ::close(fd_);
     throw;

@@ -189,6 +189,29 @@ bool opens(const std::string& path) {
   }
 }
 
+TEST(Mcap, ADamagedSummaryFallsBackToScanningTheChunks) {
+  const std::string good = temp_path("summary_good.mcap"), bad = temp_path("summary_bad.mcap");
+  const auto written = write_file(good, Compression::kZstd);
+  std::uint64_t summary_start = 0;
+  {
+    Reader r(good);
+    ASSERT_TRUE(r.indexed());
+    summary_start = r.chunk_indexes().back().chunk_start_offset +
+                    r.chunk_indexes().back().chunk_length;  // past the last chunk
+  }
+  std::string bytes = slurp(good);
+  const std::size_t flip = bytes.size() - 60;  // in the summary, before the footer
+  ASSERT_GT(flip, summary_start);
+  bytes[flip] ^= 0x10;
+  spit(bad, bytes);
+  Reader r(bad);
+  EXPECT_FALSE(r.indexed());
+  EXPECT_NE(r.recovery_note().find("summary unreadable"), std::string::npos) << r.recovery_note();
+  EXPECT_EQ(read_all(r).size(), written.size());
+  std::filesystem::remove(good);
+  std::filesystem::remove(bad);
+}
+
 TEST(Mcap, TruncatedAndBitFlippedFilesGiveErrorsNamingTheOffset) {
   const std::string good = temp_path("good.mcap"), bad = temp_path("bad.mcap");
   write_file(good, Compression::kZstd);
