@@ -1,6 +1,7 @@
 find_package(nlohmann_json REQUIRED)
 add_executable(gpmppi
   main.cpp
+  command.cpp
   bench_costmap.cpp
   bench_dds.cpp
   bench_lidar.cpp
@@ -13,6 +14,7 @@ add_executable(gpmppi
   launch_command.cpp
   message_text.cpp
   missions.cpp
+  run_command.cpp
   mcap_commands.cpp
   signals.cpp
   topic_command.cpp

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench_scenes.hpp"
+#include "command.hpp"
 #include "costmap/local_costmap.hpp"
 #include "sim/lidar.hpp"
 #include "sim/world_file.hpp"
@@ -123,5 +124,16 @@ int bench_costmap(int scans, double drive_minutes) {
       mapper.memory_bytes() / 1e6, peak / 1e6, (rss_kb() - rss0) / 1024.0);
   return 0;
 }
+
+namespace {
+const bool kBenchCostmap = register_command("bench", "costmap", [](CLI::App& bench) {
+  auto o = std::make_shared<std::pair<int, double>>(50, 10.0);  // scans, drive minutes
+  auto* cmd = bench.add_subcommand("costmap", "costmap stages per scan, memory on a long drive");
+  cmd->add_option("--scans", o->first, "scans per world")->check(CLI::PositiveNumber);
+  cmd->add_option("--drive-minutes", o->second, "simulated minutes of driving")
+      ->check(CLI::NonNegativeNumber);
+  return Command{cmd, [o] { return bench_costmap(o->first, o->second); }};
+});
+}  // namespace
 
 }  // namespace gpmppi::tools

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "command.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/worker.hpp"
 #include "runtime/writer.hpp"
@@ -340,5 +341,17 @@ int bench_dds(const BenchDdsOptions& options) {
   }
   return 0;
 }
+
+namespace {
+const bool kBenchDds = register_command("bench", "dds", [](CLI::App& bench) {
+  auto o = std::make_shared<BenchDdsOptions>();
+  auto* cmd = bench.add_subcommand("dds", "DDS latency and throughput, 4 KiB … 4 MiB");
+  cmd->add_option("--samples", o->samples, "latency samples per payload and path");
+  cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232));
+  cmd->add_option("--output,-o", o->output, "also write the table to this markdown file");
+  cmd->add_option("--role", o->role, "")->group("");  // internal: the remote reader
+  return Command{cmd, [o] { return bench_dds(*o); }};
+});
+}  // namespace
 
 }  // namespace gpmppi::tools

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "command.hpp"
 #include "sim/lidar.hpp"
 #include "sim/world_file.hpp"
 
@@ -39,5 +40,14 @@ int bench_lidar(int scans) {
   }
   return 0;
 }
+
+namespace {
+const bool kBenchLidar = register_command("bench", "lidar", [](CLI::App& bench) {
+  auto scans = std::make_shared<int>(200);
+  auto* cmd = bench.add_subcommand("lidar", "VLP-16 scan time in Forest #1 and Maze #1");
+  cmd->add_option("--scans", *scans, "scans per world")->check(CLI::PositiveNumber);
+  return Command{cmd, [scans] { return bench_lidar(*scans); }};
+});
+}  // namespace
 
 }  // namespace gpmppi::tools

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "command.hpp"
 #include "mcap/reader.hpp"
 #include "mcap/writer.hpp"
 #include "runtime/message_types.hpp"
@@ -156,5 +157,17 @@ int bench_mcap(double seconds, double big_file_gb) {
   fs::remove_all(dir);
   return 0;
 }
+
+namespace {
+const bool kBenchMcap = register_command("bench", "mcap", [](CLI::App& bench) {
+  auto o = std::make_shared<std::pair<double, double>>(60.0, 1.0);  // seconds, big file GB
+  auto* cmd =
+      bench.add_subcommand("mcap", "recording cost per compression, read speed, index time");
+  cmd->add_option("--seconds", o->first, "seconds of recorded traffic")->check(CLI::PositiveNumber);
+  cmd->add_option("--big-gb", o->second, "size of the file whose index is timed (0: skip)")
+      ->check(CLI::NonNegativeNumber);
+  return Command{cmd, [o] { return bench_mcap(o->first, o->second); }};
+});
+}  // namespace
 
 }  // namespace gpmppi::tools

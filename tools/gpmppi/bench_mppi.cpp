@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bench_scenes.hpp"
+#include "command.hpp"
 #include "mppi/optimizer.hpp"
 
 namespace gpmppi::tools {
@@ -50,5 +51,15 @@ int bench_mppi(int cycles, int threads) {
   }
   return 0;
 }
+
+namespace {
+const bool kBenchMppi = register_command("bench", "mppi", [](CLI::App& bench) {
+  auto o = std::make_shared<std::pair<int, int>>(300, 2);  // cycles, threads
+  auto* cmd = bench.add_subcommand("mppi", "ms per MPPI cycle for M x N configurations");
+  cmd->add_option("--cycles", o->first, "cycles per configuration")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", o->second, "worker threads")->check(CLI::Range(1, 64));
+  return Command{cmd, [o] { return bench_mppi(o->first, o->second); }};
+});
+}  // namespace
 
 }  // namespace gpmppi::tools

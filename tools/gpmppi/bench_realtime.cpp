@@ -11,6 +11,7 @@
 #include <map>
 #include <thread>
 
+#include "command.hpp"
 #include "missions.hpp"
 #include "observer_runtime.hpp"
 #include "runtime/reader.hpp"
@@ -146,5 +147,15 @@ int bench_realtime(double seconds, const std::string& launch_dir) {
   }
   return 0;
 }
+
+namespace {
+const bool kBenchRealtime = register_command("bench", "realtime", [](CLI::App& bench) {
+  auto seconds = std::make_shared<double>(150);
+  auto* cmd = bench.add_subcommand(
+      "realtime", "GP-MPPI RM on MU1 in realtime: missed cycles, per-stage latency p50/p99");
+  cmd->add_option("--seconds", *seconds, "watch for at most this long")->check(CLI::PositiveNumber);
+  return Command{cmd, [seconds] { return bench_realtime(*seconds, launch_dir()); }};
+});
+}  // namespace
 
 }  // namespace gpmppi::tools

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "command.hpp"
 #include "perception/recommender.hpp"
 #include "sim/lidar.hpp"
 #include "sim/world_file.hpp"
@@ -62,5 +63,20 @@ int bench_sgp(int scans, const std::vector<std::string>& modes) {
   }
   return 0;
 }
+
+namespace {
+const bool kBenchSgp = register_command("bench", "sgp", [](CLI::App& bench) {
+  struct Options {
+    int scans = 3;
+    std::vector<std::string> modes{"fixed", "hyper", "full"};
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = bench.add_subcommand("sgp", "the GP-subgoal recommender's stages per scan");
+  cmd->add_option("--scans", o->scans, "scans per world and mode")->check(CLI::PositiveNumber);
+  cmd->add_option("--modes", o->modes, "fit modes to run")
+      ->check(CLI::IsMember({"fixed", "hyper", "full"}));
+  return Command{cmd, [o] { return bench_sgp(o->scans, o->modes); }};
+});
+}  // namespace
 
 }  // namespace gpmppi::tools

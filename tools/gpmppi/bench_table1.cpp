@@ -9,6 +9,7 @@
 #include <map>
 #include <numeric>
 
+#include "command.hpp"
 #include "missions.hpp"
 #include "render/map_image.hpp"
 #include "sim/world_file.hpp"
@@ -231,5 +232,31 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
       << "*_gp_mppi_rm_velocity.png, and <trial>_last_seconds.png of each that did not reach\n";
   return 0;
 }
+
+namespace {
+const bool kBenchTable1 = register_command("bench", "table1", [](CLI::App& bench) {
+  auto o = std::make_shared<Table1Options>();
+  auto* cmd = bench.add_subcommand(
+      "table1", "the paper's Table I: trials of every controller on every mission, lockstep");
+  cmd->add_option("--trials", o->trials, "trials per mission and controller")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--first-seed", o->first_seed, "seed of the first trial")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--missions", o->missions, "missions to run (default: all)")
+      ->check(CLI::IsMember(mission_names()));
+  cmd->add_option("--controllers", o->controllers, "controllers to run (default: all)")
+      ->check(CLI::IsMember(controllers()));
+  cmd->add_option("--jobs,-j", o->jobs, "trials run at once")->check(CLI::Range(1, 32));
+  cmd->add_option("-o,--output", o->output, "folder (default out/table1)");
+  cmd->add_option("--planner", o->planner_params,
+                  "extra planner params for every trial, e.g. \"preset: paper\" or \"mppi: "
+                  "{crash_cost: 2000}\"");
+  cmd->add_option("--costmap", o->costmap_params,
+                  "extra costmap params for every trial, e.g. \"inflation_radius: 0.22\"");
+  cmd->add_flag("--score-only", o->score_only,
+                "score the trials already in the folder, run nothing");
+  return Command{cmd, [o] { return bench_table1(*o, launch_dir()); }};
+});
+}  // namespace
 
 }  // namespace gpmppi::tools

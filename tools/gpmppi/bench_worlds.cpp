@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "command.hpp"
 #include "missions.hpp"
 #include "render/map_image.hpp"
 #include "sim/world_file.hpp"
@@ -148,5 +149,23 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
             << (failures.empty() ? "" : ", failures.png, failures_last_seconds.png") << "\n";
   return 0;
 }
+
+namespace {
+const bool kBenchWorlds = register_command("bench", "worlds", [](CLI::App& bench) {
+  auto o = std::make_shared<WorldsOptions>();
+  auto* cmd = bench.add_subcommand(
+      "worlds", "generated forests and mazes with U dead ends: success rate, failures pictured");
+  cmd->add_option("--worlds", o->worlds, "worlds to generate and run")->check(CLI::PositiveNumber);
+  cmd->add_option("--first-seed", o->first_seed, "seed of the first world")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--controllers", o->controllers, "controllers to run")
+      ->check(CLI::IsMember(controllers()));
+  cmd->add_option("--jobs,-j", o->jobs, "trials run at once")->check(CLI::Range(1, 32));
+  cmd->add_option("-o,--output", o->output, "folder (default out/worlds)");
+  cmd->add_option("--planner", o->planner_params,
+                  "extra planner params for every trial, as bench table1 takes them");
+  return Command{cmd, [o] { return bench_worlds(*o, launch_dir()); }};
+});
+}  // namespace
 
 }  // namespace gpmppi::tools

@@ -14,6 +14,7 @@
 #include <map>
 #include <vector>
 
+#include "command.hpp"
 #include "runtime/container.hpp"
 #include "runtime/launch_file.hpp"
 #include "runtime/registry.hpp"
@@ -313,5 +314,50 @@ int launch(const LaunchOptions& options) {
     return 1;
   }
 }
+
+namespace {
+
+const bool kLaunch = register_command("", "launch", [](CLI::App& app) {
+  struct Options {
+    LaunchOptions launch;
+    int domain = -1;
+    std::string process, mode;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("launch", "run a launch file, composed or split");
+  cmd->add_option("file", o->launch.file, "launch file (YAML, docs/design.md, Launch files)")
+      ->required();
+  cmd->add_flag("--composed", o->launch.composed, "run every process entry in this process");
+  cmd->add_option("--domain,-d", o->domain,
+                  "DDS domain id, overrides the file and GPMPPI_DOMAIN_ID")
+      ->check(CLI::Range(0, 232));
+  cmd->add_option("--transport", o->launch.transport, "loopback, loopback-udp or udp")
+      ->check(CLI::IsMember({"loopback", "loopback-udp", "udp"}));
+  cmd->add_option("--duration", o->launch.duration, "stop after this many seconds (0: on SIGINT)");
+  cmd->add_option("--mode", o->mode, "realtime or lockstep, overrides the file")
+      ->check(CLI::IsMember({"realtime", "lockstep"}));
+  cmd->add_option("--process", o->process, "run only this process entry")
+      ->group("");  // internal: how the launcher starts its children
+  return Command{cmd, [o] {
+                   if (o->domain >= 0) o->launch.domain = o->domain;
+                   if (!o->process.empty()) o->launch.process = o->process;
+                   if (!o->mode.empty()) o->launch.mode = o->mode;
+                   return launch(o->launch);
+                 }};
+});
+
+const bool kComponents = register_command("", "components", [](CLI::App& app) {
+  auto* cmd = app.add_subcommand("components", "list component types and their params");
+  return Command{cmd, [] {
+                   const auto& registry = rt::component_registry();
+                   for (const auto& type : registry.types()) {
+                     const auto* f = registry.find(type);
+                     std::cout << type << ": " << f->summary << "\n" << f->defaults();
+                   }
+                   return 0;
+                 }};
+});
+
+}  // namespace
 
 }  // namespace gpmppi::tools

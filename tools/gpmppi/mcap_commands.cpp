@@ -10,6 +10,7 @@
 #include <memory>
 #include <thread>
 
+#include "command.hpp"
 #include "mcap/reader.hpp"
 #include "observer_runtime.hpp"
 #include "recording/player.hpp"
@@ -203,5 +204,55 @@ int mcap_info(const std::string& file) {
     return 1;
   }
 }
+
+namespace {
+
+const bool kRecord = register_command("", "record", [](CLI::App& app) {
+  auto o = std::make_shared<RecordOptions>();
+  auto* cmd = app.add_subcommand("record", "record topics to an MCAP file (Foxglove opens it)");
+  cmd->add_option("topics", o->topics, "topics to record (/gpmppi/points or rt/gpmppi/points)");
+  cmd->add_option("-o,--output", o->output, "the MCAP file");
+  cmd->add_flag("--all", o->all, "every topic of the stack (the default without topics)");
+  cmd->add_option("--regex", o->regex, "topics whose name matches");
+  cmd->add_option("--compression", o->compression, "chunk compression")
+      ->check(CLI::IsMember({"zstd", "lz4", "none"}));
+  cmd->add_option("--max-size", o->max_size_mb, "start a new file beyond this many MB")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-duration", o->max_duration_s, "start a new file after this many s")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--duration", o->duration, "stop after this many seconds (0: on Ctrl-C)");
+  add_domain_options(cmd, o->domain, o->transport);
+  return Command{cmd, [o] {
+                   if (o->all) o->topics.clear();
+                   return record(*o);
+                 }};
+});
+
+const bool kPlay = register_command("", "play", [](CLI::App& app) {
+  auto o = std::make_shared<PlayOptions>();
+  auto* cmd = app.add_subcommand("play", "publish the topics of an MCAP file with their timing");
+  cmd->add_option("file", o->file, "the MCAP file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--rate", o->rate, "speed factor")->check(CLI::PositiveNumber);
+  cmd->add_flag("--loop", o->loop, "start again at the end");
+  cmd->add_option("--start-offset", o->start_offset, "seconds into the recording")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--topics", o->topics, "only these topics (as the file names them)");
+  cmd->add_flag("--clock", o->clock, "publish rt/gpmppi/clock from the log times");
+  cmd->add_flag("--pause", o->paused, "start paused: Enter publishes one message, r runs");
+  cmd->add_flag("--lockstep", o->lockstep,
+                "stand in for the sim: Goal, then each tick's Clock, Odometry, PointCloud, "
+                "waiting for rt/cmd_vel between ticks");
+  add_domain_options(cmd, o->domain, o->transport);
+  return Command{cmd, [o] { return play(*o); }};
+});
+
+const bool kMcapInfo = register_command("mcap", "info", [](CLI::App& mcap) {
+  auto file = std::make_shared<std::string>();
+  auto* cmd = mcap.add_subcommand("info", "topics, counts, time range, chunks");
+  cmd->add_option("file", *file, "the MCAP file")->required()->check(CLI::ExistingFile);
+  return Command{cmd, [file] { return mcap_info(*file); }};
+});
+
+}  // namespace
 
 }  // namespace gpmppi::tools

@@ -20,6 +20,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "command.hpp"
 #include "mcap/reader.hpp"
 #include "mppi/guidance.hpp"
 #include "planner/planner_component.hpp"
@@ -481,5 +482,16 @@ void render_velocity_profile(const Trial& trial, const TrialResult& result,
   c.shade_label = "GP subgoal";
   c.save_png(png);
 }
+
+namespace {
+const bool kWriteLaunchFiles =
+    register_command("", "write-mission-launch-files", [](CLI::App& app) {
+      auto* cmd =
+          app.add_subcommand("write-mission-launch-files",
+                             "launch_cfg/<mission>_<controller>.yaml, as bench table1 runs them");
+      cmd->group("");  // for maintainers
+      return Command{cmd, [] { return write_mission_launch_files(launch_dir()); }};
+    });
+}  // namespace
 
 }  // namespace gpmppi::tools

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <numeric>
 
+#include "command.hpp"
 #include "message_text.hpp"
 #include "observer_runtime.hpp"
 #include "runtime/reader.hpp"
@@ -186,5 +187,38 @@ int topic_hz(const TopicOptions& options) {
   report();
   return 0;
 }
+
+namespace {
+
+const bool kTopicList = register_command("topic", "list", [](CLI::App& topic) {
+  auto o = std::make_shared<TopicOptions>();
+  auto* cmd = topic.add_subcommand("list", "topics seen on the domain, with type and peers");
+  add_domain_options(cmd, o->domain, o->transport);
+  cmd->add_option("--wait", o->wait, "seconds of discovery");
+  return Command{cmd, [o] { return topic_list(*o); }};
+});
+
+const bool kTopicEcho = register_command("topic", "echo", [](CLI::App& topic) {
+  auto o = std::make_shared<TopicOptions>();
+  auto* cmd = topic.add_subcommand("echo", "print the messages of a topic");
+  add_domain_options(cmd, o->domain, o->transport);
+  cmd->add_option("topic", o->topic, "topic, e.g. /gpmppi/odom or rt/cmd_vel")->required();
+  cmd->add_option("--count,-n", o->count, "stop after this many messages");
+  cmd->add_option("--duration", o->duration, "stop after this many seconds");
+  return Command{cmd, [o] { return topic_echo(*o); }};
+});
+
+const bool kTopicHz = register_command("topic", "hz", [](CLI::App& topic) {
+  auto o = std::make_shared<TopicOptions>();
+  auto* cmd = topic.add_subcommand("hz", "measure the rate of a topic");
+  add_domain_options(cmd, o->domain, o->transport);
+  cmd->add_option("topic", o->topic, "topic, e.g. /gpmppi/points")->required();
+  cmd->add_option("--window,-w", o->window, "intervals in the moving window")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--duration", o->duration, "stop after this many seconds");
+  return Command{cmd, [o] { return topic_hz(*o); }};
+});
+
+}  // namespace
 
 }  // namespace gpmppi::tools

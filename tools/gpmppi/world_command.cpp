@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "bench_scenes.hpp"
+#include "command.hpp"
 #include "costmap/local_costmap.hpp"
 #include "render/map_image.hpp"
 #include "sim/lidar.hpp"
@@ -147,5 +148,82 @@ int render(const RenderOptions& o) {
     return 1;
   }
 }
+
+namespace {
+
+const bool kWorldInfo = register_command("world", "info", [](CLI::App& world) {
+  auto in = std::make_shared<std::string>();
+  auto* cmd = world.add_subcommand("info", "shapes and bounds of a world file");
+  cmd->add_option("file", *in, ".yaml, .world/.sdf or .csv tree table")->required();
+  return Command{cmd, [in] { return world_info(*in); }};
+});
+
+const bool kWorldConvert = register_command("world", "convert", [](CLI::App& world) {
+  auto files = std::make_shared<std::pair<std::string, std::string>>();
+  auto* cmd = world.add_subcommand("convert", "write a world as the project's YAML");
+  cmd->add_option("input", files->first, ".yaml, .world/.sdf or .csv tree table")->required();
+  cmd->add_option("output", files->second, "the .yaml to write")->required();
+  return Command{cmd, [files] { return world_convert(files->first, files->second); }};
+});
+
+const bool kWorldForest = register_command("world", "forest", [](CLI::App& world) {
+  auto forest = std::make_shared<sim::ForestParams>();
+  auto out = std::make_shared<std::string>();
+  auto* cmd = world.add_subcommand("forest", "generate a random forest of trunks");
+  cmd->add_option("output", *out, "the .yaml to write")->required();
+  cmd->add_option("--min-x", forest->min_x, "area [m]");
+  cmd->add_option("--min-y", forest->min_y, "area [m]");
+  cmd->add_option("--max-x", forest->max_x, "area [m]");
+  cmd->add_option("--max-y", forest->max_y, "area [m]");
+  cmd->add_option("--density", forest->density, "trees per m^2")->check(CLI::PositiveNumber);
+  cmd->add_option("--min-radius", forest->min_radius, "[m]")->check(CLI::PositiveNumber);
+  cmd->add_option("--max-radius", forest->max_radius, "[m]")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", forest->seed, "random seed");
+  return Command{cmd, [forest, out] { return world_forest(*forest, *out); }};
+});
+
+const bool kWorldMaze = register_command("world", "maze", [](CLI::App& world) {
+  auto maze = std::make_shared<sim::MazeParams>();
+  auto out = std::make_shared<std::string>();
+  auto* cmd = world.add_subcommand(
+      "maze", "generate a walled maze with U-shaped dead ends, one across the way to the goal");
+  cmd->add_option("output", *out, "the .yaml to write")->required();
+  cmd->add_option("--size", maze->size, "side of the square arena [m]")->check(CLI::PositiveNumber);
+  cmd->add_option("--traps", maze->traps, "U-shaped dead ends")->check(CLI::PositiveNumber);
+  cmd->add_option("--walls", maze->walls, "straight walls")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", maze->seed, "random seed");
+  return Command{cmd, [maze, out] { return world_maze(*maze, *out); }};
+});
+
+const bool kRender = register_command("", "render", [](CLI::App& app) {
+  struct Options {
+    RenderOptions render;
+    std::vector<double> start, goal, costmap;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("render", "PNG top view of a world and a trajectory");
+  cmd->add_option("world", o->render.world, "world file")->required();
+  cmd->add_option("--output,-o", o->render.output, "PNG to write");
+  cmd->add_option("--trajectory,-t", o->render.trajectory, "CSV with x, y (and mode) columns");
+  cmd->add_option("--start", o->start, "x y yaw")->expected(3);
+  cmd->add_option("--goal", o->goal, "x y yaw")->expected(3);
+  cmd->add_option("--costmap-at", o->costmap,
+                  "x y yaw: overlay the costmap of one simulated scan from there")
+      ->expected(3);
+  cmd->add_option("--scale", o->render.pixels_per_meter, "pixels per metre")
+      ->check(CLI::Range(1.0, 200.0));
+  cmd->add_option("--title", o->render.title, "caption");
+  return Command{cmd, [o] {
+                   auto pose = [](const std::vector<double>& v) {
+                     return std::array<double, 3>{v[0], v[1], v[2]};
+                   };
+                   if (o->start.size() == 3) o->render.start = pose(o->start);
+                   if (o->goal.size() == 3) o->render.goal = pose(o->goal);
+                   if (o->costmap.size() == 3) o->render.costmap_at = pose(o->costmap);
+                   return render(o->render);
+                 }};
+});
+
+}  // namespace
 
 }  // namespace gpmppi::tools

@@ -1,0 +1,87 @@
+#include "command.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace gpmppi::tools {
+
+namespace {
+
+struct Registration {
+  std::string group, name;
+  std::function<Command(CLI::App&)> add;
+};
+
+std::vector<Registration>& registrations() {
+  static std::vector<Registration> all;  // built before main, by the commands' own files
+  return all;
+}
+
+// The groups of sub-commands; each needs one of its own.
+const std::vector<std::pair<std::string, std::string>> kGroups = {
+    {"topic", "inspect the topics of a running system"},
+    {"bench", "performance benchmarks"},
+    {"world", "inspect, convert or generate world files"},
+    {"mcap", "look into MCAP files"},
+};
+
+}  // namespace
+
+bool register_command(const std::string& group, const std::string& name,
+                      std::function<Command(CLI::App& parent)> add) {
+  registrations().push_back({group, name, std::move(add)});
+  return true;
+}
+
+std::string launch_dir() {
+#ifdef GPMPPI_SOURCE_DIR
+  return std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/";
+#else
+  return "launch_cfg/";
+#endif
+}
+
+void add_domain_options(CLI::App* app, int& domain, std::string& transport) {
+  app->add_option("--domain,-d", domain, "DDS domain id (0..232)")
+      ->envname("GPMPPI_DOMAIN_ID")
+      ->check(CLI::Range(0, 232));
+  app->add_option("--transport", transport, "loopback, loopback-udp or udp")
+      ->check(CLI::IsMember({"loopback", "loopback-udp", "udp"}));
+}
+
+int run_command_line(int argc, char** argv) {
+  CLI::App app{"gpmppi: GP-MPPI navigation on Fast DDS components"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "help for every sub-command");
+  auto sorted = registrations();
+  for (const auto& r : sorted) {
+    const bool known =
+        r.group.empty() || std::any_of(kGroups.begin(), kGroups.end(),
+                                       [&](const auto& g) { return g.first == r.group; });
+    if (!known) throw std::logic_error("command " + r.name + ": no group " + r.group);
+  }
+  std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
+    return a.group != b.group ? a.group < b.group : a.name < b.name;
+  });
+  std::vector<Command> commands;
+  // Top-level commands first, then each group with its own.
+  for (const auto& r : sorted) {
+    if (r.group.empty()) commands.push_back(r.add(app));
+  }
+  for (const auto& [group, description] : kGroups) {
+    CLI::App* parent = app.add_subcommand(group, description);
+    parent->require_subcommand(1);
+    for (const auto& r : sorted) {
+      if (r.group == group) commands.push_back(r.add(*parent));
+    }
+  }
+  CLI11_PARSE(app, argc, argv);
+  for (const Command& c : commands) {
+    if (*c.app) return c.run();
+  }
+  return 0;
+}
+
+}  // namespace gpmppi::tools

@@ -1,0 +1,59 @@
+// gpmppi run, the main job (tools/run): GP-MPPI RM on Maze #1 MU1 as
+// launch_cfg/maze1_mu1_gp_mppi_rm.yaml, composed in lockstep, then scored and drawn.
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "launch_command.hpp"
+#include "missions.hpp"
+
+namespace gpmppi::tools {
+
+namespace {
+
+int run_main_job(double duration) {
+  const std::string dir = launch_dir();
+  const auto& mission = find_mission("maze1_mu1");
+  Trial trial = launch_file_trial(mission, "gp_mppi_rm");
+  trial.output = dir + trial.output;
+  LaunchOptions o;
+  o.file = dir + launch_file_stem(mission, "gp_mppi_rm") + ".yaml";
+  o.composed = true;
+  o.duration = duration;
+  const int status = launch(o);
+  if (status != 0) return status;
+  try {
+    const auto r = score(trial);
+    std::printf(
+        "\n%s, GP-MPPI RM: %s\n  distance %.2f m, time %.2f s, mean speed %.2f m/s, "
+        "A_gp %.1f %% (control steps steered by a GP subgoal)\n",
+        trial.mission.title.c_str(), r.outcome.c_str(), r.distance, r.time, r.mean_speed, r.a_gp);
+    render_trial(trial, r, dir, trial.output + ".png");
+    render_velocity_profile(trial, r, trial.output + "_velocity.png");
+    std::printf(
+        "  picture:    %s.png (orange: steering to a GP subgoal)\n"
+        "  velocity:   %s_velocity.png\n"
+        "  trajectory: %s.csv\n"
+        "  recording:  %s.mcap (every topic; opens in Foxglove)\n",
+        trial.output.c_str(), trial.output.c_str(), trial.output.c_str(), trial.output.c_str());
+    return r.reached ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "gpmppi run: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+const bool kRun = register_command("", "run", [](CLI::App& app) {
+  auto duration = std::make_shared<double>(900);
+  auto* cmd = app.add_subcommand(
+      "run",
+      "the main job: GP-MPPI RM on Maze #1 MU1, composed, in lockstep; pictures and an MCAP");
+  cmd->add_option("--duration", *duration, "give up after this many wall seconds");
+  return Command{cmd, [duration] { return run_main_job(*duration); }};
+});
+
+}  // namespace
+
+}  // namespace gpmppi::tools
