@@ -1,5 +1,5 @@
 # Maze #1 MU1, gp_mppi_rm, in lockstep (--mode realtime for wall-clock time); split
-# without --composed. Made by gpmppi (tools/gpmppi/missions.cpp).
+# without --composed. Made by gpmppi (tools/gpmppi/missions/missions.cpp).
 mode: lockstep
 processes:
   - name: nav

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "bench_scenes.hpp"
+#include "bench/bench_scenes.hpp"
 #include "costmap/local_costmap.hpp"
 #include "sim/lidar.hpp"
 #include "sim/world_file.hpp"

@@ -2,7 +2,7 @@
 // costmap with obstacles, for M x N in {1000, 2528, 10000} x {56, 180}, MPPI and log-MPPI.
 #include <benchmark/benchmark.h>
 
-#include "bench_scenes.hpp"
+#include "bench/bench_scenes.hpp"
 #include "mppi/optimizer.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-#include "bench_mcap.hpp"
+#include "bench/bench_mcap.hpp"
 
 #include <time.h>
 

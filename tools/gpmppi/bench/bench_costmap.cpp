@@ -1,4 +1,4 @@
-#include "bench_costmap.hpp"
+#include "bench/bench_costmap.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "bench_scenes.hpp"
+#include "bench/bench_scenes.hpp"
 #include "command.hpp"
 #include "costmap/local_costmap.hpp"
 #include "sim/lidar.hpp"

@@ -1,4 +1,4 @@
-#include "topic_command.hpp"
+#include "commands/topic_command.hpp"
 
 #include <algorithm>
 #include <cmath>

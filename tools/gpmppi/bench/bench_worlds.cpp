@@ -1,4 +1,4 @@
-#include "bench_worlds.hpp"
+#include "bench/bench_worlds.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "missions.hpp"
+#include "missions/missions.hpp"
 #include "render/map_image.hpp"
 #include "sim/world_file.hpp"
 #include "sim/world_generators.hpp"

@@ -1,11 +1,11 @@
-#include "bench_mppi.hpp"
+#include "bench/bench_mppi.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <vector>
 
-#include "bench_scenes.hpp"
+#include "bench/bench_scenes.hpp"
 #include "command.hpp"
 #include "mppi/optimizer.hpp"
 

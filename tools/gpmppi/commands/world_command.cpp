@@ -1,4 +1,4 @@
-#include "world_command.hpp"
+#include "commands/world_command.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "bench_scenes.hpp"
+#include "bench/bench_scenes.hpp"
 #include "command.hpp"
 #include "costmap/local_costmap.hpp"
 #include "render/map_image.hpp"

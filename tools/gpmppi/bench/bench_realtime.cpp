@@ -1,4 +1,4 @@
-#include "bench_realtime.hpp"
+#include "bench/bench_realtime.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "command.hpp"
-#include "missions.hpp"
+#include "missions/missions.hpp"
 #include "observer_runtime.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"

@@ -1,4 +1,4 @@
-#include "bench_lidar.hpp"
+#include "bench/bench_lidar.hpp"
 
 #include <algorithm>
 #include <chrono>

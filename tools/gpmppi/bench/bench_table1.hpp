@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "missions.hpp"
+#include "missions/missions.hpp"
 
 namespace gpmppi::tools {
 

@@ -1,4 +1,4 @@
-#include "missions.hpp"
+#include "missions/missions.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -147,7 +147,8 @@ std::string world_path(const Mission& mission, const std::string& launch_dir) {
 std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
   std::ostringstream y;
   y << "# " << t.mission.title << ", " << t.controller << ", in lockstep (--mode realtime for "
-    << "wall-clock time); split\n# without --composed. Made by gpmppi (tools/gpmppi/missions.cpp)."
+    << "wall-clock time); split\n# without --composed. Made by gpmppi "
+       "(tools/gpmppi/missions/missions.cpp)."
     << "\nmode: lockstep\nprocesses:\n"
     << "  - name: nav\n    components:\n"
     << "      - {type: costmap, params: " << costmap_params(t) << "}\n"

@@ -1,4 +1,4 @@
-#include "bench_table1.hpp"
+#include "bench/bench_table1.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <numeric>
 
 #include "command.hpp"
-#include "missions.hpp"
+#include "missions/missions.hpp"
 #include "render/map_image.hpp"
 #include "sim/world_file.hpp"
 

@@ -1,4 +1,4 @@
-#include "bench_sgp.hpp"
+#include "bench/bench_sgp.hpp"
 
 #include <algorithm>
 #include <cstdio>

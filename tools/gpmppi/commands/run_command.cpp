@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "command.hpp"
-#include "launch_command.hpp"
-#include "missions.hpp"
+#include "commands/launch_command.hpp"
+#include "missions/missions.hpp"
 
 namespace gpmppi::tools {
 

@@ -1,4 +1,4 @@
-#include "launch_command.hpp"
+#include "commands/launch_command.hpp"
 
 #include <signal.h>
 #include <sys/prctl.h>

@@ -1,4 +1,4 @@
-#include "bench_dds.hpp"
+#include "bench/bench_dds.hpp"
 
 #include <sys/wait.h>
 #include <time.h>

@@ -1,4 +1,4 @@
-#include "mcap_commands.hpp"
+#include "commands/mcap_commands.hpp"
 
 #include <poll.h>
 #include <unistd.h>
