@@ -162,9 +162,10 @@ struct PlannerComponent::Impl {
       if (d <= goal_tolerance && dyaw <= goal_yaw_tolerance) {
         optimizer.reset();
       } else {
-        target = guidance.choose(pose->x, pose->y, *target_goal,
-                                 subgoal_stale ? kNoSubgoal : latest_subgoal, mean_speed_prev,
-                                 blocked_prev);
+        static const std::vector<mppi::Target> kNone;
+        target =
+            guidance.choose(pose->x, pose->y, *target_goal, subgoal_stale ? kNone : latest_subgoal,
+                            mean_speed_prev, blocked_prev);
         mode = guidance.mode();
         const mppi::StepResult r = optimizer.step(pose->x, pose->y, pose->yaw, target, map);
         mean_speed_prev = mean_speed = r.mean_speed;
@@ -241,8 +242,7 @@ struct PlannerComponent::Impl {
   std::optional<Pose> latest_pose;
   std::optional<mppi::Target> target_goal;
   std::vector<mppi::Target> latest_subgoal;  // the candidates, recommended first
-  const std::vector<mppi::Target> kNoSubgoal;
-  bool subgoal_stale = false;  // realtime: older than max_subgoal_age
+  bool subgoal_stale = false;  // realtime: older than max_subgoal_age: steer as with none
   std::int64_t odom_ns = -1;   // the last valid odometry's stamp
   double mean_speed_prev = 0;
   bool blocked_prev = false;

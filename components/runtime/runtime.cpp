@@ -134,6 +134,10 @@ Runtime::Runtime(RuntimeOptions options) : options_(std::move(options)) {
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {
+    // The destructor does not run for a constructor that throws: the participant goes here.
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    participant_ = nullptr;
     throw std::runtime_error("cannot create a DDS publisher or subscriber");
   }
 }
