@@ -1,20 +1,32 @@
-# Forest #1, gp_mppi_sm, in lockstep (--mode realtime for wall-clock time); split
-# without --composed. Made by gpmppi (tools/gpmppi/missions/missions.cpp).
+# Forest #1, gp_mppi_sm, in lockstep (--mode realtime for wall-clock time);
+# split without --composed. Made by gpmppi (tools/gpmppi/missions/).
+
 mode: lockstep
 processes:
   - name: nav
     components:
-      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}
-      - {type: planner, params: {controller: gp_mppi_sm, mppi: {seed: 1}}}
+      - type: costmap
+        params: {resolution: 0.05, size_cells: 200}
+      - type: planner
+        params: {controller: gp_mppi_sm, mppi: {seed: 1}}
   - name: perception
     components:
-      - {type: perception, params: {inducing_points: 400, mode: fixed}}
+      - type: perception
+        params: {inducing_points: 400, mode: fixed}
   - name: sim
     components:
       - type: sim
-        params: {world: worlds/forest1.yaml, start: [-5, -8, 0deg], goal: [20, 20, 45deg],
-                 seed: 1, time_limit: 120, stuck_time: 30, trajectory: ../out/forest1_gp_mppi_sm.csv,
-                 exit_on_end: true, progress: true}
+        params:
+          world: worlds/forest1.yaml
+          start: [-5, -8, 0deg]
+          goal: [20, 20, 45deg]
+          seed: 1
+          time_limit: 120
+          stuck_time: 30
+          trajectory: ../out/forest1_gp_mppi_sm.csv
+          exit_on_end: true
+          progress: true
   - name: recorder
     components:
-      - {type: recorder, params: {output: ../out/forest1_gp_mppi_sm.mcap}}
+      - type: recorder
+        params: {output: ../out/forest1_gp_mppi_sm.mcap}

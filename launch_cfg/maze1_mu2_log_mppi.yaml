@@ -1,17 +1,28 @@
-# Maze #1 MU2, log_mppi, in lockstep (--mode realtime for wall-clock time); split
-# without --composed. Made by gpmppi (tools/gpmppi/missions/missions.cpp).
+# Maze #1 MU2, log_mppi, in lockstep (--mode realtime for wall-clock time);
+# split without --composed. Made by gpmppi (tools/gpmppi/missions/).
+
 mode: lockstep
 processes:
   - name: nav
     components:
-      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}
-      - {type: planner, params: {controller: log_mppi, mppi: {seed: 1}}}
+      - type: costmap
+        params: {resolution: 0.05, size_cells: 200}
+      - type: planner
+        params: {controller: log_mppi, mppi: {seed: 1}}
   - name: sim
     components:
       - type: sim
-        params: {world: worlds/maze1.yaml, start: [-6, 8, 0deg], goal: [8, -8, 170deg],
-                 seed: 1, time_limit: 120, stuck_time: 30, trajectory: ../out/maze1_mu2_log_mppi.csv,
-                 exit_on_end: true, progress: true}
+        params:
+          world: worlds/maze1.yaml
+          start: [-6, 8, 0deg]
+          goal: [8, -8, 170deg]
+          seed: 1
+          time_limit: 120
+          stuck_time: 30
+          trajectory: ../out/maze1_mu2_log_mppi.csv
+          exit_on_end: true
+          progress: true
   - name: recorder
     components:
-      - {type: recorder, params: {output: ../out/maze1_mu2_log_mppi.mcap}}
+      - type: recorder
+        params: {output: ../out/maze1_mu2_log_mppi.mcap}

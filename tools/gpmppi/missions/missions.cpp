@@ -41,10 +41,16 @@ namespace {
 
 double deg(double rad) { return rad * 180.0 / M_PI; }
 
-std::string pose(const std::array<double, 3>& p) {
-  std::ostringstream s;
-  s << "[" << p[0] << ", " << p[1] << ", " << deg(p[2]) << "deg]";
-  return s.str();
+// x, y and the heading in degrees, as a launch file writes a pose: [x, y, 60deg].
+YAML::Node pose(const std::array<double, 3>& p) {
+  std::ostringstream yaw;
+  yaw << deg(p[2]) << "deg";
+  YAML::Node n;
+  n.push_back(p[0]);
+  n.push_back(p[1]);
+  n.push_back(yaw.str());
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
 }
 
 }  // namespace
@@ -145,32 +151,56 @@ std::string world_path(const Mission& mission, const std::string& launch_dir) {
 }
 
 std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
-  std::ostringstream y;
-  y << "# " << t.mission.title << ", " << t.controller << ", in lockstep (--mode realtime for "
-    << "wall-clock time); split\n# without --composed. Made by gpmppi "
-       "(tools/gpmppi/missions/missions.cpp)."
-    << "\nmode: lockstep\nprocesses:\n"
-    << "  - name: nav\n    components:\n"
-    << "      - {type: costmap, params: " << costmap_params(t) << "}\n"
-    << "      - {type: planner, params: " << planner_params(t) << "}\n";
+  // Built as data, so that a path with ": " or "#" in it is quoted, not a broken file.
+  auto component = [](const std::string& type, const YAML::Node& params, bool one_line = true) {
+    YAML::Node c;
+    c["type"] = type;
+    c["params"] = params;
+    if (one_line) c["params"].SetStyle(YAML::EmitterStyle::Flow);
+    return c;
+  };
+  auto process = [](const std::string& name, std::vector<YAML::Node> components) {
+    YAML::Node p;
+    p["name"] = name;
+    for (auto& c : components) p["components"].push_back(c);
+    return p;
+  };
+  YAML::Node file;
+  file["mode"] = "lockstep";
+  file["processes"].push_back(
+      process("nav", {component("costmap", YAML::Load(costmap_params(t))),
+                      component("planner", YAML::Load(planner_params(t)))}));
   if (uses_perception(t.controller)) {
-    y << "  - name: perception\n    components:\n"
-      << "      - {type: perception, params: {inducing_points: 400, mode: fixed}}\n";
+    file["processes"].push_back(
+        process("perception",
+                {component("perception", YAML::Load("{inducing_points: 400, mode: fixed}"))}));
   }
-  y << "  - name: sim\n    components:\n      - type: sim\n"
-    << "        params: {world: " << world_path(t.mission, launch_dir)
-    << ", start: " << pose(t.mission.start) << ", goal: " << pose(t.mission.goal)
-    << ",\n                 seed: " << t.seed << ", time_limit: " << kTimeLimit
-    << ", stuck_time: " << kStuckTime << ", trajectory: " << t.output << ".csv,\n"
-    << "                 exit_on_end: true, progress: " << (t.progress ? "true" : "false") << "}\n"
-    << "  - name: recorder\n    components:\n"
-    << "      - {type: recorder, params: {output: " << t.output << ".mcap"
-    << (t.record_all ? ""
-                     : ", topics: " + std::string(runtime::ros_name(runtime::topics::kPlan.name)) +
-                           " " + std::string(runtime::ros_name(runtime::topics::kSubgoal.name)) +
-                           " " + std::string(runtime::ros_name(runtime::topics::kCostmap.name)))
-    << "}}\n";
-  return y.str();
+  YAML::Node sim;
+  sim["world"] = world_path(t.mission, launch_dir);
+  sim["start"] = pose(t.mission.start);
+  sim["goal"] = pose(t.mission.goal);
+  sim["seed"] = t.seed;
+  sim["time_limit"] = kTimeLimit;
+  sim["stuck_time"] = kStuckTime;
+  sim["trajectory"] = t.output + ".csv";
+  sim["exit_on_end"] = true;
+  sim["progress"] = t.progress;
+  file["processes"].push_back(process("sim", {component("sim", sim, false)}));
+  YAML::Node recorder;
+  recorder["output"] = t.output + ".mcap";
+  if (!t.record_all) {
+    recorder["topics"] = std::string(runtime::ros_name(runtime::topics::kPlan.name)) + " " +
+                         std::string(runtime::ros_name(runtime::topics::kSubgoal.name)) + " " +
+                         std::string(runtime::ros_name(runtime::topics::kCostmap.name));
+  }
+  file["processes"].push_back(process("recorder", {component("recorder", recorder)}));
+  YAML::Emitter out;
+  out << YAML::Comment(t.mission.title + ", " + t.controller +
+                       ", in lockstep (--mode realtime for wall-clock time);")
+      << YAML::Newline
+      << YAML::Comment("split without --composed. Made by gpmppi (tools/gpmppi/missions/).")
+      << YAML::Newline << file;
+  return std::string(out.c_str()) + "\n";
 }
 
 int spawn_launch(const std::string& yaml, int domain, const std::string& log,
