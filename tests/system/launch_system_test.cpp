@@ -295,5 +295,22 @@ TEST(LaunchSystem, ASecondStackOnTheDomainIsRefusedNamingTheFirst) {
   EXPECT_TRUE(WIFEXITED(first_status) && WEXITSTATUS(first_status) == 0) << first.log();
 }
 
+TEST(LaunchSystem, TheDomainComesFromGpmppiDomainIdThenRosDomainId) {
+  const std::string file = write_file("env_domain.yaml", demo_file(false, 0));
+  auto domain_of = [&](const char* gpmppi, const char* ros) {
+    if (gpmppi) setenv("GPMPPI_DOMAIN_ID", gpmppi, 1);
+    if (ros) setenv("ROS_DOMAIN_ID", ros, 1);
+    Process p({kGpmppi, "launch", file, "--duration", "1"}, file + ".log");
+    p.wait();
+    unsetenv("GPMPPI_DOMAIN_ID");
+    unsetenv("ROS_DOMAIN_ID");
+    const std::string log = p.log();
+    const auto at = log.find(", domain ");
+    return at == std::string::npos ? log : log.substr(at + 9, 3);
+  };
+  EXPECT_EQ(domain_of(nullptr, "126"), "126");  // a ROS 2 user's shell
+  EXPECT_EQ(domain_of("127", "126"), "127");    // ours wins
+}
+
 }  // namespace
 }  // namespace gpmppi

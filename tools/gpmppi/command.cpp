@@ -1,6 +1,7 @@
 #include "command.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -44,7 +45,14 @@ std::string launch_dir() {
 }
 
 void add_domain_options(CLI::App* app, int& domain, std::string& transport) {
-  app->add_option("--domain,-d", domain, "DDS domain id (0..232)")
+  // GPMPPI_DOMAIN_ID (read by CLI11) wins over ROS 2's ROS_DOMAIN_ID, the default here.
+  if (const char* ros = std::getenv("ROS_DOMAIN_ID"); ros != nullptr && *ros != '\0') {
+    char* rest = nullptr;
+    const long v = std::strtol(ros, &rest, 10);
+    if (*rest == '\0' && v >= 0 && v <= 232) domain = static_cast<int>(v);
+  }
+  app->add_option("--domain,-d", domain,
+                  "DDS domain id (0..232; default GPMPPI_DOMAIN_ID, then ROS_DOMAIN_ID)")
       ->envname("GPMPPI_DOMAIN_ID")
       ->check(CLI::Range(0, 232));
   app->add_option("--transport", transport, "loopback, loopback-udp or udp")

@@ -257,14 +257,18 @@ int launch(const LaunchOptions& options) {
     return 2;
   }
   int domain = file.domain_id;
-  if (const char* env = std::getenv("GPMPPI_DOMAIN_ID"); env != nullptr && *env) {
+  // Ours first, then ROS 2's: a ROS 2 user's shell sets ROS_DOMAIN_ID.
+  for (const char* name : {"GPMPPI_DOMAIN_ID", "ROS_DOMAIN_ID"}) {
+    const char* env = std::getenv(name);
+    if (env == nullptr || *env == '\0') continue;
     char* rest = nullptr;
     const long v = std::strtol(env, &rest, 10);
     if (*rest != '\0' || v < 0 || v > 232) {
-      std::cerr << "GPMPPI_DOMAIN_ID (" << env << ") must be an integer in 0..232\n";
+      std::cerr << name << " (" << env << ") must be an integer in 0..232\n";
       return 2;
     }
     domain = static_cast<int>(v);
+    break;
   }
   if (options.domain) domain = *options.domain;
   try {
