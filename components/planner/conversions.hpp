@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mppi/optimizer.hpp"
+#include "runtime/bounds.hpp"
 
 namespace gpmppi_msgs::msg {
 class Odometry;
@@ -20,11 +21,11 @@ struct Pose {
   double x = 0, y = 0, yaw = 0;
 };
 
-/// What the planner accepts: positions within kWorldExtent of the origin (1,000 km: float
-/// positions are still good to 6 cm there), headings within kMaxYaw (an unwrapped yaw of 1,600
-/// turns), speeds within kMaxSpeed (m/s and rad/s), costmap cells up to kMaxResolution. Finite but
-/// larger values (x = 3e38, yaw = 1e30) made every rollout's cost non-finite.
-inline constexpr double kWorldExtent = 1e6;   ///< [m]
+/// What the planner accepts besides positions within runtime::kWorldExtent: headings within
+/// kMaxYaw (an unwrapped yaw of 1,600 turns), speeds within kMaxSpeed (m/s and rad/s), costmap
+/// cells up to kMaxResolution. Finite but larger values (yaw = 1e30) made every rollout's cost
+/// non-finite.
+using runtime::kWorldExtent;
 inline constexpr double kMaxYaw = 1e4;        ///< [rad]
 inline constexpr double kMaxSpeed = 100;      ///< [m/s], [rad/s]
 inline constexpr double kMaxResolution = 10;  ///< [m/cell]

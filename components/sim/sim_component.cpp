@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "runtime/bounds.hpp"
 #include "runtime/diagnostics.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/schedule.hpp"
@@ -29,9 +30,6 @@ using rt::to_stamp;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-// A robot's poses stay within this of the origin [m] (the planner refuses farther ones).
-constexpr double kWorldExtent = 1e6;
 
 std::string resolve(const std::string& path, const std::string& base_dir) {
   std::filesystem::path p(path);
@@ -55,8 +53,8 @@ std::vector<std::string> SimComponent::Params::validate() const {
   // Below 1 Hz a tick is no control loop, and 1e-300 Hz overflowed the period.
   v.require(control_hz >= 1 && control_hz <= 1000, "control_hz", control_hz, "in [1, 1000]");
   for (const auto& [name, pose] : {std::pair{"start", start}, std::pair{"goal", goal}}) {
-    v.require(std::abs(pose.x) <= kWorldExtent && std::abs(pose.y) <= kWorldExtent, name, pose,
-              "within 1,000 km of the origin");
+    v.require(std::abs(pose.x) <= rt::kWorldExtent && std::abs(pose.y) <= rt::kWorldExtent, name,
+              pose, "within 1,000 km of the origin");
   }
   v.require(scan_every >= 1, "scan_every", scan_every, ">= 1");
   v.require(lidar_beams >= 1 && lidar_beams <= 128, "lidar_beams", lidar_beams, "in 1..128");

@@ -98,25 +98,23 @@ void merge(YAML::Node a, const YAML::Node& b) {
   }
 }
 
-// Params on one line: base, then the extra params (a YAML map's contents, "preset: paper, mppi:
-// {crash_cost: 2000}") over them.
-std::string flow_params(YAML::Node base, const std::string& extra) {
+// base, then the extra params (a YAML map's contents, "preset: paper, mppi: {crash_cost: 2000}")
+// over them.
+YAML::Node with_extra(YAML::Node base, const std::string& extra) {
   if (!extra.empty()) merge(base, YAML::Load("{" + extra + "}"));
-  YAML::Emitter out;
-  out << YAML::Flow << base;
-  return out.c_str();
+  return base;
 }
 
 // The planner's: the controller and the trial's seed under the extra params.
-std::string planner_params(const Trial& t) {
+YAML::Node planner_params(const Trial& t) {
   YAML::Node p;
   p["controller"] = t.controller;
   p["mppi"]["seed"] = t.seed;
-  return flow_params(p, t.planner_params);
+  return with_extra(p, t.planner_params);
 }
 
-std::string costmap_params(const Trial& t) {
-  return flow_params(YAML::Load("{resolution: 0.05, size_cells: 200}"), t.costmap_params);
+YAML::Node costmap_params(const Trial& t) {
+  return with_extra(YAML::Load("{resolution: 0.05, size_cells: 200}"), t.costmap_params);
 }
 
 }  // namespace
@@ -125,10 +123,10 @@ bool params_ok(const std::vector<Trial>& trials, const std::string& label) {
   for (const Trial& t : trials) {
     std::vector<std::string> errors;
     const auto check = [&](const std::string& type, const std::string& option,
-                           std::string (*params)(const Trial&)) {
+                           YAML::Node (*params)(const Trial&)) {
       try {
         const auto* factory = runtime::component_registry().find(type);
-        for (const auto& e : factory->check(YAML::Load(params(t)), "")) {
+        for (const auto& e : factory->check(params(t), "")) {
           errors.push_back(option + ": " + e.message);
         }
       } catch (const std::exception& e) {  // YAML syntax, or a key that is not a name
@@ -167,9 +165,8 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
   };
   YAML::Node file;
   file["mode"] = "lockstep";
-  file["processes"].push_back(
-      process("nav", {component("costmap", YAML::Load(costmap_params(t))),
-                      component("planner", YAML::Load(planner_params(t)))}));
+  file["processes"].push_back(process(
+      "nav", {component("costmap", costmap_params(t)), component("planner", planner_params(t))}));
   if (uses_perception(t.controller)) {
     file["processes"].push_back(
         process("perception",
