@@ -41,9 +41,13 @@ target_link_libraries(gpmppi_recording PUBLIC gpmppi::runtime gpmppi::mcap
                       PRIVATE gpmppi::idl_schema gpmppi::flags)
 add_library(gpmppi::recording ALIAS gpmppi_recording)
 
+add_library(gpmppi_ros2_bridge STATIC ros2_bridge/conversions.cpp ros2_bridge/bridge_component.cpp)
+target_link_libraries(gpmppi_ros2_bridge PUBLIC gpmppi::runtime PRIVATE gpmppi::flags)
+add_library(gpmppi::ros2_bridge ALIAS gpmppi_ros2_bridge)
+
 # Every component, registered by type name.
 add_library(gpmppi_components STATIC registry_all.cpp)
 target_link_libraries(gpmppi_components PUBLIC gpmppi::runtime gpmppi::demo gpmppi::sim_component
                       gpmppi::planner gpmppi::costmap_component gpmppi::perception_component
-                      gpmppi::recording PRIVATE gpmppi::flags)
+                      gpmppi::recording gpmppi::ros2_bridge PRIVATE gpmppi::flags)
 add_library(gpmppi::components ALIAS gpmppi_components)

@@ -5,6 +5,7 @@
 #include "perception/perception_component.hpp"
 #include "planner/planner_component.hpp"
 #include "recording/recorder_component.hpp"
+#include "ros2_bridge/bridge_component.hpp"
 #include "runtime/registry.hpp"
 #include "sim/sim_component.hpp"
 
@@ -22,6 +23,8 @@ const Registry& component_registry() {
     r.add<costmap::CostmapComponent>("costmap", "OctoMap mapping and the robot-centred 2D costmap");
     r.add<perception::PerceptionComponent>("perception",
                                            "SGP occupancy surface and GP-subgoal recommender");
+    r.add<ros2_bridge::BridgeComponent>(
+        "ros2_bridge", "a ROS 2 robot's PointCloud2, Odometry, goal in; OccupancyGrid, Path out");
     r.add<recording::RecorderComponent>("recorder", "records topics to an MCAP file (Foxglove)");
     return r;
   }();

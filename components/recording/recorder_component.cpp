@@ -31,6 +31,8 @@ const char* qos_name(rt::QosProfile q) {
       return "latched";
     case rt::QosProfile::kCommand:
       return "command";
+    case rt::QosProfile::kSensorData:
+      return "sensor_data";
   }
   return "?";
 }

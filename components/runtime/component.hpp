@@ -2,8 +2,11 @@
 // The shape every component has (docs/design.md, Launch files): built from (context, validated
 // params), start() and stop(), its own worker thread, no main.
 
+#include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "runtime.hpp"
 
@@ -23,7 +26,19 @@ struct Context {
   Mode mode = Mode::kRealtime;
   std::string process;   ///< name of the launch-file process entry
   std::string base_dir;  ///< folder of the launch file: relative paths in params start here
+  /// The component's entry's remap: topic key -> ROS topic name ("/velodyne_points").
+  std::map<std::string, std::string> remap = {};
 };
+
+/// A component's remappable topics: (key, default ROS topic name), as its static topics() lists
+/// them.
+using TopicKeys = std::vector<std::pair<std::string, std::string>>;
+
+/// The DDS name of the topic key of a component: its remap (Context::remap), else its default
+/// from topics; ROS names map to DDS names as ROS 2 does ("/odom" -> "rt/odom"). Throws
+/// std::invalid_argument for a key that topics does not list.
+std::string topic_name(const std::map<std::string, std::string>& remap, const std::string& key,
+                       const TopicKeys& topics);
 
 /// Thrown by a component's constructor when its configuration cannot be used (a missing world
 /// file, say): the launcher reports it and exits with status 2, and does not restart the process.

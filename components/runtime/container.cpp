@@ -5,12 +5,13 @@
 namespace gpmppi::runtime {
 
 Container::Container(Runtime& runtime, Mode mode, std::string process, std::string base_dir,
-                     const std::vector<ComponentEntry>& entries, const Registry& registry)
-    : context_{runtime, mode, std::move(process), std::move(base_dir)} {
+                     const std::vector<ComponentEntry>& entries, const Registry& registry) {
   for (const ComponentEntry& entry : entries) {
     const ComponentFactory* factory = registry.find(entry.type);
     if (factory == nullptr) throw std::invalid_argument("unknown component type " + entry.type);
-    auto component = factory->create(context_, entry.params);
+    contexts_.push_back(
+        std::make_unique<Context>(Context{runtime, mode, process, base_dir, entry.remap}));
+    auto component = factory->create(*contexts_.back(), entry.params);
     if (component == nullptr) throw std::invalid_argument("invalid params for " + entry.type);
     components_.push_back(std::move(component));
   }

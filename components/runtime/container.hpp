@@ -28,7 +28,7 @@ class Container {
   void save();
 
  private:
-  Context context_;
+  std::vector<std::unique_ptr<Context>> contexts_;  // one per component: its own remap
   std::vector<std::unique_ptr<Component>> components_;
   std::size_t started_ = 0;
 };

@@ -145,7 +145,7 @@ class Parser {
         error(c, cw, "a map with type and params");
         continue;
       }
-      only_keys(c, cw + ".", {"type", "params"});
+      only_keys(c, cw + ".", {"type", "params", "remap"});
       const YAML::Node& type = c["type"];
       const ComponentFactory* factory =
           type && type.IsScalar() ? registry_.find(type.Scalar()) : nullptr;
@@ -155,12 +155,43 @@ class Parser {
         error(type ? type : c, cw + ".type", "a known component type: " + list);
         continue;
       }
-      ComponentEntry entry{type.Scalar(), c["params"], c.Mark().line + 1};
+      ComponentEntry entry{type.Scalar(), c["params"], c.Mark().line + 1, {}};
+      if (const YAML::Node& remap = c["remap"]) parse_remap(remap, cw + ".remap", *factory, entry);
       const std::string base_dir = std::filesystem::path(path_).parent_path().string();
       for (const ParamError& e : factory->check(entry.params, base_dir)) error(e.line, e.message);
       p.components.push_back(std::move(entry));
     }
     return p;
+  }
+
+  // remap: {key: /ros/name}: keys the type lists in topics(), values absolute ROS topic names.
+  void parse_remap(const YAML::Node& node, const std::string& where,
+                   const ComponentFactory& factory, ComponentEntry& entry) {
+    std::string keys;
+    for (const auto& t : factory.topics) keys += (keys.empty() ? "" : ", ") + t.first;
+    if (!node.IsMap()) {
+      return error(node, where,
+                   "a map of topic: /name" +
+                       (keys.empty() ? std::string(" (") + entry.type + " has no topics to remap)"
+                                     : " with topics " + keys));
+    }
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+      bool known = false;
+      for (const auto& t : factory.topics) known = known || t.first == key;
+      if (!known) {
+        error(kv.first, where + "." + key,
+              keys.empty() ? "absent: " + entry.type + " has no topics to remap"
+                           : "one of " + entry.type + "'s topics: " + keys);
+        continue;
+      }
+      const std::string name = kv.second.IsScalar() ? kv.second.Scalar() : "";
+      if (name.size() < 2 || name[0] != '/' || name.find_first_of(" \t#") != std::string::npos) {
+        error(kv.second, where + "." + key, "an absolute ROS topic name such as /velodyne_points");
+        continue;
+      }
+      entry.remap[key] = name;
+    }
   }
 
   std::string path_;

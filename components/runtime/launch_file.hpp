@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@ struct ComponentEntry {
   std::string type;
   YAML::Node params;  ///< validated against the type's Params
   int line = 0;
+  std::map<std::string, std::string> remap;  ///< topic key -> ROS topic name (Context::remap)
 };
 
 struct ProcessEntry {

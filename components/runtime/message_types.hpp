@@ -23,6 +23,7 @@
 #include "gpmppi_msgs/msg/SurfacePubSubTypes.h"
 #include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
+#include "nav_msgs/msg/PathPubSubTypes.h"
 #include "runtime.hpp"
 #include "sensor_msgs/msg/PointCloud2PubSubTypes.h"
 
@@ -50,7 +51,8 @@ struct PubSubTypeOf;
   X(geometry_msgs::msg::PoseStamped, geometry_msgs::msg::PoseStampedPubSubType, false) \
   X(sensor_msgs::msg::PointCloud2, sensor_msgs::msg::PointCloud2PubSubType, false)     \
   X(nav_msgs::msg::Odometry, nav_msgs::msg::OdometryPubSubType, false)                 \
-  X(nav_msgs::msg::OccupancyGrid, nav_msgs::msg::OccupancyGridPubSubType, false)
+  X(nav_msgs::msg::OccupancyGrid, nav_msgs::msg::OccupancyGridPubSubType, false)       \
+  X(nav_msgs::msg::Path, nav_msgs::msg::PathPubSubType, false)
 
 #define GPMPPI_PUBSUB_TRAIT(type, pubsub, plain) \
   template <>                                    \

@@ -10,7 +10,8 @@ constexpr int kExtraLoans = 2;
 
 template <class Qos>
 void common(Qos& qos, QosProfile profile, bool data_sharing) {
-  qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
+  qos.reliability().kind = profile == QosProfile::kSensorData ? dds::BEST_EFFORT_RELIABILITY_QOS
+                                                              : dds::RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = profile == QosProfile::kLatched ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
                                                           : dds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
@@ -32,6 +33,8 @@ int depth(QosProfile profile) {
       return 1;
     case QosProfile::kCommand:
       return 1;
+    case QosProfile::kSensorData:
+      return 5;
   }
   return 1;
 }
@@ -57,6 +60,35 @@ dds::DataReaderQos reader_qos(QosProfile profile, bool data_sharing, int history
   qos.resource_limits().max_samples_per_instance = d;
   qos.resource_limits().allocated_samples = depth(profile);  // a deeper history grows on use
   return qos;
+}
+
+std::string incompatible_qos_message(const std::string& topic, bool reader,
+                                     dds::QosPolicyId_t policy) {
+  std::string name;
+  switch (policy) {
+    case dds::DURABILITY_QOS_POLICY_ID:
+      name = "durability (a transient-local reader needs a transient-local writer)";
+      break;
+    case dds::RELIABILITY_QOS_POLICY_ID:
+      name = "reliability (a reliable reader needs a reliable writer)";
+      break;
+    case dds::DEADLINE_QOS_POLICY_ID:
+      name = "deadline";
+      break;
+    case dds::LIVELINESS_QOS_POLICY_ID:
+      name = "liveliness";
+      break;
+    case dds::OWNERSHIP_QOS_POLICY_ID:
+      name = "ownership";
+      break;
+    case dds::DATAREPRESENTATION_QOS_POLICY_ID:
+      name = "data representation (XCDR1 and XCDR2)";
+      break;
+    default:
+      name = "policy " + std::to_string(static_cast<int>(policy));
+  }
+  return std::string("gpmppi: the ") + (reader ? "reader" : "writer") + " on " + topic +
+         " cannot match a " + (reader ? "writer" : "reader") + ": incompatible QoS, " + name;
 }
 
 }  // namespace gpmppi::runtime

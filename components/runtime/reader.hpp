@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
@@ -40,7 +41,7 @@ class Reader {
   /// the topic profile's depth. Throws std::runtime_error on failure.
   Reader(Runtime& runtime, const TopicSpec<T>& topic, std::function<void()> on_data = {},
          int history = 0)
-      : runtime_(runtime), listener_(std::move(on_data)) {
+      : runtime_(runtime), listener_(std::move(on_data), std::string(topic.name)) {
     auto& dds_topic = runtime.topic(std::string(topic.name), make_type_support<T>());
     reader_ = runtime.subscriber().create_datareader(
         &dds_topic, reader_qos(topic.qos, runtime.options().data_sharing, history), &listener_);
@@ -133,7 +134,8 @@ class Reader {
   };
 
   struct Listener : eprosima::fastdds::dds::DataReaderListener {
-    explicit Listener(std::function<void()> f) : on_data(std::move(f)) {}
+    Listener(std::function<void()> f, std::string name)
+        : on_data(std::move(f)), topic(std::move(name)) {}
     void on_data_available(eprosima::fastdds::dds::DataReader*) override {
       if (on_data) on_data();
     }
@@ -141,7 +143,15 @@ class Reader {
                         const eprosima::fastdds::dds::SampleLostStatus& status) override {
       lost.store(static_cast<std::uint64_t>(status.total_count));
     }
+    // Once per writer found incompatible, from a DDS thread.
+    void on_requested_incompatible_qos(
+        eprosima::fastdds::dds::DataReader*,
+        const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override {
+      std::fprintf(stderr, "%s\n",
+                   incompatible_qos_message(topic, true, status.last_policy_id).c_str());
+    }
     std::function<void()> on_data;
+    std::string topic;
     std::atomic<std::uint64_t> lost{0};
   };
 

@@ -24,13 +24,16 @@ struct ComponentFactory {
   std::function<std::unique_ptr<Component>(Context&, const YAML::Node& params)> create;
   /// The default params, one "name: value" per line.
   std::function<std::string()> defaults;
+  /// The topics a launch file may remap (C::topics(); none when C has no such function).
+  TopicKeys topics;
 };
 
 class Registry {
  public:
   /// Registers component C, built as C(Context&, const C::Params&); C::Params has visit() and
   /// validate(), and may have check_files(base_dir): what is wrong with the files it names (a
-  /// world that does not load), so that a launch refuses them before anything starts.
+  /// world that does not load), so that a launch refuses them before anything starts. C may have
+  /// a static topics(): the topic keys its launch entry may remap.
   template <class C>
   void add(const std::string& type, std::string summary) {
     using P = typename C::Params;
@@ -52,6 +55,7 @@ class Registry {
       if (!parse_params(node, type, params).empty()) return nullptr;
       return std::make_unique<C>(context, params);
     };
+    if constexpr (requires { C::topics(); }) f.topics = C::topics();
     f.defaults = [] {
       P params;
       ParamPrinter printer;

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <memory>
@@ -26,15 +27,18 @@ class Writer {
  public:
   /// Throws std::runtime_error when the writer cannot be created.
   Writer(Runtime& runtime, const TopicSpec<T>& topic)
-      : runtime_(runtime), name_(std::string(topic.name)) {
+      : runtime_(runtime), name_(std::string(topic.name)), listener_(name_) {
     auto& dds_topic = runtime.topic(std::string(topic.name), make_type_support<T>());
     writer_ = runtime.publisher().create_datawriter(
-        &dds_topic, writer_qos(topic.qos, runtime.options().data_sharing));
+        &dds_topic, writer_qos(topic.qos, runtime.options().data_sharing), &listener_);
     if (writer_ == nullptr) {
       throw std::runtime_error("cannot create a writer on " + std::string(topic.name));
     }
   }
-  ~Writer() { runtime_.publisher().delete_datawriter(writer_); }
+  ~Writer() {
+    writer_->set_listener(nullptr);
+    runtime_.publisher().delete_datawriter(writer_);
+  }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
@@ -103,9 +107,22 @@ class Writer {
   eprosima::fastdds::dds::DataWriter& dds() { return *writer_; }
 
  private:
+  // Names a reader found incompatible, once per reader, from a DDS thread.
+  struct Listener : eprosima::fastdds::dds::DataWriterListener {
+    explicit Listener(const std::string& name) : topic(name) {}
+    void on_offered_incompatible_qos(
+        eprosima::fastdds::dds::DataWriter*,
+        const eprosima::fastdds::dds::OfferedIncompatibleQosStatus& status) override {
+      std::fprintf(stderr, "%s\n",
+                   incompatible_qos_message(topic, false, status.last_policy_id).c_str());
+    }
+    const std::string& topic;
+  };
+
   Runtime& runtime_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::string name_;
+  Listener listener_;
   const void* last_loan_ = nullptr;
   std::unique_ptr<T> copy_;  // the sample when no loan is given
   std::uint64_t refused_loans_ = 0;

@@ -27,11 +27,22 @@ class Probe : public Component {
   void stop() override {}
 };
 
+// A component with remappable topics.
+class Edge : public Probe {
+ public:
+  using Probe::Probe;
+  static const TopicKeys& topics() {
+    static const TopicKeys t{{"points", "/velodyne_points"}, {"odom", "/odom"}};
+    return t;
+  }
+};
+
 const Registry& registry() {
   static const Registry r = [] {
     Registry reg;
     reg.add<Probe>("probe", "test component");
     reg.add<Probe>("other", "test component");
+    reg.add<Edge>("edge", "test component with topics");
     return reg;
   }();
   return r;
@@ -49,6 +60,26 @@ std::string error_of(const std::string& text) {
   }
   ADD_FAILURE() << "no error for:\n" << text;
   return "";
+}
+
+TEST(LaunchFile, RemapsAComponentsTopicsAndNamesWhatCannotBeRemapped) {
+  const std::string head = "processes:\n  - name: p\n    components:\n      - ";
+  const LaunchFile f = parse(head + "{type: edge, remap: {points: /lidar/points}}\n");
+  const ComponentEntry& e = f.processes[0].components[0];
+  EXPECT_EQ(e.remap.at("points"), "/lidar/points");
+  EXPECT_EQ(e.remap.count("odom"), 0u);
+  EXPECT_EQ(topic_name(e.remap, "points", Edge::topics()), "rt/lidar/points");
+  EXPECT_EQ(topic_name(e.remap, "odom", Edge::topics()), "rt/odom");
+
+  EXPECT_EQ(error_of(head + "{type: edge, remap: {cloud: /x}}\n"),
+            "f.yaml:4: processes[0].components[0].remap.cloud (cloud) must be one of edge's "
+            "topics: points, odom");
+  EXPECT_EQ(error_of(head + "{type: edge, remap: {points: lidar}}\n"),
+            "f.yaml:4: processes[0].components[0].remap.points (lidar) must be an absolute ROS "
+            "topic name such as /velodyne_points");
+  EXPECT_EQ(error_of(head + "{type: probe, remap: {points: /x}}\n"),
+            "f.yaml:4: processes[0].components[0].remap.points (points) must be absent: probe has "
+            "no topics to remap");
 }
 
 TEST(LaunchFile, ParsesTheDesignShape) {
@@ -117,13 +148,13 @@ TEST(LaunchFile, EveryRuleHasItsMessage) {
             "f.yaml:2: processes[0].components ([]) must be a non-empty list");
   EXPECT_EQ(error_of("processes:\n  - {name: a, components: [{type: probe, with: 1}]}\n"),
             "f.yaml:2: processes[0].components[0].with (1) must be one of the known keys: params, "
-            "type");
+            "remap, type");
 }
 
 TEST(LaunchFile, UnknownComponentTypeListsTheKnownOnes) {
   EXPECT_EQ(error_of("processes:\n  - name: a\n    components:\n      - {type: planer}\n"),
             "f.yaml:4: processes[0].components[0].type (planer) must be a known component type: "
-            "other, probe");
+            "edge, other, probe");
 }
 
 TEST(LaunchFile, ParamErrorsCarryTheirLine) {

@@ -357,6 +357,10 @@ const bool kComponents = register_command("", "components", [](CLI::App& app) {
                    for (const auto& type : registry.types()) {
                      const auto* f = registry.find(type);
                      std::cout << type << ": " << f->summary << "\n" << f->defaults();
+                     if (!f->topics.empty()) std::cout << "  topics (remap: {key: /name}):\n";
+                     for (const auto& [key, name] : f->topics) {
+                       std::cout << "    " << key << ": " << name << "\n";
+                     }
                    }
                    return 0;
                  }};

@@ -1,0 +1,179 @@
+#include "bridge_component.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "conversions.hpp"
+#include "runtime/reader.hpp"
+#include "runtime/stamp.hpp"
+#include "runtime/writer.hpp"
+
+namespace gpmppi::ros2_bridge {
+
+namespace rt = gpmppi::runtime;
+using gpmppi_msgs::msg::Costmap;
+using gpmppi_msgs::msg::Plan;
+
+std::vector<std::string> BridgeComponent::Params::validate() const {
+  rt::Violations v("ros2_bridge");
+  v.require(!frame_id.empty(), "frame_id", frame_id, "a frame name");
+  v.require(std::isfinite(sensor_x) && std::abs(sensor_x) <= 10, "sensor_x", sensor_x,
+            "within 10 m of base_link");
+  v.require(std::isfinite(sensor_y) && std::abs(sensor_y) <= 10, "sensor_y", sensor_y,
+            "within 10 m of base_link");
+  v.require(std::isfinite(sensor_z) && std::abs(sensor_z) <= 10, "sensor_z", sensor_z,
+            "within 10 m of base_link");
+  v.require(std::isfinite(sensor_yaw), "sensor_yaw", sensor_yaw, "finite");
+  v.require(std::isfinite(max_pose_gap) && max_pose_gap > 0 && max_pose_gap <= 10, "max_pose_gap",
+            max_pose_gap, "in (0, 10] s");
+  v.require(max_points >= 1 && max_points <= 65536, "max_points", max_points,
+            "in [1, 65536] (the stack's PointCloud capacity)");
+  return v.take();
+}
+
+const rt::TopicKeys& BridgeComponent::topics() {
+  static const rt::TopicKeys topics{
+      {"points", "/velodyne_points"},
+      {"odom", "/odom"},
+      {"goal", "/goal_pose"},
+      {"costmap_grid", "/gpmppi/costmap_grid"},
+      {"path", "/gpmppi/path"}};
+  return topics;
+}
+
+namespace {
+
+// A message printed at most once a second per kind, with how many were held back.
+class RateLimitedLog {
+ public:
+  void operator()(const std::string& kind, const std::string& text) {
+    auto& e = entries_[kind];
+    const auto now = std::chrono::steady_clock::now();
+    if (now - e.last < std::chrono::seconds(1)) {
+      ++e.held;
+      return;
+    }
+    std::fprintf(stderr, "ros2_bridge: %s%s\n", text.c_str(),
+                 e.held ? (" (" + std::to_string(e.held) + " more like it)").c_str() : "");
+    e.last = now;
+    e.held = 0;
+  }
+
+ private:
+  struct Entry {
+    std::chrono::steady_clock::time_point last{};
+    int held = 0;
+  };
+  std::map<std::string, Entry> entries_;
+};
+
+}  // namespace
+
+struct BridgeComponent::Impl {
+  Impl(rt::Context& c, std::function<void()> wake)
+      : points_name(rt::topic_name(c.remap, "points", topics())),
+        odom_name(rt::topic_name(c.remap, "odom", topics())),
+        goal_name(rt::topic_name(c.remap, "goal", topics())),
+        grid_name(rt::topic_name(c.remap, "costmap_grid", topics())),
+        path_name(rt::topic_name(c.remap, "path", topics())),
+        points_in(c.runtime, {points_name, rt::QosProfile::kSensorData}, wake),
+        odom_in(c.runtime, {odom_name, rt::QosProfile::kSensorData}, wake, 100),
+        goal_in(c.runtime, {goal_name, rt::QosProfile::kCommand}, wake),
+        costmap_in(c.runtime, rt::topics::kCostmap, wake),
+        plan_in(c.runtime, rt::topics::kPlan, wake),
+        points_out(c.runtime, rt::topics::kPoints),
+        odom_out(c.runtime, rt::topics::kOdom),
+        goal_out(c.runtime, rt::topics::kGoal),
+        grid_out(c.runtime, {grid_name, rt::QosProfile::kLatched}),
+        path_out(c.runtime, {path_name, rt::QosProfile::kStream}) {}
+
+  std::string points_name, odom_name, goal_name, grid_name, path_name;
+  rt::Reader<sensor_msgs::msg::PointCloud2> points_in;
+  rt::Reader<nav_msgs::msg::Odometry> odom_in;
+  rt::Reader<geometry_msgs::msg::PoseStamped> goal_in;
+  rt::Reader<Costmap> costmap_in;
+  rt::Reader<Plan> plan_in;
+  rt::Writer<gpmppi_msgs::msg::PointCloud> points_out;
+  rt::Writer<gpmppi_msgs::msg::Odometry> odom_out;
+  rt::Writer<gpmppi_msgs::msg::Goal> goal_out;
+  rt::Writer<nav_msgs::msg::OccupancyGrid> grid_out;
+  rt::Writer<nav_msgs::msg::Path> path_out;
+
+  PoseHistory history;
+  std::vector<Point> points;
+  nav_msgs::msg::OccupancyGrid grid;
+  nav_msgs::msg::Path path;
+  std::uint32_t seq = 0, goal_id = 0;
+  RateLimitedLog log;
+};
+
+BridgeComponent::BridgeComponent(rt::Context& context, const Params& params)
+    : params_(params), impl_(std::make_unique<Impl>(context, worker_.waker())) {}
+
+BridgeComponent::~BridgeComponent() { stop(); }
+
+void BridgeComponent::start() {
+  worker_.start([this] { run(); });
+}
+
+void BridgeComponent::stop() { worker_.stop(); }
+
+void BridgeComponent::run() {
+  Impl& s = *impl_;
+  const Mount mount{params_.sensor_x, params_.sensor_y, params_.sensor_z, params_.sensor_yaw};
+  const auto max_gap_ns = static_cast<std::int64_t>(params_.max_pose_gap * 1e9);
+  while (worker_.wait_for(std::chrono::milliseconds(100))) {
+    // Odometry first, so that a cloud that came with it finds its pose.
+    s.odom_in.take([&](const nav_msgs::msg::Odometry& m, const rt::SampleMeta&) {
+      gpmppi_msgs::msg::Odometry odom;
+      if (auto error = to_internal(m, odom)) {
+        return s.log("odom", s.odom_name + ": " + *error + "; dropped");
+      }
+      s.history.add({rt::to_ns(m.header().stamp()), odom.x(), odom.y(), odom.yaw()});
+      s.odom_out.publish([&](gpmppi_msgs::msg::Odometry& out) { out = odom; });
+    });
+    s.goal_in.take([&](const geometry_msgs::msg::PoseStamped& m, const rt::SampleMeta&) {
+      gpmppi_msgs::msg::Goal goal;
+      if (auto error = to_internal(m, ++s.goal_id, goal)) {
+        return s.log("goal", s.goal_name + ": " + *error + "; ignored");
+      }
+      std::fprintf(stderr, "ros2_bridge: goal %u (%.2f, %.2f, %.2f rad)\n", goal.id(), goal.x(),
+                   goal.y(), goal.yaw());
+      s.goal_out.publish([&](gpmppi_msgs::msg::Goal& out) { out = goal; });
+    });
+    s.points_in.take_latest([&](const sensor_msgs::msg::PointCloud2& m, const rt::SampleMeta&) {
+      CloudRead read;
+      if (auto error = read_points(m, static_cast<std::size_t>(params_.max_points), s.points,
+                                   read)) {
+        return s.log("cloud", s.points_name + ": " + *error + "; dropped");
+      }
+      if (read.stride > 1) {
+        s.log("stride", s.points_name + ": " + std::to_string(read.finite) +
+                            " finite points; every " + std::to_string(read.stride) +
+                            "th kept (max_points " + std::to_string(params_.max_points) + ")");
+      }
+      const std::int64_t stamp = rt::to_ns(m.header().stamp());
+      const std::optional<PoseSample> base = s.history.at(stamp, max_gap_ns);
+      if (!base) {
+        return s.log("pose", s.points_name + ": no odometry on " + s.odom_name + " within " +
+                                 std::to_string(params_.max_pose_gap) + " s of the cloud's stamp (" +
+                                 std::to_string(stamp * 1e-9) + " s); cloud dropped");
+      }
+      s.points_out.publish([&](gpmppi_msgs::msg::PointCloud& out) {
+        to_internal(s.points, *base, mount, m.header().stamp(), s.seq++, out);
+      });
+    });
+    s.costmap_in.take_latest([&](const Costmap& m, const rt::SampleMeta&) {
+      to_occupancy_grid(m, params_.frame_id, s.grid);
+      s.grid_out.write(s.grid);
+    });
+    s.plan_in.take_latest([&](const Plan& m, const rt::SampleMeta&) {
+      to_path(m, params_.frame_id, s.path);
+      s.path_out.write(s.path);
+    });
+  }
+}
+
+}  // namespace gpmppi::ros2_bridge

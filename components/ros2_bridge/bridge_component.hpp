@@ -1,0 +1,60 @@
+#pragma once
+// The stack's edge toward a ROS 2 robot (docs/ros2.md): standard PointCloud2, Odometry and
+// PoseStamped in, the stack's own types out to the costmap, perception and planner; their
+// Costmap and Plan back out as OccupancyGrid and Path. The planner writes geometry_msgs/Twist on
+// /cmd_vel itself. Zero-copy stays inside the stack; only this component serializes.
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "runtime/component.hpp"
+#include "runtime/params.hpp"
+#include "runtime/worker.hpp"
+
+namespace gpmppi::ros2_bridge {
+
+class BridgeComponent : public runtime::Component {
+ public:
+  struct Params {
+    std::string frame_id = "odom";  ///< frame of the outputs: the odometry's parent frame
+    /// Where the LiDAR sits on base_link (its points are in its own frame) [m, rad].
+    double sensor_x = 0, sensor_y = 0, sensor_z = 0.385, sensor_yaw = 0;
+    /// A cloud is placed with the odometry pose at its stamp; without one this near it is
+    /// dropped (and said so, once a second) [s].
+    double max_pose_gap = 0.2;
+    /// Clouds with more finite points keep every k-th (the stack's PointCloud capacity).
+    int max_points = 65536;
+
+    template <class V>
+    void visit(V& v) {
+      v("frame_id", frame_id);
+      v("sensor_x", sensor_x);
+      v("sensor_y", sensor_y);
+      v("sensor_z", sensor_z);
+      v("sensor_yaw", sensor_yaw);
+      v("max_pose_gap", max_pose_gap);
+      v("max_points", max_points);
+    }
+    std::vector<std::string> validate() const;
+  };
+
+  /// The topics a launch file may remap (remap: {points: /velodyne_points}), with their defaults.
+  static const runtime::TopicKeys& topics();
+
+  BridgeComponent(runtime::Context& context, const Params& params);
+  ~BridgeComponent() override;
+  void start() override;
+  void stop() override;
+
+ private:
+  struct Impl;
+  void run();
+
+  Params params_;
+  runtime::Worker worker_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gpmppi::ros2_bridge

@@ -1,0 +1,242 @@
+#include "conversions.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+
+#include "geometry_msgs/msg/PoseStamped.h"
+#include "gpmppi_msgs/msg/Costmap.h"
+#include "gpmppi_msgs/msg/Goal.h"
+#include "gpmppi_msgs/msg/Odometry.h"
+#include "gpmppi_msgs/msg/Plan.h"
+#include "gpmppi_msgs/msg/PointCloud.h"
+#include "nav_msgs/msg/OccupancyGrid.h"
+#include "nav_msgs/msg/Odometry.h"
+#include "nav_msgs/msg/Path.h"
+#include "runtime/bounds.hpp"
+#include "sensor_msgs/msg/PointCloud2.h"
+
+namespace gpmppi::ros2_bridge {
+
+namespace {
+
+constexpr std::uint8_t kFloat32 = 7;  // sensor_msgs/PointField FLOAT32
+
+float read_float(const std::uint8_t* p, bool swap) {
+  std::uint32_t bits;
+  std::memcpy(&bits, p, 4);
+  if (swap) bits = __builtin_bswap32(bits);
+  return std::bit_cast<float>(bits);
+}
+
+bool finite_pose(double x, double y, double yaw) {
+  return std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw) &&
+         std::abs(x) <= runtime::kWorldExtent && std::abs(y) <= runtime::kWorldExtent;
+}
+
+}  // namespace
+
+std::optional<std::string> read_points(const sensor_msgs::msg::PointCloud2& cloud,
+                                       std::size_t max_points, std::vector<Point>& out,
+                                       CloudRead& read) {
+  out.clear();
+  read = {};
+  int offset[4] = {-1, -1, -1, -1};  // x, y, z, intensity
+  const char* names[4] = {"x", "y", "z", "intensity"};
+  for (const auto& f : cloud.fields()) {
+    for (int k = 0; k < 4; ++k) {
+      if (f.name() == names[k] && f.datatype() == kFloat32 && f.count() >= 1) {
+        offset[k] = static_cast<int>(f.offset());
+      }
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (offset[k] < 0) return std::string("no float32 field ") + names[k];
+  }
+  const std::size_t step = cloud.point_step(), width = cloud.width(), height = cloud.height();
+  const std::size_t row = cloud.row_step();
+  int last = 0;
+  for (int k = 0; k < 4; ++k) last = std::max(last, offset[k]);
+  if (step < static_cast<std::size_t>(last) + 4) {
+    return "point_step (" + std::to_string(step) + ") is shorter than its fields";
+  }
+  if (row < width * step) {
+    return "row_step (" + std::to_string(row) + ") is shorter than width x point_step (" +
+           std::to_string(width * step) + ")";
+  }
+  if (height > 0 && cloud.data().size() < (height - 1) * row + width * step) {
+    return "data (" + std::to_string(cloud.data().size()) + " bytes) is shorter than " +
+           std::to_string(height) + " rows of " + std::to_string(row) + " bytes";
+  }
+  const bool swap = cloud.is_bigendian() != (std::endian::native == std::endian::big);
+  read.total = width * height;
+  out.reserve(read.total);
+  const std::uint8_t* data = cloud.data().data();
+  for (std::size_t r = 0; r < height; ++r) {
+    for (std::size_t c = 0; c < width; ++c) {
+      const std::uint8_t* p = data + r * row + c * step;
+      Point q{read_float(p + offset[0], swap), read_float(p + offset[1], swap),
+              read_float(p + offset[2], swap),
+              offset[3] >= 0 ? read_float(p + offset[3], swap) : 0.0f};
+      if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) continue;
+      if (!std::isfinite(q.intensity)) q.intensity = 0;
+      out.push_back(q);
+    }
+  }
+  read.finite = out.size();
+  if (max_points > 0 && out.size() > max_points) {
+    read.stride = (out.size() + max_points - 1) / max_points;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < out.size(); i += read.stride) out[kept++] = out[i];
+    out.resize(kept);
+  }
+  return std::nullopt;
+}
+
+std::int8_t occupancy_value(std::uint8_t cost) {
+  if (cost == 0) return 0;
+  if (cost == 253) return 99;
+  if (cost == 254) return 100;
+  if (cost == 255) return -1;
+  return static_cast<std::int8_t>(1 + (97 * (cost - 1)) / 251);
+}
+
+void to_occupancy_grid(const gpmppi_msgs::msg::Costmap& costmap, const std::string& frame,
+                       nav_msgs::msg::OccupancyGrid& grid) {
+  grid.header().stamp(costmap.stamp());
+  grid.header().frame_id(frame);
+  auto& info = grid.info();
+  info.map_load_time(costmap.stamp());
+  info.resolution(costmap.resolution());
+  info.width(costmap.width());
+  info.height(costmap.height());
+  info.origin().position().x(costmap.origin_x());
+  info.origin().position().y(costmap.origin_y());
+  info.origin().position().z(0);
+  info.origin().orientation().x(0);
+  info.origin().orientation().y(0);
+  info.origin().orientation().z(0);
+  info.origin().orientation().w(1);
+  const std::size_t n = std::min<std::size_t>(std::size_t{costmap.width()} * costmap.height(),
+                                               costmap.cells().size());
+  grid.data().resize(n);
+  for (std::size_t i = 0; i < n; ++i) grid.data()[i] = occupancy_value(costmap.cells()[i]);
+}
+
+void to_path(const gpmppi_msgs::msg::Plan& plan, const std::string& frame, nav_msgs::msg::Path& path) {
+  path.header().stamp(plan.stamp());
+  path.header().frame_id(frame);
+  const std::size_t n = std::min<std::size_t>(plan.count(), plan.poses().size());
+  path.poses().resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = plan.poses()[i];
+    auto& q = path.poses()[i];
+    q.header() = path.header();
+    q.pose().position().x(p.x());
+    q.pose().position().y(p.y());
+    q.pose().position().z(0);
+    q.pose().orientation().x(0);
+    q.pose().orientation().y(0);
+    q.pose().orientation().z(std::sin(p.yaw() / 2.0));
+    q.pose().orientation().w(std::cos(p.yaw() / 2.0));
+  }
+}
+
+double yaw_of(const geometry_msgs::msg::Quaternion& q) {
+  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
+                    1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+}
+
+std::optional<std::string> to_internal(const nav_msgs::msg::Odometry& in,
+                                       gpmppi_msgs::msg::Odometry& out) {
+  const auto& p = in.pose().pose();
+  const double yaw = yaw_of(p.orientation());
+  const double v = in.twist().twist().linear().x(), w = in.twist().twist().angular().z();
+  if (!finite_pose(p.position().x(), p.position().y(), yaw) || !std::isfinite(v) ||
+      !std::isfinite(w)) {
+    return "a pose or twist that is not finite or lies beyond the world's extent";
+  }
+  out.stamp(in.header().stamp());
+  out.x(static_cast<float>(p.position().x()));
+  out.y(static_cast<float>(p.position().y()));
+  out.yaw(static_cast<float>(yaw));
+  out.linear_velocity(static_cast<float>(v));
+  out.angular_velocity(static_cast<float>(w));
+  return std::nullopt;
+}
+
+std::optional<std::string> to_internal(const geometry_msgs::msg::PoseStamped& in, std::uint32_t id,
+                                       gpmppi_msgs::msg::Goal& out) {
+  const auto& p = in.pose();
+  const double yaw = yaw_of(p.orientation());
+  if (!finite_pose(p.position().x(), p.position().y(), yaw)) {
+    return "a goal that is not finite or lies beyond the world's extent";
+  }
+  out.stamp(in.header().stamp());
+  out.id(id);
+  out.x(static_cast<float>(p.position().x()));
+  out.y(static_cast<float>(p.position().y()));
+  out.yaw(static_cast<float>(yaw));
+  return std::nullopt;
+}
+
+void PoseHistory::add(const PoseSample& p) {
+  if (!poses_.empty() && p.stamp_ns < poses_.back().stamp_ns) poses_.clear();
+  poses_.push_back(p);
+  while (poses_.size() > capacity_) poses_.pop_front();
+}
+
+std::optional<PoseSample> PoseHistory::at(std::int64_t stamp_ns, std::int64_t max_gap_ns) const {
+  if (poses_.empty()) return std::nullopt;
+  if (stamp_ns <= poses_.front().stamp_ns) {
+    if (poses_.front().stamp_ns - stamp_ns > max_gap_ns) return std::nullopt;
+    return poses_.front();
+  }
+  if (stamp_ns >= poses_.back().stamp_ns) {
+    if (stamp_ns - poses_.back().stamp_ns > max_gap_ns) return std::nullopt;
+    return poses_.back();
+  }
+  const auto after = std::lower_bound(
+      poses_.begin(), poses_.end(), stamp_ns,
+      [](const PoseSample& p, std::int64_t t) { return p.stamp_ns < t; });
+  const PoseSample& b = *after;
+  const PoseSample& a = *(after - 1);
+  if (b.stamp_ns - a.stamp_ns > 2 * max_gap_ns) return std::nullopt;  // a gap in the odometry
+  const double s = b.stamp_ns == a.stamp_ns ? 0.0
+                                            : static_cast<double>(stamp_ns - a.stamp_ns) /
+                                                  static_cast<double>(b.stamp_ns - a.stamp_ns);
+  PoseSample out;
+  out.stamp_ns = stamp_ns;
+  out.x = a.x + s * (b.x - a.x);
+  out.y = a.y + s * (b.y - a.y);
+  out.yaw = a.yaw + s * std::remainder(b.yaw - a.yaw, 2 * M_PI);
+  return out;
+}
+
+void to_internal(const std::vector<Point>& points, const PoseSample& base, const Mount& mount,
+                 const builtin_interfaces::msg::Time& stamp, std::uint32_t seq,
+                 gpmppi_msgs::msg::PointCloud& out) {
+  out.stamp(stamp);
+  out.seq(seq);
+  const std::size_t n = std::min(points.size(), out.points().size());
+  out.count(static_cast<std::uint32_t>(n));
+  const double c = std::cos(base.yaw), s = std::sin(base.yaw), yaw = base.yaw + mount.yaw;
+  auto& pose = out.sensor_pose();
+  pose.x(static_cast<float>(base.x + c * mount.x - s * mount.y));
+  pose.y(static_cast<float>(base.y + s * mount.x + c * mount.y));
+  pose.z(static_cast<float>(mount.z));
+  pose.qx(0);
+  pose.qy(0);
+  pose.qz(static_cast<float>(std::sin(yaw / 2)));
+  pose.qw(static_cast<float>(std::cos(yaw / 2)));
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& q = out.points()[i];
+    q.x(points[i].x);
+    q.y(points[i].y);
+    q.z(points[i].z);
+    q.intensity(points[i].intensity);
+  }
+}
+
+}  // namespace gpmppi::ros2_bridge

@@ -1,0 +1,112 @@
+#pragma once
+// Between the standard ROS 2 messages a robot speaks and the stack's own (docs/ros2.md). Pure
+// functions on message values: no DDS.
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sensor_msgs::msg {
+class PointCloud2;
+}
+namespace nav_msgs::msg {
+class OccupancyGrid;
+class Odometry;
+class Path;
+}  // namespace nav_msgs::msg
+namespace geometry_msgs::msg {
+class Quaternion;
+class PoseStamped;
+}  // namespace geometry_msgs::msg
+namespace builtin_interfaces::msg {
+class Time;
+}
+namespace gpmppi_msgs::msg {
+class Costmap;
+class Goal;
+class Odometry;
+class Plan;
+class PointCloud;
+}  // namespace gpmppi_msgs::msg
+
+namespace gpmppi::ros2_bridge {
+
+struct Point {
+  float x = 0, y = 0, z = 0, intensity = 0;
+};
+
+/// What read_points() did with a cloud.
+struct CloudRead {
+  std::size_t total = 0;   ///< points in the message (height x width)
+  std::size_t finite = 0;  ///< of those, with finite x, y, z
+  std::size_t stride = 1;  ///< every stride-th finite point was kept, to fit max_points
+};
+
+/// Every point with finite float32 x, y, z (and float32 intensity when the cloud has one, else
+/// 0), in any field order, point_step and row_step, organised or not, either byte order. When more
+/// than max_points are finite, every k-th is kept (the smallest k that fits). Returns an error text
+/// when the cloud cannot be read: no float32 x, y or z field, or steps and data that disagree.
+std::optional<std::string> read_points(const sensor_msgs::msg::PointCloud2& cloud,
+                                       std::size_t max_points, std::vector<Point>& out,
+                                       CloudRead& read);
+
+/// costmap_2d's translation of a cost (0 free … 253 inscribed, 254 lethal, 255 unknown) to an
+/// OccupancyGrid value: 0 → 0, 1…252 → 1…98, 253 → 99, 254 → 100, 255 → −1.
+std::int8_t occupancy_value(std::uint8_t cost);
+
+/// The costmap as an OccupancyGrid in frame (row-major from the origin corner, as both are).
+void to_occupancy_grid(const gpmppi_msgs::msg::Costmap& costmap, const std::string& frame,
+                       nav_msgs::msg::OccupancyGrid& grid);
+
+/// The plan's optimal trajectory as a Path in frame.
+void to_path(const gpmppi_msgs::msg::Plan& plan, const std::string& frame, nav_msgs::msg::Path& path);
+
+/// The rotation about z of a unit quaternion.
+double yaw_of(const geometry_msgs::msg::Quaternion& q);
+
+/// A planar pose and velocities at a time.
+struct PoseSample {
+  std::int64_t stamp_ns = 0;
+  double x = 0, y = 0, yaw = 0;
+};
+
+/// The base pose of an Odometry message (a robot's odom → base_link), or an error text when it is
+/// not finite.
+std::optional<std::string> to_internal(const nav_msgs::msg::Odometry& in,
+                                       gpmppi_msgs::msg::Odometry& out);
+/// A goal pose; an error text when it is not finite.
+std::optional<std::string> to_internal(const geometry_msgs::msg::PoseStamped& in, std::uint32_t id,
+                                       gpmppi_msgs::msg::Goal& out);
+
+/// The last poses of the robot, to place a cloud with the pose at its stamp.
+class PoseHistory {
+ public:
+  explicit PoseHistory(std::size_t capacity = 200) : capacity_(capacity) {}
+  /// Poses must come in stamp order; an older one than the last restarts the history (a replay
+  /// started again, a simulator reset).
+  void add(const PoseSample& p);
+  /// The pose at stamp: interpolated between the two around it, or the nearest when stamp lies
+  /// outside them by at most max_gap_ns; nothing otherwise.
+  std::optional<PoseSample> at(std::int64_t stamp_ns, std::int64_t max_gap_ns) const;
+  bool empty() const { return poses_.empty(); }
+
+ private:
+  std::size_t capacity_;
+  std::deque<PoseSample> poses_;
+};
+
+/// Where the sensor sits on the base (base_link → sensor frame), planar yaw only.
+struct Mount {
+  double x = 0, y = 0, z = 0, yaw = 0;
+};
+
+/// Fills the stack's PointCloud: points in the sensor frame, the sensor's world pose from the base
+/// pose and the mount.
+void to_internal(const std::vector<Point>& points, const PoseSample& base, const Mount& mount,
+                 const builtin_interfaces::msg::Time& stamp, std::uint32_t seq,
+                 gpmppi_msgs::msg::PointCloud& out);
+
+}  // namespace gpmppi::ros2_bridge

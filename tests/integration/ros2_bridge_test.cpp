@@ -1,0 +1,219 @@
+// The ROS 2 edge over DDS: a "robot" participant publishes standard PointCloud2 (best effort, on
+// a remapped name), Odometry (reliable) and PoseStamped (volatile, as RViz's goal tool), and reads
+// OccupancyGrid and Path back with ROS 2's default subscription QoS.
+#include "ros2_bridge/bridge_component.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "process.hpp"
+#include "runtime/reader.hpp"
+#include "runtime/worker.hpp"
+#include "runtime/writer.hpp"
+
+namespace gpmppi::ros2_bridge {
+namespace {
+
+namespace rt = gpmppi::runtime;
+using namespace std::chrono_literals;
+
+rt::RuntimeOptions options(int domain, const char* name) {
+  rt::RuntimeOptions o;
+  o.domain_id = domain;
+  o.name = name;
+  return o;
+}
+
+sensor_msgs::msg::PointCloud2 cloud(std::int32_t sec, std::uint32_t nanosec) {
+  sensor_msgs::msg::PointCloud2 m;
+  m.header().stamp().sec(sec);
+  m.header().stamp().nanosec(nanosec);
+  m.header().frame_id("velodyne");
+  m.height(1);
+  m.width(2);
+  std::vector<sensor_msgs::msg::PointField> fields(3);
+  const char* names[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    fields[k].name(names[k]);
+    fields[k].offset(4 * k);
+    fields[k].datatype(7);
+    fields[k].count(1);
+  }
+  m.fields(fields);
+  m.point_step(12);
+  m.row_step(24);
+  const float xyz[6] = {2.0f, 0.5f, 0.1f, -1.0f, 3.0f, 0.2f};
+  m.data().resize(24);
+  std::memcpy(m.data().data(), xyz, 24);
+  m.is_dense(true);
+  return m;
+}
+
+nav_msgs::msg::Odometry odometry(std::int32_t sec, std::uint32_t nanosec, double x) {
+  nav_msgs::msg::Odometry m;
+  m.header().stamp().sec(sec);
+  m.header().stamp().nanosec(nanosec);
+  m.header().frame_id("odom");
+  m.child_frame_id("base_link");
+  m.pose().pose().position().x(x);
+  m.pose().pose().orientation().w(1);
+  m.twist().twist().linear().x(1.0);
+  return m;
+}
+
+// Polls until pred() or 10 s.
+template <class Pred>
+bool within(rt::Wakeup& wake, Pred pred) {
+  for (int i = 0; i < 100; ++i) {
+    if (pred()) return true;
+    wake.wait_for(100ms);
+  }
+  return pred();
+}
+
+TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
+  constexpr int kDomain = 191;
+  rt::Runtime stack(options(kDomain, "stack"));
+  rt::Runtime robot(options(kDomain, "robot"));
+  rt::Wakeup wake;
+  rt::Reader<gpmppi_msgs::msg::PointCloud> points(stack, rt::topics::kPoints, wake.waker());
+  rt::Reader<gpmppi_msgs::msg::Odometry> odom(stack, rt::topics::kOdom, wake.waker(), 10);
+  rt::Reader<gpmppi_msgs::msg::Goal> goal(stack, rt::topics::kGoal, wake.waker());
+  rt::Writer<gpmppi_msgs::msg::Costmap> costmap(stack, rt::topics::kCostmap);
+  rt::Writer<gpmppi_msgs::msg::Plan> plan(stack, rt::topics::kPlan);
+
+  rt::Writer<sensor_msgs::msg::PointCloud2> lidar(
+      robot, {"rt/lidar/points", rt::QosProfile::kSensorData});  // best effort
+  rt::Writer<nav_msgs::msg::Odometry> base(robot, {"rt/odom", rt::QosProfile::kStream});
+  rt::Writer<geometry_msgs::msg::PoseStamped> rviz(robot,
+                                                   {"rt/goal_pose", rt::QosProfile::kCommand});
+  rt::Reader<nav_msgs::msg::OccupancyGrid> grid(
+      robot, {"rt/gpmppi/costmap_grid", rt::QosProfile::kCommand}, wake.waker());
+  rt::Reader<nav_msgs::msg::Path> path(robot, {"rt/gpmppi/path", rt::QosProfile::kCommand},
+                                       wake.waker());
+
+  rt::Context context{stack, rt::Mode::kRealtime, "test", "", {{"points", "/lidar/points"}}};
+  BridgeComponent::Params p;
+  p.sensor_x = 0.5;
+  BridgeComponent bridge(context, p);
+  ::testing::internal::CaptureStderr();
+  bridge.start();
+  ASSERT_TRUE(lidar.wait_for_readers(1, 10s));
+  ASSERT_TRUE(base.wait_for_readers(1, 10s));
+  ASSERT_TRUE(rviz.wait_for_readers(1, 10s));
+  ASSERT_TRUE(costmap.wait_for_readers(1, 10s));
+  ASSERT_TRUE(grid.wait_for_writers(1, 10s));
+
+  // Odometry at 1.0 s (x = 1) and 1.1 s (x = 2); the cloud at 1.05 s sits between them.
+  base.write(odometry(1, 0, 1.0));
+  base.write(odometry(1, 100'000'000, 2.0));
+  int odoms = 0;
+  ASSERT_TRUE(within(wake, [&] {
+    odom.take([&](const gpmppi_msgs::msg::Odometry& m, const rt::SampleMeta&) {
+      ++odoms;
+      EXPECT_FLOAT_EQ(m.linear_velocity(), 1.0f);
+    });
+    return odoms == 2;
+  }));
+  lidar.write(cloud(1, 50'000'000));
+  bool got_cloud = false;
+  ASSERT_TRUE(within(wake, [&] {
+    points.take([&](const gpmppi_msgs::msg::PointCloud& m, const rt::SampleMeta&) {
+      got_cloud = true;
+      EXPECT_EQ(m.count(), 2u);
+      EXPECT_EQ(m.stamp().nanosec(), 50'000'000u);
+      EXPECT_NEAR(m.sensor_pose().x(), 1.5 + 0.5, 1e-5);  // interpolated base + mount
+      EXPECT_NEAR(m.sensor_pose().z(), 0.385, 1e-6);
+      EXPECT_FLOAT_EQ(m.points()[1].y(), 3.0f);
+    });
+    return got_cloud;
+  }));
+  lidar.write(cloud(9, 0));  // no odometry near 9 s: dropped and said so
+
+  geometry_msgs::msg::PoseStamped g;
+  g.header().frame_id("odom");
+  g.pose().position().x(4.0);
+  g.pose().position().y(-2.0);
+  g.pose().orientation().z(1.0);  // yaw pi
+  rviz.write(g);
+  bool got_goal = false;
+  ASSERT_TRUE(within(wake, [&] {
+    goal.take([&](const gpmppi_msgs::msg::Goal& m, const rt::SampleMeta&) {
+      got_goal = true;
+      EXPECT_FLOAT_EQ(m.x(), 4.0f);
+      EXPECT_FLOAT_EQ(m.y(), -2.0f);
+      EXPECT_NEAR(std::abs(m.yaw()), M_PI, 1e-6);
+      EXPECT_EQ(m.id(), 1u);
+    });
+    return got_goal;
+  }));
+
+  costmap.publish([](gpmppi_msgs::msg::Costmap& c) {
+    c.resolution(0.05f);
+    c.origin_x(-1.0f);
+    c.width(2);
+    c.height(2);
+    c.cells()[1] = 254;
+    c.cells()[2] = 255;
+  });
+  bool got_grid = false;
+  ASSERT_TRUE(within(wake, [&] {
+    grid.take([&](const nav_msgs::msg::OccupancyGrid& m, const rt::SampleMeta&) {
+      got_grid = true;
+      EXPECT_EQ(m.header().frame_id(), "odom");
+      EXPECT_DOUBLE_EQ(m.info().origin().position().x(), -1.0);
+      EXPECT_EQ(m.data(), (std::vector<std::int8_t>{0, 100, -1, 0}));
+    });
+    return got_grid;
+  }));
+  ASSERT_TRUE(plan.wait_for_readers(1, 10s));
+  plan.publish([](gpmppi_msgs::msg::Plan& m) {
+    m.count(3);
+    m.poses()[2].x(0.3f);
+  });
+  bool got_path = false;
+  ASSERT_TRUE(within(wake, [&] {
+    path.take([&](const nav_msgs::msg::Path& m, const rt::SampleMeta&) {
+      got_path = true;
+      ASSERT_EQ(m.poses().size(), 3u);
+      EXPECT_NEAR(m.poses()[2].pose().position().x(), 0.3, 1e-6);
+    });
+    return got_path;
+  }));
+  bridge.stop();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("ros2_bridge: rt/lidar/points: no odometry on rt/odom within"),
+            std::string::npos)
+      << err;
+}
+
+TEST(Ros2Bridge, AQosMismatchIsNamedOnBothSides) {
+  constexpr int kDomain = 192;
+  rt::Runtime stack(options(kDomain, "stack"));
+  rt::Runtime robot(options(kDomain, "robot"));
+  ::testing::internal::CaptureStderr();
+  // The stack's goal reader is reliable and transient-local; a best-effort writer cannot feed it.
+  rt::Reader<gpmppi_msgs::msg::Goal> goal(stack, rt::topics::kGoal);
+  rt::Writer<gpmppi_msgs::msg::Goal> wrong(robot, {"rt/gpmppi/goal", rt::QosProfile::kSensorData});
+  const bool both = gpmppi::testing::eventually(
+      [&] {
+        const std::string err = ::testing::internal::GetCapturedStderr();
+        const bool ok =
+            err.find("the reader on rt/gpmppi/goal cannot match a writer: incompatible QoS") !=
+                std::string::npos &&
+            err.find("the writer on rt/gpmppi/goal cannot match a reader: incompatible QoS") !=
+                std::string::npos;
+        ::testing::internal::CaptureStderr();
+        if (!ok) std::fputs(err.c_str(), stderr);  // keep what came so far for the next look
+        return ok;
+      },
+      10s);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_TRUE(both) << err;
+  EXPECT_EQ(goal.matched_writers(), 0);
+}
+
+}  // namespace
+}  // namespace gpmppi::ros2_bridge
