@@ -35,11 +35,8 @@ std::vector<std::string> BridgeComponent::Params::validate() const {
 
 const rt::TopicKeys& BridgeComponent::topics() {
   static const rt::TopicKeys topics{
-      {"points", "/velodyne_points"},
-      {"odom", "/odom"},
-      {"goal", "/goal_pose"},
-      {"costmap_grid", "/gpmppi/costmap_grid"},
-      {"path", "/gpmppi/path"}};
+      {"points", "/velodyne_points"},           {"odom", "/odom"},        {"goal", "/goal_pose"},
+      {"costmap_grid", "/gpmppi/costmap_grid"}, {"path", "/gpmppi/path"}, {"clock", "/clock"}};
   return topics;
 }
 
@@ -78,28 +75,33 @@ struct BridgeComponent::Impl {
         goal_name(rt::topic_name(c.remap, "goal", topics())),
         grid_name(rt::topic_name(c.remap, "costmap_grid", topics())),
         path_name(rt::topic_name(c.remap, "path", topics())),
+        clock_name(rt::topic_name(c.remap, "clock", topics())),
         points_in(c.runtime, {points_name, rt::QosProfile::kSensorData}, wake),
         odom_in(c.runtime, {odom_name, rt::QosProfile::kSensorData}, wake, 100),
         goal_in(c.runtime, {goal_name, rt::QosProfile::kCommand}, wake),
         costmap_in(c.runtime, rt::topics::kCostmap, wake),
         plan_in(c.runtime, rt::topics::kPlan, wake),
+        clock_in(c.runtime, rt::topics::kClock, wake),
         points_out(c.runtime, rt::topics::kPoints),
         odom_out(c.runtime, rt::topics::kOdom),
         goal_out(c.runtime, rt::topics::kGoal),
         grid_out(c.runtime, {grid_name, rt::QosProfile::kLatched}),
-        path_out(c.runtime, {path_name, rt::QosProfile::kStream}) {}
+        path_out(c.runtime, {path_name, rt::QosProfile::kStream}),
+        clock_out(c.runtime, {clock_name, rt::QosProfile::kCommand}) {}
 
-  std::string points_name, odom_name, goal_name, grid_name, path_name;
+  std::string points_name, odom_name, goal_name, grid_name, path_name, clock_name;
   rt::Reader<sensor_msgs::msg::PointCloud2> points_in;
   rt::Reader<nav_msgs::msg::Odometry> odom_in;
   rt::Reader<geometry_msgs::msg::PoseStamped> goal_in;
   rt::Reader<Costmap> costmap_in;
   rt::Reader<Plan> plan_in;
+  rt::Reader<gpmppi_msgs::msg::Clock> clock_in;
   rt::Writer<gpmppi_msgs::msg::PointCloud> points_out;
   rt::Writer<gpmppi_msgs::msg::Odometry> odom_out;
   rt::Writer<gpmppi_msgs::msg::Goal> goal_out;
   rt::Writer<nav_msgs::msg::OccupancyGrid> grid_out;
   rt::Writer<nav_msgs::msg::Path> path_out;
+  rt::Writer<rosgraph_msgs::msg::Clock> clock_out;
 
   PoseHistory history;
   std::vector<Point> points;
@@ -145,8 +147,8 @@ void BridgeComponent::run() {
     });
     s.points_in.take_latest([&](const sensor_msgs::msg::PointCloud2& m, const rt::SampleMeta&) {
       CloudRead read;
-      if (auto error = read_points(m, static_cast<std::size_t>(params_.max_points), s.points,
-                                   read)) {
+      if (auto error =
+              read_points(m, static_cast<std::size_t>(params_.max_points), s.points, read)) {
         return s.log("cloud", s.points_name + ": " + *error + "; dropped");
       }
       if (read.stride > 1) {
@@ -158,8 +160,9 @@ void BridgeComponent::run() {
       const std::optional<PoseSample> base = s.history.at(stamp, max_gap_ns);
       if (!base) {
         return s.log("pose", s.points_name + ": no odometry on " + s.odom_name + " within " +
-                                 std::to_string(params_.max_pose_gap) + " s of the cloud's stamp (" +
-                                 std::to_string(stamp * 1e-9) + " s); cloud dropped");
+                                 std::to_string(params_.max_pose_gap) +
+                                 " s of the cloud's stamp (" + std::to_string(stamp * 1e-9) +
+                                 " s); cloud dropped");
       }
       s.points_out.publish([&](gpmppi_msgs::msg::PointCloud& out) {
         to_internal(s.points, *base, mount, m.header().stamp(), s.seq++, out);
@@ -172,6 +175,12 @@ void BridgeComponent::run() {
     s.plan_in.take_latest([&](const Plan& m, const rt::SampleMeta&) {
       to_path(m, params_.frame_id, s.path);
       s.path_out.write(s.path);
+    });
+    // The simulator's time, for ROS 2 nodes run with use_sim_time (a robot has no such clock).
+    s.clock_in.take_latest([&](const gpmppi_msgs::msg::Clock& m, const rt::SampleMeta&) {
+      rosgraph_msgs::msg::Clock c;
+      c.clock(m.stamp());
+      s.clock_out.write(c);
     });
   }
 }

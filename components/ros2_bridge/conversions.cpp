@@ -119,12 +119,13 @@ void to_occupancy_grid(const gpmppi_msgs::msg::Costmap& costmap, const std::stri
   info.origin().orientation().z(0);
   info.origin().orientation().w(1);
   const std::size_t n = std::min<std::size_t>(std::size_t{costmap.width()} * costmap.height(),
-                                               costmap.cells().size());
+                                              costmap.cells().size());
   grid.data().resize(n);
   for (std::size_t i = 0; i < n; ++i) grid.data()[i] = occupancy_value(costmap.cells()[i]);
 }
 
-void to_path(const gpmppi_msgs::msg::Plan& plan, const std::string& frame, nav_msgs::msg::Path& path) {
+void to_path(const gpmppi_msgs::msg::Plan& plan, const std::string& frame,
+             nav_msgs::msg::Path& path) {
   path.header().stamp(plan.stamp());
   path.header().frame_id(frame);
   const std::size_t n = std::min<std::size_t>(plan.count(), plan.poses().size());
@@ -197,9 +198,9 @@ std::optional<PoseSample> PoseHistory::at(std::int64_t stamp_ns, std::int64_t ma
     if (stamp_ns - poses_.back().stamp_ns > max_gap_ns) return std::nullopt;
     return poses_.back();
   }
-  const auto after = std::lower_bound(
-      poses_.begin(), poses_.end(), stamp_ns,
-      [](const PoseSample& p, std::int64_t t) { return p.stamp_ns < t; });
+  const auto after =
+      std::lower_bound(poses_.begin(), poses_.end(), stamp_ns,
+                       [](const PoseSample& p, std::int64_t t) { return p.stamp_ns < t; });
   const PoseSample& b = *after;
   const PoseSample& a = *(after - 1);
   if (b.stamp_ns - a.stamp_ns > 2 * max_gap_ns) return std::nullopt;  // a gap in the odometry

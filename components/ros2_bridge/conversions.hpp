@@ -62,7 +62,8 @@ void to_occupancy_grid(const gpmppi_msgs::msg::Costmap& costmap, const std::stri
                        nav_msgs::msg::OccupancyGrid& grid);
 
 /// The plan's optimal trajectory as a Path in frame.
-void to_path(const gpmppi_msgs::msg::Plan& plan, const std::string& frame, nav_msgs::msg::Path& path);
+void to_path(const gpmppi_msgs::msg::Plan& plan, const std::string& frame,
+             nav_msgs::msg::Path& path);
 
 /// The rotation about z of a unit quaternion.
 double yaw_of(const geometry_msgs::msg::Quaternion& q);

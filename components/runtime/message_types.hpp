@@ -24,6 +24,7 @@
 #include "nav_msgs/msg/OccupancyGridPubSubTypes.h"
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
 #include "nav_msgs/msg/PathPubSubTypes.h"
+#include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 #include "runtime.hpp"
 #include "sensor_msgs/msg/PointCloud2PubSubTypes.h"
 
@@ -52,7 +53,8 @@ struct PubSubTypeOf;
   X(sensor_msgs::msg::PointCloud2, sensor_msgs::msg::PointCloud2PubSubType, false)     \
   X(nav_msgs::msg::Odometry, nav_msgs::msg::OdometryPubSubType, false)                 \
   X(nav_msgs::msg::OccupancyGrid, nav_msgs::msg::OccupancyGridPubSubType, false)       \
-  X(nav_msgs::msg::Path, nav_msgs::msg::PathPubSubType, false)
+  X(nav_msgs::msg::Path, nav_msgs::msg::PathPubSubType, false)                         \
+  X(rosgraph_msgs::msg::Clock, rosgraph_msgs::msg::ClockPubSubType, false)
 
 #define GPMPPI_PUBSUB_TRAIT(type, pubsub, plain) \
   template <>                                    \

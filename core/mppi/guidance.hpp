@@ -32,9 +32,9 @@ struct GuidanceParams {
   double sm_goal_radius = 1.5;
   /// A subgoal once chosen is kept for this many cycles, unless the robot comes within
   /// subgoal_reached of it or gives it up (subgoal_stall) (0: each cycle takes the latest
-  /// recommendation, as the paper). Long: a fresh pick after a turn favours the frontier the robot
-  /// now faces (J_gp's k_dir term), and in MU1 that sent it back the way it came.
-  int subgoal_hold = 300;
+  /// recommendation, as the paper, and the default: with the subgoal given up on a stall, a held
+  /// one only kept the robot going toward frontiers that had closed, 8–16 m longer in MU2).
+  int subgoal_hold = 0;
   double subgoal_reached = 1.5;  ///< [m]
   /// RM engages on mu_u only after a cycle toward the goal (false: after any cycle, the paper,
   /// and so on the first, with the robot at rest).

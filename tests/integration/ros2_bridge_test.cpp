@@ -1,14 +1,13 @@
 // The ROS 2 edge over DDS: a "robot" participant publishes standard PointCloud2 (best effort, on
 // a remapped name), Odometry (reliable) and PoseStamped (volatile, as RViz's goal tool), and reads
 // OccupancyGrid and Path back with ROS 2's default subscription QoS.
-#include "ros2_bridge/bridge_component.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 
 #include "process.hpp"
+#include "ros2_bridge/bridge_component.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/worker.hpp"
 #include "runtime/writer.hpp"
@@ -83,6 +82,7 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
   rt::Reader<gpmppi_msgs::msg::Goal> goal(stack, rt::topics::kGoal, wake.waker());
   rt::Writer<gpmppi_msgs::msg::Costmap> costmap(stack, rt::topics::kCostmap);
   rt::Writer<gpmppi_msgs::msg::Plan> plan(stack, rt::topics::kPlan);
+  rt::Writer<gpmppi_msgs::msg::Clock> sim_clock(stack, rt::topics::kClock);
 
   rt::Writer<sensor_msgs::msg::PointCloud2> lidar(
       robot, {"rt/lidar/points", rt::QosProfile::kSensorData});  // best effort
@@ -93,6 +93,12 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
       robot, {"rt/gpmppi/costmap_grid", rt::QosProfile::kCommand}, wake.waker());
   rt::Reader<nav_msgs::msg::Path> path(robot, {"rt/gpmppi/path", rt::QosProfile::kCommand},
                                        wake.waker());
+  rt::Reader<rosgraph_msgs::msg::Clock> clock(robot, {"rt/clock", rt::QosProfile::kSensorData},
+                                              wake.waker());
+  EXPECT_EQ(rt::make_type_support<nav_msgs::msg::Path>().get_type_name(),
+            "nav_msgs::msg::dds_::Path_");
+  EXPECT_EQ(rt::make_type_support<rosgraph_msgs::msg::Clock>().get_type_name(),
+            "rosgraph_msgs::msg::dds_::Clock_");
 
   rt::Context context{stack, rt::Mode::kRealtime, "test", "", {{"points", "/lidar/points"}}};
   BridgeComponent::Params p;
@@ -181,6 +187,21 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
       EXPECT_NEAR(m.poses()[2].pose().position().x(), 0.3, 1e-6);
     });
     return got_path;
+  }));
+  ASSERT_TRUE(sim_clock.wait_for_readers(1, 10s));
+  ASSERT_TRUE(clock.wait_for_writers(1, 10s));
+  sim_clock.publish([](gpmppi_msgs::msg::Clock& c) {
+    c.stamp().sec(42);
+    c.stamp().nanosec(7);
+  });
+  bool got_clock = false;
+  ASSERT_TRUE(within(wake, [&] {
+    clock.take([&](const rosgraph_msgs::msg::Clock& m, const rt::SampleMeta&) {
+      got_clock = true;
+      EXPECT_EQ(m.clock().sec(), 42);
+      EXPECT_EQ(m.clock().nanosec(), 7u);
+    });
+    return got_clock;
   }));
   bridge.stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
