@@ -42,8 +42,8 @@ sensor_msgs::msg::PointCloud2 organised_cloud(bool big_endian) {
   sensor_msgs::msg::PointCloud2 m;
   m.height(2);
   m.width(3);
-  m.fields({field("intensity", 0), field("ring", 4, 4), field("z", 8), field("y", 12),
-            field("x", 16)});
+  m.fields(
+      {field("intensity", 0), field("ring", 4, 4), field("z", 8), field("y", 12), field("x", 16)});
   m.is_bigendian(big_endian);
   m.point_step(24);
   m.row_step(3 * 24 + 8);
