@@ -38,6 +38,8 @@ std::vector<std::string> PlannerComponent::Params::validate() const {
   v.require(max_input_age > 0, "max_input_age", max_input_age, "> 0");
   v.require(max_subgoal_age > 0, "max_subgoal_age", max_subgoal_age, "> 0");
   v.require(lockstep_deadline > 0, "lockstep_deadline", lockstep_deadline, "> 0");
+  v.require(!cmd_vel_stamped || !base_frame.empty(), "base_frame", base_frame,
+            "a frame name when cmd_vel_stamped");
   v.require(mppi.horizon <= 512, "mppi.horizon", mppi.horizon, "<= 512 (Plan capacity)");
   v.nested(mppi.validate());
   v.nested(guidance.validate());
@@ -100,9 +102,17 @@ struct PlannerComponent::Impl {
         subgoal(runtime, rt::topics::kSubgoal, wake),
         goal(runtime, rt::topics::kGoal, wake),
         clock(runtime, rt::topics::kClock, wake),
-        cmd(runtime, rt::topics::kCmdVel),
         plan(runtime, rt::topics::kPlan),
-        diagnostics(runtime, rt::topics::kDiagnostics) {}
+        diagnostics(runtime, rt::topics::kDiagnostics),
+        base_frame(p.base_frame) {
+    // The one cmd_vel topic carries one type: Twist, or TwistStamped for a robot that wants it.
+    if (p.cmd_vel_stamped) {
+      cmd_stamped.emplace(runtime, rt::TopicSpec<geometry_msgs::msg::TwistStamped>{
+                                       rt::topics::kCmdVel.name, rt::topics::kCmdVel.qos});
+    } else {
+      cmd.emplace(runtime, rt::topics::kCmdVel);
+    }
+  }
 
   bool uses_subgoal() const {
     return controller == mppi::Controller::kGpMppiSm || controller == mppi::Controller::kGpMppiRm;
@@ -179,7 +189,15 @@ struct PlannerComponent::Impl {
     geometry_msgs::msg::Twist twist;
     twist.linear().x(v);
     twist.angular().z(w);
-    cmd.write(twist);
+    if (cmd) {
+      cmd->write(twist);
+    } else {
+      geometry_msgs::msg::TwistStamped stamped;
+      to_stamp(stamp_ns, stamped.header().stamp());
+      stamped.header().frame_id(base_frame);
+      stamped.twist(twist);
+      cmd_stamped->write(stamped);
+    }
     if (planned) {
       optimizer.predict(pose->x, pose->y, pose->yaw, predicted);
       optimizer.sampled_rollouts(pose->x, pose->y, pose->yaw, kShownRollouts, rollout_stride,
@@ -231,9 +249,11 @@ struct PlannerComponent::Impl {
   rt::Reader<gpmppi_msgs::msg::Subgoal> subgoal;
   rt::Reader<gpmppi_msgs::msg::Goal> goal;
   rt::Reader<gpmppi_msgs::msg::Clock> clock;
-  rt::Writer<geometry_msgs::msg::Twist> cmd;
+  std::optional<rt::Writer<geometry_msgs::msg::Twist>> cmd;
+  std::optional<rt::Writer<geometry_msgs::msg::TwistStamped>> cmd_stamped;
   rt::Writer<gpmppi_msgs::msg::Plan> plan;
   rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
+  std::string base_frame;
 
   mppi::CrashMap map;
   bool has_map = false;

@@ -32,8 +32,12 @@ class PlannerComponent : public runtime::Component {
     /// older than the last odometry by more than this (perception stopped or killed) [s]
     double max_subgoal_age = 1.0;
     double lockstep_deadline =
-        10;                 ///< lockstep: wall seconds to wait for an input before saying so [s]
-    mppi::MppiParams mppi;  ///< the optimiser; its dt is also the realtime cycle period
+        10;  ///< lockstep: wall seconds to wait for an input before saying so [s]
+    /// cmd_vel as geometry_msgs/TwistStamped (header: the odometry's stamp, base_frame), as
+    /// ros2_control's diff_drive_controller takes it with use_stamped_vel; false: Twist (the sim).
+    bool cmd_vel_stamped = false;
+    std::string base_frame = "base_link";
+    mppi::MppiParams mppi;          ///< the optimiser; its dt is also the realtime cycle period
     mppi::GuidanceParams guidance;  ///< what MPPI steers to (SM, RM)
 
     template <class V>
@@ -45,6 +49,8 @@ class PlannerComponent : public runtime::Component {
       v("max_input_age", max_input_age);
       v("max_subgoal_age", max_subgoal_age);
       v("lockstep_deadline", lockstep_deadline);
+      v("cmd_vel_stamped", cmd_vel_stamped);
+      v("base_frame", base_frame);
       v("mppi", mppi);
       v("guidance", guidance);
     }

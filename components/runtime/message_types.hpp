@@ -11,6 +11,7 @@
 #include "builtin_interfaces/msg/TimePubSubTypes.h"
 #include "geometry_msgs/msg/PoseStampedPubSubTypes.h"
 #include "geometry_msgs/msg/TwistPubSubTypes.h"
+#include "geometry_msgs/msg/TwistStampedPubSubTypes.h"
 #include "gpmppi_bench/msg/BlobPubSubTypes.h"
 #include "gpmppi_msgs/msg/ClockPubSubTypes.h"
 #include "gpmppi_msgs/msg/CostmapPubSubTypes.h"
@@ -54,7 +55,8 @@ struct PubSubTypeOf;
   X(nav_msgs::msg::Odometry, nav_msgs::msg::OdometryPubSubType, false)                 \
   X(nav_msgs::msg::OccupancyGrid, nav_msgs::msg::OccupancyGridPubSubType, false)       \
   X(nav_msgs::msg::Path, nav_msgs::msg::PathPubSubType, false)                         \
-  X(rosgraph_msgs::msg::Clock, rosgraph_msgs::msg::ClockPubSubType, false)
+  X(rosgraph_msgs::msg::Clock, rosgraph_msgs::msg::ClockPubSubType, false)             \
+  X(geometry_msgs::msg::TwistStamped, geometry_msgs::msg::TwistStampedPubSubType, false)
 
 #define GPMPPI_PUBSUB_TRAIT(type, pubsub, plain) \
   template <>                                    \

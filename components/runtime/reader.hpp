@@ -104,6 +104,8 @@ class Reader {
 
   std::uint64_t skipped() const { return skipped_.load(); }
   std::uint64_t lost() const { return listener_.lost.load(); }
+  /// Writers found with incompatible QoS so far (each also printed).
+  std::uint64_t incompatible_writers() const { return listener_.incompatible.load(); }
 
   int matched_writers() const {
     eprosima::fastdds::dds::SubscriptionMatchedStatus status;
@@ -149,7 +151,9 @@ class Reader {
         const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override {
       std::fprintf(stderr, "%s\n",
                    incompatible_qos_message(topic, true, status.last_policy_id).c_str());
+      incompatible.store(static_cast<std::uint64_t>(status.total_count));
     }
+    std::atomic<std::uint64_t> incompatible{0};
     std::function<void()> on_data;
     std::string topic;
     std::atomic<std::uint64_t> lost{0};

@@ -195,7 +195,14 @@ Runtime::~Runtime() {
 
 dds::Topic& Runtime::topic(const std::string& name, const dds::TypeSupport& type) {
   std::lock_guard lock(mutex_);
-  if (auto it = topics_.find(name); it != topics_.end()) return *it->second;
+  if (auto it = topics_.find(name); it != topics_.end()) {
+    // One name, one type (DDS allows no other): a second type would read the first's bytes.
+    if (it->second->get_type_name() != type.get_type_name()) {
+      throw std::runtime_error("topic " + name + " carries " + it->second->get_type_name() +
+                               " in this process, not " + type.get_type_name());
+    }
+    return *it->second;
+  }
   dds::TypeSupport copy = type;
   if (participant_->find_type(copy.get_type_name()).empty() &&
       copy.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {

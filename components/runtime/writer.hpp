@@ -2,6 +2,7 @@
 // Typed DataWriter. Plain types are published through loans: the sample is filled in the writer's
 // own pool and handed to DDS without a copy or serialization.
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -85,6 +86,8 @@ class Writer {
 
   /// The address of the last loan published (for zero-copy tests).
   const void* last_loan() const { return last_loan_; }
+  /// Readers found with incompatible QoS so far (each also printed).
+  std::uint64_t incompatible_readers() const { return listener_.incompatible.load(); }
   /// How many samples went out as copies because Fast DDS refused the loan.
   std::uint64_t refused_loans() const { return refused_loans_; }
 
@@ -115,8 +118,10 @@ class Writer {
         const eprosima::fastdds::dds::OfferedIncompatibleQosStatus& status) override {
       std::fprintf(stderr, "%s\n",
                    incompatible_qos_message(topic, false, status.last_policy_id).c_str());
+      incompatible.store(static_cast<std::uint64_t>(status.total_count));
     }
     const std::string& topic;
+    std::atomic<std::uint64_t> incompatible{0};
   };
 
   Runtime& runtime_;

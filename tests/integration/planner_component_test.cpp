@@ -57,6 +57,20 @@ struct Harness {
   std::optional<std::array<double, 2>> tick(std::uint32_t k, const sim::BaseState& s,
                                             std::uint32_t costmap_width = 200, float odom_x = 0,
                                             bool odom_override = false) {
+    send(k, s, costmap_width, odom_x, odom_override);
+    std::optional<std::array<double, 2>> got;
+    const auto give_up = std::chrono::steady_clock::now() + 30s;
+    while (!got && std::chrono::steady_clock::now() < give_up) {
+      wakeup.wait_for(100ms);
+      cmd.take([&](const geometry_msgs::msg::Twist& t, const rt::SampleMeta&) {
+        got = std::array<double, 2>{t.linear().x(), t.angular().z()};
+      });
+    }
+    return got;
+  }
+  // Tick k's inputs only.
+  void send(std::uint32_t k, const sim::BaseState& s, std::uint32_t costmap_width = 200,
+            float odom_x = 0, bool odom_override = false) {
     const std::int64_t ns = std::int64_t{k} * 33'333'333;
     const bool scan = k % 3 == 0;
     clock.publish([&](gpmppi_msgs::msg::Clock& c) {
@@ -84,15 +98,6 @@ struct Harness {
       o.linear_velocity(static_cast<float>(s.v));
       o.angular_velocity(static_cast<float>(s.omega));
     });
-    std::optional<std::array<double, 2>> got;
-    const auto give_up = std::chrono::steady_clock::now() + 30s;
-    while (!got && std::chrono::steady_clock::now() < give_up) {
-      wakeup.wait_for(100ms);
-      cmd.take([&](const geometry_msgs::msg::Twist& t, const rt::SampleMeta&) {
-        got = std::array<double, 2>{t.linear().x(), t.angular().z()};
-      });
-    }
-    return got;
   }
 
   rt::Runtime runtime;
@@ -318,6 +323,42 @@ TEST(PlannerComponent, GoalAtInfinityIsRefused) {
       << err;
   EXPECT_NE(err.find("no rt/gpmppi/goal for it within 0.5 s; commanding zero"), std::string::npos)
       << err;
+}
+
+TEST(PlannerComponent, CmdVelIsTwistStampedWhenAskedWithTheOdometrysStamp) {
+  Harness h(158);
+  // cmd_vel carries one type per participant: the robot side reads TwistStamped on its own.
+  rt::RuntimeOptions o;
+  o.domain_id = 158;
+  o.name = "robot";
+  rt::Runtime robot(o);
+  rt::Wakeup wake;
+  rt::Reader<geometry_msgs::msg::TwistStamped> stamped(
+      robot, {rt::topics::kCmdVel.name, rt::topics::kCmdVel.qos}, wake.waker());
+  rt::Runtime stack([] {
+    rt::RuntimeOptions s;
+    s.domain_id = 158;
+    s.name = "stack";
+    return s;
+  }());
+  rt::Context context{stack, rt::Mode::kLockstep, "test", ""};
+  auto p = params();
+  p.cmd_vel_stamped = true;
+  PlannerComponent planner(context, p);
+  planner.start();
+  h.publish_goal(5, 0, 0);
+  h.send(0, sim::BaseState{});
+  std::optional<geometry_msgs::msg::TwistStamped> got;
+  for (int i = 0; i < 100 && !got; ++i) {
+    wake.wait_for(100ms);
+    stamped.take(
+        [&](const geometry_msgs::msg::TwistStamped& t, const rt::SampleMeta&) { got = t; });
+  }
+  planner.stop();
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got->header().frame_id(), "base_link");
+  EXPECT_EQ(got->header().stamp().sec(), 0);
+  EXPECT_GT(got->twist().linear().x(), 0.0);
 }
 
 TEST(PlannerComponent, ParamsAreValidated) {

@@ -219,21 +219,32 @@ TEST(Ros2Bridge, AQosMismatchIsNamedOnBothSides) {
   rt::Reader<gpmppi_msgs::msg::Goal> goal(stack, rt::topics::kGoal);
   rt::Writer<gpmppi_msgs::msg::Goal> wrong(robot, {"rt/gpmppi/goal", rt::QosProfile::kSensorData});
   const bool both = gpmppi::testing::eventually(
-      [&] {
-        const std::string err = ::testing::internal::GetCapturedStderr();
-        const bool ok =
-            err.find("the reader on rt/gpmppi/goal cannot match a writer: incompatible QoS") !=
-                std::string::npos &&
-            err.find("the writer on rt/gpmppi/goal cannot match a reader: incompatible QoS") !=
-                std::string::npos;
-        ::testing::internal::CaptureStderr();
-        if (!ok) std::fputs(err.c_str(), stderr);  // keep what came so far for the next look
-        return ok;
-      },
-      10s);
+      [&] { return goal.incompatible_writers() > 0 && wrong.incompatible_readers() > 0; }, 10s);
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_TRUE(both) << err;
+  EXPECT_NE(err.find("gpmppi: the reader on rt/gpmppi/goal cannot match a writer: incompatible "
+                     "QoS, reliability"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("gpmppi: the writer on rt/gpmppi/goal cannot match a reader: incompatible "
+                     "QoS, reliability"),
+            std::string::npos)
+      << err;
   EXPECT_EQ(goal.matched_writers(), 0);
+}
+
+TEST(Ros2Bridge, OneTopicNameCarriesOneTypeInAProcess) {
+  rt::Runtime runtime(options(193, "types"));
+  rt::Writer<geometry_msgs::msg::Twist> twist(runtime, rt::topics::kCmdVel);
+  try {
+    rt::Writer<geometry_msgs::msg::TwistStamped> stamped(
+        runtime, {rt::topics::kCmdVel.name, rt::topics::kCmdVel.qos});
+    ADD_FAILURE() << "a second type on rt/cmd_vel was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(),
+                 "topic rt/cmd_vel carries geometry_msgs::msg::dds_::Twist_ in this process, not "
+                 "geometry_msgs::msg::dds_::TwistStamped_");
+  }
 }
 
 }  // namespace
