@@ -32,9 +32,10 @@ struct GuidanceParams {
   double sm_goal_radius = 1.5;
   /// A subgoal once chosen is kept for this many cycles, unless the robot comes within
   /// subgoal_reached of it or gives it up (subgoal_stall) (0: each cycle takes the latest
-  /// recommendation, as the paper, and the default: with the subgoal given up on a stall, a held
-  /// one only kept the robot going toward frontiers that had closed, 8–16 m longer in MU2).
-  int subgoal_hold = 0;
+  /// recommendation, as the paper). Long: recommendations that flip between two frontiers made
+  /// the robot circle (MU2's pillar pocket: with 0, SM seed 18 was stuck there), though 0 drives
+  /// shorter ways everywhere else (README, Table I).
+  int subgoal_hold = 300;
   double subgoal_reached = 1.5;  ///< [m]
   /// RM engages on mu_u only after a cycle toward the goal (false: after any cycle, the paper,
   /// and so on the first, with the robot at rest).
