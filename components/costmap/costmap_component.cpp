@@ -8,6 +8,7 @@
 
 #include "costmap/conversions.hpp"
 #include "runtime/diagnostics.hpp"
+#include "runtime/log.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
@@ -47,12 +48,7 @@ struct CostmapComponent::Impl {
 
   void refuse(const std::string& what) {
     ++stats.rejected;
-    const auto now = Clock::now();
-    if (now - last_log > std::chrono::seconds(1)) {
-      std::fprintf(stderr, "costmap: refused %s (%llu so far)\n", what.c_str(),
-                   static_cast<unsigned long long>(stats.rejected));
-      last_log = now;
-    }
+    log(what, "refused " + what);
   }
 
   OctoMapper mapper;
@@ -65,7 +61,7 @@ struct CostmapComponent::Impl {
   rt::Writer<gpmppi_msgs::msg::Costmap> costmap;
   rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
   rt::CycleStats stats;  // cycles: clouds inserted; dropped: non-finite points
-  Clock::time_point last_log{};
+  rt::RateLimitedLog log{"costmap"};
 };
 
 CostmapComponent::CostmapComponent(rt::Context& context, const Params& params)

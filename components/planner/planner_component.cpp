@@ -13,6 +13,7 @@
 #include "mppi/presets.hpp"
 #include "planner/conversions.hpp"
 #include "runtime/diagnostics.hpp"
+#include "runtime/log.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/schedule.hpp"
 #include "runtime/stamp.hpp"
@@ -65,31 +66,6 @@ mppi::MppiParams optimizer_params(mppi::MppiParams m, mppi::Controller controlle
   return m;
 }
 
-// Counts refused inputs and says so at most once a second per kind.
-class Refusals {
- public:
-  void add(const std::string& what) {
-    ++total_;
-    auto& e = kinds_[what];
-    ++e.count;
-    const auto now = Clock::now();
-    if (now - e.last_log > std::chrono::seconds(1)) {
-      std::fprintf(stderr, "planner: refused %s (%llu so far); commanding zero until valid data\n",
-                   what.c_str(), static_cast<unsigned long long>(e.count));
-      e.last_log = now;
-    }
-  }
-  std::uint64_t total() const { return total_; }
-
- private:
-  struct Kind {
-    std::uint64_t count = 0;
-    Clock::time_point last_log{};
-  };
-  std::map<std::string, Kind> kinds_;
-  std::uint64_t total_ = 0;
-};
-
 }  // namespace
 
 struct PlannerComponent::Impl {
@@ -121,19 +97,19 @@ struct PlannerComponent::Impl {
   // Takes everything new into the state below, refusing what fails its check.
   void drain(std::vector<std::pair<std::int64_t, std::optional<Pose>>>* odometry) {
     costmap.take([&](const gpmppi_msgs::msg::Costmap& m, const rt::SampleMeta&) {
-      if (auto e = check(m)) return refusals.add(*e);
+      if (auto e = check(m)) return refuse(*e);
       to_crash_map(m, map);
       map_source_ns = to_ns(m.source_stamp());
       has_map = true;
     });
     subgoal.take([&](const gpmppi_msgs::msg::Subgoal& m, const rt::SampleMeta&) {
-      if (auto e = check(m)) return refusals.add(*e);
+      if (auto e = check(m)) return refuse(*e);
       latest_subgoal = from_message(m);
       subgoal_source_ns = to_ns(m.source_stamp());
     });
     goal.take([&](const gpmppi_msgs::msg::Goal& m, const rt::SampleMeta&) {
       if (auto e = check(m)) {
-        refusals.add(*e);
+        refuse(*e);
         target_goal.reset();
         return;
       }
@@ -147,7 +123,7 @@ struct PlannerComponent::Impl {
     odom.take([&](const gpmppi_msgs::msg::Odometry& m, const rt::SampleMeta&) {
       std::optional<Pose> pose;
       if (auto e = check(m)) {
-        refusals.add(*e);
+        refuse(*e);
       } else {
         pose = from_message(m);
         latest_pose = pose;
@@ -180,7 +156,7 @@ struct PlannerComponent::Impl {
         const mppi::StepResult r = optimizer.step(pose->x, pose->y, pose->yaw, target, map);
         mean_speed_prev = mean_speed = r.mean_speed;
         blocked_prev = r.plan_blocked;
-        if (r.reset) refusals.add("a non-finite optimiser update (the optimiser reset)");
+        if (r.reset) refuse("a non-finite optimiser update (the optimiser reset)");
         v = r.v;
         w = r.omega;
         planned = true;
@@ -236,7 +212,7 @@ struct PlannerComponent::Impl {
   void publish_diagnostics(std::int64_t stamp_ns) {
     diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
       stats.dropped = odom.skipped();
-      stats.rejected = refusals.total();
+      stats.rejected = log.total();
       rt::fill_diagnostics("planner", stamp_ns, stats, d);
     });
   }
@@ -269,7 +245,11 @@ struct PlannerComponent::Impl {
   double goal_tolerance = 0.25, goal_yaw_tolerance = 0.15;
   std::vector<std::array<float, 3>> predicted, rollouts;
   int rollout_stride = 1;
-  Refusals refusals;
+  // Refused inputs, by kind; the command is zero until valid data comes.
+  void refuse(const std::string& what) {
+    log(what, "refused " + what, "; commanding zero until valid data");
+  }
+  rt::RateLimitedLog log{"planner"};
   rt::CycleStats stats;
 };
 

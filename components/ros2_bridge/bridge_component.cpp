@@ -3,9 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
 #include "conversions.hpp"
+#include "runtime/log.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/writer.hpp"
@@ -39,34 +39,6 @@ const rt::TopicKeys& BridgeComponent::topics() {
       {"costmap_grid", "/gpmppi/costmap_grid"}, {"path", "/gpmppi/path"}, {"clock", "/clock"}};
   return topics;
 }
-
-namespace {
-
-// A message printed at most once a second per kind, with how many were held back.
-class RateLimitedLog {
- public:
-  void operator()(const std::string& kind, const std::string& text) {
-    auto& e = entries_[kind];
-    const auto now = std::chrono::steady_clock::now();
-    if (now - e.last < std::chrono::seconds(1)) {
-      ++e.held;
-      return;
-    }
-    std::fprintf(stderr, "ros2_bridge: %s%s\n", text.c_str(),
-                 e.held ? (" (" + std::to_string(e.held) + " more like it)").c_str() : "");
-    e.last = now;
-    e.held = 0;
-  }
-
- private:
-  struct Entry {
-    std::chrono::steady_clock::time_point last{};
-    int held = 0;
-  };
-  std::map<std::string, Entry> entries_;
-};
-
-}  // namespace
 
 struct BridgeComponent::Impl {
   Impl(rt::Context& c, std::function<void()> wake)
@@ -108,7 +80,7 @@ struct BridgeComponent::Impl {
   nav_msgs::msg::OccupancyGrid grid;
   nav_msgs::msg::Path path;
   std::uint32_t seq = 0, goal_id = 0;
-  RateLimitedLog log;
+  rt::RateLimitedLog log{"ros2_bridge"};
 };
 
 BridgeComponent::BridgeComponent(rt::Context& context, const Params& params)
@@ -131,7 +103,7 @@ void BridgeComponent::run() {
     s.odom_in.take([&](const nav_msgs::msg::Odometry& m, const rt::SampleMeta&) {
       gpmppi_msgs::msg::Odometry odom;
       if (auto error = to_internal(m, odom)) {
-        return s.log("odom", s.odom_name + ": " + *error + "; dropped");
+        return (void)s.log("odom", s.odom_name + ": " + *error + "; dropped");
       }
       s.history.add({rt::to_ns(m.header().stamp()), odom.x(), odom.y(), odom.yaw()});
       s.odom_out.publish([&](gpmppi_msgs::msg::Odometry& out) { out = odom; });
@@ -139,7 +111,7 @@ void BridgeComponent::run() {
     s.goal_in.take([&](const geometry_msgs::msg::PoseStamped& m, const rt::SampleMeta&) {
       gpmppi_msgs::msg::Goal goal;
       if (auto error = to_internal(m, ++s.goal_id, goal)) {
-        return s.log("goal", s.goal_name + ": " + *error + "; ignored");
+        return (void)s.log("goal", s.goal_name + ": " + *error + "; ignored");
       }
       std::fprintf(stderr, "ros2_bridge: goal %u (%.2f, %.2f, %.2f rad)\n", goal.id(), goal.x(),
                    goal.y(), goal.yaw());
@@ -149,7 +121,7 @@ void BridgeComponent::run() {
       CloudRead read;
       if (auto error =
               read_points(m, static_cast<std::size_t>(params_.max_points), s.points, read)) {
-        return s.log("cloud", s.points_name + ": " + *error + "; dropped");
+        return (void)s.log("cloud", s.points_name + ": " + *error + "; dropped");
       }
       if (read.stride > 1) {
         s.log("stride", s.points_name + ": " + std::to_string(read.finite) +
@@ -159,10 +131,10 @@ void BridgeComponent::run() {
       const std::int64_t stamp = rt::to_ns(m.header().stamp());
       const std::optional<PoseSample> base = s.history.at(stamp, max_gap_ns);
       if (!base) {
-        return s.log("pose", s.points_name + ": no odometry on " + s.odom_name + " within " +
-                                 std::to_string(params_.max_pose_gap) +
-                                 " s of the cloud's stamp (" + std::to_string(stamp * 1e-9) +
-                                 " s); cloud dropped");
+        return (void)s.log("pose", s.points_name + ": no odometry on " + s.odom_name + " within " +
+                                       std::to_string(params_.max_pose_gap) +
+                                       " s of the cloud's stamp (" + std::to_string(stamp * 1e-9) +
+                                       " s); cloud dropped");
       }
       s.points_out.publish([&](gpmppi_msgs::msg::PointCloud& out) {
         to_internal(s.points, *base, mount, m.header().stamp(), s.seq++, out);

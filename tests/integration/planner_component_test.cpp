@@ -346,18 +346,26 @@ TEST(PlannerComponent, CmdVelIsTwistStampedWhenAskedWithTheOdometrysStamp) {
   p.cmd_vel_stamped = true;
   PlannerComponent planner(context, p);
   planner.start();
+  // The planner lives in another participant here: let discovery finish before the tick.
+  ASSERT_TRUE(h.clock.wait_for_readers(1, 10s));
+  ASSERT_TRUE(h.costmap.wait_for_readers(1, 10s));
+  ASSERT_TRUE(h.odom.wait_for_readers(1, 10s));
+  ASSERT_TRUE(stamped.wait_for_writers(1, 10s));
   h.publish_goal(5, 0, 0);
-  h.send(0, sim::BaseState{});
+  // Ticks until a moving command comes (a tick sent while discovery still settles may be lost).
   std::optional<geometry_msgs::msg::TwistStamped> got;
-  for (int i = 0; i < 100 && !got; ++i) {
-    wake.wait_for(100ms);
-    stamped.take(
-        [&](const geometry_msgs::msg::TwistStamped& t, const rt::SampleMeta&) { got = t; });
+  for (std::uint32_t k = 0; k < 25 && !(got && got->twist().linear().x() > 0); ++k) {
+    h.send(k, sim::BaseState{});
+    for (int i = 0; i < 10; ++i) {
+      wake.wait_for(100ms);
+      stamped.take(
+          [&](const geometry_msgs::msg::TwistStamped& t, const rt::SampleMeta&) { got = t; });
+    }
   }
   planner.stop();
   ASSERT_TRUE(got);
   EXPECT_EQ(got->header().frame_id(), "base_link");
-  EXPECT_EQ(got->header().stamp().sec(), 0);
+  EXPECT_EQ(got->header().stamp().sec(), 0);  // a tick's odometry stamp: k / 30 s, k < 25
   EXPECT_GT(got->twist().linear().x(), 0.0);
 }
 
