@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "conversions.hpp"
 #include "runtime/log.hpp"
@@ -19,6 +20,7 @@ using gpmppi_msgs::msg::Plan;
 std::vector<std::string> BridgeComponent::Params::validate() const {
   rt::Violations v("ros2_bridge");
   v.require(!frame_id.empty(), "frame_id", frame_id, "a frame name");
+  v.require(!base_frame.empty(), "base_frame", base_frame, "a frame name");
   v.require(std::isfinite(sensor_x) && std::abs(sensor_x) <= 10, "sensor_x", sensor_x,
             "within 10 m of base_link");
   v.require(std::isfinite(sensor_y) && std::abs(sensor_y) <= 10, "sensor_y", sensor_y,
@@ -35,8 +37,10 @@ std::vector<std::string> BridgeComponent::Params::validate() const {
 
 const rt::TopicKeys& BridgeComponent::topics() {
   static const rt::TopicKeys topics{
-      {"points", "/velodyne_points"},           {"odom", "/odom"},        {"goal", "/goal_pose"},
-      {"costmap_grid", "/gpmppi/costmap_grid"}, {"path", "/gpmppi/path"}, {"clock", "/clock"}};
+      {"points", "/velodyne_points"}, {"odom", "/odom"},
+      {"goal", "/goal_pose"},         {"costmap_grid", "/gpmppi/costmap_grid"},
+      {"path", "/gpmppi/path"},       {"clock", "/clock"},
+      {"tf_static", "/tf_static"}};
   return topics;
 }
 
@@ -48,12 +52,14 @@ struct BridgeComponent::Impl {
         grid_name(rt::topic_name(c.remap, "costmap_grid", topics())),
         path_name(rt::topic_name(c.remap, "path", topics())),
         clock_name(rt::topic_name(c.remap, "clock", topics())),
+        tf_static_name(rt::topic_name(c.remap, "tf_static", topics())),
         points_in(c.runtime, {points_name, rt::QosProfile::kSensorData}, wake),
         odom_in(c.runtime, {odom_name, rt::QosProfile::kSensorData}, wake, 100),
         goal_in(c.runtime, {goal_name, rt::QosProfile::kCommand}, wake),
         costmap_in(c.runtime, rt::topics::kCostmap, wake),
         plan_in(c.runtime, rt::topics::kPlan, wake),
         clock_in(c.runtime, rt::topics::kClock, wake),
+        tf_static_in(c.runtime, {tf_static_name, rt::QosProfile::kLatched}, wake, 100),
         points_out(c.runtime, rt::topics::kPoints),
         odom_out(c.runtime, rt::topics::kOdom),
         goal_out(c.runtime, rt::topics::kGoal),
@@ -61,13 +67,14 @@ struct BridgeComponent::Impl {
         path_out(c.runtime, {path_name, rt::QosProfile::kStream}),
         clock_out(c.runtime, {clock_name, rt::QosProfile::kCommand}) {}
 
-  std::string points_name, odom_name, goal_name, grid_name, path_name, clock_name;
+  std::string points_name, odom_name, goal_name, grid_name, path_name, clock_name, tf_static_name;
   rt::Reader<sensor_msgs::msg::PointCloud2> points_in;
   rt::Reader<nav_msgs::msg::Odometry> odom_in;
   rt::Reader<geometry_msgs::msg::PoseStamped> goal_in;
   rt::Reader<Costmap> costmap_in;
   rt::Reader<Plan> plan_in;
   rt::Reader<gpmppi_msgs::msg::Clock> clock_in;
+  rt::Reader<tf2_msgs::msg::TFMessage> tf_static_in;
   rt::Writer<gpmppi_msgs::msg::PointCloud> points_out;
   rt::Writer<gpmppi_msgs::msg::Odometry> odom_out;
   rt::Writer<gpmppi_msgs::msg::Goal> goal_out;
@@ -76,6 +83,8 @@ struct BridgeComponent::Impl {
   rt::Writer<rosgraph_msgs::msg::Clock> clock_out;
 
   PoseHistory history;
+  StaticTransforms transforms;
+  std::map<std::string, bool> frame_reported;  // cloud frames whose mount was said
   std::vector<Point> points;
   nav_msgs::msg::OccupancyGrid grid;
   nav_msgs::msg::Path path;
@@ -96,9 +105,23 @@ void BridgeComponent::stop() { worker_.stop(); }
 
 void BridgeComponent::run() {
   Impl& s = *impl_;
-  const Mount mount{params_.sensor_x, params_.sensor_y, params_.sensor_z, params_.sensor_yaw};
+  const Mount from_params{params_.sensor_x, params_.sensor_y, params_.sensor_z, params_.sensor_yaw};
   const auto max_gap_ns = static_cast<std::int64_t>(params_.max_pose_gap * 1e9);
   while (worker_.wait_for(std::chrono::milliseconds(100))) {
+    s.tf_static_in.take([&](const tf2_msgs::msg::TFMessage& m, const rt::SampleMeta&) {
+      for (const auto& t : m.transforms()) {
+        const auto& tr = t.transform();
+        Rigid r;
+        r.t[0] = tr.translation().x();
+        r.t[1] = tr.translation().y();
+        r.t[2] = tr.translation().z();
+        r.q[0] = tr.rotation().x();
+        r.q[1] = tr.rotation().y();
+        r.q[2] = tr.rotation().z();
+        r.q[3] = tr.rotation().w();
+        s.transforms.add(t.header().frame_id(), t.child_frame_id(), r);
+      }
+    });
     // Odometry first, so that a cloud that came with it finds its pose.
     s.odom_in.take([&](const nav_msgs::msg::Odometry& m, const rt::SampleMeta&) {
       gpmppi_msgs::msg::Odometry odom;
@@ -135,6 +158,19 @@ void BridgeComponent::run() {
                                        std::to_string(params_.max_pose_gap) +
                                        " s of the cloud's stamp (" + std::to_string(stamp * 1e-9) +
                                        " s); cloud dropped");
+      }
+      const std::string& frame = m.header().frame_id();
+      const std::optional<Rigid> linked = s.transforms.lookup(params_.base_frame, frame);
+      const Mount mount = linked ? mount_from(*linked) : from_params;
+      if (!s.frame_reported[frame + (linked ? "+tf" : "")]) {
+        s.frame_reported[frame + (linked ? "+tf" : "")] = true;
+        std::fprintf(stderr,
+                     "ros2_bridge: clouds in frame '%s' placed with %s: (%.3f, %.3f, %.3f) m, yaw "
+                     "%.3f rad%s\n",
+                     frame.c_str(),
+                     linked ? (s.tf_static_name + " " + params_.base_frame + " <- " + frame).c_str()
+                            : "the sensor_* params (no static transform to it)",
+                     mount.x, mount.y, mount.z, mount.yaw, mount.tilted ? ", tilted" : "");
       }
       s.points_out.publish([&](gpmppi_msgs::msg::PointCloud& out) {
         to_internal(s.points, *base, mount, m.header().stamp(), s.seq++, out);

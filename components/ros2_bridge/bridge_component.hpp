@@ -1,8 +1,8 @@
 #pragma once
-// The stack's edge toward a ROS 2 robot (docs/ros2.md): standard PointCloud2, Odometry and
-// PoseStamped in, the stack's own types out to the costmap, perception and planner; their
-// Costmap and Plan back out as OccupancyGrid and Path, and the simulator's time as /clock. The
-// planner writes geometry_msgs/Twist on /cmd_vel itself. Zero-copy stays inside the stack; only
+// The stack's edge toward a ROS 2 robot (docs/ros2.md): standard PointCloud2, Odometry,
+// PoseStamped and /tf_static in, the stack's own types out to the costmap, perception and planner;
+// their Costmap and Plan back out as OccupancyGrid and Path, and the simulator's time as /clock.
+// The planner writes geometry_msgs/Twist on /cmd_vel itself. Zero-copy stays inside the stack; only
 // this component serializes.
 
 #include <memory>
@@ -19,8 +19,10 @@ namespace gpmppi::ros2_bridge {
 class BridgeComponent : public runtime::Component {
  public:
   struct Params {
-    std::string frame_id = "odom";  ///< frame of the outputs: the odometry's parent frame
-    /// Where the LiDAR sits on base_link (its points are in its own frame) [m, rad].
+    std::string frame_id = "odom";         ///< frame of the outputs: the odometry's parent frame
+    std::string base_frame = "base_link";  ///< the odometry's child frame
+    /// Where the LiDAR sits on base_frame when /tf_static does not link the cloud's frame to it
+    /// (its points are in its own frame) [m, rad].
     double sensor_x = 0, sensor_y = 0, sensor_z = 0.385, sensor_yaw = 0;
     /// A cloud is placed with the odometry pose at its stamp; without one this near it is
     /// dropped (and said so, once a second) [s].
@@ -31,6 +33,7 @@ class BridgeComponent : public runtime::Component {
     template <class V>
     void visit(V& v) {
       v("frame_id", frame_id);
+      v("base_frame", base_frame);
       v("sensor_x", sensor_x);
       v("sensor_y", sensor_y);
       v("sensor_z", sensor_z);

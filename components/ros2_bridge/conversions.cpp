@@ -215,6 +215,81 @@ std::optional<PoseSample> PoseHistory::at(std::int64_t stamp_ns, std::int64_t ma
   return out;
 }
 
+namespace {
+
+// Row-major rotation matrix of a unit quaternion (x, y, z, w).
+void matrix_of(const double q[4], double m[9]) {
+  const double x = q[0], y = q[1], z = q[2], w = q[3];
+  m[0] = 1 - 2 * (y * y + z * z);
+  m[1] = 2 * (x * y - z * w);
+  m[2] = 2 * (x * z + y * w);
+  m[3] = 2 * (x * y + z * w);
+  m[4] = 1 - 2 * (x * x + z * z);
+  m[5] = 2 * (y * z - x * w);
+  m[6] = 2 * (x * z - y * w);
+  m[7] = 2 * (y * z + x * w);
+  m[8] = 1 - 2 * (x * x + y * y);
+}
+
+}  // namespace
+
+Rigid compose(const Rigid& a, const Rigid& b) {
+  double m[9];
+  matrix_of(a.q, m);
+  Rigid out;
+  for (int i = 0; i < 3; ++i) {
+    out.t[i] = a.t[i] + m[3 * i] * b.t[0] + m[3 * i + 1] * b.t[1] + m[3 * i + 2] * b.t[2];
+  }
+  // Hamilton product a.q * b.q.
+  const double ax = a.q[0], ay = a.q[1], az = a.q[2], aw = a.q[3];
+  const double bx = b.q[0], by = b.q[1], bz = b.q[2], bw = b.q[3];
+  out.q[0] = aw * bx + ax * bw + ay * bz - az * by;
+  out.q[1] = aw * by - ax * bz + ay * bw + az * bx;
+  out.q[2] = aw * bz + ax * by - ay * bx + az * bw;
+  out.q[3] = aw * bw - ax * bx - ay * by - az * bz;
+  return out;
+}
+
+void StaticTransforms::add(const std::string& parent, const std::string& child,
+                           const Rigid& transform) {
+  parents_[child] = {parent, transform};
+}
+
+std::optional<Rigid> StaticTransforms::lookup(const std::string& base,
+                                              const std::string& frame) const {
+  Rigid out;  // base <- base
+  std::string at = frame;
+  std::vector<const Rigid*> chain;  // frame's parent first
+  for (int depth = 0; at != base; ++depth) {
+    const auto it = parents_.find(at);
+    if (it == parents_.end() || depth > 32) return std::nullopt;  // not linked, or a cycle
+    chain.push_back(&it->second.transform);
+    at = it->second.parent;
+  }
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) out = compose(out, **it);
+  return out;
+}
+
+Mount mount_from(const Rigid& r) {
+  Mount m;
+  m.x = r.t[0];
+  m.y = r.t[1];
+  m.z = r.t[2];
+  double R[9];
+  matrix_of(r.q, R);
+  m.yaw = std::atan2(R[3], R[0]);  // where the sensor's x axis points, seen from above
+  // tilt = Rz(-yaw) R: what is left of the rotation once its heading is taken out.
+  const double c = std::cos(m.yaw), s = std::sin(m.yaw);
+  for (int j = 0; j < 3; ++j) {
+    m.tilt[j] = c * R[j] + s * R[3 + j];
+    m.tilt[3 + j] = -s * R[j] + c * R[3 + j];
+    m.tilt[6 + j] = R[6 + j];
+  }
+  const double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (int i = 0; i < 9; ++i) m.tilted = m.tilted || std::abs(m.tilt[i] - identity[i]) > 1e-9;
+  return m;
+}
+
 void to_internal(const std::vector<Point>& points, const PoseSample& base, const Mount& mount,
                  const builtin_interfaces::msg::Time& stamp, std::uint32_t seq,
                  gpmppi_msgs::msg::PointCloud& out) {
@@ -231,11 +306,19 @@ void to_internal(const std::vector<Point>& points, const PoseSample& base, const
   pose.qy(0);
   pose.qz(static_cast<float>(std::sin(yaw / 2)));
   pose.qw(static_cast<float>(std::cos(yaw / 2)));
+  const double* t = mount.tilt;
   for (std::size_t i = 0; i < n; ++i) {
     auto& q = out.points()[i];
-    q.x(points[i].x);
-    q.y(points[i].y);
-    q.z(points[i].z);
+    const double px = points[i].x, py = points[i].y, pz = points[i].z;
+    if (mount.tilted) {
+      q.x(static_cast<float>(t[0] * px + t[1] * py + t[2] * pz));
+      q.y(static_cast<float>(t[3] * px + t[4] * py + t[5] * pz));
+      q.z(static_cast<float>(t[6] * px + t[7] * py + t[8] * pz));
+    } else {
+      q.x(points[i].x);
+      q.y(points[i].y);
+      q.z(points[i].z);
+    }
     q.intensity(points[i].intensity);
   }
 }

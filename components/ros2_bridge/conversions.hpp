@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -99,10 +100,39 @@ class PoseHistory {
   std::deque<PoseSample> poses_;
 };
 
-/// Where the sensor sits on the base (base_link → sensor frame), planar yaw only.
+/// A rigid transform parent ← child: p_parent = R(q) p_child + t; q = (x, y, z, w), unit.
+struct Rigid {
+  double t[3] = {0, 0, 0};
+  double q[4] = {0, 0, 0, 1};
+};
+Rigid compose(const Rigid& parent_from_mid, const Rigid& mid_from_child);
+
+/// The static transforms of /tf_static, to find where a cloud's frame sits on the base.
+class StaticTransforms {
+ public:
+  /// parent ← child; a later one for the same child replaces the earlier.
+  void add(const std::string& parent, const std::string& child, const Rigid& transform);
+  /// base ← frame along the chain of parents (frame == base: identity); nothing when the chain
+  /// does not reach base.
+  std::optional<Rigid> lookup(const std::string& base, const std::string& frame) const;
+
+ private:
+  struct Edge {
+    std::string parent;
+    Rigid transform;
+  };
+  std::map<std::string, Edge> parents_;  // by child
+};
+
+/// Where the sensor sits on the base (base_link ← sensor frame). The stack's clouds carry a
+/// level sensor pose (yaw only), so a sensor mounted with roll or pitch has its points turned by
+/// tilt (row-major 3 x 3) into the level frame at the same place.
 struct Mount {
   double x = 0, y = 0, z = 0, yaw = 0;
+  double tilt[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  bool tilted = false;
 };
+Mount mount_from(const Rigid& base_from_sensor);
 
 /// Fills the stack's PointCloud: points in the sensor frame, the sensor's world pose from the base
 /// pose and the mount.

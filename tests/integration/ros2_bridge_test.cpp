@@ -89,6 +89,7 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
   rt::Writer<nav_msgs::msg::Odometry> base(robot, {"rt/odom", rt::QosProfile::kStream});
   rt::Writer<geometry_msgs::msg::PoseStamped> rviz(robot,
                                                    {"rt/goal_pose", rt::QosProfile::kCommand});
+  rt::Writer<tf2_msgs::msg::TFMessage> tf_static(robot, {"rt/tf_static", rt::QosProfile::kLatched});
   rt::Reader<nav_msgs::msg::OccupancyGrid> grid(
       robot, {"rt/gpmppi/costmap_grid", rt::QosProfile::kCommand}, wake.waker());
   rt::Reader<nav_msgs::msg::Path> path(robot, {"rt/gpmppi/path", rt::QosProfile::kCommand},
@@ -104,8 +105,22 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
   BridgeComponent::Params p;
   p.sensor_x = 0.5;
   BridgeComponent bridge(context, p);
+  // The LiDAR on a mast: base_link <- mast (0.3 m ahead) <- velodyne (0.5 m up); as
+  // robot_state_publisher latches it, before the bridge starts.
+  tf2_msgs::msg::TFMessage tf;
+  tf.transforms().resize(2);
+  tf.transforms()[0].header().frame_id("base_link");
+  tf.transforms()[0].child_frame_id("mast");
+  tf.transforms()[0].transform().translation().x(0.3);
+  tf.transforms()[0].transform().rotation().w(1);
+  tf.transforms()[1].header().frame_id("mast");
+  tf.transforms()[1].child_frame_id("velodyne");
+  tf.transforms()[1].transform().translation().z(0.5);
+  tf.transforms()[1].transform().rotation().w(1);
+  tf_static.write(tf);
   ::testing::internal::CaptureStderr();
   bridge.start();
+  ASSERT_TRUE(tf_static.wait_for_readers(1, 10s));
   ASSERT_TRUE(lidar.wait_for_readers(1, 10s));
   ASSERT_TRUE(base.wait_for_readers(1, 10s));
   ASSERT_TRUE(rviz.wait_for_readers(1, 10s));
@@ -130,8 +145,8 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
       got_cloud = true;
       EXPECT_EQ(m.count(), 2u);
       EXPECT_EQ(m.stamp().nanosec(), 50'000'000u);
-      EXPECT_NEAR(m.sensor_pose().x(), 1.5 + 0.5, 1e-5);  // interpolated base + mount
-      EXPECT_NEAR(m.sensor_pose().z(), 0.385, 1e-6);
+      EXPECT_NEAR(m.sensor_pose().x(), 1.5 + 0.3, 1e-5);  // interpolated base + tf mount
+      EXPECT_NEAR(m.sensor_pose().z(), 0.5, 1e-6);
       EXPECT_FLOAT_EQ(m.points()[1].y(), 3.0f);
     });
     return got_cloud;
@@ -205,6 +220,11 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
   }));
   bridge.stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(
+      err.find("ros2_bridge: clouds in frame 'velodyne' placed with rt/tf_static base_link <- "
+               "velodyne: (0.300, 0.000, 0.500) m"),
+      std::string::npos)
+      << err;
   EXPECT_NE(err.find("ros2_bridge: rt/lidar/points: no odometry on rt/odom within"),
             std::string::npos)
       << err;

@@ -217,6 +217,40 @@ TEST(Ros2Conversions, TheSensorPoseIsTheBasePoseWithTheMount) {
   EXPECT_FLOAT_EQ(cloud->points()[0].intensity(), 4.0f);
 }
 
+TEST(Ros2Conversions, StaticTransformsChainToTheBaseAndATiltIsTakenOutOfTheHeading) {
+  StaticTransforms tf;
+  Rigid mast;  // base_link <- mast: 0.2 m ahead, turned 90 degrees left
+  mast.t[0] = 0.2;
+  mast.q[2] = std::sin(M_PI / 4);
+  mast.q[3] = std::cos(M_PI / 4);
+  Rigid lidar;       // mast <- lidar: 0.1 m ahead of the mast (so to the base's left), 0.5 m up,
+  lidar.t[0] = 0.1;  // pitched down by 0.2 rad about its y axis
+  lidar.t[2] = 0.5;
+  lidar.q[1] = std::sin(0.1);
+  lidar.q[3] = std::cos(0.1);
+  tf.add("base_link", "mast", mast);
+  tf.add("mast", "lidar", lidar);
+  EXPECT_FALSE(tf.lookup("base_link", "camera"));
+  const auto r = tf.lookup("base_link", "lidar");
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->t[0], 0.2, 1e-12);
+  EXPECT_NEAR(r->t[1], 0.1, 1e-12);
+  EXPECT_NEAR(r->t[2], 0.5, 1e-12);
+  const Mount m = mount_from(*r);
+  EXPECT_NEAR(m.yaw, M_PI / 2, 1e-12);
+  EXPECT_TRUE(m.tilted);
+  // A point 1 m along the lidar's x axis: 0.2 rad below level, ahead of the lidar's heading.
+  std::vector<Point> p{{1, 0, 0, 0}};
+  builtin_interfaces::msg::Time stamp;
+  auto cloud = std::make_unique<gpmppi_msgs::msg::PointCloud>();
+  to_internal(p, {0, 0, 0, 0}, m, stamp, 0, *cloud);
+  EXPECT_NEAR(cloud->points()[0].x(), std::cos(0.2), 1e-6);
+  EXPECT_NEAR(cloud->points()[0].y(), 0.0, 1e-6);
+  EXPECT_NEAR(cloud->points()[0].z(), -std::sin(0.2), 1e-6);
+  EXPECT_FALSE(mount_from(mast).tilted);
+  EXPECT_TRUE(tf.lookup("base_link", "base_link"));
+}
+
 TEST(Ros2Conversions, OdometryBecomesTheStacksOdometry) {
   nav_msgs::msg::Odometry m;
   m.header().stamp().sec(4);
