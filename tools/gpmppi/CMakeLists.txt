@@ -15,6 +15,7 @@ add_executable(gpmppi
   bench/bench_mcap.cpp
   bench/bench_mppi.cpp
   bench/bench_realtime.cpp
+  bench/bench_ros2.cpp
   bench/bench_sgp.cpp
   bench/bench_table1.cpp
   bench/bench_worlds.cpp
