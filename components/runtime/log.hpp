@@ -24,7 +24,7 @@ class RateLimitedLog {
     Kind& k = kinds_[kind];
     ++k.count;
     const auto now = std::chrono::steady_clock::now();
-    if (k.count == 1 || now - k.printed > period_) {
+    if (k.count == 1 || now - k.printed >= period_) {
       std::fprintf(stderr, "%s: %s (%llu so far)%s\n", component_.c_str(), text.c_str(),
                    static_cast<unsigned long long>(k.count), tail.c_str());
       k.printed = now;
