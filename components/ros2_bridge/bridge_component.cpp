@@ -84,7 +84,23 @@ struct BridgeComponent::Impl {
 
   PoseHistory history;
   StaticTransforms transforms;
-  std::map<std::string, bool> frame_reported;  // cloud frames whose mount was said
+  std::map<std::string, Mount> mounts;  // by cloud frame, until /tf_static changes
+
+  // The mount of a cloud frame: base_frame <- frame by /tf_static, else the params; found once per
+  // frame (and said), not per cloud.
+  const Mount& mount_of(const std::string& frame, const Mount& from_params,
+                        const std::string& base_frame) {
+    if (auto it = mounts.find(frame); it != mounts.end()) return it->second;
+    const std::optional<Rigid> linked = transforms.lookup(base_frame, frame);
+    const Mount& m = mounts[frame] = linked ? mount_from(*linked) : from_params;
+    const std::string source = linked ? tf_static_name + " " + base_frame + " <- " + frame
+                                      : "the sensor_* params (no static transform to it)";
+    std::fprintf(stderr,
+                 "ros2_bridge: clouds in frame '%s' placed with %s: (%.3f, %.3f, %.3f) m, yaw "
+                 "%.3f rad%s\n",
+                 frame.c_str(), source.c_str(), m.x, m.y, m.z, m.yaw, m.tilted ? ", tilted" : "");
+    return m;
+  }
   std::vector<Point> points;
   nav_msgs::msg::OccupancyGrid grid;
   nav_msgs::msg::Path path;
@@ -121,6 +137,7 @@ void BridgeComponent::run() {
         r.q[3] = tr.rotation().w();
         s.transforms.add(t.header().frame_id(), t.child_frame_id(), r);
       }
+      s.mounts.clear();  // a frame may be linked now, or linked otherwise
     });
     // Odometry first, so that a cloud that came with it finds its pose.
     s.odom_in.take([&](const nav_msgs::msg::Odometry& m, const rt::SampleMeta&) {
@@ -159,19 +176,7 @@ void BridgeComponent::run() {
                                        " s of the cloud's stamp (" + std::to_string(stamp * 1e-9) +
                                        " s); cloud dropped");
       }
-      const std::string& frame = m.header().frame_id();
-      const std::optional<Rigid> linked = s.transforms.lookup(params_.base_frame, frame);
-      const Mount mount = linked ? mount_from(*linked) : from_params;
-      if (!s.frame_reported[frame + (linked ? "+tf" : "")]) {
-        s.frame_reported[frame + (linked ? "+tf" : "")] = true;
-        std::fprintf(stderr,
-                     "ros2_bridge: clouds in frame '%s' placed with %s: (%.3f, %.3f, %.3f) m, yaw "
-                     "%.3f rad%s\n",
-                     frame.c_str(),
-                     linked ? (s.tf_static_name + " " + params_.base_frame + " <- " + frame).c_str()
-                            : "the sensor_* params (no static transform to it)",
-                     mount.x, mount.y, mount.z, mount.yaw, mount.tilted ? ", tilted" : "");
-      }
+      const Mount& mount = s.mount_of(m.header().frame_id(), from_params, params_.base_frame);
       s.points_out.publish([&](gpmppi_msgs::msg::PointCloud& out) {
         to_internal(s.points, *base, mount, m.header().stamp(), s.seq++, out);
       });

@@ -124,9 +124,10 @@ class StaticTransforms {
   std::map<std::string, Edge> parents_;  // by child
 };
 
-/// Where the sensor sits on the base (base_link ← sensor frame). The stack's clouds carry a
-/// level sensor pose (yaw only), so a sensor mounted with roll or pitch has its points turned by
-/// tilt (row-major 3 x 3) into the level frame at the same place.
+/// Where the sensor sits on the base (base_link ← sensor frame). The costmap applies a cloud's
+/// whole sensor orientation, but perception reads only its yaw (its azimuths and elevations are
+/// the sensor frame's); so the bridge sends a level pose and turns the points of a sensor mounted
+/// with roll or pitch by tilt (row-major 3 x 3) into the level frame at the same place.
 struct Mount {
   double x = 0, y = 0, z = 0, yaw = 0;
   double tilt[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};

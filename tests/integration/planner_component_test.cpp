@@ -328,19 +328,17 @@ TEST(PlannerComponent, GoalAtInfinityIsRefused) {
 TEST(PlannerComponent, CmdVelIsTwistStampedWhenAskedWithTheOdometrysStamp) {
   Harness h(158);
   // cmd_vel carries one type per participant: the robot side reads TwistStamped on its own.
-  rt::RuntimeOptions o;
-  o.domain_id = 158;
-  o.name = "robot";
-  rt::Runtime robot(o);
+  auto options = [](const char* name) {
+    rt::RuntimeOptions o;
+    o.domain_id = 158;
+    o.name = name;
+    return o;
+  };
+  rt::Runtime robot(options("robot"));
   rt::Wakeup wake;
   rt::Reader<geometry_msgs::msg::TwistStamped> stamped(
       robot, {rt::topics::kCmdVel.name, rt::topics::kCmdVel.qos}, wake.waker());
-  rt::Runtime stack([] {
-    rt::RuntimeOptions s;
-    s.domain_id = 158;
-    s.name = "stack";
-    return s;
-  }());
+  rt::Runtime stack(options("stack"));
   rt::Context context{stack, rt::Mode::kLockstep, "test", ""};
   auto p = params();
   p.cmd_vel_stamped = true;
