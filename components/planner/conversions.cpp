@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "costmap/inflation.hpp"
 #include "runtime/message_types.hpp"
@@ -59,21 +60,26 @@ Pose from_message(const gpmppi_msgs::msg::Odometry& m) { return {m.x(), m.y(), m
 
 mppi::Target from_message(const gpmppi_msgs::msg::Goal& m) { return {m.x(), m.y(), m.yaw()}; }
 
-std::vector<mppi::Target> from_message(const gpmppi_msgs::msg::Subgoal& m) {
+std::vector<mppi::Candidate> from_message(const gpmppi_msgs::msg::Subgoal& m) {
   namespace k = gpmppi_msgs::msg::Subgoal_Constants;
   if (m.status() != k::FRONTIER && m.status() != k::GOAL_VISIBLE) return {};
-  // The goal in sight is recommended over every frontier, and they stay the alternatives.
-  std::vector<mppi::Target> out{{m.x(), m.y(), 0.0}};
-  std::vector<std::pair<float, std::uint32_t>> others;
+  // The goal in sight is recommended over every frontier (no frontier's cost is kept against
+  // it), and they stay the alternatives.
   const std::uint32_t n = std::min<std::uint32_t>(m.candidate_count(), m.candidates().size());
+  const double first = m.status() == k::FRONTIER && m.selected() < n
+                           ? m.candidates()[m.selected()].cost()
+                           : -std::numeric_limits<double>::infinity();
+  std::vector<mppi::Candidate> out{{m.x(), m.y(), first}};
+  std::vector<std::pair<float, std::uint32_t>> others;
   for (std::uint32_t i = 0; i < n; ++i) {
     const auto& c = m.candidates()[i];
     const bool recommended = m.status() == k::FRONTIER && i == m.selected();
-    if (!recommended && finite(c.x()) && finite(c.y())) others.push_back({c.cost(), i});
+    if (!recommended && finite(c.x()) && finite(c.y()) && finite(c.cost()))
+      others.push_back({c.cost(), i});
   }
   std::sort(others.begin(), others.end());
   for (const auto& [cost, i] : others) {
-    out.push_back({m.candidates()[i].x(), m.candidates()[i].y(), 0.0});
+    out.push_back({m.candidates()[i].x(), m.candidates()[i].y(), cost});
   }
   return out;
 }

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "mppi/guidance.hpp"
 #include "mppi/optimizer.hpp"
 #include "runtime/bounds.hpp"
 
@@ -41,7 +42,7 @@ mppi::Target from_message(const gpmppi_msgs::msg::Goal& m);
 /// The recommended subgoal (a frontier, or the goal in sight), then the other candidates by
 /// ascending cost (yaw 0: the planner faces a subgoal along its bearing); empty when the message
 /// says neither was found.
-std::vector<mppi::Target> from_message(const gpmppi_msgs::msg::Subgoal& m);
+std::vector<mppi::Candidate> from_message(const gpmppi_msgs::msg::Subgoal& m);
 /// Occupied = any cell > 0 but unknown (255), which counts as free (the paper's rule).
 void to_crash_map(const gpmppi_msgs::msg::Costmap& m, mppi::CrashMap& out);
 

@@ -148,7 +148,7 @@ struct PlannerComponent::Impl {
       if (d <= goal_tolerance && dyaw <= goal_yaw_tolerance) {
         optimizer.reset();
       } else {
-        static const std::vector<mppi::Target> kNone;
+        static const std::vector<mppi::Candidate> kNone;
         target =
             guidance.choose(pose->x, pose->y, *target_goal, subgoal_stale ? kNone : latest_subgoal,
                             mean_speed_prev, blocked_prev);
@@ -237,7 +237,7 @@ struct PlannerComponent::Impl {
   Clock::time_point odom_received{};
   std::optional<Pose> latest_pose;
   std::optional<mppi::Target> target_goal;
-  std::vector<mppi::Target> latest_subgoal;  // the candidates, recommended first
+  std::vector<mppi::Candidate> latest_subgoal;  // the candidates, recommended first
   bool subgoal_stale = false;  // realtime: older than max_subgoal_age: steer as with none
   std::int64_t odom_ns = -1;   // the last valid odometry's stamp
   double mean_speed_prev = 0;

@@ -1,6 +1,7 @@
 #include "mppi/guidance.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "config/violations.hpp"
@@ -31,9 +32,13 @@ std::vector<std::string> GuidanceParams::validate() const {
   v.require(hysteresis >= 0, "hysteresis", hysteresis, ">= 0");
   v.require(std::isfinite(sm_goal_radius) && sm_goal_radius >= 0, "sm_goal_radius", sm_goal_radius,
             ">= 0");
-  v.require(subgoal_hold >= 0, "subgoal_hold", subgoal_hold, ">= 0");
   v.require(std::isfinite(subgoal_reached) && subgoal_reached >= 0, "subgoal_reached",
             subgoal_reached, ">= 0");
+  v.require(std::isfinite(subgoal_margin) && subgoal_margin >= 0, "subgoal_margin", subgoal_margin,
+            ">= 0");
+  v.require(std::isfinite(visited_cost) && visited_cost >= 0, "visited_cost", visited_cost, ">= 0");
+  v.require(std::isfinite(visited_radius) && visited_radius > 0, "visited_radius", visited_radius,
+            "> 0");
   v.require(subgoal_stall >= 0, "subgoal_stall", subgoal_stall, ">= 0");
   v.require(std::isfinite(subgoal_progress) && subgoal_progress >= 0, "subgoal_progress",
             subgoal_progress, ">= 0");
@@ -46,11 +51,17 @@ std::vector<std::string> GuidanceParams::validate() const {
 Guidance::Guidance(Controller controller, const GuidanceParams& params)
     : controller_(controller), params_(params) {}
 
-Target Guidance::choose(double x, double y, const Target& goal, const std::vector<Target>& subgoals,
-                        double mean_speed, bool plan_blocked) {
+Target Guidance::choose(double x, double y, const Target& goal,
+                        const std::vector<Candidate>& subgoals, double mean_speed,
+                        bool plan_blocked) {
   for (Ban& b : bans_) --b.cycles_left;
   std::erase_if(bans_, [](const Ban& b) { return b.cycles_left <= 0; });
   const bool subgoal = !subgoals.empty();
+  if (params_.visited_cost > 0 &&
+      (trail_.empty() ||
+       std::hypot(trail_.back().x - x, trail_.back().y - y) >= params_.visited_radius / 2)) {
+    trail_.push_back({x, y});
+  }
   switch (controller_) {
     case Controller::kMppi:
     case Controller::kLogMppi:
@@ -68,13 +79,11 @@ Target Guidance::choose(double x, double y, const Target& goal, const std::vecto
       // mu_u says whether the way to the goal stalls only after a cycle toward the goal: a plan
       // toward a subgoal r_oc away is slow by nature (it ends there), so with a subgoal held it
       // would keep RM engaged for ever; the first cycle has none before it, and the robot at rest
-      // is no stall. Once engaged, RM stays for the hysteresis and while it holds its subgoal,
-      // then gives the goal a cycle.
+      // is no stall. Once engaged, RM stays for the hysteresis, then gives the goal a cycle.
       const bool measured = toward_goal_ || !params_.stall_on_goal_only;
       const bool slow = measured && (mean_speed < params_.u_th ||
                                      (params_.engage_on_blocked_plan && plan_blocked));
-      const bool held =
-          mode_ == Mode::kRecovery && (engaged_for_ < params_.hysteresis || holding(x, y));
+      const bool held = mode_ == Mode::kRecovery && engaged_for_ < params_.hysteresis;
       if (subgoal && far && (slow || held)) {
         engaged_for_ = mode_ == Mode::kRecovery ? engaged_for_ + 1 : 1;
         mode_ = Mode::kRecovery;
@@ -91,16 +100,10 @@ Target Guidance::choose(double x, double y, const Target& goal, const std::vecto
   return goal;
 }
 
-bool Guidance::holding(double x, double y) const {
-  return held_ && held_for_ < params_.subgoal_hold &&
-         std::hypot(held_->x - x, held_->y - y) > params_.subgoal_reached;
-}
-
-Target Guidance::commit(double x, double y, const std::vector<Target>& subgoals) {
-  // A recommendation that flips between two frontiers would turn the robot back and forth: keep
-  // the chosen subgoal until the robot is near it or subgoal_hold cycles have passed.
-  // Progress is measured to the subgoal across RM's engagements, which a stall near the goal
-  // toggles; cycles toward the goal do not count.
+Target Guidance::commit(double x, double y, const std::vector<Candidate>& subgoals) {
+  // The best candidate, unless the held subgoal is still worth keeping (kept). Progress is measured
+  // to the subgoal across RM's engagements, which a stall near the goal toggles; cycles toward the
+  // goal do not count.
   if (tracked_ && params_.subgoal_stall > 0) {
     const double d = std::hypot(tracked_->x - x, tracked_->y - y);
     if (d < closest_ - params_.subgoal_progress) {
@@ -112,31 +115,59 @@ Target Guidance::commit(double x, double y, const std::vector<Target>& subgoals)
       held_.reset();
     }
   }
-  if (!holding(x, y)) {
-    const Target* fresh = &subgoals.front();
-    for (const Target& t : subgoals) {
-      if (!banned(t)) {
-        fresh = &t;
-        break;
-      }
-    }
-    held_ = *fresh;
-    held_for_ = 0;
-    // The same frontier recommended again keeps its progress count.
-    if (!tracked_ ||
-        std::hypot(fresh->x - tracked_->x, fresh->y - tracked_->y) >= params_.subgoal_ban_radius) {
-      tracked_ = *fresh;
-      closest_ = std::hypot(fresh->x - x, fresh->y - y);
-      no_progress_for_ = 0;
+  const Candidate* fresh = &subgoals.front();
+  double best = std::numeric_limits<double>::infinity();
+  for (const Candidate& t : subgoals) {
+    if (!banned(t) && score(t) < best) {
+      best = score(t);
+      fresh = &t;
     }
   }
-  ++held_for_;
-  Target t = *held_;
-  t.yaw = std::atan2(t.y - y, t.x - x);  // a subgoal is a direction: face it
-  return t;
+  if (const Candidate* k = kept(x, y, subgoals, *fresh)) fresh = k;
+  held_ = *fresh;
+  // The same frontier recommended again keeps its progress count.
+  if (!tracked_ ||
+      std::hypot(fresh->x - tracked_->x, fresh->y - tracked_->y) >= params_.subgoal_ban_radius) {
+    tracked_ = *fresh;
+    closest_ = std::hypot(fresh->x - x, fresh->y - y);
+    no_progress_for_ = 0;
+  }
+  // A subgoal is a direction: face it.
+  return {held_->x, held_->y, std::atan2(held_->y - y, held_->x - x)};
 }
 
-bool Guidance::banned(const Target& t) const {
+const Candidate* Guidance::kept(double x, double y, const std::vector<Candidate>& subgoals,
+                                const Candidate& best) const {
+  if (!held_ || params_.subgoal_margin <= 0 || banned(*held_) ||
+      std::hypot(held_->x - x, held_->y - y) <= params_.subgoal_reached) {
+    return nullptr;
+  }
+  // A frontier moves with the robot (it lies r_oc away): the held one is the candidate nearest
+  // where it was, if any is within subgoal_reached of it.
+  const Candidate* same = nullptr;
+  double nearest = params_.subgoal_reached;
+  for (const Candidate& c : subgoals) {
+    const double d = std::hypot(c.x - held_->x, c.y - held_->y);
+    if (d < nearest && !banned(c)) {
+      nearest = d;
+      same = &c;
+    }
+  }
+  return same && score(*same) <= score(best) + params_.subgoal_margin ? same : nullptr;
+}
+
+double Guidance::score(const Candidate& c) const {
+  if (params_.visited_cost > 0) {
+    for (const Point& p : trail_) {
+      if (std::hypot(c.x - p.x, c.y - p.y) < params_.visited_radius) {
+        return c.cost + params_.visited_cost;
+      }
+    }
+  }
+  return c.cost;
+}
+
+bool Guidance::banned(const Candidate& t) const {
   for (const Ban& b : bans_) {
     if (std::hypot(t.x - b.x, t.y - b.y) < params_.subgoal_ban_radius) return true;
   }

@@ -22,6 +22,12 @@ enum class Mode { kDirect = 0, kSimple = 1, kRecovery = 2 };  ///< as Plan.mode
 /// The sampler a controller uses: log-MPPI's normal–log-normal mixture, else Gaussian.
 Sampler sampler_of(Controller controller);
 
+/// A subgoal as the recommender scored it: world [m] and J_gp.
+struct Candidate {
+  double x = 0, y = 0;
+  double cost = 0;
+};
+
 struct GuidanceParams {
   double u_th = 0.55;  ///< RM engages while the mean |v| of the optimal sequence is below [m/s]
   double goal_radius = 1.0;  ///< RM never engages this close to the goal [m]
@@ -30,13 +36,18 @@ struct GuidanceParams {
   int hysteresis = 30;
   /// SM steers to the goal itself this close to it (0: always to the subgoal, as the paper) [m].
   double sm_goal_radius = 1.5;
-  /// A subgoal once chosen is kept for this many cycles, unless the robot comes within
-  /// subgoal_reached of it or gives it up (subgoal_stall) (0: each cycle takes the latest
-  /// recommendation, as the paper). Long: recommendations that flip between two frontiers made
-  /// the robot circle (MU2's pillar pocket: with 0, SM seed 18 was stuck there), though 0 drives
-  /// shorter ways everywhere else (README, Table I).
-  int subgoal_hold = 300;
+  /// The subgoal steered to is kept while its frontier is still a candidate (one within
+  /// subgoal_reached of where it was; a frontier moves with the robot) whose cost is within
+  /// subgoal_margin of the best one's, and the robot is not within subgoal_reached of it (0: the
+  /// best every cycle, as the paper): frontiers of about the same cost, each best in turn as the
+  /// robot moves, turned it back and forth (MU2 SM seed 18 circled in the pillar pocket).
+  double subgoal_margin = 5;     ///< [J_gp: 5 is 1 m nearer the goal at k_dst = 5]
   double subgoal_reached = 1.5;  ///< [m]
+  /// A candidate within visited_radius of where the robot has been costs visited_cost more
+  /// (0: J_gp alone, as the paper): a frontier back where the robot came from would lead it
+  /// round the same loop again (MU2's pillar pocket) [J_gp].
+  double visited_cost = 25;
+  double visited_radius = 1.0;  ///< [m]
   /// RM engages on mu_u only after a cycle toward the goal (false: after any cycle, the paper,
   /// and so on the first, with the robot at rest).
   bool stall_on_goal_only = true;
@@ -59,8 +70,10 @@ struct GuidanceParams {
     v("goal_radius", goal_radius);
     v("hysteresis", hysteresis);
     v("sm_goal_radius", sm_goal_radius);
-    v("subgoal_hold", subgoal_hold);
     v("subgoal_reached", subgoal_reached);
+    v("subgoal_margin", subgoal_margin);
+    v("visited_cost", visited_cost);
+    v("visited_radius", visited_radius);
     v("stall_on_goal_only", stall_on_goal_only);
     v("engage_on_blocked_plan", engage_on_blocked_plan);
     v("subgoal_stall", subgoal_stall);
@@ -76,32 +89,39 @@ class Guidance {
   /// The target of the next cycle. mean_speed is mu_u of the previous cycle, plan_blocked its
   /// StepResult::plan_blocked; subgoals are the latest GP recommendation's candidates, the
   /// recommended one first (empty: none).
-  Target choose(double x, double y, const Target& goal, const std::vector<Target>& subgoals,
+  Target choose(double x, double y, const Target& goal, const std::vector<Candidate>& subgoals,
                 double mean_speed, bool plan_blocked);
   Mode mode() const { return mode_; }
 
  private:
   Controller controller_;
   GuidanceParams params_;
-  /// True while a chosen subgoal is still kept (see GuidanceParams::subgoal_hold).
-  bool holding(double x, double y) const;
   /// The subgoal to steer to now: the held one, or the best of subgoals not given up.
-  Target commit(double x, double y, const std::vector<Target>& subgoals);
-  bool banned(const Target& t) const;
+  Target commit(double x, double y, const std::vector<Candidate>& subgoals);
+  /// The candidate that is the held subgoal's frontier this cycle, if it is still worth keeping
+  /// (subgoal_margin).
+  const Candidate* kept(double x, double y, const std::vector<Candidate>& subgoals,
+                        const Candidate& best) const;
+  bool banned(const Candidate& t) const;
+  /// J_gp and visited_cost if the robot has been there.
+  double score(const Candidate& c) const;
 
   Mode mode_ = Mode::kDirect;
   int engaged_for_ = 0;
   bool toward_goal_ = false;  ///< the last cycle steered to the goal: its mu_u is a measure
-  std::optional<Target> held_;
-  int held_for_ = 0;
-  std::optional<Target> tracked_;  ///< the subgoal progress is measured to
-  double closest_ = 0;             ///< the robot's closest approach to it [m]
-  int no_progress_for_ = 0;        ///< cycles since it last came subgoal_progress closer
+  std::optional<Candidate> held_;
+  std::optional<Candidate> tracked_;  ///< the subgoal progress is measured to
+  double closest_ = 0;                ///< the robot's closest approach to it [m]
+  int no_progress_for_ = 0;           ///< cycles since it last came subgoal_progress closer
   struct Ban {
     double x, y;
     int cycles_left;
   };
   std::vector<Ban> bans_;
+  struct Point {
+    double x, y;
+  };
+  std::vector<Point> trail_;  ///< where the robot has been, visited_radius / 2 apart
 };
 
 }  // namespace gpmppi::mppi

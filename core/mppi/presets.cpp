@@ -20,7 +20,8 @@ void paper(MppiParams& m, GuidanceParams& g) {
   m.align_radius = 0;
   g.hysteresis = 0;
   g.sm_goal_radius = 0;
-  g.subgoal_hold = 0;
+  g.subgoal_margin = 0;
+  g.visited_cost = 0;
   g.stall_on_goal_only = false;
   g.subgoal_stall = 0;
   g.engage_on_blocked_plan = false;

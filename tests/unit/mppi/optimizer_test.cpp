@@ -54,7 +54,7 @@ struct Outcome {
 };
 
 Outcome drive(Optimizer& opt, Guidance& guidance, const CrashMap& map, const sim::World& world,
-              const Target& goal, const std::vector<Target>& subgoal, int steps,
+              const Target& goal, const std::vector<Candidate>& subgoal, int steps,
               sim::BaseState start = {}) {
   sim::DiffDrive base(sim::DiffDriveParams{}, start);
   const sim::Scene scene(world);
@@ -236,7 +236,7 @@ TEST(Optimizer, RecoveryModeLeavesTheTrapTowardASubgoalAroundIt) {
   MppiParams p;
   Optimizer opt(p);
   Guidance g(Controller::kGpMppiRm, {});
-  const Target subgoal{0.0, 4.0, M_PI / 2};  // beside the trap's mouth, as a GP frontier would be
+  const Candidate subgoal{0.0, 4.0, 0.0};  // beside the trap's mouth, as a GP frontier would be
   const Outcome o = drive(opt, g, trap.map, trap.world, {6, 0, 0}, {subgoal}, 600);
   EXPECT_FALSE(o.collided);
   EXPECT_GT(o.recovery_steps, 0);
