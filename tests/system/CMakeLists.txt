@@ -23,3 +23,12 @@ target_compile_definitions(closed_loop_test PRIVATE GPMPPI_BIN="$<TARGET_FILE:gp
                            GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(closed_loop_test gpmppi)
 gtest_discover_tests(closed_loop_test PROPERTIES RESOURCE_LOCK dev_shm TIMEOUT 900)
+
+add_executable(two_hosts_test two_hosts_test.cpp)
+target_include_directories(two_hosts_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(two_hosts_test PRIVATE gpmppi::runtime GTest::gtest GTest::gtest_main
+                      gpmppi::flags)
+target_compile_definitions(two_hosts_test PRIVATE GPMPPI_BIN="$<TARGET_FILE:gpmppi>"
+                           GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(two_hosts_test gpmppi)
+gtest_discover_tests(two_hosts_test PROPERTIES TIMEOUT 600)

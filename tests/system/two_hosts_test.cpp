@@ -1,0 +1,95 @@
+// A split deployment across two hosts (docs/ros2.md, Across hosts): two network namespaces that
+// this test makes, joined by a veth pair, each with its own /dev/shm (so no shared memory can
+// join them); the costmap, perception and planner run in one, the simulated robot in the other,
+// over `--transport udp`, and the robot reaches the MU1 goal. Needs root (ip netns); skipped
+// without it, saying so.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "process.hpp"
+
+namespace gpmppi {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::Process;
+
+const std::string kGpmppi = GPMPPI_BIN;
+const std::string kWorld = std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/maze1.yaml";
+constexpr int kDomain = 194;
+
+bool sh(const std::string& command) { return std::system(command.c_str()) == 0; }
+
+// Two namespaces named after this process, 10.231.0.1 and .2 on their veth ends; gone with it.
+class TwoHosts : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (geteuid() != 0 || !sh("ip netns list > /dev/null 2>&1")) {
+      GTEST_SKIP() << "needs root and iproute2's ip netns to make two hosts";
+    }
+    const std::string id = std::to_string(getpid() % 100000);
+    robot_ = "gpmppi_robot_" + id;
+    nav_ = "gpmppi_nav_" + id;
+    const std::string a = "gpv" + id + "a", b = "gpv" + id + "b";
+    made_ = sh("ip netns add " + robot_) && sh("ip netns add " + nav_);
+    ASSERT_TRUE(
+        made_ && sh("ip link add " + a + " type veth peer name " + b) &&
+        sh("ip link set " + a + " netns " + robot_) && sh("ip link set " + b + " netns " + nav_) &&
+        sh("ip -n " + robot_ + " addr add 10.231.0.1/24 dev " + a) &&
+        sh("ip -n " + nav_ + " addr add 10.231.0.2/24 dev " + b) &&
+        sh("ip -n " + robot_ + " link set " + a + " up") &&
+        sh("ip -n " + nav_ + " link set " + b + " up") &&
+        sh("ip -n " + robot_ + " link set lo up") && sh("ip -n " + nav_ + " link set lo up"))
+        << "could not make the two hosts";
+  }
+  void TearDown() override {
+    if (!robot_.empty()) sh("ip netns del " + robot_ + " 2>/dev/null");
+    if (!nav_.empty()) sh("ip netns del " + nav_ + " 2>/dev/null");
+  }
+  // One process entry of file on host ns, with a /dev/shm of its own. Each step execs the next,
+  // so the process id is gpmppi's.
+  std::vector<std::string> on(const std::string& ns, const std::string& file,
+                              const std::string& process) const {
+    return {"/bin/sh", "-c",
+            "exec ip netns exec " + ns + " unshare -m /bin/sh -c 'mount -t tmpfs tmpfs /dev/shm" +
+                " && exec " + kGpmppi + " launch " + file + " --process " + process +
+                " --transport udp --domain " + std::to_string(kDomain) + "'"};
+  }
+  std::string robot_, nav_;
+  bool made_ = false;
+};
+
+TEST_F(TwoHosts, TheRobotReachesWithTheStackOnAnotherHostOverUdp) {
+  const fs::path dir = testing::test_dir("gpmppi_two_hosts");
+  const fs::path file = dir / "two_hosts.yaml";
+  std::ofstream(file) << "mode: lockstep\nprocesses:\n"
+                      << "  - name: nav\n    components:\n"
+                      << "      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}\n"
+                      << "      - {type: perception, params: {inducing_points: 400, mode: fixed}}\n"
+                      << "      - {type: planner, params: {controller: gp_mppi_rm}}\n"
+                      << "  - name: robot\n    components:\n"
+                      << "      - type: sim\n        params:\n"
+                      << "          world: " << kWorld << "\n"
+                      << "          start: [-5, -8, 60deg]\n          goal: [4, 4, 45deg]\n"
+                      << "          time_limit: 120\n          stuck_time: 30\n"
+                      << "          trajectory: " << (dir / "robot.csv").string() << "\n"
+                      << "          exit_on_end: true\n";
+  Process nav(on(nav_, file.string(), "nav"), (dir / "nav.log").string());
+  Process robot(on(robot_, file.string(), "robot"), (dir / "robot.log").string());
+  const int status = robot.wait(std::chrono::seconds(300));
+  nav.signal(SIGINT);
+  nav.wait(std::chrono::seconds(20));
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << robot.log() << nav.log();
+  const std::string end = testing::read_file(dir / "robot.json");
+  std::printf("robot: %s", end.c_str());
+  EXPECT_NE(end.find("\"outcome\": \"reached\""), std::string::npos) << robot.log() << nav.log();
+  EXPECT_NE(end.find("\"refused\": 0"), std::string::npos) << end;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gpmppi
