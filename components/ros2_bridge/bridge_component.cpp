@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "conversions.hpp"
 #include "runtime/log.hpp"
@@ -21,6 +22,7 @@ std::vector<std::string> BridgeComponent::Params::validate() const {
   rt::Violations v("ros2_bridge");
   v.require(!frame_id.empty(), "frame_id", frame_id, "a frame name");
   v.require(!base_frame.empty(), "base_frame", base_frame, "a frame name");
+  v.require(pose_source == "odom" || pose_source == "tf", "pose_source", pose_source, "odom or tf");
   v.require(std::isfinite(sensor_x) && std::abs(sensor_x) <= 10, "sensor_x", sensor_x,
             "within 10 m of base_link");
   v.require(std::isfinite(sensor_y) && std::abs(sensor_y) <= 10, "sensor_y", sensor_y,
@@ -36,11 +38,14 @@ std::vector<std::string> BridgeComponent::Params::validate() const {
 }
 
 const rt::TopicKeys& BridgeComponent::topics() {
-  static const rt::TopicKeys topics{
-      {"points", "/velodyne_points"}, {"odom", "/odom"},
-      {"goal", "/goal_pose"},         {"costmap_grid", "/gpmppi/costmap_grid"},
-      {"path", "/gpmppi/path"},       {"clock", "/clock"},
-      {"tf_static", "/tf_static"}};
+  static const rt::TopicKeys topics{{"points", "/velodyne_points"},
+                                    {"odom", "/odom"},
+                                    {"goal", "/goal_pose"},
+                                    {"costmap_grid", "/gpmppi/costmap_grid"},
+                                    {"path", "/gpmppi/path"},
+                                    {"clock", "/clock"},
+                                    {"tf", "/tf"},
+                                    {"tf_static", "/tf_static"}};
   return topics;
 }
 
@@ -52,6 +57,7 @@ struct BridgeComponent::Impl {
         grid_name(rt::topic_name(c.remap, "costmap_grid", topics())),
         path_name(rt::topic_name(c.remap, "path", topics())),
         clock_name(rt::topic_name(c.remap, "clock", topics())),
+        tf_name(rt::topic_name(c.remap, "tf", topics())),
         tf_static_name(rt::topic_name(c.remap, "tf_static", topics())),
         points_in(c.runtime, {points_name, rt::QosProfile::kSensorData}, wake),
         odom_in(c.runtime, {odom_name, rt::QosProfile::kSensorData}, wake, 100),
@@ -59,6 +65,7 @@ struct BridgeComponent::Impl {
         costmap_in(c.runtime, rt::topics::kCostmap, wake),
         plan_in(c.runtime, rt::topics::kPlan, wake),
         clock_in(c.runtime, rt::topics::kClock, wake),
+        tf_in(c.runtime, {tf_name, rt::QosProfile::kSensorData}, wake, 100),
         tf_static_in(c.runtime, {tf_static_name, rt::QosProfile::kLatched}, wake, 100),
         points_out(c.runtime, rt::topics::kPoints),
         odom_out(c.runtime, rt::topics::kOdom),
@@ -67,14 +74,15 @@ struct BridgeComponent::Impl {
         path_out(c.runtime, {path_name, rt::QosProfile::kStream}),
         clock_out(c.runtime, {clock_name, rt::QosProfile::kCommand}) {}
 
-  std::string points_name, odom_name, goal_name, grid_name, path_name, clock_name, tf_static_name;
+  std::string points_name, odom_name, goal_name, grid_name, path_name, clock_name, tf_name,
+      tf_static_name;
   rt::Reader<sensor_msgs::msg::PointCloud2> points_in;
   rt::Reader<nav_msgs::msg::Odometry> odom_in;
   rt::Reader<geometry_msgs::msg::PoseStamped> goal_in;
   rt::Reader<Costmap> costmap_in;
   rt::Reader<Plan> plan_in;
   rt::Reader<gpmppi_msgs::msg::Clock> clock_in;
-  rt::Reader<tf2_msgs::msg::TFMessage> tf_static_in;
+  rt::Reader<tf2_msgs::msg::TFMessage> tf_in, tf_static_in;
   rt::Writer<gpmppi_msgs::msg::PointCloud> points_out;
   rt::Writer<gpmppi_msgs::msg::Odometry> odom_out;
   rt::Writer<gpmppi_msgs::msg::Goal> goal_out;
@@ -83,6 +91,7 @@ struct BridgeComponent::Impl {
   rt::Writer<rosgraph_msgs::msg::Clock> clock_out;
 
   PoseHistory history;
+  std::optional<PoseSample> last_pose;
   StaticTransforms transforms;
   std::map<std::string, Mount> mounts;  // by cloud frame, until /tf_static changes
 
@@ -123,31 +132,50 @@ void BridgeComponent::run() {
   Impl& s = *impl_;
   const Mount from_params{params_.sensor_x, params_.sensor_y, params_.sensor_z, params_.sensor_yaw};
   const auto max_gap_ns = static_cast<std::int64_t>(params_.max_pose_gap * 1e9);
+  const bool tf_pose = params_.pose_source == "tf";
+  const std::string pose_topic =
+      tf_pose ? s.tf_name + " (" + params_.frame_id + " <- " + params_.base_frame + ")"
+              : s.odom_name;
   while (worker_.wait_for(std::chrono::milliseconds(100))) {
     s.tf_static_in.take([&](const tf2_msgs::msg::TFMessage& m, const rt::SampleMeta&) {
       for (const auto& t : m.transforms()) {
-        const auto& tr = t.transform();
-        Rigid r;
-        r.t[0] = tr.translation().x();
-        r.t[1] = tr.translation().y();
-        r.t[2] = tr.translation().z();
-        r.q[0] = tr.rotation().x();
-        r.q[1] = tr.rotation().y();
-        r.q[2] = tr.rotation().z();
-        r.q[3] = tr.rotation().w();
-        s.transforms.add(t.header().frame_id(), t.child_frame_id(), r);
+        s.transforms.add(t.header().frame_id(), t.child_frame_id(), rigid_of(t.transform()));
       }
       s.mounts.clear();  // a frame may be linked now, or linked otherwise
     });
-    // Odometry first, so that a cloud that came with it finds its pose.
-    s.odom_in.take([&](const nav_msgs::msg::Odometry& m, const rt::SampleMeta&) {
-      gpmppi_msgs::msg::Odometry odom;
-      if (auto error = to_internal(m, odom)) {
-        return (void)s.log("odom", s.odom_name + ": " + *error + "; dropped");
-      }
-      s.history.add({rt::to_ns(m.header().stamp()), odom.x(), odom.y(), odom.yaw()});
+    // The base pose first, so that a cloud that came with it finds its pose.
+    const auto add_pose = [&](const PoseSample& pose, const gpmppi_msgs::msg::Odometry& odom) {
+      s.history.add(pose);
+      s.last_pose = pose;
       s.odom_out.publish([&](gpmppi_msgs::msg::Odometry& out) { out = odom; });
-    });
+    };
+    if (tf_pose) {
+      s.tf_in.take([&](const tf2_msgs::msg::TFMessage& m, const rt::SampleMeta&) {
+        for (const auto& t : m.transforms()) {
+          if (t.header().frame_id() != params_.frame_id ||
+              t.child_frame_id() != params_.base_frame) {
+            continue;  // the rest of the robot's tree: the mount comes from /tf_static
+          }
+          PoseSample pose;
+          if (auto error = to_pose(t, pose)) {
+            s.log("tf", s.tf_name + " " + params_.frame_id + " <- " + params_.base_frame + ": " +
+                            *error + "; dropped");
+            continue;
+          }
+          gpmppi_msgs::msg::Odometry odom;
+          to_internal(pose, s.last_pose, odom);
+          add_pose(pose, odom);
+        }
+      });
+    }
+    if (!tf_pose)
+      s.odom_in.take([&](const nav_msgs::msg::Odometry& m, const rt::SampleMeta&) {
+        gpmppi_msgs::msg::Odometry odom;
+        if (auto error = to_internal(m, odom)) {
+          return (void)s.log("odom", s.odom_name + ": " + *error + "; dropped");
+        }
+        add_pose({rt::to_ns(m.header().stamp()), odom.x(), odom.y(), odom.yaw()}, odom);
+      });
     s.goal_in.take([&](const geometry_msgs::msg::PoseStamped& m, const rt::SampleMeta&) {
       gpmppi_msgs::msg::Goal goal;
       if (auto error = to_internal(m, ++s.goal_id, goal)) {
@@ -171,7 +199,7 @@ void BridgeComponent::run() {
       const std::int64_t stamp = rt::to_ns(m.header().stamp());
       const std::optional<PoseSample> base = s.history.at(stamp, max_gap_ns);
       if (!base) {
-        return (void)s.log("pose", s.points_name + ": no odometry on " + s.odom_name + " within " +
+        return (void)s.log("pose", s.points_name + ": no base pose on " + pose_topic + " within " +
                                        std::to_string(params_.max_pose_gap) +
                                        " s of the cloud's stamp (" + std::to_string(stamp * 1e-9) +
                                        " s); cloud dropped");

@@ -1,5 +1,5 @@
 #pragma once
-// The stack's edge toward a ROS 2 robot (docs/ros2.md): standard PointCloud2, Odometry,
+// The stack's edge toward a ROS 2 robot (docs/ros2.md): standard PointCloud2, Odometry or /tf,
 // PoseStamped and /tf_static in, the stack's own types out to the costmap, perception and planner;
 // their Costmap and Plan back out as OccupancyGrid and Path, and the simulator's time as /clock.
 // The planner writes geometry_msgs/Twist on /cmd_vel itself. Zero-copy stays inside the stack; only
@@ -21,10 +21,13 @@ class BridgeComponent : public runtime::Component {
   struct Params {
     std::string frame_id = "odom";         ///< frame of the outputs: the odometry's parent frame
     std::string base_frame = "base_link";  ///< the odometry's child frame
+    /// Where the base pose comes from: "odom" (nav_msgs/Odometry) or "tf" (frame_id <- base_frame
+    /// on /tf, as a diff_drive_controller or a simulator broadcasts it).
+    std::string pose_source = "odom";
     /// Where the LiDAR sits on base_frame when /tf_static does not link the cloud's frame to it
     /// (its points are in its own frame) [m, rad].
     double sensor_x = 0, sensor_y = 0, sensor_z = 0.385, sensor_yaw = 0;
-    /// A cloud is placed with the odometry pose at its stamp; without one this near it is
+    /// A cloud is placed with the base pose at its stamp; without one this near it is
     /// dropped (and said so, once a second) [s].
     double max_pose_gap = 0.2;
     /// Clouds with more finite points keep every k-th (the stack's PointCloud capacity).
@@ -34,6 +37,7 @@ class BridgeComponent : public runtime::Component {
     void visit(V& v) {
       v("frame_id", frame_id);
       v("base_frame", base_frame);
+      v("pose_source", pose_source);
       v("sensor_x", sensor_x);
       v("sensor_y", sensor_y);
       v("sensor_z", sensor_z);

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "geometry_msgs/msg/PoseStamped.h"
+#include "geometry_msgs/msg/TransformStamped.h"
 #include "gpmppi_msgs/msg/Costmap.h"
 #include "gpmppi_msgs/msg/Goal.h"
 #include "gpmppi_msgs/msg/Odometry.h"
@@ -15,6 +16,7 @@
 #include "nav_msgs/msg/Odometry.h"
 #include "nav_msgs/msg/Path.h"
 #include "runtime/bounds.hpp"
+#include "runtime/stamp.hpp"
 #include "sensor_msgs/msg/PointCloud2.h"
 
 namespace gpmppi::ros2_bridge {
@@ -167,6 +169,34 @@ std::optional<std::string> to_internal(const nav_msgs::msg::Odometry& in,
   return std::nullopt;
 }
 
+std::optional<std::string> to_pose(const geometry_msgs::msg::TransformStamped& in,
+                                   PoseSample& out) {
+  const auto& t = in.transform();
+  const double yaw = yaw_of(t.rotation());
+  if (!finite_pose(t.translation().x(), t.translation().y(), yaw)) {
+    return "a transform that is not finite or lies beyond the world's extent";
+  }
+  out = {runtime::to_ns(in.header().stamp()), t.translation().x(), t.translation().y(), yaw};
+  return std::nullopt;
+}
+
+void to_internal(const PoseSample& pose, const std::optional<PoseSample>& before,
+                 gpmppi_msgs::msg::Odometry& out) {
+  runtime::to_stamp(pose.stamp_ns, out.stamp());
+  out.x(static_cast<float>(pose.x));
+  out.y(static_cast<float>(pose.y));
+  out.yaw(static_cast<float>(pose.yaw));
+  double v = 0, w = 0;
+  if (before && pose.stamp_ns > before->stamp_ns) {
+    const double dt = static_cast<double>(pose.stamp_ns - before->stamp_ns) * 1e-9;
+    v = ((pose.x - before->x) * std::cos(pose.yaw) + (pose.y - before->y) * std::sin(pose.yaw)) /
+        dt;
+    w = std::remainder(pose.yaw - before->yaw, 2 * M_PI) / dt;
+  }
+  out.linear_velocity(static_cast<float>(v));
+  out.angular_velocity(static_cast<float>(w));
+}
+
 std::optional<std::string> to_internal(const geometry_msgs::msg::PoseStamped& in, std::uint32_t id,
                                        gpmppi_msgs::msg::Goal& out) {
   const auto& p = in.pose();
@@ -248,6 +278,18 @@ Rigid compose(const Rigid& a, const Rigid& b) {
   out.q[2] = aw * bz + ax * by - ay * bx + az * bw;
   out.q[3] = aw * bw - ax * bx - ay * by - az * bz;
   return out;
+}
+
+Rigid rigid_of(const geometry_msgs::msg::Transform& t) {
+  Rigid r;
+  r.t[0] = t.translation().x();
+  r.t[1] = t.translation().y();
+  r.t[2] = t.translation().z();
+  r.q[0] = t.rotation().x();
+  r.q[1] = t.rotation().y();
+  r.q[2] = t.rotation().z();
+  r.q[3] = t.rotation().w();
+  return r;
 }
 
 void StaticTransforms::add(const std::string& parent, const std::string& child,

@@ -21,6 +21,8 @@ class Path;
 namespace geometry_msgs::msg {
 class Quaternion;
 class PoseStamped;
+class Transform;
+class TransformStamped;
 }  // namespace geometry_msgs::msg
 namespace builtin_interfaces::msg {
 class Time;
@@ -79,6 +81,13 @@ struct PoseSample {
 /// not finite.
 std::optional<std::string> to_internal(const nav_msgs::msg::Odometry& in,
                                        gpmppi_msgs::msg::Odometry& out);
+/// The base pose of a transform parent <- base (a robot's odom -> base_link on /tf), or an error
+/// text when it is not finite.
+std::optional<std::string> to_pose(const geometry_msgs::msg::TransformStamped& in, PoseSample& out);
+/// The stack's Odometry of a pose from /tf, with the velocities since the pose before it (0 when
+/// there is none or the stamps do not increase).
+void to_internal(const PoseSample& pose, const std::optional<PoseSample>& before,
+                 gpmppi_msgs::msg::Odometry& out);
 /// A goal pose; an error text when it is not finite.
 std::optional<std::string> to_internal(const geometry_msgs::msg::PoseStamped& in, std::uint32_t id,
                                        gpmppi_msgs::msg::Goal& out);
@@ -106,6 +115,7 @@ struct Rigid {
   double q[4] = {0, 0, 0, 1};
 };
 Rigid compose(const Rigid& parent_from_mid, const Rigid& mid_from_child);
+Rigid rigid_of(const geometry_msgs::msg::Transform& transform);
 
 /// The static transforms of /tf_static, to find where a cloud's frame sits on the base.
 class StaticTransforms {

@@ -1,10 +1,14 @@
 // The ROS 2 edge over DDS: a "robot" participant publishes standard PointCloud2 (best effort, on
 // a remapped name), Odometry (reliable) and PoseStamped (volatile, as RViz's goal tool), and reads
-// OccupancyGrid and Path back with ROS 2's default subscription QoS.
+// OccupancyGrid and Path back with ROS 2's default subscription QoS; or the base pose on /tf.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "process.hpp"
 #include "ros2_bridge/bridge_component.hpp"
@@ -225,9 +229,99 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
                "velodyne: (0.300, 0.000, 0.500) m"),
       std::string::npos)
       << err;
-  EXPECT_NE(err.find("ros2_bridge: rt/lidar/points: no odometry on rt/odom within"),
+  EXPECT_NE(err.find("ros2_bridge: rt/lidar/points: no base pose on rt/odom within"),
             std::string::npos)
       << err;
+}
+
+// Sends this process's stderr to a file that can be read while it is written to (gtest's capture
+// can be read only once it has ended).
+class StderrToFile {
+ public:
+  explicit StderrToFile(std::filesystem::path path) : path_(std::move(path)) {
+    std::fflush(stderr);
+    saved_ = dup(STDERR_FILENO);
+    const int fd = open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDERR_FILENO);
+    close(fd);
+  }
+  ~StderrToFile() {
+    std::fflush(stderr);
+    dup2(saved_, STDERR_FILENO);
+    close(saved_);
+    std::filesystem::remove_all(path_.parent_path());
+  }
+  std::string text() const { return testing::read_file(path_); }
+
+ private:
+  std::filesystem::path path_;
+  int saved_ = -1;
+};
+
+geometry_msgs::msg::TransformStamped transform(const char* parent, const char* child,
+                                               std::uint32_t nanosec, double x) {
+  geometry_msgs::msg::TransformStamped t;
+  t.header().stamp().sec(1);
+  t.header().stamp().nanosec(nanosec);
+  t.header().frame_id(parent);
+  t.child_frame_id(child);
+  t.transform().translation().x(x);
+  t.transform().rotation().w(1);
+  return t;
+}
+
+TEST(Ros2Bridge, WithPoseSourceTfTheCloudIsPlacedByOdomToBaseLinkOnTf) {
+  constexpr int kDomain = 195;
+  rt::Runtime stack(options(kDomain, "stack"));
+  rt::Runtime robot(options(kDomain, "robot"));
+  rt::Wakeup wake;
+  rt::Reader<gpmppi_msgs::msg::PointCloud> points(stack, rt::topics::kPoints, wake.waker());
+  rt::Reader<gpmppi_msgs::msg::Odometry> odom(stack, rt::topics::kOdom, wake.waker(), 10);
+  rt::Writer<sensor_msgs::msg::PointCloud2> lidar(
+      robot, {"rt/velodyne_points", rt::QosProfile::kSensorData});
+  // As tf2's TransformBroadcaster: reliable, volatile.
+  rt::Writer<tf2_msgs::msg::TFMessage> tf(robot, {"rt/tf", rt::QosProfile::kStream});
+  rt::Context context{stack, rt::Mode::kRealtime, "test", ""};
+  BridgeComponent::Params p;
+  p.pose_source = "tf";
+  p.sensor_x = 0.5;
+  BridgeComponent bridge(context, p);
+  StderrToFile err(testing::test_dir("gpmppi_bridge_tf") / "stderr.txt");
+  bridge.start();
+  ASSERT_TRUE(tf.wait_for_readers(1, 10s));
+  ASSERT_TRUE(lidar.wait_for_readers(1, 10s));
+  ASSERT_TRUE(points.wait_for_writers(1, 10s));
+  // odom <- base_link at 1.0 s (x = 1) and 1.1 s (x = 2), each beside a wheel's transform.
+  for (const auto& [ns, x] : {std::pair{0u, 1.0}, std::pair{100'000'000u, 2.0}}) {
+    tf2_msgs::msg::TFMessage m;
+    m.transforms({transform("base_link", "wheel", ns, 7.0), transform("odom", "base_link", ns, x)});
+    tf.write(m);
+  }
+  int odoms = 0;
+  ASSERT_TRUE(within(wake, [&] {
+    odom.take([&](const gpmppi_msgs::msg::Odometry& m, const rt::SampleMeta&) {
+      EXPECT_FLOAT_EQ(m.x(), odoms == 0 ? 1.0f : 2.0f);
+      EXPECT_NEAR(m.linear_velocity(), odoms == 0 ? 0.0 : 10.0, 1e-4);
+      ++odoms;
+    });
+    return odoms == 2;
+  }));
+  lidar.write(cloud(1, 50'000'000));
+  bool got_cloud = false;
+  ASSERT_TRUE(within(wake, [&] {
+    points.take([&](const gpmppi_msgs::msg::PointCloud& m, const rt::SampleMeta&) {
+      got_cloud = true;
+      EXPECT_NEAR(m.sensor_pose().x(), 1.5 + 0.5, 1e-5);  // interpolated base + sensor_x
+    });
+    return got_cloud;
+  }));
+  lidar.write(cloud(9, 0));  // no transform near 9 s: dropped and said so
+  const std::string said =
+      "ros2_bridge: rt/velodyne_points: no base pose on rt/tf (odom <- base_link) within";
+  EXPECT_TRUE(
+      gpmppi::testing::eventually([&] { return err.text().find(said) != std::string::npos; }, 10s))
+      << err.text();
+  bridge.stop();
 }
 
 TEST(Ros2Bridge, AQosMismatchIsNamedOnBothSides) {

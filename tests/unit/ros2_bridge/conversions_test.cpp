@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "geometry_msgs/msg/TransformStamped.h"
 #include "gpmppi_msgs/msg/Costmap.h"
 #include "gpmppi_msgs/msg/Odometry.h"
 #include "gpmppi_msgs/msg/Plan.h"
@@ -267,6 +268,34 @@ TEST(Ros2Conversions, OdometryBecomesTheStacksOdometry) {
   EXPECT_FLOAT_EQ(out.angular_velocity(), -0.3f);
   m.pose().pose().position().y(NAN);
   EXPECT_TRUE(to_internal(m, out));
+}
+
+TEST(Ros2Conversions, ATfBasePoseBecomesTheStacksOdometryWithVelocitiesSinceTheLast) {
+  geometry_msgs::msg::TransformStamped t;
+  t.header().stamp().sec(2);
+  t.header().stamp().nanosec(100'000'000);
+  t.transform().translation().x(1.2);
+  t.transform().translation().y(0.5);
+  t.transform().rotation().z(std::sin(0.1));
+  t.transform().rotation().w(std::cos(0.1));
+  PoseSample pose;
+  ASSERT_FALSE(to_pose(t, pose));
+  EXPECT_EQ(pose.stamp_ns, 2'100'000'000);
+  EXPECT_NEAR(pose.yaw, 0.2, 1e-12);
+  // 0.1 s before: 0.1 m behind along the heading and turned 0.05 rad less.
+  const PoseSample before{2'000'000'000, 1.2 - 0.1 * std::cos(0.2), 0.5 - 0.1 * std::sin(0.2),
+                          0.15};
+  gpmppi_msgs::msg::Odometry out;
+  to_internal(pose, before, out);
+  EXPECT_EQ(out.stamp().sec(), 2);
+  EXPECT_EQ(out.stamp().nanosec(), 100'000'000u);
+  EXPECT_FLOAT_EQ(out.x(), 1.2f);
+  EXPECT_NEAR(out.linear_velocity(), 1.0, 1e-5);
+  EXPECT_NEAR(out.angular_velocity(), 0.5, 1e-5);
+  to_internal(pose, std::nullopt, out);  // the first: at rest
+  EXPECT_EQ(out.linear_velocity(), 0.0f);
+  t.transform().translation().x(INFINITY);
+  EXPECT_TRUE(to_pose(t, pose));
 }
 
 }  // namespace
