@@ -43,6 +43,7 @@ const rt::TopicKeys& BridgeComponent::topics() {
                                     {"goal", "/goal_pose"},
                                     {"costmap_grid", "/gpmppi/costmap_grid"},
                                     {"path", "/gpmppi/path"},
+                                    {"markers", "/gpmppi/markers"},
                                     {"clock", "/clock"},
                                     {"tf", "/tf"},
                                     {"tf_static", "/tf_static"}};
@@ -56,6 +57,7 @@ struct BridgeComponent::Impl {
         goal_name(rt::topic_name(c.remap, "goal", topics())),
         grid_name(rt::topic_name(c.remap, "costmap_grid", topics())),
         path_name(rt::topic_name(c.remap, "path", topics())),
+        markers_name(rt::topic_name(c.remap, "markers", topics())),
         clock_name(rt::topic_name(c.remap, "clock", topics())),
         tf_name(rt::topic_name(c.remap, "tf", topics())),
         tf_static_name(rt::topic_name(c.remap, "tf_static", topics())),
@@ -64,6 +66,7 @@ struct BridgeComponent::Impl {
         goal_in(c.runtime, {goal_name, rt::QosProfile::kCommand}, wake),
         costmap_in(c.runtime, rt::topics::kCostmap, wake),
         plan_in(c.runtime, rt::topics::kPlan, wake),
+        subgoal_in(c.runtime, rt::topics::kSubgoal, wake),
         clock_in(c.runtime, rt::topics::kClock, wake),
         tf_in(c.runtime, {tf_name, rt::QosProfile::kSensorData}, wake, 100),
         tf_static_in(c.runtime, {tf_static_name, rt::QosProfile::kLatched}, wake, 100),
@@ -72,15 +75,17 @@ struct BridgeComponent::Impl {
         goal_out(c.runtime, rt::topics::kGoal),
         grid_out(c.runtime, {grid_name, rt::QosProfile::kLatched}),
         path_out(c.runtime, {path_name, rt::QosProfile::kStream}),
+        markers_out(c.runtime, {markers_name, rt::QosProfile::kStream}),
         clock_out(c.runtime, {clock_name, rt::QosProfile::kCommand}) {}
 
-  std::string points_name, odom_name, goal_name, grid_name, path_name, clock_name, tf_name,
-      tf_static_name;
+  std::string points_name, odom_name, goal_name, grid_name, path_name, markers_name, clock_name,
+      tf_name, tf_static_name;
   rt::Reader<sensor_msgs::msg::PointCloud2> points_in;
   rt::Reader<nav_msgs::msg::Odometry> odom_in;
   rt::Reader<geometry_msgs::msg::PoseStamped> goal_in;
   rt::Reader<Costmap> costmap_in;
   rt::Reader<Plan> plan_in;
+  rt::Reader<gpmppi_msgs::msg::Subgoal> subgoal_in;
   rt::Reader<gpmppi_msgs::msg::Clock> clock_in;
   rt::Reader<tf2_msgs::msg::TFMessage> tf_in, tf_static_in;
   rt::Writer<gpmppi_msgs::msg::PointCloud> points_out;
@@ -88,6 +93,7 @@ struct BridgeComponent::Impl {
   rt::Writer<gpmppi_msgs::msg::Goal> goal_out;
   rt::Writer<nav_msgs::msg::OccupancyGrid> grid_out;
   rt::Writer<nav_msgs::msg::Path> path_out;
+  rt::Writer<visualization_msgs::msg::MarkerArray> markers_out;
   rt::Writer<rosgraph_msgs::msg::Clock> clock_out;
 
   PoseHistory history;
@@ -113,6 +119,8 @@ struct BridgeComponent::Impl {
   std::vector<Point> points;
   nav_msgs::msg::OccupancyGrid grid;
   nav_msgs::msg::Path path;
+  std::optional<Plan> last_plan;  // its mode and target, for the markers
+  visualization_msgs::msg::MarkerArray markers;
   std::uint32_t seq = 0, goal_id = 0;
   rt::RateLimitedLog log{"ros2_bridge"};
 };
@@ -216,6 +224,11 @@ void BridgeComponent::run() {
     s.plan_in.take_latest([&](const Plan& m, const rt::SampleMeta&) {
       to_path(m, params_.frame_id, s.path);
       s.path_out.write(s.path);
+      s.last_plan = m;
+    });
+    s.subgoal_in.take_latest([&](const gpmppi_msgs::msg::Subgoal& m, const rt::SampleMeta&) {
+      to_markers(m, s.last_plan ? &*s.last_plan : nullptr, params_.frame_id, s.markers);
+      s.markers_out.write(s.markers);
     });
     // The simulator's time, for ROS 2 nodes run with use_sim_time (a robot has no such clock).
     s.clock_in.take_latest([&](const gpmppi_msgs::msg::Clock& m, const rt::SampleMeta&) {

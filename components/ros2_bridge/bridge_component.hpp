@@ -1,7 +1,8 @@
 #pragma once
 // The stack's edge toward a ROS 2 robot (docs/ros2.md): standard PointCloud2, Odometry or /tf,
 // PoseStamped and /tf_static in, the stack's own types out to the costmap, perception and planner;
-// their Costmap and Plan back out as OccupancyGrid and Path, and the simulator's time as /clock.
+// their Costmap and Plan back out as OccupancyGrid and Path, the guidance as a MarkerArray, and
+// the simulator's time as /clock.
 // The planner writes geometry_msgs/Twist on /cmd_vel itself. Zero-copy stays inside the stack; only
 // this component serializes.
 

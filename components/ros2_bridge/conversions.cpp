@@ -12,12 +12,14 @@
 #include "gpmppi_msgs/msg/Odometry.h"
 #include "gpmppi_msgs/msg/Plan.h"
 #include "gpmppi_msgs/msg/PointCloud.h"
+#include "gpmppi_msgs/msg/Subgoal.h"
 #include "nav_msgs/msg/OccupancyGrid.h"
 #include "nav_msgs/msg/Odometry.h"
 #include "nav_msgs/msg/Path.h"
 #include "runtime/bounds.hpp"
 #include "runtime/stamp.hpp"
 #include "sensor_msgs/msg/PointCloud2.h"
+#include "visualization_msgs/msg/MarkerArray.h"
 
 namespace gpmppi::ros2_bridge {
 
@@ -143,6 +145,77 @@ void to_path(const gpmppi_msgs::msg::Plan& plan, const std::string& frame,
     q.pose().orientation().y(0);
     q.pose().orientation().z(std::sin(p.yaw() / 2.0));
     q.pose().orientation().w(std::cos(p.yaw() / 2.0));
+  }
+}
+
+namespace {
+
+visualization_msgs::msg::Marker marker(const builtin_interfaces::msg::Time& stamp,
+                                       const std::string& frame, const char* ns, std::int32_t type,
+                                       double size, float r, float g, float b) {
+  visualization_msgs::msg::Marker m;
+  m.header().stamp(stamp);
+  m.header().frame_id(frame);
+  m.ns(ns);
+  m.type(type);
+  m.pose().orientation().w(1);
+  m.scale().x(size);
+  m.scale().y(size);
+  m.scale().z(size);
+  m.color().r(r);
+  m.color().g(g);
+  m.color().b(b);
+  m.color().a(1);
+  return m;
+}
+
+const char* mode_name(std::uint32_t mode) {
+  namespace k = gpmppi_msgs::msg::Plan_Constants;
+  return mode == k::SM ? "GP-MPPI simple mode" : mode == k::RM ? "GP-MPPI recovery mode" : "direct";
+}
+
+}  // namespace
+
+void to_markers(const gpmppi_msgs::msg::Subgoal& subgoal, const gpmppi_msgs::msg::Plan* plan,
+                const std::string& frame, visualization_msgs::msg::MarkerArray& out) {
+  namespace k = gpmppi_msgs::msg::Subgoal_Constants;
+  namespace v = visualization_msgs::msg::Marker_Constants;
+  const auto& stamp = subgoal.stamp();
+  auto& markers = out.markers();
+  markers.clear();
+  auto& candidates = markers.emplace_back(
+      marker(stamp, frame, "gpmppi/candidates", v::SPHERE_LIST, 0.15, 0.8f, 0.6f, 1.0f));
+  const std::uint32_t n = std::min<std::uint32_t>(subgoal.candidate_count(), k::CAPACITY);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    geometry_msgs::msg::Point p;
+    p.x(subgoal.candidates()[i].x());
+    p.y(subgoal.candidates()[i].y());
+    candidates.points().push_back(p);
+  }
+  if (n == 0) candidates.action(v::DELETE);
+  auto& chosen = markers.emplace_back(
+      marker(stamp, frame, "gpmppi/subgoal", v::SPHERE, 0.35, 0.55f, 0.1f, 0.7f));
+  if (subgoal.status() == k::FRONTIER || subgoal.status() == k::GOAL_VISIBLE) {
+    chosen.pose().position().x(subgoal.x());
+    chosen.pose().position().y(subgoal.y());
+  } else {
+    chosen.action(v::DELETE);
+  }
+  auto& target = markers.emplace_back(
+      marker(stamp, frame, "gpmppi/target", v::CYLINDER, 0.25, 0.85f, 0.1f, 0.1f));
+  auto& mode = markers.emplace_back(
+      marker(stamp, frame, "gpmppi/mode", v::TEXT_VIEW_FACING, 0.35, 1.0f, 1.0f, 1.0f));
+  if (plan && plan->count() > 0) {
+    target.pose().position().x(plan->target_x());
+    target.pose().position().y(plan->target_y());
+    target.scale().z(0.05);
+    mode.pose().position().x(plan->poses()[0].x());
+    mode.pose().position().y(plan->poses()[0].y());
+    mode.pose().position().z(1.0);
+    mode.text(mode_name(plan->mode()));
+  } else {
+    target.action(v::DELETE);
+    mode.action(v::DELETE);
   }
 }
 

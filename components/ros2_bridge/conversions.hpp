@@ -27,12 +27,16 @@ class TransformStamped;
 namespace builtin_interfaces::msg {
 class Time;
 }
+namespace visualization_msgs::msg {
+class MarkerArray;
+}
 namespace gpmppi_msgs::msg {
 class Costmap;
 class Goal;
 class Odometry;
 class Plan;
 class PointCloud;
+class Subgoal;
 }  // namespace gpmppi_msgs::msg
 
 namespace gpmppi::ros2_bridge {
@@ -67,6 +71,13 @@ void to_occupancy_grid(const gpmppi_msgs::msg::Costmap& costmap, const std::stri
 /// The plan's optimal trajectory as a Path in frame.
 void to_path(const gpmppi_msgs::msg::Plan& plan, const std::string& frame,
              nav_msgs::msg::Path& path);
+
+/// What RViz draws of the guidance, in frame: the subgoal candidates (ns "gpmppi/candidates", a
+/// sphere list), the recommended subgoal ("gpmppi/subgoal"), and, with a plan, the target MPPI
+/// steers to ("gpmppi/target") and the mode as text above the robot ("gpmppi/mode"). Markers with
+/// nothing to show are deleted, so that RViz does not keep stale ones.
+void to_markers(const gpmppi_msgs::msg::Subgoal& subgoal, const gpmppi_msgs::msg::Plan* plan,
+                const std::string& frame, visualization_msgs::msg::MarkerArray& out);
 
 /// The rotation about z of a unit quaternion.
 double yaw_of(const geometry_msgs::msg::Quaternion& q);

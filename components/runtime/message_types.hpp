@@ -29,6 +29,7 @@
 #include "runtime.hpp"
 #include "sensor_msgs/msg/PointCloud2PubSubTypes.h"
 #include "tf2_msgs/msg/TFMessagePubSubTypes.h"
+#include "visualization_msgs/msg/MarkerArrayPubSubTypes.h"
 
 namespace gpmppi::runtime {
 
@@ -58,7 +59,8 @@ struct PubSubTypeOf;
   X(nav_msgs::msg::Path, nav_msgs::msg::PathPubSubType, false)                           \
   X(rosgraph_msgs::msg::Clock, rosgraph_msgs::msg::ClockPubSubType, false)               \
   X(geometry_msgs::msg::TwistStamped, geometry_msgs::msg::TwistStampedPubSubType, false) \
-  X(tf2_msgs::msg::TFMessage, tf2_msgs::msg::TFMessagePubSubType, false)
+  X(tf2_msgs::msg::TFMessage, tf2_msgs::msg::TFMessagePubSubType, false)                 \
+  X(visualization_msgs::msg::MarkerArray, visualization_msgs::msg::MarkerArrayPubSubType, false)
 
 #define GPMPPI_PUBSUB_TRAIT(type, pubsub, plain) \
   template <>                                    \

@@ -86,6 +86,7 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
   rt::Reader<gpmppi_msgs::msg::Goal> goal(stack, rt::topics::kGoal, wake.waker());
   rt::Writer<gpmppi_msgs::msg::Costmap> costmap(stack, rt::topics::kCostmap);
   rt::Writer<gpmppi_msgs::msg::Plan> plan(stack, rt::topics::kPlan);
+  rt::Writer<gpmppi_msgs::msg::Subgoal> subgoal(stack, rt::topics::kSubgoal);
   rt::Writer<gpmppi_msgs::msg::Clock> sim_clock(stack, rt::topics::kClock);
 
   rt::Writer<sensor_msgs::msg::PointCloud2> lidar(
@@ -98,12 +99,16 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
       robot, {"rt/gpmppi/costmap_grid", rt::QosProfile::kCommand}, wake.waker());
   rt::Reader<nav_msgs::msg::Path> path(robot, {"rt/gpmppi/path", rt::QosProfile::kCommand},
                                        wake.waker());
+  rt::Reader<visualization_msgs::msg::MarkerArray> markers(
+      robot, {"rt/gpmppi/markers", rt::QosProfile::kCommand}, wake.waker());
   rt::Reader<rosgraph_msgs::msg::Clock> clock(robot, {"rt/clock", rt::QosProfile::kSensorData},
                                               wake.waker());
   EXPECT_EQ(rt::make_type_support<nav_msgs::msg::Path>().get_type_name(),
             "nav_msgs::msg::dds_::Path_");
   EXPECT_EQ(rt::make_type_support<rosgraph_msgs::msg::Clock>().get_type_name(),
             "rosgraph_msgs::msg::dds_::Clock_");
+  EXPECT_EQ(rt::make_type_support<visualization_msgs::msg::MarkerArray>().get_type_name(),
+            "visualization_msgs::msg::dds_::MarkerArray_");
 
   rt::Context context{stack, rt::Mode::kRealtime, "test", "", {{"points", "/lidar/points"}}};
   BridgeComponent::Params p;
@@ -206,6 +211,25 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
       EXPECT_NEAR(m.poses()[2].pose().position().x(), 0.3, 1e-6);
     });
     return got_path;
+  }));
+  ASSERT_TRUE(subgoal.wait_for_readers(1, 10s));
+  ASSERT_TRUE(markers.wait_for_writers(1, 10s));
+  subgoal.publish([](gpmppi_msgs::msg::Subgoal& m) {
+    m.status(gpmppi_msgs::msg::Subgoal_Constants::FRONTIER);
+    m.x(1.5f);
+    m.candidate_count(1);
+    m.candidates()[0].x(1.5f);
+  });
+  bool got_markers = false;
+  ASSERT_TRUE(within(wake, [&] {
+    markers.take([&](const visualization_msgs::msg::MarkerArray& m, const rt::SampleMeta&) {
+      got_markers = true;
+      ASSERT_EQ(m.markers().size(), 4u);
+      EXPECT_EQ(m.markers()[1].ns(), "gpmppi/subgoal");
+      EXPECT_DOUBLE_EQ(m.markers()[1].pose().position().x(), 1.5);
+      EXPECT_EQ(m.markers()[3].text(), "direct");  // the plan above: mode 0
+    });
+    return got_markers;
   }));
   ASSERT_TRUE(sim_clock.wait_for_readers(1, 10s));
   ASSERT_TRUE(clock.wait_for_writers(1, 10s));

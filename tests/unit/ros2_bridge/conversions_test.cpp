@@ -12,10 +12,12 @@
 #include "gpmppi_msgs/msg/Odometry.h"
 #include "gpmppi_msgs/msg/Plan.h"
 #include "gpmppi_msgs/msg/PointCloud.h"
+#include "gpmppi_msgs/msg/Subgoal.h"
 #include "nav_msgs/msg/OccupancyGrid.h"
 #include "nav_msgs/msg/Odometry.h"
 #include "nav_msgs/msg/Path.h"
 #include "sensor_msgs/msg/PointCloud2.h"
+#include "visualization_msgs/msg/MarkerArray.h"
 
 namespace gpmppi::ros2_bridge {
 namespace {
@@ -296,6 +298,48 @@ TEST(Ros2Conversions, ATfBasePoseBecomesTheStacksOdometryWithVelocitiesSinceTheL
   EXPECT_EQ(out.linear_velocity(), 0.0f);
   t.transform().translation().x(INFINITY);
   EXPECT_TRUE(to_pose(t, pose));
+}
+
+TEST(Ros2Conversions, TheMarkersShowTheCandidatesTheSubgoalTheTargetAndTheMode) {
+  namespace k = gpmppi_msgs::msg::Subgoal_Constants;
+  namespace v = visualization_msgs::msg::Marker_Constants;
+  gpmppi_msgs::msg::Subgoal sub;
+  sub.stamp().sec(3);
+  sub.status(k::FRONTIER);
+  sub.candidate_count(2);
+  sub.candidates()[0].x(1);
+  sub.candidates()[1].x(2);
+  sub.candidates()[1].y(-1);
+  sub.x(2);
+  sub.y(-1);
+  gpmppi_msgs::msg::Plan plan;
+  plan.count(1);
+  plan.mode(gpmppi_msgs::msg::Plan_Constants::RM);
+  plan.target_x(2);
+  plan.target_y(-1);
+  plan.poses()[0].x(0.5);
+  visualization_msgs::msg::MarkerArray out;
+  to_markers(sub, &plan, "odom", out);
+  ASSERT_EQ(out.markers().size(), 4u);
+  const auto& candidates = out.markers()[0];
+  EXPECT_EQ(candidates.ns(), "gpmppi/candidates");
+  EXPECT_EQ(candidates.type(), v::SPHERE_LIST);
+  EXPECT_EQ(candidates.header().frame_id(), "odom");
+  EXPECT_EQ(candidates.header().stamp().sec(), 3);
+  ASSERT_EQ(candidates.points().size(), 2u);
+  EXPECT_EQ(candidates.points()[1].y(), -1);
+  EXPECT_EQ(out.markers()[1].action(), v::ADD);
+  EXPECT_EQ(out.markers()[1].pose().position().x(), 2);
+  EXPECT_EQ(out.markers()[2].pose().position().y(), -1);  // the target
+  EXPECT_EQ(out.markers()[3].text(), "GP-MPPI recovery mode");
+  EXPECT_EQ(out.markers()[3].pose().position().x(), 0.5);  // above the robot
+  for (const auto& m : out.markers()) EXPECT_EQ(m.pose().orientation().w(), 1) << m.ns();
+  // No subgoal and no plan: the markers are deleted, not left stale.
+  sub.status(k::NO_FRONTIER);
+  sub.candidate_count(0);
+  to_markers(sub, nullptr, "odom", out);
+  ASSERT_EQ(out.markers().size(), 4u);
+  for (const auto& m : out.markers()) EXPECT_EQ(m.action(), v::DELETE) << m.ns();
 }
 
 }  // namespace
