@@ -45,9 +45,15 @@ add_library(gpmppi_ros2_bridge STATIC ros2_bridge/conversions.cpp ros2_bridge/br
 target_link_libraries(gpmppi_ros2_bridge PUBLIC gpmppi::runtime PRIVATE gpmppi::flags)
 add_library(gpmppi::ros2_bridge ALIAS gpmppi_ros2_bridge)
 
+add_library(gpmppi_cmd_mux_component STATIC cmd_mux/cmd_mux_component.cpp)
+target_link_libraries(gpmppi_cmd_mux_component PUBLIC gpmppi::runtime gpmppi::cmd_mux
+                      PRIVATE gpmppi::flags)
+add_library(gpmppi::cmd_mux_component ALIAS gpmppi_cmd_mux_component)
+
 # Every component, registered by type name.
 add_library(gpmppi_components STATIC registry_all.cpp)
 target_link_libraries(gpmppi_components PUBLIC gpmppi::runtime gpmppi::demo gpmppi::sim_component
                       gpmppi::planner gpmppi::costmap_component gpmppi::perception_component
-                      gpmppi::recording gpmppi::ros2_bridge PRIVATE gpmppi::flags)
+                      gpmppi::recording gpmppi::ros2_bridge gpmppi::cmd_mux_component
+                      PRIVATE gpmppi::flags)
 add_library(gpmppi::components ALIAS gpmppi_components)

@@ -1,4 +1,5 @@
 // The one place that lists every component type of the stack.
+#include "cmd_mux/cmd_mux_component.hpp"
 #include "costmap/costmap_component.hpp"
 #include "demo/cloud_follower.hpp"
 #include "demo/cloud_source.hpp"
@@ -25,6 +26,8 @@ const Registry& component_registry() {
                                            "SGP occupancy surface and GP-subgoal recommender");
     r.add<ros2_bridge::BridgeComponent>(
         "ros2_bridge", "a ROS 2 robot's PointCloud2, Odometry, goal in; OccupancyGrid, Path out");
+    r.add<cmd_mux::CmdMuxComponent>(
+        "cmd_mux", "navigation and teleop commands by priority, and an e-stop, to /cmd_vel");
     r.add<recording::RecorderComponent>("recorder", "records topics to an MCAP file (Foxglove)");
     return r;
   }();

@@ -7,6 +7,11 @@ add_library(gpmppi_config INTERFACE)
 target_include_directories(gpmppi_config INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(gpmppi::config ALIAS gpmppi_config)
 
+add_library(gpmppi_cmd_mux STATIC cmd_mux/command_mux.cpp)
+target_include_directories(gpmppi_cmd_mux PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gpmppi_cmd_mux PUBLIC gpmppi::config PRIVATE gpmppi::flags)
+add_library(gpmppi::cmd_mux ALIAS gpmppi_cmd_mux)
+
 add_library(gpmppi_sim STATIC
   sim/diff_drive.cpp
   sim/episode.cpp

@@ -29,6 +29,8 @@ gtest_discover_tests(schedule_test)
 gpmppi_test(launch_cfg_test unit/launch_cfg_test.cpp gpmppi::components)
 target_compile_definitions(launch_cfg_test PRIVATE GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(launch_cfg_test)
+gpmppi_test(command_mux_test unit/cmd_mux/command_mux_test.cpp gpmppi::cmd_mux)
+gtest_discover_tests(command_mux_test)
 gpmppi_test(ros2_conversions_test unit/ros2_bridge/conversions_test.cpp gpmppi::ros2_bridge)
 gtest_discover_tests(ros2_conversions_test)
 foreach(t ray scene world_file world_generators lidar diff_drive episode)
@@ -100,6 +102,12 @@ gpmppi_test(ros2_bridge_test integration/ros2_bridge_test.cpp gpmppi::ros2_bridg
 target_sources(ros2_bridge_test PRIVATE support/shm_cleanup.cpp)
 target_include_directories(ros2_bridge_test PRIVATE support)
 gtest_discover_tests(ros2_bridge_test PROPERTIES RESOURCE_LOCK dev_shm)
+
+gpmppi_test(cmd_mux_component_test integration/cmd_mux_component_test.cpp
+            gpmppi::cmd_mux_component)
+target_sources(cmd_mux_component_test PRIVATE support/shm_cleanup.cpp)
+target_include_directories(cmd_mux_component_test PRIVATE support)
+gtest_discover_tests(cmd_mux_component_test PROPERTIES RESOURCE_LOCK dev_shm)
 
 gpmppi_test(costmap_component_test integration/costmap_component_test.cpp gpmppi::costmap_component
             gpmppi::sim)

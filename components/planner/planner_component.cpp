@@ -68,8 +68,14 @@ mppi::MppiParams optimizer_params(mppi::MppiParams m, mppi::Controller controlle
 
 }  // namespace
 
+const rt::TopicKeys& PlannerComponent::topics() {
+  static const rt::TopicKeys topics{{"cmd_vel", "/cmd_vel"}};
+  return topics;
+}
+
 struct PlannerComponent::Impl {
-  Impl(rt::Runtime& runtime, const Params& p, std::function<void()> wake)
+  Impl(rt::Runtime& runtime, const std::string& cmd_vel, const Params& p,
+       std::function<void()> wake)
       : controller(mppi::parse_controller(p.controller)),
         optimizer(optimizer_params(p.mppi, controller)),
         guidance(controller, p.guidance),
@@ -84,9 +90,10 @@ struct PlannerComponent::Impl {
     // The one cmd_vel topic carries one type: Twist, or TwistStamped for a robot that wants it.
     if (p.cmd_vel_stamped) {
       cmd_stamped.emplace(runtime, rt::TopicSpec<geometry_msgs::msg::TwistStamped>{
-                                       rt::topics::kCmdVel.name, rt::topics::kCmdVel.qos});
+                                       cmd_vel, rt::topics::kCmdVel.qos});
     } else {
-      cmd.emplace(runtime, rt::topics::kCmdVel);
+      cmd.emplace(runtime,
+                  rt::TopicSpec<geometry_msgs::msg::Twist>{cmd_vel, rt::topics::kCmdVel.qos});
     }
   }
 
@@ -255,7 +262,9 @@ struct PlannerComponent::Impl {
 
 PlannerComponent::PlannerComponent(rt::Context& context, const Params& params)
     : params_(params), mode_(context.mode) {
-  impl_ = std::make_unique<Impl>(context.runtime, params_, worker_.waker());
+  impl_ =
+      std::make_unique<Impl>(context.runtime, rt::topic_name(context.remap, "cmd_vel", topics()),
+                             params_, worker_.waker());
   impl_->goal_tolerance = params_.goal_tolerance;
   impl_->goal_yaw_tolerance = params_.goal_yaw_tolerance;
   impl_->predicted.reserve(static_cast<std::size_t>(params_.mppi.horizon));

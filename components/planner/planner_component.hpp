@@ -59,6 +59,9 @@ class PlannerComponent : public runtime::Component {
     Params with_preset() const;
   };
 
+  /// cmd_vel (/cmd_vel): remap it to a command mux's input (cmd_mux, navigation).
+  static const runtime::TopicKeys& topics();
+
   PlannerComponent(runtime::Context& context, const Params& params);
   ~PlannerComponent() override;
   void start() override;

@@ -23,12 +23,15 @@ struct CycleStats {
   }
 };
 
-/// Fills a (loaned) Diagnostics sample for the component `name` (at most 32 bytes are kept).
+/// Fills a (loaned) Diagnostics sample for the component `name` in `state` (at most 32 bytes of
+/// each are kept).
 inline void fill_diagnostics(std::string_view name, std::int64_t stamp_ns, const CycleStats& s,
-                             gpmppi_msgs::msg::Diagnostics& d) {
+                             gpmppi_msgs::msg::Diagnostics& d, std::string_view state = {}) {
   to_stamp(stamp_ns, d.stamp());
   d.name().fill(0);
   std::copy_n(name.begin(), std::min(name.size(), d.name().size()), d.name().begin());
+  d.state().fill(0);
+  std::copy_n(state.begin(), std::min(state.size(), d.state().size()), d.state().begin());
   d.cycles(static_cast<std::uint32_t>(s.cycles));
   d.dropped(static_cast<std::uint32_t>(s.dropped));
   d.rejected(static_cast<std::uint32_t>(s.rejected));

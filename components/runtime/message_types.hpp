@@ -28,6 +28,7 @@
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
 #include "runtime.hpp"
 #include "sensor_msgs/msg/PointCloud2PubSubTypes.h"
+#include "std_msgs/msg/BoolPubSubTypes.h"
 #include "tf2_msgs/msg/TFMessagePubSubTypes.h"
 #include "visualization_msgs/msg/MarkerArrayPubSubTypes.h"
 
@@ -60,7 +61,8 @@ struct PubSubTypeOf;
   X(rosgraph_msgs::msg::Clock, rosgraph_msgs::msg::ClockPubSubType, false)               \
   X(geometry_msgs::msg::TwistStamped, geometry_msgs::msg::TwistStampedPubSubType, false) \
   X(tf2_msgs::msg::TFMessage, tf2_msgs::msg::TFMessagePubSubType, false)                 \
-  X(visualization_msgs::msg::MarkerArray, visualization_msgs::msg::MarkerArrayPubSubType, false)
+  X(visualization_msgs::msg::MarkerArray, visualization_msgs::msg::MarkerArrayPubSubType, false) \
+  X(std_msgs::msg::Bool, std_msgs::msg::BoolPubSubType, false)
 
 #define GPMPPI_PUBSUB_TRAIT(type, pubsub, plain) \
   template <>                                    \

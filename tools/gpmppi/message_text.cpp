@@ -123,11 +123,15 @@ std::string to_text(const gpmppi_msgs::msg::Clock& m) {
 
 std::string to_text(const gpmppi_msgs::msg::Diagnostics& m) {
   std::ostringstream o;
-  std::string name(m.name().begin(), m.name().end());
-  name.resize(name.find('\0') == std::string::npos ? name.size() : name.find('\0'));
-  o << "stamp: " << stamp(m.stamp()) << "\nname: " << name << "\ncycles: " << m.cycles()
+  const auto text = [](const auto& padded) {
+    std::string t(padded.begin(), padded.end());
+    t.resize(t.find('\0') == std::string::npos ? t.size() : t.find('\0'));
+    return t;
+  };
+  o << "stamp: " << stamp(m.stamp()) << "\nname: " << text(m.name()) << "\ncycles: " << m.cycles()
     << "\ndropped: " << m.dropped() << "\nrejected: " << m.rejected()
-    << "\ncycle_ms_mean: " << m.cycle_ms_mean() << "\ncycle_ms_max: " << m.cycle_ms_max();
+    << "\ncycle_ms_mean: " << m.cycle_ms_mean() << "\ncycle_ms_max: " << m.cycle_ms_max()
+    << "\nstate: " << text(m.state());
   return o.str();
 }
 

@@ -1,0 +1,136 @@
+#include "cmd_mux/cmd_mux_component.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "runtime/diagnostics.hpp"
+#include "runtime/log.hpp"
+#include "runtime/reader.hpp"
+#include "runtime/writer.hpp"
+
+namespace gpmppi::cmd_mux {
+
+namespace rt = gpmppi::runtime;
+using Clock = std::chrono::steady_clock;
+using geometry_msgs::msg::Twist;
+
+std::vector<std::string> CmdMuxComponent::Params::validate() const {
+  rt::Violations v("cmd_mux");
+  v.require(std::isfinite(rate_hz) && rate_hz >= 1 && rate_hz <= 1000, "rate_hz", rate_hz,
+            "in [1, 1000] Hz");
+  v.require(std::isfinite(diagnostics_hz) && diagnostics_hz > 0 && diagnostics_hz <= 100,
+            "diagnostics_hz", diagnostics_hz, "in (0, 100] Hz");
+  std::vector<std::string> out = v.take();
+  for (const auto& [name, input] : {std::pair{"navigation", &navigation}, {"teleop", &teleop}}) {
+    for (auto& e : input->validate(name)) out.push_back(std::move(e));
+  }
+  return out;
+}
+
+const rt::TopicKeys& CmdMuxComponent::topics() {
+  static const rt::TopicKeys topics{{"navigation", "/cmd_vel_nav"},
+                                    {"teleop", "/cmd_vel_teleop"},
+                                    {"estop", "/e_stop"},
+                                    {"cmd_vel", "/cmd_vel"}};
+  return topics;
+}
+
+struct CmdMuxComponent::Impl {
+  Impl(rt::Context& c, const Params& p, std::function<void()> wake)
+      : mux({{"navigation", p.navigation}, {"teleop", p.teleop}}),
+        estop_name(rt::topic_name(c.remap, "estop", topics())),
+        navigation(c.runtime,
+                   {rt::topic_name(c.remap, "navigation", topics()), rt::QosProfile::kCommand},
+                   wake),
+        teleop(c.runtime, {rt::topic_name(c.remap, "teleop", topics()), rt::QosProfile::kCommand},
+               wake),
+        // Transient-local, so that a mux started after the e-stop was pressed still holds it.
+        estop(c.runtime, {estop_name, rt::QosProfile::kLatched}, wake),
+        cmd(c.runtime, {rt::topic_name(c.remap, "cmd_vel", topics()), rt::QosProfile::kCommand}),
+        diagnostics(c.runtime, rt::topics::kDiagnostics) {}
+
+  double now() const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+  std::string state() const {
+    if (mux.estop()) return "e-stop";
+    return mux.active() ? mux.inputs()[*mux.active()].name : "none";
+  }
+  void write(const Command& c) {
+    Twist t;
+    t.linear().x(c.v);
+    t.angular().z(c.omega);
+    cmd.write(t);
+    stats.add_cycle(0);
+  }
+
+  CommandMux mux;
+  std::string estop_name;
+  rt::Reader<Twist> navigation, teleop;
+  rt::Reader<std_msgs::msg::Bool> estop;
+  rt::Writer<Twist> cmd;
+  rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
+  rt::CycleStats stats;  // cycles: commands to the base; rejected: non-finite input commands
+  Clock::time_point t0 = Clock::now();
+  std::string said = "none";
+  rt::RateLimitedLog log{"cmd_mux"};
+};
+
+CmdMuxComponent::CmdMuxComponent(rt::Context& context, const Params& params)
+    : params_(params),
+      mode_(context.mode),
+      impl_(std::make_unique<Impl>(context, params, worker_.waker())) {}
+
+CmdMuxComponent::~CmdMuxComponent() { stop(); }
+
+void CmdMuxComponent::start() {
+  worker_.start([this] { run(); });
+}
+
+void CmdMuxComponent::stop() { worker_.stop(); }
+
+void CmdMuxComponent::run() {
+  Impl& s = *impl_;
+  const auto period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(1.0 / params_.rate_hz));
+  const auto diag_period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(1.0 / params_.diagnostics_hz));
+  const bool lockstep = mode_ == rt::Mode::kLockstep;
+  auto next = Clock::now() + period, next_diag = Clock::now() + diag_period;
+  while (worker_.wait_until(lockstep ? next_diag : std::min(next, next_diag))) {
+    bool commanded = false;
+    s.estop.take(
+        [&](const std_msgs::msg::Bool& m, const rt::SampleMeta&) { s.mux.set_estop(m.data()); });
+    const auto take = [&](rt::Reader<Twist>& reader, std::size_t input) {
+      reader.take([&](const Twist& m, const rt::SampleMeta&) {
+        if (s.mux.command(input, {m.linear().x(), m.angular().z()}, s.now())) {
+          commanded = true;
+        } else {
+          ++s.stats.rejected;
+          s.log("input", s.mux.inputs()[input].name + ": a non-finite command; ignored");
+        }
+      });
+    };
+    take(s.navigation, 0);
+    take(s.teleop, 1);
+    const auto now = Clock::now();
+    if (lockstep ? commanded : now >= next) {
+      s.write(s.mux.output(s.now()));
+      while (next <= now) next += period;
+    }
+    if (const std::string state = s.state(); state != s.said) {
+      std::fprintf(stderr, "cmd_mux: %s -> %s\n", s.said.c_str(), state.c_str());
+      s.said = state;
+    }
+    if (now >= next_diag) {
+      s.diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
+        const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                            std::chrono::system_clock::now().time_since_epoch())
+                            .count();
+        rt::fill_diagnostics("cmd_mux", ns, s.stats, d, s.said);
+      });
+      while (next_diag <= now) next_diag += diag_period;
+    }
+  }
+}
+
+}  // namespace gpmppi::cmd_mux

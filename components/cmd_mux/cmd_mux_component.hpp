@@ -1,0 +1,55 @@
+#pragma once
+// The command mux in front of the base (core/cmd_mux, docs/ros2.md, Command mux): geometry_msgs/Twist on the
+// navigation and teleop inputs, a latched std_msgs/Bool e-stop, the winner on /cmd_vel, and which
+// input that is on rt/gpmppi/diagnostics (state: navigation, teleop, none or e-stop).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cmd_mux/command_mux.hpp"
+#include "runtime/component.hpp"
+#include "runtime/params.hpp"
+#include "runtime/worker.hpp"
+
+namespace gpmppi::cmd_mux {
+
+class CmdMuxComponent : public runtime::Component {
+ public:
+  struct Params {
+    InputParams navigation{10, 0.5};  ///< the planner (remap its cmd_vel to this input)
+    InputParams teleop{100, 0.5};     ///< a joystick or keyboard: over the planner
+    /// Realtime: commands to the base per second (zero once every input is silent). Lockstep:
+    /// one for each input command, as the sim waits for one per tick.
+    double rate_hz = 30;
+    double diagnostics_hz = 1;
+
+    template <class V>
+    void visit(V& v) {
+      v("navigation", navigation);
+      v("teleop", teleop);
+      v("rate_hz", rate_hz);
+      v("diagnostics_hz", diagnostics_hz);
+    }
+    std::vector<std::string> validate() const;
+  };
+
+  /// navigation (/cmd_vel_nav), teleop (/cmd_vel_teleop), estop (/e_stop), cmd_vel (/cmd_vel).
+  static const runtime::TopicKeys& topics();
+
+  CmdMuxComponent(runtime::Context& context, const Params& params);
+  ~CmdMuxComponent() override;
+  void start() override;
+  void stop() override;
+
+ private:
+  struct Impl;
+  void run();
+
+  Params params_;
+  runtime::Mode mode_;
+  runtime::Worker worker_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gpmppi::cmd_mux

@@ -1,0 +1,40 @@
+#include "cmd_mux/command_mux.hpp"
+
+#include <cmath>
+
+#include "config/violations.hpp"
+
+namespace gpmppi::cmd_mux {
+
+std::vector<std::string> InputParams::validate(const std::string& name) const {
+  config::Violations v("cmd_mux." + name);
+  v.require(std::isfinite(timeout) && timeout > 0 && timeout <= 60, "timeout", timeout,
+            "in (0, 60] s");
+  return v.take();
+}
+
+CommandMux::CommandMux(std::vector<Input> inputs)
+    : inputs_(std::move(inputs)), last_(inputs_.size()) {}
+
+bool CommandMux::command(std::size_t i, const Command& c, double t) {
+  if (i >= last_.size() || !std::isfinite(c.v) || !std::isfinite(c.omega)) return false;
+  last_[i] = {c, t, true};
+  return true;
+}
+
+Command CommandMux::output(double t) {
+  std::optional<std::size_t> best;
+  if (!estop_) {
+    for (std::size_t i = 0; i < inputs_.size(); ++i) {
+      const bool heard = last_[i].heard && t - last_[i].t <= inputs_[i].params.timeout;
+      if (heard && (!best || inputs_[i].params.priority > inputs_[*best].params.priority)) {
+        best = i;
+      }
+    }
+  }
+  if (best != active_) ++switches_;
+  active_ = best;
+  return best ? last_[*best].command : Command{};
+}
+
+}  // namespace gpmppi::cmd_mux
