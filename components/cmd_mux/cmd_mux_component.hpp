@@ -1,7 +1,8 @@
 #pragma once
-// The command mux in front of the base (core/cmd_mux, docs/ros2.md, Command mux): geometry_msgs/Twist on the
-// navigation and teleop inputs, a latched std_msgs/Bool e-stop, the winner on /cmd_vel, and which
-// input that is on rt/gpmppi/diagnostics (state: navigation, teleop, none or e-stop).
+// The command mux in front of the base (core/cmd_mux, docs/ros2.md, Command mux):
+// geometry_msgs/Twist on the navigation and teleop inputs, a latched std_msgs/Bool e-stop, the
+// winner on /cmd_vel, and which input that is on rt/gpmppi/diagnostics (state: navigation, teleop,
+// none or e-stop).
 
 #include <memory>
 #include <string>

@@ -38,29 +38,29 @@ template <class T>
 struct PubSubTypeOf;
 
 // X(message type, generated PubSubType, plain)
-#define GPMPPI_MESSAGE_TYPES(X)                                                          \
-  X(gpmppi_msgs::msg::PointCloud, gpmppi_msgs::msg::PointCloudPubSubType, true)          \
-  X(gpmppi_msgs::msg::Odometry, gpmppi_msgs::msg::OdometryPubSubType, true)              \
-  X(gpmppi_msgs::msg::Goal, gpmppi_msgs::msg::GoalPubSubType, true)                      \
-  X(gpmppi_msgs::msg::Costmap, gpmppi_msgs::msg::CostmapPubSubType, true)                \
-  X(gpmppi_msgs::msg::Subgoal, gpmppi_msgs::msg::SubgoalPubSubType, true)                \
-  X(gpmppi_msgs::msg::Plan, gpmppi_msgs::msg::PlanPubSubType, true)                      \
-  X(gpmppi_msgs::msg::Surface, gpmppi_msgs::msg::SurfacePubSubType, true)                \
-  X(gpmppi_msgs::msg::Clock, gpmppi_msgs::msg::ClockPubSubType, true)                    \
-  X(gpmppi_msgs::msg::Diagnostics, gpmppi_msgs::msg::DiagnosticsPubSubType, true)        \
-  X(geometry_msgs::msg::Twist, geometry_msgs::msg::TwistPubSubType, true)                \
-  X(gpmppi_bench::msg::Blob4K, gpmppi_bench::msg::Blob4KPubSubType, true)                \
-  X(gpmppi_bench::msg::Blob64K, gpmppi_bench::msg::Blob64KPubSubType, true)              \
-  X(gpmppi_bench::msg::Blob1M, gpmppi_bench::msg::Blob1MPubSubType, true)                \
-  X(gpmppi_bench::msg::Blob4M, gpmppi_bench::msg::Blob4MPubSubType, true)                \
-  X(geometry_msgs::msg::PoseStamped, geometry_msgs::msg::PoseStampedPubSubType, false)   \
-  X(sensor_msgs::msg::PointCloud2, sensor_msgs::msg::PointCloud2PubSubType, false)       \
-  X(nav_msgs::msg::Odometry, nav_msgs::msg::OdometryPubSubType, false)                   \
-  X(nav_msgs::msg::OccupancyGrid, nav_msgs::msg::OccupancyGridPubSubType, false)         \
-  X(nav_msgs::msg::Path, nav_msgs::msg::PathPubSubType, false)                           \
-  X(rosgraph_msgs::msg::Clock, rosgraph_msgs::msg::ClockPubSubType, false)               \
-  X(geometry_msgs::msg::TwistStamped, geometry_msgs::msg::TwistStampedPubSubType, false) \
-  X(tf2_msgs::msg::TFMessage, tf2_msgs::msg::TFMessagePubSubType, false)                 \
+#define GPMPPI_MESSAGE_TYPES(X)                                                                  \
+  X(gpmppi_msgs::msg::PointCloud, gpmppi_msgs::msg::PointCloudPubSubType, true)                  \
+  X(gpmppi_msgs::msg::Odometry, gpmppi_msgs::msg::OdometryPubSubType, true)                      \
+  X(gpmppi_msgs::msg::Goal, gpmppi_msgs::msg::GoalPubSubType, true)                              \
+  X(gpmppi_msgs::msg::Costmap, gpmppi_msgs::msg::CostmapPubSubType, true)                        \
+  X(gpmppi_msgs::msg::Subgoal, gpmppi_msgs::msg::SubgoalPubSubType, true)                        \
+  X(gpmppi_msgs::msg::Plan, gpmppi_msgs::msg::PlanPubSubType, true)                              \
+  X(gpmppi_msgs::msg::Surface, gpmppi_msgs::msg::SurfacePubSubType, true)                        \
+  X(gpmppi_msgs::msg::Clock, gpmppi_msgs::msg::ClockPubSubType, true)                            \
+  X(gpmppi_msgs::msg::Diagnostics, gpmppi_msgs::msg::DiagnosticsPubSubType, true)                \
+  X(geometry_msgs::msg::Twist, geometry_msgs::msg::TwistPubSubType, true)                        \
+  X(gpmppi_bench::msg::Blob4K, gpmppi_bench::msg::Blob4KPubSubType, true)                        \
+  X(gpmppi_bench::msg::Blob64K, gpmppi_bench::msg::Blob64KPubSubType, true)                      \
+  X(gpmppi_bench::msg::Blob1M, gpmppi_bench::msg::Blob1MPubSubType, true)                        \
+  X(gpmppi_bench::msg::Blob4M, gpmppi_bench::msg::Blob4MPubSubType, true)                        \
+  X(geometry_msgs::msg::PoseStamped, geometry_msgs::msg::PoseStampedPubSubType, false)           \
+  X(sensor_msgs::msg::PointCloud2, sensor_msgs::msg::PointCloud2PubSubType, false)               \
+  X(nav_msgs::msg::Odometry, nav_msgs::msg::OdometryPubSubType, false)                           \
+  X(nav_msgs::msg::OccupancyGrid, nav_msgs::msg::OccupancyGridPubSubType, false)                 \
+  X(nav_msgs::msg::Path, nav_msgs::msg::PathPubSubType, false)                                   \
+  X(rosgraph_msgs::msg::Clock, rosgraph_msgs::msg::ClockPubSubType, false)                       \
+  X(geometry_msgs::msg::TwistStamped, geometry_msgs::msg::TwistStampedPubSubType, false)         \
+  X(tf2_msgs::msg::TFMessage, tf2_msgs::msg::TFMessagePubSubType, false)                         \
   X(visualization_msgs::msg::MarkerArray, visualization_msgs::msg::MarkerArrayPubSubType, false) \
   X(std_msgs::msg::Bool, std_msgs::msg::BoolPubSubType, false)
 
