@@ -61,6 +61,7 @@ Target Guidance::choose(double x, double y, const Target& goal,
       (trail_.empty() ||
        std::hypot(trail_.back().x - x, trail_.back().y - y) >= params_.visited_radius / 2)) {
     trail_.push_back({x, y});
+    if (trail_.size() > kTrailPoints) trail_.pop_front();
   }
   switch (controller_) {
     case Controller::kMppi:

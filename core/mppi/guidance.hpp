@@ -3,6 +3,7 @@
 // simple mode), or the goal with the subgoal taking over while the robot is about to stall
 // (GP-MPPI recovery mode).
 
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -121,7 +122,10 @@ class Guidance {
   struct Point {
     double x, y;
   };
-  std::vector<Point> trail_;  ///< where the robot has been, visited_radius / 2 apart
+  /// Where the robot has been, visited_radius / 2 apart; the last kTrailPoints only (1 km at the
+  /// default radius), so that scoring stays cheap however long the robot drives.
+  static constexpr std::size_t kTrailPoints = 2000;
+  std::deque<Point> trail_;
 };
 
 }  // namespace gpmppi::mppi
