@@ -1,6 +1,5 @@
 # System tests run the gpmppi binary as users do. gpmppi_system_test(name timeout lock libs...):
-# lock is the ctest RESOURCE_LOCK (dev_shm for tests that share /dev/shm, none for one that makes
-# its own).
+# lock is the ctest RESOURCE_LOCK (dev_shm for tests that use this machine's /dev/shm, none).
 function(gpmppi_system_test name timeout lock)
   add_executable(${name} ${name}.cpp)
   if(lock STREQUAL "dev_shm")
@@ -21,4 +20,4 @@ endfunction()
 gpmppi_system_test(launch_system_test 600 dev_shm gpmppi::runtime)
 gpmppi_system_test(recording_system_test 600 dev_shm gpmppi::recording nlohmann_json::nlohmann_json)
 gpmppi_system_test(closed_loop_test 900 dev_shm gpmppi::runtime)
-gpmppi_system_test(two_hosts_test 600 none gpmppi::runtime)
+gpmppi_system_test(two_hosts_test 600 dev_shm gpmppi::runtime)

@@ -1,8 +1,10 @@
 // A split deployment across two hosts (docs/ros2.md, Across hosts): two network namespaces that
 // this test makes, joined by a veth pair, each with its own /dev/shm (so no shared memory can
 // join them); the costmap, perception and planner run in one, the simulated robot in the other,
-// over `--transport udp`, and the robot reaches the MU1 goal. Needs root (ip netns); skipped
-// without it, saying so.
+// over `--transport udp`, and the robot reaches the MU1 goal. And on one such host, a participant
+// with Fast DDS's default transports and discovery (as rmw_fastrtps, humble's and jazzy's default,
+// makes one) and the stack on its default loopback transport find each other. Needs root (ip
+// netns); skipped without it, saying so.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -54,10 +56,17 @@ class TwoHosts : public ::testing::Test {
   // so the process id is gpmppi's.
   std::vector<std::string> on(const std::string& ns, const std::string& file,
                               const std::string& process) const {
+    return in(ns, "launch " + file + " --process " + process + " --transport udp --domain " +
+                      std::to_string(kDomain));
+  }
+  // gpmppi with args on host ns, with a /dev/shm of its own (or this machine's: two processes
+  // of one host share theirs, and Fast DDS uses it between them).
+  static std::vector<std::string> in(const std::string& ns, const std::string& args,
+                                     bool own_shm = true) {
+    if (!own_shm) return {"/bin/sh", "-c", "exec ip netns exec " + ns + " " + kGpmppi + " " + args};
     return {"/bin/sh", "-c",
             "exec ip netns exec " + ns + " unshare -m /bin/sh -c 'mount -t tmpfs tmpfs /dev/shm" +
-                " && exec " + kGpmppi + " launch " + file + " --process " + process +
-                " --transport udp --domain " + std::to_string(kDomain) + "'"};
+                " && exec " + kGpmppi + " " + args + "'"};
   }
   std::string robot_, nav_;
   bool made_ = false;
@@ -88,6 +97,33 @@ TEST_F(TwoHosts, TheRobotReachesWithTheStackOnAnotherHostOverUdp) {
   std::printf("robot: %s", end.c_str());
   EXPECT_NE(end.find("\"outcome\": \"reached\""), std::string::npos) << robot.log() << nav.log();
   EXPECT_NE(end.find("\"refused\": 0"), std::string::npos) << end;
+  fs::remove_all(dir);
+}
+
+TEST_F(TwoHosts, ADefaultFastDdsParticipantAndTheLoopbackStackFindEachOther) {
+  const fs::path dir = testing::test_dir("gpmppi_default_discovery");
+  const std::string demo = std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/composed.yaml";
+  const std::string domain = " --domain " + std::to_string(kDomain + 1);
+  // The host has an interface besides lo (its veth), as a robot has, so Fast DDS's defaults
+  // announce on it and by multicast; the stack keeps to loopback.
+  for (const bool stack_is_default : {true, false}) {
+    const std::string tag = stack_is_default ? "stack_publishes" : "default_publishes";
+    Process publisher(in(nav_,
+                         "launch " + demo + " --composed --duration 20" + domain +
+                             (stack_is_default ? "" : " --transport udp"),
+                         false),
+                      (dir / (tag + "_launch.log")).string());
+    Process echo(in(nav_,
+                    "topic echo /cmd_vel -n 1 --duration 15" + domain +
+                        (stack_is_default ? " --transport udp" : ""),
+                    false),
+                 (dir / (tag + "_echo.log")).string());
+    const int status = echo.wait(std::chrono::seconds(30));
+    publisher.signal(SIGINT);
+    publisher.wait(std::chrono::seconds(20));
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << tag << ": " << echo.log();
+    EXPECT_NE(echo.log().find("linear: {x:"), std::string::npos) << tag << ": " << echo.log();
+  }
   fs::remove_all(dir);
 }
 
