@@ -1,16 +1,36 @@
 // Linked into every test binary that opens DDS participants: at exit, removes the Fast DDS
-// shared-memory files its own participants left behind (Fast DDS keeps its port files).
+// shared-memory files its own participants left behind (Fast DDS keeps its port files): those that
+// appeared while it ran and that no process holds, never one that was there before it started.
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <string>
 
 #include "runtime/shm_cleaner.hpp"
 
 namespace {
 
+std::set<std::string> fastdds_files() {
+  std::set<std::string> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator("/dev/shm", ec)) {
+    const std::string name = e.path().filename();
+    if (gpmppi::runtime::is_fastdds_shm_name(name)) out.insert(name);
+  }
+  return out;
+}
+
 class ShmCleanup : public ::testing::Environment {
  public:
+  void SetUp() override { before_ = fastdds_files(); }
   void TearDown() override {
-    gpmppi::runtime::clean_stale_shm("/dev/shm", std::chrono::seconds(0));
+    gpmppi::runtime::clean_stale_shm("/dev/shm", std::chrono::seconds(0), nullptr,
+                                     [&](const std::string& n) { return before_.count(n) == 0; });
   }
+
+ private:
+  std::set<std::string> before_;
 };
 
 const auto* const kRegistered = ::testing::AddGlobalTestEnvironment(new ShmCleanup);

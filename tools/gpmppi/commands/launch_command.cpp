@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "command.hpp"
@@ -51,11 +52,9 @@ std::string describe_status(int status) {
   return "status " + std::to_string(status);
 }
 
-// Removes the Fast DDS files in /dev/shm that no process holds, and says so: a killed launch
-// leaves megabytes there.
-void clean_shm(std::chrono::seconds min_age, const std::string& whose) {
-  std::uintmax_t bytes = 0;
-  const auto removed = rt::clean_stale_shm("/dev/shm", min_age, &bytes);
+// Says what a clean-up of /dev/shm removed: a killed launch leaves megabytes there.
+void say_removed(const std::vector<std::string>& removed, std::uintmax_t bytes,
+                 const std::string& whose) {
   if (removed.empty()) return;
   char mb[32];
   std::snprintf(mb, sizeof mb, "%.1f", static_cast<double>(bytes) / 1e6);
@@ -63,9 +62,21 @@ void clean_shm(std::chrono::seconds min_age, const std::string& whose) {
       whose);
 }
 
+// Removes the Fast DDS files this launch's processes held that none holds any more (ShmLedger:
+// never another stack's, which may live in a container whose processes /proc does not show).
+void clean_shm(rt::ShmLedger& ledger, const std::string& whose) {
+  std::uintmax_t bytes = 0;
+  const auto removed = ledger.clean(&bytes);
+  say_removed(removed, bytes, whose);
+}
+
 int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::ProcessEntry*>& entries,
                    int domain, bool data_sharing, const LaunchOptions& options) {
   int status = 0;
+  // The launcher of a composed run cleans up after itself; a split run's child leaves it to its
+  // launcher.
+  std::optional<rt::ShmLedger> ledger;
+  if (!options.process) ledger.emplace();
   {
     rt::RuntimeOptions ro;
     ro.domain_id = domain;
@@ -83,15 +94,17 @@ int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::Proce
     for (auto& c : containers) c->start();
     const auto end = deadline_after(options.duration);
     for (;;) {
+      if (ledger) ledger->record({getpid()});
       const int sig = wait_signal(std::min(end, Clock::now() + std::chrono::seconds(1)));
       if (sig == SIGUSR1) {
         for (auto& c : containers) c->save();
       }
       if (sig == SIGINT || sig == SIGTERM || Clock::now() >= end) break;
     }
+    if (ledger) ledger->record({getpid()});
     for (auto it = containers.rbegin(); it != containers.rend(); ++it) (*it)->stop();
   }
-  if (!options.process) clean_shm(std::chrono::seconds(0), "at the end");
+  if (ledger) clean_shm(*ledger, "at the end");
   return status;
 }
 
@@ -166,7 +179,13 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
     }
   };
   const auto end = deadline_after(options.duration);
+  rt::ShmLedger ledger;
   while (live() > 0) {
+    std::vector<int> pids;
+    for (const auto& c : children) {
+      if (c.running) pids.push_back(c.pid);
+    }
+    ledger.record(pids);
     auto wake = std::min({end, kill_at, Clock::now() + std::chrono::seconds(1)});
     for (const auto& c : children) wake = std::min(wake, c.restart_at);
     const int sig = wait_signal(wake);
@@ -187,7 +206,7 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
       c.restart_at = Clock::time_point::max();
       if (stopping) continue;  // a restart still waiting when the launch stops: none
       // A killed child leaves its segments behind; remove them before its successor starts.
-      clean_shm(std::chrono::seconds(0), "of " + c.entry->name);
+      clean_shm(ledger, "of " + c.entry->name);
       c.pid = spawn(options, *c.entry, domain);
       c.running = c.pid > 0;
     }
@@ -241,7 +260,7 @@ int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& optio
       }
     }
   }
-  clean_shm(std::chrono::seconds(0), "at the end");
+  clean_shm(ledger, "at the end");
   return config_error ? 2 : failed ? 1 : 0;
 }
 
@@ -297,7 +316,11 @@ int launch(const LaunchOptions& options) {
                 << " (launched on " << other << "); stop it or choose another --domain\n";
       return 2;
     }
-    clean_shm(std::chrono::seconds(1), "of an earlier launch");
+    {
+      std::uintmax_t bytes = 0;
+      const auto removed = rt::ShmLedger::clean_orphans("/dev/shm", "/dev/shm", &bytes);
+      say_removed(removed, bytes, "of an earlier launch that was killed");
+    }
     // Children (and components that end the launch, such as a sim with exit_on_end) find us here.
     setenv("GPMPPI_LAUNCHER_PID", std::to_string(getpid()).c_str(), 1);
     if (options.composed || file.processes.size() == 1) {
