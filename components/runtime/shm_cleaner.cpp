@@ -68,12 +68,17 @@ std::string pid_namespace() {
              : link.substr(open + 1, close - open - 1);
 }
 
-// The Fast DDS files of names under shm_dir that no process holds are removed; the names of
-// those that remain are returned.
+// The Fast DDS files of names under shm_dir that no process holds are removed, a lock file or
+// mutex only with the file it belongs to; the names of those that remain are returned.
 std::set<std::string> remove_unheld(const std::string& shm_dir, const std::set<std::string>& names,
                                     std::uintmax_t* bytes, std::vector<std::string>& removed) {
-  const auto gone = clean_stale_shm(shm_dir, std::chrono::seconds(0), bytes,
-                                    [&](const std::string& n) { return names.count(n) > 0; });
+  const std::string prefix = prefix_of(shm_dir);
+  const auto held_list = held_files(shm_dir);
+  const std::set<std::string> held(held_list.begin(), held_list.end());
+  const auto gone =
+      clean_stale_shm(shm_dir, std::chrono::seconds(0), bytes, [&](const std::string& n) {
+        return names.count(n) > 0 && held.count(prefix + shm_family(n)) == 0;
+      });
   removed.insert(removed.end(), gone.begin(), gone.end());
   std::set<std::string> left;
   for (const auto& n : names) {
@@ -100,6 +105,27 @@ void write_names(const std::string& path, const std::set<std::string>& names) {
 const char* const kLedgerPrefix = "gpmppi_shm_";
 
 }  // namespace
+
+std::set<std::string> fastdds_shm_names(const std::string& dir) {
+  std::set<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename();
+    if (is_fastdds_shm_name(name)) out.insert(name);
+  }
+  return out;
+}
+
+std::string shm_family(std::string name) {
+  for (const std::string suffix : {"_el", "_mutex"}) {
+    if (name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), std::string::npos, suffix) == 0) {
+      name.resize(name.size() - suffix.size());
+    }
+  }
+  if (name.rfind("sem.", 0) == 0) name.erase(0, 4);
+  return name;
+}
 
 std::vector<std::string> held_files(const std::string& dir) {
   const std::string prefix = prefix_of(dir);
@@ -160,8 +186,14 @@ void ShmLedger::record(const std::vector<int>& pids) {
   const std::size_t before = names_.size();
   for (const int pid : pids) {
     for (const auto& path : files_held_by(pid, shm_dir_)) {
-      const std::string name = fs::path(path).filename();
-      if (is_fastdds_shm_name(name)) names_.insert(name);
+      const std::string file = fs::path(path).filename();
+      if (!is_fastdds_shm_name(file)) continue;
+      // A segment comes with a lock file (_el) and a port with a named mutex (sem.*_mutex) that
+      // is mapped only while it is taken: they are ours with it.
+      const std::string name = shm_family(file);
+      names_.insert(name);
+      names_.insert(name + "_el");
+      names_.insert("sem." + name + "_mutex");
     }
   }
   if (names_.size() != before) save();

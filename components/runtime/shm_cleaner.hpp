@@ -16,6 +16,13 @@ namespace gpmppi::runtime {
 /// True for the names Fast DDS gives its files in /dev/shm.
 bool is_fastdds_shm_name(const std::string& name);
 
+/// The names of the Fast DDS files in dir now.
+std::set<std::string> fastdds_shm_names(const std::string& dir = "/dev/shm");
+
+/// The file a Fast DDS lock file (X_el) or named mutex (sem.X_mutex) belongs to: X; any other
+/// name is its own. A port's mutex is mapped only while it is taken, so it is in use while X is.
+std::string shm_family(std::string name);
+
 /// Every file under dir (full paths) that some process maps or holds open, read from /proc.
 std::vector<std::string> held_files(const std::string& dir = "/dev/shm");
 

@@ -35,7 +35,7 @@ TEST(MessageLayout, OurTypesArePlainWithRos2Names) {
                                           16 + 8 * 4 + 2 * 2048 * 4 + 64 * 16);
   expect_plain<gpmppi_msgs::msg::Clock>("gpmppi_msgs::msg::dds_::Clock_", 8 + 8);
   expect_plain<gpmppi_msgs::msg::Diagnostics>("gpmppi_msgs::msg::dds_::Diagnostics_",
-                                              8 + 32 + 5 * 4);
+                                              8 + 32 + 5 * 4 + 32);  // name, counters, state
 }
 
 TEST(MessageLayout, TwistIsTheRos2Type) {

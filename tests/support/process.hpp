@@ -106,23 +106,17 @@ inline std::string cmdline(pid_t pid) {
   return s;
 }
 
-/// Fast DDS files in /dev/shm.
-inline std::set<std::string> fastdds_shm_files() {
-  std::set<std::string> out;
-  for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
-    const std::string name = e.path().filename();
-    if (runtime::is_fastdds_shm_name(name)) out.insert(name);
-  }
-  return out;
-}
-
-/// Fast DDS files that appeared since before and that no live process holds.
+/// Fast DDS files that appeared since before and that no live process holds (a port's mutex is
+/// in use while its port is held: the test's own participants hold theirs).
 inline std::vector<std::string> leftover_shm_files(const std::set<std::string>& before) {
   const auto held = runtime::held_files("/dev/shm");
   const std::set<std::string> held_set(held.begin(), held.end());
   std::vector<std::string> out;
-  for (const auto& name : fastdds_shm_files()) {
-    if (!before.count(name) && !held_set.count("/dev/shm/" + name)) out.push_back(name);
+  for (const auto& name : runtime::fastdds_shm_names()) {
+    if (!before.count(name) && !held_set.count("/dev/shm/" + name) &&
+        !held_set.count("/dev/shm/" + runtime::shm_family(name))) {
+      out.push_back(name);
+    }
   }
   return out;
 }

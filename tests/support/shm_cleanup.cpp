@@ -3,7 +3,6 @@
 // appeared while it ran and that no process holds, never one that was there before it started.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <set>
 #include <string>
 
@@ -11,19 +10,9 @@
 
 namespace {
 
-std::set<std::string> fastdds_files() {
-  std::set<std::string> out;
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator("/dev/shm", ec)) {
-    const std::string name = e.path().filename();
-    if (gpmppi::runtime::is_fastdds_shm_name(name)) out.insert(name);
-  }
-  return out;
-}
-
 class ShmCleanup : public ::testing::Environment {
  public:
-  void SetUp() override { before_ = fastdds_files(); }
+  void SetUp() override { before_ = gpmppi::runtime::fastdds_shm_names(); }
   void TearDown() override {
     gpmppi::runtime::clean_stale_shm("/dev/shm", std::chrono::seconds(0), nullptr,
                                      [&](const std::string& n) { return before_.count(n) == 0; });

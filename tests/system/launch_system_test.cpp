@@ -76,7 +76,7 @@ struct Observer {
 };
 
 void delivers_every_cloud(bool split, int domain) {
-  const auto before = testing::fastdds_shm_files();
+  const auto before = runtime::fastdds_shm_names();
   const std::string file =
       write_file(split ? "split.yaml" : "composed.yaml", demo_file(split, 1000));
   Observer observer(domain);
@@ -105,7 +105,7 @@ TEST(LaunchSystem, SplitDeliversAThousandClouds) { delivers_every_cloud(true, 12
 
 TEST(LaunchSystem, KilledChildIsRestartedAndTrafficResumes) {
   constexpr int kDomain = 122;
-  const auto before = testing::fastdds_shm_files();
+  const auto before = runtime::fastdds_shm_names();
   const std::string file = write_file("restart.yaml", demo_file(true, 0));
   Observer observer(kDomain);
   Process launcher({kGpmppi, "launch", file, "--domain", std::to_string(kDomain)}, file + ".log");
@@ -147,7 +147,7 @@ TEST(LaunchSystem, KilledChildIsRestartedAndTrafficResumes) {
 
 TEST(LaunchSystem, SigusrOneMakesTheCostmapInItsChildSaveItsOctoMap) {
   constexpr int kDomain = 123;
-  const auto before = testing::fastdds_shm_files();
+  const auto before = runtime::fastdds_shm_names();
   const fs::path bt = testing::test_dir("gpmppi_system") / "save_request.bt";
   fs::remove(bt);
   const std::string file = write_file(

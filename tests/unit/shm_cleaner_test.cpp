@@ -56,7 +56,8 @@ TEST(ShmLedger, RemovesOnlyWhatItsProcessesHeldOnceNoneHoldsIt) {
   const fs::path dir = fs::temp_directory_path() / ("gpmppi_ledger_" + std::to_string(getpid()));
   fs::create_directories(dir / "shm");
   for (const char* name :
-       {"fastrtps_ours", "fastrtps_held", "fast_datasharing_ours", "fastrtps_theirs"}) {
+       {"fastrtps_ours", "fastrtps_held", "fast_datasharing_ours", "fastrtps_theirs",
+        "sem.fastrtps_ours_mutex", "sem.fastrtps_held_mutex"}) {
     std::ofstream(dir / "shm" / name) << "x";
   }
   const int ours = open((dir / "shm" / "fastrtps_ours").c_str(), O_RDONLY);
@@ -69,10 +70,14 @@ TEST(ShmLedger, RemovesOnlyWhatItsProcessesHeldOnceNoneHoldsIt) {
     ledger.record({getpid()});
     close(ours);
     close(data);
-    // fastrtps_theirs is held by nobody this /proc shows, but it was never ours: it stays.
+    // fastrtps_theirs is held by nobody this /proc shows, but it was never ours: it stays. A
+    // port's mutex (never held here: it is mapped only while taken) goes with its port, and not
+    // while the port is held.
     EXPECT_EQ(ledger.clean(&bytes),
-              (std::vector<std::string>{"fast_datasharing_ours", "fastrtps_ours"}));
-    EXPECT_EQ(bytes, 2u);
+              (std::vector<std::string>{"fast_datasharing_ours", "fastrtps_ours",
+                                        "sem.fastrtps_ours_mutex"}));
+    EXPECT_EQ(bytes, 3u);
+    EXPECT_TRUE(fs::exists(dir / "shm" / "sem.fastrtps_held_mutex"));
     EXPECT_TRUE(fs::exists(dir / "shm" / "fastrtps_held"));
     EXPECT_TRUE(fs::exists(dir / "shm" / "fastrtps_theirs"));
   }

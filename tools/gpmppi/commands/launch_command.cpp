@@ -307,6 +307,7 @@ int launch(const LaunchOptions& options) {
       return 2;
     }
     // One stack per domain: two sims fed both planners and two recorders wrote one file.
+    const auto before_probe = rt::fastdds_shm_names();
     rt::RuntimeOptions probe;
     probe.domain_id = domain;
     probe.transport = rt::parse_transport(options.transport);
@@ -321,6 +322,9 @@ int launch(const LaunchOptions& options) {
       const auto removed = rt::ShmLedger::clean_orphans("/dev/shm", "/dev/shm", &bytes);
       say_removed(removed, bytes, "of an earlier launch that was killed");
     }
+    // The probe's participant is gone; Fast DDS leaves its ports' mutexes behind.
+    rt::clean_stale_shm("/dev/shm", std::chrono::seconds(0), nullptr,
+                        [&](const std::string& n) { return before_probe.count(n) == 0; });
     // Children (and components that end the launch, such as a sim with exit_on_end) find us here.
     setenv("GPMPPI_LAUNCHER_PID", std::to_string(getpid()).c_str(), 1);
     if (options.composed || file.processes.size() == 1) {
