@@ -76,6 +76,19 @@ bool within(rt::Wakeup& wake, Pred pred) {
   return pred();
 }
 
+// Waits (10 s at most) for a message on reader, and checks the first with check.
+template <class T, class Check>
+bool takes_one(rt::Wakeup& wake, rt::Reader<T>& reader, Check check) {
+  bool got = false;
+  return within(wake, [&] {
+    reader.take([&](const T& m, const rt::SampleMeta&) {
+      if (!got) check(m);
+      got = true;
+    });
+    return got;
+  });
+}
+
 TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
   constexpr int kDomain = 191;
   rt::Runtime stack(options(kDomain, "stack"));
@@ -148,17 +161,12 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
     return odoms == 2;
   }));
   lidar.write(cloud(1, 50'000'000));
-  bool got_cloud = false;
-  ASSERT_TRUE(within(wake, [&] {
-    points.take([&](const gpmppi_msgs::msg::PointCloud& m, const rt::SampleMeta&) {
-      got_cloud = true;
-      EXPECT_EQ(m.count(), 2u);
-      EXPECT_EQ(m.stamp().nanosec(), 50'000'000u);
-      EXPECT_NEAR(m.sensor_pose().x(), 1.5 + 0.3, 1e-5);  // interpolated base + tf mount
-      EXPECT_NEAR(m.sensor_pose().z(), 0.5, 1e-6);
-      EXPECT_FLOAT_EQ(m.points()[1].y(), 3.0f);
-    });
-    return got_cloud;
+  ASSERT_TRUE(takes_one(wake, points, [&](const gpmppi_msgs::msg::PointCloud& m) {
+    EXPECT_EQ(m.count(), 2u);
+    EXPECT_EQ(m.stamp().nanosec(), 50'000'000u);
+    EXPECT_NEAR(m.sensor_pose().x(), 1.5 + 0.3, 1e-5);  // interpolated base + tf mount
+    EXPECT_NEAR(m.sensor_pose().z(), 0.5, 1e-6);
+    EXPECT_FLOAT_EQ(m.points()[1].y(), 3.0f);
   }));
   lidar.write(cloud(9, 0));  // no odometry near 9 s: dropped and said so
 
@@ -168,16 +176,11 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
   g.pose().position().y(-2.0);
   g.pose().orientation().z(1.0);  // yaw pi
   rviz.write(g);
-  bool got_goal = false;
-  ASSERT_TRUE(within(wake, [&] {
-    goal.take([&](const gpmppi_msgs::msg::Goal& m, const rt::SampleMeta&) {
-      got_goal = true;
-      EXPECT_FLOAT_EQ(m.x(), 4.0f);
-      EXPECT_FLOAT_EQ(m.y(), -2.0f);
-      EXPECT_NEAR(std::abs(m.yaw()), M_PI, 1e-6);
-      EXPECT_EQ(m.id(), 1u);
-    });
-    return got_goal;
+  ASSERT_TRUE(takes_one(wake, goal, [&](const gpmppi_msgs::msg::Goal& m) {
+    EXPECT_FLOAT_EQ(m.x(), 4.0f);
+    EXPECT_FLOAT_EQ(m.y(), -2.0f);
+    EXPECT_NEAR(std::abs(m.yaw()), M_PI, 1e-6);
+    EXPECT_EQ(m.id(), 1u);
   }));
 
   costmap.publish([](gpmppi_msgs::msg::Costmap& c) {
@@ -188,29 +191,19 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
     c.cells()[1] = 254;
     c.cells()[2] = 255;
   });
-  bool got_grid = false;
-  ASSERT_TRUE(within(wake, [&] {
-    grid.take([&](const nav_msgs::msg::OccupancyGrid& m, const rt::SampleMeta&) {
-      got_grid = true;
-      EXPECT_EQ(m.header().frame_id(), "odom");
-      EXPECT_DOUBLE_EQ(m.info().origin().position().x(), -1.0);
-      EXPECT_EQ(m.data(), (std::vector<std::int8_t>{0, 100, -1, 0}));
-    });
-    return got_grid;
+  ASSERT_TRUE(takes_one(wake, grid, [&](const nav_msgs::msg::OccupancyGrid& m) {
+    EXPECT_EQ(m.header().frame_id(), "odom");
+    EXPECT_DOUBLE_EQ(m.info().origin().position().x(), -1.0);
+    EXPECT_EQ(m.data(), (std::vector<std::int8_t>{0, 100, -1, 0}));
   }));
   ASSERT_TRUE(plan.wait_for_readers(1, 10s));
   plan.publish([](gpmppi_msgs::msg::Plan& m) {
     m.count(3);
     m.poses()[2].x(0.3f);
   });
-  bool got_path = false;
-  ASSERT_TRUE(within(wake, [&] {
-    path.take([&](const nav_msgs::msg::Path& m, const rt::SampleMeta&) {
-      got_path = true;
-      ASSERT_EQ(m.poses().size(), 3u);
-      EXPECT_NEAR(m.poses()[2].pose().position().x(), 0.3, 1e-6);
-    });
-    return got_path;
+  ASSERT_TRUE(takes_one(wake, path, [&](const nav_msgs::msg::Path& m) {
+    ASSERT_EQ(m.poses().size(), 3u);
+    EXPECT_NEAR(m.poses()[2].pose().position().x(), 0.3, 1e-6);
   }));
   ASSERT_TRUE(subgoal.wait_for_readers(1, 10s));
   ASSERT_TRUE(markers.wait_for_writers(1, 10s));
@@ -220,16 +213,11 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
     m.candidate_count(1);
     m.candidates()[0].x(1.5f);
   });
-  bool got_markers = false;
-  ASSERT_TRUE(within(wake, [&] {
-    markers.take([&](const visualization_msgs::msg::MarkerArray& m, const rt::SampleMeta&) {
-      got_markers = true;
-      ASSERT_EQ(m.markers().size(), 4u);
-      EXPECT_EQ(m.markers()[1].ns(), "gpmppi/subgoal");
-      EXPECT_DOUBLE_EQ(m.markers()[1].pose().position().x(), 1.5);
-      EXPECT_EQ(m.markers()[3].text(), "direct");  // the plan above: mode 0
-    });
-    return got_markers;
+  ASSERT_TRUE(takes_one(wake, markers, [&](const visualization_msgs::msg::MarkerArray& m) {
+    ASSERT_EQ(m.markers().size(), 4u);
+    EXPECT_EQ(m.markers()[1].ns(), "gpmppi/subgoal");
+    EXPECT_DOUBLE_EQ(m.markers()[1].pose().position().x(), 1.5);
+    EXPECT_EQ(m.markers()[3].text(), "direct");  // the plan above: mode 0
   }));
   ASSERT_TRUE(sim_clock.wait_for_readers(1, 10s));
   ASSERT_TRUE(clock.wait_for_writers(1, 10s));
@@ -237,14 +225,9 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
     c.stamp().sec(42);
     c.stamp().nanosec(7);
   });
-  bool got_clock = false;
-  ASSERT_TRUE(within(wake, [&] {
-    clock.take([&](const rosgraph_msgs::msg::Clock& m, const rt::SampleMeta&) {
-      got_clock = true;
-      EXPECT_EQ(m.clock().sec(), 42);
-      EXPECT_EQ(m.clock().nanosec(), 7u);
-    });
-    return got_clock;
+  ASSERT_TRUE(takes_one(wake, clock, [&](const rosgraph_msgs::msg::Clock& m) {
+    EXPECT_EQ(m.clock().sec(), 42);
+    EXPECT_EQ(m.clock().nanosec(), 7u);
   }));
   bridge.stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
@@ -331,13 +314,8 @@ TEST(Ros2Bridge, WithPoseSourceTfTheCloudIsPlacedByOdomToBaseLinkOnTf) {
     return odoms == 2;
   }));
   lidar.write(cloud(1, 50'000'000));
-  bool got_cloud = false;
-  ASSERT_TRUE(within(wake, [&] {
-    points.take([&](const gpmppi_msgs::msg::PointCloud& m, const rt::SampleMeta&) {
-      got_cloud = true;
-      EXPECT_NEAR(m.sensor_pose().x(), 1.5 + 0.5, 1e-5);  // interpolated base + sensor_x
-    });
-    return got_cloud;
+  ASSERT_TRUE(takes_one(wake, points, [&](const gpmppi_msgs::msg::PointCloud& m) {
+    EXPECT_NEAR(m.sensor_pose().x(), 1.5 + 0.5, 1e-5);  // interpolated base + sensor_x
   }));
   lidar.write(cloud(9, 0));  // no transform near 9 s: dropped and said so
   const std::string said =
