@@ -39,14 +39,14 @@ const rt::TopicKeys& CmdMuxComponent::topics() {
 struct CmdMuxComponent::Impl {
   Impl(rt::Context& c, const Params& p, std::function<void()> wake)
       : mux({{"navigation", p.navigation}, {"teleop", p.teleop}}),
-        estop_name(rt::topic_name(c.remap, "estop", topics())),
         navigation(c.runtime,
                    {rt::topic_name(c.remap, "navigation", topics()), rt::QosProfile::kCommand},
                    wake),
         teleop(c.runtime, {rt::topic_name(c.remap, "teleop", topics()), rt::QosProfile::kCommand},
                wake),
         // Transient-local, so that a mux started after the e-stop was pressed still holds it.
-        estop(c.runtime, {estop_name, rt::QosProfile::kLatched}, wake),
+        estop(c.runtime, {rt::topic_name(c.remap, "estop", topics()), rt::QosProfile::kLatched},
+              wake),
         cmd(c.runtime, {rt::topic_name(c.remap, "cmd_vel", topics()), rt::QosProfile::kCommand}),
         diagnostics(c.runtime, rt::topics::kDiagnostics) {}
 
@@ -64,7 +64,6 @@ struct CmdMuxComponent::Impl {
   }
 
   CommandMux mux;
-  std::string estop_name;
   rt::Reader<Twist> navigation, teleop;
   rt::Reader<std_msgs::msg::Bool> estop;
   rt::Writer<Twist> cmd;

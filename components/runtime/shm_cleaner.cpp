@@ -68,17 +68,12 @@ std::string pid_namespace() {
              : link.substr(open + 1, close - open - 1);
 }
 
-// The Fast DDS files of names under shm_dir that no process holds are removed, a lock file or
-// mutex only with the file it belongs to; the names of those that remain are returned.
+// The Fast DDS files of names under shm_dir that no process holds are removed; the names of those
+// that remain are returned.
 std::set<std::string> remove_unheld(const std::string& shm_dir, const std::set<std::string>& names,
                                     std::uintmax_t* bytes, std::vector<std::string>& removed) {
-  const std::string prefix = prefix_of(shm_dir);
-  const auto held_list = held_files(shm_dir);
-  const std::set<std::string> held(held_list.begin(), held_list.end());
-  const auto gone =
-      clean_stale_shm(shm_dir, std::chrono::seconds(0), bytes, [&](const std::string& n) {
-        return names.count(n) > 0 && held.count(prefix + shm_family(n)) == 0;
-      });
+  const auto gone = clean_stale_shm(shm_dir, std::chrono::seconds(0), bytes,
+                                    [&](const std::string& n) { return names.count(n) > 0; });
   removed.insert(removed.end(), gone.begin(), gone.end());
   std::set<std::string> left;
   for (const auto& n : names) {
@@ -151,12 +146,15 @@ std::vector<std::string> clean_stale_shm(const std::string& dir, std::chrono::se
   std::vector<std::string> removed;
   const auto held_list = held_files(dir);
   const std::set<std::string> held(held_list.begin(), held_list.end());
+  const std::string prefix = prefix_of(dir);
   const auto now = fs::file_time_type::clock::now();
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename();
     if (!is_fastdds_shm_name(name) || (keep && !keep(name))) continue;
-    if (held.count(fs::absolute(entry.path()).string())) continue;
+    // A lock file or a port's mutex is in use while the file it belongs to is held.
+    const std::string path = fs::absolute(entry.path()).string();
+    if (held.count(path) || held.count(prefix + shm_family(name))) continue;
     std::error_code time_ec;
     const auto written = fs::last_write_time(entry.path(), time_ec);
     if (time_ec || now - written < min_age) continue;

@@ -29,9 +29,10 @@ std::vector<std::string> held_files(const std::string& dir = "/dev/shm");
 /// The files under dir that process pid maps or holds open (full paths); none once it is gone.
 std::vector<std::string> files_held_by(int pid, const std::string& dir = "/dev/shm");
 
-/// Removes the Fast DDS files in dir that no process holds and that are older than min_age (a file
-/// being created has not been mapped yet), of those keep() accepts (all when it is empty). Returns
-/// the names removed; adds their size to *bytes.
+/// Removes the Fast DDS files in dir that no process holds (nor the file a lock file or mutex
+/// belongs to) and that are older than min_age (a file being created has not been mapped yet), of
+/// those keep() accepts (all when it is empty). Returns the names removed; adds their size to
+/// *bytes.
 std::vector<std::string> clean_stale_shm(
     const std::string& dir = "/dev/shm", std::chrono::seconds min_age = std::chrono::seconds(1),
     std::uintmax_t* bytes = nullptr, const std::function<bool(const std::string& name)>& keep = {});

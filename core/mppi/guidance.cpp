@@ -116,15 +116,20 @@ Target Guidance::commit(double x, double y, const std::vector<Candidate>& subgoa
       held_.reset();
     }
   }
-  const Candidate* fresh = &subgoals.front();
+  const Candidate* fresh = nullptr;
   double best = std::numeric_limits<double>::infinity();
   for (const Candidate& t : subgoals) {
-    if (!banned(t) && score(t) < best) {
-      best = score(t);
+    if (banned(t)) continue;
+    if (const double s = score(t); !fresh || s < best) {
+      best = s;
       fresh = &t;
     }
   }
-  if (const Candidate* k = kept(x, y, subgoals, *fresh)) fresh = k;
+  if (!fresh) {  // every candidate given up: the recommended one all the same
+    fresh = &subgoals.front();
+    best = score(*fresh);
+  }
+  if (const Candidate* k = kept(x, y, subgoals, best)) fresh = k;
   held_ = *fresh;
   // The same frontier recommended again keeps its progress count.
   if (!tracked_ ||
@@ -138,7 +143,7 @@ Target Guidance::commit(double x, double y, const std::vector<Candidate>& subgoa
 }
 
 const Candidate* Guidance::kept(double x, double y, const std::vector<Candidate>& subgoals,
-                                const Candidate& best) const {
+                                double best_score) const {
   if (!held_ || params_.subgoal_margin <= 0 || banned(*held_) ||
       std::hypot(held_->x - x, held_->y - y) <= params_.subgoal_reached) {
     return nullptr;
@@ -154,7 +159,7 @@ const Candidate* Guidance::kept(double x, double y, const std::vector<Candidate>
       same = &c;
     }
   }
-  return same && score(*same) <= score(best) + params_.subgoal_margin ? same : nullptr;
+  return same && score(*same) <= best_score + params_.subgoal_margin ? same : nullptr;
 }
 
 double Guidance::score(const Candidate& c) const {

@@ -100,9 +100,9 @@ class Guidance {
   /// The subgoal to steer to now: the held one, or the best of subgoals not given up.
   Target commit(double x, double y, const std::vector<Candidate>& subgoals);
   /// The candidate that is the held subgoal's frontier this cycle, if it is still worth keeping
-  /// (subgoal_margin).
+  /// (within subgoal_margin of best_score, the best candidate's score).
   const Candidate* kept(double x, double y, const std::vector<Candidate>& subgoals,
-                        const Candidate& best) const;
+                        double best_score) const;
   bool banned(const Candidate& t) const;
   /// J_gp and visited_cost if the robot has been there.
   double score(const Candidate& c) const;
