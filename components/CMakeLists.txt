@@ -8,6 +8,7 @@ add_library(gpmppi_runtime STATIC
   runtime/qos.cpp
   runtime/registry.cpp
   runtime/runtime.cpp
+  runtime/security.cpp
   runtime/shm_cleaner.cpp)
 target_include_directories(gpmppi_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_runtime PUBLIC gpmppi::msgs gpmppi::config fastrtps fastcdr yaml-cpp Threads::Threads

@@ -74,6 +74,16 @@ struct CmdMuxComponent::Impl {
   rt::RateLimitedLog log{"cmd_mux"};
 };
 
+const rt::Endpoints& CmdMuxComponent::endpoints() {
+  static const rt::Endpoints endpoints{
+      {rt::Endpoint::kPublish, "cmd_vel"},
+      {rt::Endpoint::kPublish, std::string(rt::topics::kDiagnostics.name)},
+      {rt::Endpoint::kSubscribe, "navigation"},
+      {rt::Endpoint::kSubscribe, "teleop"},
+      {rt::Endpoint::kSubscribe, "estop"}};
+  return endpoints;
+}
+
 CmdMuxComponent::CmdMuxComponent(rt::Context& context, const Params& params)
     : params_(params),
       mode_(context.mode),

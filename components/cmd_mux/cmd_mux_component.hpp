@@ -38,6 +38,9 @@ class CmdMuxComponent : public runtime::Component {
   /// navigation (/cmd_vel_nav), teleop (/cmd_vel_teleop), estop (/e_stop), cmd_vel (/cmd_vel).
   static const runtime::TopicKeys& topics();
 
+  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
+  static const runtime::Endpoints& endpoints();
+
   CmdMuxComponent(runtime::Context& context, const Params& params);
   ~CmdMuxComponent() override;
   void start() override;

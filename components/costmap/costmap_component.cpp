@@ -64,6 +64,15 @@ struct CostmapComponent::Impl {
   rt::RateLimitedLog log{"costmap"};
 };
 
+const rt::Endpoints& CostmapComponent::endpoints() {
+  static const rt::Endpoints endpoints{
+      {rt::Endpoint::kPublish, std::string(rt::topics::kCostmap.name)},
+      {rt::Endpoint::kPublish, std::string(rt::topics::kDiagnostics.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kPoints.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kOdom.name)}};
+  return endpoints;
+}
+
 CostmapComponent::CostmapComponent(rt::Context& context, const Params& params)
     : params_(params), mode_(context.mode) {
   if (!params_.snapshot.empty() && std::filesystem::path(params_.snapshot).is_relative() &&

@@ -35,6 +35,9 @@ class CostmapComponent : public runtime::Component {
     std::vector<std::string> validate() const;
   };
 
+  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
+  static const runtime::Endpoints& endpoints();
+
   CostmapComponent(runtime::Context& context, const Params& params);
   ~CostmapComponent() override;
   void start() override;

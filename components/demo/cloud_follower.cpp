@@ -37,6 +37,14 @@ struct CloudFollower::Impl {
   std::int64_t last_seq = -1;
 };
 
+const runtime::Endpoints& CloudFollower::endpoints() {
+  static const runtime::Endpoints endpoints{
+      {runtime::Endpoint::kPublish, std::string(runtime::topics::kCmdVel.name)},
+      {runtime::Endpoint::kPublish, std::string(runtime::topics::kDiagnostics.name)},
+      {runtime::Endpoint::kSubscribe, std::string(runtime::topics::kPoints.name)}};
+  return endpoints;
+}
+
 CloudFollower::CloudFollower(runtime::Context& context, const Params& params)
     : params_(params), impl_(std::make_unique<Impl>(context.runtime, worker_.waker())) {}
 

@@ -28,6 +28,9 @@ class CloudFollower : public runtime::Component {
     std::vector<std::string> validate() const;
   };
 
+  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
+  static const runtime::Endpoints& endpoints();
+
   CloudFollower(runtime::Context& context, const Params& params);
   ~CloudFollower() override;
   void start() override;

@@ -29,6 +29,12 @@ struct CloudSource::Impl {
   std::vector<PointXYZI> ring;
 };
 
+const runtime::Endpoints& CloudSource::endpoints() {
+  static const runtime::Endpoints endpoints{
+      {runtime::Endpoint::kPublish, std::string(runtime::topics::kPoints.name)}};
+  return endpoints;
+}
+
 CloudSource::CloudSource(runtime::Context& context, const Params& params)
     : params_(params), impl_(std::make_unique<Impl>(context.runtime)) {
   // 16 beams over +-15 degrees, like a VLP-16 seeing a round room.

@@ -36,6 +36,9 @@ class CloudSource : public runtime::Component {
     std::vector<std::string> validate() const;
   };
 
+  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
+  static const runtime::Endpoints& endpoints();
+
   CloudSource(runtime::Context& context, const Params& params);
   ~CloudSource() override;
   void start() override;

@@ -144,6 +144,15 @@ struct PerceptionComponent::Impl {
   std::vector<SensorPoint> sensor;
 };
 
+const rt::Endpoints& PerceptionComponent::endpoints() {
+  static const rt::Endpoints endpoints{
+      {rt::Endpoint::kPublish, std::string(rt::topics::kSubgoal.name)},
+      {rt::Endpoint::kPublish, std::string(rt::topics::kSurface.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kPoints.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kGoal.name)}};
+  return endpoints;
+}
+
 PerceptionComponent::PerceptionComponent(rt::Context& context, const Params& params)
     : params_(params), mode_(context.mode) {
   impl_ = std::make_unique<Impl>(context.runtime, params_, worker_.waker());

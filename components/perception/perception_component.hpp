@@ -54,6 +54,9 @@ class PerceptionComponent : public runtime::Component {
     std::vector<std::string> validate() const;
   };
 
+  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
+  static const runtime::Endpoints& endpoints();
+
   PerceptionComponent(runtime::Context& context, const Params& params);
   ~PerceptionComponent() override;
   void start() override;

@@ -260,6 +260,19 @@ struct PlannerComponent::Impl {
   rt::CycleStats stats;
 };
 
+const rt::Endpoints& PlannerComponent::endpoints() {
+  static const rt::Endpoints endpoints{
+      {rt::Endpoint::kPublish, "cmd_vel"},
+      {rt::Endpoint::kPublish, std::string(rt::topics::kPlan.name)},
+      {rt::Endpoint::kPublish, std::string(rt::topics::kDiagnostics.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kOdom.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kCostmap.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kSubgoal.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kGoal.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kClock.name)}};
+  return endpoints;
+}
+
 PlannerComponent::PlannerComponent(rt::Context& context, const Params& params)
     : params_(params), mode_(context.mode) {
   impl_ =

@@ -62,6 +62,9 @@ class PlannerComponent : public runtime::Component {
   /// cmd_vel (/cmd_vel): remap it to a command mux's input (cmd_mux, navigation).
   static const runtime::TopicKeys& topics();
 
+  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
+  static const runtime::Endpoints& endpoints();
+
   PlannerComponent(runtime::Context& context, const Params& params);
   ~PlannerComponent() override;
   void start() override;

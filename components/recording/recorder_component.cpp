@@ -233,6 +233,11 @@ struct RecorderComponent::Impl {
   std::string error;
 };
 
+const rt::Endpoints& RecorderComponent::endpoints() {
+  static const rt::Endpoints endpoints{{rt::Endpoint::kSubscribe, "*"}};
+  return endpoints;
+}
+
 RecorderComponent::RecorderComponent(rt::Context& context, const Params& params) : params_(params) {
   if (std::filesystem::path(params_.output).is_relative() && !context.base_dir.empty()) {
     params_.output = (std::filesystem::path(context.base_dir) / params_.output).string();

@@ -50,6 +50,9 @@ class RecorderComponent : public runtime::Component {
     std::string error;
   };
 
+  /// Subscribes to any topic (which ones its params pick); publishes none.
+  static const runtime::Endpoints& endpoints();
+
   RecorderComponent(runtime::Context& context, const Params& params);
   ~RecorderComponent() override;
   void start() override;

@@ -125,6 +125,27 @@ struct BridgeComponent::Impl {
   rt::RateLimitedLog log{"ros2_bridge"};
 };
 
+const rt::Endpoints& BridgeComponent::endpoints() {
+  static const rt::Endpoints endpoints{
+      {rt::Endpoint::kPublish, std::string(rt::topics::kPoints.name)},
+      {rt::Endpoint::kPublish, std::string(rt::topics::kOdom.name)},
+      {rt::Endpoint::kPublish, std::string(rt::topics::kGoal.name)},
+      {rt::Endpoint::kPublish, "costmap_grid"},
+      {rt::Endpoint::kPublish, "path"},
+      {rt::Endpoint::kPublish, "markers"},
+      {rt::Endpoint::kPublish, "clock"},
+      {rt::Endpoint::kSubscribe, "points"},
+      {rt::Endpoint::kSubscribe, "odom"},
+      {rt::Endpoint::kSubscribe, "goal"},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kCostmap.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kPlan.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kSubgoal.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kClock.name)},
+      {rt::Endpoint::kSubscribe, "tf"},
+      {rt::Endpoint::kSubscribe, "tf_static"}};
+  return endpoints;
+}
+
 BridgeComponent::BridgeComponent(rt::Context& context, const Params& params)
     : params_(params), impl_(std::make_unique<Impl>(context, worker_.waker())) {}
 

@@ -52,6 +52,9 @@ class BridgeComponent : public runtime::Component {
   /// The topics a launch file may remap (remap: {points: /velodyne_points}), with their defaults.
   static const runtime::TopicKeys& topics();
 
+  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
+  static const runtime::Endpoints& endpoints();
+
   BridgeComponent(runtime::Context& context, const Params& params);
   ~BridgeComponent() override;
   void start() override;

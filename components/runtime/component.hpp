@@ -40,6 +40,12 @@ using TopicKeys = std::vector<std::pair<std::string, std::string>>;
 std::string topic_name(const std::map<std::string, std::string>& remap, const std::string& key,
                        const TopicKeys& topics);
 
+using Endpoints = std::vector<Endpoint>;
+
+/// The DDS names (or patterns) of endpoints under remap.
+Endpoints resolve(const Endpoints& endpoints, const std::map<std::string, std::string>& remap,
+                  const TopicKeys& topics);
+
 /// Thrown by a component's constructor when its configuration cannot be used (a missing world
 /// file, say): the launcher reports it and exits with status 2, and does not restart the process.
 class ConfigError : public std::runtime_error {

@@ -46,8 +46,10 @@ class Reader {
     reader_ = runtime.subscriber().create_datareader(
         &dds_topic, reader_qos(topic.qos, runtime.options().data_sharing, history), &listener_);
     if (reader_ == nullptr) {
-      throw std::runtime_error("cannot create a reader on " + std::string(topic.name));
+      throw std::runtime_error("cannot create a reader on " + std::string(topic.name) +
+                               runtime.why_refused());
     }
+    runtime.note_endpoint(Endpoint::kSubscribe, std::string(topic.name));
   }
   ~Reader() {
     reader_->set_listener(nullptr);

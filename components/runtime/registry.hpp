@@ -26,6 +26,8 @@ struct ComponentFactory {
   std::function<std::string()> defaults;
   /// The topics a launch file may remap (C::topics(); none when C has no such function).
   TopicKeys topics;
+  /// What it publishes and subscribes to (C::endpoints()).
+  Endpoints endpoints;
 };
 
 class Registry {
@@ -33,7 +35,8 @@ class Registry {
   /// Registers component C, built as C(Context&, const C::Params&); C::Params has visit() and
   /// validate(), and may have check_files(base_dir): what is wrong with the files it names (a
   /// world that does not load), so that a launch refuses them before anything starts. C may have
-  /// a static topics(): the topic keys its launch entry may remap.
+  /// a static topics(): the topic keys its launch entry may remap. C has a static endpoints():
+  /// the topics it publishes and subscribes to.
   template <class C>
   void add(const std::string& type, std::string summary) {
     using P = typename C::Params;
@@ -56,6 +59,7 @@ class Registry {
       return std::make_unique<C>(context, params);
     };
     if constexpr (requires { C::topics(); }) f.topics = C::topics();
+    f.endpoints = C::endpoints();
     f.defaults = [] {
       P params;
       ParamPrinter printer;

@@ -109,7 +109,8 @@ Runtime::Runtime(RuntimeOptions options) : options_(std::move(options)) {
   qos.name(options_.name);
   // ROS 2 reads the enclave from user_data (key=value; pairs); without it rmw drops our
   // participant.
-  std::string user_data = "enclave=/;";
+  std::string user_data =
+      "enclave=" + (options_.security.enabled() ? options_.security.enclave : "/") + ";";
   if (!options_.stack.empty()) user_data += "gpmppi_stack=" + options_.stack + ";";
   qos.user_data().data_vec(
       std::vector<eprosima::fastrtps::rtps::octet>(user_data.begin(), user_data.end()));
@@ -125,11 +126,16 @@ Runtime::Runtime(RuntimeOptions options) : options_(std::move(options)) {
     case Transport::kUdp:
       break;
   }
+  if (options_.security.enabled()) apply_security(options_.security, qos);
   participant_ = factory->create_participant(options_.domain_id, qos, options_.listener,
                                              dds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw std::runtime_error("cannot create a DDS participant on domain " +
-                             std::to_string(options_.domain_id));
+    throw std::runtime_error(
+        "cannot create a DDS participant on domain " + std::to_string(options_.domain_id) +
+        (options_.security.enabled()
+             ? " with enclave " + options_.security.enclave + " of keystore " +
+                   options_.security.keystore + " (its certificate or signed files do not verify)"
+             : ""));
   }
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -213,6 +219,22 @@ dds::Topic& Runtime::topic(const std::string& name, const dds::TypeSupport& type
   if (topic == nullptr) throw std::runtime_error("cannot create topic " + name);
   topics_.emplace(name, topic);
   return *topic;
+}
+
+std::string Runtime::why_refused() const {
+  if (!options_.security.enabled()) return "";
+  return " (not granted to enclave " + options_.security.enclave +
+         " by its permissions? docs/security.md)";
+}
+
+void Runtime::note_endpoint(Endpoint::Kind kind, const std::string& topic) {
+  std::lock_guard lock(mutex_);
+  endpoints_.push_back({kind, topic});
+}
+
+std::vector<Endpoint> Runtime::endpoints() const {
+  std::lock_guard lock(mutex_);
+  return endpoints_;
 }
 
 }  // namespace gpmppi::runtime

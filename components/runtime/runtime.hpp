@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "security.hpp"
+
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
 class DomainParticipantListener;
@@ -22,6 +24,14 @@ class TypeSupport;
 
 namespace gpmppi::runtime {
 
+/// A topic a component publishes or subscribes to, as its static endpoints() lists them: what
+/// the DDS-Security permissions of its process grant (docs/security.md). topic is a key of the
+/// component's topics() (so a remap follows it), else a DDS topic name or an fnmatch pattern of
+/// names ("rt/gpmppi/odom", "rt/*"), as permissions files take them.
+struct Endpoint {
+  enum Kind { kPublish, kSubscribe } kind;
+  std::string topic;
+};
 /// Which network a participant uses.
 enum class Transport {
   kLoopback,     ///< shared memory + UDP on 127.0.0.1 only, unicast discovery (tests, one host)
@@ -45,6 +55,9 @@ struct RuntimeOptions {
   /// user_data as gpmppi_stack=…; so that a second launch on the domain can name it. Empty for
   /// tools (record, play, topic).
   std::string stack;
+  /// DDS-Security: off unless a keystore is given. Data-sharing is then off too (Fast DDS does not
+  /// share protected data); intra-process delivery stays zero-copy (docs/security.md).
+  Security security;
   /// Set on the participant as it is created, so that it misses no discovery (StatusMask::none:
   /// the participant's own events only).
   eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;
@@ -88,13 +101,21 @@ class Runtime {
   eprosima::fastdds::dds::Topic& topic(const std::string& name,
                                        const eprosima::fastdds::dds::TypeSupport& type);
 
+  /// Called by every Reader and Writer made on this participant; endpoints() lists them, so that
+  /// a test can hold the components' endpoints() to what they make.
+  /// Why a reader or writer may have been refused, for its error message: "" without security.
+  std::string why_refused() const;
+  void note_endpoint(Endpoint::Kind kind, const std::string& topic);
+  std::vector<Endpoint> endpoints() const;
+
  private:
   RuntimeOptions options_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::vector<Endpoint> endpoints_;
 };
 
 }  // namespace gpmppi::runtime

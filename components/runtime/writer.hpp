@@ -33,8 +33,10 @@ class Writer {
     writer_ = runtime.publisher().create_datawriter(
         &dds_topic, writer_qos(topic.qos, runtime.options().data_sharing), &listener_);
     if (writer_ == nullptr) {
-      throw std::runtime_error("cannot create a writer on " + std::string(topic.name));
+      throw std::runtime_error("cannot create a writer on " + std::string(topic.name) +
+                               runtime.why_refused());
     }
+    runtime.note_endpoint(Endpoint::kPublish, name_);
   }
   ~Writer() {
     writer_->set_listener(nullptr);

@@ -151,6 +151,17 @@ struct SimComponent::Impl {
   double distance = 0;
 };
 
+const rt::Endpoints& SimComponent::endpoints() {
+  static const rt::Endpoints endpoints{
+      {rt::Endpoint::kPublish, std::string(rt::topics::kClock.name)},
+      {rt::Endpoint::kPublish, std::string(rt::topics::kOdom.name)},
+      {rt::Endpoint::kPublish, std::string(rt::topics::kPoints.name)},
+      {rt::Endpoint::kPublish, std::string(rt::topics::kGoal.name)},
+      {rt::Endpoint::kPublish, std::string(rt::topics::kDiagnostics.name)},
+      {rt::Endpoint::kSubscribe, std::string(rt::topics::kCmdVel.name)}};
+  return endpoints;
+}
+
 SimComponent::SimComponent(rt::Context& context, const Params& params)
     : params_(params), mode_(context.mode) {
   World world = load(resolve(params_.world, context.base_dir));

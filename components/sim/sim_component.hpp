@@ -62,6 +62,9 @@ class SimComponent : public runtime::Component {
   };
 
   /// Throws runtime::ConfigError when the world cannot be loaded.
+  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
+  static const runtime::Endpoints& endpoints();
+
   SimComponent(runtime::Context& context, const Params& params);
   ~SimComponent() override;
   void start() override;

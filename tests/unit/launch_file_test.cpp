@@ -23,6 +23,10 @@ class Probe : public Component {
     }
   };
   Probe(Context&, const Params&) {}
+  static const Endpoints& endpoints() {
+    static const Endpoints e;
+    return e;
+  }
   void start() override {}
   void stop() override {}
 };

@@ -1,0 +1,122 @@
+#include "security.hpp"
+
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+namespace gpmppi::runtime {
+
+namespace fs = std::filesystem;
+
+std::string enclave_dir(const Security& security) {
+  return (fs::path(security.keystore) / "enclaves" / fs::path(security.enclave).relative_path())
+      .string();
+}
+
+std::string enclave_of_process(const std::string& process) { return "/gpmppi/" + process; }
+
+const std::vector<std::string>& enclave_files() {
+  static const std::vector<std::string> files{
+      "identity_ca.cert.pem",    "cert.pem",       "key.pem",
+      "permissions_ca.cert.pem", "governance.p7s", "permissions.p7s"};
+  return files;
+}
+
+void apply_security(const Security& security, eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  const std::string dir = enclave_dir(security);
+  for (const std::string& f : enclave_files()) {
+    if (!fs::exists(fs::path(dir) / f)) {
+      throw std::runtime_error("keystore " + security.keystore + ": enclave " + security.enclave +
+                               " has no " + f + " (make it with: gpmppi security init " +
+                               security.keystore + " --launch <file>)");
+    }
+  }
+  auto file = [&](const std::string& name) {
+    return "file:" + fs::absolute(fs::path(dir) / name).string();
+  };
+  auto& p = qos.properties().properties();
+  p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file("identity_ca.cert.pem"));
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file("cert.pem"));
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file("key.pem"));
+  p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca",
+                 file("permissions_ca.cert.pem"));
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file("governance.p7s"));
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", file("permissions.p7s"));
+  p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+namespace {
+
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '&') {
+      out += "&amp;";
+    } else if (c == '<') {
+      out += "&lt;";
+    } else if (c == '>') {
+      out += "&gt;";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+void topics(std::ostringstream& x, const char* element, const std::vector<std::string>& names) {
+  if (names.empty()) return;
+  x << "        <" << element << ">\n          <topics>\n";
+  for (const auto& n : names) x << "            <topic>" << escaped(n) << "</topic>\n";
+  x << "          </topics>\n        </" << element << ">\n";
+}
+
+constexpr const char* kHeader =
+    "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    "<dds xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\">\n";
+
+}  // namespace
+
+std::string governance_xml() {
+  std::ostringstream x;
+  x << kHeader << "  <domain_access_rules>\n    <domain_rule>\n"
+    << "      <domains><id_range><min>0</min><max>232</max></id_range></domains>\n"
+    << "      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>\n"
+    << "      <enable_join_access_control>true</enable_join_access_control>\n"
+    << "      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>\n"
+    << "      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>\n"
+    << "      <rtps_protection_kind>NONE</rtps_protection_kind>\n"
+    << "      <topic_access_rules>\n        <topic_rule>\n"
+    << "          <topic_expression>*</topic_expression>\n"
+    << "          <enable_discovery_protection>true</enable_discovery_protection>\n"
+    << "          <enable_liveliness_protection>true</enable_liveliness_protection>\n"
+    << "          <enable_read_access_control>true</enable_read_access_control>\n"
+    << "          <enable_write_access_control>true</enable_write_access_control>\n"
+    << "          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>\n"
+    << "          <data_protection_kind>ENCRYPT</data_protection_kind>\n"
+    << "        </topic_rule>\n      </topic_access_rules>\n"
+    << "    </domain_rule>\n  </domain_access_rules>\n</dds>\n";
+  return x.str();
+}
+
+std::string permissions_xml(const Grant& grant, int min_domain, int max_domain,
+                            const std::string& not_before, const std::string& not_after) {
+  std::ostringstream x;
+  x << kHeader << "  <permissions>\n    <grant name=\"" << escaped(grant.enclave) << "\">\n"
+    << "      <subject_name>CN=" << escaped(grant.enclave) << "</subject_name>\n"
+    << "      <validity><not_before>" << not_before << "</not_before><not_after>" << not_after
+    << "</not_after></validity>\n";
+  if (!grant.publish.empty() || !grant.subscribe.empty()) {
+    x << "      <allow_rule>\n        <domains><id_range><min>" << min_domain << "</min><max>"
+      << max_domain << "</max></id_range></domains>\n";
+    topics(x, "publish", grant.publish);
+    topics(x, "subscribe", grant.subscribe);
+    x << "      </allow_rule>\n";
+  }
+  x << "      <default>DENY</default>\n    </grant>\n  </permissions>\n</dds>\n";
+  return x.str();
+}
+
+}  // namespace gpmppi::runtime

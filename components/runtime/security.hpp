@@ -1,0 +1,55 @@
+#pragma once
+// DDS-Security (docs/security.md): the keystore's layout, the governance and permissions documents
+// `gpmppi security init` signs, and the properties that turn the plugins on for a participant.
+// The layout is sros2's, so that a ROS 2 node given ROS_SECURITY_KEYSTORE and an enclave of ours
+// joins the stack.
+
+#include <string>
+#include <vector>
+
+namespace eprosima::fastdds::dds {
+class DomainParticipantQos;
+}  // namespace eprosima::fastdds::dds
+
+namespace gpmppi::runtime {
+
+/// A participant's identity: the keystore and its enclave in it ("/gpmppi/planner"). An empty
+/// keystore: no security.
+struct Security {
+  std::string keystore;
+  std::string enclave;
+  bool enabled() const { return !keystore.empty(); }
+};
+
+/// The folder of an enclave: <keystore>/enclaves/gpmppi/planner for "/gpmppi/planner".
+std::string enclave_dir(const Security& security);
+
+/// The enclave name of a launch file's process entry.
+std::string enclave_of_process(const std::string& process);
+
+/// The files an enclave's folder must hold, as rmw_fastrtps reads them.
+const std::vector<std::string>& enclave_files();
+
+/// Sets the authentication (PKI-DH), access-control and crypto (AES-GCM) plugins and the
+/// enclave's files on qos. Throws std::runtime_error naming the missing file and the command
+/// that makes it.
+void apply_security(const Security& security, eprosima::fastdds::dds::DomainParticipantQos& qos);
+
+/// What an enclave may do: DDS topic names or fnmatch patterns.
+struct Grant {
+  std::string enclave;
+  std::vector<std::string> publish;
+  std::vector<std::string> subscribe;
+};
+
+/// The governance every participant of a keystore shares: no unauthenticated participant joins,
+/// discovery and liveliness are encrypted, and on every topic reading and writing need a grant
+/// and data and metadata are encrypted.
+std::string governance_xml();
+
+/// The permissions of one enclave: its subject "CN=<enclave>", the given domains, valid from
+/// not_before to not_after ("YYYY-MM-DDTHH:MM:SS"), everything not granted denied.
+std::string permissions_xml(const Grant& grant, int min_domain, int max_domain,
+                            const std::string& not_before, const std::string& not_after);
+
+}  // namespace gpmppi::runtime
