@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "costmap/conversions.hpp"
 #include "runtime/diagnostics.hpp"
@@ -35,11 +36,11 @@ struct CostmapComponent::Impl {
         inflation(p.inflation),
         points(runtime, rt::topics::kPoints, wake),
         odom(runtime, rt::topics::kOdom, wake),
-        costmap(runtime, rt::topics::kCostmap),
-        diagnostics(runtime, rt::topics::kDiagnostics) {}
+        diagnostics(runtime, rt::topics::kDiagnostics),
+        runtime(runtime) {}
 
   void publish(std::int64_t stamp_ns, std::int64_t source_ns) {
-    costmap.publish([&](gpmppi_msgs::msg::Costmap& m) {
+    costmap->publish([&](gpmppi_msgs::msg::Costmap& m) {
       rt::to_stamp(stamp_ns, m.stamp());
       rt::to_stamp(source_ns, m.source_stamp());
       to_message(map, m);
@@ -58,8 +59,11 @@ struct CostmapComponent::Impl {
   std::vector<Point3> world;
   rt::Reader<gpmppi_msgs::msg::PointCloud> points;
   rt::Reader<gpmppi_msgs::msg::Odometry> odom;
-  rt::Writer<gpmppi_msgs::msg::Costmap> costmap;
   rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
+  rt::Runtime& runtime;
+  /// Made when the worker starts; in lockstep once the sim's writers are matched (the
+  /// planner's waits for this one: docs/design.md, Lockstep).
+  std::optional<rt::Writer<gpmppi_msgs::msg::Costmap>> costmap;
   rt::CycleStats stats;  // cycles: clouds inserted; dropped: non-finite points
   rt::RateLimitedLog log{"costmap"};
 };
@@ -113,6 +117,10 @@ void CostmapComponent::write_snapshot() {
 
 void CostmapComponent::run() {
   Impl& s = *impl_;
+  while (mode_ == rt::Mode::kLockstep && s.points.matched_writers() == 0) {
+    if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
+  }
+  s.costmap.emplace(s.runtime, rt::topics::kCostmap);
   while (worker_.wait_for(std::chrono::milliseconds(200))) {
     // Every cloud is inserted, oldest first: the map is the sum of what was seen. The loaned
     // cloud is read first and only then (to_world copies it): its writer's segment may be gone

@@ -64,8 +64,8 @@ struct PerceptionComponent::Impl {
       : recommender(recommender_params(p)),
         points(runtime, rt::topics::kPoints, wake),
         goal(runtime, rt::topics::kGoal, wake),
-        subgoal(runtime, rt::topics::kSubgoal),
-        surface(runtime, rt::topics::kSurface) {}
+        surface(runtime, rt::topics::kSurface),
+        runtime(runtime) {}
 
   void process(const gpmppi_msgs::msg::PointCloud& cloud) {
     const std::int64_t ns = rt::to_ns(cloud.stamp());
@@ -89,7 +89,7 @@ struct PerceptionComponent::Impl {
     // recommendation it says why.
     const std::uint32_t status =
         r ? static_cast<std::uint32_t>(r->status) : (pose_ok ? k::NO_GOAL : k::BAD_INPUT);
-    subgoal.publish([&](gpmppi_msgs::msg::Subgoal& s) {
+    subgoal->publish([&](gpmppi_msgs::msg::Subgoal& s) {
       rt::to_stamp(ns, s.stamp());
       rt::to_stamp(ns, s.source_stamp());
       s.status(status);
@@ -138,8 +138,11 @@ struct PerceptionComponent::Impl {
   Recommender recommender;
   rt::Reader<gpmppi_msgs::msg::PointCloud> points;
   rt::Reader<gpmppi_msgs::msg::Goal> goal;
-  rt::Writer<gpmppi_msgs::msg::Subgoal> subgoal;
   rt::Writer<gpmppi_msgs::msg::Surface> surface;
+  rt::Runtime& runtime;
+  /// Made when the worker starts; in lockstep once the sim's writers are matched (the
+  /// planner's waits for this one: docs/design.md, Lockstep).
+  std::optional<rt::Writer<gpmppi_msgs::msg::Subgoal>> subgoal;
   std::optional<std::pair<double, double>> goal_xy;
   std::vector<SensorPoint> sensor;
 };
@@ -168,6 +171,11 @@ void PerceptionComponent::stop() { worker_.stop(); }
 
 void PerceptionComponent::run() {
   Impl& s = *impl_;
+  while (mode_ == rt::Mode::kLockstep &&
+         (s.points.matched_writers() == 0 || s.goal.matched_writers() == 0)) {
+    if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
+  }
+  s.subgoal.emplace(s.runtime, rt::topics::kSubgoal);
   while (worker_.wait_for(std::chrono::milliseconds(200))) {
     s.goal.take([&](const gpmppi_msgs::msg::Goal& g, const rt::SampleMeta&) {
       if (std::isfinite(g.x()) && std::isfinite(g.y())) s.goal_xy = {{g.x(), g.y()}};

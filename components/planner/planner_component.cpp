@@ -86,15 +86,27 @@ struct PlannerComponent::Impl {
         clock(runtime, rt::topics::kClock, wake),
         plan(runtime, rt::topics::kPlan),
         diagnostics(runtime, rt::topics::kDiagnostics),
-        base_frame(p.base_frame) {
-    // The one cmd_vel topic carries one type: Twist, or TwistStamped for a robot that wants it.
-    if (p.cmd_vel_stamped) {
+        runtime(runtime),
+        cmd_vel_name(cmd_vel),
+        cmd_vel_stamped(p.cmd_vel_stamped),
+        base_frame(p.base_frame) {}
+
+  // The one cmd_vel topic carries one type: Twist, or TwistStamped for a robot that wants it.
+  void make_cmd_writer() {
+    if (cmd_vel_stamped) {
       cmd_stamped.emplace(runtime, rt::TopicSpec<geometry_msgs::msg::TwistStamped>{
-                                       cmd_vel, rt::topics::kCmdVel.qos});
+                                       cmd_vel_name, rt::topics::kCmdVel.qos});
     } else {
       cmd.emplace(runtime,
-                  rt::TopicSpec<geometry_msgs::msg::Twist>{cmd_vel, rt::topics::kCmdVel.qos});
+                  rt::TopicSpec<geometry_msgs::msg::Twist>{cmd_vel_name, rt::topics::kCmdVel.qos});
     }
+  }
+
+  // Lockstep starts when the sim finds the cmd_vel writer (docs/design.md, Lockstep): it is made
+  // once every input has a writer, so that no input of tick 0 goes to a reader not yet matched.
+  bool inputs_matched() const {
+    return odom.matched_writers() > 0 && costmap.matched_writers() > 0 &&
+           clock.matched_writers() > 0 && (!uses_subgoal() || subgoal.matched_writers() > 0);
   }
 
   bool uses_subgoal() const {
@@ -236,6 +248,9 @@ struct PlannerComponent::Impl {
   std::optional<rt::Writer<geometry_msgs::msg::TwistStamped>> cmd_stamped;
   rt::Writer<gpmppi_msgs::msg::Plan> plan;
   rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
+  rt::Runtime& runtime;
+  std::string cmd_vel_name;
+  bool cmd_vel_stamped = false;
   std::string base_frame;
 
   mppi::CrashMap map;
@@ -299,6 +314,7 @@ void PlannerComponent::stop() { worker_.stop(); }
 void PlannerComponent::run() {
   Impl& s = *impl_;
   if (mode_ == rt::Mode::kRealtime) {
+    s.make_cmd_writer();
     const auto period =
         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.mppi.dt));
     const auto max_age = std::chrono::duration<double>(params_.max_input_age);
@@ -337,6 +353,10 @@ void PlannerComponent::run() {
   }
 
   // Lockstep: one command per odometry, once the inputs of the latest scan are in.
+  while (!s.inputs_matched()) {
+    if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
+  }
+  s.make_cmd_writer();
   std::vector<std::pair<std::int64_t, std::optional<Pose>>> queue;
   std::size_t head = 0;
   while (!worker_.cancelled()) {

@@ -65,7 +65,7 @@ class Parser {
       error(1, "the file must be a map with processes: [...]");
       throw LaunchError(errors_);
     }
-    only_keys(root, "", {"domain_id", "mode", "processes"});
+    only_keys(root, "", {"domain_id", "mode", "security", "processes"});
     if (const YAML::Node& d = root["domain_id"]) {
       int id = -1;
       if (!d.IsScalar() || !YAML::convert<int>::decode(d, id) || id < 0 || id > 232) {
@@ -78,6 +78,18 @@ class Parser {
         file.mode = parse_mode(m.IsScalar() ? m.Scalar() : "");
       } catch (const std::invalid_argument&) {
         error(m, "mode", "realtime or lockstep");
+      }
+    }
+    if (const YAML::Node& sec = root["security"]) {
+      if (sec.IsMap()) only_keys(sec, "security.", {"keystore"});
+      const YAML::Node k = sec.IsMap() ? sec["keystore"] : YAML::Node();
+      if (!k || !k.IsScalar() || k.Scalar().empty()) {
+        error(sec, "security", "a map {keystore: <folder made by gpmppi security init>}");
+      } else {
+        // Whether it holds this file's enclaves is the launch's to check: security init reads
+        // this file before the keystore exists.
+        file.keystore =
+            (std::filesystem::path(path_).parent_path() / k.Scalar()).lexically_normal().string();
       }
     }
     const YAML::Node& processes = root["processes"];

@@ -37,6 +37,9 @@ struct LaunchFile {
   std::string path;
   int domain_id = 0;
   Mode mode = Mode::kRealtime;
+  /// DDS-Security's keystore (security: {keystore: …}, relative to the file's folder): every
+  /// process joins with its enclave (enclave_of_process). Empty: no security.
+  std::string keystore;
   std::vector<ProcessEntry> processes;
 };
 

@@ -1,9 +1,16 @@
 #include "security.hpp"
 
+#include <algorithm>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include "launch_file.hpp"
+#include "registry.hpp"
+#include "topics.hpp"
 
 namespace gpmppi::runtime {
 
@@ -33,7 +40,7 @@ void apply_security(const Security& security, eprosima::fastdds::dds::DomainPart
     }
   }
   auto file = [&](const std::string& name) {
-    return "file:" + fs::absolute(fs::path(dir) / name).string();
+    return "file://" + fs::absolute(fs::path(dir) / name).string();
   };
   auto& p = qos.properties().properties();
   p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
@@ -46,6 +53,43 @@ void apply_security(const Security& security, eprosima::fastdds::dds::DomainPart
   p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file("governance.p7s"));
   p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", file("permissions.p7s"));
   p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+std::vector<Grant> grants_of(const std::vector<LaunchFile>& files, const Registry& registry) {
+  std::map<std::string, std::pair<std::set<std::string>, std::set<std::string>>> by_enclave;
+  auto grant = [&](const std::string& enclave, const Endpoint& e) {
+    auto& [publish, subscribe] = by_enclave[enclave];
+    (e.kind == Endpoint::kPublish ? publish : subscribe).insert(e.topic);
+  };
+  for (const LaunchFile& file : files) {
+    for (const ProcessEntry& process : file.processes) {
+      by_enclave[enclave_of_process(process.name)];
+      for (const ComponentEntry& c : process.components) {
+        const ComponentFactory* f = registry.find(c.type);
+        if (f == nullptr) continue;  // a loaded launch file names known types only
+        for (const Endpoint& e : resolve(f->endpoints, c.remap, f->topics)) {
+          grant(enclave_of_process(process.name), e);
+          grant(kComposedEnclave, e);
+        }
+      }
+    }
+  }
+  by_enclave[kLauncherEnclave];
+  for (const char* t : {"rt/cmd_vel", "rt/cmd_vel_teleop", "rt/e_stop"}) {
+    grant(kTeleopEnclave, {Endpoint::kPublish, t});
+  }
+  grant(kObserverEnclave, {Endpoint::kSubscribe, "*"});
+  for (std::string_view t :
+       {topics::kPoints.name, topics::kOdom.name, topics::kGoal.name, topics::kClock.name}) {
+    grant(kPlayerEnclave, {Endpoint::kPublish, std::string(t)});
+  }
+  grant(kPlayerEnclave, {Endpoint::kSubscribe, std::string(topics::kCmdVel.name)});
+  std::vector<Grant> out;
+  for (const auto& [enclave, ps] : by_enclave) {
+    out.push_back(
+        {enclave, {ps.first.begin(), ps.first.end()}, {ps.second.begin(), ps.second.end()}});
+  }
+  return out;
 }
 
 namespace {
@@ -66,7 +110,7 @@ std::string escaped(const std::string& text) {
   return out;
 }
 
-void topics(std::ostringstream& x, const char* element, const std::vector<std::string>& names) {
+void topic_list(std::ostringstream& x, const char* element, const std::vector<std::string>& names) {
   if (names.empty()) return;
   x << "        <" << element << ">\n          <topics>\n";
   for (const auto& n : names) x << "            <topic>" << escaped(n) << "</topic>\n";
@@ -108,13 +152,13 @@ std::string permissions_xml(const Grant& grant, int min_domain, int max_domain,
     << "      <subject_name>CN=" << escaped(grant.enclave) << "</subject_name>\n"
     << "      <validity><not_before>" << not_before << "</not_before><not_after>" << not_after
     << "</not_after></validity>\n";
-  if (!grant.publish.empty() || !grant.subscribe.empty()) {
-    x << "      <allow_rule>\n        <domains><id_range><min>" << min_domain << "</min><max>"
-      << max_domain << "</max></id_range></domains>\n";
-    topics(x, "publish", grant.publish);
-    topics(x, "subscribe", grant.subscribe);
-    x << "      </allow_rule>\n";
-  }
+  // The rule also lets the participant join the domains: one that may publish and subscribe to
+  // nothing has it too.
+  x << "      <allow_rule>\n        <domains><id_range><min>" << min_domain << "</min><max>"
+    << max_domain << "</max></id_range></domains>\n";
+  topic_list(x, "publish", grant.publish);
+  topic_list(x, "subscribe", grant.subscribe);
+  x << "      </allow_rule>\n";
   x << "      <default>DENY</default>\n    </grant>\n  </permissions>\n</dds>\n";
   return x.str();
 }

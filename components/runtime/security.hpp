@@ -13,6 +13,9 @@ class DomainParticipantQos;
 
 namespace gpmppi::runtime {
 
+struct LaunchFile;
+class Registry;
+
 /// A participant's identity: the keystore and its enclave in it ("/gpmppi/planner"). An empty
 /// keystore: no security.
 struct Security {
@@ -26,6 +29,13 @@ std::string enclave_dir(const Security& security);
 
 /// The enclave name of a launch file's process entry.
 std::string enclave_of_process(const std::string& process);
+
+// The enclaves of what is not a launch file's process entry.
+inline constexpr const char* kComposedEnclave = "/gpmppi/composed";  ///< a --composed launch
+inline constexpr const char* kLauncherEnclave = "/gpmppi/launcher";  ///< its stack probe
+inline constexpr const char* kTeleopEnclave = "/gpmppi/teleop";      ///< a joystick, an e-stop
+inline constexpr const char* kObserverEnclave = "/gpmppi/observer";  ///< topic, record: read only
+inline constexpr const char* kPlayerEnclave = "/gpmppi/player";      ///< play: the stack's inputs
 
 /// The files an enclave's folder must hold, as rmw_fastrtps reads them.
 const std::vector<std::string>& enclave_files();
@@ -41,6 +51,13 @@ struct Grant {
   std::vector<std::string> publish;
   std::vector<std::string> subscribe;
 };
+
+/// The grants of every enclave of these launch files: a process entry's are its components'
+/// endpoints under their remaps; /gpmppi/composed has all of them; the launcher none; teleop may
+/// publish rt/cmd_vel, rt/cmd_vel_teleop and rt/e_stop; observer may subscribe to any topic;
+/// player may publish the stack's inputs (points, odometry, goal, clock) and read rt/cmd_vel.
+/// Enclaves named by several entries get the union.
+std::vector<Grant> grants_of(const std::vector<LaunchFile>& files, const Registry& registry);
 
 /// The governance every participant of a keystore shares: no unauthenticated participant joins,
 /// discovery and liveliness are encrypted, and on every topic reading and writing need a grant

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -217,18 +218,29 @@ void SimComponent::run() {
       static_cast<std::uint64_t>(std::max(1.0, std::round(params_.control_hz)));
 
   if (mode_ == rt::Mode::kLockstep) {
-    // Tick 0 must not be published before the planner listens: a reader that matches later
+    // Tick 0 must not be published before every reader listens: a reader that matches later
     // misses it (volatile QoS), never answers, and the run stalls. Wait for a cmd_vel writer,
-    // then a moment for the other matches to complete.
+    // then until the matches of the sim's writers have not changed for a moment (under
+    // DDS-Security each match waits for a handshake, and they came in over a second).
     const auto give_up =
         Clock::now() + std::chrono::duration_cast<Clock::duration>(
                            std::chrono::duration<double>(params_.lockstep_deadline));
     while (s.cmd.matched_writers() < 1 && Clock::now() < give_up) {
       if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
     }
-    const auto settled = Clock::now() + std::chrono::milliseconds(300);
-    while (Clock::now() < settled) {
-      if (!worker_.wait_until(settled)) return;
+    const auto matches = [&] {
+      return std::array{s.clock.matched_readers(), s.odom.matched_readers(),
+                        s.points.matched_readers(), s.goal.matched_readers()};
+    };
+    auto seen = matches();
+    auto unchanged_since = Clock::now();
+    while (Clock::now() - unchanged_since < std::chrono::milliseconds(300) &&
+           Clock::now() < give_up) {
+      if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
+      if (const auto now_seen = matches(); now_seen != seen) {
+        seen = now_seen;
+        unchanged_since = Clock::now();
+      }
     }
     s.cmd.take([](const geometry_msgs::msg::Twist&, const rt::SampleMeta&) {});  // none is ours yet
   }

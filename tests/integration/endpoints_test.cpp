@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "runtime/container.hpp"
 #include "runtime/registry.hpp"
@@ -54,7 +55,13 @@ TEST(Endpoints, EveryComponentMakesOnlyTheEndpointsItDeclares) {
     entry.params = params_of(type, output);
     if (auto it = remaps.find(type); it != remaps.end()) entry.remap = it->second;
     ASSERT_TRUE(f->check(entry.params, "").empty());
-    { Container container(runtime, Mode::kLockstep, "test", "", {entry}, registry); }
+    {
+      // Started: some writers are made by the worker (the lockstep start, docs/design.md).
+      Container container(runtime, Mode::kRealtime, "test", "", {entry}, registry);
+      container.start();
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      container.stop();
+    }
     const Endpoints want = resolve(f->endpoints, entry.remap, f->topics);
     const Endpoints made = runtime.endpoints();
     EXPECT_FALSE(made.empty());

@@ -7,6 +7,7 @@ add_executable(gpmppi
   commands/launch_command.cpp
   commands/mcap_commands.cpp
   commands/run_command.cpp
+  commands/security_command.cpp
   commands/topic_command.cpp
   commands/world_command.cpp
   bench/bench_costmap.cpp

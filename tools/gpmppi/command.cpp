@@ -22,10 +22,9 @@ std::vector<Registration>& registrations() {
 
 // The groups of sub-commands; each needs one of its own.
 const std::vector<std::pair<std::string, std::string>> kGroups = {
-    {"topic", "inspect the topics of a running system"},
-    {"bench", "performance benchmarks"},
-    {"world", "inspect, convert or generate world files"},
-    {"mcap", "look into MCAP files"},
+    {"topic", "inspect the topics of a running system"},       {"bench", "performance benchmarks"},
+    {"world", "inspect, convert or generate world files"},     {"mcap", "look into MCAP files"},
+    {"security", "DDS-Security keystores (docs/security.md)"},
 };
 
 }  // namespace

@@ -70,6 +70,30 @@ void clean_shm(rt::ShmLedger& ledger, const std::string& whose) {
   say_removed(removed, bytes, whose);
 }
 
+// The identity of a process running entries: its entry's enclave, or the composed one.
+rt::Security security_of(const rt::LaunchFile& file,
+                         const std::vector<const rt::ProcessEntry*>& entries) {
+  if (file.keystore.empty()) return {};
+  return {file.keystore,
+          entries.size() == 1 ? rt::enclave_of_process(entries[0]->name) : rt::kComposedEnclave};
+}
+
+// Refuses, before anything starts, a keystore that lacks an enclave this launch needs.
+bool keystore_has_enclaves(const rt::LaunchFile& file, const std::vector<std::string>& enclaves) {
+  for (const std::string& enclave : enclaves) {
+    for (const std::string& f : rt::enclave_files()) {
+      const std::filesystem::path path =
+          std::filesystem::path(rt::enclave_dir({file.keystore, enclave})) / f;
+      if (std::filesystem::exists(path)) continue;
+      std::cerr << file.path << ": security.keystore " << file.keystore << " has no " << f
+                << " for enclave " << enclave << " (make it with: gpmppi security init "
+                << file.keystore << " --launch " << file.path << ")\n";
+      return false;
+    }
+  }
+  return true;
+}
+
 int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::ProcessEntry*>& entries,
                    int domain, bool data_sharing, const LaunchOptions& options) {
   int status = 0;
@@ -84,6 +108,7 @@ int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::Proce
     ro.data_sharing = data_sharing;
     ro.name = "gpmppi/" + (entries.size() == 1 ? entries[0]->name : std::string("composed"));
     ro.stack = stack_id();
+    ro.security = security_of(file, entries);
     rt::Runtime runtime(ro);
     const std::string base_dir = std::filesystem::path(file.path).parent_path().string();
     std::vector<std::unique_ptr<rt::Container>> containers;
@@ -312,6 +337,18 @@ int launch(const LaunchOptions& options) {
     probe.domain_id = domain;
     probe.transport = rt::parse_transport(options.transport);
     probe.name = "gpmppi/launch_probe";
+    if (!file.keystore.empty()) {
+      std::vector<std::string> enclaves = {rt::kLauncherEnclave};
+      if (options.composed || file.processes.size() == 1) {
+        std::vector<const rt::ProcessEntry*> all;
+        for (const auto& p : file.processes) all.push_back(&p);
+        enclaves.push_back(security_of(file, all).enclave);
+      } else {
+        for (const auto& p : file.processes) enclaves.push_back(rt::enclave_of_process(p.name));
+      }
+      if (!keystore_has_enclaves(file, enclaves)) return 2;
+      probe.security = {file.keystore, rt::kLauncherEnclave};
+    }
     if (const std::string other = rt::find_running_stack(probe, kStackProbeWait); !other.empty()) {
       std::cerr << options.file << ": a gpmppi stack already runs on domain " << domain
                 << " (launched on " << other << "); stop it or choose another --domain\n";

@@ -1,0 +1,141 @@
+// DDS-Security (docs/security.md) against a participant on the same host: one without an identity
+// neither sees the secure stack's topics nor moves its robot (the run is byte for byte the run
+// without it), and one with an identity but no grant for rt/cmd_vel cannot publish it, while the
+// keystore's teleop identity can.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "process.hpp"
+#include "runtime/reader.hpp"
+#include "runtime/writer.hpp"
+
+namespace gpmppi {
+namespace {
+
+namespace fs = std::filesystem;
+namespace rt = gpmppi::runtime;
+using geometry_msgs::msg::Twist;
+using testing::Process;
+using namespace std::chrono_literals;
+
+const std::string kGpmppi = GPMPPI_BIN;
+const std::string kWorld = std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/maze1.yaml";
+
+class Security : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = testing::test_dir("gpmppi_security");
+    keystore_ = dir_ / "keys";
+    plain_ = write_launch("plain.yaml", false);
+    secure_ = write_launch("secure.yaml", true);
+    Process init({kGpmppi, "security", "init", keystore_.string(), "--launch", secure_.string()},
+                 (dir_ / "init.log").string());
+    const int status = init.wait(60s);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << init.log();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // MU1 with GP-MPPI RM, split in four processes, in lockstep; trajectory <name>.csv.
+  fs::path write_launch(const std::string& name, bool secure) {
+    const fs::path file = dir_ / name;
+    std::ofstream out(file);
+    if (secure) out << "security: {keystore: keys}\n";
+    out << "mode: lockstep\nprocesses:\n"
+        << "  - name: nav\n    components:\n"
+        << "      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}\n"
+        << "      - {type: planner, params: {controller: gp_mppi_rm}}\n"
+        << "  - name: perception\n    components:\n"
+        << "      - {type: perception, params: {inducing_points: 400, mode: fixed}}\n"
+        << "  - name: sim\n    components:\n"
+        << "      - type: sim\n        params:\n"
+        << "          world: " << kWorld << "\n"
+        << "          start: [-5, -8, 60deg]\n          goal: [4, 4, 45deg]\n"
+        << "          time_limit: 120\n          stuck_time: 30\n"
+        << "          trajectory: " << (dir_ / (file.stem().string() + ".csv")).string() << "\n"
+        << "          exit_on_end: true\n";
+    return file;
+  }
+
+  rt::RuntimeOptions participant(int domain, const std::string& enclave) const {
+    rt::RuntimeOptions o;
+    o.domain_id = domain;
+    o.name = "security_test" + enclave;
+    if (!enclave.empty()) o.security = {keystore_.string(), enclave};
+    return o;
+  }
+
+  fs::path dir_, keystore_, plain_, secure_;
+};
+
+TEST_F(Security, AnUnauthenticatedParticipantNeitherSeesTheTopicsNorMovesTheRobot) {
+  constexpr int kDomain = 184;
+  const std::string domain = std::to_string(kDomain);
+  {
+    Process plain({kGpmppi, "launch", plain_.string(), "--domain", domain},
+                  (dir_ / "plain.log").string());
+    const int status = plain.wait(300s);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << plain.log();
+  }
+  rt::Runtime stranger(participant(kDomain, ""));
+  rt::Writer<Twist> spin(stranger, rt::topics::kCmdVel);
+  rt::Reader<gpmppi_msgs::msg::Odometry> odom(stranger, rt::topics::kOdom);
+  std::atomic<bool> done{false};
+  std::thread attacker([&] {
+    Twist t;
+    t.linear().x(-1.0);
+    t.angular().z(3.0);
+    while (!done) {
+      spin.write(t);
+      std::this_thread::sleep_for(10ms);  // 100 Hz, as the fault-injection pass did
+    }
+  });
+  Process secure({kGpmppi, "launch", secure_.string(), "--domain", domain},
+                 (dir_ / "secure.log").string());
+  const int status = secure.wait(300s);
+  done = true;
+  attacker.join();
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << secure.log();
+  int seen = odom.take([](const auto&, const rt::SampleMeta&) {});
+  EXPECT_EQ(seen, 0) << "the stranger read odometry";
+  EXPECT_EQ(odom.matched_writers(), 0);
+  EXPECT_EQ(spin.matched_readers(), 0) << "the sim's cmd_vel reader matched the stranger";
+  const std::string end = testing::read_file(dir_ / "secure.json");
+  EXPECT_NE(end.find("\"outcome\": \"reached\""), std::string::npos) << end;
+  const std::string plain_run = testing::read_file(dir_ / "plain.csv");
+  EXPECT_FALSE(plain_run.empty());
+  EXPECT_TRUE(plain_run == testing::read_file(dir_ / "secure.csv"))
+      << "the secure run's trajectory differs from the run without security or stranger";
+}
+
+TEST_F(Security, AnIdentityWithoutTheCmdVelGrantCannotPublishItAndTeleopCan) {
+  constexpr int kDomain = 189;
+  Process stack({kGpmppi, "launch", secure_.string(), "--domain", std::to_string(kDomain),
+                 "--composed", "--mode", "realtime", "--duration", "60"},
+                (dir_ / "composed.log").string());
+  rt::Runtime observer(participant(kDomain, rt::kObserverEnclave));
+  rt::Reader<gpmppi_msgs::msg::Odometry> odom(observer, rt::topics::kOdom);
+  ASSERT_TRUE(testing::eventually(
+      [&] { return odom.take([](const auto&, const rt::SampleMeta&) {}) > 0; }, 30s))
+      << "the observer identity reads no odometry: " << stack.log();
+  try {
+    rt::Writer<Twist> cmd(observer, rt::topics::kCmdVel);
+    ADD_FAILURE() << "the observer identity made a cmd_vel writer";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not granted to enclave /gpmppi/observer"),
+              std::string::npos)
+        << e.what();
+  }
+  rt::Runtime teleop(participant(kDomain, rt::kTeleopEnclave));
+  rt::Writer<Twist> joystick(teleop, rt::topics::kCmdVel);
+  EXPECT_TRUE(joystick.wait_for_readers(1, 30s)) << "teleop's cmd_vel matched no reader";
+  stack.signal(SIGINT);
+  const int status = stack.wait(30s);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << stack.log();
+}
+
+}  // namespace
+}  // namespace gpmppi
