@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <future>
 #include <iostream>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "commands/security_command.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/worker.hpp"
 #include "runtime/writer.hpp"
@@ -53,13 +56,21 @@ struct Path {
   bool in_process;
   rt::Transport transport;
   bool data_sharing;
+  bool secure = false;  ///< DDS-Security with the stack's governance: data encrypted
 };
 const Path kPaths[] = {
     {"in-process zero-copy", true, rt::Transport::kLoopback, false},
     {"data-sharing + loans", false, rt::Transport::kLoopback, true},
     {"SHM transport (copies)", false, rt::Transport::kLoopback, false},
     {"UDP loopback", false, rt::Transport::kLoopbackUdp, false},
+    // Fast DDS turns data-sharing off for protected topics: across processes the secure path is
+    // the shared-memory transport with every sample encrypted (docs/security.md).
+    {"secure in-process", true, rt::Transport::kLoopback, false, true},
+    {"secure SHM transport (AES-GCM)", false, rt::Transport::kLoopback, true, true},
 };
+constexpr const char* kBenchEnclave = "/gpmppi/bench";
+// The keystore of the secure paths, made by the parent and found by its reader child here.
+constexpr const char* kKeystoreVariable = "GPMPPI_BENCH_KEYSTORE";
 
 std::int64_t monotonic_ns() {
   timespec ts;
@@ -215,6 +226,11 @@ rt::RuntimeOptions runtime_options(const Path& path, int domain, const char* who
   ro.transport = path.transport;
   ro.data_sharing = path.data_sharing;
   ro.name = std::string("gpmppi/bench_") + who;
+  if (path.secure) {
+    const char* keystore = std::getenv(kKeystoreVariable);
+    if (keystore == nullptr) throw std::runtime_error("bench dds: no keystore for a secure path");
+    ro.security = {keystore, kBenchEnclave};
+  }
   return ro;
 }
 
@@ -259,7 +275,7 @@ Result run_cross_process(int path_index, const rt::TopicSpec<Blob>& topic, int d
       kill(pid, SIGKILL);
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
-      write_run(runtime, writer, samples, !path.data_sharing);
+      write_run(runtime, writer, samples, !path.data_sharing || path.secure);
     }
     std::string text;
     char buf[256];
@@ -318,12 +334,27 @@ int bench_dds(const BenchDdsOptions& options) {
         << "|---|---|---:|---:|---:|---:|---:|---:|\n";
   std::cout << table.str() << std::flush;
   int domain = options.domain;
-  for (int p = 0; p < 4; ++p) {
+  const std::filesystem::path keystore =
+      std::filesystem::temp_directory_path() / ("gpmppi_bench_keys_" + std::to_string(getpid()));
+  try {
+    const rt::Grant bench{kBenchEnclave, {"rt/gpmppi_bench/*"}, {"rt/gpmppi_bench/*"}};
+    make_keystore(keystore.string(), {bench}, false);
+  } catch (const std::exception& e) {
+    std::cerr << "bench dds: " << e.what() << "\n";
+    return 1;
+  }
+  setenv(kKeystoreVariable, keystore.c_str(), 1);
+  struct RemoveKeystore {
+    std::filesystem::path dir;
+    ~RemoveKeystore() { std::filesystem::remove_all(dir); }
+  } remove_keystore{keystore};
+  for (std::size_t p = 0; p < std::size(kPaths); ++p) {
     for (std::size_t bytes : sizes) {
       Result r;
       with_size(bytes, [&](const auto& topic) {
-        r = kPaths[p].in_process ? run_in_process(kPaths[p], topic, domain, options.samples)
-                                 : run_cross_process(p, topic, domain, options.samples);
+        r = kPaths[p].in_process
+                ? run_in_process(kPaths[p], topic, domain, options.samples)
+                : run_cross_process(static_cast<int>(p), topic, domain, options.samples);
       });
       char line[256];
       std::snprintf(

@@ -92,7 +92,7 @@ int record(const RecordOptions& o) {
 
 int play(const PlayOptions& o) {
   try {
-    rt::Runtime runtime(observer_options(o.domain, o.transport, "play"));
+    rt::Runtime runtime(observer_options(o.domain, o.transport, "play", rt::kPlayerEnclave));
     recording::Player player(runtime, o.file, o.topics);
     mcap::Reader& reader = player.reader();
     if (!reader.indexed()) {

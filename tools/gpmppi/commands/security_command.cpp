@@ -1,6 +1,8 @@
 // `gpmppi security init DIR`: a test keystore for DDS-Security (docs/security.md). One CA signs
 // every identity and the governance and permissions documents; each enclave gets the files
 // rmw_fastrtps reads, in sros2's layout.
+#include "commands/security_command.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -95,21 +97,15 @@ struct InitOptions {
   std::vector<std::string> launch_files;
 };
 
-int security_init(const InitOptions& o) {
-  std::vector<rt::LaunchFile> files;
-  try {
-    for (const auto& f : o.launch_files) {
-      files.push_back(rt::load_launch_file(f, rt::component_registry()));
-    }
-  } catch (const rt::LaunchError& e) {
-    for (const auto& line : e.lines()) std::cerr << line << "\n";
-    return 2;
-  }
-  const fs::path root = o.dir;
+}  // namespace
+
+void make_keystore(const std::string& keystore, const std::vector<rt::Grant>& grants,
+                   bool verbose) {
+  const fs::path root = keystore;
   const fs::path ca_key = root / "private" / "ca.key.pem";
   const fs::path ca_cert = root / "public" / "ca.cert.pem";
   const fs::path enclaves = root / "enclaves";
-  try {
+  {
     fs::create_directories(ca_key.parent_path());
     fs::create_directories(ca_cert.parent_path());
     fs::create_directories(enclaves);
@@ -121,7 +117,7 @@ int security_init(const InitOptions& o) {
       openssl({"req", "-x509", "-new", "-key", ca_key.string(), "-sha256", "-days",
                std::to_string(kValidDays), "-subj", "/CN=gpmppi keystore CA", "-out",
                ca_cert.string()});
-      std::cout << "made the CA: " << ca_cert.string() << "\n";
+      if (verbose) std::cout << "made the CA: " << ca_cert.string() << "\n";
     }
     const auto sign = [&](const fs::path& xml, const fs::path& p7s) {
       openssl({"smime", "-sign", "-text", "-in", xml.string(), "-out", p7s.string(), "-signer",
@@ -132,8 +128,8 @@ int security_init(const InitOptions& o) {
     const auto now = std::chrono::system_clock::now();
     const std::string not_before = utc(now - std::chrono::hours(24));
     const std::string not_after = utc(now + std::chrono::hours(24 * kValidDays));
-    for (const rt::Grant& g : rt::grants_of(files, rt::component_registry())) {
-      const fs::path dir = rt::enclave_dir({o.dir, g.enclave});
+    for (const rt::Grant& g : grants) {
+      const fs::path dir = rt::enclave_dir({keystore, g.enclave});
       fs::create_directories(dir);
       openssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256", "-out",
                (dir / "key.pem").string()});
@@ -151,9 +147,28 @@ int security_init(const InitOptions& o) {
       link(ca_cert, dir / "identity_ca.cert.pem");
       link(ca_cert, dir / "permissions_ca.cert.pem");
       link(enclaves / "governance.p7s", dir / "governance.p7s");
-      std::cout << g.enclave << ": publishes " << g.publish.size() << ", subscribes "
-                << g.subscribe.size() << " topics\n";
+      if (verbose) {
+        std::cout << g.enclave << ": publishes " << g.publish.size() << ", subscribes "
+                  << g.subscribe.size() << " topics\n";
+      }
     }
+  }
+}
+
+namespace {
+
+int security_init(const InitOptions& o) {
+  std::vector<rt::LaunchFile> files;
+  try {
+    for (const auto& f : o.launch_files) {
+      files.push_back(rt::load_launch_file(f, rt::component_registry()));
+    }
+  } catch (const rt::LaunchError& e) {
+    for (const auto& line : e.lines()) std::cerr << line << "\n";
+    return 2;
+  }
+  try {
+    make_keystore(o.dir, rt::grants_of(files, rt::component_registry()), true);
   } catch (const std::exception& e) {
     std::cerr << "gpmppi security init: " << e.what() << "\n";
     return 1;
