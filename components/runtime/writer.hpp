@@ -12,9 +12,11 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "clear_loan.hpp"
 #include "message_types.hpp"
@@ -41,6 +43,7 @@ class Writer {
   ~Writer() {
     writer_->set_listener(nullptr);
     runtime_.publisher().delete_datawriter(writer_);
+    for (auto* w : retired_) runtime_.publisher().delete_datawriter(w);
   }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
@@ -50,9 +53,11 @@ class Writer {
   /// earlier sample left in that memory, so the same fills give the same bytes whichever loan
   /// they get (a recording replays bit for bit). When Fast DDS refuses the loan, the sample is
   /// filled in a buffer of this writer's and published as a copy, and the refusal is counted and
-  /// logged at most once a second: split realtime runs saw RETCODE_OUT_OF_RESOURCES on every
-  /// tick, and dropping the sample silently left the robot standing. Returns false when the
-  /// write fails; the sample is then not published.
+  /// logged at most once a second. A copy needs a slot of the same pool: when the copy fails
+  /// too, kRemakeAfter times running, the pool is stuck and the writer is made again (the new one
+  /// has a fresh pool; readers match it in milliseconds). Split realtime runs saw Fast DDS 2.9
+  /// refuse every loan and copy of the sim's odometry from the first tick on, and the robot
+  /// never moved. Returns false when the sample is not published.
   template <class Fill>
   bool publish(Fill&& fill) {
     static_assert(kIsPlain<T>, "publish() loans; use write() for types that are not plain");
@@ -63,15 +68,20 @@ class Writer {
       clear_loan(copy_.get(), sizeof(T));
       fill(*copy_);
       ++refused_loans_;
+      const bool sent = writer_->write(copy_.get());
+      failed_in_row_ = sent ? 0 : failed_in_row_ + 1;
       const auto now = std::chrono::steady_clock::now();
       if (now - refusal_logged_ > std::chrono::seconds(1)) {
-        std::fprintf(stderr, "writer %s: loan refused (return code %d, %llu so far); sent a copy\n",
+        std::fprintf(stderr, "writer %s: loan refused (return code %d, %llu so far); %s\n",
                      name_.c_str(), static_cast<int>(loaned()),
-                     static_cast<unsigned long long>(refused_loans_));
+                     static_cast<unsigned long long>(refused_loans_),
+                     sent ? "sent a copy" : "the copy failed too");
         refusal_logged_ = now;
       }
-      return writer_->write(copy_.get());
+      if (failed_in_row_ >= kRemakeAfter) remake();
+      return sent;
     }
+    failed_in_row_ = 0;
     clear_loan(memory, sizeof(T));
     T& sample = *static_cast<T*>(memory);
     fill(sample);
@@ -94,10 +104,13 @@ class Writer {
   std::uint64_t refused_loans() const { return refused_loans_; }
 
   int matched_readers() const {
+    std::lock_guard lock(remake_mutex_);
     eprosima::fastdds::dds::PublicationMatchedStatus status;
     writer_->get_publication_matched_status(status);
     return status.current_count;
   }
+  /// How many times the writer was made again because its pool was stuck.
+  std::uint64_t remade() const { return remade_; }
 
   /// Waits until at least n readers are matched; false on time-out.
   bool wait_for_readers(int n, std::chrono::milliseconds timeout) const {
@@ -126,13 +139,40 @@ class Writer {
     std::atomic<std::uint64_t> incompatible{0};
   };
 
+  static constexpr int kRemakeAfter = 3;
+
+  // Deletes the writer and makes it again with the same topic, QoS and listener.
+  void remake() {
+    std::lock_guard lock(remake_mutex_);
+    auto* topic = writer_->get_topic();
+    const auto qos = writer_->get_qos();
+    writer_->set_listener(nullptr);
+    // A writer with loans out cannot be deleted yet: it goes with this Writer.
+    if (runtime_.publisher().delete_datawriter(writer_) !=
+        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      retired_.push_back(writer_);
+    }
+    writer_ = runtime_.publisher().create_datawriter(topic, qos, &listener_);
+    if (writer_ == nullptr)
+      throw std::runtime_error("cannot make the writer on " + name_ + " again");
+    failed_in_row_ = 0;
+    ++remade_;
+    std::fprintf(stderr,
+                 "writer %s: its pool was stuck (%d samples refused running); made it again\n",
+                 name_.c_str(), kRemakeAfter);
+  }
+
   Runtime& runtime_;
+  mutable std::mutex remake_mutex_;  // matched_readers() runs on other threads than publish()
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::string name_;
   Listener listener_;
   const void* last_loan_ = nullptr;
   std::unique_ptr<T> copy_;  // the sample when no loan is given
   std::uint64_t refused_loans_ = 0;
+  int failed_in_row_ = 0;
+  std::uint64_t remade_ = 0;
+  std::vector<eprosima::fastdds::dds::DataWriter*> retired_;
   std::chrono::steady_clock::time_point refusal_logged_{};
 };
 

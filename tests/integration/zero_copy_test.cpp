@@ -93,6 +93,41 @@ TEST(ZeroCopy, ARefusedLoanStillPublishesACopy) {
   for (void* m : held) writer.dds().discard_loan(m);
 }
 
+// Split realtime runs saw Fast DDS 2.9 refuse every loan of the sim's odometry writer, and every
+// copy too (a copy needs a slot of the same data-sharing pool): the robot never moved. A writer
+// whose pool is stuck is made again; here the pool is emptied by holding its loans.
+TEST(ZeroCopy, AWriterWhosePoolIsStuckIsMadeAgain) {
+  Runtime runtime(options(119, true));
+  Wakeup waker;
+  Reader<PointCloud> reader(runtime, topics::kPoints, waker.waker());
+  Writer<PointCloud> writer(runtime, topics::kPoints);
+  ASSERT_TRUE(writer.wait_for_readers(1, std::chrono::seconds(10)));
+  eprosima::fastdds::dds::DataWriter* stuck = &writer.dds();
+  std::vector<void*> held;
+  for (void* m = nullptr; held.size() < 10000; held.push_back(m)) {
+    if (stuck->loan_sample(m) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) break;
+  }
+  ASSERT_LT(held.size(), 10000u) << "the loan pool did not run out";
+  ::testing::internal::CaptureStderr();
+  int published = 0;
+  for (int i = 0; i < 10 && published == 0; ++i) {
+    published += writer.publish([&](PointCloud& c) { fill(c, 9); });
+  }
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(published, 1) << err;
+  EXPECT_EQ(writer.remade(), 1u) << err;
+  EXPECT_NE(err.find("writer rt/gpmppi/points: its pool was stuck"), std::string::npos) << err;
+  ASSERT_TRUE(writer.wait_for_readers(1, std::chrono::seconds(10)));
+  int got = 0;
+  for (int tries = 0; got == 0 && tries < 50; ++tries) {
+    if (tries > 0 && writer.publish([&](PointCloud& c) { fill(c, 9); })) ++published;
+    got = reader.take([&](const PointCloud& c, const SampleMeta&) { EXPECT_EQ(c.seq(), 9u); });
+    if (got == 0) waker.wait_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_GE(got, 1);
+  for (void* m : held) stuck->discard_loan(m);
+}
+
 // The mapping of /proc/self/maps that contains address, or "".
 std::string mapping_of(const void* address) {
   std::ifstream maps("/proc/self/maps");

@@ -22,3 +22,4 @@ gpmppi_system_test(recording_system_test 600 dev_shm gpmppi::recording nlohmann_
 gpmppi_system_test(closed_loop_test 900 dev_shm gpmppi::runtime)
 gpmppi_system_test(two_hosts_test 600 dev_shm gpmppi::runtime)
 gpmppi_system_test(security_test 600 dev_shm gpmppi::runtime)
+gpmppi_system_test(fault_table_test 600 dev_shm gpmppi::runtime)

@@ -129,7 +129,14 @@ TEST(LaunchFile, EveryRuleHasItsMessage) {
   EXPECT_EQ(error_of("domain_id: 0\n"), "f.yaml:1: processes () must be a non-empty list");
   EXPECT_EQ(error_of("processes: []\n"), "f.yaml:1: processes ([]) must be a non-empty list");
   EXPECT_EQ(error_of("domainid: 3\nprocesses: [{name: a, components: [{type: probe}]}]\n"),
-            "f.yaml:1: domainid (3) must be one of the known keys: domain_id, mode, processes");
+            "f.yaml:1: domainid (3) must be one of the known keys: domain_id, mode, processes, "
+            "security");
+  EXPECT_EQ(error_of("security: keys\nprocesses: [{name: a, components: [{type: probe}]}]\n"),
+            "f.yaml:1: security (keys) must be a map {keystore: <folder made by gpmppi security "
+            "init>}");
+  EXPECT_EQ(error_of("security: {keystore: k, store: 1}\nprocesses: [{name: a, components: [{type: "
+                     "probe}]}]\n"),
+            "f.yaml:1: security.store (1) must be one of the known keys: keystore");
   EXPECT_EQ(error_of("domain_id: 300\nprocesses: [{name: a, components: [{type: probe}]}]\n"),
             "f.yaml:1: domain_id (300) must be an integer in 0..232");
   EXPECT_EQ(error_of("mode: fast\nprocesses: [{name: a, components: [{type: probe}]}]\n"),
