@@ -72,16 +72,21 @@ class Writer {
       failed_in_row_ = sent ? 0 : failed_in_row_ + 1;
       const auto now = std::chrono::steady_clock::now();
       if (now - refusal_logged_ > std::chrono::seconds(1)) {
-        std::fprintf(stderr, "writer %s: loan refused (return code %d, %llu so far); %s\n",
+        std::fprintf(stderr,
+                     "writer %s: loan refused (return code %d, %llu so far, after %llu samples "
+                     "to %d readers); %s\n",
                      name_.c_str(), static_cast<int>(loaned()),
                      static_cast<unsigned long long>(refused_loans_),
+                     static_cast<unsigned long long>(published_), matched_readers(),
                      sent ? "sent a copy" : "the copy failed too");
         refusal_logged_ = now;
       }
       if (failed_in_row_ >= kRemakeAfter) remake();
+      published_ += sent;
       return sent;
     }
     failed_in_row_ = 0;
+    ++published_;
     clear_loan(memory, sizeof(T));
     T& sample = *static_cast<T*>(memory);
     fill(sample);
@@ -171,6 +176,7 @@ class Writer {
   std::unique_ptr<T> copy_;  // the sample when no loan is given
   std::uint64_t refused_loans_ = 0;
   int failed_in_row_ = 0;
+  std::uint64_t published_ = 0;  // samples handed to write(), for the refusal's log line
   std::uint64_t remade_ = 0;
   std::vector<eprosima::fastdds::dds::DataWriter*> retired_;
   std::chrono::steady_clock::time_point refusal_logged_{};

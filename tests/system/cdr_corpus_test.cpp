@@ -10,10 +10,10 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <sstream>
 
+#include "forest_stack.hpp"
 #include "process.hpp"
 #include "runtime/reader.hpp"
 
@@ -28,7 +28,6 @@ using testing::Process;
 using namespace std::chrono_literals;
 
 const std::string kGpmppi = GPMPPI_BIN;
-const std::string kWorld = std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/forest1.yaml";
 constexpr int kDomain = 186;
 
 // A type that serializes whatever bytes it is given, under another type's name.
@@ -95,18 +94,7 @@ Target target_of(const rt::TopicSpec<T>& spec) {
 TEST(CdrCorpus, SevenTopicsNinePayloadKindsCrashNothingAndTheStackDrivesAgain) {
   const fs::path dir = testing::test_dir("gpmppi_cdr_corpus");
   const fs::path file = dir / "corpus.yaml";
-  std::ofstream(file)
-      << "mode: realtime\nprocesses:\n"
-      << "  - name: sim\n    components:\n"
-      << "      - type: sim\n        params:\n"
-      << "          world: " << kWorld << "\n"
-      << "          start: [-17.5, -23, 45deg]\n          goal: [21.5, 17, 45deg]\n"
-      << "          time_limit: 600\n          stuck_time: 600\n"
-      << "  - name: nav\n    components:\n"
-      << "      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}\n"
-      << "      - {type: planner, params: {controller: gp_mppi_rm}}\n"
-      << "  - name: perception\n    components:\n"
-      << "      - {type: perception, params: {inducing_points: 400, mode: fixed}}\n";
+  testing::write_forest_stack(file);
   rt::RuntimeOptions o;
   o.domain_id = kDomain;
   o.name = "cdr_corpus_test";

@@ -9,10 +9,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 
+#include "forest_stack.hpp"
 #include "process.hpp"
 #include "runtime/reader.hpp"
 
@@ -26,7 +26,6 @@ using testing::Process;
 using namespace std::chrono_literals;
 
 const std::string kGpmppi = GPMPPI_BIN;
-const std::string kWorld = std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/forest1.yaml";
 constexpr int kDomain = 185;
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
@@ -106,20 +105,7 @@ struct Row {
 TEST(FaultTable, EveryProcessKilledOrStoppedIsRecoveredFrom) {
   const fs::path dir = testing::test_dir("gpmppi_fault_table");
   const fs::path file = dir / "faults.yaml";
-  std::ofstream(file) << "mode: realtime\nprocesses:\n"
-                      << "  - name: sim\n    components:\n"
-                      << "      - type: sim\n        params:\n"
-                      << "          world: " << kWorld << "\n"
-                      << "          start: [-17.5, -23, 45deg]\n          goal: [21.5, 17, 45deg]\n"
-                      << "          time_limit: 600\n          stuck_time: 600\n"
-                      << "  - name: nav\n    components:\n"
-                      << "      - {type: costmap, params: {resolution: 0.05, size_cells: 200}}\n"
-                      << "      - {type: planner, params: {controller: gp_mppi_rm}}\n"
-                      << "  - name: perception\n    components:\n"
-                      << "      - {type: perception, params: {inducing_points: 400, mode: fixed}}\n"
-                      << "  - name: recorder\n    components:\n"
-                      << "      - type: recorder\n        params: {output: "
-                      << (dir / "run.mcap").string() << ", topics: /gpmppi/odom /cmd_vel}\n";
+  testing::write_forest_stack(file, (dir / "run.mcap").string());
   Watch watch(kDomain);
   Process launcher({kGpmppi, "launch", file.string(), "--domain", std::to_string(kDomain)},
                    (dir / "launch.log").string());
