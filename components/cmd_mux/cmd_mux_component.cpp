@@ -55,12 +55,13 @@ struct CmdMuxComponent::Impl {
     if (mux.estop()) return "e-stop";
     return mux.active() ? mux.inputs()[*mux.active()].name : "none";
   }
-  void write(const Command& c) {
+  // Writes c; the cycle it counts runs from the wake-up that took its inputs (started).
+  void write(const Command& c, Clock::time_point started) {
     Twist t;
     t.linear().x(c.v);
     t.angular().z(c.omega);
     cmd.write(t);
-    stats.add_cycle(0);
+    stats.add_cycle(std::chrono::duration<double, std::milli>(Clock::now() - started).count());
   }
 
   CommandMux mux;
@@ -106,6 +107,7 @@ void CmdMuxComponent::run() {
   const bool lockstep = mode_ == rt::Mode::kLockstep;
   auto next = Clock::now() + period, next_diag = Clock::now() + diag_period;
   while (worker_.wait_until(lockstep ? next_diag : std::min(next, next_diag))) {
+    const auto woke = Clock::now();
     bool commanded = false;
     s.estop.take(
         [&](const std_msgs::msg::Bool& m, const rt::SampleMeta&) { s.mux.set_estop(m.data()); });
@@ -123,7 +125,7 @@ void CmdMuxComponent::run() {
     take(s.teleop, 1);
     const auto now = Clock::now();
     if (lockstep ? commanded : now >= next) {
-      s.write(s.mux.output(s.now()));
+      s.write(s.mux.output(s.now()), woke);
       while (next <= now) next += period;
     }
     if (const std::string state = s.state(); state != s.said) {

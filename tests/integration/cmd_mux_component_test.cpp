@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 
@@ -56,12 +57,14 @@ TEST(CmdMuxComponent, TeleopOverridesTheNavigationAndTheEstopHoldsZero) {
         },
         10s);
   };
+  float cycle_ms_max = 0;  // the mux's own time per command (it said 0 before it measured)
   const auto state_is = [&](const std::string& want) {
     return testing::eventually(
         [&] {
           std::string state;
           diagnostics.take([&](const gpmppi_msgs::msg::Diagnostics& d, const rt::SampleMeta&) {
             state = reinterpret_cast<const char*>(d.state().data());
+            cycle_ms_max = std::max(cycle_ms_max, d.cycle_ms_max());
           });
           return state == want;
         },
@@ -81,6 +84,7 @@ TEST(CmdMuxComponent, TeleopOverridesTheNavigationAndTheEstopHoldsZero) {
   estop.write(off);
   EXPECT_TRUE(state_is("none"));
   mux.stop();
+  EXPECT_GT(cycle_ms_max, 0.0f);
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("cmd_mux: navigation -> teleop"), std::string::npos) << err;
   EXPECT_NE(err.find("cmd_mux: teleop -> e-stop"), std::string::npos) << err;
