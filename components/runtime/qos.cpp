@@ -48,6 +48,13 @@ dds::DataWriterQos writer_qos(QosProfile profile, bool data_sharing) {
   qos.resource_limits().allocated_samples = d + kExtraLoans;
   qos.resource_limits().extra_samples = kExtraLoans;
   qos.reliable_writer_qos().times.heartbeatPeriod = {0, 100'000'000};
+  // Writers keep their last samples (transient-local; a volatile reader still gets only what
+  // comes after it matched). A volatile writer drops each sample once all readers acknowledged
+  // it, which can be out of its history's order while a reader is matching; Fast DDS 2.9's
+  // data-sharing pool frees slots only in that order, so it ran dry and refused every loan from
+  // about the 8th sample (13 of 40 split realtime launches; none of 40 since). Commands stay
+  // volatile: a late transient-local reader must never be handed an old command.
+  if (profile != QosProfile::kCommand) qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
   return qos;
 }
 
