@@ -117,8 +117,9 @@ void CostmapComponent::write_snapshot() {
 
 void CostmapComponent::run() {
   Impl& s = *impl_;
-  while (mode_ == rt::Mode::kLockstep && s.points.matched_writers() == 0) {
-    if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
+  if (mode_ == rt::Mode::kLockstep &&
+      !worker_.wait_until_true([&] { return s.points.matched_writers() > 0; })) {
+    return;
   }
   s.costmap.emplace(s.runtime, rt::topics::kCostmap);
   while (worker_.wait_for(std::chrono::milliseconds(200))) {

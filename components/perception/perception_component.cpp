@@ -171,9 +171,10 @@ void PerceptionComponent::stop() { worker_.stop(); }
 
 void PerceptionComponent::run() {
   Impl& s = *impl_;
-  while (mode_ == rt::Mode::kLockstep &&
-         (s.points.matched_writers() == 0 || s.goal.matched_writers() == 0)) {
-    if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
+  if (mode_ == rt::Mode::kLockstep && !worker_.wait_until_true([&] {
+        return s.points.matched_writers() > 0 && s.goal.matched_writers() > 0;
+      })) {
+    return;
   }
   s.subgoal.emplace(s.runtime, rt::topics::kSubgoal);
   while (worker_.wait_for(std::chrono::milliseconds(200))) {

@@ -353,9 +353,7 @@ void PlannerComponent::run() {
   }
 
   // Lockstep: one command per odometry, once the inputs of the latest scan are in.
-  while (!s.inputs_matched()) {
-    if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
-  }
+  if (!worker_.wait_until_true([&] { return s.inputs_matched(); })) return;
   s.make_cmd_writer();
   std::vector<std::pair<std::int64_t, std::optional<Pose>>> queue;
   std::size_t head = 0;

@@ -30,15 +30,22 @@ const std::vector<std::string>& enclave_files() {
   return files;
 }
 
-void apply_security(const Security& security, eprosima::fastdds::dds::DomainParticipantQos& qos) {
+std::string missing_enclave_file(const Security& security) {
   const std::string dir = enclave_dir(security);
   for (const std::string& f : enclave_files()) {
     if (!fs::exists(fs::path(dir) / f)) {
-      throw std::runtime_error("keystore " + security.keystore + ": enclave " + security.enclave +
-                               " has no " + f + " (make it with: gpmppi security init " +
-                               security.keystore + " --launch <file>)");
+      return "keystore " + security.keystore + ": enclave " + security.enclave + " has no " + f +
+             " (make it with: gpmppi security init " + security.keystore + " --launch <file>)";
     }
   }
+  return "";
+}
+
+void apply_security(const Security& security, eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  if (const std::string missing = missing_enclave_file(security); !missing.empty()) {
+    throw std::runtime_error(missing);
+  }
+  const std::string dir = enclave_dir(security);
   auto file = [&](const std::string& name) {
     return "file://" + fs::absolute(fs::path(dir) / name).string();
   };
@@ -75,8 +82,13 @@ std::vector<Grant> grants_of(const std::vector<LaunchFile>& files, const Registr
     }
   }
   by_enclave[kLauncherEnclave];
-  for (const char* t : {"rt/cmd_vel", "rt/cmd_vel_teleop", "rt/e_stop"}) {
-    grant(kTeleopEnclave, {Endpoint::kPublish, t});
+  // Teleop drives the base directly or through the mux's teleop and e-stop inputs (their
+  // defaults: the mux's own topics()).
+  grant(kTeleopEnclave, {Endpoint::kPublish, std::string(topics::kCmdVel.name)});
+  if (const ComponentFactory* mux = registry.find("cmd_mux")) {
+    for (const char* key : {"teleop", "estop"}) {
+      grant(kTeleopEnclave, {Endpoint::kPublish, topic_name({}, key, mux->topics)});
+    }
   }
   grant(kObserverEnclave, {Endpoint::kSubscribe, "*"});
   for (std::string_view t :

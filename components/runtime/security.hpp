@@ -40,9 +40,12 @@ inline constexpr const char* kPlayerEnclave = "/gpmppi/player";      ///< play: 
 /// The files an enclave's folder must hold, as rmw_fastrtps reads them.
 const std::vector<std::string>& enclave_files();
 
+/// The first file of enclave_files() the enclave's folder lacks, with the command that makes
+/// it, or "" when it has them all.
+std::string missing_enclave_file(const Security& security);
+
 /// Sets the authentication (PKI-DH), access-control and crypto (AES-GCM) plugins and the
-/// enclave's files on qos. Throws std::runtime_error naming the missing file and the command
-/// that makes it.
+/// enclave's files on qos. Throws std::runtime_error with missing_enclave_file().
 void apply_security(const Security& security, eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 /// What an enclave may do: DDS topic names or fnmatch patterns.

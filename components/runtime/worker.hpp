@@ -35,6 +35,15 @@ class Wakeup {
     return !cancelled_;
   }
   bool wait_for(Clock::duration timeout) { return wait_until(Clock::now() + timeout); }
+  /// Waits until pred() holds, looking every 10 ms; false once cancelled. For conditions DDS
+  /// signals no event for, such as "every input has a writer" (the lockstep start).
+  template <class Pred>
+  bool wait_until_true(Pred&& pred) {
+    while (!pred()) {
+      if (!wait_for(std::chrono::milliseconds(10))) return false;
+    }
+    return true;
+  }
   /// Makes every wait return false until reset().
   void cancel() {
     {

@@ -79,15 +79,10 @@ rt::Security security_of(const rt::LaunchFile& file,
 }
 
 // Refuses, before anything starts, a keystore that lacks an enclave this launch needs.
-bool keystore_has_enclaves(const rt::LaunchFile& file, const std::vector<std::string>& enclaves) {
-  for (const std::string& enclave : enclaves) {
-    for (const std::string& f : rt::enclave_files()) {
-      const std::filesystem::path path =
-          std::filesystem::path(rt::enclave_dir({file.keystore, enclave})) / f;
-      if (std::filesystem::exists(path)) continue;
-      std::cerr << file.path << ": security.keystore " << file.keystore << " has no " << f
-                << " for enclave " << enclave << " (make it with: gpmppi security init "
-                << file.keystore << " --launch " << file.path << ")\n";
+bool keystore_has_enclaves(const rt::LaunchFile& file, const std::vector<rt::Security>& needed) {
+  for (const rt::Security& s : needed) {
+    if (const std::string missing = rt::missing_enclave_file(s); !missing.empty()) {
+      std::cerr << file.path << ": security." << missing << "\n";
       return false;
     }
   }
@@ -337,17 +332,18 @@ int launch(const LaunchOptions& options) {
     probe.domain_id = domain;
     probe.transport = rt::parse_transport(options.transport);
     probe.name = "gpmppi/launch_probe";
+    std::vector<const rt::ProcessEntry*> all;
+    for (const auto& p : file.processes) all.push_back(&p);
+    const bool composed = options.composed || file.processes.size() == 1;
     if (!file.keystore.empty()) {
-      std::vector<std::string> enclaves = {rt::kLauncherEnclave};
-      if (options.composed || file.processes.size() == 1) {
-        std::vector<const rt::ProcessEntry*> all;
-        for (const auto& p : file.processes) all.push_back(&p);
-        enclaves.push_back(security_of(file, all).enclave);
-      } else {
-        for (const auto& p : file.processes) enclaves.push_back(rt::enclave_of_process(p.name));
-      }
-      if (!keystore_has_enclaves(file, enclaves)) return 2;
       probe.security = {file.keystore, rt::kLauncherEnclave};
+      std::vector<rt::Security> needed = {probe.security};
+      if (composed) {
+        needed.push_back(security_of(file, all));
+      } else {
+        for (const auto* p : all) needed.push_back(security_of(file, {p}));
+      }
+      if (!keystore_has_enclaves(file, needed)) return 2;
     }
     if (const std::string other = rt::find_running_stack(probe, kStackProbeWait); !other.empty()) {
       std::cerr << options.file << ": a gpmppi stack already runs on domain " << domain
@@ -364,9 +360,7 @@ int launch(const LaunchOptions& options) {
                         [&](const std::string& n) { return before_probe.count(n) == 0; });
     // Children (and components that end the launch, such as a sim with exit_on_end) find us here.
     setenv("GPMPPI_LAUNCHER_PID", std::to_string(getpid()).c_str(), 1);
-    if (options.composed || file.processes.size() == 1) {
-      std::vector<const rt::ProcessEntry*> all;
-      for (const auto& p : file.processes) all.push_back(&p);
+    if (composed) {
       log("composed: " + std::to_string(all.size()) + " process entries in one process, domain " +
           std::to_string(domain));
       return run_in_process(file, all, domain, false, options);
