@@ -39,7 +39,7 @@ add_library(gpmppi::perception_component ALIAS gpmppi_perception_component)
 
 add_library(gpmppi_recording STATIC recording/recorder_component.cpp recording/player.cpp)
 target_link_libraries(gpmppi_recording PUBLIC gpmppi::runtime gpmppi::mcap
-                      PRIVATE gpmppi::idl_schema gpmppi::flags)
+                      PRIVATE gpmppi::ros2_bridge gpmppi::idl_schema gpmppi::flags)
 add_library(gpmppi::recording ALIAS gpmppi_recording)
 
 add_library(gpmppi_ros2_bridge STATIC ros2_bridge/conversions.cpp ros2_bridge/bridge_component.cpp)

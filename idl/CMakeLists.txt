@@ -12,7 +12,7 @@ gpmppi_idl_schemas(
   OUT ${CMAKE_CURRENT_BINARY_DIR}/idl_schema.cpp
   ROOT ${CMAKE_CURRENT_SOURCE_DIR}
   PACKAGES builtin_interfaces std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs tf2_msgs visualization_msgs gpmppi_msgs)
-add_library(gpmppi_idl_schema STATIC ${CMAKE_CURRENT_BINARY_DIR}/idl_schema.cpp)
+add_library(gpmppi_idl_schema STATIC ${CMAKE_CURRENT_BINARY_DIR}/idl_schema.cpp ros2msg_schema.cpp)
 target_include_directories(gpmppi_idl_schema PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_idl_schema PRIVATE gpmppi::flags)
 add_library(gpmppi::idl_schema ALIAS gpmppi_idl_schema)

@@ -75,6 +75,8 @@ target_compile_options(sgpr_test PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(sgpr_test)
 gpmppi_test(mcap_test unit/mcap/mcap_test.cpp gpmppi::mcap)
 gtest_discover_tests(mcap_test)
+gpmppi_test(ros2msg_schema_test unit/mcap/ros2msg_schema_test.cpp gpmppi::idl_schema)
+gtest_discover_tests(ros2msg_schema_test)
 gpmppi_test(recommender_test unit/perception/recommender_test.cpp gpmppi::perception gpmppi::sim)
 target_compile_options(recommender_test PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(recommender_test)
@@ -142,8 +144,15 @@ find_program(IDLC idlc)
 if(CycloneDDS_FOUND AND IDLC)
   set(cyclone_gen ${CMAKE_CURRENT_BINARY_DIR}/cyclone)
   set(cyclone_sources "")
-  foreach(idl builtin_interfaces/msg/Time gpmppi_msgs/msg/Pose3f gpmppi_msgs/msg/PointXYZI
-              gpmppi_msgs/msg/PointCloud geometry_msgs/msg/Vector3 geometry_msgs/msg/Twist)
+  foreach(idl builtin_interfaces/msg/Time std_msgs/msg/Header gpmppi_msgs/msg/Pose3f
+              gpmppi_msgs/msg/PointXYZI gpmppi_msgs/msg/PointCloud gpmppi_msgs/msg/Odometry
+              gpmppi_msgs/msg/Goal geometry_msgs/msg/Vector3 geometry_msgs/msg/Twist
+              geometry_msgs/msg/Point geometry_msgs/msg/Quaternion geometry_msgs/msg/Pose
+              geometry_msgs/msg/PoseStamped geometry_msgs/msg/PoseWithCovariance
+              geometry_msgs/msg/TwistWithCovariance geometry_msgs/msg/Transform
+              geometry_msgs/msg/TransformStamped tf2_msgs/msg/TFMessage sensor_msgs/msg/PointField
+              sensor_msgs/msg/PointCloud2 nav_msgs/msg/Odometry nav_msgs/msg/MapMetaData
+              nav_msgs/msg/OccupancyGrid nav_msgs/msg/Path)
     get_filename_component(dir ${idl} DIRECTORY)
     add_custom_command(
       OUTPUT ${cyclone_gen}/${idl}.c ${cyclone_gen}/${idl}.h
@@ -154,10 +163,24 @@ if(CycloneDDS_FOUND AND IDLC)
       COMMENT "idlc ${idl}.idl")
     list(APPEND cyclone_sources ${cyclone_gen}/${idl}.c)
   endforeach()
-  add_executable(cyclone_subscriber integration/cyclone_subscriber.c ${cyclone_sources})
-  target_include_directories(cyclone_subscriber PRIVATE ${cyclone_gen})
-  target_link_libraries(cyclone_subscriber PRIVATE CycloneDDS::ddsc)
+  add_library(cyclone_types STATIC ${cyclone_sources})
+  target_include_directories(cyclone_types PUBLIC ${cyclone_gen})
+  target_link_libraries(cyclone_types PUBLIC CycloneDDS::ddsc)
+  target_compile_options(cyclone_types PRIVATE -w)
+  add_executable(cyclone_subscriber integration/cyclone_subscriber.c)
+  target_link_libraries(cyclone_subscriber PRIVATE cyclone_types)
   target_compile_options(cyclone_subscriber PRIVATE -w)
+  # A ROS 2 robot of Cyclone DDS programs only, and the system test it drives (docs/ros2.md).
+  add_executable(cyclone_robot integration/cyclone_robot.c)
+  target_link_libraries(cyclone_robot PRIVATE cyclone_types m)
+  add_executable(cyclone_robot_test system/cyclone_robot_test.cpp)
+  target_include_directories(cyclone_robot_test PRIVATE support)
+  target_link_libraries(cyclone_robot_test PRIVATE gpmppi::runtime GTest::gtest GTest::gtest_main
+                        gpmppi::flags)
+  target_compile_definitions(cyclone_robot_test PRIVATE CYCLONE_ROBOT="$<TARGET_FILE:cyclone_robot>"
+                             GPMPPI_BIN="$<TARGET_FILE:gpmppi>" GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(cyclone_robot_test cyclone_robot gpmppi)
+  gtest_discover_tests(cyclone_robot_test PROPERTIES RESOURCE_LOCK dev_shm TIMEOUT 400)
 
   add_executable(cyclone_interop_test integration/cyclone_interop_test.cpp support/shm_cleanup.cpp)
   target_include_directories(cyclone_interop_test PRIVATE support)

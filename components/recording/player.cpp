@@ -42,6 +42,12 @@ Player::Player(rt::Runtime& runtime, const std::string& file, std::vector<std::s
     if (!topics.empty() && std::find(topics.begin(), topics.end(), ch.topic) == topics.end()) {
       continue;
     }
+    // The recorder's ROS 2 views of the stack's topics are for viewers: the topics themselves
+    // are played.
+    if (const auto it = reader_->schemas().find(ch.schema_id);
+        it != reader_->schemas().end() && it->second.encoding == "ros2msg") {
+      continue;
+    }
     bool known = false;
     rt::for_each_topic([&](const auto& spec) {
       using T = typename std::decay_t<decltype(spec)>::Message;

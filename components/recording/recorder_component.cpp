@@ -9,6 +9,8 @@
 #include "idl_schema.hpp"
 #include "mcap/reader.hpp"
 #include "mcap/writer.hpp"
+#include "ros2_bridge/bridge_component.hpp"
+#include "ros2_bridge/conversions.hpp"
 #include "runtime/message_types.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
@@ -96,13 +98,17 @@ std::vector<std::string> RecorderComponent::Params::validate() const {
 }
 
 struct RecorderComponent::Impl {
-  struct Tap {
-    virtual ~Tap() = default;
-    virtual void drain(Impl& impl) = 0;
+  // One channel of the file.
+  struct Channel {
     std::string topic, type, qos;
+    bool ros2msg = false;  // a ROS 2 view: a ros2msg schema, else the type's omgidl
     std::uint16_t channel = 0;
     std::uint32_t sequence = 0;
     TopicStatus status;
+  };
+  struct Tap : Channel {
+    virtual ~Tap() = default;
+    virtual void drain(Impl& impl) = 0;
   };
   template <class T>
   struct TypedTap : Tap {
@@ -111,16 +117,89 @@ struct RecorderComponent::Impl {
     void drain(Impl& impl) override {
       reader.take([&](const T& m, const rt::SampleMeta&) {
         const std::uint64_t received = now_ns();
-        if (!rt::to_cdr(m, payload)) {
-          std::fprintf(stderr, "recorder: cannot serialize a message on %s\n", topic.c_str());
-          return;
-        }
-        impl.write(*this, received, stamp_ns(m, received), payload.data, payload.length);
+        const std::uint64_t stamp = stamp_ns(m, received);
+        impl.put(*this, m, received, stamp);
+        if (impl.params.ros2_types) impl.views.put(impl, m, received, stamp);
       });
     }
     rt::Reader<T> reader;
-    eprosima::fastrtps::rtps::SerializedPayload_t payload;
   };
+
+  // The ROS 2 standard types of the stack's topics, for Foxglove's 3D panel and RViz
+  // (docs/ros2.md, Recordings): the cloud in the odometry frame, the base on /tf, the costmap as
+  // an OccupancyGrid, the plan as a Path, the guidance as a MarkerArray, under the bridge's names.
+  struct Views {
+    static constexpr const char* kFrame = "odom";
+    static constexpr const char* kBase = "base_link";
+    Channel cloud = view("/gpmppi/cloud", "sensor_msgs::msg::PointCloud2", "sensor_data"),
+            tf = view(bridge_name("tf"), "tf2_msgs::msg::TFMessage", "stream"),
+            grid = view(bridge_name("costmap_grid"), "nav_msgs::msg::OccupancyGrid", "latched"),
+            path = view(bridge_name("path"), "nav_msgs::msg::Path", "latched"),
+            markers =
+                view(bridge_name("markers"), "visualization_msgs::msg::MarkerArray", "latched");
+    sensor_msgs::msg::PointCloud2 cloud2;
+    tf2_msgs::msg::TFMessage transforms;
+    nav_msgs::msg::OccupancyGrid occupancy;
+    nav_msgs::msg::Path poses;
+    visualization_msgs::msg::MarkerArray marker_array;
+    std::optional<gpmppi_msgs::msg::Plan> last_plan;  // the markers' mode and target
+
+    static Channel view(const std::string& topic, const std::string& type, const std::string& qos) {
+      Channel c;
+      c.topic = c.status.topic = topic;
+      c.type = type;
+      c.qos = qos;
+      c.ros2msg = true;
+      return c;
+    }
+    static std::string bridge_name(const std::string& key) {
+      return std::string(
+          rt::ros_name(rt::topic_name({}, key, ros2_bridge::BridgeComponent::topics())));
+    }
+    // The view of the tap whose messages are T, if it has one.
+    template <class T>
+    Channel* of() {
+      namespace m = gpmppi_msgs::msg;
+      if constexpr (std::is_same_v<T, m::PointCloud>) return &cloud;
+      if constexpr (std::is_same_v<T, m::Odometry>) return &tf;
+      if constexpr (std::is_same_v<T, m::Costmap>) return &grid;
+      if constexpr (std::is_same_v<T, m::Plan>) return &path;
+      if constexpr (std::is_same_v<T, m::Subgoal>) return &markers;
+      return nullptr;
+    }
+    template <class T>
+    void put(Impl& impl, const T& m, std::uint64_t log_time, std::uint64_t stamp) {
+      namespace rb = ros2_bridge;
+      namespace g = gpmppi_msgs::msg;
+      if constexpr (std::is_same_v<T, g::PointCloud>) {
+        rb::to_point_cloud2(m, kFrame, cloud2);
+        impl.put(cloud, cloud2, log_time, stamp);
+      } else if constexpr (std::is_same_v<T, g::Odometry>) {
+        rb::to_transform(m, kFrame, kBase, transforms);
+        impl.put(tf, transforms, log_time, stamp);
+      } else if constexpr (std::is_same_v<T, g::Costmap>) {
+        rb::to_occupancy_grid(m, kFrame, occupancy);
+        impl.put(grid, occupancy, log_time, stamp);
+      } else if constexpr (std::is_same_v<T, g::Plan>) {
+        rb::to_path(m, kFrame, poses);
+        impl.put(path, poses, log_time, stamp);
+        last_plan = m;
+      } else if constexpr (std::is_same_v<T, g::Subgoal>) {
+        rb::to_markers(m, last_plan ? &*last_plan : nullptr, kFrame, marker_array);
+        impl.put(markers, marker_array, log_time, stamp);
+      }
+    }
+  };
+
+  // Serializes m into channel c of the file.
+  template <class M>
+  void put(Channel& c, const M& m, std::uint64_t log_time, std::uint64_t publish_time) {
+    if (!rt::to_cdr(m, payload)) {
+      std::fprintf(stderr, "recorder: cannot serialize a message on %s\n", c.topic.c_str());
+      return;
+    }
+    write(c, log_time, publish_time, payload.data, payload.length);
+  }
 
   Impl(rt::Runtime& runtime, const Params& p, std::function<void()> wake) : params(p) {
     const auto wanted = split_words(p.topics);
@@ -138,6 +217,8 @@ struct RecorderComponent::Impl {
       tap->type = std::string(spec.type_name);
       tap->qos = qos_name(spec.qos);
       tap->status.topic = topic;
+      if (Channel* view = views.of<T>(); view && p.ros2_types) channels.push_back(view);
+      channels.push_back(tap.get());
       taps.push_back(std::move(tap));
     });
   }
@@ -175,18 +256,21 @@ struct RecorderComponent::Impl {
     files.push_back(path);
     opened = std::chrono::steady_clock::now();
     std::map<std::string, std::uint16_t> schema_ids;
-    for (auto& tap : taps) {
-      auto [it, added] = schema_ids.try_emplace(tap->type, 0);
-      if (added) {
-        it->second =
-            writer->add_schema(tap->type, "omgidl", std::string(msgs::idl_schema(tap->type)));
+    for (Channel* c : channels) {
+      auto [it, added] = schema_ids.try_emplace(c->type, 0);
+      if (added && c->ros2msg) {  // MCAP's ros2 profile: "pkg/msg/Name", .msg text
+        std::string name = c->type;
+        name.replace(name.find("::"), 2, "/");
+        name.replace(name.find("::"), 2, "/");
+        it->second = writer->add_schema(name, "ros2msg", msgs::ros2msg_schema(c->type));
+      } else if (added) {
+        it->second = writer->add_schema(c->type, "omgidl", std::string(msgs::idl_schema(c->type)));
       }
-      tap->channel =
-          writer->add_channel(it->second, tap->topic, "cdr", {{"qos_profile", tap->qos}});
+      c->channel = writer->add_channel(it->second, c->topic, "cdr", {{"qos_profile", c->qos}});
     }
   }
 
-  void write(Tap& tap, std::uint64_t log_time, std::uint64_t publish_time, const void* data,
+  void write(Channel& tap, std::uint64_t log_time, std::uint64_t publish_time, const void* data,
              std::size_t size) {
     // The open chunk counts uncompressed: a split comes early rather than late.
     const bool too_big = params.max_size_mb > 0 &&
@@ -224,7 +308,10 @@ struct RecorderComponent::Impl {
   }
 
   Params params;
+  Views views;
   std::vector<std::unique_ptr<Tap>> taps;
+  std::vector<Channel*> channels;  // the taps' and their views', in the order of the file
+  eprosima::fastrtps::rtps::SerializedPayload_t payload;
   std::unique_ptr<mcap::Writer> writer;
   std::vector<std::string> files;
   std::chrono::steady_clock::time_point opened;
@@ -279,7 +366,7 @@ void RecorderComponent::run() {
 RecorderComponent::Status RecorderComponent::status() const {
   Status s;
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  for (const auto& tap : impl_->taps) s.topics.push_back(tap->status);
+  for (const Impl::Channel* c : impl_->channels) s.topics.push_back(c->status);
   s.files = impl_->files;
   s.file_bytes = impl_->file_bytes;
   s.error = impl_->error;

@@ -1,8 +1,10 @@
 #pragma once
 // Records topics to MCAP: each message serialized as the wire has it (CDR with its encapsulation
 // header), log time = receive time, publish time = the message's stamp, an omgidl schema per
-// type and the QoS profile in each channel's metadata. In a composed launch it takes loans like
-// any reader, so recording costs no copy before the serialization. Splits by size or duration.
+// type and the QoS profile in each channel's metadata; beside the stack's topics, their ROS 2
+// standard types (ros2msg schemas) for Foxglove's 3D panel, unless ros2_types is off. In a composed
+// launch it takes loans like any reader, so recording costs no copy before the serialization.
+// Splits by size or duration.
 
 #include <cstdint>
 #include <memory>
@@ -25,6 +27,9 @@ class RecorderComponent : public runtime::Component {
     std::string compression = "zstd";  ///< zstd, lz4, none
     double max_size_mb = 0;            ///< start a new file beyond this size (0: never)
     double max_duration_s = 0;         ///< start a new file after this long (0: never)
+    /// Also the ROS 2 standard types of the recorded topics (docs/ros2.md, Recordings):
+    /// /gpmppi/cloud, /tf, /gpmppi/costmap_grid, /gpmppi/path, /gpmppi/markers.
+    bool ros2_types = true;
 
     template <class V>
     void visit(V& v) {
@@ -34,6 +39,7 @@ class RecorderComponent : public runtime::Component {
       v("compression", compression);
       v("max_size_mb", max_size_mb);
       v("max_duration_s", max_duration_s);
+      v("ros2_types", ros2_types);
     }
     std::vector<std::string> validate() const;
   };

@@ -19,6 +19,7 @@
 #include "runtime/bounds.hpp"
 #include "runtime/stamp.hpp"
 #include "sensor_msgs/msg/PointCloud2.h"
+#include "tf2_msgs/msg/TFMessage.h"
 #include "visualization_msgs/msg/MarkerArray.h"
 
 namespace gpmppi::ros2_bridge {
@@ -436,6 +437,60 @@ void to_internal(const std::vector<Point>& points, const PoseSample& base, const
     }
     q.intensity(points[i].intensity);
   }
+}
+
+void to_point_cloud2(const gpmppi_msgs::msg::PointCloud& cloud, const std::string& frame,
+                     sensor_msgs::msg::PointCloud2& out) {
+  out.header().stamp(cloud.stamp());
+  out.header().frame_id(frame);
+  const std::size_t n = std::min<std::size_t>(cloud.count(), cloud.points().size());
+  out.height(1);
+  out.width(static_cast<std::uint32_t>(n));
+  out.fields().resize(4);
+  const char* names[4] = {"x", "y", "z", "intensity"};
+  for (std::uint32_t f = 0; f < 4; ++f) {
+    out.fields()[f].name(names[f]);
+    out.fields()[f].offset(4 * f);
+    out.fields()[f].datatype(sensor_msgs::msg::PointField_Constants::FLOAT32);
+    out.fields()[f].count(1);
+  }
+  out.is_bigendian(std::endian::native == std::endian::big);
+  out.point_step(16);
+  out.row_step(static_cast<std::uint32_t>(16 * n));
+  out.is_dense(true);
+  out.data().resize(16 * n);
+  const auto& s = cloud.sensor_pose();
+  const double q[4] = {s.qx(), s.qy(), s.qz(), s.qw()};
+  double m[9];
+  matrix_of(q, m);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = cloud.points()[i];
+    float v[4];
+    for (int r = 0; r < 3; ++r) {
+      v[r] = static_cast<float>(m[3 * r] * p.x() + m[3 * r + 1] * p.y() + m[3 * r + 2] * p.z());
+    }
+    v[0] += s.x();
+    v[1] += s.y();
+    v[2] += s.z();
+    v[3] = p.intensity();
+    std::memcpy(out.data().data() + 16 * i, v, sizeof v);
+  }
+}
+
+void to_transform(const gpmppi_msgs::msg::Odometry& odom, const std::string& parent,
+                  const std::string& child, tf2_msgs::msg::TFMessage& out) {
+  out.transforms().resize(1);
+  auto& t = out.transforms()[0];
+  t.header().stamp(odom.stamp());
+  t.header().frame_id(parent);
+  t.child_frame_id(child);
+  t.transform().translation().x(odom.x());
+  t.transform().translation().y(odom.y());
+  t.transform().translation().z(0);
+  t.transform().rotation().x(0);
+  t.transform().rotation().y(0);
+  t.transform().rotation().z(std::sin(odom.yaw() / 2.0));
+  t.transform().rotation().w(std::cos(odom.yaw() / 2.0));
 }
 
 }  // namespace gpmppi::ros2_bridge

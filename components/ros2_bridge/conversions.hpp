@@ -13,6 +13,9 @@
 namespace sensor_msgs::msg {
 class PointCloud2;
 }
+namespace tf2_msgs::msg {
+class TFMessage;
+}
 namespace nav_msgs::msg {
 class OccupancyGrid;
 class Odometry;
@@ -71,6 +74,15 @@ void to_occupancy_grid(const gpmppi_msgs::msg::Costmap& costmap, const std::stri
 /// The plan's optimal trajectory as a Path in frame.
 void to_path(const gpmppi_msgs::msg::Plan& plan, const std::string& frame,
              nav_msgs::msg::Path& path);
+
+/// The stack's cloud as a PointCloud2 in frame (float32 x, y, z, intensity), its points placed
+/// there with the cloud's sensor pose: what a viewer draws without the sensor's transform.
+void to_point_cloud2(const gpmppi_msgs::msg::PointCloud& cloud, const std::string& frame,
+                     sensor_msgs::msg::PointCloud2& out);
+
+/// The odometry as one transform parent <- child (odom -> base_link), as /tf carries it.
+void to_transform(const gpmppi_msgs::msg::Odometry& odom, const std::string& parent,
+                  const std::string& child, tf2_msgs::msg::TFMessage& out);
 
 /// What RViz draws of the guidance, in frame: the subgoal candidates (ns "gpmppi/candidates", a
 /// sphere list), the recommended subgoal ("gpmppi/subgoal"), and, with a plan, the target MPPI

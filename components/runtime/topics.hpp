@@ -30,6 +30,12 @@ struct TopicSpec {
   std::string_view type_name = {};  ///< the C++/IDL name of T, as an MCAP schema names it
 };
 
+/// spec under another DDS name (a remap): the same type and QoS. name must outlive the spec's use.
+template <class T>
+constexpr TopicSpec<T> renamed(const TopicSpec<T>& spec, std::string_view name) {
+  return {name, spec.qos, spec.type_name};
+}
+
 // X(constant, DDS topic name, message type, QoS profile)
 #define GPMPPI_TOPICS(X)                                                \
   X(kPoints, "rt/gpmppi/points", gpmppi_msgs::msg::PointCloud, kStream) \

@@ -99,17 +99,27 @@ std::vector<std::string> SimComponent::Params::check_files(const std::string& ba
 }
 
 struct SimComponent::Impl {
-  Impl(rt::Runtime& runtime, World world, const Params& p, std::function<void()> wake)
+  Impl(rt::Context& c, World world, const Params& p, std::function<void()> wake)
       : scene(std::move(world)),
         lidar(make_lidar(p), static_cast<std::uint64_t>(p.seed)),
         drive(make_drive(p), BaseState{p.start.x, p.start.y, p.start.yaw, 0, 0}),
         episode(make_episode(p)),
-        clock(runtime, rt::topics::kClock),
-        odom(runtime, rt::topics::kOdom),
-        points(runtime, rt::topics::kPoints),
-        goal(runtime, rt::topics::kGoal),
-        cmd(runtime, rt::topics::kCmdVel, std::move(wake)),
-        diagnostics(runtime, rt::topics::kDiagnostics) {}
+        clock(c.runtime, remapped(c, "clock", rt::topics::kClock)),
+        odom(c.runtime, remapped(c, "odom", rt::topics::kOdom)),
+        points(c.runtime, remapped(c, "points", rt::topics::kPoints)),
+        goal(c.runtime, remapped(c, "goal", rt::topics::kGoal)),
+        cmd(c.runtime, remapped(c, "cmd_vel", rt::topics::kCmdVel), std::move(wake)),
+        diagnostics(c.runtime, rt::topics::kDiagnostics) {}
+
+  // A topic of the stack under the entry's remap (the name lives as long as the full expression
+  // that makes the reader or writer, which copies it).
+  template <class T>
+  static rt::TopicSpec<T> remapped(const rt::Context& c, const std::string& key,
+                                   const rt::TopicSpec<T>& spec,
+                                   std::string&& name = std::string()) {
+    name = rt::topic_name(c.remap, key, topics());
+    return rt::renamed(spec, name);
+  }
 
   static LidarParams make_lidar(const Params& p) {
     LidarParams l;
@@ -152,14 +162,24 @@ struct SimComponent::Impl {
   double distance = 0;
 };
 
+const rt::TopicKeys& SimComponent::topics() {
+  static const rt::TopicKeys topics{
+      {"clock", std::string(rt::ros_name(rt::topics::kClock.name))},
+      {"odom", std::string(rt::ros_name(rt::topics::kOdom.name))},
+      {"points", std::string(rt::ros_name(rt::topics::kPoints.name))},
+      {"goal", std::string(rt::ros_name(rt::topics::kGoal.name))},
+      {"cmd_vel", std::string(rt::ros_name(rt::topics::kCmdVel.name))}};
+  return topics;
+}
+
 const rt::Endpoints& SimComponent::endpoints() {
   static const rt::Endpoints endpoints{
-      {rt::Endpoint::kPublish, std::string(rt::topics::kClock.name)},
-      {rt::Endpoint::kPublish, std::string(rt::topics::kOdom.name)},
-      {rt::Endpoint::kPublish, std::string(rt::topics::kPoints.name)},
-      {rt::Endpoint::kPublish, std::string(rt::topics::kGoal.name)},
+      {rt::Endpoint::kPublish, "clock"},
+      {rt::Endpoint::kPublish, "odom"},
+      {rt::Endpoint::kPublish, "points"},
+      {rt::Endpoint::kPublish, "goal"},
       {rt::Endpoint::kPublish, std::string(rt::topics::kDiagnostics.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kCmdVel.name)}};
+      {rt::Endpoint::kSubscribe, "cmd_vel"}};
   return endpoints;
 }
 
@@ -168,7 +188,7 @@ SimComponent::SimComponent(rt::Context& context, const Params& params)
   World world = load(resolve(params_.world, context.base_dir));
   if (!params_.trajectory.empty())
     params_.trajectory = resolve(params_.trajectory, context.base_dir);
-  impl_ = std::make_unique<Impl>(context.runtime, std::move(world), params_, worker_.waker());
+  impl_ = std::make_unique<Impl>(context, std::move(world), params_, worker_.waker());
 }
 
 SimComponent::~SimComponent() { stop(); }

@@ -61,9 +61,13 @@ class SimComponent : public runtime::Component {
     std::vector<std::string> check_files(const std::string& base_dir) const;
   };
 
-  /// Throws runtime::ConfigError when the world cannot be loaded.
+  /// The topics a launch file may remap: a robot driver in between (docs/ros2.md) takes the
+  /// simulator's data off the stack's names.
+  static const runtime::TopicKeys& topics();
   /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
   static const runtime::Endpoints& endpoints();
+
+  /// Throws runtime::ConfigError when the world cannot be loaded.
 
   SimComponent(runtime::Context& context, const Params& params);
   ~SimComponent() override;

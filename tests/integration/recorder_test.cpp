@@ -1,13 +1,17 @@
 // The recorder component over DDS in one process: every published message is in the file, with
 // its stamp as publish time and the bytes that decode to what was published; and the npm packages
-// Foxglove reads MCAP with (@mcap/core with CRC checks on, @foxglove/omgidl-serialization with the
-// schema stored in the file) decode the same field values.
+// Foxglove reads MCAP with (@mcap/core with CRC checks on, @foxglove/omgidl-serialization and
+// @foxglove/rosmsg2-serialization with the schema stored in the file) decode the same field
+// values, the stack's types and their ROS 2 views (/tf, /gpmppi/cloud) alike.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <thread>
 
 #include "mcap/reader.hpp"
@@ -22,6 +26,10 @@ namespace rt = gpmppi::runtime;
 using namespace std::chrono_literals;
 
 constexpr int kOdom = 5, kClouds = 3, kTwists = 4;
+// Each odometry has a /tf view, each cloud a /gpmppi/cloud view.
+constexpr int kMessages = 2 * kOdom + 2 * kClouds + kTwists;
+// The clouds' sensor pose: 10, 20, 0.5 m, level, facing +x.
+constexpr float kSensorX = 10, kSensorY = 20, kSensorZ = 0.5f;
 
 float odom_x(int i) { return 0.25f * static_cast<float>(i) - 1.0f / 3.0f; }
 float point_x(int c, int k) { return static_cast<float>(c) + 0.001f * static_cast<float>(k); }
@@ -41,10 +49,11 @@ struct Recorder : ::testing::Test {
   ~Recorder() override { std::filesystem::remove(path); }
 
   // Publishes the messages, recorded by a recorder of these topics; returns when it has them all.
-  void record(double max_size_mb = 0) {
+  void record(double max_size_mb = 0, bool ros2_types = true) {
     RecorderComponent::Params p;
     p.output = path;
     p.max_size_mb = max_size_mb;
+    p.ros2_types = ros2_types;
     p.topics = "/gpmppi/odom /gpmppi/points rt/cmd_vel";
     ASSERT_TRUE(p.validate().empty());
     rt::Context context{runtime, rt::Mode::kRealtime, "test", ""};
@@ -73,6 +82,10 @@ struct Recorder : ::testing::Test {
         m.stamp().nanosec(0);
         m.seq(static_cast<std::uint32_t>(c));
         m.count(100);
+        m.sensor_pose().x(kSensorX);
+        m.sensor_pose().y(kSensorY);
+        m.sensor_pose().z(kSensorZ);
+        m.sensor_pose().qw(1);
         for (int k = 0; k < 100; ++k) {
           m.points()[static_cast<std::size_t>(k)].x(point_x(c, k));
           m.points()[static_cast<std::size_t>(k)].y(1);
@@ -96,7 +109,7 @@ struct Recorder : ::testing::Test {
     for (int i = 0; i < 200; ++i) {  // until the recorder has taken them all (at most 20 s)
       std::uint64_t n = 0;
       for (const auto& t : recorder.status().topics) n += t.messages;
-      if (n == kOdom + kClouds + kTwists) break;
+      if (n == (ros2_types ? kMessages : kOdom + kClouds + kTwists)) break;
       std::this_thread::sleep_for(100ms);
     }
     recorder.stop();
@@ -126,6 +139,26 @@ TEST_F(Recorder, EveryMessageIsRecordedAndDecodesToWhatWasPublished) {
       ASSERT_TRUE(rt::from_cdr(m.data, m.size, *msg, payload));
       EXPECT_EQ(msg->count(), 100u);
       EXPECT_EQ(msg->points()[99].x(), point_x(i, 99));
+    } else if (ch.topic == "/tf") {
+      auto msg = std::make_unique<tf2_msgs::msg::TFMessage>();
+      ASSERT_TRUE(rt::from_cdr(m.data, m.size, *msg, payload));
+      ASSERT_EQ(msg->transforms().size(), 1u);
+      EXPECT_EQ(msg->transforms()[0].header().frame_id(), "odom");
+      EXPECT_EQ(msg->transforms()[0].child_frame_id(), "base_link");
+      EXPECT_EQ(msg->transforms()[0].transform().translation().x(), odom_x(i));
+      EXPECT_DOUBLE_EQ(msg->transforms()[0].transform().rotation().z(), std::sin(0.25));
+    } else if (ch.topic == "/gpmppi/cloud") {
+      auto msg = std::make_unique<sensor_msgs::msg::PointCloud2>();
+      ASSERT_TRUE(rt::from_cdr(m.data, m.size, *msg, payload));
+      EXPECT_EQ(msg->width(), 100u);
+      EXPECT_EQ(msg->header().frame_id(), "odom");
+      ASSERT_EQ(msg->data().size(), 1600u);
+      float p[4];
+      std::memcpy(p, msg->data().data() + 16 * 99, sizeof p);
+      EXPECT_FLOAT_EQ(p[0], point_x(i, 99) + kSensorX);  // placed in odom by the sensor pose
+      EXPECT_FLOAT_EQ(p[1], 1 + kSensorY);
+      EXPECT_FLOAT_EQ(p[2], -1 + kSensorZ);
+      EXPECT_EQ(p[3], 0.5f);
     } else {
       EXPECT_EQ(ch.topic, "/cmd_vel");
       auto msg = std::make_unique<geometry_msgs::msg::Twist>();
@@ -136,11 +169,25 @@ TEST_F(Recorder, EveryMessageIsRecordedAndDecodesToWhatWasPublished) {
   EXPECT_EQ(counts["/gpmppi/odom"], kOdom);
   EXPECT_EQ(counts["/gpmppi/points"], kClouds);
   EXPECT_EQ(counts["/cmd_vel"], kTwists);
-  EXPECT_EQ(r.schemas().size(), 3u);
-  for (const auto& [id, s] : r.schemas()) {
-    EXPECT_EQ(s.encoding, "omgidl");
-    EXPECT_NE(s.data.find("struct"), std::string::npos) << s.name;
-  }
+  EXPECT_EQ(counts["/tf"], kOdom);
+  EXPECT_EQ(counts["/gpmppi/cloud"], kClouds);
+  std::map<std::string, std::string> encodings;
+  for (const auto& [id, s] : r.schemas()) encodings[s.name] = s.encoding;
+  EXPECT_EQ(encodings,
+            (std::map<std::string, std::string>{{"gpmppi_msgs::msg::Odometry", "omgidl"},
+                                                {"gpmppi_msgs::msg::PointCloud", "omgidl"},
+                                                {"geometry_msgs::msg::Twist", "omgidl"},
+                                                {"tf2_msgs/msg/TFMessage", "ros2msg"},
+                                                {"sensor_msgs/msg/PointCloud2", "ros2msg"}}));
+}
+
+TEST_F(Recorder, WithoutRos2TypesOnlyTheStacksTopicsAreRecorded) {
+  record(0, false);
+  mcap::Reader r(path);
+  std::set<std::string> topics;
+  for (const auto& [id, ch] : r.channels()) topics.insert(ch.topic);
+  EXPECT_EQ(topics, (std::set<std::string>{"/gpmppi/odom", "/gpmppi/points", "/cmd_vel"}));
+  EXPECT_EQ(r.statistics().message_count, static_cast<std::uint64_t>(kOdom + kClouds + kTwists));
 }
 
 TEST_F(Recorder, SplitsBySizeAndEveryPartIsAWholeFile) {
@@ -150,11 +197,11 @@ TEST_F(Recorder, SplitsBySizeAndEveryPartIsAWholeFile) {
   for (const std::string& f : files) {
     mcap::Reader r(f);
     EXPECT_TRUE(r.indexed()) << f;
-    EXPECT_EQ(r.channels().size(), 3u) << f;  // each part stands alone
+    EXPECT_EQ(r.channels().size(), 5u) << f;  // each part stands alone
     messages += r.statistics().message_count;
     if (f != path) std::filesystem::remove(f);
   }
-  EXPECT_EQ(messages, static_cast<std::uint64_t>(kOdom + kClouds + kTwists));
+  EXPECT_EQ(messages, static_cast<std::uint64_t>(kMessages));
   EXPECT_NE(files[1].find("_001.mcap"), std::string::npos) << files[1];
 }
 
@@ -179,6 +226,8 @@ TEST_F(Recorder, FoxgloveLibrariesDecodeTheSameValues) {
     const auto j = nlohmann::json::parse(line);
     if (j.contains("summary")) {
       summary = true;
+      EXPECT_EQ(j["schemas"]["/gpmppi/cloud"], "sensor_msgs/msg/PointCloud2");
+      EXPECT_EQ(j["schemas"]["/tf"], "tf2_msgs/msg/TFMessage");
       continue;
     }
     const std::string topic = j["topic"];
@@ -193,6 +242,19 @@ TEST_F(Recorder, FoxgloveLibrariesDecodeTheSameValues) {
       EXPECT_EQ(m["count"].get<int>(), 100);
       EXPECT_EQ(m["points"][99]["x"].get<float>(), point_x(i, 99));
       EXPECT_EQ(m["points"][3]["intensity"].get<float>(), 0.5f);
+    } else if (topic == "/tf") {
+      const auto& t = m["transforms"][0];
+      EXPECT_EQ(t["child_frame_id"], "base_link");
+      EXPECT_EQ(t["transform"]["translation"]["x"].get<float>(), odom_x(i));
+    } else if (topic == "/gpmppi/cloud") {
+      EXPECT_EQ(m["width"].get<int>(), 100);
+      EXPECT_EQ(m["fields"][3]["name"], "intensity");
+      // The first point's x, little-endian float32 from the first four bytes.
+      std::uint8_t bytes[4];
+      for (int b = 0; b < 4; ++b) bytes[b] = m["data"][b].get<std::uint8_t>();
+      float x;
+      std::memcpy(&x, bytes, 4);
+      EXPECT_FLOAT_EQ(x, point_x(i, 0) + kSensorX);
     } else {
       EXPECT_EQ(m["linear"]["x"].get<double>(), twist_v(i));
       EXPECT_EQ(m["angular"]["z"].get<double>(), -twist_v(i));
@@ -202,6 +264,8 @@ TEST_F(Recorder, FoxgloveLibrariesDecodeTheSameValues) {
   EXPECT_EQ(counts["/gpmppi/odom"], kOdom);
   EXPECT_EQ(counts["/gpmppi/points"], kClouds);
   EXPECT_EQ(counts["/cmd_vel"], kTwists);
+  EXPECT_EQ(counts["/tf"], kOdom);
+  EXPECT_EQ(counts["/gpmppi/cloud"], kClouds);
 }
 
 }  // namespace

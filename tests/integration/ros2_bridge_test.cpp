@@ -298,6 +298,7 @@ TEST(Ros2Bridge, WithPoseSourceTfTheCloudIsPlacedByOdomToBaseLinkOnTf) {
   ASSERT_TRUE(tf.wait_for_readers(1, 10s));
   ASSERT_TRUE(lidar.wait_for_readers(1, 10s));
   ASSERT_TRUE(points.wait_for_writers(1, 10s));
+  ASSERT_TRUE(odom.wait_for_writers(1, 10s));  // else the first odometry can go to no one
   // odom <- base_link at 1.0 s (x = 1) and 1.1 s (x = 2), each beside a wheel's transform.
   for (const auto& [ns, x] : {std::pair{0u, 1.0}, std::pair{100'000'000u, 2.0}}) {
     tf2_msgs::msg::TFMessage m;

@@ -139,7 +139,7 @@ void expect_replay_matches(const std::string& recording, int domain) {
 
 // Every message of the recording as Foxglove's npm packages decode it (tools/foxglove_check),
 // against our own decoding of the same bytes: counts per topic, and the fields the stack steers by.
-void expect_foxglove_decodes(const std::string& recording) {
+void expect_foxglove_decodes(const std::string& recording, bool with_views) {
   const std::string check = kSource + "/tools/foxglove_check";
   if (!fs::exists(check + "/node_modules/@mcap/core") ||
       std::system("node --version > /dev/null 2>&1") != 0) {
@@ -175,10 +175,14 @@ void expect_foxglove_decodes(const std::string& recording) {
   for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
   ASSERT_EQ(::pclose(pipe), 0) << out.substr(0, 2000);
   std::map<std::string, std::vector<std::string>> theirs;
+  nlohmann::json schemas;
   std::istringstream lines(out);
   for (std::string line; std::getline(lines, line);) {
     const auto j = nlohmann::json::parse(line);
-    if (j.contains("summary")) continue;
+    if (j.contains("summary")) {
+      schemas = j["schemas"];
+      continue;
+    }
     const std::string topic = j["topic"];
     const auto& m = j["message"];
     std::ostringstream key;
@@ -195,6 +199,28 @@ void expect_foxglove_decodes(const std::string& recording) {
   }
   EXPECT_EQ(theirs.size(), ours.size());
   for (const auto& [topic, keys] : ours) EXPECT_EQ(theirs[topic], keys) << topic;
+  // The ROS 2 views, under the schema names Foxglove's 3D panel draws; and every topic the
+  // shipped layout shows is in the recording.
+  const std::map<std::string, std::string> views{
+      {"/gpmppi/cloud", "sensor_msgs/msg/PointCloud2"},
+      {"/tf", "tf2_msgs/msg/TFMessage"},
+      {"/gpmppi/costmap_grid", "nav_msgs/msg/OccupancyGrid"},
+      {"/gpmppi/path", "nav_msgs/msg/Path"},
+      {"/gpmppi/markers", "visualization_msgs/msg/MarkerArray"}};
+  if (!with_views) return;  // the fixture was recorded before there were views
+  for (const auto& [topic, schema] : views) {
+    EXPECT_EQ(schemas.value(topic, ""), schema) << topic;
+    EXPECT_GT(theirs[topic].size(), 0u) << topic;
+  }
+  std::ifstream layout_file(kSource + "/docs/foxglove_layout.json");
+  const auto layout = nlohmann::json::parse(layout_file);
+  for (const auto& [topic, config] : layout["configById"]["3D!gpmppi"]["topics"].items()) {
+    EXPECT_TRUE(schemas.contains(topic)) << "the layout shows " << topic << ", not recorded";
+  }
+  for (const auto& path : layout["configById"]["Plot!speed"]["paths"]) {
+    const std::string value = path["value"];
+    EXPECT_TRUE(schemas.contains(value.substr(0, value.find('.')))) << value;
+  }
 }
 
 TEST(Playback, AFreshRecordingReplaysBitForBit) {
@@ -206,13 +232,13 @@ TEST(Playback, AFreshRecordingReplaysBitForBit) {
   const int status = run.wait(std::chrono::seconds(300));
   ASSERT_TRUE(WIFEXITED(status)) << run.log();
   ASSERT_TRUE(fs::exists(recording)) << run.log();
-  expect_foxglove_decodes(recording);
+  expect_foxglove_decodes(recording, true);
   expect_replay_matches(recording, 172);
   fs::remove_all(dir);
 }
 
 TEST(Playback, TheFixtureReplaysBitForBit) {
-  expect_foxglove_decodes(kSource + "/tests/data/gp_mppi_rm_mu1_1s.mcap");
+  expect_foxglove_decodes(kSource + "/tests/data/gp_mppi_rm_mu1_1s.mcap", false);
   expect_replay_matches(kSource + "/tests/data/gp_mppi_rm_mu1_1s.mcap", 173);
 }
 
@@ -225,7 +251,8 @@ void record_demo(int domain, int sig, const std::string& file) {
                                  "params: {rate_hz: 10, points: 28800, count: 0}}]}\n");
   Process source({kGpmppi, "launch", demo, "--domain", std::to_string(domain)},
                  (dir / ("demo_" + std::to_string(domain) + ".log")).string());
-  Process rec({kGpmppi, "record", "-o", file, "/gpmppi/points", "--domain", std::to_string(domain)},
+  Process rec({kGpmppi, "record", "-o", file, "/gpmppi/points", "--no-ros2-types", "--domain",
+               std::to_string(domain)},
               (dir / ("record_" + std::to_string(domain) + ".log")).string());
   // Until the file holds two chunks (a chunk closes every 4 clouds): at most 60 s.
   for (int i = 0; i < 600 && (!fs::exists(file) || fs::file_size(file) < 300'000); ++i) {

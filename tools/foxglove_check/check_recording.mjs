@@ -1,5 +1,7 @@
 // Reads an MCAP recording of gpmppi the way Foxglove does and prints what it decodes, one JSON
-// object per message, then a summary line. Exits 1 on any error (a CRC mismatch, a schema that
+// object per message, then a summary line with the count per topic and each topic's schema name.
+// The stack's own types come with omgidl schemas, their ROS 2 views with ros2msg ones (the ros2
+// profile, as rosbag2 writes them). Exits 1 on any error (a CRC mismatch, a schema that
 // does not parse, a message that does not decode).
 //
 //   node check_recording.mjs FILE [--max-array N]   (arrays are cut to N elements, default 3)
@@ -8,6 +10,8 @@ import { McapIndexedReader } from "@mcap/core";
 import { loadDecompressHandlers } from "@mcap/support";
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
+import { parse as parseRosMsg } from "@foxglove/rosmsg";
+import { MessageReader as Ros2MessageReader } from "@foxglove/rosmsg2-serialization";
 
 const args = process.argv.slice(2);
 if (args.length < 1 || args[0] === "--help") {
@@ -48,13 +52,21 @@ try {
     decompressHandlers: await loadDecompressHandlers(),
   });
   const decoders = new Map();  // by channel id
+  const schemas = {};  // schema name by topic
   for (const [id, channel] of reader.channelsById) {
     const schema = reader.schemasById.get(channel.schemaId);
-    if (!schema || schema.encoding !== "omgidl" || channel.messageEncoding !== "cdr") {
-      throw new Error(`channel ${channel.topic}: not omgidl/cdr`);
+    if (!schema || channel.messageEncoding !== "cdr") {
+      throw new Error(`channel ${channel.topic}: no schema, or not cdr`);
     }
     const text = new TextDecoder().decode(schema.data);
-    decoders.set(id, new MessageReader(schema.name, parseIDL(text)));
+    if (schema.encoding === "omgidl") {
+      decoders.set(id, new MessageReader(schema.name, parseIDL(text)));
+    } else if (schema.encoding === "ros2msg") {
+      decoders.set(id, new Ros2MessageReader(parseRosMsg(text, { ros2: true })));
+    } else {
+      throw new Error(`channel ${channel.topic}: schema encoding ${schema.encoding}`);
+    }
+    schemas[channel.topic] = schema.name;
   }
   const counts = {};
   for await (const m of reader.readMessages({ validateCrcs: true })) {
@@ -73,7 +85,7 @@ try {
   if (expected !== undefined && expected !== total) {
     throw new Error(`statistics say ${expected} messages, read ${total}`);
   }
-  console.log(JSON.stringify({ summary: counts }));
+  console.log(JSON.stringify({ summary: counts, schemas }));
 } catch (e) {
   console.error(`check_recording: ${e.message ?? e}`);
   process.exitCode = 1;

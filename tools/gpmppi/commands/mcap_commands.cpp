@@ -43,6 +43,7 @@ int record(const RecordOptions& o) {
   p.compression = o.compression;
   p.max_size_mb = o.max_size_mb;
   p.max_duration_s = o.max_duration_s;
+  p.ros2_types = o.ros2_types;
   if (const auto errors = p.validate(); !errors.empty()) {
     for (const auto& e : errors) std::cerr << "gpmppi record: " << e << "\n";
     return 2;
@@ -221,6 +222,8 @@ const bool kRecord = register_command("", "record", [](CLI::App& app) {
   cmd->add_option("--max-duration", o->max_duration_s, "start a new file after this many s")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--duration", o->duration, "stop after this many seconds (0: on Ctrl-C)");
+  cmd->add_flag("!--no-ros2-types", o->ros2_types,
+                "leave out the ROS 2 standard types of the topics (PointCloud2, /tf, ...)");
   add_domain_options(cmd, o->domain, o->transport);
   return Command{cmd, [o] {
                    if (o->all) o->topics.clear();

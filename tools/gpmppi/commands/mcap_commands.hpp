@@ -15,7 +15,8 @@ struct RecordOptions {
   std::string regex;
   std::string compression = "zstd";
   double max_size_mb = 0, max_duration_s = 0;
-  double duration = 0;  ///< stop after this many seconds; 0 = on SIGINT/SIGTERM
+  double duration = 0;     ///< stop after this many seconds; 0 = on SIGINT/SIGTERM
+  bool ros2_types = true;  ///< also the ROS 2 standard views (docs/ros2.md, Recordings)
 };
 
 struct PlayOptions {
