@@ -86,27 +86,18 @@ const rt::Endpoints& CmdMuxComponent::endpoints() {
 }
 
 CmdMuxComponent::CmdMuxComponent(rt::Context& context, const Params& params)
-    : params_(params),
-      mode_(context.mode),
+    : WorkerComponent(context),
+      params_(params),
       impl_(std::make_unique<Impl>(context, params, worker_.waker())) {}
 
 CmdMuxComponent::~CmdMuxComponent() { stop(); }
 
-void CmdMuxComponent::start() {
-  worker_.start([this] { run(); });
-}
-
-void CmdMuxComponent::stop() { worker_.stop(); }
-
 void CmdMuxComponent::run() {
   Impl& s = *impl_;
-  const auto period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(1.0 / params_.rate_hz));
-  const auto diag_period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(1.0 / params_.diagnostics_hz));
-  const bool lockstep = mode_ == rt::Mode::kLockstep;
+  const auto period = rt::to_duration(1.0 / params_.rate_hz);
+  const auto diag_period = rt::to_duration(1.0 / params_.diagnostics_hz);
   auto next = Clock::now() + period, next_diag = Clock::now() + diag_period;
-  while (worker_.wait_until(lockstep ? next_diag : std::min(next, next_diag))) {
+  while (worker_.wait_until(lockstep() ? next_diag : std::min(next, next_diag))) {
     const auto woke = Clock::now();
     bool commanded = false;
     s.estop.take(
@@ -124,7 +115,7 @@ void CmdMuxComponent::run() {
     take(s.navigation, 0);
     take(s.teleop, 1);
     const auto now = Clock::now();
-    if (lockstep ? commanded : now >= next) {
+    if (lockstep() ? commanded : now >= next) {
       s.write(s.mux.output(s.now()), woke);
       while (next <= now) next += period;
     }

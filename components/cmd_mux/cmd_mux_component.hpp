@@ -11,11 +11,11 @@
 #include "cmd_mux/command_mux.hpp"
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker.hpp"
+#include "runtime/worker_component.hpp"
 
 namespace gpmppi::cmd_mux {
 
-class CmdMuxComponent : public runtime::Component {
+class CmdMuxComponent : public runtime::WorkerComponent {
  public:
   struct Params {
     InputParams navigation{10, 0.5};  ///< the planner (remap its cmd_vel to this input)
@@ -43,16 +43,12 @@ class CmdMuxComponent : public runtime::Component {
 
   CmdMuxComponent(runtime::Context& context, const Params& params);
   ~CmdMuxComponent() override;
-  void start() override;
-  void stop() override;
 
  private:
   struct Impl;
-  void run();
+  void run() override;
 
   Params params_;
-  runtime::Mode mode_;
-  runtime::Worker worker_;
   std::unique_ptr<Impl> impl_;
 };
 

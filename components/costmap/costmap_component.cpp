@@ -78,7 +78,7 @@ const rt::Endpoints& CostmapComponent::endpoints() {
 }
 
 CostmapComponent::CostmapComponent(rt::Context& context, const Params& params)
-    : params_(params), mode_(context.mode) {
+    : WorkerComponent(context), params_(params) {
   if (!params_.snapshot.empty() && std::filesystem::path(params_.snapshot).is_relative() &&
       !context.base_dir.empty()) {
     params_.snapshot = (std::filesystem::path(context.base_dir) / params_.snapshot).string();
@@ -88,12 +88,7 @@ CostmapComponent::CostmapComponent(rt::Context& context, const Params& params)
 
 CostmapComponent::~CostmapComponent() { stop(); }
 
-void CostmapComponent::start() {
-  worker_.start([this] { run(); });
-}
-
-void CostmapComponent::stop() {
-  worker_.stop();
+void CostmapComponent::stopped() {
   if (impl_ && !params_.snapshot.empty()) {
     write_snapshot();
     params_.snapshot.clear();
@@ -117,8 +112,7 @@ void CostmapComponent::write_snapshot() {
 
 void CostmapComponent::run() {
   Impl& s = *impl_;
-  if (mode_ == rt::Mode::kLockstep &&
-      !worker_.wait_until_true([&] { return s.points.matched_writers() > 0; })) {
+  if (lockstep() && !worker_.wait_until_true([&] { return s.points.matched_writers() > 0; })) {
     return;
   }
   s.costmap.emplace(s.runtime, rt::topics::kCostmap);

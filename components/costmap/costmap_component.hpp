@@ -12,11 +12,11 @@
 #include "costmap/octo_mapper.hpp"
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker.hpp"
+#include "runtime/worker_component.hpp"
 
 namespace gpmppi::costmap {
 
-class CostmapComponent : public runtime::Component {
+class CostmapComponent : public runtime::WorkerComponent {
  public:
   /// The core's mapper and inflation params, read flat (costmap.resolution, …), and the window.
   struct Params {
@@ -40,19 +40,16 @@ class CostmapComponent : public runtime::Component {
 
   CostmapComponent(runtime::Context& context, const Params& params);
   ~CostmapComponent() override;
-  void start() override;
-  void stop() override;
   /// Writes the OctoMap snapshot from the worker thread, between two clouds.
   void save() override;
 
  private:
   struct Impl;
-  void run();
+  void run() override;
+  void stopped() override;  ///< writes the snapshot
   void write_snapshot();
 
   Params params_;
-  runtime::Mode mode_;
-  runtime::Worker worker_;
   std::atomic<bool> save_requested_{false};
   std::unique_ptr<Impl> impl_;
 };

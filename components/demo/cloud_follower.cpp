@@ -46,15 +46,11 @@ const runtime::Endpoints& CloudFollower::endpoints() {
 }
 
 CloudFollower::CloudFollower(runtime::Context& context, const Params& params)
-    : params_(params), impl_(std::make_unique<Impl>(context.runtime, worker_.waker())) {}
+    : WorkerComponent(context),
+      params_(params),
+      impl_(std::make_unique<Impl>(context.runtime, worker_.waker())) {}
 
 CloudFollower::~CloudFollower() { stop(); }
-
-void CloudFollower::start() {
-  worker_.start([this] { run(); });
-}
-
-void CloudFollower::stop() { worker_.stop(); }
 
 void CloudFollower::run() {
   using clock = std::chrono::steady_clock;

@@ -8,11 +8,11 @@
 
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker.hpp"
+#include "runtime/worker_component.hpp"
 
 namespace gpmppi::demo {
 
-class CloudFollower : public runtime::Component {
+class CloudFollower : public runtime::WorkerComponent {
  public:
   struct Params {
     double gain = 0.5;            ///< linear speed per metre of centroid distance [1/s]
@@ -33,15 +33,12 @@ class CloudFollower : public runtime::Component {
 
   CloudFollower(runtime::Context& context, const Params& params);
   ~CloudFollower() override;
-  void start() override;
-  void stop() override;
 
  private:
   struct Impl;
-  void run();
+  void run() override;
 
   Params params_;
-  runtime::Worker worker_;
   std::unique_ptr<Impl> impl_;
 };
 

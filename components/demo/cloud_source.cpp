@@ -36,7 +36,7 @@ const runtime::Endpoints& CloudSource::endpoints() {
 }
 
 CloudSource::CloudSource(runtime::Context& context, const Params& params)
-    : params_(params), impl_(std::make_unique<Impl>(context.runtime)) {
+    : WorkerComponent(context), params_(params), impl_(std::make_unique<Impl>(context.runtime)) {
   // 16 beams over +-15 degrees, like a VLP-16 seeing a round room.
   impl_->ring.resize(static_cast<std::size_t>(params_.points));
   const int beams = 16;
@@ -53,12 +53,6 @@ CloudSource::CloudSource(runtime::Context& context, const Params& params)
 }
 
 CloudSource::~CloudSource() { stop(); }
-
-void CloudSource::start() {
-  worker_.start([this] { run(); });
-}
-
-void CloudSource::stop() { worker_.stop(); }
 
 void CloudSource::run() {
   using clock = std::chrono::steady_clock;

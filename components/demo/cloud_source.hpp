@@ -8,11 +8,11 @@
 
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker.hpp"
+#include "runtime/worker_component.hpp"
 
 namespace gpmppi::demo {
 
-class CloudSource : public runtime::Component {
+class CloudSource : public runtime::WorkerComponent {
  public:
   struct Params {
     double rate_hz = 10.0;  ///< clouds per second [Hz]
@@ -41,16 +41,13 @@ class CloudSource : public runtime::Component {
 
   CloudSource(runtime::Context& context, const Params& params);
   ~CloudSource() override;
-  void start() override;
-  void stop() override;
 
  private:
   struct Impl;
-  void run();
+  void run() override;
 
   Params params_;
   std::unique_ptr<Impl> impl_;
-  runtime::Worker worker_;
 };
 
 }  // namespace gpmppi::demo

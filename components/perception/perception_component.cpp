@@ -157,21 +157,15 @@ const rt::Endpoints& PerceptionComponent::endpoints() {
 }
 
 PerceptionComponent::PerceptionComponent(rt::Context& context, const Params& params)
-    : params_(params), mode_(context.mode) {
+    : WorkerComponent(context), params_(params) {
   impl_ = std::make_unique<Impl>(context.runtime, params_, worker_.waker());
 }
 
 PerceptionComponent::~PerceptionComponent() { stop(); }
 
-void PerceptionComponent::start() {
-  worker_.start([this] { run(); });
-}
-
-void PerceptionComponent::stop() { worker_.stop(); }
-
 void PerceptionComponent::run() {
   Impl& s = *impl_;
-  if (mode_ == rt::Mode::kLockstep && !worker_.wait_until_true([&] {
+  if (lockstep() && !worker_.wait_until_true([&] {
         return s.points.matched_writers() > 0 && s.goal.matched_writers() > 0;
       })) {
     return;
@@ -181,7 +175,7 @@ void PerceptionComponent::run() {
     s.goal.take([&](const gpmppi_msgs::msg::Goal& g, const rt::SampleMeta&) {
       if (std::isfinite(g.x()) && std::isfinite(g.y())) s.goal_xy = {{g.x(), g.y()}};
     });
-    if (mode_ == rt::Mode::kLockstep) {
+    if (lockstep()) {
       // Every subgoal depends on the goal: take no cloud before it is here (the sim publishes it
       // first, latched, and sends no second scan before this one is answered).
       if (!s.goal_xy) continue;

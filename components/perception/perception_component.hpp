@@ -9,11 +9,11 @@
 
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker.hpp"
+#include "runtime/worker_component.hpp"
 
 namespace gpmppi::perception {
 
-class PerceptionComponent : public runtime::Component {
+class PerceptionComponent : public runtime::WorkerComponent {
  public:
   struct Params {
     std::string mode = "fixed";  ///< fixed (the authors' code), hyper, full (the paper)
@@ -59,16 +59,12 @@ class PerceptionComponent : public runtime::Component {
 
   PerceptionComponent(runtime::Context& context, const Params& params);
   ~PerceptionComponent() override;
-  void start() override;
-  void stop() override;
 
  private:
   struct Impl;
-  void run();
+  void run() override;
 
   Params params_;
-  runtime::Mode mode_;
-  runtime::Worker worker_;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -289,7 +289,7 @@ const rt::Endpoints& PlannerComponent::endpoints() {
 }
 
 PlannerComponent::PlannerComponent(rt::Context& context, const Params& params)
-    : params_(params), mode_(context.mode) {
+    : WorkerComponent(context), params_(params) {
   impl_ =
       std::make_unique<Impl>(context.runtime, rt::topic_name(context.remap, "cmd_vel", topics()),
                              params_, worker_.waker());
@@ -305,18 +305,11 @@ PlannerComponent::PlannerComponent(rt::Context& context, const Params& params)
 
 PlannerComponent::~PlannerComponent() { stop(); }
 
-void PlannerComponent::start() {
-  worker_.start([this] { run(); });
-}
-
-void PlannerComponent::stop() { worker_.stop(); }
-
 void PlannerComponent::run() {
   Impl& s = *impl_;
   if (mode_ == rt::Mode::kRealtime) {
     s.make_cmd_writer();
-    const auto period =
-        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.mppi.dt));
+    const auto period = rt::to_duration(params_.mppi.dt);
     const auto max_age = std::chrono::duration<double>(params_.max_input_age);
     auto next = Clock::now();
     while (!worker_.cancelled()) {
@@ -375,9 +368,7 @@ void PlannerComponent::run() {
       }
       return nullptr;
     };
-    const auto deadline =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(params_.lockstep_deadline));
+    const auto deadline = Clock::now() + rt::to_duration(params_.lockstep_deadline);
     while (missing() != nullptr && Clock::now() < deadline) {
       if (!worker_.wait_until(deadline)) return;
       s.drain(&queue);

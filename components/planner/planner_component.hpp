@@ -11,11 +11,11 @@
 #include "mppi/params.hpp"
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker.hpp"
+#include "runtime/worker_component.hpp"
 
 namespace gpmppi::planner {
 
-class PlannerComponent : public runtime::Component {
+class PlannerComponent : public runtime::WorkerComponent {
  public:
   struct Params {
     std::string controller = "gp_mppi_rm";  ///< mppi, log_mppi, gp_mppi_sm, gp_mppi_rm
@@ -67,16 +67,12 @@ class PlannerComponent : public runtime::Component {
 
   PlannerComponent(runtime::Context& context, const Params& params);
   ~PlannerComponent() override;
-  void start() override;
-  void stop() override;
 
  private:
   struct Impl;
-  void run();
+  void run() override;
 
   Params params_;
-  runtime::Mode mode_;
-  runtime::Worker worker_;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -325,7 +325,8 @@ const rt::Endpoints& RecorderComponent::endpoints() {
   return endpoints;
 }
 
-RecorderComponent::RecorderComponent(rt::Context& context, const Params& params) : params_(params) {
+RecorderComponent::RecorderComponent(rt::Context& context, const Params& params)
+    : WorkerComponent(context), params_(params) {
   if (std::filesystem::path(params_.output).is_relative() && !context.base_dir.empty()) {
     params_.output = (std::filesystem::path(context.base_dir) / params_.output).string();
   }
@@ -339,12 +340,7 @@ RecorderComponent::RecorderComponent(rt::Context& context, const Params& params)
 
 RecorderComponent::~RecorderComponent() { stop(); }
 
-void RecorderComponent::start() {
-  worker_.start([this] { run(); });
-}
-
-void RecorderComponent::stop() {
-  worker_.stop();
+void RecorderComponent::stopped() {
   if (impl_ && impl_->writer && impl_->drain_all()) {  // what came before the stop
     try {
       impl_->writer->close();

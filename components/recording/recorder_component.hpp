@@ -14,11 +14,11 @@
 
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker.hpp"
+#include "runtime/worker_component.hpp"
 
 namespace gpmppi::recording {
 
-class RecorderComponent : public runtime::Component {
+class RecorderComponent : public runtime::WorkerComponent {
  public:
   struct Params {
     std::string output = "out/recording.mcap";
@@ -61,16 +61,14 @@ class RecorderComponent : public runtime::Component {
 
   RecorderComponent(runtime::Context& context, const Params& params);
   ~RecorderComponent() override;
-  void start() override;
-  void stop() override;  ///< drains what has come and closes the file
   Status status() const;
 
  private:
   struct Impl;
-  void run();
+  void run() override;
+  void stopped() override;  ///< drains what has come and closes the file
   Params params_;
   std::unique_ptr<Impl> impl_;
-  runtime::Worker worker_;
 };
 
 }  // namespace gpmppi::recording

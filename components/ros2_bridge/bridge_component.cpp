@@ -147,15 +147,11 @@ const rt::Endpoints& BridgeComponent::endpoints() {
 }
 
 BridgeComponent::BridgeComponent(rt::Context& context, const Params& params)
-    : params_(params), impl_(std::make_unique<Impl>(context, worker_.waker())) {}
+    : WorkerComponent(context),
+      params_(params),
+      impl_(std::make_unique<Impl>(context, worker_.waker())) {}
 
 BridgeComponent::~BridgeComponent() { stop(); }
-
-void BridgeComponent::start() {
-  worker_.start([this] { run(); });
-}
-
-void BridgeComponent::stop() { worker_.stop(); }
 
 void BridgeComponent::run() {
   Impl& s = *impl_;

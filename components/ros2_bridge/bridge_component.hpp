@@ -13,11 +13,11 @@
 
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker.hpp"
+#include "runtime/worker_component.hpp"
 
 namespace gpmppi::ros2_bridge {
 
-class BridgeComponent : public runtime::Component {
+class BridgeComponent : public runtime::WorkerComponent {
  public:
   struct Params {
     std::string frame_id = "odom";         ///< frame of the outputs: the odometry's parent frame
@@ -57,15 +57,12 @@ class BridgeComponent : public runtime::Component {
 
   BridgeComponent(runtime::Context& context, const Params& params);
   ~BridgeComponent() override;
-  void start() override;
-  void stop() override;
 
  private:
   struct Impl;
-  void run();
+  void run() override;
 
   Params params_;
-  runtime::Worker worker_;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -184,7 +184,7 @@ const rt::Endpoints& SimComponent::endpoints() {
 }
 
 SimComponent::SimComponent(rt::Context& context, const Params& params)
-    : params_(params), mode_(context.mode) {
+    : WorkerComponent(context), params_(params) {
   World world = load(resolve(params_.world, context.base_dir));
   if (!params_.trajectory.empty())
     params_.trajectory = resolve(params_.trajectory, context.base_dir);
@@ -192,12 +192,6 @@ SimComponent::SimComponent(rt::Context& context, const Params& params)
 }
 
 SimComponent::~SimComponent() { stop(); }
-
-void SimComponent::start() {
-  worker_.start([this] { run(); });
-}
-
-void SimComponent::stop() { worker_.stop(); }
 
 void SimComponent::run() {
   Impl& s = *impl_;
@@ -237,14 +231,12 @@ void SimComponent::run() {
   const auto ticks_per_second =
       static_cast<std::uint64_t>(std::max(1.0, std::round(params_.control_hz)));
 
-  if (mode_ == rt::Mode::kLockstep) {
+  if (lockstep()) {
     // Tick 0 must not be published before every reader listens: a reader that matches later
     // misses it (volatile QoS), never answers, and the run stalls. Wait for a cmd_vel writer,
     // then until the matches of the sim's writers have not changed for a moment (under
     // DDS-Security each match waits for a handshake, and they came in over a second).
-    const auto give_up =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(params_.lockstep_deadline));
+    const auto give_up = Clock::now() + rt::to_duration(params_.lockstep_deadline);
     while (s.cmd.matched_writers() < 1 && Clock::now() < give_up) {
       if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
     }
@@ -293,11 +285,9 @@ void SimComponent::run() {
       break;
     }
 
-    if (mode_ == rt::Mode::kLockstep) {
+    if (lockstep()) {
       // Never advance before the command for this tick has arrived.
-      const auto deadline =
-          Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                             std::chrono::duration<double>(params_.lockstep_deadline));
+      const auto deadline = Clock::now() + rt::to_duration(params_.lockstep_deadline);
       drain(t);
       while (s.commands <= k && Clock::now() < deadline) {
         if (!worker_.wait_until(deadline)) break;

@@ -8,11 +8,11 @@
 
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker.hpp"
+#include "runtime/worker_component.hpp"
 
 namespace gpmppi::sim {
 
-class SimComponent : public runtime::Component {
+class SimComponent : public runtime::WorkerComponent {
  public:
   struct Params {
     std::string world;       ///< .yaml, .world, .sdf or .csv; relative to the launch file
@@ -71,16 +71,12 @@ class SimComponent : public runtime::Component {
 
   SimComponent(runtime::Context& context, const Params& params);
   ~SimComponent() override;
-  void start() override;
-  void stop() override;
 
  private:
   struct Impl;
-  void run();
+  void run() override;
 
   Params params_;
-  runtime::Mode mode_;
-  runtime::Worker worker_;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -1,0 +1,45 @@
+#pragma once
+// The one shape of a component that works on a thread of its own, in realtime or lockstep
+// (docs/design.md, Components): the derived class builds its readers and writers, and keeps its
+// loop in run(); this base starts and stops the thread.
+
+#include <chrono>
+
+#include "component.hpp"
+#include "worker.hpp"
+
+namespace gpmppi::runtime {
+
+class WorkerComponent : public Component {
+ public:
+  /// Runs run() on the worker thread.
+  void start() final {
+    worker_.start([this] { run(); });
+  }
+  /// Cancels the loop's waits, joins the thread, then calls stopped(); safe to call twice.
+  void stop() final {
+    worker_.stop();
+    stopped();
+  }
+
+ protected:
+  explicit WorkerComponent(const Context& context) : mode_(context.mode) {}
+  /// The loop: returns once a wait of worker_ returns false (stop()).
+  virtual void run() = 0;
+  /// What the component writes or closes once its thread has ended (every stop()).
+  virtual void stopped() {}
+  bool lockstep() const { return mode_ == Mode::kLockstep; }
+
+  // A derived class's destructor calls stop(): its members go before this base's, and the thread
+  // may be using them.
+  const Mode mode_;
+  Worker worker_;
+};
+
+/// seconds as a steady-clock duration: a period, a time-out, a lockstep deadline.
+inline Wakeup::Clock::duration to_duration(double seconds) {
+  return std::chrono::duration_cast<Wakeup::Clock::duration>(
+      std::chrono::duration<double>(seconds));
+}
+
+}  // namespace gpmppi::runtime
