@@ -67,8 +67,8 @@ static dds_qos_t* qos_of(int flags, int depth) {
   } else {
     dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
   }
-  dds_qset_durability(qos, (flags & kLatched) ? DDS_DURABILITY_TRANSIENT_LOCAL
-                                              : DDS_DURABILITY_VOLATILE);
+  dds_qset_durability(
+      qos, (flags & kLatched) ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, depth);
   return qos;
 }
@@ -90,18 +90,18 @@ static dds_entity_t writer(dds_entity_t participant, dds_entity_t t, int flags, 
 }
 
 /* Takes one sample of reader_ on loan, runs the body with it as name_, and sets taken_. */
-#define TAKE_ONE(reader_, type_, name_, ...)                            \
-  do {                                                                  \
-    void* samples_[1] = {NULL};                                         \
-    dds_sample_info_t info_[1];                                         \
-    if (dds_take((reader_), samples_, info_, 1, 1) > 0) {               \
-      if (info_[0].valid_data) {                                        \
-        const type_* name_ = samples_[0];                               \
-        __VA_ARGS__;                                                    \
-      }                                                                 \
-      dds_return_loan((reader_), samples_, 1);                          \
-      taken_ = 1;                                                       \
-    }                                                                   \
+#define TAKE_ONE(reader_, type_, name_, ...)              \
+  do {                                                    \
+    void* samples_[1] = {NULL};                           \
+    dds_sample_info_t info_[1];                           \
+    if (dds_take((reader_), samples_, info_, 1, 1) > 0) { \
+      if (info_[0].valid_data) {                          \
+        const type_* name_ = samples_[0];                 \
+        __VA_ARGS__;                                      \
+      }                                                   \
+      dds_return_loan((reader_), samples_, 1);            \
+      taken_ = 1;                                         \
+    }                                                     \
   } while (0)
 
 static void set_yaw(geometry_msgs_msg_Quaternion* q, double yaw) {
@@ -129,50 +129,49 @@ int main(int argc, char** argv) {
   dds_entity_t p = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
   check(p, "participant");
 
-  dds_entity_t sim_points = reader(
-      p, topic(p, &gpmppi_msgs_msg_PointCloud_desc, "gpmppi_msgs::msg::dds_::PointCloud_",
-               "rt/sim/points"),
-      kReliable, 1);
+  dds_entity_t sim_points = reader(p,
+                                   topic(p, &gpmppi_msgs_msg_PointCloud_desc,
+                                         "gpmppi_msgs::msg::dds_::PointCloud_", "rt/sim/points"),
+                                   kReliable, 1);
   dds_entity_t sim_odom = reader(
-      p, topic(p, &gpmppi_msgs_msg_Odometry_desc, "gpmppi_msgs::msg::dds_::Odometry_",
-               "rt/sim/odom"),
+      p,
+      topic(p, &gpmppi_msgs_msg_Odometry_desc, "gpmppi_msgs::msg::dds_::Odometry_", "rt/sim/odom"),
       kReliable, 10);
   dds_entity_t sim_goal = reader(
       p, topic(p, &gpmppi_msgs_msg_Goal_desc, "gpmppi_msgs::msg::dds_::Goal_", "rt/sim/goal"),
       kReliable | kLatched, 1);
   dds_entity_t sim_cmd = writer(
-      p, topic(p, &geometry_msgs_msg_Twist_desc, "geometry_msgs::msg::dds_::Twist_",
-               "rt/sim/cmd_vel"),
+      p,
+      topic(p, &geometry_msgs_msg_Twist_desc, "geometry_msgs::msg::dds_::Twist_", "rt/sim/cmd_vel"),
       kReliable, 1);
 
   dds_entity_t tf_topic =
       topic(p, &tf2_msgs_msg_TFMessage_desc, "tf2_msgs::msg::dds_::TFMessage_", "rt/tf");
-  dds_entity_t points = writer(
-      p, topic(p, &sensor_msgs_msg_PointCloud2_desc, "sensor_msgs::msg::dds_::PointCloud2_",
-               "rt/velodyne_points"),
-      0, 5);  /* a LiDAR driver's sensor-data QoS */
-  dds_entity_t odom = writer(
-      p, topic(p, &nav_msgs_msg_Odometry_desc, "nav_msgs::msg::dds_::Odometry_", "rt/odom"),
-      kReliable, 10);
+  dds_entity_t points = writer(p,
+                               topic(p, &sensor_msgs_msg_PointCloud2_desc,
+                                     "sensor_msgs::msg::dds_::PointCloud2_", "rt/velodyne_points"),
+                               0, 5); /* a LiDAR driver's sensor-data QoS */
+  dds_entity_t odom =
+      writer(p, topic(p, &nav_msgs_msg_Odometry_desc, "nav_msgs::msg::dds_::Odometry_", "rt/odom"),
+             kReliable, 10);
   dds_entity_t tf = writer(p, tf_topic, kReliable, 100);
   dds_entity_t tf_static = writer(
-      p, topic(p, &tf2_msgs_msg_TFMessage_desc, "tf2_msgs::msg::dds_::TFMessage_",
-               "rt/tf_static"),
+      p, topic(p, &tf2_msgs_msg_TFMessage_desc, "tf2_msgs::msg::dds_::TFMessage_", "rt/tf_static"),
       kReliable | kLatched, 1);
-  dds_entity_t goal = writer(
-      p, topic(p, &geometry_msgs_msg_PoseStamped_desc, "geometry_msgs::msg::dds_::PoseStamped_",
-               "rt/goal_pose"),
-      kReliable, 1);
+  dds_entity_t goal = writer(p,
+                             topic(p, &geometry_msgs_msg_PoseStamped_desc,
+                                   "geometry_msgs::msg::dds_::PoseStamped_", "rt/goal_pose"),
+                             kReliable, 1);
   dds_entity_t cmd = reader(
       p, topic(p, &geometry_msgs_msg_Twist_desc, "geometry_msgs::msg::dds_::Twist_", "rt/cmd_vel"),
       kReliable, 10);
-  dds_entity_t grid = reader(
-      p, topic(p, &nav_msgs_msg_OccupancyGrid_desc, "nav_msgs::msg::dds_::OccupancyGrid_",
-               "rt/gpmppi/costmap_grid"),
-      kReliable, 1);
-  dds_entity_t path = reader(
-      p, topic(p, &nav_msgs_msg_Path_desc, "nav_msgs::msg::dds_::Path_", "rt/gpmppi/path"),
-      kReliable, 1);
+  dds_entity_t grid = reader(p,
+                             topic(p, &nav_msgs_msg_OccupancyGrid_desc,
+                                   "nav_msgs::msg::dds_::OccupancyGrid_", "rt/gpmppi/costmap_grid"),
+                             kReliable, 1);
+  dds_entity_t path =
+      reader(p, topic(p, &nav_msgs_msg_Path_desc, "nav_msgs::msg::dds_::Path_", "rt/gpmppi/path"),
+             kReliable, 1);
 
   /* The mount, latched, as robot_state_publisher sends it. */
   {
@@ -212,8 +211,7 @@ int main(int argc, char** argv) {
         cloud_capacity = bytes;
       }
       for (uint32_t k = 0; k < c->count; ++k) {
-        const float v[4] = {c->points[k].x, c->points[k].y, c->points[k].z,
-                            c->points[k].intensity};
+        const float v[4] = {c->points[k].x, c->points[k].y, c->points[k].z, c->points[k].intensity};
         memcpy(cloud_bytes + 16 * (size_t)k, v, 16);
       }
       sensor_msgs_msg_PointField fields[4];
