@@ -65,6 +65,7 @@ struct CostmapComponent::Impl {
   /// planner's waits for this one: docs/design.md, Lockstep).
   std::optional<rt::Writer<gpmppi_msgs::msg::Costmap>> costmap;
   rt::CycleStats stats;  // cycles: clouds inserted; dropped: non-finite points
+  std::int64_t scan_ns = 0;  // the last cloud inserted
   rt::RateLimitedLog log{"costmap"};
 };
 
@@ -133,6 +134,7 @@ void CostmapComponent::run() {
       s.mapper.trim(origin.x, origin.y);
       project(s.mapper, origin.x, origin.y, params_.size_cells, s.inflation, s.inflator, s.map);
       s.publish(ns, ns);
+      s.scan_ns = ns;
       s.stats.add_cycle(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       if (s.stats.cycles % 10 == 0) {
         s.diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
@@ -141,13 +143,14 @@ void CostmapComponent::run() {
       }
     });
     if (mode_ == rt::Mode::kRealtime) {
-      // Between scans the window follows the robot at the odometry rate.
+      // Between scans the window follows the robot at the odometry rate; the map is still the
+      // last scan's, and its source stamp says so: when clouds stop, the planner sees it age.
       s.odom.take_latest([&](const gpmppi_msgs::msg::Odometry& o, const rt::SampleMeta&) {
         const float x = o.x(), y = o.y();
         const std::int64_t ns = rt::to_ns(o.stamp());
         if (s.stats.cycles == 0 || !std::isfinite(x) || !std::isfinite(y)) return;
         project(s.mapper, x, y, params_.size_cells, s.inflation, s.inflator, s.map);
-        s.publish(ns, ns);
+        s.publish(ns, s.scan_ns);
       });
     } else {
       s.odom.take([](const gpmppi_msgs::msg::Odometry&, const rt::SampleMeta&) {});

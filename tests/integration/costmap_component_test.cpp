@@ -108,6 +108,47 @@ TEST(CostmapComponent, OneCostmapPerCloudWithItsStampAndBadCloudsRefused) {
   EXPECT_NE(err.find("costmap: refused 1 non-finite points of a cloud"), std::string::npos) << err;
 }
 
+// Realtime: between scans the window follows the odometry, but the map is still the last scan's,
+// and its source stamp says so. When the clouds stop (a LiDAR driver gone, a writer's pool dry)
+// the planner sees the map grow old and stops, instead of driving on a map stamped as fresh while
+// the window slides over ground no scan has seen (issue 15, defect 8).
+TEST(CostmapComponent, InRealtimeTheWindowFollowsTheOdometryAndKeepsTheScansSourceStamp) {
+  Harness h(198);
+  rt::Writer<gpmppi_msgs::msg::Odometry> odom(h.runtime, rt::topics::kOdom);
+  rt::Context context{h.runtime, rt::Mode::kRealtime, "test", ""};
+  CostmapComponent component(context, CostmapComponent::Params{});
+  component.start();
+  ASSERT_TRUE(h.points.wait_for_readers(1, 10s));
+  ASSERT_TRUE(odom.wait_for_readers(1, 10s));
+  ASSERT_TRUE(h.costmap.wait_for_writers(1, 10s));
+  h.publish(7, 0);
+  auto got = h.next(2.32, 0.0);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got->first, 7);
+  // Odometry of 8 s and 9 s, the robot 1 m further: the window moves, the source stays the scan.
+  std::vector<std::pair<std::int32_t, std::int32_t>> stamps;  // (stamp, source) in s
+  for (const std::int32_t sec : {8, 9}) {
+    odom.publish([&](gpmppi_msgs::msg::Odometry& o) {
+      o.stamp().sec(sec);
+      o.stamp().nanosec(0);
+      o.x(1);
+      o.y(0);
+      o.yaw(0);
+      o.linear_velocity(0);
+      o.angular_velocity(0);
+    });
+    for (int i = 0; i < 100 && (stamps.empty() || stamps.back().first != sec); ++i) {
+      h.wakeup.wait_for(100ms);
+      h.costmap.take([&](const gpmppi_msgs::msg::Costmap& m, const rt::SampleMeta&) {
+        stamps.emplace_back(m.stamp().sec(), m.source_stamp().sec());
+        EXPECT_FLOAT_EQ(m.origin_x() + m.resolution() * m.width() / 2, 1.0f);  // centred on x = 1
+      });
+    }
+  }
+  component.stop();
+  EXPECT_EQ(stamps, (std::vector<std::pair<std::int32_t, std::int32_t>>{{8, 7}, {9, 7}}));
+}
+
 TEST(CostmapComponent, SavesTheOctoMapOnRequestAsOctoMapReadsIt) {
   Harness h(165);
   rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
