@@ -64,7 +64,7 @@ struct CostmapComponent::Impl {
   /// Made when the worker starts; in lockstep once the sim's writers are matched (the
   /// planner's waits for this one: docs/design.md, Lockstep).
   std::optional<rt::Writer<gpmppi_msgs::msg::Costmap>> costmap;
-  rt::CycleStats stats;  // cycles: clouds inserted; dropped: non-finite points
+  rt::CycleStats stats;      // cycles: clouds inserted; dropped: non-finite points
   std::int64_t scan_ns = 0;  // the last cloud inserted
   rt::RateLimitedLog log{"costmap"};
 };
