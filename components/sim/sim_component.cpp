@@ -58,16 +58,10 @@ std::vector<std::string> SimComponent::Params::validate() const {
               pose, "within 1,000 km of the origin");
   }
   v.require(scan_every >= 1, "scan_every", scan_every, ">= 1");
-  v.require(lidar_beams >= 1 && lidar_beams <= 128, "lidar_beams", lidar_beams, "in 1..128");
-  v.require(lidar_columns >= 1 && lidar_beams * lidar_columns <= 65536, "lidar_columns",
-            lidar_columns, "such that lidar_beams * lidar_columns <= 65536 (PointCloud capacity)");
-  v.require(lidar_noise >= 0, "lidar_noise", lidar_noise, ">= 0");
-  v.require(lidar_max_range > 0.3, "lidar_max_range", lidar_max_range, "> 0.3");
-  v.require(max_linear > 0, "max_linear", max_linear, "> 0");
-  v.require(max_angular > 0, "max_angular", max_angular, "> 0");
-  v.require(time_limit > 0, "time_limit", time_limit, "> 0");
-  v.require(stuck_time > 0, "stuck_time", stuck_time, "> 0");
   v.require(lockstep_deadline > 0, "lockstep_deadline", lockstep_deadline, "> 0");
+  v.nested(lidar.validate());
+  v.nested(base.validate());
+  v.flat(episode.validate());
   return v.take();
 }
 
@@ -101,9 +95,9 @@ std::vector<std::string> SimComponent::Params::check_files(const std::string& ba
 struct SimComponent::Impl {
   Impl(rt::Context& c, World world, const Params& p, std::function<void()> wake)
       : scene(std::move(world)),
-        lidar(make_lidar(p), static_cast<std::uint64_t>(p.seed)),
-        drive(make_drive(p), BaseState{p.start.x, p.start.y, p.start.yaw, 0, 0}),
-        episode(make_episode(p)),
+        lidar(lidar_of(p), static_cast<std::uint64_t>(p.seed)),
+        drive(p.base, BaseState{p.start.x, p.start.y, p.start.yaw, 0, 0}),
+        episode(episode_of(p)),
         clock(c.runtime, remapped(c, "clock", rt::topics::kClock)),
         odom(c.runtime, remapped(c, "odom", rt::topics::kOdom)),
         points(c.runtime, remapped(c, "points", rt::topics::kPoints)),
@@ -121,28 +115,17 @@ struct SimComponent::Impl {
     return rt::renamed(spec, name);
   }
 
-  static LidarParams make_lidar(const Params& p) {
-    LidarParams l;
-    l.beams = p.lidar_beams;
-    l.columns = p.lidar_columns;
-    l.noise_std = p.lidar_noise;
-    l.max_range = p.lidar_max_range;
+  // The LiDAR scans once every scan_every ticks; the episode ends at the goal pose.
+  static LidarParams lidar_of(const Params& p) {
+    LidarParams l = p.lidar;
     l.rate_hz = p.control_hz / p.scan_every;
     return l;
   }
-  static DiffDriveParams make_drive(const Params& p) {
-    DiffDriveParams d;
-    d.max_linear = p.max_linear;
-    d.max_angular = p.max_angular;
-    return d;
-  }
-  static EpisodeParams make_episode(const Params& p) {
-    EpisodeParams e;
+  static EpisodeParams episode_of(const Params& p) {
+    EpisodeParams e = p.episode;
     e.goal_x = p.goal.x;
     e.goal_y = p.goal.y;
     e.goal_yaw = p.goal.yaw;
-    e.time_limit = p.time_limit;
-    e.stuck_time = p.stuck_time;
     return e;
   }
 
@@ -318,7 +301,7 @@ void SimComponent::run() {
       publish_diagnostics(k + 1, stamp_ns);
       if (params_.progress) {
         const double left = std::hypot(params_.goal.x - state.x, params_.goal.y - state.y);
-        const int filled = static_cast<int>(20 * std::min(1.0, t / params_.time_limit));
+        const int filled = static_cast<int>(20 * std::min(1.0, t / params_.episode.time_limit));
         std::fprintf(stderr,
                      "\rsim: [%-20.*s] t = %5.1f s, %5.1f m travelled, %4.1f m to the goal ",
                      filled, "####################", t, s.distance, left);

@@ -9,26 +9,24 @@
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
 #include "runtime/worker_component.hpp"
+#include "sim/diff_drive.hpp"
+#include "sim/episode.hpp"
+#include "sim/lidar.hpp"
 
 namespace gpmppi::sim {
 
 class SimComponent : public runtime::WorkerComponent {
  public:
   struct Params {
-    std::string world;       ///< .yaml, .world, .sdf or .csv; relative to the launch file
-    runtime::Pose2D start;   ///< [m, m, rad]
-    runtime::Pose2D goal;    ///< [m, m, rad]
-    int seed = 1;            ///< LiDAR noise
-    double control_hz = 30;  ///< ticks per second [Hz]
-    int scan_every = 3;      ///< ticks per LiDAR scan (10 Hz at 30 Hz)
-    int lidar_beams = 16;
-    int lidar_columns = 1800;
-    double lidar_noise = 0.008;     ///< range noise std [m]
-    double lidar_max_range = 100;   ///< [m]
-    double max_linear = 1.5;        ///< [m/s]
-    double max_angular = 2.0;       ///< [rad/s]
-    double time_limit = 300;        ///< episode time-out [s of sim time]
-    double stuck_time = 15;         ///< no progress toward the goal for this long: stuck [s]
+    std::string world;              ///< .yaml, .world, .sdf or .csv; relative to the launch file
+    runtime::Pose2D start;          ///< [m, m, rad]
+    runtime::Pose2D goal;           ///< [m, m, rad]
+    int seed = 1;                   ///< LiDAR noise
+    double control_hz = 30;         ///< ticks per second [Hz]
+    int scan_every = 3;             ///< ticks per LiDAR scan (10 Hz at 30 Hz)
+    sim::LidarParams lidar;         ///< `lidar: {beams: 16, …}`; scans at control_hz / scan_every
+    sim::DiffDriveParams base;      ///< `base: {max_linear: 1.5, …}`
+    sim::EpisodeParams episode;     ///< flat keys (time_limit, stuck_time, …); its goal is `goal`
     double lockstep_deadline = 10;  ///< wall seconds to wait for a command before giving up [s]
     std::string trajectory;    ///< CSV of the run (t, x, y, yaw, v, omega), and its end in .json
                                ///< beside it; "" for none
@@ -43,14 +41,9 @@ class SimComponent : public runtime::WorkerComponent {
       v("seed", seed);
       v("control_hz", control_hz);
       v("scan_every", scan_every);
-      v("lidar_beams", lidar_beams);
-      v("lidar_columns", lidar_columns);
-      v("lidar_noise", lidar_noise);
-      v("lidar_max_range", lidar_max_range);
-      v("max_linear", max_linear);
-      v("max_angular", max_angular);
-      v("time_limit", time_limit);
-      v("stuck_time", stuck_time);
+      v("lidar", lidar);
+      v("base", base);
+      episode.visit(v);
       v("lockstep_deadline", lockstep_deadline);
       v("trajectory", trajectory);
       v("exit_on_end", exit_on_end);

@@ -47,6 +47,11 @@ class Violations {
   void nested(const std::vector<std::string>& messages) {
     for (const auto& m : messages) messages_.push_back(prefix_ + "." + m);
   }
+  /// Adds the messages of a struct whose keys are mapped flat into this one's: "episode.time_limit
+  /// (…) …" becomes "sim.time_limit (…) …".
+  void flat(const std::vector<std::string>& messages) {
+    for (const auto& m : messages) messages_.push_back(prefix_ + m.substr(m.find('.')));
+  }
   std::vector<std::string> take() { return std::move(messages_); }
 
  private:

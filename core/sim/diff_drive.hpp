@@ -13,6 +13,14 @@ struct DiffDriveParams {
   double max_angular_accel = 25.0;  ///< [rad/s^2]
   double command_timeout = 0.25;    ///< no command for this long: stop [s]
 
+  template <class V>
+  void visit(V& v) {
+    v("max_linear", max_linear);
+    v("max_angular", max_angular);
+    v("max_linear_accel", max_linear_accel);
+    v("max_angular_accel", max_angular_accel);
+    v("command_timeout", command_timeout);
+  }
   std::vector<std::string> validate() const;
 };
 

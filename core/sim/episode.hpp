@@ -23,6 +23,17 @@ struct EpisodeParams {
   double footprint_half = 0.22;  ///< footprint points at +-this along the body axes [m]
   double body_height = 0.5;      ///< the body spans [0.05, body_height] above the ground [m]
 
+  /// Every field but the goal (the simulator's `goal` pose sets it).
+  template <class V>
+  void visit(V& v) {
+    v("reach_distance", reach_distance);
+    v("reach_yaw", reach_yaw);
+    v("stuck_time", stuck_time);
+    v("stuck_progress", stuck_progress);
+    v("time_limit", time_limit);
+    v("footprint_half", footprint_half);
+    v("body_height", body_height);
+  }
   std::vector<std::string> validate() const;
 };
 

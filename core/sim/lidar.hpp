@@ -18,8 +18,19 @@ struct LidarParams {
   double max_range = 100;          ///< [m]
   double mount_height = 0.385;     ///< sensor height above the ground [m]
   double noise_std = 0.008;        ///< Gaussian range noise [m], >= 0
-  double rate_hz = 10;             ///< scans per second [Hz]
+  double rate_hz = 10;             ///< scans per second [Hz] (the simulator's: not a key)
 
+  template <class V>
+  void visit(V& v) {
+    v("beams", beams);
+    v("min_elevation_deg", min_elevation_deg);
+    v("max_elevation_deg", max_elevation_deg);
+    v("columns", columns);
+    v("min_range", min_range);
+    v("max_range", max_range);
+    v("mount_height", mount_height);
+    v("noise_std", noise_std);
+  }
   std::vector<std::string> validate() const;
 };
 

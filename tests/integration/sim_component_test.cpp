@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "runtime/params.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/worker.hpp"
 #include "runtime/writer.hpp"
@@ -146,6 +147,29 @@ TEST(SimComponent, LockstepWaitsForTheCommandAndGivesUpAtTheDeadline) {
   EXPECT_NE(err.find("sim: lockstep tick 0 (t = 0.000 s): no rt/cmd_vel within 0.5 s"),
             std::string::npos)
       << err;
+}
+
+// The core's LiDAR and base params nest (lidar: {...}, base: {...}); the episode's keys are the
+// sim's own; every message names the key as the file spells it.
+TEST(SimComponent, ParamsNestTheCoresLidarAndBaseAndKeepTheEpisodeFlat) {
+  SimComponent::Params p;
+  auto errors = rt::parse_params(
+      YAML::Load("world: w.yaml\nlidar: {beams: 32, columns: 1024}\nbase: {max_linear: 1.0}\n"
+                 "time_limit: 60\n"),
+      "sim", p);
+  EXPECT_TRUE(errors.empty());
+  EXPECT_EQ(p.lidar.beams, 32);
+  EXPECT_EQ(p.lidar.columns, 1024);
+  EXPECT_EQ(p.base.max_linear, 1.0);
+  EXPECT_EQ(p.episode.time_limit, 60);
+  errors = rt::parse_params(
+      YAML::Load("world: w.yaml\nlidar: {beams: 0}\nbase: {max_linear: -1}\ntime_limit: -5\n"),
+      "sim", p);
+  std::vector<std::string> messages;
+  for (const auto& e : errors) messages.push_back(e.message);
+  EXPECT_EQ(messages, (std::vector<std::string>{"sim.lidar.beams (0) must be in 1..128",
+                                                "sim.base.max_linear (-1) must be > 0",
+                                                "sim.time_limit (-5) must be > 0"}));
 }
 
 TEST(SimComponent, MissingWorldIsAConfigError) {
