@@ -23,26 +23,11 @@ static_assert(static_cast<std::uint32_t>(Status::kFrontier) == k::FRONTIER &&
               static_cast<std::uint32_t>(Status::kTooFewPoints) == k::TOO_FEW_POINTS &&
               static_cast<std::uint32_t>(Status::kFitFailed) == k::FIT_FAILED);
 
+// The recommender's params with the mode the component names (validate() has refused others).
 RecommenderParams recommender_params(const PerceptionComponent::Params& p) {
-  RecommenderParams r;
+  RecommenderParams r = p.recommender;
   r.mode =
       parse_fit_mode(p.mode == "fixed" || p.mode == "hyper" || p.mode == "full" ? p.mode : "fixed");
-  r.inducing = p.inducing_points;
-  r.max_iterations = p.max_iterations;
-  r.surface.r_oc = p.r_oc;
-  r.surface.columns = p.lidar_columns;
-  r.surface.azimuth_step = p.azimuth_step;
-  r.surface.min_elevation = p.min_elevation;
-  r.surface.max_elevation = p.max_elevation;
-  r.frontiers.k_m = p.k_m;
-  r.frontiers.min_cells = p.min_cells;
-  r.k_dst = p.k_dst;
-  r.k_dir = p.k_dir;
-  r.hyper.var = p.var;
-  r.hyper.lengthscales = {p.lengthscale_azimuth, p.lengthscale_elevation};
-  r.hyper.alpha = p.alpha;
-  r.hyper.white = p.white;
-  r.hyper.likelihood_variance = p.likelihood_variance;
   return r;
 }
 
@@ -52,11 +37,8 @@ std::vector<std::string> PerceptionComponent::Params::validate() const {
   rt::Violations v("perception");
   v.require(mode == "fixed" || mode == "hyper" || mode == "full", "mode", mode,
             "fixed, hyper or full");
-  v.require(inducing_points >= 2 && inducing_points <= 4000, "inducing_points", inducing_points,
-            "in 2..4000");
-  std::vector<std::string> out = v.take();
-  for (auto& e : recommender_params(*this).validate()) out.push_back(std::move(e));
-  return out;
+  v.flat(recommender.validate());
+  return v.take();
 }
 
 struct PerceptionComponent::Impl {

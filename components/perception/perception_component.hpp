@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/component.hpp"
+#include "perception/recommender.hpp"
 #include "runtime/params.hpp"
 #include "runtime/worker_component.hpp"
 
@@ -17,39 +17,13 @@ class PerceptionComponent : public runtime::WorkerComponent {
  public:
   struct Params {
     std::string mode = "fixed";  ///< fixed (the authors' code), hyper, full (the paper)
-    int inducing_points = 400;
-    int max_iterations = 5;  ///< L-BFGS iterations per scan (hyper, full)
-    double r_oc = 5.0;       ///< [m]
-    int lidar_columns = 1800;
-    int azimuth_step = 3;
-    double min_elevation = -0.27;  ///< training band [rad]
-    double max_elevation = 0.27;
-    double k_m = 1.0;  ///< V_th = k_m * mean variance (the paper: 0.4; see README)
-    int min_cells = 25;
-    double k_dst = 5, k_dir = 4;
-    double var = 0.7, lengthscale_azimuth = 0.09, lengthscale_elevation = 0.11, alpha = 10;
-    double white = 0.005, likelihood_variance = 1.0;
+    /// The SGP, the surface, the frontiers and J_gp (flat keys: inducing_points, r_oc, k_m, …).
+    RecommenderParams recommender;
 
     template <class V>
     void visit(V& v) {
       v("mode", mode);
-      v("inducing_points", inducing_points);
-      v("max_iterations", max_iterations);
-      v("r_oc", r_oc);
-      v("lidar_columns", lidar_columns);
-      v("azimuth_step", azimuth_step);
-      v("min_elevation", min_elevation);
-      v("max_elevation", max_elevation);
-      v("k_m", k_m);
-      v("min_cells", min_cells);
-      v("k_dst", k_dst);
-      v("k_dir", k_dir);
-      v("var", var);
-      v("lengthscale_azimuth", lengthscale_azimuth);
-      v("lengthscale_elevation", lengthscale_elevation);
-      v("alpha", alpha);
-      v("white", white);
-      v("likelihood_variance", likelihood_variance);
+      recommender.visit(v);
     }
     std::vector<std::string> validate() const;
   };

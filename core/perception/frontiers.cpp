@@ -4,18 +4,15 @@
 #include <numeric>
 #include <sstream>
 
+#include "config/violations.hpp"
+
 namespace gpmppi::perception {
 
 std::vector<std::string> FrontierParams::validate() const {
-  std::vector<std::string> out;
-  if (!(k_m > 0)) {
-    std::ostringstream s;
-    s << "frontiers.k_m (" << k_m << ") must be > 0";
-    out.push_back(s.str());
-  }
-  if (min_cells < 1)
-    out.push_back("frontiers.min_cells (" + std::to_string(min_cells) + ") must be >= 1");
-  return out;
+  config::Violations check("frontiers");
+  check.require(k_m > 0, "k_m", k_m, "> 0");
+  check.require(min_cells >= 1, "min_cells", min_cells, ">= 1");
+  return check.take();
 }
 
 double find_frontiers(const Grid& g, const std::vector<double>& variance, const FrontierParams& p,

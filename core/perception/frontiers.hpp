@@ -31,6 +31,11 @@ struct FrontierParams {
   double k_m = 1.0;
   int min_cells = 25;  ///< smaller regions are noise
 
+  template <class V>
+  void visit(V& v) {
+    v("k_m", k_m);
+    v("min_cells", min_cells);
+  }
   std::vector<std::string> validate() const;
 };
 

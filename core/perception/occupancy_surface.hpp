@@ -20,6 +20,16 @@ struct SurfaceParams {
   /// across the seam behind the robot (the RQ kernel itself is not periodic) [rad].
   double seam = 0.3;
 
+  template <class V>
+  void visit(V& v) {
+    v("r_oc", r_oc);
+    v("lidar_columns", columns);
+    v("azimuth_step", azimuth_step);
+    v("min_elevation", min_elevation);
+    v("max_elevation", max_elevation);
+    v("min_range", min_range);
+    v("seam", seam);
+  }
   std::vector<std::string> validate() const;
 };
 

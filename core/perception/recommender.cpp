@@ -19,19 +19,23 @@ FitMode parse_fit_mode(const std::string& name) {
 }
 
 std::vector<std::string> RecommenderParams::validate() const {
-  std::vector<std::string> out = surface.validate();
-  for (auto& e : frontiers.validate()) out.push_back(e);
   config::Violations check("recommender");
-  check.require(inducing >= 2, "inducing", inducing, ">= 2");
+  check.require(inducing >= 2 && inducing <= 4000, "inducing_points", inducing, "in 2..4000");
   check.require(max_iterations >= 0, "max_iterations", max_iterations, ">= 0");
-  check.require(hyper.var > 0 && hyper.alpha > 0 && hyper.likelihood_variance > 0 &&
-                    hyper.lengthscales.minCoeff() > 0 && hyper.white >= 0,
-                "hyper", hyper.var, "positive (var, lengthscales, alpha, likelihood_variance)");
+  check.flat(surface.validate());
+  check.flat(frontiers.validate());
+  check.require(k_dst >= 0, "k_dst", k_dst, ">= 0");
+  check.require(k_dir >= 0, "k_dir", k_dir, ">= 0");
+  check.require(hyper.var > 0, "var", hyper.var, "> 0");
+  check.require(hyper.lengthscales[0] > 0, "lengthscale_azimuth", hyper.lengthscales[0], "> 0");
+  check.require(hyper.lengthscales[1] > 0, "lengthscale_elevation", hyper.lengthscales[1], "> 0");
+  check.require(hyper.alpha > 0, "alpha", hyper.alpha, "> 0");
+  check.require(hyper.white >= 0, "white", hyper.white, ">= 0");
+  check.require(hyper.likelihood_variance > 0, "likelihood_variance", hyper.likelihood_variance,
+                "> 0");
   check.require(grid.azimuths >= 3 && grid.elevations >= 1, "grid", grid.azimuths,
                 "at least 3 x 1");
-  check.require(k_dst >= 0 && k_dir >= 0, "k_dst", k_dst, ">= 0 (and k_dir too)");
-  for (auto& e : check.take()) out.push_back(e);
-  return out;
+  return check.take();
 }
 
 void sort_by_azimuth(Eigen::MatrixXd& X, Eigen::VectorXd& y) {

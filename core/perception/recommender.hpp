@@ -32,6 +32,18 @@ struct RecommenderParams {
   double k_dst = 5, k_dir = 4;  ///< J_gp weights
 
   RecommenderParams() { hyper.lengthscales = {0.09, 0.11}; }
+  /// Flat keys; the mode is the component's (a name: parse_fit_mode).
+  template <class V>
+  void visit(V& v) {
+    v("inducing_points", inducing);
+    v("max_iterations", max_iterations);
+    surface.visit(v);
+    frontiers.visit(v);
+    v("k_dst", k_dst);
+    v("k_dir", k_dir);
+    hyper.visit(v);
+  }
+  /// Messages name the keys: "recommender.inducing_points (1) must be …".
   std::vector<std::string> validate() const;
 };
 

@@ -27,6 +27,17 @@ struct Hyper {
   double white = 0.005;                      ///< white-noise kernel variance
   double mean = 0;                           ///< constant mean
   double jitter = 1e-6;                      ///< added to Kuu's diagonal
+
+  /// The initial (in fixed mode: the constant) values; the mean and the jitter are not keys.
+  template <class V>
+  void visit(V& v) {
+    v("var", var);
+    v("lengthscale_azimuth", lengthscales[0]);
+    v("lengthscale_elevation", lengthscales[1]);
+    v("alpha", alpha);
+    v("white", white);
+    v("likelihood_variance", likelihood_variance);
+  }
 };
 
 /// Gradients of the ELBO with respect to each parameter (not their logarithms) and Z (m x 2).

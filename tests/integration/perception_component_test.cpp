@@ -8,6 +8,7 @@
 #include <cmath>
 #include <optional>
 
+#include "runtime/params.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/worker.hpp"
 #include "runtime/writer.hpp"
@@ -169,6 +170,33 @@ TEST(PerceptionComponent, RealtimeCloudBeforeAnyGoalSaysNoGoal) {
   ASSERT_TRUE(got);
   EXPECT_EQ(got->status, k::NO_GOAL);
   component.stop();
+}
+
+// The core's RecommenderParams own the keys (flat); every message names a key as the file spells
+// it, whichever struct inside checks it.
+TEST(PerceptionComponent, ParamsAreTheCoresAndEachMessageNamesItsKey) {
+  PerceptionComponent::Params p;
+  auto errors = rt::parse_params(
+      YAML::Load("mode: full\ninducing_points: 300\nlidar_columns: 1024\nk_m: 0.4\n"
+                 "lengthscale_elevation: 0.2\n"),
+      "perception", p);
+  EXPECT_TRUE(errors.empty());
+  EXPECT_EQ(p.recommender.inducing, 300);
+  EXPECT_EQ(p.recommender.surface.columns, 1024);
+  EXPECT_EQ(p.recommender.frontiers.k_m, 0.4);
+  EXPECT_EQ(p.recommender.hyper.lengthscales[1], 0.2);
+  p = {};
+  p.mode = "exact";
+  p.recommender.inducing = 1;
+  p.recommender.surface.columns = 0;
+  p.recommender.frontiers.min_cells = 0;
+  p.recommender.hyper.alpha = -1;
+  EXPECT_EQ(p.validate(),
+            (std::vector<std::string>{"perception.mode (exact) must be fixed, hyper or full",
+                                      "perception.inducing_points (1) must be in 2..4000",
+                                      "perception.lidar_columns (0) must be >= 1",
+                                      "perception.min_cells (0) must be >= 1",
+                                      "perception.alpha (-1) must be > 0"}));
 }
 
 }  // namespace
