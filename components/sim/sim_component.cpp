@@ -98,21 +98,17 @@ struct SimComponent::Impl {
         lidar(lidar_of(p), static_cast<std::uint64_t>(p.seed)),
         drive(p.base, BaseState{p.start.x, p.start.y, p.start.yaw, 0, 0}),
         episode(episode_of(p)),
-        clock(c.runtime, remapped(c, "clock", rt::topics::kClock)),
-        odom(c.runtime, remapped(c, "odom", rt::topics::kOdom)),
-        points(c.runtime, remapped(c, "points", rt::topics::kPoints)),
-        goal(c.runtime, remapped(c, "goal", rt::topics::kGoal)),
-        cmd(c.runtime, remapped(c, "cmd_vel", rt::topics::kCmdVel), std::move(wake)),
+        clock(c.runtime, rt::renamed(rt::topics::kClock, name(c, "clock"))),
+        odom(c.runtime, rt::renamed(rt::topics::kOdom, name(c, "odom"))),
+        points(c.runtime, rt::renamed(rt::topics::kPoints, name(c, "points"))),
+        goal(c.runtime, rt::renamed(rt::topics::kGoal, name(c, "goal"))),
+        cmd(c.runtime, rt::renamed(rt::topics::kCmdVel, name(c, "cmd_vel")), std::move(wake)),
         diagnostics(c.runtime, rt::topics::kDiagnostics) {}
 
-  // A topic of the stack under the entry's remap (the name lives as long as the full expression
-  // that makes the reader or writer, which copies it).
-  template <class T>
-  static rt::TopicSpec<T> remapped(const rt::Context& c, const std::string& key,
-                                   const rt::TopicSpec<T>& spec,
-                                   std::string&& name = std::string()) {
-    name = rt::topic_name(c.remap, key, topics());
-    return rt::renamed(spec, name);
+  // The DDS name of a topic key under the entry's remap; the reader or writer copies it before
+  // the temporary goes.
+  static std::string name(const rt::Context& c, const std::string& key) {
+    return rt::topic_name(c.remap, key, topics());
   }
 
   // The LiDAR scans once every scan_every ticks; the episode ends at the goal pose.
