@@ -40,6 +40,14 @@ bool finite_pose(double x, double y, double yaw) {
          std::abs(x) <= runtime::kWorldExtent && std::abs(y) <= runtime::kWorldExtent;
 }
 
+// The rotation about z by yaw.
+void set_yaw(double yaw, geometry_msgs::msg::Quaternion& q) {
+  q.x(0);
+  q.y(0);
+  q.z(std::sin(yaw / 2.0));
+  q.w(std::cos(yaw / 2.0));
+}
+
 }  // namespace
 
 std::optional<std::string> read_points(const sensor_msgs::msg::PointCloud2& cloud,
@@ -142,10 +150,7 @@ void to_path(const gpmppi_msgs::msg::Plan& plan, const std::string& frame,
     q.pose().position().x(p.x());
     q.pose().position().y(p.y());
     q.pose().position().z(0);
-    q.pose().orientation().x(0);
-    q.pose().orientation().y(0);
-    q.pose().orientation().z(std::sin(p.yaw() / 2.0));
-    q.pose().orientation().w(std::cos(p.yaw() / 2.0));
+    set_yaw(p.yaw(), q.pose().orientation());
   }
 }
 
@@ -487,10 +492,7 @@ void to_transform(const gpmppi_msgs::msg::Odometry& odom, const std::string& par
   t.transform().translation().x(odom.x());
   t.transform().translation().y(odom.y());
   t.transform().translation().z(0);
-  t.transform().rotation().x(0);
-  t.transform().rotation().y(0);
-  t.transform().rotation().z(std::sin(odom.yaw() / 2.0));
-  t.transform().rotation().w(std::cos(odom.yaw() / 2.0));
+  set_yaw(odom.yaw(), t.transform().rotation());
 }
 
 }  // namespace gpmppi::ros2_bridge

@@ -73,20 +73,16 @@ static dds_qos_t* qos_of(int flags, int depth) {
   return qos;
 }
 
-static dds_entity_t reader(dds_entity_t participant, dds_entity_t t, int flags, int depth) {
-  dds_qos_t* qos = qos_of(flags, depth);
-  dds_entity_t r = dds_create_reader(participant, t, qos, NULL);
-  dds_delete_qos(qos);
-  check(r, "reader");
-  return r;
-}
+enum { kReader, kWriter };
 
-static dds_entity_t writer(dds_entity_t participant, dds_entity_t t, int flags, int depth) {
+static dds_entity_t endpoint(int kind, dds_entity_t participant, dds_entity_t t, int flags,
+                             int depth) {
   dds_qos_t* qos = qos_of(flags, depth);
-  dds_entity_t w = dds_create_writer(participant, t, qos, NULL);
+  dds_entity_t e = kind == kReader ? dds_create_reader(participant, t, qos, NULL)
+                                   : dds_create_writer(participant, t, qos, NULL);
   dds_delete_qos(qos);
-  check(w, "writer");
-  return w;
+  check(e, kind == kReader ? "reader" : "writer");
+  return e;
 }
 
 /* Takes one sample of reader_ on loan, runs the body with it as name_, and sets taken_. */
@@ -129,49 +125,55 @@ int main(int argc, char** argv) {
   dds_entity_t p = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
   check(p, "participant");
 
-  dds_entity_t sim_points = reader(p,
-                                   topic(p, &gpmppi_msgs_msg_PointCloud_desc,
-                                         "gpmppi_msgs::msg::dds_::PointCloud_", "rt/sim/points"),
-                                   kReliable, 1);
-  dds_entity_t sim_odom = reader(
-      p,
+  dds_entity_t sim_points = endpoint(kReader, p,
+                                     topic(p, &gpmppi_msgs_msg_PointCloud_desc,
+                                           "gpmppi_msgs::msg::dds_::PointCloud_", "rt/sim/points"),
+                                     kReliable, 1);
+  dds_entity_t sim_odom = endpoint(
+      kReader, p,
       topic(p, &gpmppi_msgs_msg_Odometry_desc, "gpmppi_msgs::msg::dds_::Odometry_", "rt/sim/odom"),
       kReliable, 10);
-  dds_entity_t sim_goal = reader(
-      p, topic(p, &gpmppi_msgs_msg_Goal_desc, "gpmppi_msgs::msg::dds_::Goal_", "rt/sim/goal"),
-      kReliable | kLatched, 1);
-  dds_entity_t sim_cmd = writer(
-      p,
+  dds_entity_t sim_goal =
+      endpoint(kReader, p,
+               topic(p, &gpmppi_msgs_msg_Goal_desc, "gpmppi_msgs::msg::dds_::Goal_", "rt/sim/goal"),
+               kReliable | kLatched, 1);
+  dds_entity_t sim_cmd = endpoint(
+      kWriter, p,
       topic(p, &geometry_msgs_msg_Twist_desc, "geometry_msgs::msg::dds_::Twist_", "rt/sim/cmd_vel"),
       kReliable, 1);
 
   dds_entity_t tf_topic =
       topic(p, &tf2_msgs_msg_TFMessage_desc, "tf2_msgs::msg::dds_::TFMessage_", "rt/tf");
-  dds_entity_t points = writer(p,
-                               topic(p, &sensor_msgs_msg_PointCloud2_desc,
-                                     "sensor_msgs::msg::dds_::PointCloud2_", "rt/velodyne_points"),
-                               0, 5); /* a LiDAR driver's sensor-data QoS */
+  dds_entity_t points =
+      endpoint(kWriter, p,
+               topic(p, &sensor_msgs_msg_PointCloud2_desc, "sensor_msgs::msg::dds_::PointCloud2_",
+                     "rt/velodyne_points"),
+               0, 5); /* a LiDAR driver's sensor-data QoS */
   dds_entity_t odom =
-      writer(p, topic(p, &nav_msgs_msg_Odometry_desc, "nav_msgs::msg::dds_::Odometry_", "rt/odom"),
-             kReliable, 10);
-  dds_entity_t tf = writer(p, tf_topic, kReliable, 100);
-  dds_entity_t tf_static = writer(
-      p, topic(p, &tf2_msgs_msg_TFMessage_desc, "tf2_msgs::msg::dds_::TFMessage_", "rt/tf_static"),
+      endpoint(kWriter, p,
+               topic(p, &nav_msgs_msg_Odometry_desc, "nav_msgs::msg::dds_::Odometry_", "rt/odom"),
+               kReliable, 10);
+  dds_entity_t tf = endpoint(kWriter, p, tf_topic, kReliable, 100);
+  dds_entity_t tf_static = endpoint(
+      kWriter, p,
+      topic(p, &tf2_msgs_msg_TFMessage_desc, "tf2_msgs::msg::dds_::TFMessage_", "rt/tf_static"),
       kReliable | kLatched, 1);
-  dds_entity_t goal = writer(p,
-                             topic(p, &geometry_msgs_msg_PoseStamped_desc,
-                                   "geometry_msgs::msg::dds_::PoseStamped_", "rt/goal_pose"),
-                             kReliable, 1);
-  dds_entity_t cmd = reader(
-      p, topic(p, &geometry_msgs_msg_Twist_desc, "geometry_msgs::msg::dds_::Twist_", "rt/cmd_vel"),
+  dds_entity_t goal = endpoint(kWriter, p,
+                               topic(p, &geometry_msgs_msg_PoseStamped_desc,
+                                     "geometry_msgs::msg::dds_::PoseStamped_", "rt/goal_pose"),
+                               kReliable, 1);
+  dds_entity_t cmd = endpoint(
+      kReader, p,
+      topic(p, &geometry_msgs_msg_Twist_desc, "geometry_msgs::msg::dds_::Twist_", "rt/cmd_vel"),
       kReliable, 10);
-  dds_entity_t grid = reader(p,
-                             topic(p, &nav_msgs_msg_OccupancyGrid_desc,
-                                   "nav_msgs::msg::dds_::OccupancyGrid_", "rt/gpmppi/costmap_grid"),
-                             kReliable, 1);
-  dds_entity_t path =
-      reader(p, topic(p, &nav_msgs_msg_Path_desc, "nav_msgs::msg::dds_::Path_", "rt/gpmppi/path"),
-             kReliable, 1);
+  dds_entity_t grid =
+      endpoint(kReader, p,
+               topic(p, &nav_msgs_msg_OccupancyGrid_desc, "nav_msgs::msg::dds_::OccupancyGrid_",
+                     "rt/gpmppi/costmap_grid"),
+               kReliable, 1);
+  dds_entity_t path = endpoint(
+      kReader, p, topic(p, &nav_msgs_msg_Path_desc, "nav_msgs::msg::dds_::Path_", "rt/gpmppi/path"),
+      kReliable, 1);
 
   /* The mount, latched, as robot_state_publisher sends it. */
   {
