@@ -16,6 +16,7 @@
 #include "gpmppi_msgs/msg/ClockPubSubTypes.h"
 #include "gpmppi_msgs/msg/CostmapPubSubTypes.h"
 #include "gpmppi_msgs/msg/DiagnosticsPubSubTypes.h"
+#include "gpmppi_msgs/msg/EpisodePubSubTypes.h"
 #include "gpmppi_msgs/msg/GoalPubSubTypes.h"
 #include "gpmppi_msgs/msg/OdometryPubSubTypes.h"
 #include "gpmppi_msgs/msg/PlanPubSubTypes.h"
@@ -41,6 +42,7 @@ struct PubSubTypeOf;
 #define GPMPPI_MESSAGE_TYPES(X)                                                                  \
   X(gpmppi_msgs::msg::PointCloud, gpmppi_msgs::msg::PointCloudPubSubType, true)                  \
   X(gpmppi_msgs::msg::Odometry, gpmppi_msgs::msg::OdometryPubSubType, true)                      \
+  X(gpmppi_msgs::msg::Episode, gpmppi_msgs::msg::EpisodePubSubType, true)                        \
   X(gpmppi_msgs::msg::Goal, gpmppi_msgs::msg::GoalPubSubType, true)                              \
   X(gpmppi_msgs::msg::Costmap, gpmppi_msgs::msg::CostmapPubSubType, true)                        \
   X(gpmppi_msgs::msg::Subgoal, gpmppi_msgs::msg::SubgoalPubSubType, true)                        \

@@ -15,6 +15,7 @@ class Plan;
 class Surface;
 class Clock;
 class Diagnostics;
+class Episode;
 }  // namespace gpmppi_msgs::msg
 namespace geometry_msgs::msg {
 class Twist;
@@ -47,7 +48,8 @@ constexpr TopicSpec<T> renamed(const TopicSpec<T>& spec, std::string_view name) 
   X(kPlan, "rt/gpmppi/plan", gpmppi_msgs::msg::Plan, kStream)           \
   X(kSurface, "rt/gpmppi/surface", gpmppi_msgs::msg::Surface, kStream)  \
   X(kClock, "rt/gpmppi/clock", gpmppi_msgs::msg::Clock, kStream)        \
-  X(kDiagnostics, "rt/gpmppi/diagnostics", gpmppi_msgs::msg::Diagnostics, kStream)
+  X(kDiagnostics, "rt/gpmppi/diagnostics", gpmppi_msgs::msg::Diagnostics, kStream) \
+  X(kEpisode, "rt/gpmppi/episode", gpmppi_msgs::msg::Episode, kLatched)
 
 namespace topics {
 #define GPMPPI_DECLARE_TOPIC(constant, name, type, qos) \

@@ -127,6 +127,13 @@ class Writer {
     return true;
   }
 
+  /// Waits until every matched reader has acknowledged what was written; false on time-out.
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    return writer_->wait_for_acknowledgments(
+               eprosima::fastrtps::Duration_t(static_cast<double>(timeout.count()) / 1000.0)) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+
   eprosima::fastdds::dds::DataWriter& dds() { return *writer_; }
 
  private:

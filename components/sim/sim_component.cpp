@@ -103,7 +103,8 @@ struct SimComponent::Impl {
         points(c.runtime, rt::renamed(rt::topics::kPoints, name(c, "points"))),
         goal(c.runtime, rt::renamed(rt::topics::kGoal, name(c, "goal"))),
         cmd(c.runtime, rt::renamed(rt::topics::kCmdVel, name(c, "cmd_vel")), std::move(wake)),
-        diagnostics(c.runtime, rt::topics::kDiagnostics) {}
+        diagnostics(c.runtime, rt::topics::kDiagnostics),
+        episode_end(c.runtime, rt::topics::kEpisode) {}
 
   // The DDS name of a topic key under the entry's remap; the reader or writer copies it before
   // the temporary goes.
@@ -136,6 +137,7 @@ struct SimComponent::Impl {
   rt::Writer<gpmppi_msgs::msg::Goal> goal;
   rt::Reader<geometry_msgs::msg::Twist> cmd;
   rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
+  rt::Writer<gpmppi_msgs::msg::Episode> episode_end;
   std::uint64_t commands = 0, rejected = 0;
   std::vector<std::array<double, 6>> trajectory;
   double distance = 0;
@@ -158,6 +160,7 @@ const rt::Endpoints& SimComponent::endpoints() {
       {rt::Endpoint::kPublish, "points"},
       {rt::Endpoint::kPublish, "goal"},
       {rt::Endpoint::kPublish, std::string(rt::topics::kDiagnostics.name)},
+      {rt::Endpoint::kPublish, std::string(rt::topics::kEpisode.name)},
       {rt::Endpoint::kSubscribe, "cmd_vel"}};
   return endpoints;
 }
@@ -237,7 +240,7 @@ void SimComponent::run() {
   }
   auto next_tick = Clock::now();
   std::uint32_t scan_seq = 0;
-  std::string ended;
+  Outcome ended = Outcome::kStopped;  // unless the episode or the lockstep ends it
   for (std::uint64_t k = 0; !worker_.cancelled(); ++k) {
     const std::int64_t stamp_ns = static_cast<std::int64_t>(k) * period_ns;
     const double t = stamp_ns * 1e-9;
@@ -260,7 +263,7 @@ void SimComponent::run() {
     }
     const Outcome outcome = s.episode.update(t, state, s.scene);
     if (outcome != Outcome::kRunning) {
-      ended = to_string(outcome);
+      ended = outcome;
       break;
     }
 
@@ -278,7 +281,7 @@ void SimComponent::run() {
                      "sim: lockstep tick %llu (t = %.3f s): no rt/cmd_vel within %.1f s; "
                      "waiting for the planner's command for this tick, stopping\n",
                      static_cast<unsigned long long>(k), t, params_.lockstep_deadline);
-        ended = "stalled (no command)";
+        ended = Outcome::kStalled;
         break;
       }
     } else {
@@ -312,9 +315,19 @@ void SimComponent::run() {
   const auto& last = s.trajectory.back();
   publish_diagnostics(s.trajectory.size(), static_cast<std::int64_t>(std::llround(last[0] * 1e9)));
   std::fprintf(stderr, "sim: %s at t = %.2f s, %.2f m travelled, %llu commands (%llu refused)\n",
-               ended.empty() ? "stopped" : ended.c_str(), last[0], s.distance,
-               static_cast<unsigned long long>(s.commands),
+               to_string(ended), last[0], s.distance, static_cast<unsigned long long>(s.commands),
                static_cast<unsigned long long>(s.rejected));
+  // The episode's end, for the recorder and the tools that score runs (gpmppi run, bench table1);
+  // before the launch ends, the recorder must have it.
+  s.episode_end.publish([&](gpmppi_msgs::msg::Episode& e) {
+    to_stamp(static_cast<std::int64_t>(std::llround(last[0] * 1e9)), e.stamp());
+    e.outcome(static_cast<std::uint32_t>(ended));
+    e.time(static_cast<float>(last[0]));
+    e.distance(static_cast<float>(s.distance));
+    e.commands(static_cast<std::uint32_t>(s.commands));
+    e.refused(static_cast<std::uint32_t>(s.rejected));
+  });
+  s.episode_end.wait_for_acknowledgments(std::chrono::seconds(2));
   if (!params_.trajectory.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(params_.trajectory).parent_path(),
@@ -326,16 +339,9 @@ void SimComponent::run() {
       out << r[0] << "," << r[1] << "," << r[2] << "," << r[3] << "," << r[4] << "," << r[5]
           << "\n";
     }
-    // The episode's end beside it, for tools that score runs (gpmppi run, bench table1).
-    std::ofstream end(std::filesystem::path(params_.trajectory).replace_extension(".json"));
-    end.precision(9);
-    end << "{\"outcome\": \"" << (ended.empty() ? "stopped" : ended) << "\", \"time\": " << last[0]
-        << ", \"distance\": " << s.distance << ", \"commands\": " << s.commands
-        << ", \"refused\": " << s.rejected << "}\n";
     out.close();
-    end.close();
-    if (!out || !end) {
-      std::fprintf(stderr, "sim: could not write the trajectory %s (or its .json): %s\n",
+    if (!out) {
+      std::fprintf(stderr, "sim: could not write the trajectory %s: %s\n",
                    params_.trajectory.c_str(), std::strerror(errno));
     }
   }

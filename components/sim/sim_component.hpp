@@ -1,6 +1,7 @@
 #pragma once
 // The simulator as a component: publishes Clock, Odometry, PointCloud and the Goal, drives the
-// base from rt/cmd_vel, in realtime or lockstep (docs/design.md, Lockstep).
+// base from rt/cmd_vel in realtime or lockstep (docs/design.md, Lockstep), and at the end
+// publishes how the Episode ended.
 
 #include <memory>
 #include <string>
@@ -28,10 +29,9 @@ class SimComponent : public runtime::WorkerComponent {
     sim::DiffDriveParams base;      ///< `base: {max_linear: 1.5, …}`
     sim::EpisodeParams episode;     ///< flat keys (time_limit, stuck_time, …); its goal is `goal`
     double lockstep_deadline = 10;  ///< wall seconds to wait for a command before giving up [s]
-    std::string trajectory;    ///< CSV of the run (t, x, y, yaw, v, omega), and its end in .json
-                               ///< beside it; "" for none
-    bool exit_on_end = false;  ///< end the launch (SIGTERM to the launcher) with the episode
-    bool progress = false;     ///< a progress line on stderr every simulated second
+    std::string trajectory;         ///< CSV of the run (t, x, y, yaw, v, omega); "" for none
+    bool exit_on_end = false;       ///< end the launch (SIGTERM to the launcher) with the episode
+    bool progress = false;          ///< a progress line on stderr every simulated second
 
     template <class V>
     void visit(V& v) {

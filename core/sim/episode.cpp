@@ -18,6 +18,10 @@ const char* to_string(Outcome outcome) {
       return "stuck";
     case Outcome::kTimedOut:
       return "timed out";
+    case Outcome::kStalled:
+      return "stalled";
+    case Outcome::kStopped:
+      return "stopped";
   }
   return "?";
 }

@@ -9,7 +9,9 @@
 
 namespace gpmppi::sim {
 
-enum class Outcome { kRunning, kReached, kCollided, kStuck, kTimedOut };
+/// How an episode ends (the values of gpmppi_msgs/Episode's outcome). kStalled and kStopped are the
+/// simulator's (no command in lockstep; ended from outside), not the episode's own judgement.
+enum class Outcome { kRunning, kReached, kCollided, kStuck, kTimedOut, kStalled, kStopped };
 const char* to_string(Outcome outcome);
 
 struct EpisodeParams {

@@ -36,6 +36,7 @@ TEST(MessageLayout, OurTypesArePlainWithRos2Names) {
   expect_plain<gpmppi_msgs::msg::Clock>("gpmppi_msgs::msg::dds_::Clock_", 8 + 8);
   expect_plain<gpmppi_msgs::msg::Diagnostics>("gpmppi_msgs::msg::dds_::Diagnostics_",
                                               8 + 32 + 5 * 4 + 32);  // name, counters, state
+  expect_plain<gpmppi_msgs::msg::Episode>("gpmppi_msgs::msg::dds_::Episode_", 8 + 5 * 4);
 }
 
 TEST(MessageLayout, TwistIsTheRos2Type) {
@@ -63,9 +64,10 @@ TEST(MessageLayout, TopicsAreDefinedOnceWithRos2Names) {
     ++n;
     EXPECT_EQ(spec.name.substr(0, 3), "rt/");
   });
-  EXPECT_EQ(n, 10);
+  EXPECT_EQ(n, 11);
   EXPECT_EQ(topics::kCmdVel.name, "rt/cmd_vel");
   EXPECT_EQ(topics::kGoal.qos, QosProfile::kLatched);
+  EXPECT_EQ(topics::kEpisode.qos, QosProfile::kLatched);  // a late recorder still gets the end
 }
 
 }  // namespace

@@ -121,6 +121,7 @@ TEST(SimComponent, LockstepWaitsForTheCommandAndGivesUpAtTheDeadline) {
   rt::Runtime runtime(o);
   rt::Reader<gpmppi_msgs::msg::Clock> clock(runtime, rt::topics::kClock);
   rt::Reader<gpmppi_msgs::msg::Diagnostics> diagnostics(runtime, rt::topics::kDiagnostics);
+  rt::Reader<gpmppi_msgs::msg::Episode> episode(runtime, rt::topics::kEpisode);
   rt::Context context{runtime, rt::Mode::kLockstep, "test",
                       std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg"};
   auto p = maze_params();
@@ -144,6 +145,15 @@ TEST(SimComponent, LockstepWaitsForTheCommandAndGivesUpAtTheDeadline) {
   });
   EXPECT_EQ(clocks, 1);
   EXPECT_EQ(final_ticks, 1u);
+  // How it ended, as a message (the recorder's, scoring's): stalled at t = 0, no command.
+  int ends = 0;
+  episode.take([&](const gpmppi_msgs::msg::Episode& e, const rt::SampleMeta&) {
+    EXPECT_EQ(e.outcome(), gpmppi_msgs::msg::Episode_Constants::STALLED);
+    EXPECT_EQ(e.time(), 0.f);
+    EXPECT_EQ(e.commands(), 0u);
+    ++ends;
+  });
+  EXPECT_EQ(ends, 1);
   EXPECT_NE(err.find("sim: lockstep tick 0 (t = 0.000 s): no rt/cmd_vel within 0.5 s"),
             std::string::npos)
       << err;

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -36,6 +37,25 @@ inline std::string read_file(const std::filesystem::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// The simulator's report of how its episode ended, the last line of a log that has one:
+/// "sim: reached at t = 22.27 s, 27.25 m travelled, 668 commands (0 refused)" ("" when none).
+inline std::string episode_line(const std::string& log) {
+  const auto at = log.rfind(" m travelled, ");
+  if (at == std::string::npos) return "";
+  const auto start = log.rfind("sim: ", at);
+  const auto end = log.find('\n', at);
+  return start == std::string::npos ? "" : log.substr(start, end - start);
+}
+
+/// The distance [m] of an episode line, NaN when it has none.
+inline double episode_distance(const std::string& line) {
+  const auto at = line.find(" m travelled");
+  const auto comma = line.rfind(", ", at);
+  return at == std::string::npos || comma == std::string::npos
+             ? std::nan("")
+             : std::stod(line.substr(comma + 2, at - comma - 2));
 }
 
 /// A child process with its stderr (and stdout) in a log file.

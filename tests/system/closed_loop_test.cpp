@@ -40,7 +40,7 @@ std::string staged(const std::string& name, const fs::path& dir, const std::stri
   return file.string();
 }
 
-// Runs a staged launch file to its end; returns the episode's .json.
+// Runs a staged launch file to its end; returns its log.
 std::string run(const std::string& file, int domain, bool composed, const fs::path& log) {
   std::vector<std::string> args{kGpmppi, "launch", file, "--domain", std::to_string(domain)};
   if (composed) args.push_back("--composed");
@@ -52,23 +52,21 @@ std::string run(const std::string& file, int domain, bool composed, const fs::pa
 
 TEST(ClosedLoop, GpMppiRmReachesTheMu1GoalWherePlainMppiIsTrapped) {
   const fs::path dir = testing::test_dir("gpmppi_closed_loop");
-  run(staged("maze1_mu1_mppi", dir, ""), 181, true, dir / "mppi.log");
-  const std::string mppi = testing::read_file(dir / "maze1_mu1_mppi.json");
-  std::printf("MPPI: %s", mppi.c_str());
-  EXPECT_NE(mppi.find("\"outcome\": \"stuck\""), std::string::npos) << mppi;
+  const std::string mppi =
+      testing::episode_line(run(staged("maze1_mu1_mppi", dir, ""), 181, true, dir / "mppi.log"));
+  std::printf("MPPI: %s\n", mppi.c_str());
+  EXPECT_EQ(mppi.rfind("sim: stuck at", 0), 0u) << mppi;
   int reached = 0, collided = 0;
   for (int seed = 1; seed <= 5; ++seed) {
     const std::string tag = "_seed" + std::to_string(seed);
-    run(staged("maze1_mu1_gp_mppi_rm", dir, tag, "", seed), 181 + seed, true,
-        dir / ("rm" + tag + ".log"));
-    const std::string rm = testing::read_file(dir / ("maze1_mu1_gp_mppi_rm" + tag + ".json"));
-    std::printf("GP-MPPI RM, seed %d: %s", seed, rm.c_str());
-    reached += rm.find("\"outcome\": \"reached\"") != std::string::npos;
-    collided += rm.find("\"outcome\": \"collided\"") != std::string::npos;
+    const std::string rm =
+        testing::episode_line(run(staged("maze1_mu1_gp_mppi_rm", dir, tag, "", seed), 181 + seed,
+                                  true, dir / ("rm" + tag + ".log")));
+    std::printf("GP-MPPI RM, seed %d: %s\n", seed, rm.c_str());
+    reached += rm.rfind("sim: reached at", 0) == 0;
+    collided += rm.rfind("sim: collided at", 0) == 0;
     // Every seed leaves the U in which MPPI stays (under 3 m travelled).
-    const auto at = rm.find("\"distance\": ");
-    ASSERT_NE(at, std::string::npos) << rm;
-    EXPECT_GT(std::stod(rm.substr(at + 12)), 10.0) << "seed " << seed;
+    EXPECT_GT(testing::episode_distance(rm), 10.0) << "seed " << seed << ": " << rm;
   }
   // A rate, not one trajectory (README "Closed loop": all 5 reach today, as do 20 of seeds
   // 1-20 in bench table1): at least 4 of 5, and none may collide.

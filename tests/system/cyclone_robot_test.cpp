@@ -88,10 +88,10 @@ TEST(CycloneRobot, StandardTopicsAloneDriveTheSimulatedBaseToTheGoal) {
   robot.wait(std::chrono::seconds(20));
   const std::string logs = "robot:\n" + robot.log() + "stack:\n" + stack.log();
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << logs;
-  const std::string end = testing::read_file(dir / "robot.json");
-  std::printf("episode: %s", end.c_str());
-  EXPECT_NE(end.find("\"outcome\": \"reached\""), std::string::npos) << logs;
-  EXPECT_NE(end.find("\"refused\": 0"), std::string::npos) << end;
+  const std::string end = testing::episode_line(stack.log());
+  std::printf("%s\n", end.c_str());
+  EXPECT_EQ(end.rfind("sim: reached at", 0), 0u) << logs;
+  EXPECT_NE(end.find("(0 refused)"), std::string::npos) << end;
   // The mount came from /tf_static, not from the params.
   EXPECT_NE(stack.log().find("tf_static base_link <- velodyne: (0.000, 0.000, 0.385) m"),
             std::string::npos)

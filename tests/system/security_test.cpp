@@ -103,8 +103,8 @@ TEST_F(Security, AnUnauthenticatedParticipantNeitherSeesTheTopicsNorMovesTheRobo
   EXPECT_EQ(seen, 0) << "the stranger read odometry";
   EXPECT_EQ(odom.matched_writers(), 0);
   EXPECT_EQ(spin.matched_readers(), 0) << "the sim's cmd_vel reader matched the stranger";
-  const std::string end = testing::read_file(dir_ / "secure.json");
-  EXPECT_NE(end.find("\"outcome\": \"reached\""), std::string::npos) << end;
+  const std::string end = testing::episode_line(secure.log());
+  EXPECT_EQ(end.rfind("sim: reached at", 0), 0u) << secure.log();
   const std::string plain_run = testing::read_file(dir_ / "plain.csv");
   EXPECT_FALSE(plain_run.empty());
   EXPECT_TRUE(plain_run == testing::read_file(dir_ / "secure.csv"))

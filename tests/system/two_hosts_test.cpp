@@ -93,10 +93,10 @@ TEST_F(TwoHosts, TheRobotReachesWithTheStackOnAnotherHostOverUdp) {
   nav.signal(SIGINT);
   nav.wait(std::chrono::seconds(20));
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << robot.log() << nav.log();
-  const std::string end = testing::read_file(dir / "robot.json");
-  std::printf("robot: %s", end.c_str());
-  EXPECT_NE(end.find("\"outcome\": \"reached\""), std::string::npos) << robot.log() << nav.log();
-  EXPECT_NE(end.find("\"refused\": 0"), std::string::npos) << end;
+  const std::string end = testing::episode_line(robot.log());
+  std::printf("robot: %s\n", end.c_str());
+  EXPECT_EQ(end.rfind("sim: reached at", 0), 0u) << robot.log() << nav.log();
+  EXPECT_NE(end.find("(0 refused)"), std::string::npos) << end;
   fs::remove_all(dir);
 }
 

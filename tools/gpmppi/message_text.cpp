@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "sim/episode.hpp"
+
 namespace gpmppi::tools {
 
 namespace {
@@ -53,6 +55,15 @@ std::string to_text(const gpmppi_msgs::msg::Goal& m) {
   std::ostringstream o;
   o << "stamp: " << stamp(m.stamp()) << "\nid: " << m.id() << "\nx: " << m.x() << "\ny: " << m.y()
     << "\nyaw: " << m.yaw();
+  return o.str();
+}
+
+std::string to_text(const gpmppi_msgs::msg::Episode& m) {
+  std::ostringstream o;
+  o << "stamp: " << stamp(m.stamp()) << "\noutcome: " << m.outcome() << " ("
+    << sim::to_string(static_cast<sim::Outcome>(m.outcome())) << ")\ntime: " << m.time()
+    << "\ndistance: " << m.distance() << "\ncommands: " << m.commands()
+    << "\nrefused: " << m.refused();
   return o.str();
 }
 

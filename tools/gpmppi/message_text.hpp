@@ -16,6 +16,7 @@ std::string to_text(const gpmppi_msgs::msg::Plan& m);
 std::string to_text(const gpmppi_msgs::msg::Surface& m);
 std::string to_text(const gpmppi_msgs::msg::Clock& m);
 std::string to_text(const gpmppi_msgs::msg::Diagnostics& m);
+std::string to_text(const gpmppi_msgs::msg::Episode& m);
 std::string to_text(const geometry_msgs::msg::Twist& m);
 
 }  // namespace gpmppi::tools

@@ -141,7 +141,7 @@ int bench_realtime(double seconds, const std::string& launch_dir) {
               cloud_at.size(), scans_without, 100.0 * scans_without / cloud_at.size());
   try {
     const TrialResult r = score(trial);
-    std::printf("robot: %s after %.2f m in %.2f s\n", r.outcome.c_str(), r.distance, r.time);
+    std::printf("robot: %s after %.2f m in %.2f s\n", r.outcome_name().c_str(), r.distance, r.time);
   } catch (const std::exception& e) {
     std::printf("robot: %s\n", e.what());
   }

@@ -105,7 +105,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
       results[i] = score(trials[i]);
     } catch (const std::exception& e) {
       std::cerr << "gpmppi bench table1: " << e.what() << " (see " << trials[i].output << ".log)\n";
-      results[i].outcome = "failed";
+      results[i].outcome.reset();
     }
     if (results[i].reached) {
       reached_lengths[trials[i].mission.name].push_back(results[i].distance);
@@ -129,7 +129,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
     const Trial& t = trials[i];
     const TrialResult& r = results[i];
     const double tc = t_c(t, r);
-    csv << t.mission.name << "," << t.controller << "," << t.seed << "," << r.outcome << "," << tc
+    csv << t.mission.name << "," << t.controller << "," << t.seed << "," << r.outcome_name() << "," << tc
         << "," << r.distance << "," << r.time << "," << r.mean_speed << "," << r.a_gp << "\n";
     cells[{t.mission.name, t.controller}].push_back({tc, r});
     if (!r.trajectory.empty()) by_mission[t.mission.name].push_back({t.controller, r});
@@ -164,7 +164,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
       int lm = 0;
       for (const auto& [c, r] : rs) {
         tc.push_back(c);
-        lm += r.outcome == "stuck";
+        lm += r.outcome == sim::Outcome::kStuck;
       }
       char t[64];
       std::snprintf(t, sizeof t, "%.2f (%d)", stat(tc).mean, lm);
@@ -190,7 +190,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
       int reached = 0, collided = 0;
       for (const auto& [c, r] : rs) {
         reached += r.reached;
-        collided += r.outcome == "collided";
+        collided += r.outcome == sim::Outcome::kCollided;
       }
       return std::to_string(reached) + " / " + std::to_string(collided);
     });

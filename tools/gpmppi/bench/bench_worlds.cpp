@@ -102,18 +102,18 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
       r = score(t);
     } catch (const std::exception& e) {
       std::cerr << "gpmppi bench worlds: " << e.what() << " (see " << t.output << ".log)\n";
-      r.outcome = "failed";
+      r.outcome.reset();
     }
     const auto& s = t.mission.start;
     const auto& g = t.mission.goal;
     csv << t.mission.name << "," << kinds[i] << ",\"" << t.mission.title << "\"," << t.controller
-        << "," << r.outcome << "," << r.distance << "," << r.time << ","
+        << "," << r.outcome_name() << "," << r.distance << "," << r.time << ","
         << std::hypot(g[0] - s[0], g[1] - s[1]) << "\n";
     for (const std::string& key : {kinds[i], std::string("all")}) {
       Tally& c = tally[t.controller][key];
       ++c.trials;
       c.reached += r.reached;
-      c.collided += r.outcome == "collided";
+      c.collided += r.outcome == sim::Outcome::kCollided;
     }
     if (!r.reached && !r.trajectory.empty()) {
       render_trial(t, r, launch_dir, t.output + ".png");

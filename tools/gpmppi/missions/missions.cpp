@@ -16,7 +16,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -186,9 +185,15 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
   YAML::Node recorder;
   recorder["output"] = t.output + ".mcap";
   if (!t.record_all) {
-    recorder["topics"] = std::string(runtime::ros_name(runtime::topics::kPlan.name)) + " " +
-                         std::string(runtime::ros_name(runtime::topics::kSubgoal.name)) + " " +
-                         std::string(runtime::ros_name(runtime::topics::kCostmap.name));
+    // What scoring reads, and no ROS 2 views (a table's trials are scored, not viewed).
+    std::string topics;
+    for (const auto name :
+         {runtime::topics::kEpisode.name, runtime::topics::kOdom.name, runtime::topics::kPlan.name,
+          runtime::topics::kSubgoal.name, runtime::topics::kCostmap.name}) {
+      topics += (topics.empty() ? "" : " ") + std::string(runtime::ros_name(name));
+    }
+    recorder["topics"] = topics;
+    recorder["ros2_types"] = false;
   }
   file["processes"].push_back(process("recorder", {component("recorder", recorder)}));
   YAML::Emitter out;
@@ -246,7 +251,7 @@ bool run_trials(const std::vector<Trial>& trials, int jobs, const std::string& l
       const Trial& t = trials[next];
       const std::string yaml = t.output + ".yaml";
       std::ofstream(yaml) << launch_yaml(t, launch_dir);
-      std::filesystem::remove(t.output + ".json");
+      std::filesystem::remove(t.output + ".mcap");
       running.push_back({spawn_launch(yaml, 200 + slot, t.output + ".log"), slot});
       ++next;
     }
@@ -298,55 +303,41 @@ int write_mission_launch_files(const std::string& launch_dir) {
 
 TrialResult score(const Trial& trial) {
   TrialResult r;
-  {
-    std::ifstream in(trial.output + ".json");
-    if (!in) throw std::runtime_error(trial.output + ".json is missing: the trial did not end");
-    const auto j = nlohmann::json::parse(in);
-    r.outcome = j.at("outcome").get<std::string>();
-    r.time = j.at("time").get<double>();
-    r.distance = j.at("distance").get<double>();
-  }
-  std::ifstream csv(trial.output + ".csv");
-  std::string line;
-  std::getline(csv, line);  // header
-  while (std::getline(csv, line)) {
-    std::array<double, 6> row{};
-    std::istringstream s(line);
-    char comma;
-    s >> row[0] >> comma >> row[1] >> comma >> row[2] >> comma >> row[3] >> comma >> row[4] >>
-        comma >> row[5];
-    r.trajectory.push_back(row);
-  }
-  if (r.trajectory.empty()) throw std::runtime_error(trial.output + ".csv has no rows");
-  r.reached = r.outcome == "reached";
-  r.mean_speed = r.time > 0 ? r.distance / r.time : 0;
-
-  // Plans: one per tick, matched to the trajectory by the odometry stamp they planned from.
-  r.mode.assign(r.trajectory.size(), 0);
-  r.mean_speed_plan.assign(r.trajectory.size(), 0.f);
-  mcap::Reader mcap(trial.output + ".mcap");
+  const std::string file = trial.output + ".mcap";
+  mcap::Reader mcap(file);
   std::size_t plans = 0, guided = 0;
   // Reused message to message (a Plan holds its whole horizon).
   eprosima::fastrtps::rtps::SerializedPayload_t payload;
   auto p = std::make_unique<gpmppi_msgs::msg::Plan>();
   auto sg = std::make_unique<gpmppi_msgs::msg::Subgoal>();
   auto cm = std::make_unique<gpmppi_msgs::msg::Costmap>();
+  gpmppi_msgs::msg::Odometry odom;
+  gpmppi_msgs::msg::Episode episode;
+  bool ended = false;
+  // Plans: one per tick, matched to the trajectory (below) by the odometry stamp they planned from.
+  struct PlanTick {
+    double t;
+    int mode;
+    float mean_speed;
+  };
+  std::vector<PlanTick> plan_ticks;
   std::vector<std::byte> last_costmap;
   TrialResult::LastCycle& last = r.last;
-  const double period =
-      r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
   mcap.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
-    if (ch.topic == runtime::ros_name(runtime::topics::kPlan.name)) {
+    if (ch.topic == runtime::ros_name(runtime::topics::kOdom.name)) {
+      if (!runtime::from_cdr(m.data, m.size, odom, payload)) return;
+      r.trajectory.push_back({1e-9 * static_cast<double>(runtime::to_ns(odom.stamp())), odom.x(),
+                              odom.y(), odom.yaw(), odom.linear_velocity(),
+                              odom.angular_velocity()});
+    } else if (ch.topic == runtime::ros_name(runtime::topics::kEpisode.name)) {
+      ended = runtime::from_cdr(m.data, m.size, episode, payload);
+    } else if (ch.topic == runtime::ros_name(runtime::topics::kPlan.name)) {
       if (!runtime::from_cdr(m.data, m.size, *p, payload)) return;
       const double t = 1e-9 * static_cast<double>(runtime::to_ns(p->source_stamp()));
-      const auto k = static_cast<std::size_t>(std::llround(t / period));
       ++plans;
       guided += p->mode() == gpmppi_msgs::msg::Plan_Constants::RM ||
                 p->mode() == gpmppi_msgs::msg::Plan_Constants::SM;
-      if (k < r.mode.size()) {
-        r.mode[k] = static_cast<int>(p->mode());
-        r.mean_speed_plan[k] = p->mean_speed();
-      }
+      plan_ticks.push_back({t, static_cast<int>(p->mode()), p->mean_speed()});
       last.time = t;
       last.mode = static_cast<int>(p->mode());
       last.target = {p->target_x(), p->target_y()};
@@ -380,6 +371,24 @@ TrialResult score(const Trial& trial) {
       last_costmap.assign(m.data, m.data + m.size);
     }
   });
+  if (!ended) throw std::runtime_error(file + " holds no Episode: the trial did not end");
+  if (r.trajectory.empty()) throw std::runtime_error(file + " holds no odometry");
+  r.outcome = static_cast<sim::Outcome>(episode.outcome());
+  r.time = episode.time();
+  r.distance = episode.distance();
+  r.reached = r.outcome == sim::Outcome::kReached;
+  r.mean_speed = r.time > 0 ? r.distance / r.time : 0;
+  r.mode.assign(r.trajectory.size(), 0);
+  r.mean_speed_plan.assign(r.trajectory.size(), 0.f);
+  const double period =
+      r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
+  for (const PlanTick& tick : plan_ticks) {
+    const auto k = static_cast<std::size_t>(std::llround(tick.t / period));
+    if (k < r.mode.size()) {
+      r.mode[k] = tick.mode;
+      r.mean_speed_plan[k] = tick.mean_speed;
+    }
+  }
   if (!last_costmap.empty() &&
       runtime::from_cdr(last_costmap.data(), last_costmap.size(), *cm, payload)) {
     const std::size_t n = static_cast<std::size_t>(cm->width()) * cm->height();
@@ -413,7 +422,7 @@ void render_trial(const Trial& trial, const TrialResult& result, const std::stri
   image.draw_legend({{"to the goal", render::colors::kPath},
                      {"to a GP subgoal", render::colors::kSubgoalPath},
                      {"GP subgoals", render::colors::kSubgoal}});
-  image.draw_title(trial.mission.title + ", " + trial.controller + ": " + result.outcome);
+  image.draw_title(trial.mission.title + ", " + trial.controller + ": " + result.outcome_name());
   image.save_png(png);
 }
 
@@ -471,7 +480,7 @@ void render_last_seconds(const Trial& trial, const TrialResult& result,
   char title[256];
   std::snprintf(title, sizeof title, "%s, %s, seed %d: %s at t = %.1f s, %s",
                 trial.mission.title.c_str(), trial.controller.c_str(), trial.seed,
-                result.outcome.c_str(), end[0], mode_name.c_str());
+                result.outcome_name().c_str(), end[0], mode_name.c_str());
   image.draw_title(title);
   image.save_png(png);
 }

@@ -1,13 +1,16 @@
 #pragma once
 // The paper's missions (Section IV), a trial of one controller on one as a launch file, and the
-// scoring of a finished trial from what it wrote (trajectory CSV and .json, MCAP of plans and
-// subgoals): outcome, distance, time, mean speed, A_gp. Shared by `gpmppi run` and
+// scoring of a finished trial from its recording alone (the Episode, odometry, plans, subgoals,
+// costmaps): outcome, distance, time, mean speed, A_gp. Shared by `gpmppi run` and
 // `gpmppi bench table1`.
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "sim/episode.hpp"
 
 namespace gpmppi::tools {
 
@@ -52,7 +55,8 @@ bool params_ok(const std::vector<Trial>& trials, const std::string& label);
 std::string launch_yaml(const Trial& trial, const std::string& launch_dir);
 
 struct TrialResult {
-  std::string outcome;  ///< reached, collided, stuck, timed out, stopped
+  /// How the episode ended, from its Episode message; none when the trial could not be scored.
+  std::optional<sim::Outcome> outcome;
   bool reached = false;
   double distance = 0, time = 0, mean_speed = 0;  ///< [m], [s], [m/s]
   double a_gp = 0;                                ///< control steps steered by a GP subgoal [%]
@@ -73,6 +77,8 @@ struct TrialResult {
     std::vector<std::array<double, 3>> candidates;  ///< the last subgoal's: x, y, J_gp
     int selected = -1;                              ///< index of the chosen one, else -1
   } last;
+  /// The outcome's name, "failed" when there is none.
+  std::string outcome_name() const { return outcome ? sim::to_string(*outcome) : "failed"; }
 };
 
 /// Starts `gpmppi launch yaml --composed --domain domain [extra…]` as a child of this program,
