@@ -238,9 +238,18 @@ TEST(PlannerComponent, RealtimeJudgesInputAgesByTheirStamps) {
   run_realtime(h, ns, 800'000'000, 0, 10);  // the last fresh cycles' commands drain
   r = run_realtime(h, ns, 800'000'000, 0, 30);
   EXPECT_EQ(r.moving, 0);
+  // Old costmaps for over 2 s more: it says why it commands zero.
+  for (const auto until = std::chrono::steady_clock::now() + 2500ms;
+       std::chrono::steady_clock::now() < until;) {
+    EXPECT_EQ(run_realtime(h, ns, 800'000'000, 0, 10).moving, 0);
+  }
   planner.stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("planner: the subgoal is 3.0 s old"), std::string::npos) << err;
+  // Zero for over 2 s: it says why.
+  EXPECT_NE(err.find("planner: the costmap is of a scan 0.8 s old (max_input_age 0.5 s)"),
+            std::string::npos)
+      << err;
 }
 
 // Every input check the component applies before a message reaches MPPI, one bad field at a time.
