@@ -38,16 +38,16 @@ constexpr TopicSpec<T> renamed(const TopicSpec<T>& spec, std::string_view name) 
 }
 
 // X(constant, DDS topic name, message type, QoS profile)
-#define GPMPPI_TOPICS(X)                                                \
-  X(kPoints, "rt/gpmppi/points", gpmppi_msgs::msg::PointCloud, kStream) \
-  X(kOdom, "rt/gpmppi/odom", gpmppi_msgs::msg::Odometry, kStream)       \
-  X(kGoal, "rt/gpmppi/goal", gpmppi_msgs::msg::Goal, kLatched)          \
-  X(kCostmap, "rt/gpmppi/costmap", gpmppi_msgs::msg::Costmap, kStream)  \
-  X(kSubgoal, "rt/gpmppi/subgoal", gpmppi_msgs::msg::Subgoal, kStream)  \
-  X(kCmdVel, "rt/cmd_vel", geometry_msgs::msg::Twist, kCommand)         \
-  X(kPlan, "rt/gpmppi/plan", gpmppi_msgs::msg::Plan, kStream)           \
-  X(kSurface, "rt/gpmppi/surface", gpmppi_msgs::msg::Surface, kStream)  \
-  X(kClock, "rt/gpmppi/clock", gpmppi_msgs::msg::Clock, kStream)        \
+#define GPMPPI_TOPICS(X)                                                           \
+  X(kPoints, "rt/gpmppi/points", gpmppi_msgs::msg::PointCloud, kStream)            \
+  X(kOdom, "rt/gpmppi/odom", gpmppi_msgs::msg::Odometry, kStream)                  \
+  X(kGoal, "rt/gpmppi/goal", gpmppi_msgs::msg::Goal, kLatched)                     \
+  X(kCostmap, "rt/gpmppi/costmap", gpmppi_msgs::msg::Costmap, kStream)             \
+  X(kSubgoal, "rt/gpmppi/subgoal", gpmppi_msgs::msg::Subgoal, kStream)             \
+  X(kCmdVel, "rt/cmd_vel", geometry_msgs::msg::Twist, kCommand)                    \
+  X(kPlan, "rt/gpmppi/plan", gpmppi_msgs::msg::Plan, kStream)                      \
+  X(kSurface, "rt/gpmppi/surface", gpmppi_msgs::msg::Surface, kStream)             \
+  X(kClock, "rt/gpmppi/clock", gpmppi_msgs::msg::Clock, kStream)                   \
   X(kDiagnostics, "rt/gpmppi/diagnostics", gpmppi_msgs::msg::Diagnostics, kStream) \
   X(kEpisode, "rt/gpmppi/episode", gpmppi_msgs::msg::Episode, kLatched)
 

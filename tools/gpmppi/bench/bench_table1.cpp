@@ -129,8 +129,8 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
     const Trial& t = trials[i];
     const TrialResult& r = results[i];
     const double tc = t_c(t, r);
-    csv << t.mission.name << "," << t.controller << "," << t.seed << "," << r.outcome_name() << "," << tc
-        << "," << r.distance << "," << r.time << "," << r.mean_speed << "," << r.a_gp << "\n";
+    csv << t.mission.name << "," << t.controller << "," << t.seed << "," << r.outcome_name() << ","
+        << tc << "," << r.distance << "," << r.time << "," << r.mean_speed << "," << r.a_gp << "\n";
     cells[{t.mission.name, t.controller}].push_back({tc, r});
     if (!r.trajectory.empty()) by_mission[t.mission.name].push_back({t.controller, r});
     if (!r.reached && !r.trajectory.empty()) {

@@ -29,7 +29,8 @@ int run_main_job(double duration) {
     std::printf(
         "\n%s, GP-MPPI RM: %s\n  distance %.2f m, time %.2f s, mean speed %.2f m/s, "
         "A_gp %.1f %% (control steps steered by a GP subgoal)\n",
-        trial.mission.title.c_str(), r.outcome_name().c_str(), r.distance, r.time, r.mean_speed, r.a_gp);
+        trial.mission.title.c_str(), r.outcome_name().c_str(), r.distance, r.time, r.mean_speed,
+        r.a_gp);
     render_trial(trial, r, dir, trial.output + ".png");
     render_velocity_profile(trial, r, trial.output + "_velocity.png");
     std::printf(
