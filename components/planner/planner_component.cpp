@@ -97,8 +97,7 @@ struct PlannerComponent::Impl {
       cmd_stamped.emplace(runtime, rt::TopicSpec<geometry_msgs::msg::TwistStamped>{
                                        cmd_vel_name, rt::topics::kCmdVel.qos});
     } else {
-      cmd.emplace(runtime,
-                  rt::TopicSpec<geometry_msgs::msg::Twist>{cmd_vel_name, rt::topics::kCmdVel.qos});
+      cmd.emplace(runtime, rt::renamed(rt::topics::kCmdVel, cmd_vel_name));
     }
   }
 

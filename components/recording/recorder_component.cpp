@@ -11,6 +11,7 @@
 #include "mcap/writer.hpp"
 #include "ros2_bridge/bridge_component.hpp"
 #include "ros2_bridge/conversions.hpp"
+#include "ros2_bridge/standard_outputs.hpp"
 #include "runtime/message_types.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
@@ -139,10 +140,7 @@ struct RecorderComponent::Impl {
                 view(bridge_name("markers"), "visualization_msgs::msg::MarkerArray", "latched");
     sensor_msgs::msg::PointCloud2 cloud2;
     tf2_msgs::msg::TFMessage transforms;
-    nav_msgs::msg::OccupancyGrid occupancy;
-    nav_msgs::msg::Path poses;
-    visualization_msgs::msg::MarkerArray marker_array;
-    std::optional<gpmppi_msgs::msg::Plan> last_plan;  // the markers' mode and target
+    ros2_bridge::StandardOutputs outputs{kFrame};  // the costmap, plan and guidance, as the bridge
 
     static Channel view(const std::string& topic, const std::string& type, const std::string& qos) {
       Channel c;
@@ -177,16 +175,8 @@ struct RecorderComponent::Impl {
       } else if constexpr (std::is_same_v<T, g::Odometry>) {
         rb::to_transform(m, kFrame, kBase, transforms);
         impl.put(tf, transforms, log_time, stamp);
-      } else if constexpr (std::is_same_v<T, g::Costmap>) {
-        rb::to_occupancy_grid(m, kFrame, occupancy);
-        impl.put(grid, occupancy, log_time, stamp);
-      } else if constexpr (std::is_same_v<T, g::Plan>) {
-        rb::to_path(m, kFrame, poses);
-        impl.put(path, poses, log_time, stamp);
-        last_plan = m;
-      } else if constexpr (std::is_same_v<T, g::Subgoal>) {
-        rb::to_markers(m, last_plan ? &*last_plan : nullptr, kFrame, marker_array);
-        impl.put(markers, marker_array, log_time, stamp);
+      } else if constexpr (requires { outputs.of(m); }) {
+        impl.put(*of<T>(), outputs.of(m), log_time, stamp);
       }
     }
   };

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "conversions.hpp"
+#include "ros2_bridge/standard_outputs.hpp"
 #include "runtime/log.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
@@ -51,8 +52,9 @@ const rt::TopicKeys& BridgeComponent::topics() {
 }
 
 struct BridgeComponent::Impl {
-  Impl(rt::Context& c, std::function<void()> wake)
-      : points_name(rt::topic_name(c.remap, "points", topics())),
+  Impl(rt::Context& c, const std::string& frame_id, std::function<void()> wake)
+      : outputs(frame_id),
+        points_name(rt::topic_name(c.remap, "points", topics())),
         odom_name(rt::topic_name(c.remap, "odom", topics())),
         goal_name(rt::topic_name(c.remap, "goal", topics())),
         grid_name(rt::topic_name(c.remap, "costmap_grid", topics())),
@@ -78,6 +80,7 @@ struct BridgeComponent::Impl {
         markers_out(c.runtime, {markers_name, rt::QosProfile::kStream}),
         clock_out(c.runtime, {clock_name, rt::QosProfile::kCommand}) {}
 
+  StandardOutputs outputs;  // the costmap, plan and guidance as standard messages
   std::string points_name, odom_name, goal_name, grid_name, path_name, markers_name, clock_name,
       tf_name, tf_static_name;
   rt::Reader<sensor_msgs::msg::PointCloud2> points_in;
@@ -117,10 +120,6 @@ struct BridgeComponent::Impl {
     return m;
   }
   std::vector<Point> points;
-  nav_msgs::msg::OccupancyGrid grid;
-  nav_msgs::msg::Path path;
-  std::optional<Plan> last_plan;  // its mode and target, for the markers
-  visualization_msgs::msg::MarkerArray markers;
   std::uint32_t seq = 0, goal_id = 0;
   rt::RateLimitedLog log{"ros2_bridge"};
 };
@@ -149,7 +148,7 @@ const rt::Endpoints& BridgeComponent::endpoints() {
 BridgeComponent::BridgeComponent(rt::Context& context, const Params& params)
     : WorkerComponent(context),
       params_(params),
-      impl_(std::make_unique<Impl>(context, worker_.waker())) {}
+      impl_(std::make_unique<Impl>(context, params.frame_id, worker_.waker())) {}
 
 BridgeComponent::~BridgeComponent() { stop(); }
 
@@ -234,18 +233,12 @@ void BridgeComponent::run() {
         to_internal(s.points, *base, mount, m.header().stamp(), s.seq++, out);
       });
     });
-    s.costmap_in.take_latest([&](const Costmap& m, const rt::SampleMeta&) {
-      to_occupancy_grid(m, params_.frame_id, s.grid);
-      s.grid_out.write(s.grid);
-    });
-    s.plan_in.take_latest([&](const Plan& m, const rt::SampleMeta&) {
-      to_path(m, params_.frame_id, s.path);
-      s.path_out.write(s.path);
-      s.last_plan = m;
-    });
+    s.costmap_in.take_latest(
+        [&](const Costmap& m, const rt::SampleMeta&) { s.grid_out.write(s.outputs.of(m)); });
+    s.plan_in.take_latest(
+        [&](const Plan& m, const rt::SampleMeta&) { s.path_out.write(s.outputs.of(m)); });
     s.subgoal_in.take_latest([&](const gpmppi_msgs::msg::Subgoal& m, const rt::SampleMeta&) {
-      to_markers(m, s.last_plan ? &*s.last_plan : nullptr, params_.frame_id, s.markers);
-      s.markers_out.write(s.markers);
+      s.markers_out.write(s.outputs.of(m));
     });
     // The simulator's time, for ROS 2 nodes run with use_sim_time (a robot has no such clock).
     s.clock_in.take_latest([&](const gpmppi_msgs::msg::Clock& m, const rt::SampleMeta&) {

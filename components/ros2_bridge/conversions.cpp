@@ -182,7 +182,13 @@ const char* mode_name(std::uint32_t mode) {
 
 }  // namespace
 
-void to_markers(const gpmppi_msgs::msg::Subgoal& subgoal, const gpmppi_msgs::msg::Plan* plan,
+std::optional<PlanMarks> marks_of(const gpmppi_msgs::msg::Plan& plan) {
+  if (plan.count() == 0) return std::nullopt;
+  return PlanMarks{plan.mode(), plan.target_x(), plan.target_y(), plan.poses()[0].x(),
+                   plan.poses()[0].y()};
+}
+
+void to_markers(const gpmppi_msgs::msg::Subgoal& subgoal, const std::optional<PlanMarks>& plan,
                 const std::string& frame, visualization_msgs::msg::MarkerArray& out) {
   namespace k = gpmppi_msgs::msg::Subgoal_Constants;
   namespace v = visualization_msgs::msg::Marker_Constants;
@@ -211,14 +217,14 @@ void to_markers(const gpmppi_msgs::msg::Subgoal& subgoal, const gpmppi_msgs::msg
       marker(stamp, frame, "gpmppi/target", v::CYLINDER, 0.25, 0.85f, 0.1f, 0.1f));
   auto& mode = markers.emplace_back(
       marker(stamp, frame, "gpmppi/mode", v::TEXT_VIEW_FACING, 0.35, 1.0f, 1.0f, 1.0f));
-  if (plan && plan->count() > 0) {
-    target.pose().position().x(plan->target_x());
-    target.pose().position().y(plan->target_y());
+  if (plan) {
+    target.pose().position().x(plan->target_x);
+    target.pose().position().y(plan->target_y);
     target.scale().z(0.05);
-    mode.pose().position().x(plan->poses()[0].x());
-    mode.pose().position().y(plan->poses()[0].y());
+    mode.pose().position().x(plan->x);
+    mode.pose().position().y(plan->y);
     mode.pose().position().z(1.0);
-    mode.text(mode_name(plan->mode()));
+    mode.text(mode_name(plan->mode));
   } else {
     target.action(v::DELETE);
     mode.action(v::DELETE);

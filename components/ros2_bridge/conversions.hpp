@@ -84,11 +84,20 @@ void to_point_cloud2(const gpmppi_msgs::msg::PointCloud& cloud, const std::strin
 void to_transform(const gpmppi_msgs::msg::Odometry& odom, const std::string& parent,
                   const std::string& child, tf2_msgs::msg::TFMessage& out);
 
+/// What the markers show of a plan: its mode, the target it steers to, where it starts. Kept
+/// instead of the whole Plan (its horizon and rollouts) between plans.
+struct PlanMarks {
+  std::uint32_t mode = 0;
+  float target_x = 0, target_y = 0, x = 0, y = 0;
+};
+/// Nothing for a plan without poses.
+std::optional<PlanMarks> marks_of(const gpmppi_msgs::msg::Plan& plan);
+
 /// What RViz draws of the guidance, in frame: the subgoal candidates (ns "gpmppi/candidates", a
 /// sphere list), the recommended subgoal ("gpmppi/subgoal"), and, with a plan, the target MPPI
 /// steers to ("gpmppi/target") and the mode as text above the robot ("gpmppi/mode"). Markers with
 /// nothing to show are deleted, so that RViz does not keep stale ones.
-void to_markers(const gpmppi_msgs::msg::Subgoal& subgoal, const gpmppi_msgs::msg::Plan* plan,
+void to_markers(const gpmppi_msgs::msg::Subgoal& subgoal, const std::optional<PlanMarks>& plan,
                 const std::string& frame, visualization_msgs::msg::MarkerArray& out);
 
 /// The rotation about z of a unit quaternion.

@@ -319,7 +319,7 @@ TEST(Ros2Conversions, TheMarkersShowTheCandidatesTheSubgoalTheTargetAndTheMode) 
   plan.target_y(-1);
   plan.poses()[0].x(0.5);
   visualization_msgs::msg::MarkerArray out;
-  to_markers(sub, &plan, "odom", out);
+  to_markers(sub, marks_of(plan), "odom", out);
   ASSERT_EQ(out.markers().size(), 4u);
   const auto& candidates = out.markers()[0];
   EXPECT_EQ(candidates.ns(), "gpmppi/candidates");
@@ -337,7 +337,7 @@ TEST(Ros2Conversions, TheMarkersShowTheCandidatesTheSubgoalTheTargetAndTheMode) 
   // No subgoal and no plan: the markers are deleted, not left stale.
   sub.status(k::NO_FRONTIER);
   sub.candidate_count(0);
-  to_markers(sub, nullptr, "odom", out);
+  to_markers(sub, std::nullopt, "odom", out);
   ASSERT_EQ(out.markers().size(), 4u);
   for (const auto& m : out.markers()) EXPECT_EQ(m.action(), v::DELETE) << m.ns();
 }
