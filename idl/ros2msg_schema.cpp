@@ -22,17 +22,13 @@ std::vector<std::string> tokens_of(std::string_view text) {
     } else if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
                c == ':' || c == '@') {
       std::size_t j = i;
-      while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) ||
-                                 text[j] == '_' || text[j] == '-' || text[j] == '.' ||
-                                 text[j] == ':' || text[j] == '@')) {
+      while (j < text.size() &&
+             (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_' ||
+              text[j] == '-' || text[j] == '.' || text[j] == ':' || text[j] == '@')) {
         ++j;
       }
       out.emplace_back(text.substr(i, j - i));
       i = j;
-    } else if (c == '"') {
-      const std::size_t j = text.find('"', i + 1);
-      out.emplace_back(text.substr(i, j - i + 1));
-      i = j + 1;
     } else {
       out.emplace_back(1, c);
       ++i;
@@ -44,11 +40,10 @@ std::vector<std::string> tokens_of(std::string_view text) {
 // "pkg::msg::Name" -> "pkg/Name"; a primitive -> its .msg name.
 std::string msg_type(const std::string& idl) {
   static const std::map<std::string, std::string> primitives{
-      {"boolean", "bool"},     {"octet", "byte"},       {"char", "char"},
-      {"int8", "int8"},        {"uint8", "uint8"},      {"int16", "int16"},
-      {"uint16", "uint16"},    {"int32", "int32"},      {"uint32", "uint32"},
-      {"int64", "int64"},      {"uint64", "uint64"},    {"float", "float32"},
-      {"double", "float64"},   {"string", "string"},    {"wstring", "wstring"}};
+      {"boolean", "bool"},   {"octet", "byte"},    {"char", "char"},      {"int8", "int8"},
+      {"uint8", "uint8"},    {"int16", "int16"},   {"uint16", "uint16"},  {"int32", "int32"},
+      {"uint32", "uint32"},  {"int64", "int64"},   {"uint64", "uint64"},  {"float", "float32"},
+      {"double", "float64"}, {"string", "string"}, {"wstring", "wstring"}};
   if (auto it = primitives.find(idl); it != primitives.end()) return it->second;
   const auto first = idl.find("::");
   const auto last = idl.rfind("::");

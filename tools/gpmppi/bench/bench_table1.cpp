@@ -107,12 +107,12 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
       std::cerr << "gpmppi bench table1: " << e.what() << " (see " << trials[i].output << ".log)\n";
       results[i].outcome.reset();
     }
-    if (results[i].reached) {
+    if (results[i].reached()) {
       reached_lengths[trials[i].mission.name].push_back(results[i].distance);
     }
   }
   auto t_c = [&](const Trial& t, const TrialResult& r) {
-    if (r.reached) return 100.0;
+    if (r.reached()) return 100.0;
     const auto& lengths = reached_lengths[t.mission.name];
     const auto& s = t.mission.start;
     const auto& g = t.mission.goal;
@@ -133,7 +133,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
         << tc << "," << r.distance << "," << r.time << "," << r.mean_speed << "," << r.a_gp << "\n";
     cells[{t.mission.name, t.controller}].push_back({tc, r});
     if (!r.trajectory.empty()) by_mission[t.mission.name].push_back({t.controller, r});
-    if (!r.reached && !r.trajectory.empty()) {
+    if (!r.reached() && !r.trajectory.empty()) {
       render_last_seconds(t, r, launch_dir, t.output + "_last_seconds.png");
     }
     if (t.seed == 1 && t.controller == "gp_mppi_rm" && !r.trajectory.empty()) {
@@ -189,7 +189,7 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
     row("reached / collided", [](const Cell& rs, const PaperCell&, const std::string&) {
       int reached = 0, collided = 0;
       for (const auto& [c, r] : rs) {
-        reached += r.reached;
+        reached += r.reached();
         collided += r.outcome == sim::Outcome::kCollided;
       }
       return std::to_string(reached) + " / " + std::to_string(collided);

@@ -112,10 +112,10 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
     for (const std::string& key : {kinds[i], std::string("all")}) {
       Tally& c = tally[t.controller][key];
       ++c.trials;
-      c.reached += r.reached;
+      c.reached += r.reached();
       c.collided += r.outcome == sim::Outcome::kCollided;
     }
-    if (!r.reached && !r.trajectory.empty()) {
+    if (!r.reached() && !r.trajectory.empty()) {
       render_trial(t, r, launch_dir, t.output + ".png");
       render_last_seconds(t, r, launch_dir, t.output + "_last_seconds.png");
       failures.push_back(t.output + ".png");

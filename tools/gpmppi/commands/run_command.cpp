@@ -39,7 +39,7 @@ int run_main_job(double duration) {
         "  trajectory: %s.csv\n"
         "  recording:  %s.mcap (every topic; opens in Foxglove)\n",
         trial.output.c_str(), trial.output.c_str(), trial.output.c_str(), trial.output.c_str());
-    return r.reached ? 0 : 1;
+    return r.reached() ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "gpmppi run: " << e.what() << "\n";
     return 1;

@@ -376,7 +376,6 @@ TrialResult score(const Trial& trial) {
   r.outcome = static_cast<sim::Outcome>(episode.outcome());
   r.time = episode.time();
   r.distance = episode.distance();
-  r.reached = r.outcome == sim::Outcome::kReached;
   r.mean_speed = r.time > 0 ? r.distance / r.time : 0;
   r.mode.assign(r.trajectory.size(), 0);
   r.mean_speed_plan.assign(r.trajectory.size(), 0.f);

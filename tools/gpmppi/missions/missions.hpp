@@ -57,7 +57,6 @@ std::string launch_yaml(const Trial& trial, const std::string& launch_dir);
 struct TrialResult {
   /// How the episode ended, from its Episode message; none when the trial could not be scored.
   std::optional<sim::Outcome> outcome;
-  bool reached = false;
   double distance = 0, time = 0, mean_speed = 0;  ///< [m], [s], [m/s]
   double a_gp = 0;                                ///< control steps steered by a GP subgoal [%]
   std::vector<std::array<double, 6>> trajectory;  ///< t, x, y, yaw, v, omega per tick
@@ -77,6 +76,7 @@ struct TrialResult {
     std::vector<std::array<double, 3>> candidates;  ///< the last subgoal's: x, y, J_gp
     int selected = -1;                              ///< index of the chosen one, else -1
   } last;
+  bool reached() const { return outcome == sim::Outcome::kReached; }
   /// The outcome's name, "failed" when there is none.
   std::string outcome_name() const { return outcome ? sim::to_string(*outcome) : "failed"; }
 };
