@@ -201,21 +201,12 @@ int main(int argc, char** argv) {
   unsigned path_poses = 0;
   int path_finite = 1;
   double path_x0 = NAN, path_y0 = NAN, robot_x = NAN, robot_y = NAN;
-  unsigned char* cloud_bytes = NULL;
-  size_t cloud_capacity = 0;
 
   while (!stopping) {
     int taken_ = 0;
     TAKE_ONE(sim_points, gpmppi_msgs_msg_PointCloud, c, {
-      const size_t bytes = (size_t)c->count * 16;
-      if (bytes > cloud_capacity) {
-        cloud_bytes = realloc(cloud_bytes, bytes);
-        cloud_capacity = bytes;
-      }
-      for (uint32_t k = 0; k < c->count; ++k) {
-        const float v[4] = {c->points[k].x, c->points[k].y, c->points[k].z, c->points[k].intensity};
-        memcpy(cloud_bytes + 16 * (size_t)k, v, 16);
-      }
+      /* The simulator's points are x, y, z, intensity float32s: the cloud's data as they lie. */
+      const size_t bytes = (size_t)c->count * sizeof c->points[0];
       sensor_msgs_msg_PointField fields[4];
       const char* names[4] = {"x", "y", "z", "intensity"};
       for (int f = 0; f < 4; ++f) {
@@ -237,7 +228,7 @@ int main(int argc, char** argv) {
       m.point_step = 16;
       m.row_step = 16 * c->count;
       m.data._maximum = m.data._length = (uint32_t)bytes;
-      m.data._buffer = cloud_bytes;
+      m.data._buffer = (uint8_t*)c->points;
       m.is_dense = true;
       check(dds_write(points, &m), "write points");
       ++clouds;
@@ -340,7 +331,6 @@ int main(int argc, char** argv) {
       unknown, free_, lethal, mid, bad, paths, path_poses, path_frame, path_finite, path_x0,
       path_y0, robot_x, robot_y);
   fflush(stdout);
-  free(cloud_bytes);
   dds_delete(p);
   return 0;
 }
