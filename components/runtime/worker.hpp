@@ -93,4 +93,10 @@ class Worker : public Wakeup {
   std::thread thread_;
 };
 
+/// seconds as a steady-clock duration: a period, a time-out, a lockstep deadline.
+inline Wakeup::Clock::duration to_duration(double seconds) {
+  return std::chrono::duration_cast<Wakeup::Clock::duration>(
+      std::chrono::duration<double>(seconds));
+}
+
 }  // namespace gpmppi::runtime

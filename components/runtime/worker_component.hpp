@@ -3,8 +3,6 @@
 // (docs/design.md, Components): the derived class builds its readers and writers, and keeps its
 // loop in run(); this base starts and stops the thread.
 
-#include <chrono>
-
 #include "component.hpp"
 #include "worker.hpp"
 
@@ -35,11 +33,5 @@ class WorkerComponent : public Component {
   const Mode mode_;
   Worker worker_;
 };
-
-/// seconds as a steady-clock duration: a period, a time-out, a lockstep deadline.
-inline Wakeup::Clock::duration to_duration(double seconds) {
-  return std::chrono::duration_cast<Wakeup::Clock::duration>(
-      std::chrono::duration<double>(seconds));
-}
 
 }  // namespace gpmppi::runtime

@@ -88,8 +88,7 @@ int topic_list(const TopicOptions& options) {
   rt::Runtime runtime(observer_options(options.domain, options.transport, "topic_list"));
   Discovery discovery;
   runtime.participant().set_listener(&discovery, dds::StatusMask::none());
-  shutdown_requested(
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.wait)));
+  shutdown_requested(rt::to_duration(options.wait));
   runtime.participant().set_listener(nullptr);
   std::lock_guard lock(discovery.mutex);
   if (discovery.topics.empty()) {
