@@ -272,6 +272,7 @@ struct PlannerComponent::Impl {
   }
   rt::RateLimitedLog log{"planner"};
   std::optional<Clock::time_point> unfresh_since;  // realtime: inputs missing or old since
+  bool said_waiting_for_goal = false;
   rt::CycleStats stats;
 };
 
@@ -337,27 +338,35 @@ void PlannerComponent::run() {
                      age(s.subgoal_source_ns), params_.max_subgoal_age);
       }
       s.subgoal_stale = stale;
-      // Zero for over 2 s with a goal to drive to (a start takes about one): say which input is
-      // missing or old.
-      if (fresh || !s.target_goal) {
+      // Zero for over 2 s (a start takes about one): say which input is missing or old. Waiting
+      // for a goal is said once, as an idle robot may wait long.
+      if (fresh && s.target_goal) {
         s.unfresh_since.reset();
       } else if (!s.unfresh_since) {
         s.unfresh_since = now;
       } else if (now - *s.unfresh_since > std::chrono::seconds(2)) {
         char why[160];
-        if (now - s.odom_received >= max_age) {
-          std::snprintf(why, sizeof why, "no odometry on %s within %.1f s (%d writers)",
-                        rt::topics::kOdom.name.data(), params_.max_input_age,
-                        s.odom.matched_writers());
-        } else if (!s.has_map) {
-          std::snprintf(why, sizeof why, "no costmap yet on %s (%d writers)",
-                        rt::topics::kCostmap.name.data(), s.costmap.matched_writers());
+        if (!s.target_goal) {
+          if (!s.said_waiting_for_goal) {
+            std::fprintf(stderr, "planner: waiting for a goal on %s (%d writers)\n",
+                         rt::topics::kGoal.name.data(), s.goal.matched_writers());
+            s.said_waiting_for_goal = true;
+          }
         } else {
-          std::snprintf(why, sizeof why,
-                        "the costmap is of a scan %.1f s old (max_input_age %.1f s)",
-                        age(s.map_source_ns), params_.max_input_age);
+          if (now - s.odom_received >= max_age) {
+            std::snprintf(why, sizeof why, "no odometry on %s within %.1f s (%d writers)",
+                          rt::topics::kOdom.name.data(), params_.max_input_age,
+                          s.odom.matched_writers());
+          } else if (!s.has_map) {
+            std::snprintf(why, sizeof why, "no costmap yet on %s (%d writers)",
+                          rt::topics::kCostmap.name.data(), s.costmap.matched_writers());
+          } else {
+            std::snprintf(why, sizeof why,
+                          "the costmap is of a scan %.1f s old (max_input_age %.1f s)",
+                          age(s.map_source_ns), params_.max_input_age);
+          }
+          s.log("not fresh", why, "; commanding zero");
         }
-        s.log("not fresh", why, "; commanding zero");
       }
       const auto wall_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                std::chrono::system_clock::now().time_since_epoch())

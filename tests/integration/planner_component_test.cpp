@@ -222,8 +222,13 @@ TEST(PlannerComponent, RealtimeJudgesInputAgesByTheirStamps) {
   PlannerComponent planner(context, p);
   ::testing::internal::CaptureStderr();
   planner.start();
-  h.publish_goal(5, 0, 0);
   std::int64_t ns = 10'000'000'000;
+  // Fresh inputs but no goal for over 2 s: it says, once, that it waits for one.
+  for (const auto until = std::chrono::steady_clock::now() + 2500ms;
+       std::chrono::steady_clock::now() < until;) {
+    EXPECT_EQ(run_realtime(h, ns, 0, 0, 10).moving, 0);
+  }
+  h.publish_goal(5, 0, 0);
   // Fresh costmap and subgoal: SM steers to the subgoal.
   auto r = run_realtime(h, ns, 0, 100'000'000, 30);
   ASSERT_TRUE(r.target);
@@ -245,6 +250,9 @@ TEST(PlannerComponent, RealtimeJudgesInputAgesByTheirStamps) {
   }
   planner.stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
+  const std::string waiting = "planner: waiting for a goal on rt/gpmppi/goal (1 writers)";
+  ASSERT_NE(err.find(waiting), std::string::npos) << err;
+  EXPECT_EQ(err.find(waiting, err.find(waiting) + 1), std::string::npos) << err;
   EXPECT_NE(err.find("planner: the subgoal is 3.0 s old"), std::string::npos) << err;
   // Zero for over 2 s: it says why.
   EXPECT_NE(err.find("planner: the costmap is of a scan 0.8 s old (max_input_age 0.5 s)"),
