@@ -17,10 +17,7 @@ using geometry_msgs::msg::Twist;
 
 std::vector<std::string> CmdMuxComponent::Params::validate() const {
   rt::Violations v("cmd_mux");
-  v.require(std::isfinite(rate_hz) && rate_hz >= 1 && rate_hz <= 1000, "rate_hz", rate_hz,
-            "in [1, 1000] Hz");
-  v.require(std::isfinite(diagnostics_hz) && diagnostics_hz > 0 && diagnostics_hz <= 100,
-            "diagnostics_hz", diagnostics_hz, "in (0, 100] Hz");
+  config::check_ranges(*this, v);
   std::vector<std::string> out = v.take();
   for (const auto& [name, input] : {std::pair{"navigation", &navigation}, {"teleop", &teleop}}) {
     for (auto& e : input->validate(name)) out.push_back(std::move(e));

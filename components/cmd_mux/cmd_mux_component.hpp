@@ -29,8 +29,8 @@ class CmdMuxComponent : public runtime::WorkerComponent {
     void visit(V& v) {
       v("navigation", navigation);
       v("teleop", teleop);
-      v("rate_hz", rate_hz);
-      v("diagnostics_hz", diagnostics_hz);
+      v("rate_hz", rate_hz, config::in(1, 1000, "Hz"));
+      v("diagnostics_hz", diagnostics_hz, config::in_above(0, 100, "Hz"));
     }
     std::vector<std::string> validate() const;
   };

@@ -23,8 +23,7 @@ std::vector<std::string> CostmapComponent::Params::validate() const {
   // The core structs word their messages as costmap.<field> too.
   std::vector<std::string> out = mapper.validate();
   rt::Violations v("costmap");
-  v.require(size_cells >= 8 && size_cells <= 512, "size_cells", size_cells,
-            "in 8..512 (Costmap capacity)");
+  config::check_ranges(*this, v);
   for (std::string& e : v.take()) out.push_back(std::move(e));
   for (std::string& e : inflation.validate()) out.push_back(std::move(e));
   return out;

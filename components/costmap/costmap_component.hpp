@@ -27,9 +27,9 @@ class CostmapComponent : public runtime::WorkerComponent {
 
     template <class V>
     void visit(V& v) {
-      mapper.visit(v);
-      v("size_cells", size_cells);
-      inflation.visit(v);
+      v(config::flat, mapper);
+      v("size_cells", size_cells, config::in(8, 512, "cells").because("Costmap capacity"));
+      v(config::flat, inflation);
       v("snapshot", snapshot);
     }
     std::vector<std::string> validate() const;

@@ -18,10 +18,7 @@ using gpmppi_msgs::msg::PointCloud;
 
 std::vector<std::string> CloudFollower::Params::validate() const {
   runtime::Violations v("cloud_follower");
-  v.require(gain > 0, "gain", gain, "> 0");
-  v.require(max_speed > 0, "max_speed", max_speed, "> 0");
-  v.require(diagnostics_hz > 0 && diagnostics_hz <= 100, "diagnostics_hz", diagnostics_hz,
-            "in (0, 100]");
+  config::check_ranges(*this, v);
   return v.take();
 }
 

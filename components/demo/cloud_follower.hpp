@@ -21,9 +21,10 @@ class CloudFollower : public runtime::WorkerComponent {
 
     template <class V>
     void visit(V& v) {
-      v("gain", gain);
-      v("max_speed", max_speed);
-      v("diagnostics_hz", diagnostics_hz);
+      using namespace config;
+      v("gain", gain, gt(0, "1/s"));
+      v("max_speed", max_speed, gt(0, "m/s"));
+      v("diagnostics_hz", diagnostics_hz, in_above(0, 100, "Hz"));
     }
     std::vector<std::string> validate() const;
   };

@@ -15,11 +15,7 @@ using gpmppi_msgs::msg::PointXYZI;
 
 std::vector<std::string> CloudSource::Params::validate() const {
   runtime::Violations v("cloud_source");
-  v.require(rate_hz > 0 && rate_hz <= 1000, "rate_hz", rate_hz, "in (0, 1000]");
-  v.require(points > 0 && points <= 65536, "points", points, "in 1..65536 (PointCloud capacity)");
-  v.require(count >= 0, "count", count, ">= 0");
-  v.require(radius > 0, "radius", radius, "> 0");
-  v.require(wait_for_readers >= 0, "wait_for_readers", wait_for_readers, ">= 0");
+  config::check_ranges(*this, v);
   return v.take();
 }
 

@@ -27,11 +27,12 @@ class CloudSource : public runtime::WorkerComponent {
 
     template <class V>
     void visit(V& v) {
-      v("rate_hz", rate_hz);
-      v("points", points);
-      v("count", count);
-      v("radius", radius);
-      v("wait_for_readers", wait_for_readers);
+      using namespace config;
+      v("rate_hz", rate_hz, in_above(0, 1000, "Hz"));
+      v("points", points, in(1, 65536).because("PointCloud capacity"));
+      v("count", count, ge(0));
+      v("radius", radius, gt(0, "m"));
+      v("wait_for_readers", wait_for_readers, ge(0));
     }
     std::vector<std::string> validate() const;
   };

@@ -26,8 +26,7 @@ static_assert(static_cast<std::uint32_t>(Status::kFrontier) == k::FRONTIER &&
 // The recommender's params with the mode the component names (validate() has refused others).
 RecommenderParams recommender_params(const PerceptionComponent::Params& p) {
   RecommenderParams r = p.recommender;
-  r.mode =
-      parse_fit_mode(p.mode == "fixed" || p.mode == "hyper" || p.mode == "full" ? p.mode : "fixed");
+  r.mode = parse_fit_mode(p.mode);
   return r;
 }
 
@@ -35,8 +34,7 @@ RecommenderParams recommender_params(const PerceptionComponent::Params& p) {
 
 std::vector<std::string> PerceptionComponent::Params::validate() const {
   rt::Violations v("perception");
-  v.require(mode == "fixed" || mode == "hyper" || mode == "full", "mode", mode,
-            "fixed, hyper or full");
+  config::check_ranges(*this, v);
   v.flat(recommender.validate());
   return v.take();
 }

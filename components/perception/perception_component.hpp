@@ -22,8 +22,8 @@ class PerceptionComponent : public runtime::WorkerComponent {
 
     template <class V>
     void visit(V& v) {
-      v("mode", mode);
-      recommender.visit(v);
+      v("mode", mode, config::choice(fit_mode_names()));
+      v(config::flat, recommender);
     }
     std::vector<std::string> validate() const;
   };

@@ -28,17 +28,7 @@ using Clock = std::chrono::steady_clock;
 
 std::vector<std::string> PlannerComponent::Params::validate() const {
   rt::Violations v("planner");
-  const auto& names = mppi::controller_names();
-  v.require(std::find(names.begin(), names.end(), controller) != names.end(), "controller",
-            controller, config::one_of(names));
-  const auto& presets = mppi::preset_names();
-  v.require(std::find(presets.begin(), presets.end(), preset) != presets.end(), "preset", preset,
-            config::one_of(presets));
-  v.require(goal_tolerance > 0, "goal_tolerance", goal_tolerance, "> 0");
-  v.require(goal_yaw_tolerance > 0, "goal_yaw_tolerance", goal_yaw_tolerance, "> 0");
-  v.require(max_input_age > 0, "max_input_age", max_input_age, "> 0");
-  v.require(max_subgoal_age > 0, "max_subgoal_age", max_subgoal_age, "> 0");
-  v.require(lockstep_deadline > 0, "lockstep_deadline", lockstep_deadline, "> 0");
+  config::check_ranges(*this, v);
   v.require(!cmd_vel_stamped || !base_frame.empty(), "base_frame", base_frame,
             "a frame name when cmd_vel_stamped");
   v.require(mppi.horizon <= 512, "mppi.horizon", mppi.horizon, "<= 512 (Plan capacity)");

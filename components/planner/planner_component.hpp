@@ -9,6 +9,7 @@
 
 #include "mppi/guidance.hpp"
 #include "mppi/params.hpp"
+#include "mppi/presets.hpp"
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
 #include "runtime/worker_component.hpp"
@@ -42,15 +43,16 @@ class PlannerComponent : public runtime::WorkerComponent {
 
     template <class V>
     void visit(V& v) {
-      v("controller", controller);
-      v("preset", preset);
-      v("goal_tolerance", goal_tolerance);
-      v("goal_yaw_tolerance", goal_yaw_tolerance);
-      v("max_input_age", max_input_age);
-      v("max_subgoal_age", max_subgoal_age);
-      v("lockstep_deadline", lockstep_deadline);
+      using namespace config;
+      v("controller", controller, choice(mppi::controller_names()));
+      v("preset", preset, choice(mppi::preset_names()));
+      v("goal_tolerance", goal_tolerance, gt(0, "m"));
+      v("goal_yaw_tolerance", goal_yaw_tolerance, gt(0, "rad"));
+      v("max_input_age", max_input_age, gt(0, "s"));
+      v("max_subgoal_age", max_subgoal_age, gt(0, "s"));
+      v("lockstep_deadline", lockstep_deadline, gt(0, "s"));
       v("cmd_vel_stamped", cmd_vel_stamped);
-      v("base_frame", base_frame);
+      v("base_frame", base_frame, rule("a frame name when cmd_vel_stamped"));
       v("mppi", mppi);
       v("guidance", guidance);
     }

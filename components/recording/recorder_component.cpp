@@ -75,11 +75,8 @@ bool names_topic(const std::string& word, std::string_view dds_name) {
 
 std::vector<std::string> RecorderComponent::Params::validate() const {
   rt::Violations v("recorder");
+  config::check_ranges(*this, v);
   v.require(!output.empty(), "output", output, "a file name");
-  v.require(compression == "zstd" || compression == "lz4" || compression == "none", "compression",
-            compression, "zstd, lz4 or none");
-  v.require(max_size_mb >= 0, "max_size_mb", max_size_mb, ">= 0");
-  v.require(max_duration_s >= 0, "max_duration_s", max_duration_s, ">= 0");
   bool regex_ok = true;
   try {
     std::regex r(regex);

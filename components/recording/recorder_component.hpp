@@ -33,12 +33,13 @@ class RecorderComponent : public runtime::WorkerComponent {
 
     template <class V>
     void visit(V& v) {
-      v("output", output);
-      v("topics", topics);
-      v("regex", regex);
-      v("compression", compression);
-      v("max_size_mb", max_size_mb);
-      v("max_duration_s", max_duration_s);
+      using namespace config;
+      v("output", output, rule("a file name"));
+      v("topics", topics, rule("topics of the stack (gpmppi topics lists them)"));
+      v("regex", regex, rule("a valid regular expression"));
+      v("compression", compression, choice({"zstd", "lz4", "none"}));
+      v("max_size_mb", max_size_mb, ge(0, "MB"));
+      v("max_duration_s", max_duration_s, ge(0, "s"));
       v("ros2_types", ros2_types);
     }
     std::vector<std::string> validate() const;

@@ -21,20 +21,9 @@ using gpmppi_msgs::msg::Plan;
 
 std::vector<std::string> BridgeComponent::Params::validate() const {
   rt::Violations v("ros2_bridge");
+  config::check_ranges(*this, v);
   v.require(!frame_id.empty(), "frame_id", frame_id, "a frame name");
   v.require(!base_frame.empty(), "base_frame", base_frame, "a frame name");
-  v.require(pose_source == "odom" || pose_source == "tf", "pose_source", pose_source, "odom or tf");
-  v.require(std::isfinite(sensor_x) && std::abs(sensor_x) <= 10, "sensor_x", sensor_x,
-            "within 10 m of base_link");
-  v.require(std::isfinite(sensor_y) && std::abs(sensor_y) <= 10, "sensor_y", sensor_y,
-            "within 10 m of base_link");
-  v.require(std::isfinite(sensor_z) && std::abs(sensor_z) <= 10, "sensor_z", sensor_z,
-            "within 10 m of base_link");
-  v.require(std::isfinite(sensor_yaw), "sensor_yaw", sensor_yaw, "finite");
-  v.require(std::isfinite(max_pose_gap) && max_pose_gap > 0 && max_pose_gap <= 10, "max_pose_gap",
-            max_pose_gap, "in (0, 10] s");
-  v.require(max_points >= 1 && max_points <= 65536, "max_points", max_points,
-            "in [1, 65536] (the stack's PointCloud capacity)");
   return v.take();
 }
 

@@ -36,15 +36,16 @@ class BridgeComponent : public runtime::WorkerComponent {
 
     template <class V>
     void visit(V& v) {
-      v("frame_id", frame_id);
-      v("base_frame", base_frame);
-      v("pose_source", pose_source);
-      v("sensor_x", sensor_x);
-      v("sensor_y", sensor_y);
-      v("sensor_z", sensor_z);
-      v("sensor_yaw", sensor_yaw);
-      v("max_pose_gap", max_pose_gap);
-      v("max_points", max_points);
+      using namespace config;
+      v("frame_id", frame_id, rule("a frame name"));
+      v("base_frame", base_frame, rule("a frame name"));
+      v("pose_source", pose_source, choice({"odom", "tf"}));
+      v("sensor_x", sensor_x, in(-10, 10, "m"));
+      v("sensor_y", sensor_y, in(-10, 10, "m"));
+      v("sensor_z", sensor_z, in(-10, 10, "m"));
+      v("sensor_yaw", sensor_yaw, unit("rad"));
+      v("max_pose_gap", max_pose_gap, in_above(0, 10, "s"));
+      v("max_points", max_points, in(1, 65536).because("the stack's PointCloud capacity"));
     }
     std::vector<std::string> validate() const;
   };

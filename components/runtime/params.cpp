@@ -1,5 +1,6 @@
 #include "params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
@@ -38,7 +39,7 @@ void ParamReader::error(const YAML::Node& node, const char* key, const std::stri
       {node.Mark().line + 1, component_ + "." + key + " (" + shown + ") must be " + must});
 }
 
-void ParamReader::operator()(const char* key, double& field) {
+void ParamReader::operator()(const char* key, double& field, const config::Field&) {
   const std::optional<YAML::Node> node = find(key);
   if (!node) return;
   double value = 0;
@@ -49,7 +50,7 @@ void ParamReader::operator()(const char* key, double& field) {
   field = value;
 }
 
-void ParamReader::operator()(const char* key, int& field) {
+void ParamReader::operator()(const char* key, int& field, const config::Field&) {
   const std::optional<YAML::Node> node = find(key);
   if (!node) return;
   long long value = 0;
@@ -61,7 +62,7 @@ void ParamReader::operator()(const char* key, int& field) {
   field = static_cast<int>(value);
 }
 
-void ParamReader::operator()(const char* key, bool& field) {
+void ParamReader::operator()(const char* key, bool& field, const config::Field&) {
   const std::optional<YAML::Node> node = find(key);
   if (!node) return;
   bool value = false;
@@ -72,7 +73,7 @@ void ParamReader::operator()(const char* key, bool& field) {
   field = value;
 }
 
-void ParamReader::operator()(const char* key, std::string& field) {
+void ParamReader::operator()(const char* key, std::string& field, const config::Field&) {
   const std::optional<YAML::Node> node = find(key);
   if (!node) return;
   if (!node->IsScalar()) {
@@ -82,7 +83,7 @@ void ParamReader::operator()(const char* key, std::string& field) {
   field = node->Scalar();
 }
 
-void ParamReader::operator()(const char* key, Pose2D& field) {
+void ParamReader::operator()(const char* key, Pose2D& field, const config::Field&) {
   const std::optional<YAML::Node> node = find(key);
   if (!node) return;
   const char* must = "[x, y, yaw] in m, m and rad (or deg, as 60deg)";
@@ -136,6 +137,22 @@ std::vector<ParamError> ParamReader::finish() {
 int ParamReader::line_of(const std::string& key) const {
   if (auto it = lines_.find(key); it != lines_.end()) return it->second;
   return map_ ? map_.Mark().line + 1 : 0;
+}
+
+void ParamPrinter::line(const char* key, const std::string& value, const config::Field& f,
+                        bool integer) {
+  std::string text = std::string("  ") + key + ": " + value;
+  std::string note = f.unit.empty() ? "" : "[" + std::string(f.unit) + "]";
+  if (const std::string range = f.range_text(integer); !range.empty()) {
+    note += (note.empty() ? "" : " ") + range;
+  }
+  if (!note.empty()) {
+    // A column for the notes, so that a long list reads as a table.
+    constexpr std::size_t kNoteColumn = 36;
+    text.resize(std::max(text.size() + 2, kNoteColumn), ' ');
+    text += "# " + note;
+  }
+  out_ << text << "\n";
 }
 
 }  // namespace gpmppi::runtime

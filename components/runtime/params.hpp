@@ -1,10 +1,11 @@
 #pragma once
 // Reading component params from YAML and reporting violations (docs/conventions.md 4).
 //
-// A params struct lists its fields once, in a visit() member:
-//   template <class V> void visit(V& v) { v("rate_hz", rate_hz); v("points", points); }
+// A params struct lists its fields once, with their units and ranges, in a visit() member:
+//   template <class V> void visit(V& v) { v("rate_hz", rate_hz, config::gt(0, "Hz")); … }
 // ParamReader fills the struct from a YAML map and refuses unknown keys and ill-typed values;
-// validate() then checks ranges with Violations. Every message reads
+// validate() then checks the ranges (config::check_ranges) and the rules between fields with
+// Violations. Every message reads
 //   "<component>.<field> (<value>) must be …"
 
 #include <yaml-cpp/yaml.h>
@@ -18,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "config/field.hpp"
 #include "config/violations.hpp"
 
 namespace gpmppi::runtime {
@@ -49,11 +51,16 @@ class ParamReader {
  public:
   ParamReader(const YAML::Node& map, std::string component);
 
-  void operator()(const char* key, double& field);
-  void operator()(const char* key, int& field);
-  void operator()(const char* key, bool& field);
-  void operator()(const char* key, std::string& field);
-  void operator()(const char* key, Pose2D& field);
+  // The field's declared range is validate()'s (config::check_ranges) to check.
+  void operator()(const char* key, double& field, const config::Field& = {});
+  void operator()(const char* key, int& field, const config::Field& = {});
+  void operator()(const char* key, bool& field, const config::Field& = {});
+  void operator()(const char* key, std::string& field, const config::Field& = {});
+  void operator()(const char* key, Pose2D& field, const config::Field& = {});
+  /// A struct whose keys are this map's.
+  template <class S>
+  requires Visitable<S, ParamReader>
+  void operator()(config::Flat, S& part) { part.visit(*this); }
   /// A nested struct, written as a map under key; its keys are checked as this struct's are.
   template <class S>
   requires Visitable<S, ParamReader>
@@ -83,20 +90,28 @@ class ParamReader {
   std::vector<ParamError> errors_;
 };
 
-/// Writes a params struct's fields (name: value) for --help and dumps.
+/// Writes a params struct's fields for --help and `gpmppi components`: "name: default", and
+/// after "#" the unit and range its visit() declares.
 class ParamPrinter {
  public:
-  void operator()(const char* key, double field) { out_ << "  " << key << ": " << field << "\n"; }
-  void operator()(const char* key, int field) { out_ << "  " << key << ": " << field << "\n"; }
-  void operator()(const char* key, bool field) {
-    out_ << "  " << key << ": " << (field ? "true" : "false") << "\n";
+  void operator()(const char* key, double field, const config::Field& f = {}) {
+    line(key, format_value(field), f, false);
   }
-  void operator()(const char* key, const std::string& field) {
-    out_ << "  " << key << ": " << field << "\n";
+  void operator()(const char* key, int field, const config::Field& f = {}) {
+    line(key, format_value(field), f, true);
   }
-  void operator()(const char* key, const Pose2D& field) {
-    out_ << "  " << key << ": " << format_value(field) << "\n";
+  void operator()(const char* key, bool field, const config::Field& f = {}) {
+    line(key, format_value(field), f, false);
   }
+  void operator()(const char* key, const std::string& field, const config::Field& f = {}) {
+    line(key, field, f, false);
+  }
+  void operator()(const char* key, const Pose2D& field, const config::Field& f = {}) {
+    line(key, format_value(field), f, false);
+  }
+  template <class S>
+  requires Visitable<S, ParamPrinter>
+  void operator()(config::Flat, S& part) { part.visit(*this); }
   template <class S>
   requires Visitable<S, ParamPrinter>
   void operator()(const char* key, S& nested) {
@@ -109,6 +124,7 @@ class ParamPrinter {
   std::string str() const { return out_.str(); }
 
  private:
+  void line(const char* key, const std::string& value, const config::Field& f, bool integer);
   std::ostringstream out_;
 };
 

@@ -50,15 +50,13 @@ World load(const std::string& path) {
 
 std::vector<std::string> SimComponent::Params::validate() const {
   rt::Violations v("sim");
+  // control_hz: below 1 Hz a tick is no control loop, and 1e-300 Hz overflowed the period.
+  config::check_ranges(*this, v);
   v.require(!world.empty(), "world", world, "a world file");
-  // Below 1 Hz a tick is no control loop, and 1e-300 Hz overflowed the period.
-  v.require(control_hz >= 1 && control_hz <= 1000, "control_hz", control_hz, "in [1, 1000]");
   for (const auto& [name, pose] : {std::pair{"start", start}, std::pair{"goal", goal}}) {
     v.require(std::abs(pose.x) <= rt::kWorldExtent && std::abs(pose.y) <= rt::kWorldExtent, name,
-              pose, "within 1,000 km of the origin");
+              pose, kPoseRule);
   }
-  v.require(scan_every >= 1, "scan_every", scan_every, ">= 1");
-  v.require(lockstep_deadline > 0, "lockstep_deadline", lockstep_deadline, "> 0");
   v.nested(lidar.validate());
   v.nested(base.validate());
   v.flat(episode.validate());

@@ -35,20 +35,22 @@ class SimComponent : public runtime::WorkerComponent {
 
     template <class V>
     void visit(V& v) {
-      v("world", world);
-      v("start", start);
-      v("goal", goal);
+      using namespace config;
+      v("world", world, rule("a world file"));
+      v("start", start, rule(kPoseRule));
+      v("goal", goal, rule(kPoseRule));
       v("seed", seed);
-      v("control_hz", control_hz);
-      v("scan_every", scan_every);
+      v("control_hz", control_hz, in(1, 1000, "Hz"));
+      v("scan_every", scan_every, ge(1, "ticks"));
       v("lidar", lidar);
       v("base", base);
-      episode.visit(v);
-      v("lockstep_deadline", lockstep_deadline);
+      v(flat, episode);
+      v("lockstep_deadline", lockstep_deadline, gt(0, "s"));
       v("trajectory", trajectory);
       v("exit_on_end", exit_on_end);
       v("progress", progress);
     }
+    static constexpr const char* kPoseRule = "within 1,000 km of the origin";
     std::vector<std::string> validate() const;
     /// The world loads, and the trajectory's folder can be written (paths relative to base_dir).
     std::vector<std::string> check_files(const std::string& base_dir) const;

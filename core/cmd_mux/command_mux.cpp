@@ -8,8 +8,7 @@ namespace gpmppi::cmd_mux {
 
 std::vector<std::string> InputParams::validate(const std::string& name) const {
   config::Violations v("cmd_mux." + name);
-  v.require(std::isfinite(timeout) && timeout > 0 && timeout <= 60, "timeout", timeout,
-            "in (0, 60] s");
+  config::check_ranges(*this, v);
   return v.take();
 }
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "config/field.hpp"
+
 namespace gpmppi::cmd_mux {
 
 struct InputParams {
@@ -18,7 +20,7 @@ struct InputParams {
   template <class V>
   void visit(V& v) {
     v("priority", priority);
-    v("timeout", timeout);
+    v("timeout", timeout, config::in_above(0, 60, "s"));
   }
 };
 

@@ -10,11 +10,9 @@ namespace gpmppi::costmap {
 
 std::vector<std::string> InflationParams::validate() const {
   config::Violations check("costmap");
-  check.require(std::isfinite(inscribed_radius) && inscribed_radius >= 0, "inscribed_radius",
-                inscribed_radius, ">= 0");
+  config::check_ranges(*this, check);
   check.require(inflation_radius >= inscribed_radius, "inflation_radius", inflation_radius,
                 ">= inscribed_radius");
-  check.require(cost_scaling_factor > 0, "cost_scaling_factor", cost_scaling_factor, "> 0");
   return check.take();
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "config/field.hpp"
+
 namespace gpmppi::costmap {
 
 inline constexpr std::uint8_t kFree = 0;
@@ -24,9 +26,10 @@ struct InflationParams {
   std::vector<std::string> validate() const;
   template <class V>
   void visit(V& v) {
-    v("inscribed_radius", inscribed_radius);
-    v("inflation_radius", inflation_radius);
-    v("cost_scaling_factor", cost_scaling_factor);
+    using namespace config;
+    v("inscribed_radius", inscribed_radius, ge(0, "m"));
+    v("inflation_radius", inflation_radius, rule(">= inscribed_radius", "m"));
+    v("cost_scaling_factor", cost_scaling_factor, gt(0, "1/m"));
   }
 };
 

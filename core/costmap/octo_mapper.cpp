@@ -8,23 +8,15 @@ namespace gpmppi::costmap {
 
 std::vector<std::string> MapperParams::validate() const {
   config::Violations check("costmap");
-  check.require(resolution > 0.005 && resolution <= 1, "resolution", resolution, "in (0.005, 1]");
-  check.require(std::isfinite(band_min), "band_min", band_min, "finite");
-  check.require(std::isfinite(band_max) && band_max > band_min, "band_max", band_max, "> band_min");
-  check.require(band_margin >= 0, "band_margin", band_margin, ">= 0");
-  check.require((band_max - band_min) / resolution <= 8 + 1e-9, "band_max", band_max,
-                "at most 8 voxels above band_min");
-  check.require(max_range > 0, "max_range", max_range, "> 0");
+  config::check_ranges(*this, check);
+  check.require(std::isfinite(band_max) && band_max > band_min &&
+                    (band_max - band_min) / resolution <= 8 + 1e-9,
+                "band_max", band_max, kBandMaxRule);
   check.require(keep_radius > max_range, "keep_radius", keep_radius, "> max_range");
-  check.require(trim_every > 0, "trim_every", trim_every, "> 0");
-  check.require(prob_hit > 0.5 && prob_hit < 1, "prob_hit", prob_hit, "in (0.5, 1)");
-  check.require(prob_miss > 0 && prob_miss < 0.5, "prob_miss", prob_miss, "in (0, 0.5)");
   check.require(clamp_min > 0 && clamp_min < occupancy_threshold, "clamp_min", clamp_min,
                 "in (0, occupancy_threshold)");
   check.require(clamp_max > occupancy_threshold && clamp_max < 1, "clamp_max", clamp_max,
                 "in (occupancy_threshold, 1)");
-  check.require(occupancy_threshold > 0 && occupancy_threshold < 1, "occupancy_threshold",
-                occupancy_threshold, "in (0, 1)");
   return check.take();
 }
 

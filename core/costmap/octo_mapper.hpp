@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "config/field.hpp"
+
 namespace gpmppi::costmap {
 
 struct MapperParams {
@@ -32,19 +34,21 @@ struct MapperParams {
   std::vector<std::string> validate() const;
   template <class V>
   void visit(V& v) {
-    v("resolution", resolution);
-    v("band_min", band_min);
-    v("band_max", band_max);
-    v("band_margin", band_margin);
-    v("max_range", max_range);
-    v("keep_radius", keep_radius);
-    v("trim_every", trim_every);
-    v("prob_hit", prob_hit);
-    v("prob_miss", prob_miss);
-    v("clamp_min", clamp_min);
-    v("clamp_max", clamp_max);
-    v("occupancy_threshold", occupancy_threshold);
+    using namespace config;
+    v("resolution", resolution, in_above(0.005, 1, "m"));
+    v("band_min", band_min, unit("m"));
+    v("band_max", band_max, rule(kBandMaxRule, "m"));
+    v("band_margin", band_margin, ge(0, "m"));
+    v("max_range", max_range, gt(0, "m"));
+    v("keep_radius", keep_radius, rule("> max_range", "m"));
+    v("trim_every", trim_every, gt(0, "m"));
+    v("prob_hit", prob_hit, in_open(0.5, 1));
+    v("prob_miss", prob_miss, in_open(0, 0.5));
+    v("clamp_min", clamp_min, rule("in (0, occupancy_threshold)"));
+    v("clamp_max", clamp_max, rule("in (occupancy_threshold, 1)"));
+    v("occupancy_threshold", occupancy_threshold, in_open(0, 1));
   }
+  static constexpr const char* kBandMaxRule = "> band_min, at most 8 voxels above it";
 };
 
 struct Point3 {

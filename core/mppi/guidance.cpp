@@ -27,24 +27,7 @@ Sampler sampler_of(Controller controller) {
 
 std::vector<std::string> GuidanceParams::validate() const {
   config::Violations v("guidance");
-  v.require(std::isfinite(u_th) && u_th >= 0, "u_th", u_th, ">= 0");
-  v.require(std::isfinite(goal_radius) && goal_radius >= 0, "goal_radius", goal_radius, ">= 0");
-  v.require(hysteresis >= 0, "hysteresis", hysteresis, ">= 0");
-  v.require(std::isfinite(sm_goal_radius) && sm_goal_radius >= 0, "sm_goal_radius", sm_goal_radius,
-            ">= 0");
-  v.require(std::isfinite(subgoal_reached) && subgoal_reached >= 0, "subgoal_reached",
-            subgoal_reached, ">= 0");
-  v.require(std::isfinite(subgoal_margin) && subgoal_margin >= 0, "subgoal_margin", subgoal_margin,
-            ">= 0");
-  v.require(std::isfinite(visited_cost) && visited_cost >= 0, "visited_cost", visited_cost, ">= 0");
-  v.require(std::isfinite(visited_radius) && visited_radius > 0, "visited_radius", visited_radius,
-            "> 0");
-  v.require(subgoal_stall >= 0, "subgoal_stall", subgoal_stall, ">= 0");
-  v.require(std::isfinite(subgoal_progress) && subgoal_progress >= 0, "subgoal_progress",
-            subgoal_progress, ">= 0");
-  v.require(subgoal_ban >= 0, "subgoal_ban", subgoal_ban, ">= 0");
-  v.require(std::isfinite(subgoal_ban_radius) && subgoal_ban_radius >= 0, "subgoal_ban_radius",
-            subgoal_ban_radius, ">= 0");
+  config::check_ranges(*this, v);
   return v.take();
 }
 

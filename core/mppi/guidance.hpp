@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "config/field.hpp"
 #include "mppi/optimizer.hpp"
 
 namespace gpmppi::mppi {
@@ -67,20 +68,21 @@ struct GuidanceParams {
   std::vector<std::string> validate() const;
   template <class V>
   void visit(V& v) {
-    v("u_th", u_th);
-    v("goal_radius", goal_radius);
-    v("hysteresis", hysteresis);
-    v("sm_goal_radius", sm_goal_radius);
-    v("subgoal_reached", subgoal_reached);
-    v("subgoal_margin", subgoal_margin);
-    v("visited_cost", visited_cost);
-    v("visited_radius", visited_radius);
+    using namespace config;
+    v("u_th", u_th, ge(0, "m/s"));
+    v("goal_radius", goal_radius, ge(0, "m"));
+    v("hysteresis", hysteresis, ge(0, "cycles"));
+    v("sm_goal_radius", sm_goal_radius, ge(0, "m"));
+    v("subgoal_reached", subgoal_reached, ge(0, "m"));
+    v("subgoal_margin", subgoal_margin, ge(0, "J_gp"));
+    v("visited_cost", visited_cost, ge(0, "J_gp"));
+    v("visited_radius", visited_radius, gt(0, "m"));
     v("stall_on_goal_only", stall_on_goal_only);
     v("engage_on_blocked_plan", engage_on_blocked_plan);
-    v("subgoal_stall", subgoal_stall);
-    v("subgoal_progress", subgoal_progress);
-    v("subgoal_ban", subgoal_ban);
-    v("subgoal_ban_radius", subgoal_ban_radius);
+    v("subgoal_stall", subgoal_stall, ge(0, "cycles"));
+    v("subgoal_progress", subgoal_progress, ge(0, "m"));
+    v("subgoal_ban", subgoal_ban, ge(0, "cycles"));
+    v("subgoal_ban_radius", subgoal_ban_radius, ge(0, "m"));
   }
 };
 

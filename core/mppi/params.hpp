@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "config/field.hpp"
+
 namespace gpmppi::mppi {
 
 enum class Sampler {
@@ -98,44 +100,50 @@ struct MppiParams {
 
   template <class V>
   void visit(V& v) {
-    v("samples", samples);
-    v("horizon", horizon);
-    v("dt", dt);
-    v("lambda", lambda);
-    v("log_lambda", log_lambda);
-    v("sigma_v", sigma_v);
-    v("sigma_w", sigma_w);
-    v("log_sigma_v", log_sigma_v);
-    v("log_sigma_w", log_sigma_w);
-    v("log_mu_y", log_mu_y);
-    v("log_s_y", log_s_y);
-    v("nu", nu);
-    v("q_x", q_x);
-    v("q_y", q_y);
-    v("q_yaw", q_yaw);
-    v("crash_cost", crash_cost);
-    v("footprint_half", footprint_half);
-    v("max_linear", max_linear);
-    v("max_angular", max_angular);
-    v("sg_window", sg_window);
-    v("sg_order", sg_order);
-    v("threads", threads);
-    v("seed", seed);
-    v("crash_stop_time", crash_stop_time);
-    v("primitive_speeds", primitive_speeds);
+    using namespace config;
+    v("samples", samples, in(2, 65536));
+    v("horizon", horizon, in(2, 1000));
+    v("dt", dt, gt(0, "s"));
+    v("lambda", lambda, gt(0));
+    v("log_lambda", log_lambda, gt(0));
+    v("sigma_v", sigma_v, gt(0, "m/s"));
+    v("sigma_w", sigma_w, gt(0, "rad/s"));
+    v("log_sigma_v", log_sigma_v, gt(0, "m/s"));
+    v("log_sigma_w", log_sigma_w, gt(0, "rad/s"));
+    v("log_mu_y", log_mu_y, in_open(-10, 10));
+    v("log_s_y", log_s_y, in_below(0, 3));
+    v("nu", nu, ge(1));
+    v("q_x", q_x, ge(0));
+    v("q_y", q_y, ge(0));
+    v("q_yaw", q_yaw, ge(0));
+    v("crash_cost", crash_cost, ge(0));
+    v("footprint_half", footprint_half, gt(0, "m"));
+    v("max_linear", max_linear, gt(0, "m/s"));
+    v("max_angular", max_angular, gt(0, "rad/s"));
+    v("sg_window", sg_window, rule(kSgWindowRule, "steps"));
+    v("sg_order", sg_order, rule(kSgOrderRule));
+    v("threads", threads, in(1, 64));
+    v("seed", seed, ge(0));
+    v("crash_stop_time", crash_stop_time, ge(0, "s"));
+    v("primitive_speeds", primitive_speeds, rule(kPrimitivesRule));
     v("primitive_pivots", primitive_pivots);
-    v("crash_level", crash_level);
-    v("proximity_cost", proximity_cost);
-    v("q_distance", q_distance);
-    v("primitive_turn_time", primitive_turn_time);
-    v("approach_radius", approach_radius);
-    v("align_radius", align_radius);
+    v("crash_level", crash_level, in_above(0, 254));
+    v("proximity_cost", proximity_cost, ge(0));
+    v("q_distance", q_distance, ge(0, "1/m"));
+    v("primitive_turn_time", primitive_turn_time, ge(0, "s"));
+    v("approach_radius", approach_radius, ge(0, "m"));
+    v("align_radius", align_radius, rule(kAlignRule, "m"));
     v("dt_scaled_cost", dt_scaled_cost);
-    v("rollout_clamp", rollout_clamp);
+    v("rollout_clamp", rollout_clamp, in_above(0, 1));
     v("aim_heading", aim_heading);
-    v("q_yaw_heading", q_yaw_heading);
+    v("q_yaw_heading", q_yaw_heading, ge(0));
     v("hold_last_control", hold_last_control);
   }
+  static constexpr const char* kSgWindowRule = "0 or odd, >= 3 and < 2 * horizon";
+  static constexpr const char* kSgOrderRule = ">= 0 and < sg_window";
+  static constexpr const char* kPrimitivesRule =
+      ">= 0 and leave room: 1 + 17 * (primitive_speeds + primitive_pivots) < samples";
+  static constexpr const char* kAlignRule = "in [0, approach_radius]";
 };
 
 }  // namespace gpmppi::mppi

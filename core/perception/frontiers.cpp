@@ -9,8 +9,7 @@ namespace gpmppi::perception {
 
 std::vector<std::string> FrontierParams::validate() const {
   config::Violations check("frontiers");
-  check.require(k_m > 0, "k_m", k_m, "> 0");
-  check.require(min_cells >= 1, "min_cells", min_cells, ">= 1");
+  config::check_ranges(*this, check);
   return check.take();
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "config/field.hpp"
+
 namespace gpmppi::perception {
 
 /// The (azimuth, elevation) test grid, azimuth-major: cell (a, e) at [a * elevations + e].
@@ -33,9 +35,11 @@ struct FrontierParams {
 
   template <class V>
   void visit(V& v) {
-    v("k_m", k_m);
-    v("min_cells", min_cells);
+    using namespace config;
+    v("k_m", k_m, gt(0));
+    v("min_cells", min_cells, ge(1, "cells"));
   }
+
   std::vector<std::string> validate() const;
 };
 

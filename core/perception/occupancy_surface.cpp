@@ -8,12 +8,9 @@ namespace gpmppi::perception {
 
 std::vector<std::string> SurfaceParams::validate() const {
   config::Violations check("surface");
-  check.require(r_oc > 0, "r_oc", r_oc, "> 0");
-  check.require(columns >= 1, "lidar_columns", columns, ">= 1");
-  check.require(azimuth_step >= 1, "azimuth_step", azimuth_step, ">= 1");
+  config::check_ranges(*this, check);
   check.require(max_elevation > min_elevation, "max_elevation", max_elevation, "> min_elevation");
   check.require(min_range >= 0 && min_range < r_oc, "min_range", min_range, "in [0, r_oc)");
-  check.require(seam >= 0 && seam < M_PI, "seam", seam, "in [0, pi)");
   return check.take();
 }
 

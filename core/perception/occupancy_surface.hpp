@@ -4,8 +4,11 @@
 // training point, so the GP's variance is high there: that is where free space is.
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <string>
 #include <vector>
+
+#include "config/field.hpp"
 
 namespace gpmppi::perception {
 
@@ -22,14 +25,16 @@ struct SurfaceParams {
 
   template <class V>
   void visit(V& v) {
-    v("r_oc", r_oc);
-    v("lidar_columns", columns);
-    v("azimuth_step", azimuth_step);
-    v("min_elevation", min_elevation);
-    v("max_elevation", max_elevation);
-    v("min_range", min_range);
-    v("seam", seam);
+    using namespace config;
+    v("r_oc", r_oc, gt(0, "m"));
+    v("lidar_columns", columns, ge(1));
+    v("azimuth_step", azimuth_step, ge(1, "columns"));
+    v("min_elevation", min_elevation, unit("rad"));
+    v("max_elevation", max_elevation, rule("> min_elevation", "rad"));
+    v("min_range", min_range, rule("in [0, r_oc)", "m"));
+    v("seam", seam, in_below(0, M_PI, "rad"));
   }
+
   std::vector<std::string> validate() const;
 };
 

@@ -11,28 +11,27 @@
 
 namespace gpmppi::perception {
 
+const std::vector<std::string>& fit_mode_names() {
+  static const std::vector<std::string> names{"fixed", "hyper", "full"};
+  return names;
+}
+
 FitMode parse_fit_mode(const std::string& name) {
-  if (name == "fixed") return FitMode::kFixed;
-  if (name == "hyper") return FitMode::kHyper;
-  if (name == "full") return FitMode::kFull;
-  throw std::invalid_argument("mode (" + name + ") must be fixed, hyper or full");
+  const auto& names = fit_mode_names();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<FitMode>(i);
+  }
+  throw std::invalid_argument("mode (" + name + ") must be " + config::one_of(names));
 }
 
 std::vector<std::string> RecommenderParams::validate() const {
   config::Violations check("recommender");
-  check.require(inducing >= 2 && inducing <= 4000, "inducing_points", inducing, "in 2..4000");
-  check.require(max_iterations >= 0, "max_iterations", max_iterations, ">= 0");
+  config::check_ranges(*this, check);
   check.flat(surface.validate());
   check.flat(frontiers.validate());
-  check.require(k_dst >= 0, "k_dst", k_dst, ">= 0");
-  check.require(k_dir >= 0, "k_dir", k_dir, ">= 0");
-  check.require(hyper.var > 0, "var", hyper.var, "> 0");
-  check.require(hyper.lengthscales[0] > 0, "lengthscale_azimuth", hyper.lengthscales[0], "> 0");
-  check.require(hyper.lengthscales[1] > 0, "lengthscale_elevation", hyper.lengthscales[1], "> 0");
-  check.require(hyper.alpha > 0, "alpha", hyper.alpha, "> 0");
-  check.require(hyper.white >= 0, "white", hyper.white, ">= 0");
-  check.require(hyper.likelihood_variance > 0, "likelihood_variance", hyper.likelihood_variance,
-                "> 0");
+  config::Violations of_hyper("hyper");
+  config::check_ranges(hyper, of_hyper);
+  check.flat(of_hyper.take());
   check.require(grid.azimuths >= 3 && grid.elevations >= 1, "grid", grid.azimuths,
                 "at least 3 x 1");
   return check.take();

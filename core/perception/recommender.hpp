@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "config/field.hpp"
 #include "perception/frontiers.hpp"
 #include "perception/occupancy_surface.hpp"
 #include "sgp/sgpr.hpp"
@@ -18,7 +19,9 @@ enum class FitMode {
   kHyper,  ///< hyper-parameters only
   kFull,   ///< hyper-parameters and inducing inputs (the paper)
 };
-/// "fixed", "hyper", "full"; throws std::invalid_argument otherwise.
+/// "fixed", "hyper", "full", in the order of FitMode.
+const std::vector<std::string>& fit_mode_names();
+/// One of fit_mode_names(); throws std::invalid_argument otherwise.
 FitMode parse_fit_mode(const std::string& name);
 
 struct RecommenderParams {
@@ -35,14 +38,16 @@ struct RecommenderParams {
   /// Flat keys; the mode is the component's (a name: parse_fit_mode).
   template <class V>
   void visit(V& v) {
-    v("inducing_points", inducing);
-    v("max_iterations", max_iterations);
-    surface.visit(v);
-    frontiers.visit(v);
-    v("k_dst", k_dst);
-    v("k_dir", k_dir);
-    hyper.visit(v);
+    using namespace config;
+    v("inducing_points", inducing, in(2, 4000));
+    v("max_iterations", max_iterations, ge(0));
+    v(flat, surface);
+    v(flat, frontiers);
+    v("k_dst", k_dst, ge(0, "1/m"));
+    v("k_dir", k_dir, ge(0, "1/rad^2"));
+    v(flat, hyper);
   }
+
   /// Messages name the keys: "recommender.inducing_points (1) must be …".
   std::vector<std::string> validate() const;
 };

@@ -17,6 +17,8 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "config/field.hpp"
+
 namespace gpmppi::sgp {
 
 struct Hyper {
@@ -31,12 +33,13 @@ struct Hyper {
   /// The initial (in fixed mode: the constant) values; the mean and the jitter are not keys.
   template <class V>
   void visit(V& v) {
-    v("var", var);
-    v("lengthscale_azimuth", lengthscales[0]);
-    v("lengthscale_elevation", lengthscales[1]);
-    v("alpha", alpha);
-    v("white", white);
-    v("likelihood_variance", likelihood_variance);
+    using namespace config;
+    v("var", var, gt(0));
+    v("lengthscale_azimuth", lengthscales[0], gt(0, "rad"));
+    v("lengthscale_elevation", lengthscales[1], gt(0, "rad"));
+    v("alpha", alpha, gt(0));
+    v("white", white, ge(0));
+    v("likelihood_variance", likelihood_variance, gt(0));
   }
 };
 

@@ -9,11 +9,7 @@ namespace gpmppi::sim {
 
 std::vector<std::string> DiffDriveParams::validate() const {
   config::Violations check("base");
-  check.require(max_linear > 0, "max_linear", max_linear, "> 0");
-  check.require(max_angular > 0, "max_angular", max_angular, "> 0");
-  check.require(max_linear_accel > 0, "max_linear_accel", max_linear_accel, "> 0");
-  check.require(max_angular_accel > 0, "max_angular_accel", max_angular_accel, "> 0");
-  check.require(command_timeout > 0, "command_timeout", command_timeout, "> 0");
+  config::check_ranges(*this, check);
   return check.take();
 }
 

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "config/field.hpp"
+
 namespace gpmppi::sim {
 
 struct DiffDriveParams {
@@ -15,12 +17,14 @@ struct DiffDriveParams {
 
   template <class V>
   void visit(V& v) {
-    v("max_linear", max_linear);
-    v("max_angular", max_angular);
-    v("max_linear_accel", max_linear_accel);
-    v("max_angular_accel", max_angular_accel);
-    v("command_timeout", command_timeout);
+    using namespace config;
+    v("max_linear", max_linear, gt(0, "m/s"));
+    v("max_angular", max_angular, gt(0, "rad/s"));
+    v("max_linear_accel", max_linear_accel, gt(0, "m/s^2"));
+    v("max_angular_accel", max_angular_accel, gt(0, "rad/s^2"));
+    v("command_timeout", command_timeout, gt(0, "s"));
   }
+
   std::vector<std::string> validate() const;
 };
 

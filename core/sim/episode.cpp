@@ -31,13 +31,7 @@ std::vector<std::string> EpisodeParams::validate() const {
   check.require(std::isfinite(goal_x), "goal_x", goal_x, "finite");
   check.require(std::isfinite(goal_y), "goal_y", goal_y, "finite");
   check.require(std::isfinite(goal_yaw), "goal_yaw", goal_yaw, "finite");
-  check.require(reach_distance > 0, "reach_distance", reach_distance, "> 0");
-  check.require(reach_yaw > 0, "reach_yaw", reach_yaw, "> 0");
-  check.require(stuck_time > 0, "stuck_time", stuck_time, "> 0");
-  check.require(stuck_progress > 0, "stuck_progress", stuck_progress, "> 0");
-  check.require(time_limit > 0, "time_limit", time_limit, "> 0");
-  check.require(footprint_half > 0, "footprint_half", footprint_half, "> 0");
-  check.require(body_height > 0.05, "body_height", body_height, "> 0.05");
+  config::check_ranges(*this, check);
   return check.take();
 }
 

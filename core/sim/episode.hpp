@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "config/field.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/scene.hpp"
 
@@ -28,14 +29,16 @@ struct EpisodeParams {
   /// Every field but the goal (the simulator's `goal` pose sets it).
   template <class V>
   void visit(V& v) {
-    v("reach_distance", reach_distance);
-    v("reach_yaw", reach_yaw);
-    v("stuck_time", stuck_time);
-    v("stuck_progress", stuck_progress);
-    v("time_limit", time_limit);
-    v("footprint_half", footprint_half);
-    v("body_height", body_height);
+    using namespace config;
+    v("reach_distance", reach_distance, gt(0, "m"));
+    v("reach_yaw", reach_yaw, gt(0, "rad"));
+    v("stuck_time", stuck_time, gt(0, "s"));
+    v("stuck_progress", stuck_progress, gt(0, "m"));
+    v("time_limit", time_limit, gt(0, "s"));
+    v("footprint_half", footprint_half, gt(0, "m"));
+    v("body_height", body_height, gt(0.05, "m"));
   }
+
   std::vector<std::string> validate() const;
 };
 

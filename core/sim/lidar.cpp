@@ -9,19 +9,14 @@ namespace gpmppi::sim {
 
 std::vector<std::string> LidarParams::validate() const {
   config::Violations check("lidar");
-  check.require(beams >= 1 && beams <= 128, "beams", beams, "in 1..128");
-  check.require(std::isfinite(min_elevation_deg) && min_elevation_deg >= -89, "min_elevation_deg",
-                min_elevation_deg, ">= -89");
+  config::check_ranges(*this, check);
   check.require(std::isfinite(max_elevation_deg) && max_elevation_deg <= 89 &&
                     max_elevation_deg >= min_elevation_deg,
-                "max_elevation_deg", max_elevation_deg, "in [min_elevation_deg, 89]");
-  check.require(columns >= 1 && columns <= 8192, "columns", columns, "in 1..8192");
+                "max_elevation_deg", max_elevation_deg, kMaxElevationRule);
   check.require(beams * columns <= 65536, "columns", columns, "such that beams * columns <= 65536");
-  check.require(min_range >= 0, "min_range", min_range, ">= 0");
-  check.require(max_range > min_range, "max_range", max_range, "> min_range");
-  check.require(mount_height > 0, "mount_height", mount_height, "> 0");
-  check.require(noise_std >= 0, "noise_std", noise_std, ">= 0");
-  check.require(rate_hz > 0, "rate_hz", rate_hz, "> 0");
+  check.require(std::isfinite(max_range) && max_range > min_range, "max_range", max_range,
+                "> min_range");
+  check.require(std::isfinite(rate_hz) && rate_hz > 0, "rate_hz", rate_hz, "> 0");
   return check.take();
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "config/field.hpp"
 #include "sim/scene.hpp"
 
 namespace gpmppi::sim {
@@ -22,15 +23,18 @@ struct LidarParams {
 
   template <class V>
   void visit(V& v) {
-    v("beams", beams);
-    v("min_elevation_deg", min_elevation_deg);
-    v("max_elevation_deg", max_elevation_deg);
-    v("columns", columns);
-    v("min_range", min_range);
-    v("max_range", max_range);
-    v("mount_height", mount_height);
-    v("noise_std", noise_std);
+    using namespace config;
+    v("beams", beams, in(1, 128));
+    v("min_elevation_deg", min_elevation_deg, ge(-89, "deg"));
+    v("max_elevation_deg", max_elevation_deg, rule(kMaxElevationRule, "deg"));
+    v("columns", columns, in(1, 8192).because("beams * columns <= 65536"));
+    v("min_range", min_range, ge(0, "m"));
+    v("max_range", max_range, rule("> min_range", "m"));
+    v("mount_height", mount_height, gt(0, "m"));
+    v("noise_std", noise_std, ge(0, "m"));
   }
+  static constexpr const char* kMaxElevationRule = "in [min_elevation_deg, 89]";
+
   std::vector<std::string> validate() const;
 };
 

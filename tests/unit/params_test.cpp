@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace gpmppi::runtime {
 namespace {
 
@@ -12,15 +14,14 @@ struct Example {
   std::string name = "a";
   template <class V>
   void visit(V& v) {
-    v("rate_hz", rate_hz);
-    v("points", points);
+    v("rate_hz", rate_hz, config::gt(0, "Hz"));
+    v("points", points, config::in(1, 1000));
     v("enabled", enabled);
-    v("name", name);
+    v("name", name, config::choice({"a", "b"}));
   }
   std::vector<std::string> validate() const {
     Violations v("example");
-    v.require(rate_hz > 0, "rate_hz", rate_hz, "> 0");
-    v.require(points >= 1 && points <= 1000, "points", points, "in 1..1000");
+    config::check_ranges(*this, v);
     return v.take();
   }
 };
@@ -40,11 +41,11 @@ TEST(Params, MissingKeysKeepDefaults) {
 
 TEST(Params, ReadsEveryType) {
   Example e;
-  EXPECT_TRUE(parse("{rate_hz: 2.5, points: 7, enabled: false, name: xyz}", e).empty());
+  EXPECT_TRUE(parse("{rate_hz: 2.5, points: 7, enabled: false, name: b}", e).empty());
   EXPECT_EQ(e.rate_hz, 2.5);
   EXPECT_EQ(e.points, 7);
   EXPECT_FALSE(e.enabled);
-  EXPECT_EQ(e.name, "xyz");
+  EXPECT_EQ(e.name, "b");
 }
 
 TEST(Params, IllTypedValuesAreErrorsNamingFieldAndValue) {
@@ -106,7 +107,41 @@ TEST(Params, PrinterListsDefaults) {
   Example e;
   ParamPrinter p;
   e.visit(p);
-  EXPECT_EQ(p.str(), "  rate_hz: 10\n  points: 100\n  enabled: true\n  name: a\n");
+  EXPECT_EQ(p.str(),
+            "  rate_hz: 10                       # [Hz] > 0\n"
+            "  points: 100                       # in 1..1000\n"
+            "  enabled: true\n"
+            "  name: a                           # a or b\n");
+}
+
+TEST(Params, TheDeclaredRangesAreChecked) {
+  Example e;
+  e.rate_hz = NAN;  // not > 0, and a range of doubles holds only finite values
+  e.points = 1001;
+  e.name = "c";
+  EXPECT_EQ(e.validate(), (std::vector<std::string>{"example.rate_hz (nan) must be > 0",
+                                                    "example.points (1001) must be in 1..1000",
+                                                    "example.name (c) must be a or b"}));
+  e = Example{};
+  e.rate_hz = INFINITY;
+  EXPECT_EQ(e.validate(), std::vector<std::string>{"example.rate_hz (inf) must be > 0"});
+}
+
+// Each kind of range, as a message and in `gpmppi components`.
+TEST(Params, RangesReadAsTheyAreChecked) {
+  using namespace config;
+  EXPECT_EQ(ge(0, "m").range_text(false), ">= 0");
+  EXPECT_EQ(in(2, 8).range_text(true), "in 2..8");
+  EXPECT_EQ(in(2, 8).range_text(false), "in [2, 8]");
+  EXPECT_EQ(in_open(0.5, 1).range_text(false), "in (0.5, 1)");
+  EXPECT_EQ(in_above(0, 1).range_text(false), "in (0, 1]");
+  EXPECT_EQ(in_below(0, 3).range_text(false), "in [0, 3)");
+  EXPECT_EQ(in(1, 512).because("capacity").range_text(true), "in 1..512 (capacity)");
+  EXPECT_EQ(rule("> min_range").range_text(false), "> min_range");
+  EXPECT_FALSE(in_open(0.5, 1).contains(0.5));
+  EXPECT_TRUE(in_above(0, 1).contains(1));
+  EXPECT_FALSE(in_below(0, 3).contains(3));
+  EXPECT_TRUE(rule("checked by validate()").contains(-1e9));
 }
 
 // An outer struct nesting Example under its own name (as validate() names it), with a preset
@@ -176,8 +211,11 @@ TEST(Params, PrinterIndentsNestedStructs) {
   ParamPrinter p;
   o.visit(p);
   EXPECT_EQ(p.str(),
-            "  preset: plain\n  level: 1\n  example:\n    rate_hz: 10\n    points: 100\n"
-            "    enabled: true\n    name: a\n");
+            "  preset: plain\n  level: 1\n  example:\n"
+            "    rate_hz: 10                       # [Hz] > 0\n"
+            "    points: 100                       # in 1..1000\n"
+            "    enabled: true\n"
+            "    name: a                           # a or b\n");
 }
 
 }  // namespace

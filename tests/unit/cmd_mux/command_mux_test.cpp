@@ -55,7 +55,7 @@ TEST(CommandMux, ATimeoutMustBePositive) {
   EXPECT_TRUE((InputParams{1, 0.5}.validate("teleop").empty()));
   const auto v = InputParams{1, 0.0}.validate("teleop");
   ASSERT_EQ(v.size(), 1u);
-  EXPECT_EQ(v[0], "cmd_mux.teleop.timeout (0) must be in (0, 60] s");
+  EXPECT_EQ(v[0], "cmd_mux.teleop.timeout (0) must be in (0, 60]");
 }
 
 }  // namespace

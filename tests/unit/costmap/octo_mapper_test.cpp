@@ -112,8 +112,9 @@ TEST(OctoMapper, ParamsAreValidated) {
   p.keep_radius = 1;
   const auto v = p.validate();
   ASSERT_EQ(v.size(), 2u);
-  EXPECT_EQ(v[0], "costmap.keep_radius (1) must be > max_range");
-  EXPECT_EQ(v[1], "costmap.prob_hit (0.4) must be in (0.5, 1)");
+  // The declared ranges first (in visit()'s order), then the rules between fields.
+  EXPECT_EQ(v[0], "costmap.prob_hit (0.4) must be in (0.5, 1)");
+  EXPECT_EQ(v[1], "costmap.keep_radius (1) must be > max_range");
 }
 
 }  // namespace

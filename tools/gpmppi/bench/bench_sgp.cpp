@@ -68,13 +68,13 @@ namespace {
 const bool kBenchSgp = register_command("bench", "sgp", [](CLI::App& bench) {
   struct Options {
     int scans = 3;
-    std::vector<std::string> modes{"fixed", "hyper", "full"};
+    std::vector<std::string> modes = perception::fit_mode_names();
   };
   auto o = std::make_shared<Options>();
   auto* cmd = bench.add_subcommand("sgp", "the GP-subgoal recommender's stages per scan");
   cmd->add_option("--scans", o->scans, "scans per world and mode")->check(CLI::PositiveNumber);
   cmd->add_option("--modes", o->modes, "fit modes to run")
-      ->check(CLI::IsMember({"fixed", "hyper", "full"}));
+      ->check(CLI::IsMember(perception::fit_mode_names()));
   return Command{cmd, [o] { return bench_sgp(o->scans, o->modes); }};
 });
 }  // namespace
