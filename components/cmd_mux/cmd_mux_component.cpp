@@ -7,6 +7,7 @@
 #include "runtime/diagnostics.hpp"
 #include "runtime/log.hpp"
 #include "runtime/reader.hpp"
+#include "runtime/worker_component.hpp"
 #include "runtime/writer.hpp"
 
 namespace gpmppi::cmd_mux {
@@ -33,19 +34,27 @@ const rt::TopicKeys& CmdMuxComponent::topics() {
   return topics;
 }
 
-struct CmdMuxComponent::Impl {
-  Impl(rt::Context& c, const Params& p, std::function<void()> wake)
-      : mux({{"navigation", p.navigation}, {"teleop", p.teleop}}),
+namespace {
+
+// The running component: its thread, its readers and writers, and its state.
+struct CmdMux final : rt::WorkerComponent {
+  CmdMux(rt::Context& c, const CmdMuxComponent::Params& p)
+      : WorkerComponent(c),
+        params_(p),
+        mux({{"navigation", p.navigation}, {"teleop", p.teleop}}),
         navigation(c.runtime,
-                   {rt::topic_name(c.remap, "navigation", topics()), rt::QosProfile::kCommand},
-                   wake),
-        teleop(c.runtime, {rt::topic_name(c.remap, "teleop", topics()), rt::QosProfile::kCommand},
-               wake),
+                   {rt::topic_name(c.remap, "navigation", CmdMuxComponent::topics()), rt::QosProfile::kCommand},
+                   worker_.waker()),
+        teleop(c.runtime, {rt::topic_name(c.remap, "teleop", CmdMuxComponent::topics()), rt::QosProfile::kCommand},
+               worker_.waker()),
         // Transient-local, so that a mux started after the e-stop was pressed still holds it.
-        estop(c.runtime, {rt::topic_name(c.remap, "estop", topics()), rt::QosProfile::kLatched},
-              wake),
-        cmd(c.runtime, {rt::topic_name(c.remap, "cmd_vel", topics()), rt::QosProfile::kCommand}),
+        estop(c.runtime, {rt::topic_name(c.remap, "estop", CmdMuxComponent::topics()), rt::QosProfile::kLatched},
+              worker_.waker()),
+        cmd(c.runtime, {rt::topic_name(c.remap, "cmd_vel", CmdMuxComponent::topics()), rt::QosProfile::kCommand}),
         diagnostics(c.runtime, rt::topics::kDiagnostics) {}
+
+  ~CmdMux() override { stop(); }
+  void run() override;
 
   double now() const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
   std::string state() const {
@@ -61,6 +70,7 @@ struct CmdMuxComponent::Impl {
     stats.add_cycle(std::chrono::duration<double, std::milli>(Clock::now() - started).count());
   }
 
+  const CmdMuxComponent::Params params_;
   CommandMux mux;
   rt::Reader<Twist> navigation, teleop;
   rt::Reader<std_msgs::msg::Bool> estop;
@@ -71,6 +81,7 @@ struct CmdMuxComponent::Impl {
   std::string said = "none";
   rt::RateLimitedLog log{"cmd_mux"};
 };
+}  // namespace
 
 const rt::Endpoints& CmdMuxComponent::endpoints() {
   static const rt::Endpoints endpoints{
@@ -82,15 +93,12 @@ const rt::Endpoints& CmdMuxComponent::endpoints() {
   return endpoints;
 }
 
-CmdMuxComponent::CmdMuxComponent(rt::Context& context, const Params& params)
-    : WorkerComponent(context),
-      params_(params),
-      impl_(std::make_unique<Impl>(context, params, worker_.waker())) {}
+std::unique_ptr<rt::Component> CmdMuxComponent::make(rt::Context& context, const Params& params) {
+  return std::make_unique<CmdMux>(context, params);
+}
 
-CmdMuxComponent::~CmdMuxComponent() { stop(); }
-
-void CmdMuxComponent::run() {
-  Impl& s = *impl_;
+void CmdMux::run() {
+  CmdMux& s = *this;
   const auto period = rt::to_duration(1.0 / params_.rate_hz);
   const auto diag_period = rt::to_duration(1.0 / params_.diagnostics_hz);
   auto next = Clock::now() + period, next_diag = Clock::now() + diag_period;

@@ -11,12 +11,10 @@
 #include "cmd_mux/command_mux.hpp"
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker_component.hpp"
 
 namespace gpmppi::cmd_mux {
 
-class CmdMuxComponent : public runtime::WorkerComponent {
- public:
+struct CmdMuxComponent {
   struct Params {
     InputParams navigation{10, 0.5};  ///< the planner (remap its cmd_vel to this input)
     InputParams teleop{100, 0.5};     ///< a joystick or keyboard: over the planner
@@ -38,18 +36,9 @@ class CmdMuxComponent : public runtime::WorkerComponent {
   /// navigation (/cmd_vel_nav), teleop (/cmd_vel_teleop), estop (/e_stop), cmd_vel (/cmd_vel).
   static const runtime::TopicKeys& topics();
 
-  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
   static const runtime::Endpoints& endpoints();
-
-  CmdMuxComponent(runtime::Context& context, const Params& params);
-  ~CmdMuxComponent() override;
-
- private:
-  struct Impl;
-  void run() override;
-
-  Params params_;
-  std::unique_ptr<Impl> impl_;
+  /// The component, not started.
+  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::cmd_mux

@@ -1,5 +1,6 @@
 #include "costmap/costmap_component.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "runtime/log.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
+#include "runtime/worker_component.hpp"
 #include "runtime/writer.hpp"
 
 namespace gpmppi::costmap {
@@ -29,15 +31,35 @@ std::vector<std::string> CostmapComponent::Params::validate() const {
   return out;
 }
 
-struct CostmapComponent::Impl {
-  Impl(rt::Runtime& runtime, const Params& p, std::function<void()> wake)
-      : mapper(p.mapper),
-        inflation(p.inflation),
-        points(runtime, rt::topics::kPoints, wake),
-        odom(runtime, rt::topics::kOdom, wake),
-        diagnostics(runtime, rt::topics::kDiagnostics),
-        runtime(runtime) {}
+namespace {
 
+// The running component: its thread, its readers and writers, and its state.
+struct Costmap final : rt::WorkerComponent {
+  Costmap(rt::Context& c, const CostmapComponent::Params& p)
+      : WorkerComponent(c),
+        params_(p),
+        mapper(p.mapper),
+        inflation(p.inflation),
+        points(c.runtime, rt::topics::kPoints, worker_.waker()),
+        odom(c.runtime, rt::topics::kOdom, worker_.waker()),
+        diagnostics(c.runtime, rt::topics::kDiagnostics),
+        runtime(c.runtime) {
+    if (!params_.snapshot.empty() && std::filesystem::path(params_.snapshot).is_relative() &&
+        !c.base_dir.empty()) {
+      params_.snapshot = (std::filesystem::path(c.base_dir) / params_.snapshot).string();
+    }
+  }
+  ~Costmap() override { stop(); }
+  void run() override;
+  void stopped() override;  ///< writes the snapshot
+  void save() override {
+    save_requested_ = true;
+    worker_.wake();
+  }
+  void write_snapshot();
+
+  CostmapComponent::Params params_;
+  std::atomic<bool> save_requested_{false};
   void publish(std::int64_t stamp_ns, std::int64_t source_ns) {
     costmap->publish([&](gpmppi_msgs::msg::Costmap& m) {
       rt::to_stamp(stamp_ns, m.stamp());
@@ -67,6 +89,7 @@ struct CostmapComponent::Impl {
   std::int64_t scan_ns = 0;  // the last cloud inserted
   rt::RateLimitedLog log{"costmap"};
 };
+}  // namespace
 
 const rt::Endpoints& CostmapComponent::endpoints() {
   static const rt::Endpoints endpoints{
@@ -77,41 +100,30 @@ const rt::Endpoints& CostmapComponent::endpoints() {
   return endpoints;
 }
 
-CostmapComponent::CostmapComponent(rt::Context& context, const Params& params)
-    : WorkerComponent(context), params_(params) {
-  if (!params_.snapshot.empty() && std::filesystem::path(params_.snapshot).is_relative() &&
-      !context.base_dir.empty()) {
-    params_.snapshot = (std::filesystem::path(context.base_dir) / params_.snapshot).string();
-  }
-  impl_ = std::make_unique<Impl>(context.runtime, params_, worker_.waker());
+std::unique_ptr<rt::Component> CostmapComponent::make(rt::Context& context,
+                                                      const Params& params) {
+  return std::make_unique<Costmap>(context, params);
 }
 
-CostmapComponent::~CostmapComponent() { stop(); }
-
-void CostmapComponent::stopped() {
-  if (impl_ && !params_.snapshot.empty()) {
+void Costmap::stopped() {
+  if (!params_.snapshot.empty()) {
     write_snapshot();
     params_.snapshot.clear();
   }
 }
 
-void CostmapComponent::save() {
-  save_requested_ = true;
-  worker_.wake();
-}
-
-void CostmapComponent::write_snapshot() {
+void Costmap::write_snapshot() {
   if (params_.snapshot.empty()) {
     std::fprintf(stderr, "costmap: asked to save, but no snapshot file is set\n");
-  } else if (impl_->mapper.write(params_.snapshot)) {
+  } else if (mapper.write(params_.snapshot)) {
     std::fprintf(stderr, "costmap: OctoMap written to %s\n", params_.snapshot.c_str());
   } else {
     std::fprintf(stderr, "costmap: cannot write %s\n", params_.snapshot.c_str());
   }
 }
 
-void CostmapComponent::run() {
-  Impl& s = *impl_;
+void Costmap::run() {
+  Costmap& s = *this;
   if (lockstep() && !worker_.wait_until_true([&] { return s.points.matched_writers() > 0; })) {
     return;
   }

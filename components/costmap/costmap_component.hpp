@@ -3,7 +3,6 @@
 // Lockstep: one costmap per cloud, centred on the sensor, source_stamp = the cloud's stamp.
 // Realtime: clouds are inserted as they come; the window follows odometry at its rate.
 
-#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,12 +11,10 @@
 #include "costmap/octo_mapper.hpp"
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker_component.hpp"
 
 namespace gpmppi::costmap {
 
-class CostmapComponent : public runtime::WorkerComponent {
- public:
+struct CostmapComponent {
   /// The core's mapper and inflation params, read flat (costmap.resolution, …), and the window.
   struct Params {
     MapperParams mapper;
@@ -35,23 +32,10 @@ class CostmapComponent : public runtime::WorkerComponent {
     std::vector<std::string> validate() const;
   };
 
-  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
   static const runtime::Endpoints& endpoints();
-
-  CostmapComponent(runtime::Context& context, const Params& params);
-  ~CostmapComponent() override;
-  /// Writes the OctoMap snapshot from the worker thread, between two clouds.
-  void save() override;
-
- private:
-  struct Impl;
-  void run() override;
-  void stopped() override;  ///< writes the snapshot
-  void write_snapshot();
-
-  Params params_;
-  std::atomic<bool> save_requested_{false};
-  std::unique_ptr<Impl> impl_;
+  /// The component, not started. Its save() writes the OctoMap snapshot from the worker thread,
+  /// between two clouds; so does its stop().
+  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::costmap

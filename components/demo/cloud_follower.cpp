@@ -9,6 +9,7 @@
 #include "runtime/diagnostics.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
+#include "runtime/worker_component.hpp"
 #include "runtime/writer.hpp"
 
 namespace gpmppi::demo {
@@ -22,17 +23,28 @@ std::vector<std::string> CloudFollower::Params::validate() const {
   return v.take();
 }
 
-struct CloudFollower::Impl {
-  Impl(runtime::Runtime& rt, std::function<void()> wake)
-      : points(rt, runtime::topics::kPoints, std::move(wake)),
-        cmd(rt, runtime::topics::kCmdVel),
-        diagnostics(rt, runtime::topics::kDiagnostics) {}
+namespace {
+class Follower final : public runtime::WorkerComponent {
+ public:
+  Follower(runtime::Context& context, const CloudFollower::Params& params)
+      : WorkerComponent(context),
+        params_(params),
+        points(context.runtime, runtime::topics::kPoints, worker_.waker()),
+        cmd(context.runtime, runtime::topics::kCmdVel),
+        diagnostics(context.runtime, runtime::topics::kDiagnostics) {}
+  ~Follower() override { stop(); }
+
+ private:
+  void run() override;
+
+  const CloudFollower::Params params_;
   runtime::Reader<PointCloud> points;
   runtime::Writer<geometry_msgs::msg::Twist> cmd;
   runtime::Writer<Diagnostics> diagnostics;
   runtime::CycleStats stats;  // cycles: clouds received; dropped: seqs never seen
   std::int64_t last_seq = -1;
 };
+}  // namespace
 
 const runtime::Endpoints& CloudFollower::endpoints() {
   static const runtime::Endpoints endpoints{
@@ -42,19 +54,17 @@ const runtime::Endpoints& CloudFollower::endpoints() {
   return endpoints;
 }
 
-CloudFollower::CloudFollower(runtime::Context& context, const Params& params)
-    : WorkerComponent(context),
-      params_(params),
-      impl_(std::make_unique<Impl>(context.runtime, worker_.waker())) {}
+std::unique_ptr<runtime::Component> CloudFollower::make(runtime::Context& context,
+                                                       const Params& params) {
+  return std::make_unique<Follower>(context, params);
+}
 
-CloudFollower::~CloudFollower() { stop(); }
-
-void CloudFollower::run() {
+void Follower::run() {
   using clock = std::chrono::steady_clock;
   const auto diag_period = std::chrono::duration_cast<clock::duration>(
       std::chrono::duration<double>(1.0 / params_.diagnostics_hz));
   auto next_diag = clock::now() + diag_period;
-  Impl& s = *impl_;
+  Follower& s = *this;
 
   auto publish_diagnostics = [&] {
     s.diagnostics.publish([&](Diagnostics& d) {

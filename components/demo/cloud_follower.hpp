@@ -8,12 +8,10 @@
 
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker_component.hpp"
 
 namespace gpmppi::demo {
 
-class CloudFollower : public runtime::WorkerComponent {
- public:
+struct CloudFollower {
   struct Params {
     double gain = 0.5;            ///< linear speed per metre of centroid distance [1/s]
     double max_speed = 1.5;       ///< [m/s]
@@ -29,18 +27,8 @@ class CloudFollower : public runtime::WorkerComponent {
     std::vector<std::string> validate() const;
   };
 
-  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
   static const runtime::Endpoints& endpoints();
-
-  CloudFollower(runtime::Context& context, const Params& params);
-  ~CloudFollower() override;
-
- private:
-  struct Impl;
-  void run() override;
-
-  Params params_;
-  std::unique_ptr<Impl> impl_;
+  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::demo

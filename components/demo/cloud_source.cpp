@@ -6,6 +6,7 @@
 
 #include "runtime/schedule.hpp"
 #include "runtime/stamp.hpp"
+#include "runtime/worker_component.hpp"
 #include "runtime/writer.hpp"
 
 namespace gpmppi::demo {
@@ -19,11 +20,20 @@ std::vector<std::string> CloudSource::Params::validate() const {
   return v.take();
 }
 
-struct CloudSource::Impl {
-  explicit Impl(runtime::Runtime& rt) : writer(rt, runtime::topics::kPoints) {}
+namespace {
+class Source final : public runtime::WorkerComponent {
+ public:
+  Source(runtime::Context& context, const CloudSource::Params& params);
+  ~Source() override { stop(); }
+
+ private:
+  void run() override;
+
+  const CloudSource::Params params_;
   runtime::Writer<PointCloud> writer;
   std::vector<PointXYZI> ring;
 };
+}  // namespace
 
 const runtime::Endpoints& CloudSource::endpoints() {
   static const runtime::Endpoints endpoints{
@@ -31,16 +41,21 @@ const runtime::Endpoints& CloudSource::endpoints() {
   return endpoints;
 }
 
-CloudSource::CloudSource(runtime::Context& context, const Params& params)
-    : WorkerComponent(context), params_(params), impl_(std::make_unique<Impl>(context.runtime)) {
+std::unique_ptr<runtime::Component> CloudSource::make(runtime::Context& context,
+                                                     const Params& params) {
+  return std::make_unique<Source>(context, params);
+}
+
+Source::Source(runtime::Context& context, const CloudSource::Params& params)
+    : WorkerComponent(context), params_(params), writer(context.runtime, runtime::topics::kPoints) {
   // 16 beams over +-15 degrees, like a VLP-16 seeing a round room.
-  impl_->ring.resize(static_cast<std::size_t>(params_.points));
+  ring.resize(static_cast<std::size_t>(params_.points));
   const int beams = 16;
   const int columns = (params_.points + beams - 1) / beams;
   for (int i = 0; i < params_.points; ++i) {
     const double azimuth = 2 * M_PI * (i / beams) / columns;
     const double elevation = (-15.0 + 2.0 * (i % beams)) * M_PI / 180.0;
-    PointXYZI& p = impl_->ring[static_cast<std::size_t>(i)];
+    PointXYZI& p = ring[static_cast<std::size_t>(i)];
     p.x(static_cast<float>(params_.radius * std::cos(azimuth)));
     p.y(static_cast<float>(params_.radius * std::sin(azimuth)));
     p.z(static_cast<float>(params_.radius * std::tan(elevation)));
@@ -48,14 +63,12 @@ CloudSource::CloudSource(runtime::Context& context, const Params& params)
   }
 }
 
-CloudSource::~CloudSource() { stop(); }
-
-void CloudSource::run() {
+void Source::run() {
   using clock = std::chrono::steady_clock;
   const auto period = std::chrono::duration_cast<clock::duration>(
       std::chrono::duration<double>(1.0 / params_.rate_hz));
   if (params_.wait_for_readers > 0) {
-    while (impl_->writer.matched_readers() < params_.wait_for_readers) {
+    while (writer.matched_readers() < params_.wait_for_readers) {
       if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
     }
     const auto settled = clock::now() + std::chrono::milliseconds(500);
@@ -72,10 +85,10 @@ void CloudSource::run() {
     runtime::advance(next, period, clock::now());
     const auto now = std::chrono::system_clock::now().time_since_epoch();
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
-    const bool sent = impl_->writer.publish([&](PointCloud& cloud) {
+    const bool sent = writer.publish([&](PointCloud& cloud) {
       runtime::to_stamp(ns, cloud.stamp());
       cloud.seq(seq);
-      cloud.count(static_cast<std::uint32_t>(impl_->ring.size()));
+      cloud.count(static_cast<std::uint32_t>(ring.size()));
       auto& pose = cloud.sensor_pose();
       pose.x(0);
       pose.y(0);
@@ -84,7 +97,7 @@ void CloudSource::run() {
       pose.qy(0);
       pose.qz(0);
       pose.qw(1);
-      std::copy(impl_->ring.begin(), impl_->ring.end(), cloud.points().begin());
+      std::copy(ring.begin(), ring.end(), cloud.points().begin());
     });
     if (sent) ++seq;
   }

@@ -8,12 +8,10 @@
 
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker_component.hpp"
 
 namespace gpmppi::demo {
 
-class CloudSource : public runtime::WorkerComponent {
- public:
+struct CloudSource {
   struct Params {
     double rate_hz = 10.0;  ///< clouds per second [Hz]
     int points = 28800;     ///< points per cloud (VLP-16: 16 beams x 1,800 columns)
@@ -37,18 +35,8 @@ class CloudSource : public runtime::WorkerComponent {
     std::vector<std::string> validate() const;
   };
 
-  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
   static const runtime::Endpoints& endpoints();
-
-  CloudSource(runtime::Context& context, const Params& params);
-  ~CloudSource() override;
-
- private:
-  struct Impl;
-  void run() override;
-
-  Params params_;
-  std::unique_ptr<Impl> impl_;
+  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::demo

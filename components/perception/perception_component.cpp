@@ -8,6 +8,7 @@
 #include "perception/recommender.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
+#include "runtime/worker_component.hpp"
 #include "runtime/writer.hpp"
 
 namespace gpmppi::perception {
@@ -39,13 +40,19 @@ std::vector<std::string> PerceptionComponent::Params::validate() const {
   return v.take();
 }
 
-struct PerceptionComponent::Impl {
-  Impl(rt::Runtime& runtime, const Params& p, std::function<void()> wake)
-      : recommender(recommender_params(p)),
-        points(runtime, rt::topics::kPoints, wake),
-        goal(runtime, rt::topics::kGoal, wake),
-        surface(runtime, rt::topics::kSurface),
-        runtime(runtime) {}
+namespace {
+
+// The running component: its thread, its readers and writers, and its state.
+struct Perception final : rt::WorkerComponent {
+  Perception(rt::Context& c, const PerceptionComponent::Params& p)
+      : WorkerComponent(c),
+        recommender(recommender_params(p)),
+        points(c.runtime, rt::topics::kPoints, worker_.waker()),
+        goal(c.runtime, rt::topics::kGoal, worker_.waker()),
+        surface(c.runtime, rt::topics::kSurface),
+        runtime(c.runtime) {}
+  ~Perception() override { stop(); }
+  void run() override;
 
   void process(const gpmppi_msgs::msg::PointCloud& cloud) {
     const std::int64_t ns = rt::to_ns(cloud.stamp());
@@ -126,6 +133,7 @@ struct PerceptionComponent::Impl {
   std::optional<std::pair<double, double>> goal_xy;
   std::vector<SensorPoint> sensor;
 };
+}  // namespace
 
 const rt::Endpoints& PerceptionComponent::endpoints() {
   static const rt::Endpoints endpoints{
@@ -136,15 +144,13 @@ const rt::Endpoints& PerceptionComponent::endpoints() {
   return endpoints;
 }
 
-PerceptionComponent::PerceptionComponent(rt::Context& context, const Params& params)
-    : WorkerComponent(context), params_(params) {
-  impl_ = std::make_unique<Impl>(context.runtime, params_, worker_.waker());
+std::unique_ptr<rt::Component> PerceptionComponent::make(rt::Context& context,
+                                                         const Params& params) {
+  return std::make_unique<Perception>(context, params);
 }
 
-PerceptionComponent::~PerceptionComponent() { stop(); }
-
-void PerceptionComponent::run() {
-  Impl& s = *impl_;
+void Perception::run() {
+  Perception& s = *this;
   if (lockstep() && !worker_.wait_until_true([&] {
         return s.points.matched_writers() > 0 && s.goal.matched_writers() > 0;
       })) {

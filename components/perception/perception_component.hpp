@@ -8,13 +8,12 @@
 #include <vector>
 
 #include "perception/recommender.hpp"
+#include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker_component.hpp"
 
 namespace gpmppi::perception {
 
-class PerceptionComponent : public runtime::WorkerComponent {
- public:
+struct PerceptionComponent {
   struct Params {
     std::string mode = "fixed";  ///< fixed (the authors' code), hyper, full (the paper)
     /// The SGP, the surface, the frontiers and J_gp (flat keys: inducing_points, r_oc, k_m, …).
@@ -28,18 +27,9 @@ class PerceptionComponent : public runtime::WorkerComponent {
     std::vector<std::string> validate() const;
   };
 
-  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
   static const runtime::Endpoints& endpoints();
-
-  PerceptionComponent(runtime::Context& context, const Params& params);
-  ~PerceptionComponent() override;
-
- private:
-  struct Impl;
-  void run() override;
-
-  Params params_;
-  std::unique_ptr<Impl> impl_;
+  /// The component, not started.
+  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::perception

@@ -17,6 +17,7 @@
 #include "runtime/reader.hpp"
 #include "runtime/schedule.hpp"
 #include "runtime/stamp.hpp"
+#include "runtime/worker_component.hpp"
 #include "runtime/writer.hpp"
 
 namespace gpmppi::planner {
@@ -63,23 +64,38 @@ const rt::TopicKeys& PlannerComponent::topics() {
   return topics;
 }
 
-struct PlannerComponent::Impl {
-  Impl(rt::Runtime& runtime, const std::string& cmd_vel, const Params& p,
-       std::function<void()> wake)
-      : controller(mppi::parse_controller(p.controller)),
+namespace {
+
+// The running component: its thread, its readers and writers, and its state.
+struct Planner final : rt::WorkerComponent {
+  Planner(rt::Context& c, const PlannerComponent::Params& p)
+      : WorkerComponent(c),
+        params_(p),
+        controller(mppi::parse_controller(p.controller)),
         optimizer(optimizer_params(p.mppi, controller)),
         guidance(controller, p.guidance),
-        odom(runtime, rt::topics::kOdom, wake),
-        costmap(runtime, rt::topics::kCostmap, wake),
-        subgoal(runtime, rt::topics::kSubgoal, wake),
-        goal(runtime, rt::topics::kGoal, wake),
-        clock(runtime, rt::topics::kClock, wake),
-        plan(runtime, rt::topics::kPlan),
-        diagnostics(runtime, rt::topics::kDiagnostics),
-        runtime(runtime),
-        cmd_vel_name(cmd_vel),
+        odom(c.runtime, rt::topics::kOdom, worker_.waker()),
+        costmap(c.runtime, rt::topics::kCostmap, worker_.waker()),
+        subgoal(c.runtime, rt::topics::kSubgoal, worker_.waker()),
+        goal(c.runtime, rt::topics::kGoal, worker_.waker()),
+        clock(c.runtime, rt::topics::kClock, worker_.waker()),
+        plan(c.runtime, rt::topics::kPlan),
+        diagnostics(c.runtime, rt::topics::kDiagnostics),
+        runtime(c.runtime),
+        cmd_vel_name(rt::topic_name(c.remap, "cmd_vel", PlannerComponent::topics())),
         cmd_vel_stamped(p.cmd_vel_stamped),
-        base_frame(p.base_frame) {}
+        base_frame(p.base_frame) {
+    goal_tolerance = p.goal_tolerance;
+    goal_yaw_tolerance = p.goal_yaw_tolerance;
+    predicted.reserve(static_cast<std::size_t>(p.mppi.horizon));
+    // Every stride-th step, so that kShownRollouts whole rollouts fit the message.
+    const int steps_per_rollout =
+        static_cast<int>(gpmppi_msgs::msg::Plan_Constants::ROLLOUT_CAPACITY) / kShownRollouts;
+    rollout_stride = (p.mppi.horizon + steps_per_rollout - 1) / steps_per_rollout;
+    rollouts.reserve(gpmppi_msgs::msg::Plan_Constants::ROLLOUT_CAPACITY);
+  }
+  ~Planner() override { stop(); }
+  void run() override;
 
   // The one cmd_vel topic carries one type: Twist, or TwistStamped for a robot that wants it.
   void make_cmd_writer() {
@@ -225,6 +241,7 @@ struct PlannerComponent::Impl {
     });
   }
 
+  const PlannerComponent::Params params_;
   mppi::Controller controller;
   mppi::Optimizer optimizer;
   mppi::Guidance guidance;
@@ -265,6 +282,7 @@ struct PlannerComponent::Impl {
   bool said_waiting_for_goal = false;
   rt::CycleStats stats;
 };
+}  // namespace
 
 const rt::Endpoints& PlannerComponent::endpoints() {
   static const rt::Endpoints endpoints{
@@ -279,25 +297,13 @@ const rt::Endpoints& PlannerComponent::endpoints() {
   return endpoints;
 }
 
-PlannerComponent::PlannerComponent(rt::Context& context, const Params& params)
-    : WorkerComponent(context), params_(params) {
-  impl_ =
-      std::make_unique<Impl>(context.runtime, rt::topic_name(context.remap, "cmd_vel", topics()),
-                             params_, worker_.waker());
-  impl_->goal_tolerance = params_.goal_tolerance;
-  impl_->goal_yaw_tolerance = params_.goal_yaw_tolerance;
-  impl_->predicted.reserve(static_cast<std::size_t>(params_.mppi.horizon));
-  // Every stride-th step, so that kShownRollouts whole rollouts fit the message.
-  const int steps_per_rollout =
-      static_cast<int>(gpmppi_msgs::msg::Plan_Constants::ROLLOUT_CAPACITY) / kShownRollouts;
-  impl_->rollout_stride = (params_.mppi.horizon + steps_per_rollout - 1) / steps_per_rollout;
-  impl_->rollouts.reserve(gpmppi_msgs::msg::Plan_Constants::ROLLOUT_CAPACITY);
+std::unique_ptr<rt::Component> PlannerComponent::make(rt::Context& context,
+                                                      const Params& params) {
+  return std::make_unique<Planner>(context, params);
 }
 
-PlannerComponent::~PlannerComponent() { stop(); }
-
-void PlannerComponent::run() {
-  Impl& s = *impl_;
+void Planner::run() {
+  Planner& s = *this;
   if (mode_ == rt::Mode::kRealtime) {
     s.make_cmd_writer();
     const auto period = rt::to_duration(params_.mppi.dt);

@@ -12,12 +12,10 @@
 #include "mppi/presets.hpp"
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker_component.hpp"
 
 namespace gpmppi::planner {
 
-class PlannerComponent : public runtime::WorkerComponent {
- public:
+struct PlannerComponent {
   struct Params {
     std::string controller = "gp_mppi_rm";  ///< mppi, log_mppi, gp_mppi_sm, gp_mppi_rm
     /// Sets the defaults of mppi and guidance (core/mppi/presets.hpp): gpmppi, paper, authors.
@@ -64,18 +62,9 @@ class PlannerComponent : public runtime::WorkerComponent {
   /// cmd_vel (/cmd_vel): remap it to a command mux's input (cmd_mux, navigation).
   static const runtime::TopicKeys& topics();
 
-  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
   static const runtime::Endpoints& endpoints();
-
-  PlannerComponent(runtime::Context& context, const Params& params);
-  ~PlannerComponent() override;
-
- private:
-  struct Impl;
-  void run() override;
-
-  Params params_;
-  std::unique_ptr<Impl> impl_;
+  /// The component, not started.
+  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::planner

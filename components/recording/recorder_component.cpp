@@ -312,6 +312,10 @@ const rt::Endpoints& RecorderComponent::endpoints() {
   return endpoints;
 }
 
+std::unique_ptr<rt::Component> RecorderComponent::make(rt::Context& context, const Params& params) {
+  return std::make_unique<RecorderComponent>(context, params);
+}
+
 RecorderComponent::RecorderComponent(rt::Context& context, const Params& params)
     : WorkerComponent(context), params_(params) {
   if (std::filesystem::path(params_.output).is_relative() && !context.base_dir.empty()) {

@@ -60,6 +60,9 @@ class RecorderComponent : public runtime::WorkerComponent {
   /// Subscribes to any topic (which ones its params pick); publishes none.
   static const runtime::Endpoints& endpoints();
 
+  /// The component, not started (for the registry; status() needs the type itself).
+  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
+
   RecorderComponent(runtime::Context& context, const Params& params);
   ~RecorderComponent() override;
   Status status() const;

@@ -11,6 +11,7 @@
 #include "runtime/log.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
+#include "runtime/worker_component.hpp"
 #include "runtime/writer.hpp"
 
 namespace gpmppi::ros2_bridge {
@@ -40,27 +41,32 @@ const rt::TopicKeys& BridgeComponent::topics() {
   return topics;
 }
 
-struct BridgeComponent::Impl {
-  Impl(rt::Context& c, const std::string& frame_id, std::function<void()> wake)
-      : outputs(frame_id),
-        points_name(rt::topic_name(c.remap, "points", topics())),
-        odom_name(rt::topic_name(c.remap, "odom", topics())),
-        goal_name(rt::topic_name(c.remap, "goal", topics())),
-        grid_name(rt::topic_name(c.remap, "costmap_grid", topics())),
-        path_name(rt::topic_name(c.remap, "path", topics())),
-        markers_name(rt::topic_name(c.remap, "markers", topics())),
-        clock_name(rt::topic_name(c.remap, "clock", topics())),
-        tf_name(rt::topic_name(c.remap, "tf", topics())),
-        tf_static_name(rt::topic_name(c.remap, "tf_static", topics())),
-        points_in(c.runtime, {points_name, rt::QosProfile::kSensorData}, wake),
-        odom_in(c.runtime, {odom_name, rt::QosProfile::kSensorData}, wake, 100),
-        goal_in(c.runtime, {goal_name, rt::QosProfile::kCommand}, wake),
-        costmap_in(c.runtime, rt::topics::kCostmap, wake),
-        plan_in(c.runtime, rt::topics::kPlan, wake),
-        subgoal_in(c.runtime, rt::topics::kSubgoal, wake),
-        clock_in(c.runtime, rt::topics::kClock, wake),
-        tf_in(c.runtime, {tf_name, rt::QosProfile::kSensorData}, wake, 100),
-        tf_static_in(c.runtime, {tf_static_name, rt::QosProfile::kLatched}, wake, 100),
+namespace {
+
+// The running component: its thread, its readers and writers, and its state.
+struct Bridge final : rt::WorkerComponent {
+  Bridge(rt::Context& c, const BridgeComponent::Params& p)
+      : WorkerComponent(c),
+        params_(p),
+        outputs(p.frame_id),
+        points_name(rt::topic_name(c.remap, "points", BridgeComponent::topics())),
+        odom_name(rt::topic_name(c.remap, "odom", BridgeComponent::topics())),
+        goal_name(rt::topic_name(c.remap, "goal", BridgeComponent::topics())),
+        grid_name(rt::topic_name(c.remap, "costmap_grid", BridgeComponent::topics())),
+        path_name(rt::topic_name(c.remap, "path", BridgeComponent::topics())),
+        markers_name(rt::topic_name(c.remap, "markers", BridgeComponent::topics())),
+        clock_name(rt::topic_name(c.remap, "clock", BridgeComponent::topics())),
+        tf_name(rt::topic_name(c.remap, "tf", BridgeComponent::topics())),
+        tf_static_name(rt::topic_name(c.remap, "tf_static", BridgeComponent::topics())),
+        points_in(c.runtime, {points_name, rt::QosProfile::kSensorData}, worker_.waker()),
+        odom_in(c.runtime, {odom_name, rt::QosProfile::kSensorData}, worker_.waker(), 100),
+        goal_in(c.runtime, {goal_name, rt::QosProfile::kCommand}, worker_.waker()),
+        costmap_in(c.runtime, rt::topics::kCostmap, worker_.waker()),
+        plan_in(c.runtime, rt::topics::kPlan, worker_.waker()),
+        subgoal_in(c.runtime, rt::topics::kSubgoal, worker_.waker()),
+        clock_in(c.runtime, rt::topics::kClock, worker_.waker()),
+        tf_in(c.runtime, {tf_name, rt::QosProfile::kSensorData}, worker_.waker(), 100),
+        tf_static_in(c.runtime, {tf_static_name, rt::QosProfile::kLatched}, worker_.waker(), 100),
         points_out(c.runtime, rt::topics::kPoints),
         odom_out(c.runtime, rt::topics::kOdom),
         goal_out(c.runtime, rt::topics::kGoal),
@@ -68,6 +74,10 @@ struct BridgeComponent::Impl {
         path_out(c.runtime, {path_name, rt::QosProfile::kStream}),
         markers_out(c.runtime, {markers_name, rt::QosProfile::kStream}),
         clock_out(c.runtime, {clock_name, rt::QosProfile::kCommand}) {}
+  ~Bridge() override { stop(); }
+  void run() override;
+
+  const BridgeComponent::Params params_;
 
   StandardOutputs outputs;  // the costmap, plan and guidance as standard messages
   std::string points_name, odom_name, goal_name, grid_name, path_name, markers_name, clock_name,
@@ -112,6 +122,7 @@ struct BridgeComponent::Impl {
   std::uint32_t seq = 0, goal_id = 0;
   rt::RateLimitedLog log{"ros2_bridge"};
 };
+}  // namespace
 
 const rt::Endpoints& BridgeComponent::endpoints() {
   static const rt::Endpoints endpoints{
@@ -134,15 +145,12 @@ const rt::Endpoints& BridgeComponent::endpoints() {
   return endpoints;
 }
 
-BridgeComponent::BridgeComponent(rt::Context& context, const Params& params)
-    : WorkerComponent(context),
-      params_(params),
-      impl_(std::make_unique<Impl>(context, params.frame_id, worker_.waker())) {}
+std::unique_ptr<rt::Component> BridgeComponent::make(rt::Context& context, const Params& params) {
+  return std::make_unique<Bridge>(context, params);
+}
 
-BridgeComponent::~BridgeComponent() { stop(); }
-
-void BridgeComponent::run() {
-  Impl& s = *impl_;
+void Bridge::run() {
+  Bridge& s = *this;
   const Mount from_params{params_.sensor_x, params_.sensor_y, params_.sensor_z, params_.sensor_yaw};
   const auto max_gap_ns = static_cast<std::int64_t>(params_.max_pose_gap * 1e9);
   const bool tf_pose = params_.pose_source == "tf";

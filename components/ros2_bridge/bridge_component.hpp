@@ -13,12 +13,10 @@
 
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker_component.hpp"
 
 namespace gpmppi::ros2_bridge {
 
-class BridgeComponent : public runtime::WorkerComponent {
- public:
+struct BridgeComponent {
   struct Params {
     std::string frame_id = "odom";         ///< frame of the outputs: the odometry's parent frame
     std::string base_frame = "base_link";  ///< the odometry's child frame
@@ -53,18 +51,9 @@ class BridgeComponent : public runtime::WorkerComponent {
   /// The topics a launch file may remap (remap: {points: /velodyne_points}), with their defaults.
   static const runtime::TopicKeys& topics();
 
-  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
   static const runtime::Endpoints& endpoints();
-
-  BridgeComponent(runtime::Context& context, const Params& params);
-  ~BridgeComponent() override;
-
- private:
-  struct Impl;
-  void run() override;
-
-  Params params_;
-  std::unique_ptr<Impl> impl_;
+  /// The component, not started.
+  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::ros2_bridge

@@ -32,11 +32,12 @@ struct ComponentFactory {
 
 class Registry {
  public:
-  /// Registers component C, built as C(Context&, const C::Params&); C::Params has visit() and
-  /// validate(), and may have check_files(base_dir): what is wrong with the files it names (a
-  /// world that does not load), so that a launch refuses them before anything starts. C may have
-  /// a static topics(): the topic keys its launch entry may remap. C has a static endpoints():
-  /// the topics it publishes and subscribes to.
+  /// Registers component type C (docs/design.md, Components): C::make(Context&, const
+  /// C::Params&) builds one, not started; C::Params has visit() and validate(), and may have
+  /// check_files(base_dir): what is wrong with the files it names (a world that does not load), so
+  /// that a launch refuses them before anything starts. C may have a static topics(): the topic
+  /// keys its launch entry may remap. C has a static endpoints(): the topics it publishes and
+  /// subscribes to (DDS-Security permissions, docs/security.md).
   template <class C>
   void add(const std::string& type, std::string summary) {
     using P = typename C::Params;
@@ -56,7 +57,7 @@ class Registry {
     f.create = [type](Context& context, const YAML::Node& node) -> std::unique_ptr<Component> {
       P params;
       if (!parse_params(node, type, params).empty()) return nullptr;
-      return std::make_unique<C>(context, params);
+      return C::make(context, params);
     };
     if constexpr (requires { C::topics(); }) f.topics = C::topics();
     f.endpoints = C::endpoints();

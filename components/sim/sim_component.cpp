@@ -19,6 +19,7 @@
 #include "runtime/reader.hpp"
 #include "runtime/schedule.hpp"
 #include "runtime/stamp.hpp"
+#include "runtime/worker_component.hpp"
 #include "runtime/writer.hpp"
 #include "sim/conversions.hpp"
 #include "sim/episode.hpp"
@@ -90,9 +91,14 @@ std::vector<std::string> SimComponent::Params::check_files(const std::string& ba
   return errors;
 }
 
-struct SimComponent::Impl {
-  Impl(rt::Context& c, World world, const Params& p, std::function<void()> wake)
-      : scene(std::move(world)),
+namespace {
+
+// The running component: its thread, its readers and writers, and its state.
+struct Sim final : rt::WorkerComponent {
+  Sim(rt::Context& c, const SimComponent::Params& p)
+      : WorkerComponent(c),
+        params_(with_paths(p, c.base_dir)),
+        scene(load(params_.world)),
         lidar(lidar_of(p), static_cast<std::uint64_t>(p.seed)),
         drive(p.base, BaseState{p.start.x, p.start.y, p.start.yaw, 0, 0}),
         episode(episode_of(p)),
@@ -100,23 +106,32 @@ struct SimComponent::Impl {
         odom(c.runtime, rt::renamed(rt::topics::kOdom, name(c, "odom"))),
         points(c.runtime, rt::renamed(rt::topics::kPoints, name(c, "points"))),
         goal(c.runtime, rt::renamed(rt::topics::kGoal, name(c, "goal"))),
-        cmd(c.runtime, rt::renamed(rt::topics::kCmdVel, name(c, "cmd_vel")), std::move(wake)),
+        cmd(c.runtime, rt::renamed(rt::topics::kCmdVel, name(c, "cmd_vel")), worker_.waker()),
         diagnostics(c.runtime, rt::topics::kDiagnostics),
         episode_end(c.runtime, rt::topics::kEpisode) {}
+  ~Sim() override { stop(); }
+  void run() override;
+
+  // The world and the trajectory relative to the launch file.
+  static SimComponent::Params with_paths(SimComponent::Params p, const std::string& base_dir) {
+    p.world = resolve(p.world, base_dir);
+    if (!p.trajectory.empty()) p.trajectory = resolve(p.trajectory, base_dir);
+    return p;
+  }
 
   // The DDS name of a topic key under the entry's remap; the reader or writer copies it before
   // the temporary goes.
   static std::string name(const rt::Context& c, const std::string& key) {
-    return rt::topic_name(c.remap, key, topics());
+    return rt::topic_name(c.remap, key, SimComponent::topics());
   }
 
   // The LiDAR scans once every scan_every ticks; the episode ends at the goal pose.
-  static LidarParams lidar_of(const Params& p) {
+  static LidarParams lidar_of(const SimComponent::Params& p) {
     LidarParams l = p.lidar;
     l.rate_hz = p.control_hz / p.scan_every;
     return l;
   }
-  static EpisodeParams episode_of(const Params& p) {
+  static EpisodeParams episode_of(const SimComponent::Params& p) {
     EpisodeParams e = p.episode;
     e.goal_x = p.goal.x;
     e.goal_y = p.goal.y;
@@ -124,6 +139,7 @@ struct SimComponent::Impl {
     return e;
   }
 
+  const SimComponent::Params params_;
   Scene scene;
   Lidar lidar;
   DiffDrive drive;
@@ -140,6 +156,7 @@ struct SimComponent::Impl {
   std::vector<std::array<double, 6>> trajectory;
   double distance = 0;
 };
+}  // namespace
 
 const rt::TopicKeys& SimComponent::topics() {
   static const rt::TopicKeys topics{
@@ -163,18 +180,12 @@ const rt::Endpoints& SimComponent::endpoints() {
   return endpoints;
 }
 
-SimComponent::SimComponent(rt::Context& context, const Params& params)
-    : WorkerComponent(context), params_(params) {
-  World world = load(resolve(params_.world, context.base_dir));
-  if (!params_.trajectory.empty())
-    params_.trajectory = resolve(params_.trajectory, context.base_dir);
-  impl_ = std::make_unique<Impl>(context, std::move(world), params_, worker_.waker());
+std::unique_ptr<rt::Component> SimComponent::make(rt::Context& context, const Params& params) {
+  return std::make_unique<Sim>(context, params);
 }
 
-SimComponent::~SimComponent() { stop(); }
-
-void SimComponent::run() {
-  Impl& s = *impl_;
+void Sim::run() {
+  Sim& s = *this;
   const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / params_.control_hz));
   const double dt = period_ns * 1e-9;
   s.goal.publish([&](gpmppi_msgs::msg::Goal& g) {

@@ -9,15 +9,13 @@
 
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
-#include "runtime/worker_component.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/episode.hpp"
 #include "sim/lidar.hpp"
 
 namespace gpmppi::sim {
 
-class SimComponent : public runtime::WorkerComponent {
- public:
+struct SimComponent {
   struct Params {
     std::string world;              ///< .yaml, .world, .sdf or .csv; relative to the launch file
     runtime::Pose2D start;          ///< [m, m, rad]
@@ -59,20 +57,9 @@ class SimComponent : public runtime::WorkerComponent {
   /// The topics a launch file may remap: a robot driver in between (docs/ros2.md) takes the
   /// simulator's data off the stack's names.
   static const runtime::TopicKeys& topics();
-  /// What it publishes and subscribes to (DDS-Security permissions, docs/security.md).
   static const runtime::Endpoints& endpoints();
-
-  /// Throws runtime::ConfigError when the world cannot be loaded.
-
-  SimComponent(runtime::Context& context, const Params& params);
-  ~SimComponent() override;
-
- private:
-  struct Impl;
-  void run() override;
-
-  Params params_;
-  std::unique_ptr<Impl> impl_;
+  /// The component, not started. Throws runtime::ConfigError when the world cannot be loaded.
+  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::sim

@@ -138,8 +138,8 @@ class RangeCheck {
   void operator()(const char*, bool, const Field& = {}) {}
   /// Poses, nested and flat structs.
   template <class K, class T>
-  requires(!std::is_arithmetic_v<T> && !std::is_same_v<T, std::string>)
-  void operator()(const K&, const T&, const Field& = {}) {}
+  requires(!std::is_arithmetic_v<T> && !std::is_same_v<T, std::string>) void operator()(
+      const K&, const T&, const Field& = {}) {}
 
  private:
   static std::string must(const Field& f, bool integer) {

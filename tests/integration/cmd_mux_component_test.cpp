@@ -39,9 +39,9 @@ TEST(CmdMuxComponent, TeleopOverridesTheNavigationAndTheEstopHoldsZero) {
   rt::Context context{runtime, rt::Mode::kRealtime, "test", ""};
   CmdMuxComponent::Params p;
   p.diagnostics_hz = 20;
-  CmdMuxComponent mux(context, p);
+  auto mux = CmdMuxComponent::make(context, p);
   ::testing::internal::CaptureStderr();
-  mux.start();
+  mux->start();
   ASSERT_TRUE(navigation.wait_for_readers(1, 10s));
   ASSERT_TRUE(teleop.wait_for_readers(1, 10s));
   ASSERT_TRUE(base.wait_for_writers(1, 10s));
@@ -83,7 +83,7 @@ TEST(CmdMuxComponent, TeleopOverridesTheNavigationAndTheEstopHoldsZero) {
   std_msgs::msg::Bool off;
   estop.write(off);
   EXPECT_TRUE(state_is("none"));
-  mux.stop();
+  mux->stop();
   EXPECT_GT(cycle_ms_max, 0.0f);
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("cmd_mux: navigation -> teleop"), std::string::npos) << err;

@@ -85,9 +85,9 @@ TEST(CostmapComponent, OneCostmapPerCloudWithItsStampAndBadCloudsRefused) {
   Harness h(161);
   rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
   CostmapComponent::Params p;
-  CostmapComponent component(context, p);
+  auto component = CostmapComponent::make(context, p);
   ::testing::internal::CaptureStderr();
-  component.start();
+  component->start();
   ASSERT_TRUE(h.points.wait_for_readers(1, 10s));
 
   h.publish(7, 0);
@@ -103,7 +103,7 @@ TEST(CostmapComponent, OneCostmapPerCloudWithItsStampAndBadCloudsRefused) {
   ASSERT_TRUE(got);
   EXPECT_EQ(got->first, 10);
   EXPECT_EQ(got->second, 0);  // free in front of the box
-  component.stop();
+  component->stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("costmap: refused 1 non-finite points of a cloud"), std::string::npos) << err;
 }
@@ -116,8 +116,8 @@ TEST(CostmapComponent, InRealtimeTheWindowFollowsTheOdometryAndKeepsTheScansSour
   Harness h(198);
   rt::Writer<gpmppi_msgs::msg::Odometry> odom(h.runtime, rt::topics::kOdom);
   rt::Context context{h.runtime, rt::Mode::kRealtime, "test", ""};
-  CostmapComponent component(context, CostmapComponent::Params{});
-  component.start();
+  auto component = CostmapComponent::make(context, CostmapComponent::Params{});
+  component->start();
   ASSERT_TRUE(h.points.wait_for_readers(1, 10s));
   ASSERT_TRUE(odom.wait_for_readers(1, 10s));
   ASSERT_TRUE(h.costmap.wait_for_writers(1, 10s));
@@ -145,7 +145,7 @@ TEST(CostmapComponent, InRealtimeTheWindowFollowsTheOdometryAndKeepsTheScansSour
       });
     }
   }
-  component.stop();
+  component->stop();
   EXPECT_EQ(stamps, (std::vector<std::pair<std::int32_t, std::int32_t>>{{8, 7}, {9, 7}}));
 }
 
@@ -156,13 +156,13 @@ TEST(CostmapComponent, SavesTheOctoMapOnRequestAsOctoMapReadsIt) {
   const auto bt = gpmppi::testing::test_dir("gpmppi_costmap_test") / "snapshot.bt";
   std::filesystem::remove(bt);
   p.snapshot = bt.string();
-  CostmapComponent component(context, p);
+  auto component = CostmapComponent::make(context, p);
   ::testing::internal::CaptureStderr();
-  component.start();
+  component->start();
   ASSERT_TRUE(h.points.wait_for_readers(1, 10s));
   h.publish(1, 0);
   ASSERT_TRUE(h.next(2.32, 0.0));
-  component.save();  // what SIGUSR1 to `gpmppi launch` does
+  component->save();  // what SIGUSR1 to `gpmppi launch` does
   ASSERT_TRUE(gpmppi::testing::eventually([&] { return std::filesystem::exists(bt); }, 5s));
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("costmap: OctoMap written to " + bt.string()), std::string::npos) << err;
@@ -178,7 +178,7 @@ TEST(CostmapComponent, SavesTheOctoMapOnRequestAsOctoMapReadsIt) {
   EXPECT_FALSE(tree.isNodeOccupied(before));
   h.publish(2, 0.5);  // the map goes on after a snapshot, and is written again on stop
   ASSERT_TRUE(h.next(2.32, 0.0));
-  component.stop();
+  component->stop();
   std::filesystem::remove(bt);
 }
 

@@ -122,9 +122,9 @@ struct Harness {
 TEST(PerceptionComponent, OneSubgoalPerCloudAndBadCloudsSayWhy) {
   Harness h(162);
   rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
-  PerceptionComponent component(context, PerceptionComponent::Params{});
+  auto component = PerceptionComponent::make(context, PerceptionComponent::Params{});
   ::testing::internal::CaptureStderr();
-  component.start();
+  component->start();
   ASSERT_TRUE(h.points.wait_for_readers(1, 10s));
   ASSERT_TRUE(h.goal.wait_for_readers(1, 10s));
   h.publish_goal(20, 0);
@@ -150,7 +150,7 @@ TEST(PerceptionComponent, OneSubgoalPerCloudAndBadCloudsSayWhy) {
   ASSERT_TRUE(got);
   EXPECT_EQ(got->source_sec, 9);
   EXPECT_EQ(got->status, k::FRONTIER);
-  component.stop();
+  component->stop();
   const auto surfaces = h.surfaces();  // one per usable cloud
   ASSERT_EQ(surfaces.size(), 2u);
   EXPECT_GE(surfaces[0], 1u);
@@ -162,14 +162,14 @@ TEST(PerceptionComponent, OneSubgoalPerCloudAndBadCloudsSayWhy) {
 TEST(PerceptionComponent, RealtimeCloudBeforeAnyGoalSaysNoGoal) {
   Harness h(163);
   rt::Context context{h.runtime, rt::Mode::kRealtime, "test", ""};
-  PerceptionComponent component(context, PerceptionComponent::Params{});
-  component.start();
+  auto component = PerceptionComponent::make(context, PerceptionComponent::Params{});
+  component->start();
   ASSERT_TRUE(h.points.wait_for_readers(1, 10s));
   h.publish_cloud(3, 0);
   const auto got = h.next_subgoal();
   ASSERT_TRUE(got);
   EXPECT_EQ(got->status, k::NO_GOAL);
-  component.stop();
+  component->stop();
 }
 
 // The core's RecommenderParams own the keys (flat); every message names a key as the file spells

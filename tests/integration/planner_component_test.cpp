@@ -122,8 +122,8 @@ PlannerComponent::Params params() {
 TEST(PlannerComponent, LockstepDrivesABaseToAGoalFiveMetresAway) {
   Harness h(151);
   rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
-  PlannerComponent planner(context, params());
-  planner.start();
+  auto planner = PlannerComponent::make(context, params());
+  planner->start();
   h.publish_goal(5, 0, 0);
   sim::DiffDrive base(sim::DiffDriveParams{}, {});
   int k = 0, plans = 0;
@@ -140,7 +140,7 @@ TEST(PlannerComponent, LockstepDrivesABaseToAGoalFiveMetresAway) {
       ++plans;
     });
   }
-  planner.stop();
+  planner->stop();
   EXPECT_LT(closest, 0.25);
   EXPECT_GT(plans, 0);
 }
@@ -150,9 +150,9 @@ TEST(PlannerComponent, BadInputsAreRefusedCountedAndGiveZeroVelocity) {
   rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
   auto p = params();
   p.lockstep_deadline = 1;
-  PlannerComponent planner(context, p);
+  auto planner = PlannerComponent::make(context, p);
   ::testing::internal::CaptureStderr();
-  planner.start();
+  planner->start();
   h.publish_goal(5, 0, 0);
   sim::BaseState s{};
   auto c = h.tick(0, s);
@@ -166,7 +166,7 @@ TEST(PlannerComponent, BadInputsAreRefusedCountedAndGiveZeroVelocity) {
   ASSERT_TRUE(c);
   EXPECT_GT((*c)[0], 0.0);
   c = h.tick(3, s, 0);  // a costmap of zero size: refused, so the scan's costmap never comes
-  planner.stop();
+  planner->stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("planner: refused odometry with a non-finite value (1 so far)"),
             std::string::npos)
@@ -219,9 +219,9 @@ TEST(PlannerComponent, RealtimeJudgesInputAgesByTheirStamps) {
   rt::Context context{h.runtime, rt::Mode::kRealtime, "test", ""};
   auto p = params();
   p.controller = "gp_mppi_sm";
-  PlannerComponent planner(context, p);
+  auto planner = PlannerComponent::make(context, p);
   ::testing::internal::CaptureStderr();
-  planner.start();
+  planner->start();
   std::int64_t ns = 10'000'000'000;
   // Fresh inputs but no goal for over 2 s: it says, once, that it waits for one.
   for (const auto until = std::chrono::steady_clock::now() + 2500ms;
@@ -248,7 +248,7 @@ TEST(PlannerComponent, RealtimeJudgesInputAgesByTheirStamps) {
        std::chrono::steady_clock::now() < until;) {
     EXPECT_EQ(run_realtime(h, ns, 800'000'000, 0, 10).moving, 0);
   }
-  planner.stop();
+  planner->stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
   const std::string waiting = "planner: waiting for a goal on rt/gpmppi/goal (1 writers)";
   ASSERT_NE(err.find(waiting), std::string::npos) << err;
@@ -326,12 +326,12 @@ TEST(PlannerComponent, GoalAtInfinityIsRefused) {
   rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
   auto p = params();
   p.lockstep_deadline = 0.5;
-  PlannerComponent planner(context, p);
+  auto planner = PlannerComponent::make(context, p);
   ::testing::internal::CaptureStderr();
-  planner.start();
+  planner->start();
   h.publish_goal(INFINITY, 0, 0);
   const auto c = h.tick(0, {});
-  planner.stop();
+  planner->stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
   ASSERT_TRUE(c);
   EXPECT_EQ((*c)[0], 0.0);
@@ -359,8 +359,8 @@ TEST(PlannerComponent, CmdVelIsTwistStampedWhenAskedWithTheOdometrysStamp) {
   rt::Context context{stack, rt::Mode::kLockstep, "test", ""};
   auto p = params();
   p.cmd_vel_stamped = true;
-  PlannerComponent planner(context, p);
-  planner.start();
+  auto planner = PlannerComponent::make(context, p);
+  planner->start();
   // The planner lives in another participant here: let discovery finish before the tick.
   ASSERT_TRUE(h.clock.wait_for_readers(1, 10s));
   ASSERT_TRUE(h.costmap.wait_for_readers(1, 10s));
@@ -377,7 +377,7 @@ TEST(PlannerComponent, CmdVelIsTwistStampedWhenAskedWithTheOdometrysStamp) {
           [&](const geometry_msgs::msg::TwistStamped& t, const rt::SampleMeta&) { got = t; });
     }
   }
-  planner.stop();
+  planner->stop();
   ASSERT_TRUE(got);
   EXPECT_EQ(got->header().frame_id(), "base_link");
   EXPECT_EQ(got->header().stamp().sec(), 0);  // a tick's odometry stamp: k / 30 s, k < 25

@@ -126,7 +126,7 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
   rt::Context context{stack, rt::Mode::kRealtime, "test", "", {{"points", "/lidar/points"}}};
   BridgeComponent::Params p;
   p.sensor_x = 0.5;
-  BridgeComponent bridge(context, p);
+  auto bridge = BridgeComponent::make(context, p);
   // The LiDAR on a mast: base_link <- mast (0.3 m ahead) <- velodyne (0.5 m up); as
   // robot_state_publisher latches it, before the bridge starts.
   tf2_msgs::msg::TFMessage tf;
@@ -141,7 +141,7 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
   tf.transforms()[1].transform().rotation().w(1);
   tf_static.write(tf);
   ::testing::internal::CaptureStderr();
-  bridge.start();
+  bridge->start();
   ASSERT_TRUE(tf_static.wait_for_readers(1, 10s));
   ASSERT_TRUE(lidar.wait_for_readers(1, 10s));
   ASSERT_TRUE(base.wait_for_readers(1, 10s));
@@ -229,7 +229,7 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
     EXPECT_EQ(m.clock().sec(), 42);
     EXPECT_EQ(m.clock().nanosec(), 7u);
   }));
-  bridge.stop();
+  bridge->stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(
       err.find("ros2_bridge: clouds in frame 'velodyne' placed with rt/tf_static base_link <- "
@@ -292,9 +292,9 @@ TEST(Ros2Bridge, WithPoseSourceTfTheCloudIsPlacedByOdomToBaseLinkOnTf) {
   BridgeComponent::Params p;
   p.pose_source = "tf";
   p.sensor_x = 0.5;
-  BridgeComponent bridge(context, p);
+  auto bridge = BridgeComponent::make(context, p);
   StderrToFile err(testing::test_dir("gpmppi_bridge_tf") / "stderr.txt");
-  bridge.start();
+  bridge->start();
   ASSERT_TRUE(tf.wait_for_readers(1, 10s));
   ASSERT_TRUE(lidar.wait_for_readers(1, 10s));
   ASSERT_TRUE(points.wait_for_writers(1, 10s));
@@ -324,7 +324,7 @@ TEST(Ros2Bridge, WithPoseSourceTfTheCloudIsPlacedByOdomToBaseLinkOnTf) {
   EXPECT_TRUE(
       gpmppi::testing::eventually([&] { return err.text().find(said) != std::string::npos; }, 10s))
       << err.text();
-  bridge.stop();
+  bridge->stop();
 }
 
 TEST(Ros2Bridge, AQosMismatchIsNamedOnBothSides) {

@@ -56,8 +56,8 @@ Recording drive(int domain, int ticks,
                       std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg"};
   Recording run;
   {
-    SimComponent sim(context, maze_params());
-    sim.start();
+    auto sim = SimComponent::make(context, maze_params());
+    sim->start();
     const auto give_up = std::chrono::steady_clock::now() + 120s;
     while (static_cast<int>(run.odometry.size()) < ticks &&
            std::chrono::steady_clock::now() < give_up) {
@@ -72,7 +72,7 @@ Recording drive(int domain, int ticks,
         cmd.write(command(static_cast<int>(run.odometry.size()) - 1));
       });
     }
-    sim.stop();
+    sim->stop();
   }
   diagnostics.take([&](const gpmppi_msgs::msg::Diagnostics& d, const rt::SampleMeta&) {
     run.refused = d.rejected();
@@ -126,9 +126,9 @@ TEST(SimComponent, LockstepWaitsForTheCommandAndGivesUpAtTheDeadline) {
                       std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg"};
   auto p = maze_params();
   p.lockstep_deadline = 0.5;
-  SimComponent sim(context, p);
+  auto sim = SimComponent::make(context, p);
   ::testing::internal::CaptureStderr();
-  sim.start();
+  sim->start();
   std::uint32_t final_ticks = 0;
   for (int i = 0; i < 100 && final_ticks == 0; ++i) {
     std::this_thread::sleep_for(50ms);
@@ -136,7 +136,7 @@ TEST(SimComponent, LockstepWaitsForTheCommandAndGivesUpAtTheDeadline) {
       final_ticks = d.cycles();
     });
   }
-  sim.stop();
+  sim->stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
   int clocks = 0;
   clock.take([&](const gpmppi_msgs::msg::Clock& c, const rt::SampleMeta&) {
@@ -189,7 +189,7 @@ TEST(SimComponent, MissingWorldIsAConfigError) {
   rt::Context context{runtime, rt::Mode::kLockstep, "test", "/nonexistent"};
   auto p = maze_params();
   try {
-    SimComponent sim(context, p);
+    auto sim = SimComponent::make(context, p);
     FAIL();
   } catch (const rt::ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),

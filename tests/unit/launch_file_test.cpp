@@ -22,7 +22,9 @@ class Probe : public Component {
       return v.take();
     }
   };
-  Probe(Context&, const Params&) {}
+  static std::unique_ptr<Component> make(Context&, const Params&) {
+    return std::make_unique<Probe>();
+  }
   static const Endpoints& endpoints() {
     static const Endpoints e;
     return e;
@@ -34,7 +36,6 @@ class Probe : public Component {
 // A component with remappable topics.
 class Edge : public Probe {
  public:
-  using Probe::Probe;
   static const TopicKeys& topics() {
     static const TopicKeys t{{"points", "/velodyne_points"}, {"odom", "/odom"}};
     return t;
