@@ -100,8 +100,7 @@ const rt::Endpoints& CostmapComponent::endpoints() {
   return endpoints;
 }
 
-std::unique_ptr<rt::Component> CostmapComponent::make(rt::Context& context,
-                                                      const Params& params) {
+std::unique_ptr<rt::Component> CostmapComponent::make(rt::Context& context, const Params& params) {
   return std::make_unique<Costmap>(context, params);
 }
 

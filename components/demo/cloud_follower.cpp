@@ -55,7 +55,7 @@ const runtime::Endpoints& CloudFollower::endpoints() {
 }
 
 std::unique_ptr<runtime::Component> CloudFollower::make(runtime::Context& context,
-                                                       const Params& params) {
+                                                        const Params& params) {
   return std::make_unique<Follower>(context, params);
 }
 

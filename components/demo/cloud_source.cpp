@@ -42,7 +42,7 @@ const runtime::Endpoints& CloudSource::endpoints() {
 }
 
 std::unique_ptr<runtime::Component> CloudSource::make(runtime::Context& context,
-                                                     const Params& params) {
+                                                      const Params& params) {
   return std::make_unique<Source>(context, params);
 }
 

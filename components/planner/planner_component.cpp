@@ -297,8 +297,7 @@ const rt::Endpoints& PlannerComponent::endpoints() {
   return endpoints;
 }
 
-std::unique_ptr<rt::Component> PlannerComponent::make(rt::Context& context,
-                                                      const Params& params) {
+std::unique_ptr<rt::Component> PlannerComponent::make(rt::Context& context, const Params& params) {
   return std::make_unique<Planner>(context, params);
 }
 
