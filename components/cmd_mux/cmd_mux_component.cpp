@@ -36,7 +36,6 @@ const rt::TopicKeys& CmdMuxComponent::topics() {
 
 namespace {
 
-// The running component: its thread, its readers and writers, and its state.
 struct CmdMux final : rt::WorkerComponent {
   CmdMux(rt::Context& c, const CmdMuxComponent::Params& p)
       : WorkerComponent(c),
@@ -91,11 +90,8 @@ struct CmdMux final : rt::WorkerComponent {
 
 const rt::Endpoints& CmdMuxComponent::endpoints() {
   static const rt::Endpoints endpoints{
-      {rt::Endpoint::kPublish, "cmd_vel"},
-      {rt::Endpoint::kPublish, std::string(rt::topics::kDiagnostics.name)},
-      {rt::Endpoint::kSubscribe, "navigation"},
-      {rt::Endpoint::kSubscribe, "teleop"},
-      {rt::Endpoint::kSubscribe, "estop"}};
+      rt::publishes("cmd_vel"), rt::publishes(rt::topics::kDiagnostics),
+      rt::subscribes("navigation"), rt::subscribes("teleop"), rt::subscribes("estop")};
   return endpoints;
 }
 

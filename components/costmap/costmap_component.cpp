@@ -33,7 +33,6 @@ std::vector<std::string> CostmapComponent::Params::validate() const {
 
 namespace {
 
-// The running component: its thread, its readers and writers, and its state.
 struct Costmap final : rt::WorkerComponent {
   Costmap(rt::Context& c, const CostmapComponent::Params& p)
       : WorkerComponent(c),
@@ -93,10 +92,8 @@ struct Costmap final : rt::WorkerComponent {
 
 const rt::Endpoints& CostmapComponent::endpoints() {
   static const rt::Endpoints endpoints{
-      {rt::Endpoint::kPublish, std::string(rt::topics::kCostmap.name)},
-      {rt::Endpoint::kPublish, std::string(rt::topics::kDiagnostics.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kPoints.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kOdom.name)}};
+      rt::publishes(rt::topics::kCostmap), rt::publishes(rt::topics::kDiagnostics),
+      rt::subscribes(rt::topics::kPoints), rt::subscribes(rt::topics::kOdom)};
   return endpoints;
 }
 

@@ -47,10 +47,9 @@ class Follower final : public runtime::WorkerComponent {
 }  // namespace
 
 const runtime::Endpoints& CloudFollower::endpoints() {
-  static const runtime::Endpoints endpoints{
-      {runtime::Endpoint::kPublish, std::string(runtime::topics::kCmdVel.name)},
-      {runtime::Endpoint::kPublish, std::string(runtime::topics::kDiagnostics.name)},
-      {runtime::Endpoint::kSubscribe, std::string(runtime::topics::kPoints.name)}};
+  static const runtime::Endpoints endpoints{runtime::publishes(runtime::topics::kCmdVel),
+                                            runtime::publishes(runtime::topics::kDiagnostics),
+                                            runtime::subscribes(runtime::topics::kPoints)};
   return endpoints;
 }
 

@@ -36,8 +36,7 @@ class Source final : public runtime::WorkerComponent {
 }  // namespace
 
 const runtime::Endpoints& CloudSource::endpoints() {
-  static const runtime::Endpoints endpoints{
-      {runtime::Endpoint::kPublish, std::string(runtime::topics::kPoints.name)}};
+  static const runtime::Endpoints endpoints{runtime::publishes(runtime::topics::kPoints)};
   return endpoints;
 }
 

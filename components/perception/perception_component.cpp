@@ -42,7 +42,6 @@ std::vector<std::string> PerceptionComponent::Params::validate() const {
 
 namespace {
 
-// The running component: its thread, its readers and writers, and its state.
 struct Perception final : rt::WorkerComponent {
   Perception(rt::Context& c, const PerceptionComponent::Params& p)
       : WorkerComponent(c),
@@ -137,10 +136,8 @@ struct Perception final : rt::WorkerComponent {
 
 const rt::Endpoints& PerceptionComponent::endpoints() {
   static const rt::Endpoints endpoints{
-      {rt::Endpoint::kPublish, std::string(rt::topics::kSubgoal.name)},
-      {rt::Endpoint::kPublish, std::string(rt::topics::kSurface.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kPoints.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kGoal.name)}};
+      rt::publishes(rt::topics::kSubgoal), rt::publishes(rt::topics::kSurface),
+      rt::subscribes(rt::topics::kPoints), rt::subscribes(rt::topics::kGoal)};
   return endpoints;
 }
 

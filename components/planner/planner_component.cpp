@@ -66,7 +66,6 @@ const rt::TopicKeys& PlannerComponent::topics() {
 
 namespace {
 
-// The running component: its thread, its readers and writers, and its state.
 struct Planner final : rt::WorkerComponent {
   Planner(rt::Context& c, const PlannerComponent::Params& p)
       : WorkerComponent(c),
@@ -285,15 +284,14 @@ struct Planner final : rt::WorkerComponent {
 }  // namespace
 
 const rt::Endpoints& PlannerComponent::endpoints() {
-  static const rt::Endpoints endpoints{
-      {rt::Endpoint::kPublish, "cmd_vel"},
-      {rt::Endpoint::kPublish, std::string(rt::topics::kPlan.name)},
-      {rt::Endpoint::kPublish, std::string(rt::topics::kDiagnostics.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kOdom.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kCostmap.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kSubgoal.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kGoal.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kClock.name)}};
+  static const rt::Endpoints endpoints{rt::publishes("cmd_vel"),
+                                       rt::publishes(rt::topics::kPlan),
+                                       rt::publishes(rt::topics::kDiagnostics),
+                                       rt::subscribes(rt::topics::kOdom),
+                                       rt::subscribes(rt::topics::kCostmap),
+                                       rt::subscribes(rt::topics::kSubgoal),
+                                       rt::subscribes(rt::topics::kGoal),
+                                       rt::subscribes(rt::topics::kClock)};
   return endpoints;
 }
 

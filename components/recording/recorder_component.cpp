@@ -308,7 +308,7 @@ struct RecorderComponent::Impl {
 };
 
 const rt::Endpoints& RecorderComponent::endpoints() {
-  static const rt::Endpoints endpoints{{rt::Endpoint::kSubscribe, "*"}};
+  static const rt::Endpoints endpoints{rt::subscribes("*")};
   return endpoints;
 }
 

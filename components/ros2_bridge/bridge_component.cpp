@@ -43,7 +43,6 @@ const rt::TopicKeys& BridgeComponent::topics() {
 
 namespace {
 
-// The running component: its thread, its readers and writers, and its state.
 struct Bridge final : rt::WorkerComponent {
   Bridge(rt::Context& c, const BridgeComponent::Params& p)
       : WorkerComponent(c),
@@ -125,23 +124,22 @@ struct Bridge final : rt::WorkerComponent {
 }  // namespace
 
 const rt::Endpoints& BridgeComponent::endpoints() {
-  static const rt::Endpoints endpoints{
-      {rt::Endpoint::kPublish, std::string(rt::topics::kPoints.name)},
-      {rt::Endpoint::kPublish, std::string(rt::topics::kOdom.name)},
-      {rt::Endpoint::kPublish, std::string(rt::topics::kGoal.name)},
-      {rt::Endpoint::kPublish, "costmap_grid"},
-      {rt::Endpoint::kPublish, "path"},
-      {rt::Endpoint::kPublish, "markers"},
-      {rt::Endpoint::kPublish, "clock"},
-      {rt::Endpoint::kSubscribe, "points"},
-      {rt::Endpoint::kSubscribe, "odom"},
-      {rt::Endpoint::kSubscribe, "goal"},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kCostmap.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kPlan.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kSubgoal.name)},
-      {rt::Endpoint::kSubscribe, std::string(rt::topics::kClock.name)},
-      {rt::Endpoint::kSubscribe, "tf"},
-      {rt::Endpoint::kSubscribe, "tf_static"}};
+  static const rt::Endpoints endpoints{rt::publishes(rt::topics::kPoints),
+                                       rt::publishes(rt::topics::kOdom),
+                                       rt::publishes(rt::topics::kGoal),
+                                       rt::publishes("costmap_grid"),
+                                       rt::publishes("path"),
+                                       rt::publishes("markers"),
+                                       rt::publishes("clock"),
+                                       rt::subscribes("points"),
+                                       rt::subscribes("odom"),
+                                       rt::subscribes("goal"),
+                                       rt::subscribes(rt::topics::kCostmap),
+                                       rt::subscribes(rt::topics::kPlan),
+                                       rt::subscribes(rt::topics::kSubgoal),
+                                       rt::subscribes(rt::topics::kClock),
+                                       rt::subscribes("tf"),
+                                       rt::subscribes("tf_static")};
   return endpoints;
 }
 

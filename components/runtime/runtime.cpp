@@ -14,6 +14,8 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <stdexcept>
 
+#include "config/enum_names.hpp"
+
 namespace gpmppi::runtime {
 
 namespace dds = eprosima::fastdds::dds;
@@ -30,24 +32,16 @@ SerializationCounts serialization_counts() {
   return {detail::serialized.load(), detail::deserialized.load()};
 }
 
-Transport parse_transport(const std::string& name) {
-  if (name == "loopback") return Transport::kLoopback;
-  if (name == "loopback-udp") return Transport::kLoopbackUdp;
-  if (name == "udp") return Transport::kUdp;
-  throw std::invalid_argument("transport (" + name + ") must be loopback, loopback-udp or udp");
+namespace {
+const config::EnumNames<Transport>& transport_names() {
+  static const config::EnumNames<Transport> names{"transport", {"loopback", "loopback-udp", "udp"}};
+  return names;
 }
+}  // namespace
 
-const char* to_string(Transport transport) {
-  switch (transport) {
-    case Transport::kLoopback:
-      return "loopback";
-    case Transport::kLoopbackUdp:
-      return "loopback-udp";
-    case Transport::kUdp:
-      return "udp";
-  }
-  return "?";
-}
+Transport parse_transport(const std::string& name) { return transport_names().parse(name); }
+
+const char* to_string(Transport transport) { return transport_names()(transport).c_str(); }
 
 namespace {
 

@@ -32,6 +32,17 @@ struct Endpoint {
   enum Kind { kPublish, kSubscribe } kind;
   std::string topic;
 };
+/// endpoints() lists read as what they say: {publishes(topics::kPlan), subscribes("cmd_vel")}.
+template <class Spec>
+Endpoint publishes(const Spec& spec) {
+  return {Endpoint::kPublish, std::string(spec.name)};
+}
+inline Endpoint publishes(const char* key) { return {Endpoint::kPublish, key}; }
+template <class Spec>
+Endpoint subscribes(const Spec& spec) {
+  return {Endpoint::kSubscribe, std::string(spec.name)};
+}
+inline Endpoint subscribes(const char* key) { return {Endpoint::kSubscribe, key}; }
 /// Which network a participant uses.
 enum class Transport {
   kLoopback,     ///< shared memory + UDP on 127.0.0.1 only, unicast discovery (tests, one host)

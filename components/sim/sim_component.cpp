@@ -93,7 +93,6 @@ std::vector<std::string> SimComponent::Params::check_files(const std::string& ba
 
 namespace {
 
-// The running component: its thread, its readers and writers, and its state.
 struct Sim final : rt::WorkerComponent {
   Sim(rt::Context& c, const SimComponent::Params& p)
       : WorkerComponent(c),
@@ -169,14 +168,13 @@ const rt::TopicKeys& SimComponent::topics() {
 }
 
 const rt::Endpoints& SimComponent::endpoints() {
-  static const rt::Endpoints endpoints{
-      {rt::Endpoint::kPublish, "clock"},
-      {rt::Endpoint::kPublish, "odom"},
-      {rt::Endpoint::kPublish, "points"},
-      {rt::Endpoint::kPublish, "goal"},
-      {rt::Endpoint::kPublish, std::string(rt::topics::kDiagnostics.name)},
-      {rt::Endpoint::kPublish, std::string(rt::topics::kEpisode.name)},
-      {rt::Endpoint::kSubscribe, "cmd_vel"}};
+  static const rt::Endpoints endpoints{rt::publishes("clock"),
+                                       rt::publishes("odom"),
+                                       rt::publishes("points"),
+                                       rt::publishes("goal"),
+                                       rt::publishes(rt::topics::kDiagnostics),
+                                       rt::publishes(rt::topics::kEpisode),
+                                       rt::subscribes("cmd_vel")};
   return endpoints;
 }
 

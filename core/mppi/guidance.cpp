@@ -4,22 +4,22 @@
 #include <limits>
 #include <stdexcept>
 
+#include "config/enum_names.hpp"
 #include "config/violations.hpp"
 
 namespace gpmppi::mppi {
 
-const std::vector<std::string>& controller_names() {
-  static const std::vector<std::string> names{"mppi", "log_mppi", "gp_mppi_sm", "gp_mppi_rm"};
-  return names;
+namespace {
+const config::EnumNames<Controller>& names() {
+  static const config::EnumNames<Controller> n{"controller",
+                                               {"mppi", "log_mppi", "gp_mppi_sm", "gp_mppi_rm"}};
+  return n;
 }
+}  // namespace
 
-Controller parse_controller(const std::string& name) {
-  const auto& names = controller_names();
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == name) return static_cast<Controller>(i);
-  }
-  throw std::invalid_argument("controller (" + name + ") must be " + config::one_of(names));
-}
+const std::vector<std::string>& controller_names() { return names().all(); }
+
+Controller parse_controller(const std::string& name) { return names().parse(name); }
 
 Sampler sampler_of(Controller controller) {
   return controller == Controller::kLogMppi ? Sampler::kNormalLogNormal : Sampler::kGaussian;

@@ -6,23 +6,22 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "config/enum_names.hpp"
 #include "config/violations.hpp"
 #include "sgp/lbfgs.hpp"
 
 namespace gpmppi::perception {
 
-const std::vector<std::string>& fit_mode_names() {
-  static const std::vector<std::string> names{"fixed", "hyper", "full"};
-  return names;
+namespace {
+const config::EnumNames<FitMode>& names() {
+  static const config::EnumNames<FitMode> n{"mode", {"fixed", "hyper", "full"}};
+  return n;
 }
+}  // namespace
 
-FitMode parse_fit_mode(const std::string& name) {
-  const auto& names = fit_mode_names();
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == name) return static_cast<FitMode>(i);
-  }
-  throw std::invalid_argument("mode (" + name + ") must be " + config::one_of(names));
-}
+const std::vector<std::string>& fit_mode_names() { return names().all(); }
+
+FitMode parse_fit_mode(const std::string& name) { return names().parse(name); }
 
 std::vector<std::string> RecommenderParams::validate() const {
   config::Violations check("recommender");

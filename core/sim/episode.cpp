@@ -2,28 +2,15 @@
 
 #include <cmath>
 
+#include "config/enum_names.hpp"
 #include "config/violations.hpp"
 
 namespace gpmppi::sim {
 
 const char* to_string(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::kRunning:
-      return "running";
-    case Outcome::kReached:
-      return "reached";
-    case Outcome::kCollided:
-      return "collided";
-    case Outcome::kStuck:
-      return "stuck";
-    case Outcome::kTimedOut:
-      return "timed out";
-    case Outcome::kStalled:
-      return "stalled";
-    case Outcome::kStopped:
-      return "stopped";
-  }
-  return "?";
+  static const config::EnumNames<Outcome> names{
+      "outcome", {"running", "reached", "collided", "stuck", "timed out", "stalled", "stopped"}};
+  return names(outcome).c_str();
 }
 
 std::vector<std::string> EpisodeParams::validate() const {

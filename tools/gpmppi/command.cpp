@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <iostream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
+
+#include "sim/world.hpp"
 
 namespace gpmppi::tools {
 
@@ -86,7 +89,22 @@ int run_command_line(int argc, char** argv) {
   }
   CLI11_PARSE(app, argc, argv);
   for (const Command& c : commands) {
-    if (*c.app) return c.run();
+    if (!*c.app) continue;
+    // What a command did not handle itself: a world that does not load is bad input (2), any
+    // other failure is said with the command's name (1).
+    try {
+      return c.run();
+    } catch (const sim::WorldError& e) {
+      std::cerr << e.what() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::string name = c.app->get_name();
+      for (const CLI::App* p = c.app->get_parent(); p && p->get_parent(); p = p->get_parent()) {
+        name = p->get_name() + " " + name;
+      }
+      std::cerr << "gpmppi " << name << ": " << e.what() << "\n";
+      return 1;
+    }
   }
   return 0;
 }

@@ -371,9 +371,6 @@ int launch(const LaunchOptions& options) {
   } catch (const rt::ConfigError& e) {
     std::cerr << options.file << ": " << e.what() << "\n";
     return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "gpmppi launch: " << e.what() << "\n";
-    return 1;
   }
 }
 

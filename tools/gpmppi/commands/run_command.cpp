@@ -24,26 +24,21 @@ int run_main_job(double duration) {
   o.duration = duration;
   const int status = launch(o);
   if (status != 0) return status;
-  try {
-    const auto r = score(trial);
-    std::printf(
-        "\n%s, GP-MPPI RM: %s\n  distance %.2f m, time %.2f s, mean speed %.2f m/s, "
-        "A_gp %.1f %% (control steps steered by a GP subgoal)\n",
-        trial.mission.title.c_str(), r.outcome_name().c_str(), r.distance, r.time, r.mean_speed,
-        r.a_gp);
-    render_trial(trial, r, dir, trial.output + ".png");
-    render_velocity_profile(trial, r, trial.output + "_velocity.png");
-    std::printf(
-        "  picture:    %s.png (orange: steering to a GP subgoal)\n"
-        "  velocity:   %s_velocity.png\n"
-        "  trajectory: %s.csv\n"
-        "  recording:  %s.mcap (every topic; opens in Foxglove)\n",
-        trial.output.c_str(), trial.output.c_str(), trial.output.c_str(), trial.output.c_str());
-    return r.reached() ? 0 : 1;
-  } catch (const std::exception& e) {
-    std::cerr << "gpmppi run: " << e.what() << "\n";
-    return 1;
-  }
+  const auto r = score(trial);
+  std::printf(
+      "\n%s, GP-MPPI RM: %s\n  distance %.2f m, time %.2f s, mean speed %.2f m/s, "
+      "A_gp %.1f %% (control steps steered by a GP subgoal)\n",
+      trial.mission.title.c_str(), r.outcome_name().c_str(), r.distance, r.time, r.mean_speed,
+      r.a_gp);
+  render_trial(trial, r, dir, trial.output + ".png");
+  render_velocity_profile(trial, r, trial.output + "_velocity.png");
+  std::printf(
+      "  picture:    %s.png (orange: steering to a GP subgoal)\n"
+      "  velocity:   %s_velocity.png\n"
+      "  trajectory: %s.csv\n"
+      "  recording:  %s.mcap (every topic; opens in Foxglove)\n",
+      trial.output.c_str(), trial.output.c_str(), trial.output.c_str(), trial.output.c_str());
+  return r.reached() ? 0 : 1;
 }
 
 const bool kRun = register_command("", "run", [](CLI::App& app) {

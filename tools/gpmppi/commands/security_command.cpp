@@ -167,12 +167,7 @@ int security_init(const InitOptions& o) {
     for (const auto& line : e.lines()) std::cerr << line << "\n";
     return 2;
   }
-  try {
-    make_keystore(o.dir, rt::grants_of(files, rt::component_registry()), true);
-  } catch (const std::exception& e) {
-    std::cerr << "gpmppi security init: " << e.what() << "\n";
-    return 1;
-  }
+  make_keystore(o.dir, rt::grants_of(files, rt::component_registry()), true);
   std::cout << "keystore " << o.dir
             << " ready; a launch file turns it on with security: {keystore: " << o.dir << "}\n";
   return 0;
