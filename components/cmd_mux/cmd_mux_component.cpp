@@ -88,15 +88,15 @@ struct CmdMux final : rt::WorkerComponent {
 };
 }  // namespace
 
+std::unique_ptr<rt::Component> CmdMuxComponent::make(rt::Context& context, const Params& params) {
+  return std::make_unique<CmdMux>(context, params);
+}
+
 const rt::Endpoints& CmdMuxComponent::endpoints() {
   static const rt::Endpoints endpoints{
       rt::publishes("cmd_vel"), rt::publishes(rt::topics::kDiagnostics),
       rt::subscribes("navigation"), rt::subscribes("teleop"), rt::subscribes("estop")};
   return endpoints;
-}
-
-std::unique_ptr<rt::Component> CmdMuxComponent::make(rt::Context& context, const Params& params) {
-  return std::make_unique<CmdMux>(context, params);
 }
 
 void CmdMux::run() {

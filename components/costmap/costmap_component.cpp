@@ -90,15 +90,15 @@ struct Costmap final : rt::WorkerComponent {
 };
 }  // namespace
 
+std::unique_ptr<rt::Component> CostmapComponent::make(rt::Context& context, const Params& params) {
+  return std::make_unique<Costmap>(context, params);
+}
+
 const rt::Endpoints& CostmapComponent::endpoints() {
   static const rt::Endpoints endpoints{
       rt::publishes(rt::topics::kCostmap), rt::publishes(rt::topics::kDiagnostics),
       rt::subscribes(rt::topics::kPoints), rt::subscribes(rt::topics::kOdom)};
   return endpoints;
-}
-
-std::unique_ptr<rt::Component> CostmapComponent::make(rt::Context& context, const Params& params) {
-  return std::make_unique<Costmap>(context, params);
 }
 
 void Costmap::stopped() {

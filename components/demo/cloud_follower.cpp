@@ -18,9 +18,7 @@ using gpmppi_msgs::msg::Diagnostics;
 using gpmppi_msgs::msg::PointCloud;
 
 std::vector<std::string> CloudFollower::Params::validate() const {
-  runtime::Violations v("cloud_follower");
-  config::check_ranges(*this, v);
-  return v.take();
+  return config::range_violations(*this, "cloud_follower");
 }
 
 namespace {
@@ -46,16 +44,16 @@ class Follower final : public runtime::WorkerComponent {
 };
 }  // namespace
 
+std::unique_ptr<runtime::Component> CloudFollower::make(runtime::Context& context,
+                                                        const Params& params) {
+  return std::make_unique<Follower>(context, params);
+}
+
 const runtime::Endpoints& CloudFollower::endpoints() {
   static const runtime::Endpoints endpoints{runtime::publishes(runtime::topics::kCmdVel),
                                             runtime::publishes(runtime::topics::kDiagnostics),
                                             runtime::subscribes(runtime::topics::kPoints)};
   return endpoints;
-}
-
-std::unique_ptr<runtime::Component> CloudFollower::make(runtime::Context& context,
-                                                        const Params& params) {
-  return std::make_unique<Follower>(context, params);
 }
 
 void Follower::run() {

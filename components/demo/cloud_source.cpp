@@ -15,9 +15,7 @@ using gpmppi_msgs::msg::PointCloud;
 using gpmppi_msgs::msg::PointXYZI;
 
 std::vector<std::string> CloudSource::Params::validate() const {
-  runtime::Violations v("cloud_source");
-  config::check_ranges(*this, v);
-  return v.take();
+  return config::range_violations(*this, "cloud_source");
 }
 
 namespace {
@@ -35,14 +33,14 @@ class Source final : public runtime::WorkerComponent {
 };
 }  // namespace
 
-const runtime::Endpoints& CloudSource::endpoints() {
-  static const runtime::Endpoints endpoints{runtime::publishes(runtime::topics::kPoints)};
-  return endpoints;
-}
-
 std::unique_ptr<runtime::Component> CloudSource::make(runtime::Context& context,
                                                       const Params& params) {
   return std::make_unique<Source>(context, params);
+}
+
+const runtime::Endpoints& CloudSource::endpoints() {
+  static const runtime::Endpoints endpoints{runtime::publishes(runtime::topics::kPoints)};
+  return endpoints;
 }
 
 Source::Source(runtime::Context& context, const CloudSource::Params& params)

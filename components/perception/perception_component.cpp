@@ -134,16 +134,16 @@ struct Perception final : rt::WorkerComponent {
 };
 }  // namespace
 
+std::unique_ptr<rt::Component> PerceptionComponent::make(rt::Context& context,
+                                                         const Params& params) {
+  return std::make_unique<Perception>(context, params);
+}
+
 const rt::Endpoints& PerceptionComponent::endpoints() {
   static const rt::Endpoints endpoints{
       rt::publishes(rt::topics::kSubgoal), rt::publishes(rt::topics::kSurface),
       rt::subscribes(rt::topics::kPoints), rt::subscribes(rt::topics::kGoal)};
   return endpoints;
-}
-
-std::unique_ptr<rt::Component> PerceptionComponent::make(rt::Context& context,
-                                                         const Params& params) {
-  return std::make_unique<Perception>(context, params);
 }
 
 void Perception::run() {

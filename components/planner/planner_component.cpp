@@ -283,6 +283,10 @@ struct Planner final : rt::WorkerComponent {
 };
 }  // namespace
 
+std::unique_ptr<rt::Component> PlannerComponent::make(rt::Context& context, const Params& params) {
+  return std::make_unique<Planner>(context, params);
+}
+
 const rt::Endpoints& PlannerComponent::endpoints() {
   static const rt::Endpoints endpoints{rt::publishes("cmd_vel"),
                                        rt::publishes(rt::topics::kPlan),
@@ -293,10 +297,6 @@ const rt::Endpoints& PlannerComponent::endpoints() {
                                        rt::subscribes(rt::topics::kGoal),
                                        rt::subscribes(rt::topics::kClock)};
   return endpoints;
-}
-
-std::unique_ptr<rt::Component> PlannerComponent::make(rt::Context& context, const Params& params) {
-  return std::make_unique<Planner>(context, params);
 }
 
 void Planner::run() {

@@ -123,6 +123,10 @@ struct Bridge final : rt::WorkerComponent {
 };
 }  // namespace
 
+std::unique_ptr<rt::Component> BridgeComponent::make(rt::Context& context, const Params& params) {
+  return std::make_unique<Bridge>(context, params);
+}
+
 const rt::Endpoints& BridgeComponent::endpoints() {
   static const rt::Endpoints endpoints{rt::publishes(rt::topics::kPoints),
                                        rt::publishes(rt::topics::kOdom),
@@ -141,10 +145,6 @@ const rt::Endpoints& BridgeComponent::endpoints() {
                                        rt::subscribes("tf"),
                                        rt::subscribes("tf_static")};
   return endpoints;
-}
-
-std::unique_ptr<rt::Component> BridgeComponent::make(rt::Context& context, const Params& params) {
-  return std::make_unique<Bridge>(context, params);
 }
 
 void Bridge::run() {

@@ -157,6 +157,10 @@ struct Sim final : rt::WorkerComponent {
 };
 }  // namespace
 
+std::unique_ptr<rt::Component> SimComponent::make(rt::Context& context, const Params& params) {
+  return std::make_unique<Sim>(context, params);
+}
+
 const rt::TopicKeys& SimComponent::topics() {
   static const rt::TopicKeys topics{
       {"clock", std::string(rt::ros_name(rt::topics::kClock.name))},
@@ -176,10 +180,6 @@ const rt::Endpoints& SimComponent::endpoints() {
                                        rt::publishes(rt::topics::kEpisode),
                                        rt::subscribes("cmd_vel")};
   return endpoints;
-}
-
-std::unique_ptr<rt::Component> SimComponent::make(rt::Context& context, const Params& params) {
-  return std::make_unique<Sim>(context, params);
 }
 
 void Sim::run() {

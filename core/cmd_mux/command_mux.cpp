@@ -7,9 +7,7 @@
 namespace gpmppi::cmd_mux {
 
 std::vector<std::string> InputParams::validate(const std::string& name) const {
-  config::Violations v("cmd_mux." + name);
-  config::check_ranges(*this, v);
-  return v.take();
+  return config::range_violations(*this, "cmd_mux." + name);
 }
 
 CommandMux::CommandMux(std::vector<Input> inputs)

@@ -157,4 +157,12 @@ void check_ranges(const P& p, Violations& v) {
   const_cast<P&>(p).visit(check);
 }
 
+/// validate() of a struct with no rules between its fields: its ranges' violations under prefix.
+template <class P>
+std::vector<std::string> range_violations(const P& p, std::string prefix) {
+  Violations v(std::move(prefix));
+  check_ranges(p, v);
+  return v.take();
+}
+
 }  // namespace gpmppi::config

@@ -26,9 +26,7 @@ Sampler sampler_of(Controller controller) {
 }
 
 std::vector<std::string> GuidanceParams::validate() const {
-  config::Violations v("guidance");
-  config::check_ranges(*this, v);
-  return v.take();
+  return config::range_violations(*this, "guidance");
 }
 
 Guidance::Guidance(Controller controller, const GuidanceParams& params)

@@ -8,9 +8,7 @@
 namespace gpmppi::perception {
 
 std::vector<std::string> FrontierParams::validate() const {
-  config::Violations check("frontiers");
-  config::check_ranges(*this, check);
-  return check.take();
+  return config::range_violations(*this, "frontiers");
 }
 
 double find_frontiers(const Grid& g, const std::vector<double>& variance, const FrontierParams& p,

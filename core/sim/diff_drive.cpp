@@ -8,9 +8,7 @@
 namespace gpmppi::sim {
 
 std::vector<std::string> DiffDriveParams::validate() const {
-  config::Violations check("base");
-  config::check_ranges(*this, check);
-  return check.take();
+  return config::range_violations(*this, "base");
 }
 
 DiffDrive::DiffDrive(const DiffDriveParams& params, const BaseState& start)

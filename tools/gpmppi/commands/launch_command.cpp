@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "exec_child.hpp"
 #include "runtime/container.hpp"
 #include "runtime/launch_file.hpp"
 #include "runtime/registry.hpp"
@@ -159,12 +160,7 @@ pid_t spawn(const LaunchOptions& options, const rt::ProcessEntry& entry, int dom
   // Child: receive signals normally again, and die with the launcher.
   unblock_shutdown_signals();
   prctl(PR_SET_PDEATHSIG, SIGTERM);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  execv("/proc/self/exe", argv.data());
-  std::perror("gpmppi launch: exec");
-  _exit(127);
+  exec_child("/proc/self/exe", std::move(args));
 }
 
 int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& options) {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "exec_child.hpp"
 #include "runtime/launch_file.hpp"
 #include "runtime/registry.hpp"
 #include "runtime/security.hpp"
@@ -39,12 +40,7 @@ void openssl(const std::vector<std::string>& args) {
     if (e == nullptr) _exit(126);
     std::vector<std::string> all = {"openssl"};
     all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execvp("openssl", argv.data());
-    std::perror("openssl");
-    _exit(127);
+    exec_child("openssl", std::move(all));
   }
   int status = 0;
   waitpid(pid, &status, 0);
