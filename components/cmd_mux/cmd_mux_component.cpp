@@ -34,6 +34,13 @@ const rt::TopicKeys& CmdMuxComponent::topics() {
   return topics;
 }
 
+const rt::Endpoints& CmdMuxComponent::endpoints() {
+  static const rt::Endpoints endpoints{
+      rt::publishes("cmd_vel"), rt::publishes(rt::topics::kDiagnostics),
+      rt::subscribes("navigation"), rt::subscribes("teleop"), rt::subscribes("estop")};
+  return endpoints;
+}
+
 namespace {
 
 struct CmdMux final : rt::WorkerComponent {
@@ -90,13 +97,6 @@ struct CmdMux final : rt::WorkerComponent {
 
 std::unique_ptr<rt::Component> CmdMuxComponent::make(rt::Context& context, const Params& params) {
   return std::make_unique<CmdMux>(context, params);
-}
-
-const rt::Endpoints& CmdMuxComponent::endpoints() {
-  static const rt::Endpoints endpoints{
-      rt::publishes("cmd_vel"), rt::publishes(rt::topics::kDiagnostics),
-      rt::subscribes("navigation"), rt::subscribes("teleop"), rt::subscribes("estop")};
-  return endpoints;
 }
 
 void CmdMux::run() {

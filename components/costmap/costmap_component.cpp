@@ -31,6 +31,13 @@ std::vector<std::string> CostmapComponent::Params::validate() const {
   return out;
 }
 
+const rt::Endpoints& CostmapComponent::endpoints() {
+  static const rt::Endpoints endpoints{
+      rt::publishes(rt::topics::kCostmap), rt::publishes(rt::topics::kDiagnostics),
+      rt::subscribes(rt::topics::kPoints), rt::subscribes(rt::topics::kOdom)};
+  return endpoints;
+}
+
 namespace {
 
 struct Costmap final : rt::WorkerComponent {
@@ -92,13 +99,6 @@ struct Costmap final : rt::WorkerComponent {
 
 std::unique_ptr<rt::Component> CostmapComponent::make(rt::Context& context, const Params& params) {
   return std::make_unique<Costmap>(context, params);
-}
-
-const rt::Endpoints& CostmapComponent::endpoints() {
-  static const rt::Endpoints endpoints{
-      rt::publishes(rt::topics::kCostmap), rt::publishes(rt::topics::kDiagnostics),
-      rt::subscribes(rt::topics::kPoints), rt::subscribes(rt::topics::kOdom)};
-  return endpoints;
 }
 
 void Costmap::stopped() {

@@ -21,6 +21,13 @@ std::vector<std::string> CloudFollower::Params::validate() const {
   return config::range_violations(*this, "cloud_follower");
 }
 
+const runtime::Endpoints& CloudFollower::endpoints() {
+  static const runtime::Endpoints endpoints{runtime::publishes(runtime::topics::kCmdVel),
+                                            runtime::publishes(runtime::topics::kDiagnostics),
+                                            runtime::subscribes(runtime::topics::kPoints)};
+  return endpoints;
+}
+
 namespace {
 class Follower final : public runtime::WorkerComponent {
  public:
@@ -47,13 +54,6 @@ class Follower final : public runtime::WorkerComponent {
 std::unique_ptr<runtime::Component> CloudFollower::make(runtime::Context& context,
                                                         const Params& params) {
   return std::make_unique<Follower>(context, params);
-}
-
-const runtime::Endpoints& CloudFollower::endpoints() {
-  static const runtime::Endpoints endpoints{runtime::publishes(runtime::topics::kCmdVel),
-                                            runtime::publishes(runtime::topics::kDiagnostics),
-                                            runtime::subscribes(runtime::topics::kPoints)};
-  return endpoints;
 }
 
 void Follower::run() {

@@ -18,6 +18,11 @@ std::vector<std::string> CloudSource::Params::validate() const {
   return config::range_violations(*this, "cloud_source");
 }
 
+const runtime::Endpoints& CloudSource::endpoints() {
+  static const runtime::Endpoints endpoints{runtime::publishes(runtime::topics::kPoints)};
+  return endpoints;
+}
+
 namespace {
 class Source final : public runtime::WorkerComponent {
  public:
@@ -36,11 +41,6 @@ class Source final : public runtime::WorkerComponent {
 std::unique_ptr<runtime::Component> CloudSource::make(runtime::Context& context,
                                                       const Params& params) {
   return std::make_unique<Source>(context, params);
-}
-
-const runtime::Endpoints& CloudSource::endpoints() {
-  static const runtime::Endpoints endpoints{runtime::publishes(runtime::topics::kPoints)};
-  return endpoints;
 }
 
 Source::Source(runtime::Context& context, const CloudSource::Params& params)

@@ -40,6 +40,13 @@ std::vector<std::string> PerceptionComponent::Params::validate() const {
   return v.take();
 }
 
+const rt::Endpoints& PerceptionComponent::endpoints() {
+  static const rt::Endpoints endpoints{
+      rt::publishes(rt::topics::kSubgoal), rt::publishes(rt::topics::kSurface),
+      rt::subscribes(rt::topics::kPoints), rt::subscribes(rt::topics::kGoal)};
+  return endpoints;
+}
+
 namespace {
 
 struct Perception final : rt::WorkerComponent {
@@ -137,13 +144,6 @@ struct Perception final : rt::WorkerComponent {
 std::unique_ptr<rt::Component> PerceptionComponent::make(rt::Context& context,
                                                          const Params& params) {
   return std::make_unique<Perception>(context, params);
-}
-
-const rt::Endpoints& PerceptionComponent::endpoints() {
-  static const rt::Endpoints endpoints{
-      rt::publishes(rt::topics::kSubgoal), rt::publishes(rt::topics::kSurface),
-      rt::subscribes(rt::topics::kPoints), rt::subscribes(rt::topics::kGoal)};
-  return endpoints;
 }
 
 void Perception::run() {

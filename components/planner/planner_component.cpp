@@ -64,6 +64,18 @@ const rt::TopicKeys& PlannerComponent::topics() {
   return topics;
 }
 
+const rt::Endpoints& PlannerComponent::endpoints() {
+  static const rt::Endpoints endpoints{rt::publishes("cmd_vel"),
+                                       rt::publishes(rt::topics::kPlan),
+                                       rt::publishes(rt::topics::kDiagnostics),
+                                       rt::subscribes(rt::topics::kOdom),
+                                       rt::subscribes(rt::topics::kCostmap),
+                                       rt::subscribes(rt::topics::kSubgoal),
+                                       rt::subscribes(rt::topics::kGoal),
+                                       rt::subscribes(rt::topics::kClock)};
+  return endpoints;
+}
+
 namespace {
 
 struct Planner final : rt::WorkerComponent {
@@ -285,18 +297,6 @@ struct Planner final : rt::WorkerComponent {
 
 std::unique_ptr<rt::Component> PlannerComponent::make(rt::Context& context, const Params& params) {
   return std::make_unique<Planner>(context, params);
-}
-
-const rt::Endpoints& PlannerComponent::endpoints() {
-  static const rt::Endpoints endpoints{rt::publishes("cmd_vel"),
-                                       rt::publishes(rt::topics::kPlan),
-                                       rt::publishes(rt::topics::kDiagnostics),
-                                       rt::subscribes(rt::topics::kOdom),
-                                       rt::subscribes(rt::topics::kCostmap),
-                                       rt::subscribes(rt::topics::kSubgoal),
-                                       rt::subscribes(rt::topics::kGoal),
-                                       rt::subscribes(rt::topics::kClock)};
-  return endpoints;
 }
 
 void Planner::run() {

@@ -1,5 +1,7 @@
 #include "qos.hpp"
 
+#include <map>
+
 namespace gpmppi::runtime {
 
 namespace dds = eprosima::fastdds::dds;
@@ -71,29 +73,17 @@ dds::DataReaderQos reader_qos(QosProfile profile, bool data_sharing, int history
 
 std::string incompatible_qos_message(const std::string& topic, bool reader,
                                      dds::QosPolicyId_t policy) {
-  std::string name;
-  switch (policy) {
-    case dds::DURABILITY_QOS_POLICY_ID:
-      name = "durability (a transient-local reader needs a transient-local writer)";
-      break;
-    case dds::RELIABILITY_QOS_POLICY_ID:
-      name = "reliability (a reliable reader needs a reliable writer)";
-      break;
-    case dds::DEADLINE_QOS_POLICY_ID:
-      name = "deadline";
-      break;
-    case dds::LIVELINESS_QOS_POLICY_ID:
-      name = "liveliness";
-      break;
-    case dds::OWNERSHIP_QOS_POLICY_ID:
-      name = "ownership";
-      break;
-    case dds::DATAREPRESENTATION_QOS_POLICY_ID:
-      name = "data representation (XCDR1 and XCDR2)";
-      break;
-    default:
-      name = "policy " + std::to_string(static_cast<int>(policy));
-  }
+  static const std::map<dds::QosPolicyId_t, std::string> kNames{
+      {dds::DURABILITY_QOS_POLICY_ID,
+       "durability (a transient-local reader needs a transient-local writer)"},
+      {dds::RELIABILITY_QOS_POLICY_ID, "reliability (a reliable reader needs a reliable writer)"},
+      {dds::DEADLINE_QOS_POLICY_ID, "deadline"},
+      {dds::LIVELINESS_QOS_POLICY_ID, "liveliness"},
+      {dds::OWNERSHIP_QOS_POLICY_ID, "ownership"},
+      {dds::DATAREPRESENTATION_QOS_POLICY_ID, "data representation (XCDR1 and XCDR2)"}};
+  const auto it = kNames.find(policy);
+  const std::string name =
+      it != kNames.end() ? it->second : "policy " + std::to_string(static_cast<int>(policy));
   return std::string("gpmppi: the ") + (reader ? "reader" : "writer") + " on " + topic +
          " cannot match a " + (reader ? "writer" : "reader") + ": incompatible QoS, " + name;
 }

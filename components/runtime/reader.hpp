@@ -117,12 +117,7 @@ class Reader {
 
   /// Waits until at least n writers are matched; false on time-out.
   bool wait_for_writers(int n, std::chrono::milliseconds timeout) const {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (matched_writers() < n) {
-      if (std::chrono::steady_clock::now() > end) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return true;
+    return poll_until([&] { return matched_writers() >= n; }, timeout);
   }
 
   eprosima::fastdds::dds::DataReader& dds() { return *reader_; }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "security.hpp"
@@ -32,6 +33,18 @@ struct Endpoint {
   enum Kind { kPublish, kSubscribe } kind;
   std::string topic;
 };
+/// Polls pred every 5 ms until it holds (true) or timeout has passed (false): a match, an
+/// acknowledgement, which DDS reports only as a status to read.
+template <class Pred>
+bool poll_until(Pred pred, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
 /// endpoints() lists read as what they say: {publishes(topics::kPlan), subscribes("cmd_vel")}.
 template <class Spec>
 Endpoint publishes(const Spec& spec) {

@@ -119,12 +119,7 @@ class Writer {
 
   /// Waits until at least n readers are matched; false on time-out.
   bool wait_for_readers(int n, std::chrono::milliseconds timeout) const {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (matched_readers() < n) {
-      if (std::chrono::steady_clock::now() > end) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return true;
+    return poll_until([&] { return matched_readers() >= n; }, timeout);
   }
 
   /// Waits until every matched reader has acknowledged what was written; false on time-out.

@@ -91,6 +91,17 @@ std::vector<std::string> SimComponent::Params::check_files(const std::string& ba
   return errors;
 }
 
+const rt::Endpoints& SimComponent::endpoints() {
+  static const rt::Endpoints endpoints{rt::publishes("clock"),
+                                       rt::publishes("odom"),
+                                       rt::publishes("points"),
+                                       rt::publishes("goal"),
+                                       rt::publishes(rt::topics::kDiagnostics),
+                                       rt::publishes(rt::topics::kEpisode),
+                                       rt::subscribes("cmd_vel")};
+  return endpoints;
+}
+
 namespace {
 
 struct Sim final : rt::WorkerComponent {
@@ -169,17 +180,6 @@ const rt::TopicKeys& SimComponent::topics() {
       {"goal", std::string(rt::ros_name(rt::topics::kGoal.name))},
       {"cmd_vel", std::string(rt::ros_name(rt::topics::kCmdVel.name))}};
   return topics;
-}
-
-const rt::Endpoints& SimComponent::endpoints() {
-  static const rt::Endpoints endpoints{rt::publishes("clock"),
-                                       rt::publishes("odom"),
-                                       rt::publishes("points"),
-                                       rt::publishes("goal"),
-                                       rt::publishes(rt::topics::kDiagnostics),
-                                       rt::publishes(rt::topics::kEpisode),
-                                       rt::subscribes("cmd_vel")};
-  return endpoints;
 }
 
 void Sim::run() {

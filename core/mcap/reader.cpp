@@ -58,6 +58,16 @@ class Cursor {
     const std::uint64_t start = offset();
     return Cursor(take(n, what), n, start);
   }
+  // MCAP's map<uint16, uint64> (message counts, index offsets by channel).
+  std::map<std::uint16_t, std::uint64_t> channel_map(const char* what) {
+    std::map<std::uint16_t, std::uint64_t> out;
+    Cursor m = sub(what);
+    while (m.left() > 0) {
+      const auto ch = m.le<std::uint16_t>(what);
+      out[ch] = m.le<std::uint64_t>(what);
+    }
+    return out;
+  }
 
  private:
   const char* p_;
@@ -207,11 +217,7 @@ bool Reader::open_indexed() {
         stats_.chunk_count = r.le<std::uint32_t>("statistics");
         stats_.message_start_time = r.le<std::uint64_t>("statistics");
         stats_.message_end_time = r.le<std::uint64_t>("statistics");
-        Cursor m = r.sub("statistics counts");
-        while (m.left() > 0) {
-          const auto ch = m.le<std::uint16_t>("statistics counts");
-          stats_.channel_message_counts[ch] = m.le<std::uint64_t>("statistics counts");
-        }
+        stats_.channel_message_counts = r.channel_map("statistics counts");
         break;
       }
       case kChunkIndex: {
@@ -220,11 +226,7 @@ bool Reader::open_indexed() {
         ci.message_end_time = r.le<std::uint64_t>("chunk index");
         ci.chunk_start_offset = r.le<std::uint64_t>("chunk index");
         ci.chunk_length = r.le<std::uint64_t>("chunk index");
-        Cursor m = r.sub("chunk index offsets");
-        while (m.left() > 0) {
-          const auto ch = m.le<std::uint16_t>("chunk index offsets");
-          ci.message_index_offsets[ch] = m.le<std::uint64_t>("chunk index offsets");
-        }
+        ci.message_index_offsets = r.channel_map("chunk index offsets");
         ci.message_index_length = r.le<std::uint64_t>("chunk index");
         ci.compression = r.str("chunk index compression");
         ci.compressed_size = r.le<std::uint64_t>("chunk index");

@@ -26,6 +26,15 @@ void str(std::string& b, const std::string& s) {
   le<std::uint32_t>(b, static_cast<std::uint32_t>(s.size()));
   b += s;
 }
+// MCAP's map<uint16, uint64>, length-prefixed.
+void channel_map(std::string& b, const std::map<std::uint16_t, std::uint64_t>& m) {
+  std::string entries;
+  for (const auto& [channel, n] : m) {
+    le<std::uint16_t>(entries, channel);
+    le<std::uint64_t>(entries, n);
+  }
+  str(b, entries);
+}
 std::string record(Opcode op, const std::string& body) {
   std::string r;
   r.reserve(9 + body.size());
@@ -227,7 +236,7 @@ void Writer::close() {
     for (const Channel& c : channels_) summary(channel_record(c));
   });
   group(kStatistics, [&] {
-    std::string b, counts;
+    std::string b;
     le<std::uint64_t>(b, stats_.message_count);
     le<std::uint16_t>(b, stats_.schema_count);
     le<std::uint32_t>(b, stats_.channel_count);
@@ -236,25 +245,17 @@ void Writer::close() {
     le<std::uint32_t>(b, stats_.chunk_count);
     le<std::uint64_t>(b, stats_.message_start_time);
     le<std::uint64_t>(b, stats_.message_end_time);
-    for (const auto& [channel, n] : stats_.channel_message_counts) {
-      le<std::uint16_t>(counts, channel);
-      le<std::uint64_t>(counts, n);
-    }
-    str(b, counts);
+    channel_map(b, stats_.channel_message_counts);
     summary(record(kStatistics, b));
   });
   group(kChunkIndex, [&] {
     for (const ChunkIndex& c : chunk_indexes_) {
-      std::string b, offsets;
+      std::string b;
       le<std::uint64_t>(b, c.message_start_time);
       le<std::uint64_t>(b, c.message_end_time);
       le<std::uint64_t>(b, c.chunk_start_offset);
       le<std::uint64_t>(b, c.chunk_length);
-      for (const auto& [channel, off] : c.message_index_offsets) {
-        le<std::uint16_t>(offsets, channel);
-        le<std::uint64_t>(offsets, off);
-      }
-      str(b, offsets);
+      channel_map(b, c.message_index_offsets);
       le<std::uint64_t>(b, c.message_index_length);
       str(b, c.compression);
       le<std::uint64_t>(b, c.compressed_size);

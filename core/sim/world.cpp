@@ -17,6 +17,12 @@ class Checker {
   void positive(const std::string& element, const char* field, double v) {
     if (!(std::isfinite(v) && v > 0)) add(element, field, v, "> 0");
   }
+  /// Every shape has a centre.
+  void centre(const std::string& element, double x, double y, double z) {
+    finite(element, "x", x);
+    finite(element, "y", y);
+    finite(element, "z", z);
+  }
   std::vector<std::string> take() { return std::move(out_); }
 
  private:
@@ -34,9 +40,7 @@ std::vector<std::string> validate(const World& world) {
   Checker c;
   for (const Box& b : world.boxes) {
     const std::string e = "box " + b.name;
-    c.finite(e, "x", b.x);
-    c.finite(e, "y", b.y);
-    c.finite(e, "z", b.z);
+    c.centre(e, b.x, b.y, b.z);
     c.finite(e, "yaw", b.yaw);
     c.positive(e, "size_x", b.sx);
     c.positive(e, "size_y", b.sy);
@@ -44,17 +48,13 @@ std::vector<std::string> validate(const World& world) {
   }
   for (const Cylinder& k : world.cylinders) {
     const std::string e = "cylinder " + k.name;
-    c.finite(e, "x", k.x);
-    c.finite(e, "y", k.y);
-    c.finite(e, "z", k.z);
+    c.centre(e, k.x, k.y, k.z);
     c.positive(e, "radius", k.radius);
     c.positive(e, "length", k.length);
   }
   for (const Sphere& s : world.spheres) {
     const std::string e = "sphere " + s.name;
-    c.finite(e, "x", s.x);
-    c.finite(e, "y", s.y);
-    c.finite(e, "z", s.z);
+    c.centre(e, s.x, s.y, s.z);
     c.positive(e, "radius", s.radius);
   }
   return c.take();
