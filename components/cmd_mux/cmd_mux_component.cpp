@@ -91,7 +91,7 @@ struct CmdMux final : rt::WorkerComponent {
   rt::CycleStats stats;  // cycles: commands to the base; rejected: non-finite input commands
   Clock::time_point t0 = Clock::now();
   std::string said = "none";
-  rt::RateLimitedLog log{"cmd_mux"};
+  rt::Log log{"cmd_mux"};
 };
 }  // namespace
 
@@ -100,44 +100,43 @@ std::unique_ptr<rt::Component> CmdMuxComponent::make(rt::Context& context, const
 }
 
 void CmdMux::run() {
-  CmdMux& s = *this;
   const auto period = rt::to_duration(1.0 / params_.rate_hz);
   const auto diag_period = rt::to_duration(1.0 / params_.diagnostics_hz);
   auto next = Clock::now() + period, next_diag = Clock::now() + diag_period;
   while (worker_.wait_until(lockstep() ? next_diag : std::min(next, next_diag))) {
     const auto woke = Clock::now();
     bool commanded = false;
-    s.estop.take(
-        [&](const std_msgs::msg::Bool& m, const rt::SampleMeta&) { s.mux.set_estop(m.data()); });
+    estop.take(
+        [&](const std_msgs::msg::Bool& m, const rt::SampleMeta&) { mux.set_estop(m.data()); });
     const auto take = [&](rt::Reader<Twist>& reader, std::size_t input) {
       reader.take([&](const Twist& m, const rt::SampleMeta&) {
-        if (s.mux.command(input, {m.linear().x(), m.angular().z()}, s.now())) {
+        if (mux.command(input, {m.linear().x(), m.angular().z()}, now())) {
           commanded = true;
         } else {
-          ++s.stats.rejected;
-          s.log("input", s.mux.inputs()[input].name + ": a non-finite command; ignored");
+          ++stats.rejected;
+          log("input", mux.inputs()[input].name + ": a non-finite command; ignored");
         }
       });
     };
-    take(s.navigation, 0);
-    take(s.teleop, 1);
-    const auto now = Clock::now();
-    if (lockstep() ? commanded : now >= next) {
-      s.write(s.mux.output(s.now()), woke);
-      while (next <= now) next += period;
+    take(navigation, 0);
+    take(teleop, 1);
+    const auto at = Clock::now();
+    if (lockstep() ? commanded : at >= next) {
+      write(mux.output(now()), woke);
+      while (next <= at) next += period;
     }
-    if (const std::string state = s.state(); state != s.said) {
-      std::fprintf(stderr, "cmd_mux: %s -> %s\n", s.said.c_str(), state.c_str());
-      s.said = state;
+    if (const std::string current = state(); current != said) {
+      log.say("%s -> %s", said.c_str(), current.c_str());
+      said = current;
     }
-    if (now >= next_diag) {
-      s.diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
+    if (at >= next_diag) {
+      diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
         const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                             std::chrono::system_clock::now().time_since_epoch())
                             .count();
-        rt::fill_diagnostics("cmd_mux", ns, s.stats, d, s.said);
+        rt::fill_diagnostics("cmd_mux", ns, stats, d, said);
       });
-      while (next_diag <= now) next_diag += diag_period;
+      while (next_diag <= at) next_diag += diag_period;
     }
   }
 }

@@ -93,7 +93,7 @@ struct Costmap final : rt::WorkerComponent {
   std::optional<rt::Writer<gpmppi_msgs::msg::Costmap>> costmap;
   rt::CycleStats stats;      // cycles: clouds inserted; dropped: non-finite points
   std::int64_t scan_ns = 0;  // the last cloud inserted
-  rt::RateLimitedLog log{"costmap"};
+  rt::Log log{"costmap"};
 };
 }  // namespace
 
@@ -110,57 +110,56 @@ void Costmap::stopped() {
 
 void Costmap::write_snapshot() {
   if (params_.snapshot.empty()) {
-    std::fprintf(stderr, "costmap: asked to save, but no snapshot file is set\n");
+    log.say("asked to save, but no snapshot file is set");
   } else if (mapper.write(params_.snapshot)) {
-    std::fprintf(stderr, "costmap: OctoMap written to %s\n", params_.snapshot.c_str());
+    log.say("OctoMap written to %s", params_.snapshot.c_str());
   } else {
-    std::fprintf(stderr, "costmap: cannot write %s\n", params_.snapshot.c_str());
+    log.say("cannot write %s", params_.snapshot.c_str());
   }
 }
 
 void Costmap::run() {
-  Costmap& s = *this;
-  if (lockstep() && !worker_.wait_until_true([&] { return s.points.matched_writers() > 0; })) {
+  if (lockstep() && !worker_.wait_until_true([&] { return points.matched_writers() > 0; })) {
     return;
   }
-  s.costmap.emplace(s.runtime, rt::topics::kCostmap);
+  costmap.emplace(runtime, rt::topics::kCostmap);
   while (worker_.wait_for(std::chrono::milliseconds(200))) {
     // Every cloud is inserted, oldest first: the map is the sum of what was seen. The loaned
     // cloud is read first and only then (to_world copies it): its writer's segment may be gone
     // by the end of the insertion if the writer's process stops meanwhile.
-    s.points.take([&](const gpmppi_msgs::msg::PointCloud& cloud, const rt::SampleMeta&) {
+    points.take([&](const gpmppi_msgs::msg::PointCloud& cloud, const rt::SampleMeta&) {
       const auto t0 = Clock::now();
       const std::int64_t ns = rt::to_ns(cloud.stamp());
       Point3 origin;
-      if (auto e = to_world(cloud, s.world, origin)) return s.refuse(*e);
-      const InsertStats stats = s.mapper.insert(s.world, origin);
-      if (stats.non_finite > 0) {
-        s.stats.dropped += stats.non_finite;
-        s.refuse(std::to_string(stats.non_finite) + " non-finite points of a cloud");
+      if (auto e = to_world(cloud, world, origin)) return refuse(*e);
+      const InsertStats inserted = mapper.insert(world, origin);
+      if (inserted.non_finite > 0) {
+        stats.dropped += inserted.non_finite;
+        refuse(std::to_string(inserted.non_finite) + " non-finite points of a cloud");
       }
-      s.mapper.trim(origin.x, origin.y);
-      project(s.mapper, origin.x, origin.y, params_.size_cells, s.inflation, s.inflator, s.map);
-      s.publish(ns, ns);
-      s.scan_ns = ns;
-      s.stats.add_cycle(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-      if (s.stats.cycles % 10 == 0) {
-        s.diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
-          rt::fill_diagnostics("costmap", ns, s.stats, d);
+      mapper.trim(origin.x, origin.y);
+      project(mapper, origin.x, origin.y, params_.size_cells, inflation, inflator, map);
+      publish(ns, ns);
+      scan_ns = ns;
+      stats.add_cycle(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      if (stats.cycles % 10 == 0) {
+        diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
+          rt::fill_diagnostics("costmap", ns, stats, d);
         });
       }
     });
     if (mode_ == rt::Mode::kRealtime) {
       // Between scans the window follows the robot at the odometry rate; the map is still the
       // last scan's, and its source stamp says so: when clouds stop, the planner sees it age.
-      s.odom.take_latest([&](const gpmppi_msgs::msg::Odometry& o, const rt::SampleMeta&) {
+      odom.take_latest([&](const gpmppi_msgs::msg::Odometry& o, const rt::SampleMeta&) {
         const float x = o.x(), y = o.y();
         const std::int64_t ns = rt::to_ns(o.stamp());
-        if (s.stats.cycles == 0 || !std::isfinite(x) || !std::isfinite(y)) return;
-        project(s.mapper, x, y, params_.size_cells, s.inflation, s.inflator, s.map);
-        s.publish(ns, s.scan_ns);
+        if (stats.cycles == 0 || !std::isfinite(x) || !std::isfinite(y)) return;
+        project(mapper, x, y, params_.size_cells, inflation, inflator, map);
+        publish(ns, scan_ns);
       });
     } else {
-      s.odom.take([](const gpmppi_msgs::msg::Odometry&, const rt::SampleMeta&) {});
+      odom.take([](const gpmppi_msgs::msg::Odometry&, const rt::SampleMeta&) {});
     }
     if (save_requested_.exchange(false)) write_snapshot();
   }

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "runtime/diagnostics.hpp"
+#include "runtime/log.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/worker_component.hpp"
@@ -48,6 +49,7 @@ class Follower final : public runtime::WorkerComponent {
   runtime::Writer<Diagnostics> diagnostics;
   runtime::CycleStats stats;  // cycles: clouds received; dropped: seqs never seen
   std::int64_t last_seq = -1;
+  runtime::Log log{"cloud_follower"};
 };
 }  // namespace
 
@@ -61,30 +63,29 @@ void Follower::run() {
   const auto diag_period = std::chrono::duration_cast<clock::duration>(
       std::chrono::duration<double>(1.0 / params_.diagnostics_hz));
   auto next_diag = clock::now() + diag_period;
-  Follower& s = *this;
 
   auto publish_diagnostics = [&] {
-    s.diagnostics.publish([&](Diagnostics& d) {
+    diagnostics.publish([&](Diagnostics& d) {
       const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                           std::chrono::system_clock::now().time_since_epoch())
                           .count();
-      runtime::fill_diagnostics("cloud_follower", ns, s.stats, d);
+      runtime::fill_diagnostics("cloud_follower", ns, stats, d);
     });
   };
 
   while (worker_.wait_until(next_diag)) {
-    s.points.take([&](const PointCloud& cloud, const runtime::SampleMeta&) {
+    points.take([&](const PointCloud& cloud, const runtime::SampleMeta&) {
       const auto t0 = clock::now();
       if (cloud.count() > cloud.points().size()) {
-        ++s.stats.rejected;
+        ++stats.rejected;
         return;
       }
       // Counts every seq never seen, those before the first one received included. A lower seq
       // than the last means the source restarted.
-      if (cloud.seq() > s.last_seq + 1) {
-        s.stats.dropped += static_cast<std::uint64_t>(cloud.seq() - s.last_seq - 1);
+      if (cloud.seq() > last_seq + 1) {
+        stats.dropped += static_cast<std::uint64_t>(cloud.seq() - last_seq - 1);
       }
-      s.last_seq = cloud.seq();
+      last_seq = cloud.seq();
       double cx = 0, cy = 0;
       for (std::uint32_t i = 0; i < cloud.count(); ++i) {
         cx += cloud.points()[i].x();
@@ -95,7 +96,7 @@ void Follower::run() {
         cy /= cloud.count();
       }
       const double distance = std::hypot(cx, cy);
-      s.cmd.publish([&](geometry_msgs::msg::Twist& twist) {
+      cmd.publish([&](geometry_msgs::msg::Twist& twist) {
         twist.linear().x(std::min(params_.gain * distance, params_.max_speed));
         twist.linear().y(0);
         twist.linear().z(0);
@@ -104,7 +105,7 @@ void Follower::run() {
         twist.angular().z(distance > 1e-6 ? std::atan2(cy, cx) : 0.0);
       });
       const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
-      s.stats.add_cycle(ms);
+      stats.add_cycle(ms);
     });
     if (clock::now() >= next_diag) {
       publish_diagnostics();
@@ -112,11 +113,9 @@ void Follower::run() {
     }
   }
   publish_diagnostics();
-  std::fprintf(stderr,
-               "cloud_follower: %u clouds received, %u missing, %u rejected, %.3f ms mean\n",
-               static_cast<unsigned>(s.stats.cycles), static_cast<unsigned>(s.stats.dropped),
-               static_cast<unsigned>(s.stats.rejected),
-               s.stats.cycles ? s.stats.ms_sum / s.stats.cycles : 0.0);
+  log.say("%u clouds received, %u missing, %u rejected, %.3f ms mean",
+          static_cast<unsigned>(stats.cycles), static_cast<unsigned>(stats.dropped),
+          static_cast<unsigned>(stats.rejected), stats.cycles ? stats.ms_sum / stats.cycles : 0.0);
 }
 
 }  // namespace gpmppi::demo

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "perception/recommender.hpp"
+#include "runtime/log.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
 #include "runtime/worker_component.hpp"
@@ -76,7 +77,7 @@ struct Perception final : rt::WorkerComponent {
       }
       r = &recommender.update(sensor, pose.x(), pose.y(), yaw, goal_xy->first, goal_xy->second);
     } else if (!pose_ok) {
-      std::fprintf(stderr, "perception: refused a cloud with a bad pose or count\n");
+      log("cloud", "refused a cloud with a bad pose or count");
     }
     // Always one Subgoal per cloud, so that a lockstep planner never waits in vain; without a
     // recommendation it says why.
@@ -138,6 +139,7 @@ struct Perception final : rt::WorkerComponent {
   std::optional<rt::Writer<gpmppi_msgs::msg::Subgoal>> subgoal;
   std::optional<std::pair<double, double>> goal_xy;
   std::vector<SensorPoint> sensor;
+  rt::Log log{"perception"};
 };
 }  // namespace
 
@@ -147,26 +149,25 @@ std::unique_ptr<rt::Component> PerceptionComponent::make(rt::Context& context,
 }
 
 void Perception::run() {
-  Perception& s = *this;
   if (lockstep() && !worker_.wait_until_true([&] {
-        return s.points.matched_writers() > 0 && s.goal.matched_writers() > 0;
+        return points.matched_writers() > 0 && goal.matched_writers() > 0;
       })) {
     return;
   }
-  s.subgoal.emplace(s.runtime, rt::topics::kSubgoal);
+  subgoal.emplace(runtime, rt::topics::kSubgoal);
   while (worker_.wait_for(std::chrono::milliseconds(200))) {
-    s.goal.take([&](const gpmppi_msgs::msg::Goal& g, const rt::SampleMeta&) {
-      if (std::isfinite(g.x()) && std::isfinite(g.y())) s.goal_xy = {{g.x(), g.y()}};
+    goal.take([&](const gpmppi_msgs::msg::Goal& g, const rt::SampleMeta&) {
+      if (std::isfinite(g.x()) && std::isfinite(g.y())) goal_xy = {{g.x(), g.y()}};
     });
     if (lockstep()) {
       // Every subgoal depends on the goal: take no cloud before it is here (the sim publishes it
       // first, latched, and sends no second scan before this one is answered).
-      if (!s.goal_xy) continue;
-      s.points.take(
-          [&](const gpmppi_msgs::msg::PointCloud& c, const rt::SampleMeta&) { s.process(c); });
+      if (!goal_xy) continue;
+      points.take(
+          [&](const gpmppi_msgs::msg::PointCloud& c, const rt::SampleMeta&) { process(c); });
     } else {
-      s.points.take_latest(
-          [&](const gpmppi_msgs::msg::PointCloud& c, const rt::SampleMeta&) { s.process(c); });
+      points.take_latest(
+          [&](const gpmppi_msgs::msg::PointCloud& c, const rt::SampleMeta&) { process(c); });
     }
   }
 }

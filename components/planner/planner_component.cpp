@@ -288,7 +288,7 @@ struct Planner final : rt::WorkerComponent {
   void refuse(const std::string& what) {
     log(what, "refused " + what, "; commanding zero until valid data");
   }
-  rt::RateLimitedLog log{"planner"};
+  rt::Log log{"planner"};
   std::optional<Clock::time_point> unfresh_since;  // realtime: inputs missing or old since
   bool said_waiting_for_goal = false;
   rt::CycleStats stats;
@@ -300,82 +300,72 @@ std::unique_ptr<rt::Component> PlannerComponent::make(rt::Context& context, cons
 }
 
 void Planner::run() {
-  Planner& s = *this;
   if (mode_ == rt::Mode::kRealtime) {
-    s.make_cmd_writer();
+    make_cmd_writer();
     const auto period = rt::to_duration(params_.mppi.dt);
     const auto max_age = std::chrono::duration<double>(params_.max_input_age);
     auto next = Clock::now();
     while (!worker_.cancelled()) {
-      if (const auto dropped = rt::advance(next, period, Clock::now())) {
-        std::fprintf(stderr,
-                     "planner: %llu cycles late (stopped or starved); dropped, not caught up\n",
-                     static_cast<unsigned long long>(dropped));
-      }
-      while (Clock::now() < next) {
-        if (!worker_.wait_until(next)) return;
-        s.drain(nullptr);
-      }
-      s.drain(nullptr);
+      if (!pace(next, period, log, "cycles", [&] { drain(nullptr); })) return;
       const auto now = Clock::now();
       // Ages by the inputs' own stamps against the last odometry's.
-      const auto age = [&](std::int64_t source_ns) { return (s.odom_ns - source_ns) * 1e-9; };
-      const bool fresh = now - s.odom_received < max_age && s.has_map &&
-                         age(s.map_source_ns) < params_.max_input_age;
-      const bool stale = s.uses_subgoal() && !s.latest_subgoal.empty() &&
-                         age(s.subgoal_source_ns) > params_.max_subgoal_age;
-      if (stale && !s.subgoal_stale) {
-        std::fprintf(stderr,
-                     "planner: the subgoal is %.1f s old (max_subgoal_age %.1f s); steering to "
-                     "the goal until a fresh one arrives\n",
-                     age(s.subgoal_source_ns), params_.max_subgoal_age);
+      const auto age = [&](std::int64_t source_ns) { return (odom_ns - source_ns) * 1e-9; };
+      const bool fresh =
+          now - odom_received < max_age && has_map && age(map_source_ns) < params_.max_input_age;
+      const bool stale = uses_subgoal() && !latest_subgoal.empty() &&
+                         age(subgoal_source_ns) > params_.max_subgoal_age;
+      if (stale && !subgoal_stale) {
+        log.say(
+            "the subgoal is %.1f s old (max_subgoal_age %.1f s); steering to "
+            "the goal until a fresh one arrives",
+            age(subgoal_source_ns), params_.max_subgoal_age);
       }
-      s.subgoal_stale = stale;
+      subgoal_stale = stale;
       // Zero for over 2 s (a start takes about one): say which input is missing or old. Waiting
       // for a goal is said once, as an idle robot may wait long.
-      if (fresh && s.target_goal) {
-        s.unfresh_since.reset();
-      } else if (!s.unfresh_since) {
-        s.unfresh_since = now;
-      } else if (now - *s.unfresh_since > std::chrono::seconds(2)) {
+      if (fresh && target_goal) {
+        unfresh_since.reset();
+      } else if (!unfresh_since) {
+        unfresh_since = now;
+      } else if (now - *unfresh_since > std::chrono::seconds(2)) {
         char why[160];
-        if (!s.target_goal) {
-          if (!s.said_waiting_for_goal) {
-            std::fprintf(stderr, "planner: waiting for a goal on %s (%d writers)\n",
-                         rt::topics::kGoal.name.data(), s.goal.matched_writers());
-            s.said_waiting_for_goal = true;
+        if (!target_goal) {
+          if (!said_waiting_for_goal) {
+            log.say("waiting for a goal on %s (%d writers)", rt::topics::kGoal.name.data(),
+                    goal.matched_writers());
+            said_waiting_for_goal = true;
           }
         } else {
-          if (now - s.odom_received >= max_age) {
+          if (now - odom_received >= max_age) {
             std::snprintf(why, sizeof why, "no odometry on %s within %.1f s (%d writers)",
                           rt::topics::kOdom.name.data(), params_.max_input_age,
-                          s.odom.matched_writers());
-          } else if (!s.has_map) {
+                          odom.matched_writers());
+          } else if (!has_map) {
             std::snprintf(why, sizeof why, "no costmap yet on %s (%d writers)",
-                          rt::topics::kCostmap.name.data(), s.costmap.matched_writers());
+                          rt::topics::kCostmap.name.data(), costmap.matched_writers());
           } else {
             std::snprintf(why, sizeof why,
                           "the costmap is of a scan %.1f s old (max_input_age %.1f s)",
-                          age(s.map_source_ns), params_.max_input_age);
+                          age(map_source_ns), params_.max_input_age);
           }
-          s.log("not fresh", why, "; commanding zero");
+          log("not fresh", why, "; commanding zero");
         }
       }
       const auto wall_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                std::chrono::system_clock::now().time_since_epoch())
                                .count();
-      s.cycle(wall_ns, s.latest_pose, fresh);
+      cycle(wall_ns, latest_pose, fresh);
     }
     return;
   }
 
   // Lockstep: one command per odometry, once the inputs of the latest scan are in.
-  if (!worker_.wait_until_true([&] { return s.inputs_matched(); })) return;
-  s.make_cmd_writer();
+  if (!worker_.wait_until_true([&] { return inputs_matched(); })) return;
+  make_cmd_writer();
   std::vector<std::pair<std::int64_t, std::optional<Pose>>> queue;
   std::size_t head = 0;
   while (!worker_.cancelled()) {
-    s.drain(&queue);
+    drain(&queue);
     if (head == queue.size()) {
       queue.clear();
       head = 0;
@@ -384,10 +374,10 @@ void Planner::run() {
     }
     const auto [stamp, pose] = queue[head];
     auto missing = [&]() -> const char* {
-      if (!s.target_goal) return rt::topics::kGoal.name.data();
-      if (s.clock_ns < stamp) return rt::topics::kClock.name.data();
-      if (s.map_source_ns != s.scan_ns) return rt::topics::kCostmap.name.data();
-      if (s.uses_subgoal() && s.subgoal_source_ns != s.scan_ns) {
+      if (!target_goal) return rt::topics::kGoal.name.data();
+      if (clock_ns < stamp) return rt::topics::kClock.name.data();
+      if (map_source_ns != scan_ns) return rt::topics::kCostmap.name.data();
+      if (uses_subgoal() && subgoal_source_ns != scan_ns) {
         return rt::topics::kSubgoal.name.data();
       }
       return nullptr;
@@ -395,16 +385,16 @@ void Planner::run() {
     const auto deadline = Clock::now() + rt::to_duration(params_.lockstep_deadline);
     while (missing() != nullptr && Clock::now() < deadline) {
       if (!worker_.wait_until(deadline)) return;
-      s.drain(&queue);
+      drain(&queue);
     }
     if (const char* what = missing()) {
-      std::fprintf(stderr,
-                   "planner: lockstep odometry at t = %.3f s: no %s for it within %.1f s; "
-                   "commanding zero\n",
-                   stamp * 1e-9, what, params_.lockstep_deadline);
-      s.cycle(stamp, std::nullopt, false);
+      log.say(
+          "lockstep odometry at t = %.3f s: no %s for it within %.1f s; "
+          "commanding zero",
+          stamp * 1e-9, what, params_.lockstep_deadline);
+      cycle(stamp, std::nullopt, false);
     } else {
-      s.cycle(stamp, pose, true);
+      cycle(stamp, pose, true);
     }
     ++head;
   }

@@ -84,7 +84,7 @@ std::uint64_t Player::play(
       return;
     }
     if (!out->publish(m)) {
-      std::fprintf(stderr, "play: a message on %s does not decode\n", ch.topic.c_str());
+      log_("decode " + ch.topic, "a message on " + ch.topic + " does not decode");
     }
     ++published;
   });
@@ -126,7 +126,7 @@ std::uint64_t Player::play_lockstep(std::chrono::duration<double> deadline,
     m.data = reinterpret_cast<const std::byte*>(bytes.data());
     m.size = bytes.size();
     if (Outlet* out = outlet(topic); out == nullptr || !out->publish(m)) {
-      std::fprintf(stderr, "play: a message on %s does not decode\n", topic.c_str());
+      log_("decode " + topic, "a message on " + topic + " does not decode");
     }
   };
 
@@ -156,8 +156,8 @@ std::uint64_t Player::play_lockstep(std::chrono::duration<double> deadline,
       if (answers == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
     if (answers == 0) {
-      std::fprintf(stderr, "play: lockstep tick %llu: no rt/cmd_vel within %.1f s, stopping\n",
-                   static_cast<unsigned long long>(ticks), deadline.count());
+      log_.say("lockstep tick %llu: no rt/cmd_vel within %.1f s, stopping",
+               static_cast<unsigned long long>(ticks), deadline.count());
       break;
     }
     ++ticks;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "mcap/reader.hpp"
+#include "runtime/log.hpp"
 #include "runtime/runtime.hpp"
 
 namespace gpmppi::recording {
@@ -48,6 +49,7 @@ class Player {
   std::unique_ptr<mcap::Reader> reader_;
   std::vector<std::string> unknown_;
   std::vector<std::pair<std::string, std::unique_ptr<Outlet>>> outlets_;  // by MCAP topic
+  runtime::Log log_{"play"};
   Outlet* outlet(const std::string& topic);
 };
 

@@ -12,6 +12,7 @@
 #include "ros2_bridge/bridge_component.hpp"
 #include "ros2_bridge/conversions.hpp"
 #include "ros2_bridge/standard_outputs.hpp"
+#include "runtime/log.hpp"
 #include "runtime/message_types.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
@@ -182,7 +183,7 @@ struct RecorderComponent::Impl {
   template <class M>
   void put(Channel& c, const M& m, std::uint64_t log_time, std::uint64_t publish_time) {
     if (!rt::to_cdr(m, payload)) {
-      std::fprintf(stderr, "recorder: cannot serialize a message on %s\n", c.topic.c_str());
+      log("serialize " + c.topic, "cannot serialize a message on " + c.topic);
       return;
     }
     write(c, log_time, publish_time, payload.data, payload.length);
@@ -232,11 +233,11 @@ struct RecorderComponent::Impl {
            (first.stem().string() + "." + std::to_string(n) + first.extension().string()))
               .string();
       if (n == 1) {
-        std::fprintf(stderr, "recorder: %s was cut short (no summary): kept\n", path.c_str());
+        log.say("%s was cut short (no summary): kept", path.c_str());
       }
       path = next;
     }
-    if (path != first.string()) std::fprintf(stderr, "recorder: recording to %s\n", path.c_str());
+    if (path != first.string()) log.say("recording to %s", path.c_str());
     mcap::WriterOptions o;
     o.compression = mcap::parse_compression(params.compression);
     writer = std::make_unique<mcap::Writer>(path, o);
@@ -285,8 +286,7 @@ struct RecorderComponent::Impl {
       for (auto& tap : taps) tap->drain(*this);
       return true;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "recorder: %s; recording stopped (its complete chunks stay readable)\n",
-                   e.what());
+      log.say("%s; recording stopped (its complete chunks stay readable)", e.what());
       writer.reset();  // its destructor closes what it can and throws nothing
       std::lock_guard<std::mutex> lock(mutex);
       error = e.what();
@@ -295,6 +295,7 @@ struct RecorderComponent::Impl {
   }
 
   Params params;
+  rt::Log log{"recorder"};
   Views views;
   std::vector<std::unique_ptr<Tap>> taps;
   std::vector<Channel*> channels;  // the taps' and their views', in the order of the file
@@ -336,7 +337,7 @@ void RecorderComponent::stopped() {
     try {
       impl_->writer->close();
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "recorder: %s\n", e.what());
+      impl_->log.say("%s", e.what());
       std::lock_guard<std::mutex> lock(impl_->mutex);
       impl_->error = e.what();
     }

@@ -131,15 +131,15 @@ struct Bridge final : rt::WorkerComponent {
     const Mount& m = mounts[frame] = linked ? mount_from(*linked) : from_params;
     const std::string source = linked ? tf_static_name + " " + base_frame + " <- " + frame
                                       : "the sensor_* params (no static transform to it)";
-    std::fprintf(stderr,
-                 "ros2_bridge: clouds in frame '%s' placed with %s: (%.3f, %.3f, %.3f) m, yaw "
-                 "%.3f rad%s\n",
-                 frame.c_str(), source.c_str(), m.x, m.y, m.z, m.yaw, m.tilted ? ", tilted" : "");
+    log.say(
+        "clouds in frame '%s' placed with %s: (%.3f, %.3f, %.3f) m, yaw "
+        "%.3f rad%s",
+        frame.c_str(), source.c_str(), m.x, m.y, m.z, m.yaw, m.tilted ? ", tilted" : "");
     return m;
   }
   std::vector<Point> points;
   std::uint32_t seq = 0, goal_id = 0;
-  rt::RateLimitedLog log{"ros2_bridge"};
+  rt::Log log{"ros2_bridge"};
 };
 }  // namespace
 
@@ -148,28 +148,26 @@ std::unique_ptr<rt::Component> BridgeComponent::make(rt::Context& context, const
 }
 
 void Bridge::run() {
-  Bridge& s = *this;
   const Mount from_params{params_.sensor_x, params_.sensor_y, params_.sensor_z, params_.sensor_yaw};
   const auto max_gap_ns = static_cast<std::int64_t>(params_.max_pose_gap * 1e9);
   const bool tf_pose = params_.pose_source == "tf";
   const std::string pose_topic =
-      tf_pose ? s.tf_name + " (" + params_.frame_id + " <- " + params_.base_frame + ")"
-              : s.odom_name;
+      tf_pose ? tf_name + " (" + params_.frame_id + " <- " + params_.base_frame + ")" : odom_name;
   while (worker_.wait_for(std::chrono::milliseconds(100))) {
-    s.tf_static_in.take([&](const tf2_msgs::msg::TFMessage& m, const rt::SampleMeta&) {
+    tf_static_in.take([&](const tf2_msgs::msg::TFMessage& m, const rt::SampleMeta&) {
       for (const auto& t : m.transforms()) {
-        s.transforms.add(t.header().frame_id(), t.child_frame_id(), rigid_of(t.transform()));
+        transforms.add(t.header().frame_id(), t.child_frame_id(), rigid_of(t.transform()));
       }
-      s.mounts.clear();  // a frame may be linked now, or linked otherwise
+      mounts.clear();  // a frame may be linked now, or linked otherwise
     });
     // The base pose first, so that a cloud that came with it finds its pose.
     const auto add_pose = [&](const PoseSample& pose, const gpmppi_msgs::msg::Odometry& odom) {
-      s.history.add(pose);
-      s.last_pose = pose;
-      s.odom_out.publish([&](gpmppi_msgs::msg::Odometry& out) { out = odom; });
+      history.add(pose);
+      last_pose = pose;
+      odom_out.publish([&](gpmppi_msgs::msg::Odometry& out) { out = odom; });
     };
     if (tf_pose) {
-      s.tf_in.take([&](const tf2_msgs::msg::TFMessage& m, const rt::SampleMeta&) {
+      tf_in.take([&](const tf2_msgs::msg::TFMessage& m, const rt::SampleMeta&) {
         for (const auto& t : m.transforms()) {
           if (t.header().frame_id() != params_.frame_id ||
               t.child_frame_id() != params_.base_frame) {
@@ -177,69 +175,67 @@ void Bridge::run() {
           }
           PoseSample pose;
           if (auto error = to_pose(t, pose)) {
-            s.log("tf", s.tf_name + " " + params_.frame_id + " <- " + params_.base_frame + ": " +
-                            *error + "; dropped");
+            log("tf", tf_name + " " + params_.frame_id + " <- " + params_.base_frame + ": " +
+                          *error + "; dropped");
             continue;
           }
           gpmppi_msgs::msg::Odometry odom;
-          to_internal(pose, s.last_pose, odom);
+          to_internal(pose, last_pose, odom);
           add_pose(pose, odom);
         }
       });
     }
     if (!tf_pose)
-      s.odom_in.take([&](const nav_msgs::msg::Odometry& m, const rt::SampleMeta&) {
+      odom_in.take([&](const nav_msgs::msg::Odometry& m, const rt::SampleMeta&) {
         gpmppi_msgs::msg::Odometry odom;
         if (auto error = to_internal(m, odom)) {
-          return (void)s.log("odom", s.odom_name + ": " + *error + "; dropped");
+          return (void)log("odom", odom_name + ": " + *error + "; dropped");
         }
         add_pose({rt::to_ns(m.header().stamp()), odom.x(), odom.y(), odom.yaw()}, odom);
       });
-    s.goal_in.take([&](const geometry_msgs::msg::PoseStamped& m, const rt::SampleMeta&) {
+    goal_in.take([&](const geometry_msgs::msg::PoseStamped& m, const rt::SampleMeta&) {
       gpmppi_msgs::msg::Goal goal;
-      if (auto error = to_internal(m, ++s.goal_id, goal)) {
-        return (void)s.log("goal", s.goal_name + ": " + *error + "; ignored");
+      if (auto error = to_internal(m, ++goal_id, goal)) {
+        return (void)log("goal", goal_name + ": " + *error + "; ignored");
       }
-      std::fprintf(stderr, "ros2_bridge: goal %u (%.2f, %.2f, %.2f rad)\n", goal.id(), goal.x(),
-                   goal.y(), goal.yaw());
-      s.goal_out.publish([&](gpmppi_msgs::msg::Goal& out) { out = goal; });
+      log.say("goal %u (%.2f, %.2f, %.2f rad)", goal.id(), goal.x(), goal.y(), goal.yaw());
+      goal_out.publish([&](gpmppi_msgs::msg::Goal& out) { out = goal; });
     });
-    s.points_in.take_latest([&](const sensor_msgs::msg::PointCloud2& m, const rt::SampleMeta&) {
+    points_in.take_latest([&](const sensor_msgs::msg::PointCloud2& m, const rt::SampleMeta&) {
       CloudRead read;
-      if (auto error =
-              read_points(m, static_cast<std::size_t>(params_.max_points), s.points, read)) {
-        return (void)s.log("cloud", s.points_name + ": " + *error + "; dropped");
+      if (auto error = read_points(m, static_cast<std::size_t>(params_.max_points), points, read)) {
+        return (void)log("cloud", points_name + ": " + *error + "; dropped");
       }
       if (read.stride > 1) {
-        s.log("stride", s.points_name + ": " + std::to_string(read.finite) +
-                            " finite points; every " + std::to_string(read.stride) +
-                            "th kept (max_points " + std::to_string(params_.max_points) + ")");
+        log("stride", points_name + ": " + std::to_string(read.finite) + " finite points; every " +
+                          std::to_string(read.stride) + "th kept (max_points " +
+                          std::to_string(params_.max_points) + ")");
       }
       const std::int64_t stamp = rt::to_ns(m.header().stamp());
-      const std::optional<PoseSample> base = s.history.at(stamp, max_gap_ns);
+      const std::optional<PoseSample> base = history.at(stamp, max_gap_ns);
       if (!base) {
-        return (void)s.log("pose", s.points_name + ": no base pose on " + pose_topic + " within " +
-                                       std::to_string(params_.max_pose_gap) +
-                                       " s of the cloud's stamp (" + std::to_string(stamp * 1e-9) +
-                                       " s); cloud dropped");
+        return (void)log("pose", points_name + ": no base pose on " + pose_topic + " within " +
+                                     std::to_string(params_.max_pose_gap) +
+                                     " s of the cloud's stamp (" + std::to_string(stamp * 1e-9) +
+                                     " s); cloud dropped");
       }
-      const Mount& mount = s.mount_of(m.header().frame_id(), from_params, params_.base_frame);
-      s.points_out.publish([&](gpmppi_msgs::msg::PointCloud& out) {
-        to_internal(s.points, *base, mount, m.header().stamp(), s.seq++, out);
+      const Mount& mount = mount_of(m.header().frame_id(), from_params, params_.base_frame);
+      points_out.publish([&](gpmppi_msgs::msg::PointCloud& out) {
+        to_internal(points, *base, mount, m.header().stamp(), seq++, out);
       });
     });
-    s.costmap_in.take_latest(
-        [&](const Costmap& m, const rt::SampleMeta&) { s.grid_out.write(s.outputs.of(m)); });
-    s.plan_in.take_latest(
-        [&](const Plan& m, const rt::SampleMeta&) { s.path_out.write(s.outputs.of(m)); });
-    s.subgoal_in.take_latest([&](const gpmppi_msgs::msg::Subgoal& m, const rt::SampleMeta&) {
-      s.markers_out.write(s.outputs.of(m));
+    costmap_in.take_latest(
+        [&](const Costmap& m, const rt::SampleMeta&) { grid_out.write(outputs.of(m)); });
+    plan_in.take_latest(
+        [&](const Plan& m, const rt::SampleMeta&) { path_out.write(outputs.of(m)); });
+    subgoal_in.take_latest([&](const gpmppi_msgs::msg::Subgoal& m, const rt::SampleMeta&) {
+      markers_out.write(outputs.of(m));
     });
     // The simulator's time, for ROS 2 nodes run with use_sim_time (a robot has no such clock).
-    s.clock_in.take_latest([&](const gpmppi_msgs::msg::Clock& m, const rt::SampleMeta&) {
+    clock_in.take_latest([&](const gpmppi_msgs::msg::Clock& m, const rt::SampleMeta&) {
       rosgraph_msgs::msg::Clock c;
       c.clock(m.stamp());
-      s.clock_out.write(c);
+      clock_out.write(c);
     });
   }
 }

@@ -1,8 +1,10 @@
 #pragma once
-// A component's repeated complaints (refused inputs, dropped clouds): each kind counted, and
-// printed at most once a period with its count, so a bad stream cannot flood the log.
+// A component's log on stderr, every line "<component>: …": what happens once (a state change,
+// a summary) said as it is, and repeated complaints (refused inputs, dropped clouds) counted by
+// kind and printed at most once a period with their count, so a bad stream cannot flood the log.
 
 #include <chrono>
+#include <cstdarg>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -10,11 +12,21 @@
 
 namespace gpmppi::runtime {
 
-class RateLimitedLog {
+class Log {
  public:
-  explicit RateLimitedLog(std::string component,
-                          std::chrono::steady_clock::duration period = std::chrono::seconds(1))
+  explicit Log(std::string component,
+               std::chrono::steady_clock::duration period = std::chrono::seconds(1))
       : component_(std::move(component)), period_(period) {}
+
+  /// Prints "<component>: " and the printf-formatted rest, and a newline.
+  __attribute__((format(printf, 2, 3))) void say(const char* format, ...) const {
+    char text[1024];  // one write, so that lines of several threads do not interleave
+    std::va_list args;
+    va_start(args, format);
+    std::vsnprintf(text, sizeof text, format, args);
+    va_end(args);
+    std::fprintf(stderr, "%s: %s\n", component_.c_str(), text);
+  }
 
   /// Counts one event of kind and, when that kind was last printed over a period ago (or never),
   /// prints "<component>: <text> (<count> so far)<tail>". Returns the kind's count.

@@ -4,6 +4,8 @@
 // loop in run(); this base starts and stops the thread.
 
 #include "component.hpp"
+#include "log.hpp"
+#include "schedule.hpp"
 #include "worker.hpp"
 
 namespace gpmppi::runtime {
@@ -27,6 +29,23 @@ class WorkerComponent : public Component {
   /// What the component writes or closes once its thread has ended (every stop()).
   virtual void stopped() {}
   bool lockstep() const { return mode_ == Mode::kLockstep; }
+  /// Realtime pacing: moves next on by period and waits for it, calling drain() at each wake-up
+  /// and once at next. Periods missed (the process stopped or starved) are dropped, not caught
+  /// up, and said on log ("<n> <unit> late"). False when stop() ended the wait.
+  template <class Drain>
+  bool pace(Wakeup::Clock::time_point& next, Wakeup::Clock::duration period, const Log& log,
+            const char* unit, Drain&& drain) {
+    if (const auto dropped = advance(next, period, Wakeup::Clock::now())) {
+      log.say("%llu %s late (stopped or starved); dropped, not caught up",
+              static_cast<unsigned long long>(dropped), unit);
+    }
+    while (Wakeup::Clock::now() < next) {
+      if (!worker_.wait_until(next)) return false;
+      drain();
+    }
+    drain();
+    return true;
+  }
 
   // A derived class's destructor calls stop(): its members go before this base's, and the thread
   // may be using them.

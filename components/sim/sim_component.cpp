@@ -16,6 +16,7 @@
 
 #include "runtime/bounds.hpp"
 #include "runtime/diagnostics.hpp"
+#include "runtime/log.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/schedule.hpp"
 #include "runtime/stamp.hpp"
@@ -165,6 +166,7 @@ struct Sim final : rt::WorkerComponent {
   std::uint64_t commands = 0, rejected = 0;
   std::vector<std::array<double, 6>> trajectory;
   double distance = 0;
+  rt::Log log{"sim"};
 };
 }  // namespace
 
@@ -183,10 +185,9 @@ const rt::TopicKeys& SimComponent::topics() {
 }
 
 void Sim::run() {
-  Sim& s = *this;
   const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / params_.control_hz));
   const double dt = period_ns * 1e-9;
-  s.goal.publish([&](gpmppi_msgs::msg::Goal& g) {
+  goal.publish([&](gpmppi_msgs::msg::Goal& g) {
     to_stamp(0, g.stamp());
     g.id(1);
     g.x(static_cast<float>(params_.goal.x));
@@ -196,24 +197,24 @@ void Sim::run() {
 
   // Applies every command received so far; in lockstep each one is the command of one tick.
   auto drain = [&](double t) {
-    s.cmd.take([&](const geometry_msgs::msg::Twist& twist, const rt::SampleMeta&) {
-      ++s.commands;
+    cmd.take([&](const geometry_msgs::msg::Twist& twist, const rt::SampleMeta&) {
+      ++commands;
       double v = 0, w = 0;
       if (!from_message(twist, v, w)) {
-        ++s.rejected;
-        s.drive.command(NAN, NAN, t);  // refused: the base stops
+        ++rejected;
+        drive.command(NAN, NAN, t);  // refused: the base stops
         return;
       }
-      s.drive.command(v, w, t);
+      drive.command(v, w, t);
     });
   };
 
   // Once per second of sim time and at the end: ticks done, commands refused.
   auto publish_diagnostics = [&](std::uint64_t ticks, std::int64_t stamp_ns) {
-    s.diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
+    diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
       rt::CycleStats stats;
       stats.cycles = ticks;
-      stats.rejected = s.rejected;
+      stats.rejected = rejected;
       rt::fill_diagnostics("sim", stamp_ns, stats, d);
     });
   };
@@ -226,12 +227,12 @@ void Sim::run() {
     // then until the matches of the sim's writers have not changed for a moment (under
     // DDS-Security each match waits for a handshake, and they came in over a second).
     const auto give_up = Clock::now() + rt::to_duration(params_.lockstep_deadline);
-    while (s.cmd.matched_writers() < 1 && Clock::now() < give_up) {
+    while (cmd.matched_writers() < 1 && Clock::now() < give_up) {
       if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
     }
     const auto matches = [&] {
-      return std::array{s.clock.matched_readers(), s.odom.matched_readers(),
-                        s.points.matched_readers(), s.goal.matched_readers()};
+      return std::array{clock.matched_readers(), odom.matched_readers(), points.matched_readers(),
+                        goal.matched_readers()};
     };
     auto seen = matches();
     auto unchanged_since = Clock::now();
@@ -243,7 +244,7 @@ void Sim::run() {
         unchanged_since = Clock::now();
       }
     }
-    s.cmd.take([](const geometry_msgs::msg::Twist&, const rt::SampleMeta&) {});  // none is ours yet
+    cmd.take([](const geometry_msgs::msg::Twist&, const rt::SampleMeta&) {});  // none is ours yet
   }
   auto next_tick = Clock::now();
   std::uint32_t scan_seq = 0;
@@ -251,24 +252,24 @@ void Sim::run() {
   for (std::uint64_t k = 0; !worker_.cancelled(); ++k) {
     const std::int64_t stamp_ns = static_cast<std::int64_t>(k) * period_ns;
     const double t = stamp_ns * 1e-9;
-    const BaseState state = s.drive.state();
+    const BaseState state = drive.state();
     const bool scan_tick = k % static_cast<std::uint64_t>(params_.scan_every) == 0;
-    s.trajectory.push_back({t, state.x, state.y, state.yaw, state.v, state.omega});
+    trajectory.push_back({t, state.x, state.y, state.yaw, state.v, state.omega});
 
-    s.clock.publish([&](gpmppi_msgs::msg::Clock& c) {
+    clock.publish([&](gpmppi_msgs::msg::Clock& c) {
       to_stamp(stamp_ns, c.stamp());
       c.tick(static_cast<std::uint32_t>(k));
       c.scan_tick(scan_tick ? 1 : 0);
     });
-    s.odom.publish([&](gpmppi_msgs::msg::Odometry& o) { to_message(state, stamp_ns, o); });
+    odom.publish([&](gpmppi_msgs::msg::Odometry& o) { to_message(state, stamp_ns, o); });
     if (scan_tick) {
-      s.lidar.scan(s.scene, state.x, state.y, state.yaw, scan_seq, s.cloud);
-      s.points.publish([&](gpmppi_msgs::msg::PointCloud& c) {
-        to_message(s.cloud, state, s.lidar.params().mount_height, stamp_ns, scan_seq, c);
+      lidar.scan(scene, state.x, state.y, state.yaw, scan_seq, cloud);
+      points.publish([&](gpmppi_msgs::msg::PointCloud& c) {
+        to_message(cloud, state, lidar.params().mount_height, stamp_ns, scan_seq, c);
       });
       ++scan_seq;
     }
-    const Outcome outcome = s.episode.update(t, state, s.scene);
+    const Outcome outcome = episode.update(t, state, scene);
     if (outcome != Outcome::kRunning) {
       ended = outcome;
       break;
@@ -278,30 +279,22 @@ void Sim::run() {
       // Never advance before the command for this tick has arrived.
       const auto deadline = Clock::now() + rt::to_duration(params_.lockstep_deadline);
       drain(t);
-      while (s.commands <= k && Clock::now() < deadline) {
+      while (commands <= k && Clock::now() < deadline) {
         if (!worker_.wait_until(deadline)) break;
         drain(t);
       }
       if (worker_.cancelled()) break;
-      if (s.commands <= k) {
-        std::fprintf(stderr,
-                     "sim: lockstep tick %llu (t = %.3f s): no rt/cmd_vel within %.1f s; "
-                     "waiting for the planner's command for this tick, stopping\n",
-                     static_cast<unsigned long long>(k), t, params_.lockstep_deadline);
+      if (commands <= k) {
+        log.say(
+            "lockstep tick %llu (t = %.3f s): no rt/cmd_vel within %.1f s; "
+            "waiting for the planner's command for this tick, stopping",
+            static_cast<unsigned long long>(k), t, params_.lockstep_deadline);
         ended = Outcome::kStalled;
         break;
       }
     } else {
-      if (const auto dropped =
-              rt::advance(next_tick, std::chrono::nanoseconds(period_ns), Clock::now())) {
-        std::fprintf(stderr, "sim: %llu ticks late (stopped or starved); dropped, not caught up\n",
-                     static_cast<unsigned long long>(dropped));
-      }
-      while (Clock::now() < next_tick) {
-        if (!worker_.wait_until(next_tick)) break;
-        drain(t);
-      }
-      drain(t);
+      // A stop ends the wait; the loop's condition then ends the run.
+      pace(next_tick, std::chrono::nanoseconds(period_ns), log, "ticks", [&] { drain(t); });
     }
     if ((k + 1) % ticks_per_second == 0) {
       publish_diagnostics(k + 1, stamp_ns);
@@ -310,31 +303,31 @@ void Sim::run() {
         const int filled = static_cast<int>(20 * std::min(1.0, t / params_.episode.time_limit));
         std::fprintf(stderr,
                      "\rsim: [%-20.*s] t = %5.1f s, %5.1f m travelled, %4.1f m to the goal ",
-                     filled, "####################", t, s.distance, left);
+                     filled, "####################", t, distance, left);
       }
     }
-    s.drive.step(t, dt);
-    const BaseState& n = s.drive.state();
-    s.distance += std::hypot(n.x - state.x, n.y - state.y);
+    drive.step(t, dt);
+    const BaseState& n = drive.state();
+    distance += std::hypot(n.x - state.x, n.y - state.y);
   }
 
   if (params_.progress) std::fprintf(stderr, "\n");
-  const auto& last = s.trajectory.back();
-  publish_diagnostics(s.trajectory.size(), static_cast<std::int64_t>(std::llround(last[0] * 1e9)));
-  std::fprintf(stderr, "sim: %s at t = %.2f s, %.2f m travelled, %llu commands (%llu refused)\n",
-               to_string(ended), last[0], s.distance, static_cast<unsigned long long>(s.commands),
-               static_cast<unsigned long long>(s.rejected));
+  const auto& last = trajectory.back();
+  publish_diagnostics(trajectory.size(), static_cast<std::int64_t>(std::llround(last[0] * 1e9)));
+  log.say("%s at t = %.2f s, %.2f m travelled, %llu commands (%llu refused)", to_string(ended),
+          last[0], distance, static_cast<unsigned long long>(commands),
+          static_cast<unsigned long long>(rejected));
   // The episode's end, for the recorder and the tools that score runs (gpmppi run, bench table1);
   // before the launch ends, the recorder must have it.
-  s.episode_end.publish([&](gpmppi_msgs::msg::Episode& e) {
+  episode_end.publish([&](gpmppi_msgs::msg::Episode& e) {
     to_stamp(static_cast<std::int64_t>(std::llround(last[0] * 1e9)), e.stamp());
     e.outcome(static_cast<std::uint32_t>(ended));
     e.time(static_cast<float>(last[0]));
-    e.distance(static_cast<float>(s.distance));
-    e.commands(static_cast<std::uint32_t>(s.commands));
-    e.refused(static_cast<std::uint32_t>(s.rejected));
+    e.distance(static_cast<float>(distance));
+    e.commands(static_cast<std::uint32_t>(commands));
+    e.refused(static_cast<std::uint32_t>(rejected));
   });
-  s.episode_end.wait_for_acknowledgments(std::chrono::seconds(2));
+  episode_end.wait_for_acknowledgments(std::chrono::seconds(2));
   if (!params_.trajectory.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(params_.trajectory).parent_path(),
@@ -342,14 +335,14 @@ void Sim::run() {
     std::ofstream out(params_.trajectory);
     out << "t,x,y,yaw,v,omega\n";
     out.precision(9);
-    for (const auto& r : s.trajectory) {
+    for (const auto& r : trajectory) {
       out << r[0] << "," << r[1] << "," << r[2] << "," << r[3] << "," << r[4] << "," << r[5]
           << "\n";
     }
     out.close();
     if (!out) {
-      std::fprintf(stderr, "sim: could not write the trajectory %s: %s\n",
-                   params_.trajectory.c_str(), std::strerror(errno));
+      log.say("could not write the trajectory %s: %s", params_.trajectory.c_str(),
+              std::strerror(errno));
     }
   }
   if (params_.exit_on_end && !worker_.cancelled()) {

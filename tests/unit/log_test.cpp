@@ -7,9 +7,9 @@
 namespace gpmppi::runtime {
 namespace {
 
-TEST(RateLimitedLog, PrintsTheFirstOfAKindThenOncePerPeriodWithTheCount) {
-  RateLimitedLog log("probe", std::chrono::hours(1));
-  RateLimitedLog every("every", std::chrono::steady_clock::duration::zero());
+TEST(Log, PrintsTheFirstOfAKindThenOncePerPeriodWithTheCount) {
+  Log log("probe", std::chrono::hours(1));
+  Log every("every", std::chrono::steady_clock::duration::zero());
   ::testing::internal::CaptureStderr();
   EXPECT_EQ(log("a", "refused a", "; tail"), 1u);
   EXPECT_EQ(log("a", "refused a", "; tail"), 2u);  // within the period: counted only

@@ -63,20 +63,26 @@ struct Discovery : dds::DomainParticipantListener {
   void on_publisher_discovery(dds::DomainParticipant*,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
-    std::lock_guard lock(mutex);
-    auto& e = topics[info.info.topicName().to_string()];
-    e.type = info.info.typeName().to_string();
-    if (info.status == S::DISCOVERED_WRITER) ++e.writers;
-    if (info.status == S::REMOVED_WRITER) --e.writers;
+    seen(info.info, &Entry::writers,
+         info.status == S::DISCOVERED_WRITER ? 1
+         : info.status == S::REMOVED_WRITER  ? -1
+                                             : 0);
   }
   void on_subscriber_discovery(dds::DomainParticipant*,
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+    seen(info.info, &Entry::readers,
+         info.status == S::DISCOVERED_READER ? 1
+         : info.status == S::REMOVED_READER  ? -1
+                                             : 0);
+  }
+  // A writer or reader of a topic came (+1) or went (-1).
+  template <class Proxy>
+  void seen(const Proxy& endpoint, int Entry::*count, int change) {
     std::lock_guard lock(mutex);
-    auto& e = topics[info.info.topicName().to_string()];
-    e.type = info.info.typeName().to_string();
-    if (info.status == S::DISCOVERED_READER) ++e.readers;
-    if (info.status == S::REMOVED_READER) --e.readers;
+    auto& e = topics[endpoint.topicName().to_string()];
+    e.type = endpoint.typeName().to_string();
+    e.*count += change;
   }
   std::mutex mutex;
   std::map<std::string, Entry> topics;
@@ -189,33 +195,42 @@ int topic_hz(const TopicOptions& options) {
 
 namespace {
 
-const bool kTopicList = register_command("topic", "list", [](CLI::App& topic) {
+// A topic sub-command (list, echo, hz) with the domain options every one has, and what runs it.
+Command topic_command(CLI::App& topic, const char* name, const char* description,
+                      int (*run)(const TopicOptions&),
+                      const std::function<void(CLI::App*, TopicOptions&)>& add_options) {
   auto o = std::make_shared<TopicOptions>();
-  auto* cmd = topic.add_subcommand("list", "topics seen on the domain, with type and peers");
+  auto* cmd = topic.add_subcommand(name, description);
   add_domain_options(cmd, o->domain, o->transport);
-  cmd->add_option("--wait", o->wait, "seconds of discovery");
-  return Command{cmd, [o] { return topic_list(*o); }};
+  add_options(cmd, *o);
+  return Command{cmd, [o, run] { return run(*o); }};
+}
+
+const bool kTopicList = register_command("topic", "list", [](CLI::App& topic) {
+  return topic_command(topic, "list", "topics seen on the domain, with type and peers", topic_list,
+                       [](CLI::App* cmd, TopicOptions& o) {
+                         cmd->add_option("--wait", o.wait, "seconds of discovery");
+                       });
 });
 
 const bool kTopicEcho = register_command("topic", "echo", [](CLI::App& topic) {
-  auto o = std::make_shared<TopicOptions>();
-  auto* cmd = topic.add_subcommand("echo", "print the messages of a topic");
-  add_domain_options(cmd, o->domain, o->transport);
-  cmd->add_option("topic", o->topic, "topic, e.g. /gpmppi/odom or rt/cmd_vel")->required();
-  cmd->add_option("--count,-n", o->count, "stop after this many messages");
-  cmd->add_option("--duration", o->duration, "stop after this many seconds");
-  return Command{cmd, [o] { return topic_echo(*o); }};
+  return topic_command(
+      topic, "echo", "print the messages of a topic", topic_echo,
+      [](CLI::App* cmd, TopicOptions& o) {
+        cmd->add_option("topic", o.topic, "topic, e.g. /gpmppi/odom or rt/cmd_vel")->required();
+        cmd->add_option("--count,-n", o.count, "stop after this many messages");
+        cmd->add_option("--duration", o.duration, "stop after this many seconds");
+      });
 });
 
 const bool kTopicHz = register_command("topic", "hz", [](CLI::App& topic) {
-  auto o = std::make_shared<TopicOptions>();
-  auto* cmd = topic.add_subcommand("hz", "measure the rate of a topic");
-  add_domain_options(cmd, o->domain, o->transport);
-  cmd->add_option("topic", o->topic, "topic, e.g. /gpmppi/points")->required();
-  cmd->add_option("--window,-w", o->window, "intervals in the moving window")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--duration", o->duration, "stop after this many seconds");
-  return Command{cmd, [o] { return topic_hz(*o); }};
+  return topic_command(
+      topic, "hz", "measure the rate of a topic", topic_hz, [](CLI::App* cmd, TopicOptions& o) {
+        cmd->add_option("topic", o.topic, "topic, e.g. /gpmppi/points")->required();
+        cmd->add_option("--window,-w", o.window, "intervals in the moving window")
+            ->check(CLI::PositiveNumber);
+        cmd->add_option("--duration", o.duration, "stop after this many seconds");
+      });
 });
 
 }  // namespace
