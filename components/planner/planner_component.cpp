@@ -96,8 +96,6 @@ struct Planner final : rt::WorkerComponent {
         cmd_vel_name(rt::topic_name(c.remap, "cmd_vel", PlannerComponent::topics())),
         cmd_vel_stamped(p.cmd_vel_stamped),
         base_frame(p.base_frame) {
-    goal_tolerance = p.goal_tolerance;
-    goal_yaw_tolerance = p.goal_yaw_tolerance;
     predicted.reserve(static_cast<std::size_t>(p.mppi.horizon));
     // Every stride-th step, so that kShownRollouts whole rollouts fit the message.
     const int steps_per_rollout =
@@ -180,7 +178,7 @@ struct Planner final : rt::WorkerComponent {
     if (pose && target_goal && has_map && inputs_fresh) {
       const double d = std::hypot(target_goal->x - pose->x, target_goal->y - pose->y);
       const double dyaw = std::abs(std::remainder(target_goal->yaw - pose->yaw, 2 * M_PI));
-      if (d <= goal_tolerance && dyaw <= goal_yaw_tolerance) {
+      if (d <= params_.goal_tolerance && dyaw <= params_.goal_yaw_tolerance) {
         optimizer.reset();
       } else {
         static const std::vector<mppi::Candidate> kNone;
@@ -281,7 +279,6 @@ struct Planner final : rt::WorkerComponent {
   std::int64_t odom_ns = -1;   // the last valid odometry's stamp
   double mean_speed_prev = 0;
   bool blocked_prev = false;
-  double goal_tolerance = 0.25, goal_yaw_tolerance = 0.15;
   std::vector<std::array<float, 3>> predicted, rollouts;
   int rollout_stride = 1;
   // Refused inputs, by kind; the command is zero until valid data comes.
