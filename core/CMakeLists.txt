@@ -57,7 +57,7 @@ target_include_directories(gpmppi_costmap SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(gpmppi_costmap PUBLIC ${OCTOMAP_LIBRARIES} PRIVATE gpmppi::flags)
 add_library(gpmppi::costmap ALIAS gpmppi_costmap)
 
-add_library(gpmppi_sgp STATIC sgp/lbfgs.cpp sgp/rq_kernel.cpp sgp/sgpr.cpp)
+add_library(gpmppi_sgp STATIC sgp/cholesky_inverse.cpp sgp/lbfgs.cpp sgp/rq_kernel.cpp sgp/sgpr.cpp)
 target_include_directories(gpmppi_sgp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_sgp PUBLIC Eigen3::Eigen PRIVATE gpmppi::flags)
 # GCC 12 warns inside its own AVX-512 intrinsics when Eigen inlines them (a false positive).

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "sgp/cholesky_inverse.hpp"
+
 namespace gpmppi::sgp {
 
 namespace {
@@ -29,7 +31,39 @@ std::vector<Eigen::Index> azimuth_order(const Eigen::MatrixXd& A) {
 
 double Sgpr::band_fraction() const {
   const double full = static_cast<double>(X_.rows()) * static_cast<double>(Z_.rows());
-  return full > 0 ? static_cast<double>(kuf_.size()) / full : 0.0;
+  std::size_t stored = 0;
+  for (const Band& b : bands_) stored += static_cast<std::size_t>(b.rows * b.cols);
+  return full > 0 ? static_cast<double>(stored) / full : 0.0;
+}
+
+template <class T>
+void Sgpr::fit_bands(std::size_t total) {
+  const Eigen::Index m = Z_.rows();
+  P_.setZero(m, m);
+  b_.setZero(m);
+  auto add = [&](const Band& band, const auto& K) {
+    P_.block(band.row, band.row, band.rows, band.rows)
+        .template selfadjointView<Eigen::Lower>()
+        .rankUpdate(K);
+    b_.segment(band.row, band.rows).noalias() += K * err_.segment(band.col, band.cols);
+  };
+  const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& Xt = X_.template cast<T>();
+  const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& Zt = Z_.template cast<T>();
+  auto& kuf = kuf_of<T>();
+  kuf.resize(static_cast<Eigen::Index>(total));
+  Eigen::MatrixXd in_double;
+  for (const Band& band : bands_) {
+    rq_block(Zt.col(0).data() + band.row, Zt.col(1).data() + band.row, band.rows,
+             Xt.col(0).data() + band.col, Xt.col(1).data() + band.col, band.cols, hyper_,
+             kuf.data() + band.offset, band.rows);
+    if constexpr (std::is_same_v<T, float>) {
+      in_double = block<float>(band).cast<double>();
+      add(band, in_double);
+    } else {
+      add(band, block<double>(band));
+    }
+  }
+  P_ = P_.selfadjointView<Eigen::Lower>();
 }
 
 bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::MatrixXd& Z,
@@ -77,20 +111,11 @@ bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::
     bands_.push_back({col, cols, lo, hi - lo, total});
     total += static_cast<std::size_t>((hi - lo) * cols);
   }
-  kuf_.resize(static_cast<Eigen::Index>(total));
-  P_.setZero(m, m);
-  b_.setZero(m);
-  for (const Band& band : bands_) {
-    rq_block(Z_.col(0).data() + band.row, Z_.col(1).data() + band.row, band.rows,
-             X_.col(0).data() + band.col, X_.col(1).data() + band.col, band.cols, hyper,
-             kuf_.data() + band.offset, band.rows);
-    const auto K = block(band);
-    P_.block(band.row, band.row, band.rows, band.rows)
-        .selfadjointView<Eigen::Lower>()
-        .rankUpdate(K);
-    b_.segment(band.row, band.rows).noalias() += K * err_.segment(band.col, band.cols);
+  if (precision_ == Precision::kFloat) {
+    fit_bands<float>(total);
+  } else {
+    fit_bands<double>(total);
   }
-  P_ = P_.selfadjointView<Eigen::Lower>();
 
   const double first = hyper.jitter > 0 ? hyper.jitter : 1e-10;
   for (int attempt = 0; attempt <= kJitterRetries; ++attempt) {
@@ -98,19 +123,6 @@ bool Sgpr::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::
   }
   return false;
 }
-
-namespace {
-
-// The inverse of L L^T from the lower factor L: (L^-1)^T L^-1.
-Eigen::MatrixXd inverse_from_factor(const Eigen::MatrixXd& L) {
-  Eigen::MatrixXd l_inv = Eigen::MatrixXd::Identity(L.rows(), L.cols());
-  L.triangularView<Eigen::Lower>().solveInPlace(l_inv);
-  Eigen::MatrixXd inv = Eigen::MatrixXd::Zero(L.rows(), L.cols());
-  inv.selfadjointView<Eigen::Lower>().rankUpdate(l_inv.transpose());
-  return inv.selfadjointView<Eigen::Lower>();
-}
-
-}  // namespace
 
 bool Sgpr::factorise(double jitter) {
   const Hyper& h = hyper_;
@@ -126,14 +138,15 @@ bool Sgpr::factorise(double jitter) {
   K += P_ / s;
   lsigma_.compute(K);
   if (lsigma_.info() != Eigen::Success) return false;
-  kuu_inv_ = inverse_from_factor(luu_.matrixLLT());
+  kuu_inv_ = cholesky_inverse(luu_.matrixLLT());
   sigma_inv_ready_ = false;  // a line search asks for the bound alone
   v_ = lsigma_.solve(b_);
   const double n = static_cast<double>(X_.rows());
   // log det B = log det Sigma - log det Kuu; tr(L^-1 P L^-T) = tr(Kuu^-1 P).
   const double log_det_b = 2 * (lsigma_.matrixLLT().diagonal().array().log().sum() -
                                 luu_.matrixLLT().diagonal().array().log().sum());
-  const double trace_aat = kuu_inv_.cwiseProduct(P_).sum() / s;
+  trace_kuu_inv_p_ = kuu_inv_.cwiseProduct(P_).sum();
+  const double trace_aat = trace_kuu_inv_p_ / s;
   const double kff = n * (h.var + h.white);
   elbo_ = -0.5 * n * kLog2Pi - 0.5 * log_det_b - 0.5 * n * std::log(s) -
           0.5 * err_.squaredNorm() / s + 0.5 * b_.dot(v_) / (s * s) - 0.5 * kff / s +
@@ -143,10 +156,100 @@ bool Sgpr::factorise(double jitter) {
 
 const Eigen::MatrixXd& Sgpr::sigma_inv() const {
   if (!sigma_inv_ready_) {
-    sigma_inv_ = inverse_from_factor(lsigma_.matrixLLT());
+    sigma_inv_ = cholesky_inverse(lsigma_.matrixLLT());
     sigma_inv_ready_ = true;
   }
   return sigma_inv_;
+}
+
+// Sums of dF/dk x dk/d(parameter) over the entries of the kernel matrices; k = var u^-alpha,
+// u = 1 + r^2 / (2 alpha). Kept in double whatever the entries are in.
+struct Sgpr::KernelSums {
+  double var = 0, l0 = 0, l1 = 0, alpha = 0;
+};
+
+namespace {
+
+// One column of a kernel matrix: inducing rows z against one point x, with their kernel values k
+// and weights dF/dk. Adds to the sums and z_factor dF/dz to gz. The kernel is reused, so only the
+// log of u is computed.
+template <class T>
+struct Column {
+  using Array = Eigen::Array<T, Eigen::Dynamic, 1>;
+  using Map = Eigen::Map<const Array>;
+  Array d0, d1, r2, u, wk, k1;  // scratch, as long as the longest column
+  T i0, i1, half_inv_alpha;
+
+  Column(const Hyper& h, Eigen::Index rows)
+      : d0(rows),
+        d1(rows),
+        r2(rows),
+        u(rows),
+        wk(rows),
+        k1(rows),
+        i0(T(1 / (h.lengthscales[0] * h.lengthscales[0]))),
+        i1(T(1 / (h.lengthscales[1] * h.lengthscales[1]))),
+        half_inv_alpha(T(0.5 / h.alpha)) {}
+
+  template <class Sums>
+  void add(const T* weight, const T* k, const T* z0, const T* z1, Eigen::Index rows, T x0, T x1,
+           T z_factor, Sums& sums, T* gz0, T* gz1) {
+    auto D0 = d0.head(rows), D1 = d1.head(rows), R2 = r2.head(rows), U = u.head(rows);
+    auto WK = wk.head(rows), K1 = k1.head(rows);
+    D0 = Map(z0, rows) - x0;
+    D1 = Map(z1, rows) - x1;
+    R2 = D0.square() * i0 + D1.square() * i1;
+    U = T(1) + R2 * half_inv_alpha;
+    WK = Map(weight, rows) * Map(k, rows);
+    K1 = WK / U;  // weight var u^(-alpha-1)
+    sums.var += double(WK.sum());
+    sums.l0 += double((K1 * D0.square()).sum());
+    sums.l1 += double((K1 * D1.square()).sum());
+    sums.alpha += double((WK * (R2 * half_inv_alpha / U - U.log())).sum());
+    // d k / d z = -var u^(-alpha-1) (z - x) / l^2.
+    Eigen::Map<Array>(gz0, rows) -= (z_factor * i0) * K1 * D0;
+    Eigen::Map<Array>(gz1, rows) -= (z_factor * i1) * K1 * D1;
+  }
+};
+
+}  // namespace
+
+template <class T>
+void Sgpr::band_gradient(const Eigen::MatrixXd& D, const Eigen::VectorXd& v,
+                         const Eigen::VectorXd& err, KernelSums& sums,
+                         Eigen::VectorXd& kfu_v) const {
+  using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+  const Eigen::Index n = X_.rows(), m = Z_.rows();
+  const double s = hyper_.likelihood_variance;
+  // In T (for double, casts to the same type are the matrices themselves).
+  const Matrix& Dt = D.template cast<T>();
+  const Vector& vt = v.template cast<T>();
+  const Matrix& Xt = X_.template cast<T>();
+  const Matrix& Zt = Z_.template cast<T>();
+  const T *z0 = Zt.col(0).data(), *z1 = Zt.col(1).data();
+  const T *x0 = Xt.col(0).data(), *x1 = Xt.col(1).data();
+  Vector kv = Vector::Zero(n);
+  for (const Band& band : bands_) {
+    kv.segment(band.col, band.cols).noalias() =
+        block<T>(band).transpose() * vt.segment(band.row, band.rows);
+  }
+  kfu_v = kv.template cast<double>();
+  const Vector w = (err / (s * s) - kfu_v / (s * s * s)).cast<T>();
+  Column<T> column(hyper_, m);
+  Matrix g_uf, gz_band;
+  for (const Band& band : bands_) {
+    const auto K = block<T>(band);
+    g_uf.noalias() = Dt.block(band.row, band.row, band.rows, band.rows) * K;
+    g_uf.noalias() += vt.segment(band.row, band.rows) * w.segment(band.col, band.cols).transpose();
+    gz_band.setZero(band.rows, 2);
+    for (Eigen::Index j = 0; j < band.cols; ++j) {
+      const Eigen::Index x = band.col + j;
+      column.add(g_uf.col(j).data(), K.col(j).data(), z0 + band.row, z1 + band.row, band.rows,
+                 x0[x], x1[x], T(1), sums, gz_band.col(0).data(), gz_band.col(1).data());
+    }
+    gz_.block(band.row, 0, band.rows, 2) += gz_band.template cast<double>();
+  }
 }
 
 Gradient Sgpr::gradient() const {
@@ -158,17 +261,32 @@ Gradient Sgpr::gradient() const {
   const Eigen::MatrixXd& P = P_;
 
   // dF/dKuu (symmetric), dF/dKuf = D Kuf + v w^T, dF/d diag(Kff) = -1/(2s).
-  const Eigen::MatrixXd kuu_inv_p = kuu_inv * P;
-  const Eigen::MatrixXd g_uu =
-      0.5 * kuu_inv - 0.5 * s_inv - v * v.transpose() / (2 * s * s) - kuu_inv_p * kuu_inv / (2 * s);
+  // dF/dKuu = Kuu^-1 / 2 - Sigma^-1 / 2 - v v^T / (2 s^2) - Kuu^-1 P Kuu^-1 / (2 s), and with
+  // P / s = Sigma - Kuu the last term is (F F^T - Kuu^-1) / 2, F = Kuu^-1 L_Sigma: one triangular
+  // product and one rank update instead of two dense products.
+  const Eigen::MatrixXd F = kuu_inv * lsigma_.matrixL();
+  Eigen::MatrixXd g_uu = kuu_inv - 0.5 * s_inv - v * v.transpose() / (2 * s * s);
+  g_uu.selfadjointView<Eigen::Lower>().rankUpdate(F, -0.5);
+  g_uu = g_uu.selfadjointView<Eigen::Lower>();
   const Eigen::MatrixXd D = (kuu_inv - s_inv) / s;
-  Eigen::VectorXd kfu_v = Eigen::VectorXd::Zero(n);
-  for (const Band& band : bands_) {
-    kfu_v.segment(band.col, band.cols).noalias() =
-        block(band).transpose() * v.segment(band.row, band.rows);
-  }
-  const Eigen::VectorXd w = err_ / (s * s) - kfu_v / (s * s * s);
   const double g_kff = -0.5 / s;
+
+  // Kernel parameters and Z, through every stored entry of Kuf and every entry of Kuu.
+  KernelSums sums;
+  sums.var = n * g_kff * h.var;  // diag Kff = var + white: d/dvar, times var as the sums are
+  gz_.setZero(m, 2);
+  Eigen::VectorXd kfu_v;
+  if (precision_ == Precision::kFloat) {
+    band_gradient<float>(D, v, err_, sums, kfu_v);
+  } else {
+    band_gradient<double>(D, v, err_, sums, kfu_v);
+  }
+  // Entry (i, j) of Kuu moves with z_i and z_j; g_uu is symmetric, so z_i takes both: factor 2.
+  Column<double> column(h, m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    column.add(g_uu.col(j).data(), Kuu_.col(j).data(), Z_.col(0).data(), Z_.col(1).data(), m,
+               Z_(j, 0), Z_(j, 1), 2.0, sums, gz_.col(0).data(), gz_.col(1).data());
+  }
 
   Gradient g;
   // The likelihood variance and the mean, directly.
@@ -176,58 +294,15 @@ Gradient Sgpr::gradient() const {
   g.likelihood_variance = (s_inv.cwiseProduct(P)).sum() / (2 * s * s) - n / (2 * s) +
                           e2 / (2 * s * s) + v.dot(P * v) / (2 * s * s * s * s) -
                           b_.dot(v) / (s * s * s) + n * (h.var + h.white) / (2 * s * s) -
-                          kuu_inv_p.trace() / (2 * s * s);
+                          trace_kuu_inv_p_ / (2 * s * s);
   g.mean = err_.sum() / s - kfu_v.sum() / (s * s);
   g.white = g_uu.trace() + n * g_kff;
-
-  // Kernel parameters and Z, through every stored entry of Kuf and every entry of Kuu.
-  const double i0 = 1.0 / (h.lengthscales[0] * h.lengthscales[0]);
-  const double i1 = 1.0 / (h.lengthscales[1] * h.lengthscales[1]);
   const double l0 = h.lengthscales[0], l1 = h.lengthscales[1];
-  Eigen::MatrixXd gz = Eigen::MatrixXd::Zero(m, 2);
-  double g_var = n * g_kff, g_l0 = 0, g_l1 = 0, g_alpha = 0;
-  Eigen::ArrayXd d0(m), d1(m), r2(m), u(m), lu(m), k1(m), wk(m);
-  // Inducing rows [row, row + rows) against one point x whose kernel values are kc, weighted by
-  // dF/dk. The kernel is reused, so only the log of u is left to compute.
-  auto column = [&](const Eigen::Ref<const Eigen::ArrayXd>& weight, const double* kc,
-                    Eigen::Index row, Eigen::Index rows, double x0, double x1, double z_factor) {
-    auto D0 = d0.head(rows), D1 = d1.head(rows), R2 = r2.head(rows), U = u.head(rows);
-    auto LU = lu.head(rows), K1 = k1.head(rows), WK = wk.head(rows);
-    const Eigen::Map<const Eigen::ArrayXd> Kc(kc, rows);
-    D0 = Z_.col(0).segment(row, rows).array() - x0;
-    D1 = Z_.col(1).segment(row, rows).array() - x1;
-    R2 = D0.square() * i0 + D1.square() * i1;
-    U = 1.0 + R2 / (2 * h.alpha);
-    LU = U.log();
-    K1 = weight * Kc / U;  // weight var u^(-alpha-1)
-    WK = weight * Kc;
-    g_var += WK.sum() / h.var;
-    g_l0 += (K1 * D0.square()).sum() / (l0 * l0 * l0);
-    g_l1 += (K1 * D1.square()).sum() / (l1 * l1 * l1);
-    g_alpha += (WK * (-LU + R2 / (2 * h.alpha * U))).sum();
-    // d k / d z = -var u^(-alpha-1) (z - x) / l^2.
-    gz.col(0).segment(row, rows).array() -= z_factor * K1 * D0 * i0;
-    gz.col(1).segment(row, rows).array() -= z_factor * K1 * D1 * i1;
-  };
-  Eigen::MatrixXd g_uf;
-  for (const Band& band : bands_) {
-    g_uf.noalias() = D.block(band.row, band.row, band.rows, band.rows) * block(band);
-    g_uf.noalias() += v.segment(band.row, band.rows) * w.segment(band.col, band.cols).transpose();
-    for (Eigen::Index j = 0; j < band.cols; ++j) {
-      const Eigen::Index x = band.col + j;
-      column(g_uf.col(j).array(), kuf_.data() + band.offset + j * band.rows, band.row, band.rows,
-             X_(x, 0), X_(x, 1), 1.0);
-    }
-  }
-  // Entry (i, j) of Kuu moves with z_i and z_j; g_uu is symmetric, so z_i takes both: factor 2.
-  for (Eigen::Index j = 0; j < m; ++j) {
-    column(g_uu.col(j).array(), Kuu_.col(j).data(), 0, m, Z_(j, 0), Z_(j, 1), 2.0);
-  }
-  g.var = g_var;
-  g.lengthscales = {g_l0, g_l1};
-  g.alpha = g_alpha;
+  g.var = sums.var / h.var;
+  g.lengthscales = {sums.l0 / (l0 * l0 * l0), sums.l1 / (l1 * l1 * l1)};
+  g.alpha = sums.alpha;
   g.Z.resize(m, 2);
-  for (Eigen::Index i = 0; i < m; ++i) g.Z.row(z_order_[static_cast<std::size_t>(i)]) = gz.row(i);
+  for (Eigen::Index i = 0; i < m; ++i) g.Z.row(z_order_[static_cast<std::size_t>(i)]) = gz_.row(i);
   return g;
 }
 

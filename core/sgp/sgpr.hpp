@@ -13,8 +13,15 @@
 // cutoff x var. A LiDAR scan spans 2 pi in azimuth over some 70 lengthscales, so the bands hold a
 // quarter of Kuf (cutoff 1e-6) and the m^2 n products shrink by more. cutoff 0 keeps every
 // entry (GPflow exactly).
+//
+// The bands may be evaluated in float (Precision::kFloat): the kernel values, Kfu v and the
+// gradient's D Kuf products and per-entry derivatives, at twice the lanes. P = Kuf Kfu is summed in
+// double from the float values, so that Sigma = Kuu + P / s stays positive definite (float
+// rounding of the sum would not keep P semi-definite at s ~ 0.02); Kuu, the factorisations and the
+// predictions are double either way. kDouble is the oracle path.
 
 #include <Eigen/Dense>
+#include <type_traits>
 #include <vector>
 
 #include "config/field.hpp"
@@ -54,8 +61,11 @@ struct Gradient {
 /// Builds the model on (X: n x 2, y: n, Z: m x 2). Keeps its factorisations for prediction.
 class Sgpr {
  public:
+  /// The type the bands of Kuf are evaluated in (module comment).
+  enum class Precision { kDouble, kFloat };
   /// cutoff: Kuf entries under cutoff x var are left out (module comment); 0 keeps them all.
-  explicit Sgpr(double cutoff = 1e-6) : cutoff_(cutoff) {}
+  explicit Sgpr(double cutoff = 1e-6, Precision bands = Precision::kFloat)
+      : cutoff_(cutoff), precision_(bands) {}
 
   /// Returns false for empty or non-finite input, and when Kuu or Sigma stays not positive definite
   /// after raising the jitter a bounded number of times (the model is then unusable).
@@ -81,12 +91,34 @@ class Sgpr {
     Eigen::Index col = 0, cols = 0, row = 0, rows = 0;
     std::size_t offset = 0;
   };
-  Eigen::Map<const Eigen::MatrixXd> block(const Band& b) const {
-    return {kuf_.data() + b.offset, b.rows, b.cols};
+  template <class T>
+  Eigen::Matrix<T, Eigen::Dynamic, 1>& kuf_of() {
+    if constexpr (std::is_same_v<T, float>) {
+      return kuf_f_;
+    } else {
+      return kuf_;
+    }
   }
+  template <class T>
+  const Eigen::Matrix<T, Eigen::Dynamic, 1>& kuf_of() const {
+    return const_cast<Sgpr*>(this)->kuf_of<T>();
+  }
+  template <class T>
+  Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>> block(const Band& b) const {
+    return {kuf_of<T>().data() + b.offset, b.rows, b.cols};
+  }
+  // The bands of Kuf in T, then P and b (in double) from them.
+  template <class T>
+  void fit_bands(std::size_t total);
+  struct KernelSums;
+  // The kernel parameters' and Z's gradient through the bands of Kuf, dF/dKuf = D Kuf + v w^T.
+  template <class T>
+  void band_gradient(const Eigen::MatrixXd& D, const Eigen::VectorXd& v, const Eigen::VectorXd& err,
+                     KernelSums& sums, Eigen::VectorXd& kfu_v) const;
   bool factorise(double jitter);
 
   double cutoff_;
+  Precision precision_;
   Hyper hyper_;
   double jitter_ = 0;
   Eigen::MatrixXd X_, Z_;              // sorted by azimuth
@@ -96,6 +128,8 @@ class Sgpr {
   // Eigen-aligned: a reduction over a block starts where the address says, and a heap-placed
   // std::vector would make the sums (and so the results) differ from run to run in the last bit.
   Eigen::VectorXd kuf_;
+  Eigen::VectorXf kuf_f_;                     // the same in float (Precision::kFloat)
+  mutable Eigen::MatrixXd gz_;                // the gradient's dF/dZ, in Z_'s order
   Eigen::MatrixXd Kuu_, P_;                   // P = Kuf Kfu
   Eigen::VectorXd b_;                         // Kuf err
   Eigen::LLT<Eigen::MatrixXd> luu_, lsigma_;  // Kuu (white, jitter), Sigma = Kuu + P / s
@@ -105,6 +139,7 @@ class Sgpr {
   mutable Eigen::MatrixXd sigma_inv_;
   mutable bool sigma_inv_ready_ = false;
   Eigen::VectorXd v_;  // Sigma^-1 b
+  double trace_kuu_inv_p_ = 0;
   double elbo_ = 0;
 };
 
@@ -115,9 +150,10 @@ std::vector<Eigen::Index> azimuth_order(const Eigen::MatrixXd& A);
 Eigen::MatrixXd rq_kernel(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Hyper& h);
 
 /// The RQ kernel between rows a (rows x 2 as two columns) and points b, column-major into out
-/// with leading dimension ld. Vectorised log and exp.
-void rq_block(const double* a0, const double* a1, Eigen::Index rows, const double* b0,
-              const double* b1, Eigen::Index cols, const Hyper& h, double* out, Eigen::Index ld);
+/// with leading dimension ld, in T (double or float). Vectorised log and exp.
+template <class T>
+void rq_block(const T* a0, const T* a1, Eigen::Index rows, const T* b0, const T* b1,
+              Eigen::Index cols, const Hyper& h, T* out, Eigen::Index ld);
 
 /// The azimuth distance beyond which k < cutoff var (infinite for cutoff 0).
 double rq_reach(const Hyper& h, double cutoff);

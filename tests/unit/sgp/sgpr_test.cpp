@@ -67,7 +67,7 @@ class Golden : public ::testing::TestWithParam<const char*> {};
 TEST_P(Golden, BoundGradientAndPredictionMatchTheOracle) {
   const auto c = load(GetParam());
   ASSERT_TRUE(c) << kGolden << GetParam() << " is missing";
-  Sgpr model(0.0);  // every entry of Kuf, as GPflow
+  Sgpr model(0.0, Sgpr::Precision::kDouble);  // every entry of Kuf, as GPflow
   ASSERT_TRUE(model.fit(c->X, c->y, c->Z, c->hyper));
   EXPECT_TRUE(relative(model.elbo(), c->json["elbo"].get<double>()));
   const Gradient g = model.gradient();
@@ -118,7 +118,7 @@ struct Small {
     h.mean = 0.1;
   }
   double elbo(const Hyper& hh, const Eigen::MatrixXd& zz) const {
-    Sgpr m;
+    Sgpr m(1e-6, Sgpr::Precision::kDouble);
     EXPECT_TRUE(m.fit(X, y, zz, hh));
     return m.elbo();
   }
@@ -126,7 +126,7 @@ struct Small {
 
 TEST(Sgpr, GradientMatchesFiniteDifferences) {
   const Small s;
-  Sgpr model;
+  Sgpr model(1e-6, Sgpr::Precision::kDouble);
   ASSERT_TRUE(model.fit(s.X, s.y, s.Z, s.h));
   const Gradient g = model.gradient();
   auto fd = [&](auto&& bump) {
@@ -162,7 +162,7 @@ TEST(Sgpr, InducingPointsAtTheDataGiveTheExactLogMarginalLikelihood) {
   Hyper h = s.h;
   h.white = 0;
   h.jitter = 1e-12;
-  Sgpr model;
+  Sgpr model(1e-6, Sgpr::Precision::kDouble);
   ASSERT_TRUE(model.fit(s.X, s.y, s.X, h));
   // Exact GP: log N(y | mean, K + white I + s I).
   Eigen::MatrixXd K = rq_kernel(s.X, s.X, h);
@@ -220,7 +220,7 @@ struct Wide {
 
 TEST(Sgpr, BandedKufAgreesWithTheDenseOne) {
   const Wide w;
-  Sgpr banded, dense(0.0);
+  Sgpr banded(1e-6, Sgpr::Precision::kDouble), dense(0.0, Sgpr::Precision::kDouble);
   ASSERT_TRUE(banded.fit(w.X, w.y, w.Z, w.h));
   ASSERT_TRUE(dense.fit(w.X, w.y, w.Z, w.h));
   EXPECT_LT(banded.band_fraction(), 0.5);  // the bands are what the test is about
@@ -242,6 +242,37 @@ TEST(Sgpr, BandedKufAgreesWithTheDenseOne) {
       "variance %.2g\n",
       banded.band_fraction(), banded.elbo(), dense.elbo(), gb.alpha, gd.alpha,
       (mb - md).cwiseAbs().maxCoeff(), (vb - vd).cwiseAbs().maxCoeff());
+}
+
+// What evaluating the bands in float changes, on the same scan-like problem: the bound by a
+// millionth of itself, each gradient component by a few ten-thousandths of the largest, the
+// predictions by micrometres.
+TEST(Sgpr, FloatBandsStayCloseToDouble) {
+  const Wide w;
+  Sgpr in_float(1e-6, Sgpr::Precision::kFloat), in_double(1e-6, Sgpr::Precision::kDouble);
+  ASSERT_TRUE(in_float.fit(w.X, w.y, w.Z, w.h));
+  ASSERT_TRUE(in_double.fit(w.X, w.y, w.Z, w.h));
+  const double de = std::abs(in_float.elbo() - in_double.elbo()) / std::abs(in_double.elbo());
+  EXPECT_LT(de, 1e-6);
+  const Gradient gf = in_float.gradient(), gd = in_double.gradient();
+  auto rel = [](double f, double d) { return std::abs(f - d) / std::max(1.0, std::abs(d)); };
+  const double dz = (gf.Z - gd.Z).cwiseAbs().maxCoeff() / std::max(1.0, gd.Z.cwiseAbs().maxCoeff());
+  const double dh = std::max({rel(gf.var, gd.var), rel(gf.lengthscales[0], gd.lengthscales[0]),
+                              rel(gf.lengthscales[1], gd.lengthscales[1]), rel(gf.alpha, gd.alpha),
+                              rel(gf.likelihood_variance, gd.likelihood_variance),
+                              rel(gf.white, gd.white), rel(gf.mean, gd.mean)});
+  EXPECT_LT(dh, 1e-4);
+  EXPECT_LT(dz, 1e-4);
+  Eigen::VectorXd mf, vf, md, vd;
+  in_float.predict(w.Xs, mf, vf);
+  in_double.predict(w.Xs, md, vd);
+  const double dm = (mf - md).cwiseAbs().maxCoeff(), dv = (vf - vd).cwiseAbs().maxCoeff();
+  EXPECT_LT(dm, 1e-4);  // 0.1 mm
+  EXPECT_LT(dv, 1e-5);
+  std::printf(
+      "float vs double: ELBO %.2g relative, hyper gradient %.2g, Z gradient %.2g, mean %.2g, "
+      "variance %.2g\n",
+      de, dh, dz, dm, dv);
 }
 
 }  // namespace
