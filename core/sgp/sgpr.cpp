@@ -36,6 +36,28 @@ double Sgpr::band_fraction() const {
   return full > 0 ? static_cast<double>(stored) / full : 0.0;
 }
 
+Sgpr::Work Sgpr::work() const {
+  const double m = static_cast<double>(Z_.rows());
+  double entries = 0, squares = 0;  // sum over bands of rows cols, and of rows^2 cols
+  for (const Band& b : bands_) {
+    entries += static_cast<double>(b.rows * b.cols);
+    squares += static_cast<double>(b.rows * b.rows * b.cols);
+  }
+  const double band = precision_ == Precision::kFloat ? 1 : 0;
+  Work w;
+  // P's lower triangle and b; two Cholesky factorisations (m^3 / 3 each) and Kuu^-1 (2 m^3 / 3).
+  w.fit_double = squares + 2 * entries + 4 * m * m * m / 3;
+  w.fit_entries = entries + m * m;
+  // Sigma^-1 (2 m^3 / 3); F = Kuu^-1 L and F F^T's lower triangle (m^3 / 2 multiply-adds each).
+  w.gradient_double = 2 * m * m * m / 3 + 2 * m * m * m;
+  // Kfu v, D Kuf and v w^T.
+  const double band_products = 2 * entries + 2 * squares + 2 * entries;
+  w.gradient_float = band * band_products;
+  w.gradient_double += (1 - band) * band_products;
+  w.gradient_entries = entries + m * m;
+  return w;
+}
+
 template <class T>
 void Sgpr::fit_bands(std::size_t total) {
   const Eigen::Index m = Z_.rows();
@@ -154,12 +176,11 @@ bool Sgpr::factorise(double jitter) {
   return std::isfinite(elbo_);
 }
 
-const Eigen::MatrixXd& Sgpr::sigma_inv() const {
-  if (!sigma_inv_ready_) {
-    sigma_inv_ = cholesky_inverse(lsigma_.matrixLLT());
-    sigma_inv_ready_ = true;
-  }
-  return sigma_inv_;
+void Sgpr::make_sigma_inv() const {
+  if (sigma_inv_ready_) return;
+  sigma_inv_ = cholesky_inverse(lsigma_.matrixLLT());
+  kuu_minus_sigma_inv_ = kuu_inv_ - sigma_inv_;
+  sigma_inv_ready_ = true;
 }
 
 // Sums of dF/dk x dk/d(parameter) over the entries of the kernel matrices; k = var u^-alpha,
@@ -170,45 +191,47 @@ struct Sgpr::KernelSums {
 
 namespace {
 
-// One column of a kernel matrix: inducing rows z against one point x, with their kernel values k
-// and weights dF/dk. Adds to the sums and z_factor dF/dz to gz. The kernel is reused, so only the
-// log of u is computed.
+// A block of a kernel matrix: inducing rows z against points x, with their kernel values K and
+// weights dF/dK. Adds to the sums and z_factor dF/dz to gz. The kernel is reused, so only the log
+// of u is computed; whole-block passes (not a column at a time) keep the vector lanes full.
 template <class T>
-struct Column {
-  using Array = Eigen::Array<T, Eigen::Dynamic, 1>;
-  using Map = Eigen::Map<const Array>;
-  Array d0, d1, r2, u, wk, k1;  // scratch, as long as the longest column
+struct KernelDerivatives {
+  using Array = Eigen::Array<T, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Array<T, Eigen::Dynamic, 1>;
+  Array d0, d1, u, wk, k1;  // scratch, reused from block to block
   T i0, i1, half_inv_alpha;
 
-  Column(const Hyper& h, Eigen::Index rows)
-      : d0(rows),
-        d1(rows),
-        r2(rows),
-        u(rows),
-        wk(rows),
-        k1(rows),
-        i0(T(1 / (h.lengthscales[0] * h.lengthscales[0]))),
+  explicit KernelDerivatives(const Hyper& h)
+      : i0(T(1 / (h.lengthscales[0] * h.lengthscales[0]))),
         i1(T(1 / (h.lengthscales[1] * h.lengthscales[1]))),
         half_inv_alpha(T(0.5 / h.alpha)) {}
 
-  template <class Sums>
-  void add(const T* weight, const T* k, const T* z0, const T* z1, Eigen::Index rows, T x0, T x1,
-           T z_factor, Sums& sums, T* gz0, T* gz1) {
-    auto D0 = d0.head(rows), D1 = d1.head(rows), R2 = r2.head(rows), U = u.head(rows);
-    auto WK = wk.head(rows), K1 = k1.head(rows);
-    D0 = Map(z0, rows) - x0;
-    D1 = Map(z1, rows) - x1;
-    R2 = D0.square() * i0 + D1.square() * i1;
-    U = T(1) + R2 * half_inv_alpha;
-    WK = Map(weight, rows) * Map(k, rows);
-    K1 = WK / U;  // weight var u^(-alpha-1)
-    sums.var += double(WK.sum());
-    sums.l0 += double((K1 * D0.square()).sum());
-    sums.l1 += double((K1 * D1.square()).sum());
-    sums.alpha += double((WK * (R2 * half_inv_alpha / U - U.log())).sum());
+  template <class Weights, class Kernel, class Sums>
+  void add(const Weights& weight, const Kernel& k, const T* z0, const T* z1, const T* x0,
+           const T* x1, T z_factor, Sums& sums, T* gz0, T* gz1) {
+    const Eigen::Index rows = k.rows(), cols = k.cols();
+    const Eigen::Map<const Vector> Z0(z0, rows), Z1(z1, rows);
+    d0.resize(rows, cols);
+    d1.resize(rows, cols);
+    for (Eigen::Index j = 0; j < cols; ++j) {
+      d0.col(j) = Z0 - x0[j];
+      d1.col(j) = Z1 - x1[j];
+    }
+    u = T(1) + (d0.square() * i0 + d1.square() * i1) * half_inv_alpha;
+    wk = weight.array() * k.array();
+    k1 = wk / u;  // weight var u^(-alpha-1)
+    // Column sums in T, their total in double: a float sum stays within a column's length.
+    auto total = [](const Array& a) { return a.colwise().sum().template cast<double>().sum(); };
+    const double s0 = total(k1 * d0.square()), s1 = total(k1 * d1.square());
+    sums.var += total(wk);
+    sums.l0 += s0;
+    sums.l1 += s1;
+    // d k / d alpha = k (r^2 / (2 alpha u) - log u), and r^2 = d0^2 i0 + d1^2 i1.
+    sums.alpha +=
+        double(half_inv_alpha) * (double(i0) * s0 + double(i1) * s1) - total(wk * u.log());
     // d k / d z = -var u^(-alpha-1) (z - x) / l^2.
-    Eigen::Map<Array>(gz0, rows) -= (z_factor * i0) * K1 * D0;
-    Eigen::Map<Array>(gz1, rows) -= (z_factor * i1) * K1 * D1;
+    Eigen::Map<Vector>(gz0, rows) -= (z_factor * i0) * (k1 * d0).rowwise().sum();
+    Eigen::Map<Vector>(gz1, rows) -= (z_factor * i1) * (k1 * d1).rowwise().sum();
   }
 };
 
@@ -220,7 +243,7 @@ void Sgpr::band_gradient(const Eigen::MatrixXd& D, const Eigen::VectorXd& v,
                          Eigen::VectorXd& kfu_v) const {
   using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
   using Vector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
-  const Eigen::Index n = X_.rows(), m = Z_.rows();
+  const Eigen::Index n = X_.rows();
   const double s = hyper_.likelihood_variance;
   // In T (for double, casts to the same type are the matrices themselves).
   const Matrix& Dt = D.template cast<T>();
@@ -236,19 +259,17 @@ void Sgpr::band_gradient(const Eigen::MatrixXd& D, const Eigen::VectorXd& v,
   }
   kfu_v = kv.template cast<double>();
   const Vector w = (err / (s * s) - kfu_v / (s * s * s)).cast<T>();
-  Column<T> column(hyper_, m);
-  Matrix g_uf, gz_band;
+  KernelDerivatives<T> derivatives(hyper_);
+  Matrix g_uf;
+  Eigen::Array<T, Eigen::Dynamic, 2> gz_band;
   for (const Band& band : bands_) {
     const auto K = block<T>(band);
     g_uf.noalias() = Dt.block(band.row, band.row, band.rows, band.rows) * K;
     g_uf.noalias() += vt.segment(band.row, band.rows) * w.segment(band.col, band.cols).transpose();
     gz_band.setZero(band.rows, 2);
-    for (Eigen::Index j = 0; j < band.cols; ++j) {
-      const Eigen::Index x = band.col + j;
-      column.add(g_uf.col(j).data(), K.col(j).data(), z0 + band.row, z1 + band.row, band.rows,
-                 x0[x], x1[x], T(1), sums, gz_band.col(0).data(), gz_band.col(1).data());
-    }
-    gz_.block(band.row, 0, band.rows, 2) += gz_band.template cast<double>();
+    derivatives.add(g_uf, K, z0 + band.row, z1 + band.row, x0 + band.col, x1 + band.col, T(1), sums,
+                    gz_band.col(0).data(), gz_band.col(1).data());
+    gz_.block(band.row, 0, band.rows, 2) += gz_band.template cast<double>().matrix();
   }
 }
 
@@ -256,7 +277,8 @@ Gradient Sgpr::gradient() const {
   const Hyper& h = hyper_;
   const Eigen::Index n = X_.rows(), m = Z_.rows();
   const double s = h.likelihood_variance;
-  const Eigen::MatrixXd &kuu_inv = kuu_inv_, &s_inv = sigma_inv();
+  make_sigma_inv();
+  const Eigen::MatrixXd &kuu_inv = kuu_inv_, &s_inv = sigma_inv_;
   const Eigen::VectorXd& v = v_;  // Sigma^-1 Kuf err
   const Eigen::MatrixXd& P = P_;
 
@@ -268,7 +290,7 @@ Gradient Sgpr::gradient() const {
   Eigen::MatrixXd g_uu = kuu_inv - 0.5 * s_inv - v * v.transpose() / (2 * s * s);
   g_uu.selfadjointView<Eigen::Lower>().rankUpdate(F, -0.5);
   g_uu = g_uu.selfadjointView<Eigen::Lower>();
-  const Eigen::MatrixXd D = (kuu_inv - s_inv) / s;
+  const Eigen::MatrixXd D = kuu_minus_sigma_inv_ / s;
   const double g_kff = -0.5 / s;
 
   // Kernel parameters and Z, through every stored entry of Kuf and every entry of Kuu.
@@ -282,11 +304,9 @@ Gradient Sgpr::gradient() const {
     band_gradient<double>(D, v, err_, sums, kfu_v);
   }
   // Entry (i, j) of Kuu moves with z_i and z_j; g_uu is symmetric, so z_i takes both: factor 2.
-  Column<double> column(h, m);
-  for (Eigen::Index j = 0; j < m; ++j) {
-    column.add(g_uu.col(j).data(), Kuu_.col(j).data(), Z_.col(0).data(), Z_.col(1).data(), m,
-               Z_(j, 0), Z_(j, 1), 2.0, sums, gz_.col(0).data(), gz_.col(1).data());
-  }
+  KernelDerivatives<double>(h).add(g_uu, Kuu_, Z_.col(0).data(), Z_.col(1).data(), Z_.col(0).data(),
+                                   Z_.col(1).data(), 2.0, sums, gz_.col(0).data(),
+                                   gz_.col(1).data());
 
   Gradient g;
   // The likelihood variance and the mean, directly.
@@ -312,6 +332,7 @@ void Sgpr::predict(const Eigen::MatrixXd& Xs, Eigen::VectorXd& mean, Eigen::Vect
   const Eigen::Index q = Xs.rows(), m = Z_.rows();
   mean.resize(q);
   var.resize(q);
+  make_sigma_inv();
   const std::vector<Eigen::Index> order = azimuth_order(Xs);
   const double reach = rq_reach(hyper_, cutoff_);
   const double* za = Z_.col(0).data();
@@ -324,8 +345,7 @@ void Sgpr::predict(const Eigen::MatrixXd& Xs, Eigen::VectorXd& mean, Eigen::Vect
     k.resize(rows, cols);
     rq_block(Z_.col(0).data() + lo, Z_.col(1).data() + lo, rows, xs.col(0).data(), xs.col(1).data(),
              cols, hyper_, k.data(), rows);
-    mk.noalias() = kuu_inv_.block(lo, lo, rows, rows) * k;
-    mk.noalias() -= sigma_inv().block(lo, lo, rows, rows) * k;
+    mk.noalias() = kuu_minus_sigma_inv_.block(lo, lo, rows, rows) * k;
     for (Eigen::Index j = 0; j < cols; ++j) {
       const Eigen::Index i = order[std::size_t(first + j)];
       mean[i] = k.col(j).dot(v_.segment(lo, rows)) / hyper_.likelihood_variance + hyper_.mean;

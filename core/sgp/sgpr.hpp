@@ -84,6 +84,15 @@ class Sgpr {
   /// Kuf entries the last fit computed, over m n.
   double band_fraction() const;
 
+  /// The arithmetic of one fit and of one gradient at the last fit's bands: the flops of the
+  /// matrix products, factorisations and inverses (a multiply-add counts two), by the type they
+  /// run in, and the kernel entries evaluated or differentiated (a log and an exp, or a log, each).
+  struct Work {
+    double fit_double = 0, fit_float = 0, fit_entries = 0;
+    double gradient_double = 0, gradient_float = 0, gradient_entries = 0;
+  };
+  Work work() const;
+
  private:
   // Consecutive sorted points [col, col + cols) and the inducing rows [row, row + rows) they see;
   // their Kuf block is stored column-major at kuf_[offset].
@@ -134,9 +143,10 @@ class Sgpr {
   Eigen::VectorXd b_;                         // Kuf err
   Eigen::LLT<Eigen::MatrixXd> luu_, lsigma_;  // Kuu (white, jitter), Sigma = Kuu + P / s
   Eigen::MatrixXd kuu_inv_;
-  // Sigma^-1, made on the first gradient or prediction after a fit.
-  const Eigen::MatrixXd& sigma_inv() const;
-  mutable Eigen::MatrixXd sigma_inv_;
+  // Sigma^-1 and Kuu^-1 - Sigma^-1 (what the predictive variance and dF/dKuf use), made on the
+  // first gradient or prediction after a fit.
+  void make_sigma_inv() const;
+  mutable Eigen::MatrixXd sigma_inv_, kuu_minus_sigma_inv_;
   mutable bool sigma_inv_ready_ = false;
   Eigen::VectorXd v_;  // Sigma^-1 b
   double trace_kuu_inv_p_ = 0;

@@ -244,6 +244,24 @@ TEST(Sgpr, BandedKufAgreesWithTheDenseOne) {
       (mb - md).cwiseAbs().maxCoeff(), (vb - vd).cwiseAbs().maxCoeff());
 }
 
+// The arithmetic `gpmppi bench sgp` sets beside the core's peak: with every entry of Kuf kept,
+// the counts are the dense formulas.
+TEST(Sgpr, WorkCountsTheDenseFormulasWithoutBands) {
+  const Small s;
+  Sgpr model(0.0, Sgpr::Precision::kFloat);
+  ASSERT_TRUE(model.fit(s.X, s.y, s.Z, s.h));
+  const double n = 40, m = 8;
+  const Sgpr::Work w = model.work();
+  EXPECT_DOUBLE_EQ(w.fit_double, n * m * m + 2 * n * m + 4 * m * m * m / 3);
+  EXPECT_DOUBLE_EQ(w.fit_entries, n * m + m * m);
+  EXPECT_DOUBLE_EQ(w.gradient_double, 2 * m * m * m / 3 + 2 * m * m * m);
+  EXPECT_DOUBLE_EQ(w.gradient_float, 2 * n * m * m + 4 * n * m);
+  Sgpr in_double(0.0, Sgpr::Precision::kDouble);
+  ASSERT_TRUE(in_double.fit(s.X, s.y, s.Z, s.h));
+  EXPECT_DOUBLE_EQ(in_double.work().gradient_float, 0);
+  EXPECT_DOUBLE_EQ(in_double.work().gradient_double, w.gradient_double + w.gradient_float);
+}
+
 // What evaluating the bands in float changes, on the same scan-like problem: the bound by a
 // millionth of itself, each gradient component by a few ten-thousandths of the largest, the
 // predictions by micrometres.

@@ -1,6 +1,7 @@
 // gpmppi run, the main job (tools/run): GP-MPPI RM on Maze #1 MU1 as
 // launch_cfg/maze1_mu1_gp_mppi_rm.yaml, composed in lockstep, then scored and drawn.
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -22,14 +23,18 @@ int run_main_job(double duration) {
   o.file = dir + launch_file_stem(mission, "gp_mppi_rm") + ".yaml";
   o.composed = true;
   o.duration = duration;
+  const auto t0 = std::chrono::steady_clock::now();
   const int status = launch(o);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (status != 0) return status;
   const auto r = score(trial);
   std::printf(
       "\n%s, GP-MPPI RM: %s\n  distance %.2f m, time %.2f s, mean speed %.2f m/s, "
-      "A_gp %.1f %% (control steps steered by a GP subgoal)\n",
+      "A_gp %.1f %% (control steps steered by a GP subgoal)\n"
+      "  lockstep:   %.2f s of mission in %.2f s of wall time (start-up included), %.1fx real "
+      "time\n",
       trial.mission.title.c_str(), r.outcome_name().c_str(), r.distance, r.time, r.mean_speed,
-      r.a_gp);
+      r.a_gp, r.time, wall, r.time / wall);
   render_trial(trial, r, dir, trial.output + ".png");
   render_velocity_profile(trial, r, trial.output + "_velocity.png");
   std::printf(
