@@ -23,7 +23,8 @@ std::vector<std::string> MapperParams::validate() const {
 OctoMapper::OctoMapper(const MapperParams& params)
     : params_(params),
       tree_(params.resolution),
-      columns_(static_cast<std::size_t>(kSlots) * kSlots) {
+      columns_(static_cast<std::size_t>(kSlots) * kSlots),
+      leaves_(static_cast<std::size_t>(kLeafSlots) * kLeafSlots) {
   tree_.setProbHit(params_.prob_hit);
   tree_.setProbMiss(params_.prob_miss);
   tree_.setClampingThresMin(params_.clamp_min);
@@ -38,6 +39,12 @@ OctoMapper::Column& OctoMapper::slot(std::uint16_t kx, std::uint16_t ky) {
   Column& c = columns_[static_cast<std::size_t>(ky % kSlots) * kSlots + kx % kSlots];
   if (!c.used || c.kx != kx || c.ky != ky) c = {0, kx, ky, 0, 0, 0, true};
   return c;
+}
+
+octomap::OcTreeNode*& OctoMapper::leaf(std::uint16_t kx, std::uint16_t ky, int layer) {
+  Leaves& l = leaves_[static_cast<std::size_t>(ky % kLeafSlots) * kLeafSlots + kx % kLeafSlots];
+  if (!l.used || l.kx != kx || l.ky != ky) l = {kx, ky, true, {}};
+  return l.node[static_cast<std::size_t>(layer)];
 }
 
 const OctoMapper::Column* OctoMapper::find(std::uint16_t kx, std::uint16_t ky) const {
@@ -55,7 +62,15 @@ bool OctoMapper::update(const octomap::OcTreeKey& key, bool occupied) {
   }
   if (c.seen & bit) return false;  // a hit this scan wins over the rays through it
   c.seen |= bit;
-  const octomap::OcTreeNode* node = tree_.updateNode(key, occupied, true);
+  // What OcTree::updateNode(key, occupied, lazy) does to an existing leaf, without its descents:
+  // nothing at the clamping bound the update points to, else the log-odds update.
+  octomap::OcTreeNode*& node = leaf(key[0], key[1], key[2] - band_lo_);
+  if (node == nullptr) {
+    node = tree_.updateNode(key, occupied, true);  // makes the leaf (and its path) if need be
+  } else if (occupied ? node->getLogOdds() < tree_.getClampingThresMaxLog()
+                      : node->getLogOdds() > tree_.getClampingThresMinLog()) {
+    tree_.updateNodeLogOdds(node, occupied ? tree_.getProbHitLog() : tree_.getProbMissLog());
+  }
   c.known |= bit;
   if (tree_.isNodeOccupied(node)) {
     c.occupied |= bit;
@@ -149,6 +164,7 @@ std::size_t OctoMapper::trim(double x, double y) {
     }
   }
   tree_.swapContent(kept);
+  for (Leaves& l : leaves_) l.used = false;  // the rebuilt tree's leaves are new nodes
   // Forget the columns out there too (by the same test, so counts stay true to the tree).
   for (Column& c : columns_) {
     if (!c.used) continue;

@@ -8,6 +8,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -96,6 +97,16 @@ class OctoMapper {
   };
   static constexpr int kSlots = 1024;  // columns kept: 51 m a side at 0.05 m
   Column& slot(std::uint16_t kx, std::uint16_t ky);
+  // The leaves of the band voxels of columns near the robot, so that an update skips OctoMap's
+  // two descents of the tree (the search of its early abort, then the update's own), which were
+  // most of an insert. Direct-mapped by column; forgotten whenever the tree is rebuilt (trim()).
+  struct Leaves {
+    std::uint16_t kx = 0, ky = 0;
+    bool used = false;
+    std::array<octomap::OcTreeNode*, 8> node{};
+  };
+  static constexpr int kLeafSlots = 256;  // 12.8 m a side at 0.05 m, beyond max_range twice
+  octomap::OcTreeNode*& leaf(std::uint16_t kx, std::uint16_t ky, int layer);
   const Column* find(std::uint16_t kx, std::uint16_t ky) const;
   /// Updates a band voxel once per scan (false when already updated or not in the band).
   bool update(const octomap::OcTreeKey& key, bool occupied);
@@ -105,6 +116,7 @@ class OctoMapper {
   octomap::OcTree tree_;
   std::uint16_t band_lo_ = 0, band_hi_ = 0;  // z keys of the band
   std::vector<Column> columns_;
+  std::vector<Leaves> leaves_;
   octomap::KeySet ends_;
   std::uint32_t scan_ = 0;
   octomap::KeyRay ray_;
