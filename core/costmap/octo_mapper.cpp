@@ -180,7 +180,7 @@ bool OctoMapper::write(const std::string& path) {
 }
 
 std::size_t OctoMapper::memory_bytes() const {
-  return tree_.memoryUsage() + columns_.size() * sizeof(Column);
+  return tree_.memoryUsage() + columns_.size() * sizeof(Column) + leaves_.size() * sizeof(Leaves);
 }
 
 }  // namespace gpmppi::costmap

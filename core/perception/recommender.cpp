@@ -198,7 +198,7 @@ const Recommendation& Recommender::update(const std::vector<SensorPoint>& points
   if (fitted) model_.predict(grid_points_, mean, var);
   r.predict_ms = since(t0);
   if (!fitted || !mean.allFinite() || !var.allFinite()) {
-    hyper_ = params_.hyper;  // start the next scan afresh rather than from where this failed
+    reset();  // start the next scan afresh rather than from where this failed
     r.status = Status::kFitFailed;
     return r;
   }

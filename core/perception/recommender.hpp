@@ -100,6 +100,9 @@ class Recommender {
                                double yaw, double goal_x, double goal_y);
   const RecommenderParams& params() const { return params_; }
   const sgp::Hyper& hyper() const { return hyper_; }
+  /// Forgets the warm start: the next scan is fitted from the initial hyper-parameters, as the
+  /// first one was (the model's buffers are kept).
+  void reset() { hyper_ = params_.hyper; }
 
  private:
   // False when the model is unusable (the factorisations failed).

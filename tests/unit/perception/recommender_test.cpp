@@ -200,5 +200,21 @@ TEST(Recommender, ReconstructsTheSurfaceAtTheTrainingPoints) {
   }
 }
 
+// reset() forgets the warm start: the scan after it is fitted as a new recommender's first.
+TEST(Recommender, ResetFitsTheNextScanFromTheInitialValues) {
+  const sim::World w = room_with_a_door();
+  RecommenderParams p;
+  p.mode = FitMode::kHyper;
+  p.max_iterations = 2;
+  const auto points = scan(w, 0.4, -0.3, 0.0);
+  Recommender fresh(p), reused(p);
+  const std::vector<double> first = fresh.update(points, 0.4, -0.3, 0.0, 0, 20).variance;
+  reused.update(points, 0.4, -0.3, 0.0, 0, 20);
+  EXPECT_NE(reused.update(points, 0.4, -0.3, 0.0, 0, 20).variance, first);  // warm-started
+  reused.reset();
+  EXPECT_EQ(reused.hyper().alpha, p.hyper.alpha);
+  EXPECT_EQ(reused.update(points, 0.4, -0.3, 0.0, 0, 20).variance, first);
+}
+
 }  // namespace
 }  // namespace gpmppi::perception

@@ -96,12 +96,13 @@ void floor_row(const char* world, const char* which,
   const double grad_peak = peak_ms(w.gradient_double, w.gradient_float);
   const double fit_ms = quantile(fit, 0.5), grad_ms = quantile(gradient, 0.5);
   std::printf(
-      "| %s | %s | %ld | %.2f | %.0f + %.0f | %.0f | %.1f | %.1f | %.1f | %.0f + %.0f | %.0f | "
+      "| %s | %s | %.3f | %.2f | %ld | %.2f | %.0f + %.0f | %.0f | %.1f | %.1f | %.1f | %.0f + "
+      "%.0f | %.0f | "
       "%.1f | %.1f | %.1f |\n",
-      world, which, static_cast<long>(X.rows()), model.band_fraction(), w.fit_double / 1e6,
-      w.fit_float / 1e6, w.fit_entries / 1e3, fit_ms, fit_peak, fit_ms / fit_peak,
-      w.gradient_double / 1e6, w.gradient_float / 1e6, w.gradient_entries / 1e3, grad_ms, grad_peak,
-      grad_ms / grad_peak);
+      world, which, hyper.lengthscales[0], hyper.alpha, static_cast<long>(X.rows()),
+      model.band_fraction(), w.fit_double / 1e6, w.fit_float / 1e6, w.fit_entries / 1e3, fit_ms,
+      fit_peak, fit_ms / fit_peak, w.gradient_double / 1e6, w.gradient_float / 1e6,
+      w.gradient_entries / 1e3, grad_ms, grad_peak, grad_ms / grad_peak);
   std::fflush(stdout);
 }
 
@@ -116,6 +117,7 @@ int bench_sgp(const SgpBenchOptions& o) {
   struct Floor {
     const Start* start;
     std::vector<perception::SensorPoint> scan;
+    std::string which;
     sgp::Hyper hyper;
   };
   std::vector<Floor> floors;
@@ -140,37 +142,41 @@ int bench_sgp(const SgpBenchOptions& o) {
       perception::RecommenderParams params;
       params.mode = perception::parse_fit_mode(name);
       Row at_start, driving;
-      // Untimed: the process's first fit meets an allocator that has not yet grown its heap
-      // (every m x m matrix is then a fresh mapping), which a running component has long since.
-      perception::Recommender(params).update(start_scan, s.x, s.y, s.yaw, s.gx, s.gy);
-      for (int k = 0; k < o.scans; ++k) {  // a new recommender each time: the first scan of a run
-        perception::Recommender rec(params);
+      // The first scan of a recommender also makes its buffers (some 5 ms more): one untimed scan,
+      // then the start scan again, each time from the initial values.
+      perception::Recommender rec(params);
+      rec.update(start_scan, s.x, s.y, s.yaw, s.gx, s.gy);
+      for (int k = 0; k < o.scans; ++k) {
+        rec.reset();
         at_start.add(rec.update(start_scan, s.x, s.y, s.yaw, s.gx, s.gy));
       }
       at_start.print(s.world, "start", name);
-      perception::Recommender rec(params);
+      rec.reset();
       for (int k = 0; k < o.drive; ++k) {
         const double x = s.x + k * kDriveStep * std::cos(s.yaw);
         const double y = s.y + k * kDriveStep * std::sin(s.yaw);
         driving.add(rec.update(drive[static_cast<std::size_t>(k)], x, y, s.yaw, s.gx, s.gy));
       }
       if (o.drive > 0) driving.print(s.world, "drive", name);
-      if (params.mode == perception::FitMode::kFull)
-        floors.push_back({&s, start_scan, rec.hyper()});
+      if (floors.empty() || floors.back().start != &s) {
+        floors.push_back({&s, start_scan, "initial", params.hyper});
+      }
+      if (params.mode != perception::FitMode::kFixed) {
+        floors.push_back({&s, start_scan, "after the " + name + " drive", rec.hyper()});
+      }
     }
   }
   // Where the floor is: the same start scan at the initial hyper-parameters (fixed mode's) and at
-  // those the full-mode drive ended with (its bands are wider).
-  if (floors.empty()) return 0;
+  // those each optimising drive ended with (its bands are wider).
   std::printf(
-      "\n| world | hyper-parameters | n | band fraction | fit Mflop (double + float) | fit "
+      "\n| world | hyper-parameters | azimuth lengthscale | alpha | n | band fraction | fit Mflop "
+      "(double + float) | fit "
       "kernel entries (k) | fit ms | at peak ms | ratio | gradient Mflop (double + float) | "
       "gradient entries (k) | gradient ms | at peak ms | ratio |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Floor& f : floors) {
-    const perception::RecommenderParams params;
-    floor_row(f.start->world, "initial", f.scan, params, params.hyper, o.scans);
-    floor_row(f.start->world, "after the full drive", f.scan, params, f.hyper, o.scans);
+    floor_row(f.start->world, f.which.c_str(), f.scan, perception::RecommenderParams{}, f.hyper,
+              o.scans);
   }
   std::printf(
       "(clock %.2f GHz from /proc/cpuinfo; peak = 16 double or 32 float flops a cycle, "
