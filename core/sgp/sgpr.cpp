@@ -238,9 +238,8 @@ struct KernelDerivatives {
 }  // namespace
 
 template <class T>
-void Sgpr::band_gradient(const Eigen::MatrixXd& D, const Eigen::VectorXd& v,
-                         const Eigen::VectorXd& err, KernelSums& sums,
-                         Eigen::VectorXd& kfu_v) const {
+void Sgpr::band_gradient(const Eigen::MatrixXd& D, const Eigen::VectorXd& v, KernelSums& sums,
+                         Eigen::MatrixXd& gz, Eigen::VectorXd& kfu_v) const {
   using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
   using Vector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
   const Eigen::Index n = X_.rows();
@@ -258,7 +257,7 @@ void Sgpr::band_gradient(const Eigen::MatrixXd& D, const Eigen::VectorXd& v,
         block<T>(band).transpose() * vt.segment(band.row, band.rows);
   }
   kfu_v = kv.template cast<double>();
-  const Vector w = (err / (s * s) - kfu_v / (s * s * s)).cast<T>();
+  const Vector w = (err_ / (s * s) - kfu_v / (s * s * s)).cast<T>();
   KernelDerivatives<T> derivatives(hyper_);
   Matrix g_uf;
   Eigen::Array<T, Eigen::Dynamic, 2> gz_band;
@@ -269,7 +268,7 @@ void Sgpr::band_gradient(const Eigen::MatrixXd& D, const Eigen::VectorXd& v,
     gz_band.setZero(band.rows, 2);
     derivatives.add(g_uf, K, z0 + band.row, z1 + band.row, x0 + band.col, x1 + band.col, T(1), sums,
                     gz_band.col(0).data(), gz_band.col(1).data());
-    gz_.block(band.row, 0, band.rows, 2) += gz_band.template cast<double>().matrix();
+    gz.block(band.row, 0, band.rows, 2) += gz_band.template cast<double>().matrix();
   }
 }
 
@@ -296,17 +295,16 @@ Gradient Sgpr::gradient() const {
   // Kernel parameters and Z, through every stored entry of Kuf and every entry of Kuu.
   KernelSums sums;
   sums.var = n * g_kff * h.var;  // diag Kff = var + white: d/dvar, times var as the sums are
-  gz_.setZero(m, 2);
+  Eigen::MatrixXd gz = Eigen::MatrixXd::Zero(m, 2);
   Eigen::VectorXd kfu_v;
   if (precision_ == Precision::kFloat) {
-    band_gradient<float>(D, v, err_, sums, kfu_v);
+    band_gradient<float>(D, v, sums, gz, kfu_v);
   } else {
-    band_gradient<double>(D, v, err_, sums, kfu_v);
+    band_gradient<double>(D, v, sums, gz, kfu_v);
   }
   // Entry (i, j) of Kuu moves with z_i and z_j; g_uu is symmetric, so z_i takes both: factor 2.
   KernelDerivatives<double>(h).add(g_uu, Kuu_, Z_.col(0).data(), Z_.col(1).data(), Z_.col(0).data(),
-                                   Z_.col(1).data(), 2.0, sums, gz_.col(0).data(),
-                                   gz_.col(1).data());
+                                   Z_.col(1).data(), 2.0, sums, gz.col(0).data(), gz.col(1).data());
 
   Gradient g;
   // The likelihood variance and the mean, directly.
@@ -322,7 +320,7 @@ Gradient Sgpr::gradient() const {
   g.lengthscales = {sums.l0 / (l0 * l0 * l0), sums.l1 / (l1 * l1 * l1)};
   g.alpha = sums.alpha;
   g.Z.resize(m, 2);
-  for (Eigen::Index i = 0; i < m; ++i) g.Z.row(z_order_[static_cast<std::size_t>(i)]) = gz_.row(i);
+  for (Eigen::Index i = 0; i < m; ++i) g.Z.row(z_order_[static_cast<std::size_t>(i)]) = gz.row(i);
   return g;
 }
 

@@ -110,7 +110,11 @@ class Sgpr {
   }
   template <class T>
   const Eigen::Matrix<T, Eigen::Dynamic, 1>& kuf_of() const {
-    return const_cast<Sgpr*>(this)->kuf_of<T>();
+    if constexpr (std::is_same_v<T, float>) {
+      return kuf_f_;
+    } else {
+      return kuf_;
+    }
   }
   template <class T>
   Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>> block(const Band& b) const {
@@ -120,10 +124,11 @@ class Sgpr {
   template <class T>
   void fit_bands(std::size_t total);
   struct KernelSums;
-  // The kernel parameters' and Z's gradient through the bands of Kuf, dF/dKuf = D Kuf + v w^T.
+  // The kernel parameters' and Z's gradient through the bands of Kuf, dF/dKuf = D Kuf + v w^T;
+  // adds to sums and gz (Z_'s order), and gives Kfu v.
   template <class T>
-  void band_gradient(const Eigen::MatrixXd& D, const Eigen::VectorXd& v, const Eigen::VectorXd& err,
-                     KernelSums& sums, Eigen::VectorXd& kfu_v) const;
+  void band_gradient(const Eigen::MatrixXd& D, const Eigen::VectorXd& v, KernelSums& sums,
+                     Eigen::MatrixXd& gz, Eigen::VectorXd& kfu_v) const;
   bool factorise(double jitter);
 
   double cutoff_;
@@ -138,7 +143,6 @@ class Sgpr {
   // std::vector would make the sums (and so the results) differ from run to run in the last bit.
   Eigen::VectorXd kuf_;
   Eigen::VectorXf kuf_f_;                     // the same in float (Precision::kFloat)
-  mutable Eigen::MatrixXd gz_;                // the gradient's dF/dZ, in Z_'s order
   Eigen::MatrixXd Kuu_, P_;                   // P = Kuf Kfu
   Eigen::VectorXd b_;                         // Kuf err
   Eigen::LLT<Eigen::MatrixXd> luu_, lsigma_;  // Kuu (white, jitter), Sigma = Kuu + P / s
