@@ -49,20 +49,14 @@ struct CmdMux final : rt::WorkerComponent {
         params_(p),
         mux({{"navigation", p.navigation}, {"teleop", p.teleop}}),
         navigation(c.runtime,
-                   {rt::topic_name(c.remap, "navigation", CmdMuxComponent::topics()),
-                    rt::QosProfile::kCommand},
+                   {c.topic("navigation", CmdMuxComponent::topics()), rt::QosProfile::kCommand},
                    worker_.waker()),
-        teleop(c.runtime,
-               {rt::topic_name(c.remap, "teleop", CmdMuxComponent::topics()),
-                rt::QosProfile::kCommand},
+        teleop(c.runtime, {c.topic("teleop", CmdMuxComponent::topics()), rt::QosProfile::kCommand},
                worker_.waker()),
         // Transient-local, so that a mux started after the e-stop was pressed still holds it.
-        estop(
-            c.runtime,
-            {rt::topic_name(c.remap, "estop", CmdMuxComponent::topics()), rt::QosProfile::kLatched},
-            worker_.waker()),
-        cmd(c.runtime, {rt::topic_name(c.remap, "cmd_vel", CmdMuxComponent::topics()),
-                        rt::QosProfile::kCommand}),
+        estop(c.runtime, {c.topic("estop", CmdMuxComponent::topics()), rt::QosProfile::kLatched},
+              worker_.waker()),
+        cmd(c.runtime, {c.topic("cmd_vel", CmdMuxComponent::topics()), rt::QosProfile::kCommand}),
         diagnostics(c.runtime, rt::topics::kDiagnostics) {}
 
   ~CmdMux() override { stop(); }

@@ -93,7 +93,7 @@ struct Planner final : rt::WorkerComponent {
         plan(c.runtime, rt::topics::kPlan),
         diagnostics(c.runtime, rt::topics::kDiagnostics),
         runtime(c.runtime),
-        cmd_vel_name(rt::topic_name(c.remap, "cmd_vel", PlannerComponent::topics())),
+        cmd_vel_name(c.topic("cmd_vel", PlannerComponent::topics())),
         cmd_vel_stamped(p.cmd_vel_stamped),
         base_frame(p.base_frame) {
     predicted.reserve(static_cast<std::size_t>(p.mppi.horizon));

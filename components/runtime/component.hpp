@@ -21,15 +21,6 @@ enum class Mode {
 Mode parse_mode(const std::string& name);
 const char* to_string(Mode mode);
 
-struct Context {
-  Runtime& runtime;
-  Mode mode = Mode::kRealtime;
-  std::string process;   ///< name of the launch-file process entry
-  std::string base_dir;  ///< folder of the launch file: relative paths in params start here
-  /// The component's entry's remap: topic key -> ROS topic name ("/velodyne_points").
-  std::map<std::string, std::string> remap = {};
-};
-
 /// A component's remappable topics: (key, default ROS topic name), as its static topics() lists
 /// them.
 using TopicKeys = std::vector<std::pair<std::string, std::string>>;
@@ -39,6 +30,20 @@ using TopicKeys = std::vector<std::pair<std::string, std::string>>;
 /// std::invalid_argument for a key that topics does not list.
 std::string topic_name(const std::map<std::string, std::string>& remap, const std::string& key,
                        const TopicKeys& topics);
+
+struct Context {
+  Runtime& runtime;
+  Mode mode = Mode::kRealtime;
+  std::string process;   ///< name of the launch-file process entry
+  std::string base_dir;  ///< folder of the launch file: relative paths in params start here
+  /// The component's entry's remap: topic key -> ROS topic name ("/velodyne_points").
+  std::map<std::string, std::string> remap = {};
+
+  /// The DDS name of a topic key of the component under this entry's remap (topic_name).
+  std::string topic(const std::string& key, const TopicKeys& topics) const {
+    return topic_name(remap, key, topics);
+  }
+};
 
 using Endpoints = std::vector<Endpoint>;
 

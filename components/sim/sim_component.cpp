@@ -113,11 +113,13 @@ struct Sim final : rt::WorkerComponent {
         lidar(lidar_of(p), static_cast<std::uint64_t>(p.seed)),
         drive(p.base, BaseState{p.start.x, p.start.y, p.start.yaw, 0, 0}),
         episode(episode_of(p)),
-        clock(c.runtime, rt::renamed(rt::topics::kClock, name(c, "clock"))),
-        odom(c.runtime, rt::renamed(rt::topics::kOdom, name(c, "odom"))),
-        points(c.runtime, rt::renamed(rt::topics::kPoints, name(c, "points"))),
-        goal(c.runtime, rt::renamed(rt::topics::kGoal, name(c, "goal"))),
-        cmd(c.runtime, rt::renamed(rt::topics::kCmdVel, name(c, "cmd_vel")), worker_.waker()),
+        clock(c.runtime, rt::renamed(rt::topics::kClock, c.topic("clock", SimComponent::topics()))),
+        odom(c.runtime, rt::renamed(rt::topics::kOdom, c.topic("odom", SimComponent::topics()))),
+        points(c.runtime,
+               rt::renamed(rt::topics::kPoints, c.topic("points", SimComponent::topics()))),
+        goal(c.runtime, rt::renamed(rt::topics::kGoal, c.topic("goal", SimComponent::topics()))),
+        cmd(c.runtime, rt::renamed(rt::topics::kCmdVel, c.topic("cmd_vel", SimComponent::topics())),
+            worker_.waker()),
         diagnostics(c.runtime, rt::topics::kDiagnostics),
         episode_end(c.runtime, rt::topics::kEpisode) {}
   ~Sim() override { stop(); }
@@ -128,12 +130,6 @@ struct Sim final : rt::WorkerComponent {
     p.world = resolve(p.world, base_dir);
     if (!p.trajectory.empty()) p.trajectory = resolve(p.trajectory, base_dir);
     return p;
-  }
-
-  // The DDS name of a topic key under the entry's remap; the reader or writer copies it before
-  // the temporary goes.
-  static std::string name(const rt::Context& c, const std::string& key) {
-    return rt::topic_name(c.remap, key, SimComponent::topics());
   }
 
   // The LiDAR scans once every scan_every ticks; the episode ends at the goal pose.
