@@ -25,7 +25,7 @@ constexpr const char* kCycloneConfig =
 TEST(CycloneInterop, CycloneSubscriberReadsOurPointCloudAndTwist) {
   constexpr int kDomain = 131;
   setenv("CYCLONEDDS_URI", kCycloneConfig, 1);
-  const std::string log = ::testing::TempDir() + "cyclone_subscriber.log";
+  const std::string log = (testing::test_dir("gpmppi_cyclone") / "subscriber.log").string();
   testing::Process subscriber({CYCLONE_SUBSCRIBER, std::to_string(kDomain)}, log);
 
   runtime::RuntimeOptions o;

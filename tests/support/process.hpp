@@ -12,35 +12,17 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "runtime/shm_cleaner.hpp"
+#include "test_dir.hpp"
 
 extern char** environ;
 
 namespace gpmppi::testing {
-
-/// A folder of this test process's own under the temporary directory: <prefix>_<pid>. It goes
-/// when the process ends with every test passed; a failed run keeps it to be looked at.
-inline std::filesystem::path test_dir(const std::string& prefix) {
-  static struct Made {
-    std::set<std::filesystem::path> dirs;
-    ~Made() {
-      if (!::testing::UnitTest::GetInstance()->Passed()) return;
-      std::error_code ignored;
-      for (const auto& d : dirs) std::filesystem::remove_all(d, ignored);
-    }
-  } made;
-  const auto dir =
-      std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  made.dirs.insert(dir);
-  return dir;
-}
 
 /// A file's whole text ("" when it cannot be read).
 inline std::string read_file(const std::filesystem::path& path) {

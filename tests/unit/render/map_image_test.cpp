@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "test_dir.hpp"
+
 namespace gpmppi::render {
 namespace {
 
@@ -47,7 +49,7 @@ TEST(MapImage, DrawsObstaclesPathAndMarkersWhereTheyAre) {
   image.draw_path({{-4, -4}, {-4, 4}}, {0}, 0.3);
   image.draw_path({{4, -4}, {4, 4}}, {1}, 0.3);
   image.draw_pose(0, -4, 0, colors::kGoal, "goal");
-  const std::string png = (std::filesystem::temp_directory_path() / "gpmppi_map_test.png").string();
+  const std::string png = (testing::test_dir("gpmppi_map_test") / "map.png").string();
   image.save_png(png);
 
   EXPECT_TRUE(near(pixel(png, v, 2, 1.5), colors::kObstacle));        // inside the turned wall

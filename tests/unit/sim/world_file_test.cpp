@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "test_dir.hpp"
+
 namespace gpmppi::sim {
 namespace {
 
@@ -14,8 +16,7 @@ namespace fs = std::filesystem;
 const std::string kWorlds = GPMPPI_TEST_DATA_DIR "/worlds";
 
 std::string write(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "gpmppi_world_test";
-  fs::create_directories(dir);
+  const fs::path dir = testing::test_dir("gpmppi_world_test");
   std::ofstream(dir / name) << text;
   return (dir / name).string();
 }
@@ -109,8 +110,7 @@ TEST(WorldFile, YamlRoundTrip) {
   w.boxes.push_back({"b", 1.25, -2, 0.5, 0.3, 1, 2, 1});
   w.cylinders.push_back({"c", 3, 4, 1, 0.25, 2});
   w.spheres.push_back({"s", -1, -1, 0.5, 0.5});
-  const std::string path = (fs::temp_directory_path() / "gpmppi_world_test" / "rt.yaml").string();
-  fs::create_directories(fs::path(path).parent_path());
+  const std::string path = (testing::test_dir("gpmppi_world_test") / "rt.yaml").string();
   save_world_yaml(w, path);
   const World r = load_world(path);
   EXPECT_EQ(r.name, "rt");
