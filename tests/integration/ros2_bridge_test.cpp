@@ -148,6 +148,15 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
   ASSERT_TRUE(rviz.wait_for_readers(1, 10s));
   ASSERT_TRUE(costmap.wait_for_readers(1, 10s));
   ASSERT_TRUE(grid.wait_for_writers(1, 10s));
+  // The bridge reads odometry best effort, as a driver's sensor data, and the robot's writer
+  // seeing the bridge's reader does not mean the reader has seen the writer: what comes between is
+  // lost (under a loaded ctest -j2, the pair below once was). Earlier odometry until one arrives.
+  ASSERT_TRUE(within(wake, [&, k = 0u]() mutable {
+    base.write(odometry(0, 5'000'000 * ++k, 0.0));
+    bool arrived = false;
+    odom.take([&](const gpmppi_msgs::msg::Odometry&, const rt::SampleMeta&) { arrived = true; });
+    return arrived;
+  }));
 
   // Odometry at 1.0 s (x = 1) and 1.1 s (x = 2); the cloud at 1.05 s sits between them.
   base.write(odometry(1, 0, 1.0));
@@ -155,6 +164,7 @@ TEST(Ros2Bridge, StandardTopicsInAndOutWithRos2QosAndARemappedCloud) {
   int odoms = 0;
   ASSERT_TRUE(within(wake, [&] {
     odom.take([&](const gpmppi_msgs::msg::Odometry& m, const rt::SampleMeta&) {
+      if (m.x() < 0.5) return;  // a late probe
       ++odoms;
       EXPECT_FLOAT_EQ(m.linear_velocity(), 1.0f);
     });
