@@ -11,6 +11,7 @@
 #include <map>
 #include <thread>
 
+#include "bench/bench_stats.hpp"
 #include "command.hpp"
 #include "missions/missions.hpp"
 #include "observer_runtime.hpp"
@@ -31,12 +32,6 @@ constexpr int kDomain = 211;
 
 std::int64_t ns(const builtin_interfaces::msg::Time& t) {
   return static_cast<std::int64_t>(t.sec()) * 1'000'000'000 + t.nanosec();
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(p * v.size())))];
 }
 
 }  // namespace

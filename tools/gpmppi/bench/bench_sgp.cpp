@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_stats.hpp"
 #include "command.hpp"
 #include "perception/recommender.hpp"
 #include "sim/lidar.hpp"
@@ -26,13 +27,6 @@ struct Start {
   double x, y, yaw, gx, gy;
 };
 
-// The p-quantile (nearest rank) of v.
-double quantile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
-  return v[std::min(i, v.size() - 1)];
-}
-
 struct Row {
   std::vector<double> surface, fit, predict, frontiers, total, n, fits, gradients;
   void add(const perception::Recommendation& r) {
@@ -46,10 +40,10 @@ struct Row {
     gradients.push_back(r.gradients);
   }
   void print(const char* world, const char* scans, const std::string& mode) const {
-    auto med = [](const std::vector<double>& v) { return quantile(v, 0.5); };
+    auto med = [](const std::vector<double>& v) { return percentile(v, 0.5); };
     std::printf("| %s | %s | %s | %.0f | %.0f / %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
                 world, scans, mode.c_str(), med(n), med(fits), med(gradients), med(surface),
-                med(fit), med(predict), med(frontiers), med(total), quantile(total, 0.9));
+                med(fit), med(predict), med(frontiers), med(total), percentile(total, 0.9));
     std::fflush(stdout);
   }
 };
@@ -94,7 +88,7 @@ void floor_row(const char* world, const char* which,
   };
   const double fit_peak = peak_ms(w.fit_double, w.fit_float);
   const double grad_peak = peak_ms(w.gradient_double, w.gradient_float);
-  const double fit_ms = quantile(fit, 0.5), grad_ms = quantile(gradient, 0.5);
+  const double fit_ms = percentile(fit, 0.5), grad_ms = percentile(gradient, 0.5);
   std::printf(
       "| %s | %s | %.3f | %.2f | %ld | %.2f | %.0f + %.0f | %.0f | %.1f | %.1f | %.1f | %.0f + "
       "%.0f | %.0f | "
