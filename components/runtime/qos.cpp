@@ -63,10 +63,14 @@ dds::DataWriterQos writer_qos(QosProfile profile, bool data_sharing) {
 dds::DataReaderQos reader_qos(QosProfile profile, bool data_sharing, int history) {
   dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
   common(qos, profile, data_sharing);
-  const int d = history > 0 ? history : depth(profile);
-  qos.history().depth = d;
-  qos.resource_limits().max_samples = d;
-  qos.resource_limits().max_samples_per_instance = d;
+  qos.history().depth = history > 0 ? history : depth(profile);
+  // No bound on the reader's caches (0: unlimited); the history still keeps only its depth. Fast
+  // DDS 2.9 loses a cache whenever keep-last drops an arriving sample older than all it holds
+  // (two writers out of step), so a bounded reader ran out; a data-sharing reader then refuses
+  // the next sample and its listener thread reads that sample again forever: the reader receives
+  // nothing more, a core spins, and deleting the reader hangs (docs/design.md, Topics).
+  qos.resource_limits().max_samples = 0;
+  qos.resource_limits().max_samples_per_instance = 0;
   qos.resource_limits().allocated_samples = depth(profile);  // a deeper history grows on use
   return qos;
 }

@@ -212,12 +212,88 @@ TEST(ZeroCopy, AcrossProcessesTheSampleLiesInTheWritersSegment) {
   EXPECT_EQ(text, "serialized 0\n");
 }
 
+// Publishes Twists numbered 1, 2, ... (in linear.x) every 10 ms for 5 s through data-sharing.
+int command_child(int domain) {
+  Runtime runtime(options(domain, true));
+  Writer<geometry_msgs::msg::Twist> writer(runtime, topics::kCmdVel);
+  if (!writer.wait_for_readers(1, std::chrono::seconds(20))) return 3;
+  for (int i = 1; i <= 500; ++i) {
+    writer.publish([&](geometry_msgs::msg::Twist& t) { t.linear().x(i); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  for (int i = 0; i < 500 && writer.matched_readers() > 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return 0;
+}
+
+// Two writers on one topic, as when a second publisher (teleop, a stranger, a restarted process)
+// joins: the reader's keep-last history drops samples that arrive older than the newest it holds,
+// and Fast DDS 2.9 lost a cache each time. With a bounded pool the reader soon refused the
+// data-sharing writer's next sample, and its listener thread then read that sample again forever:
+// nothing more arrived, a core spun, and deleting the reader hung.
+TEST(ZeroCopy, AReaderOfTwoWritersOutOfStepGoesOnReceivingTheSharedOne) {
+  constexpr int kDomain = 146;
+  std::string domain = std::to_string(kDomain);
+  char arg0[] = "zero_copy_test";
+  char arg1[] = "--command-child";
+  char* argv[] = {arg0, arg1, domain.data(), nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv, environ), 0);
+  double at_flood_end = 0, last = 0;
+  {
+    Runtime runtime(options(kDomain, true));
+    Wakeup waker;
+    Reader<geometry_msgs::msg::Twist> reader(runtime, topics::kCmdVel, waker.waker());
+    const auto newest = [&](double& into) {
+      reader.take([&](const geometry_msgs::msg::Twist& t, const SampleMeta&) {
+        into = std::max(into, t.linear().x());
+      });
+    };
+    RuntimeOptions second = options(kDomain, false);
+    second.name = "zero_copy_test_second";
+    Runtime other(second);
+    Writer<geometry_msgs::msg::Twist> flood(other, topics::kCmdVel);
+    for (int i = 0; i < 1000 && at_flood_end == 0; ++i) {
+      newest(at_flood_end);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_GT(at_flood_end, 0) << "the data-sharing writer's samples never arrived";
+    // 2 s of the second writer at 500 Hz (x = -1) beside the first's 100 Hz.
+    for (int i = 0; i < 1000; ++i) {
+      flood.publish([](geometry_msgs::msg::Twist& t) { t.linear().x(-1); });
+      if (i % 16 == 0) newest(at_flood_end);
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+    while (std::chrono::steady_clock::now() < until) {
+      newest(last);
+      waker.wait_for(std::chrono::milliseconds(30));
+    }
+    if (last < at_flood_end + 40) {
+      // Deleting the reader would hang on its spinning listener thread: fail here.
+      ADD_FAILURE() << "the shared writer's samples stopped: up to " << at_flood_end
+                    << " by the flood's end, up to " << last
+                    << " in the second after it (0: none; it sends 100 a second)";
+      kill(pid, SIGKILL);
+      std::fflush(stdout);
+      std::_Exit(1);
+    }
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+}
+
 }  // namespace
 }  // namespace gpmppi::runtime
 
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--writer-child") {
     return gpmppi::runtime::writer_child(std::stoi(argv[2]));
+  }
+  if (argc == 3 && std::string(argv[1]) == "--command-child") {
+    return gpmppi::runtime::command_child(std::stoi(argv[2]));
   }
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
