@@ -68,7 +68,7 @@ dds::DataReaderQos reader_qos(QosProfile profile, bool data_sharing, int history
   // DDS 2.9 loses a cache whenever keep-last drops an arriving sample older than all it holds
   // (two writers out of step), so a bounded reader ran out; a data-sharing reader then refuses
   // the next sample and its listener thread reads that sample again forever: the reader receives
-  // nothing more, a core spins, and deleting the reader hangs (docs/design.md, Topics).
+  // nothing more, a core spins, and deleting the reader hangs (docs/design.md, QoS).
   qos.resource_limits().max_samples = 0;
   qos.resource_limits().max_samples_per_instance = 0;
   qos.resource_limits().allocated_samples = depth(profile);  // a deeper history grows on use

@@ -212,17 +212,16 @@ TEST(ZeroCopy, AcrossProcessesTheSampleLiesInTheWritersSegment) {
   EXPECT_EQ(text, "serialized 0\n");
 }
 
-// Publishes Twists numbered 1, 2, ... (in linear.x) every 10 ms for 5 s through data-sharing.
+// Publishes Twists numbered 1, 2, ... (in linear.x) every 10 ms through data-sharing until the
+// reader has gone (at most 60 s), so that it still sends however long a loaded machine makes the
+// test take.
 int command_child(int domain) {
   Runtime runtime(options(domain, true));
   Writer<geometry_msgs::msg::Twist> writer(runtime, topics::kCmdVel);
   if (!writer.wait_for_readers(1, std::chrono::seconds(20))) return 3;
-  for (int i = 1; i <= 500; ++i) {
+  for (int i = 1; i <= 6000 && writer.matched_readers() > 0; ++i) {
     writer.publish([&](geometry_msgs::msg::Twist& t) { t.linear().x(i); });
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  for (int i = 0; i < 500 && writer.matched_readers() > 0; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return 0;
 }
@@ -254,7 +253,7 @@ TEST(ZeroCopy, AReaderOfTwoWritersOutOfStepGoesOnReceivingTheSharedOne) {
     second.name = "zero_copy_test_second";
     Runtime other(second);
     Writer<geometry_msgs::msg::Twist> flood(other, topics::kCmdVel);
-    for (int i = 0; i < 1000 && at_flood_end == 0; ++i) {
+    for (int i = 0; i < 2000 && at_flood_end == 0; ++i) {
       newest(at_flood_end);
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
