@@ -79,5 +79,6 @@ pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(ZLIB REQUIRED)
 add_library(gpmppi_mcap STATIC mcap/records.cpp mcap/reader.cpp mcap/writer.cpp)
 target_include_directories(gpmppi_mcap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gpmppi_mcap PRIVATE gpmppi::flags PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB)
+target_link_libraries(gpmppi_mcap PUBLIC gpmppi::config
+                                  PRIVATE gpmppi::flags PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB)
 add_library(gpmppi::mcap ALIAS gpmppi_mcap)

@@ -239,7 +239,7 @@ struct RecorderComponent::Impl {
     }
     if (path != first.string()) log.say("recording to %s", path.c_str());
     mcap::WriterOptions o;
-    o.compression = mcap::parse_compression(params.compression);
+    o.compression = mcap::compression_names().parse(params.compression);
     writer = std::make_unique<mcap::Writer>(path, o);
     files.push_back(path);
     opened = std::chrono::steady_clock::now();

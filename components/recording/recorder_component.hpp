@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "mcap/records.hpp"
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
 #include "runtime/worker_component.hpp"
@@ -37,7 +38,7 @@ class RecorderComponent : public runtime::WorkerComponent {
       v("output", output, rule("a file name"));
       v("topics", topics, rule("topics of the stack (gpmppi topics lists them)"));
       v("regex", regex, rule("a valid regular expression"));
-      v("compression", compression, choice({"zstd", "lz4", "none"}));
+      v("compression", compression, choice(mcap::compression_names().all()));
       v("max_size_mb", max_size_mb, ge(0, "MB"));
       v("max_duration_s", max_duration_s, ge(0, "s"));
       v("ros2_types", ros2_types);

@@ -6,23 +6,13 @@
 
 namespace gpmppi::mcap {
 
-Compression parse_compression(const std::string& name) {
-  if (name == "none") return Compression::kNone;
-  if (name == "zstd") return Compression::kZstd;
-  if (name == "lz4") return Compression::kLz4;
-  throw std::invalid_argument("compression (" + name + ") must be zstd, lz4 or none");
+const config::EnumNames<Compression>& compression_names() {
+  static const config::EnumNames<Compression> names{"compression", {"none", "zstd", "lz4"}};
+  return names;
 }
 
 const char* compression_field(Compression c) {
-  switch (c) {
-    case Compression::kZstd:
-      return "zstd";
-    case Compression::kLz4:
-      return "lz4";
-    case Compression::kNone:
-      break;
-  }
-  return "";
+  return c == Compression::kNone ? "" : compression_names()(c).c_str();
 }
 
 std::uint32_t crc32(std::uint32_t crc, const void* data, std::size_t size) {

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "config/enum_names.hpp"
+
 namespace gpmppi::mcap {
 
 inline constexpr unsigned char kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
@@ -26,9 +28,9 @@ enum Opcode : std::uint8_t {
 };
 
 enum class Compression { kNone, kZstd, kLz4 };
-/// "none", "zstd", "lz4"; throws std::invalid_argument otherwise.
-Compression parse_compression(const std::string& name);
-/// The chunk's compression field: "", "zstd", "lz4".
+/// "none", "zstd", "lz4": a recorder's `compression` parameter.
+const config::EnumNames<Compression>& compression_names();
+/// The chunk's compression field: "" for none, else the name.
 const char* compression_field(Compression c);
 
 struct Schema {

@@ -77,7 +77,7 @@ int bench_mcap(double seconds, double big_file_gb) {
   for (const char* name : {"zstd", "lz4", "none"}) {
     const std::string path = dir + "/bench_" + name + ".mcap";
     mcap::WriterOptions o;
-    o.compression = mcap::parse_compression(name);
+    o.compression = mcap::compression_names().parse(name);
     const double cpu0 = thread_cpu_s();
     const auto wall0 = Clock::now();
     std::uint64_t bytes = 0;
