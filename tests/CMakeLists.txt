@@ -95,6 +95,7 @@ gpmppi_test(message_layout_test integration/message_layout_test.cpp gpmppi::runt
 gtest_discover_tests(message_layout_test)
 gpmppi_test(zero_copy_test integration/zero_copy_test.cpp gpmppi::runtime)
 target_sources(zero_copy_test PRIVATE support/shm_cleanup.cpp)
+target_include_directories(zero_copy_test PRIVATE support)
 add_test(NAME zero_copy_test COMMAND zero_copy_test)
 set_tests_properties(zero_copy_test PROPERTIES RESOURCE_LOCK dev_shm TIMEOUT 120)
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "process.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/worker.hpp"
 #include "runtime/writer.hpp"
@@ -233,12 +234,10 @@ int command_child(int domain) {
 // nothing more arrived, a core spun, and deleting the reader hung.
 TEST(ZeroCopy, AReaderOfTwoWritersOutOfStepGoesOnReceivingTheSharedOne) {
   constexpr int kDomain = 146;
-  std::string domain = std::to_string(kDomain);
-  char arg0[] = "zero_copy_test";
-  char arg1[] = "--command-child";
-  char* argv[] = {arg0, arg1, domain.data(), nullptr};
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv, environ), 0);
+  gpmppi::testing::Process child(
+      {"/proc/self/exe", "--command-child", std::to_string(kDomain)},
+      (gpmppi::testing::test_dir("gpmppi_zero_copy") / "command_child.log").string());
+  ASSERT_GT(child.pid(), 0);
   double at_flood_end = 0, last = 0;
   {
     Runtime runtime(options(kDomain, true));
@@ -274,14 +273,13 @@ TEST(ZeroCopy, AReaderOfTwoWritersOutOfStepGoesOnReceivingTheSharedOne) {
       ADD_FAILURE() << "the shared writer's samples stopped: up to " << at_flood_end
                     << " by the flood's end, up to " << last
                     << " in the second after it (0: none; it sends 100 a second)";
-      kill(pid, SIGKILL);
+      child.signal(SIGKILL);
       std::fflush(stdout);
       std::_Exit(1);
     }
   }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  const int status = child.wait();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status << child.log();
 }
 
 }  // namespace
