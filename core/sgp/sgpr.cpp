@@ -71,7 +71,7 @@ void Sgpr::fit_bands(std::size_t total) {
   };
   const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& Xt = X_.template cast<T>();
   const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& Zt = Z_.template cast<T>();
-  auto& kuf = kuf_of<T>();
+  auto& kuf = kuf_of<T>(*this);
   kuf.resize(static_cast<Eigen::Index>(total));
   Eigen::MatrixXd in_double;
   for (const Band& band : bands_) {

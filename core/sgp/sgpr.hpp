@@ -100,25 +100,18 @@ class Sgpr {
     Eigen::Index col = 0, cols = 0, row = 0, rows = 0;
     std::size_t offset = 0;
   };
-  template <class T>
-  Eigen::Matrix<T, Eigen::Dynamic, 1>& kuf_of() {
+  // The Kuf buffer of precision T (const as self is).
+  template <class T, class Self>
+  static auto& kuf_of(Self& self) {
     if constexpr (std::is_same_v<T, float>) {
-      return kuf_f_;
+      return self.kuf_f_;
     } else {
-      return kuf_;
-    }
-  }
-  template <class T>
-  const Eigen::Matrix<T, Eigen::Dynamic, 1>& kuf_of() const {
-    if constexpr (std::is_same_v<T, float>) {
-      return kuf_f_;
-    } else {
-      return kuf_;
+      return self.kuf_;
     }
   }
   template <class T>
   Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>> block(const Band& b) const {
-    return {kuf_of<T>().data() + b.offset, b.rows, b.cols};
+    return {kuf_of<T>(*this).data() + b.offset, b.rows, b.cols};
   }
   // The bands of Kuf in T, then P and b (in double) from them.
   template <class T>
