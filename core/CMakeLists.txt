@@ -20,7 +20,8 @@ add_library(gpmppi_sim STATIC
   sim/scene.cpp
   sim/world.cpp
   sim/world_loaders.cpp
-  sim/world_generators.cpp)
+  sim/world_generators.cpp
+  sim/field_generator.cpp)
 target_include_directories(gpmppi_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_sim PRIVATE tinyxml2::tinyxml2 gpmppi::flags)
 add_library(gpmppi::sim ALIAS gpmppi_sim)
@@ -41,6 +42,7 @@ add_library(gpmppi_mppi STATIC
   mppi/optimizer.cpp
   mppi/params.cpp
   mppi/presets.cpp
+  mppi/recovery.cpp
   mppi/savitzky_golay.cpp)
 target_include_directories(gpmppi_mppi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_mppi PUBLIC Eigen3::Eigen Threads::Threads gpmppi::config

@@ -184,12 +184,14 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
         eth -= kTwoPi * rint_f(eth * (1.0f / kTwoPi));
         float q = in.q_x * ex * ex + in.q_y * ey * ey + in.q_yaw * eth * eth +
                   in.q_distance * __builtin_sqrtf(ex * ex + ey * ey);
-        // Four footprint points at +-h along the body axes.
+        // The footprint's four corners crash on a lethal cell, its centre within the inscribed
+        // band: an obstacle that meets an edge between two corners lies within the inscribed
+        // radius of the centre (kernels.hpp, crash model).
         const float hx = h * c, hy = h * s;
-        float hit = 0, near = 0;
-        const float px[4] = {x[i] + hx, x[i] - hx, x[i] - hy, x[i] + hy};
-        const float py[4] = {y[i] + hy, y[i] - hy, y[i] + hx, y[i] - hx};
-        for (int p = 0; p < 4; ++p) {
+        float corner = 0, centre = 0, near = 0;
+        const float px[5] = {x[i], x[i] + hx - hy, x[i] + hx + hy, x[i] - hx + hy, x[i] - hx - hy};
+        const float py[5] = {y[i], y[i] + hy + hx, y[i] + hy - hx, y[i] - hy - hx, y[i] - hy + hx};
+        for (int p = 0; p < 5; ++p) {
           const int ix = static_cast<int>(__builtin_floorf((px[p] - in.grid.origin_x) * inv_res));
           const int iy = static_cast<int>(__builtin_floorf((py[p] - in.grid.origin_y) * inv_res));
           const bool inside = ix >= 0 && iy >= 0 && ix < gw && iy < gh;
@@ -197,20 +199,24 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
           // becomes a masked load, and the loop no longer vectorises with gathers.
           const float read = grid[inside ? iy * gw + ix : 0];
           const float cell = inside ? read : 0.0f;
-          const bool lethal = cell >= in.crash_level;
-          hit = lethal ? 1.0f : hit;
-          near += lethal ? 0.0f : cell;
+          const bool lethal = cell >= (p == 0 ? in.centre_crash_level : in.crash_level);
+          centre = p == 0 && lethal ? 1.0f : centre;
+          corner = p > 0 && lethal ? 1.0f : corner;
+          near += lethal || p == 0 ? 0.0f : cell;
         }
         if constexpr (kStops) {
           // Only a touch within the first crash_stop_steps, after a free step, stops the
           // rollout: one that starts in contact pays while in contact and may leave, and a touch
-          // later on pays per step, as in the paper.
+          // later on pays per step, as in the paper. The centre's band counts only once the
+          // rollout has been clear: a robot standing in a gap that the 5 cm cells make look
+          // narrower than it is may drive on through it.
+          const float hit = corner > centre * armed[i] ? corner : centre * armed[i];
           const float touch = k < in.crash_stop_steps ? hit * armed[i] : 0.0f;
           crashed[i] = touch > crashed[i] ? touch : crashed[i];
-          armed[i] = hit > 0 ? armed[i] : 1.0f;
+          armed[i] = corner + centre > 0 ? armed[i] : 1.0f;
           q += (crashed[i] > 0 ? 1.0f : hit) * in.crash_cost;
         } else {
-          q += hit * in.crash_cost;
+          q += (corner > centre ? corner : centre) * in.crash_cost;
         }
         q += near * in.proximity_cost;
         const float control = in.gamma_u * (in.r_v * ev * ev + in.r_w * ew * ew) +

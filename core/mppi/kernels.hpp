@@ -37,9 +37,15 @@ struct RolloutInputs {
   float goal_x = 0, goal_y = 0, goal_yaw = 0;
   float q_x = 0, q_y = 0, q_yaw = 0;
   float q_distance = 0;  ///< times the distance to the goal, per step
+  /// Crash model: the footprint is a square of side 2 footprint_half. A rollout step is a crash
+  /// when one of its corners lies on a cell >= crash_level, or its centre on a cell >=
+  /// centre_crash_level (the inscribed band, an obstacle within footprint_half of the centre).
+  /// An obstacle that meets an edge between two corners is then caught by the centre: one at
+  /// least 0.15 m wide gets at most 1.1 cm into the square unseen.
   float crash_cost = 0, footprint_half = 0;
-  float crash_level = 1;     ///< a footprint point on a cell >= this is a crash
-  float proximity_cost = 0;  ///< per step and point, times the cell's cost, below crash_level
+  float crash_level = 1;
+  float centre_crash_level = 1;
+  float proximity_cost = 0;  ///< per step and corner, times the cell's cost, below crash_level
   CrashGrid grid;
   float r_v = 0, r_w = 0, gamma_u = 0;  ///< R = lambda / sigma per channel, gamma_u
   bool dt_scaled = false;

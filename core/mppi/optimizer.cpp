@@ -182,6 +182,7 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   in.q_distance = static_cast<float>(p.q_distance);
   in.crash_cost = static_cast<float>(p.crash_cost);
   in.crash_level = static_cast<float>(p.crash_level);
+  in.centre_crash_level = std::min(in.crash_level, CrashMap::kInscribed);
   // Near its target the robot has to come close to whatever stands there: proximity fades out,
   // and is gone within align_radius, where only turning to the target's yaw is left (a corner
   // swinging into the inflation would cost more than the yaw it gains).
@@ -191,7 +192,7 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
                        1.0)
           : 1.0;
   in.proximity_cost = static_cast<float>(p.proximity_cost / CrashMap::kInscribed * fade);
-  in.footprint_half = static_cast<float>(p.footprint_half);
+  in.footprint_half = static_cast<float>(p.footprint_half + p.footprint_padding);
   const bool has_map = map.width > 0 && map.height > 0 &&
                        map.cells.size() == static_cast<std::size_t>(map.width) * map.height;
   in.grid.cells = has_map ? map.cells.data() : empty_grid_.data();
@@ -254,6 +255,26 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
     std::copy(smooth_.begin(), smooth_.end(), u_w_.begin());
   }
   const float vmax = static_cast<float>(p.max_linear), wmax = static_cast<float>(p.max_angular);
+  // The weighted average, smoothed, is not a rollout that was costed: when it would crash within
+  // crash_stop_time where the best rollout does not, the best rollout's controls are the plan.
+  // (A smoothed turn past a post 0.35 m ahead cut its corner and drove plain MPPI into it.)
+  if (in.crash_stop_steps > 0 && has_map) {
+    std::copy(u_v_.begin(), u_v_.end(), optimal_v_.begin());
+    std::copy(u_w_.begin(), u_w_.end(), optimal_w_.begin());
+    if (touches(x, y, yaw, map, optimal_v_, optimal_w_, in.crash_stop_steps)) {
+      const int best = static_cast<int>(
+          std::min_element(costs_.begin(), costs_.begin() + p.samples) - costs_.begin());
+      for (int k = 0; k < n; ++k) {
+        const std::size_t i = static_cast<std::size_t>(k) * padded_ + best;
+        optimal_v_[k] = sampled_v_[k] + dv_[i];
+        optimal_w_[k] = sampled_w_[k] + dw_[i];
+      }
+      if (!touches(x, y, yaw, map, optimal_v_, optimal_w_, in.crash_stop_steps)) {
+        std::copy(optimal_v_.begin(), optimal_v_.end(), u_v_.begin());
+        std::copy(optimal_w_.begin(), optimal_w_.end(), u_w_.begin());
+      }
+    }
+  }
   double speed = 0, turn = 0;
   for (int k = 0; k < n; ++k) {
     u_v_[k] = std::clamp(u_v_[k], -vmax, vmax);
@@ -272,7 +293,8 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   }
   std::copy(u_v_.begin(), u_v_.end(), optimal_v_.begin());
   std::copy(u_w_.begin(), u_w_.end(), optimal_w_.begin());
-  StepResult result{u_v_[0], u_w_[0], s_min, speed / n, has_map && blocked(x, y, yaw, map)};
+  StepResult result{u_v_[0], u_w_[0], s_min, speed / n,
+                    has_map && touches(x, y, yaw, map, optimal_v_, optimal_w_, n)};
 
   // 6. Shift, and re-initialise the last control.
   std::copy(u_v_.begin() + 1, u_v_.end(), u_v_.begin());
@@ -296,27 +318,31 @@ std::pair<double, double> Optimizer::yaw_target(double x, double y, double yaw, 
   return {bearing, p.aim_heading ? p.q_yaw_heading : p.q_yaw};
 }
 
-bool Optimizer::blocked(double x, double y, double yaw, const CrashMap& map) const {
-  const double h = params_.footprint_half;
-  auto touches = [&](double px, double py, double th) {
+bool Optimizer::touches(double x, double y, double yaw, const CrashMap& map,
+                        const std::vector<float>& v, const std::vector<float>& w, int steps) const {
+  const double h = params_.footprint_half + params_.footprint_padding;
+  const float centre_level =
+      std::min(static_cast<float>(params_.crash_level), CrashMap::kInscribed);
+  // The rollouts' crash model (kernels.hpp): four corners on lethal, the centre on inscribed.
+  auto hits = [&](double px, double py, double th) {
     const double c = std::cos(th) * h, s = std::sin(th) * h;
-    const double fx[4] = {px + c, px - c, px - s, px + s}, fy[4] = {py + s, py - s, py + c, py - c};
-    for (int i = 0; i < 4; ++i) {
+    const double fx[5] = {px, px + c - s, px + c + s, px - c + s, px - c - s};
+    const double fy[5] = {py, py + s + c, py + s - c, py - s - c, py - s + c};
+    for (int i = 0; i < 5; ++i) {
       const int ix = static_cast<int>(std::floor((fx[i] - map.origin_x) / map.resolution));
       const int iy = static_cast<int>(std::floor((fy[i] - map.origin_y) / map.resolution));
       if (ix < 0 || iy < 0 || ix >= map.width || iy >= map.height) continue;
-      if (map.cells[static_cast<std::size_t>(iy) * map.width + ix] >= params_.crash_level) {
-        return true;
-      }
+      const float cell = map.cells[static_cast<std::size_t>(iy) * map.width + ix];
+      if (cell >= (i == 0 ? centre_level : params_.crash_level)) return true;
     }
     return false;
   };
-  bool was_free = !touches(x, y, yaw);
-  for (int k = 0; k < params_.horizon; ++k) {
-    x += optimal_v_[k] * std::cos(yaw) * params_.dt;
-    y += optimal_v_[k] * std::sin(yaw) * params_.dt;
-    yaw += optimal_w_[k] * params_.dt;
-    const bool hit = touches(x, y, yaw);
+  bool was_free = !hits(x, y, yaw);
+  for (int k = 0; k < std::min(steps, params_.horizon); ++k) {
+    x += v[k] * std::cos(yaw) * params_.dt;
+    y += v[k] * std::sin(yaw) * params_.dt;
+    yaw += w[k] * params_.dt;
+    const bool hit = hits(x, y, yaw);
     if (hit && was_free) return true;
     was_free = was_free || !hit;
   }

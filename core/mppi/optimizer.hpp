@@ -76,8 +76,10 @@ class Optimizer {
   /// The yaw the state cost pulls toward from (x, y, yaw), distance from target, and its weight.
   std::pair<double, double> yaw_target(double x, double y, double yaw, double distance,
                                        const Target& target) const;
-  /// Whether the optimal sequence from (x, y, yaw) touches a crash cell after a free pose.
-  bool blocked(double x, double y, double yaw, const CrashMap& map) const;
+  /// Whether the sequence (v, w) driven from (x, y, yaw) touches a crash cell after a free pose
+  /// within its first `steps` steps (the rollouts' crash model).
+  bool touches(double x, double y, double yaw, const CrashMap& map, const std::vector<float>& v,
+               const std::vector<float>& w, int steps) const;
   MppiParams params_;
   int padded_ = 0;
   std::uint64_t cycle_ = 0;

@@ -33,7 +33,7 @@ struct MppiParams {
   double nu = 1200;                          ///< exploration variance; gamma_u = (nu - 1) / (2 nu)
   double q_x = 2.5, q_y = 2.5, q_yaw = 5.0;  ///< Q
   double crash_cost = 1000;                  ///< paid per step in collision
-  double footprint_half = 0.22;              ///< footprint points at +-this along the body axes [m]
+  double footprint_half = 0.22;              ///< half the side of the square footprint [m]
   double max_linear = 1.5;                   ///< [m/s]
   double max_angular = 2.0;                  ///< [rad/s]
   int sg_window = 51;                        ///< Savitzky–Golay window (odd), 0 = no smoothing
@@ -71,6 +71,11 @@ struct MppiParams {
   /// centimetres of pose decided from cycle to cycle whether the gap beside a pillar could be
   /// driven through (MU1 RM seed 3).
   double crash_level = 254;
+  /// The rollouts' square is the footprint grown by this on every side (nav2's
+  /// footprint_padding): the corners-and-centre test on 5 cm cells (kernels.hpp) is a little short
+  /// of the episode's exact geometry, and unpadded plain MPPI clipped a cell's corner by 2 mm at
+  /// 1.2 m/s. The costmap's inscribed_radius is footprint_half + footprint_padding.
+  double footprint_padding = 0.04;  ///< [m]
   /// Below crash_level, each footprint point pays proximity_cost times its cell's cost as a
   /// fraction of the inscribed cost per step: the robot keeps away from walls instead of grazing
   /// them. Within approach_radius of the target it fades out linearly, to nothing at align_radius.
@@ -128,6 +133,7 @@ struct MppiParams {
     v("primitive_speeds", primitive_speeds, rule(kPrimitivesRule));
     v("primitive_pivots", primitive_pivots);
     v("crash_level", crash_level, in_above(0, 254));
+    v("footprint_padding", footprint_padding, ge(0, "m"));
     v("proximity_cost", proximity_cost, ge(0));
     v("q_distance", q_distance, ge(0, "1/m"));
     v("primitive_turn_time", primitive_turn_time, ge(0, "s"));

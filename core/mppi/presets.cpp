@@ -9,11 +9,12 @@ const std::vector<std::string>& preset_names() {
 
 namespace {
 
-void paper(MppiParams& m, GuidanceParams& g) {
+void paper(MppiParams& m, GuidanceParams& g, RecoveryParams& r) {
   m.crash_stop_time = 0;
   m.primitive_speeds = 0;
   m.primitive_pivots = false;
   m.crash_level = 1;  // any cell above 0
+  m.footprint_padding = 0;
   m.proximity_cost = 0;
   m.q_distance = 0;
   m.approach_radius = 0;
@@ -25,18 +26,20 @@ void paper(MppiParams& m, GuidanceParams& g) {
   g.stall_on_goal_only = false;
   g.subgoal_stall = 0;
   g.engage_on_blocked_plan = false;
+  r.stall_time = 0;
 }
 
 }  // namespace
 
-bool apply_preset(const std::string& name, MppiParams& mppi, GuidanceParams& guidance) {
+bool apply_preset(const std::string& name, MppiParams& mppi, GuidanceParams& guidance,
+                  RecoveryParams& recovery) {
   if (name == "gpmppi") return true;  // the structs' own defaults
   if (name == "paper") {
-    paper(mppi, guidance);
+    paper(mppi, guidance, recovery);
     return true;
   }
   if (name == "authors") {
-    paper(mppi, guidance);
+    paper(mppi, guidance, recovery);
     mppi.dt_scaled_cost = true;
     mppi.rollout_clamp = 0.6;
     mppi.aim_heading = true;

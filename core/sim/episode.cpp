@@ -25,13 +25,8 @@ std::vector<std::string> EpisodeParams::validate() const {
 Episode::Episode(const EpisodeParams& params) : params_(params) {}
 
 bool Episode::collides(const BaseState& s, const Scene& scene) const {
-  const double c = std::cos(s.yaw), n = std::sin(s.yaw), h = params_.footprint_half;
-  const double points[5][2] = {{0, 0}, {h, 0}, {-h, 0}, {0, h}, {0, -h}};
-  for (const auto& p : points) {
-    const double x = s.x + c * p[0] - n * p[1], y = s.y + n * p[0] + c * p[1];
-    if (scene.occupied(x, y, 0.05, params_.body_height)) return true;
-  }
-  return false;
+  return scene.overlaps_rect(s.x, s.y, s.yaw, params_.footprint_half, params_.footprint_half, 0.05,
+                             params_.body_height);
 }
 
 Outcome Episode::update(double t, const BaseState& s, const Scene& scene) {

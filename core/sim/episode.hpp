@@ -23,7 +23,7 @@ struct EpisodeParams {
   double stuck_time = 15.0;      ///< [s]
   double stuck_progress = 0.5;   ///< [m]
   double time_limit = 300.0;     ///< [s]
-  double footprint_half = 0.22;  ///< footprint points at +-this along the body axes [m]
+  double footprint_half = 0.22;  ///< the footprint is a square of twice this side [m]
   double body_height = 0.5;      ///< the body spans [0.05, body_height] above the ground [m]
 
   /// Every field but the goal (the simulator's `goal` pose sets it).
@@ -48,7 +48,7 @@ class Episode {
   /// The outcome once the robot is at state at time t [s]; stays final once not kRunning.
   Outcome update(double t, const BaseState& state, const Scene& scene);
   Outcome outcome() const { return outcome_; }
-  /// True when a footprint point (or the centre) at that pose lies inside an obstacle.
+  /// True when the footprint's square at that pose (edges or area) meets an obstacle.
   bool collides(const BaseState& state, const Scene& scene) const;
 
  private:

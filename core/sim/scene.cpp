@@ -209,4 +209,81 @@ bool Scene::occupied(double x, double y, double z0, double z1) const {
   return false;
 }
 
+namespace {
+
+// Distance from (px, py) to the rectangle [-hx, hx] x [-hy, hy] (0 inside it).
+double distance_to_rect(double px, double py, double hx, double hy) {
+  const double dx = std::max(std::abs(px) - hx, 0.0), dy = std::max(std::abs(py) - hy, 0.0);
+  return std::hypot(dx, dy);
+}
+
+// Separating axes: two rectangles (centre, yaw, half sizes) overlap unless one of their four
+// edge normals separates them.
+bool rects_overlap(double x1, double y1, double yaw1, double ax1, double ay1, double x2, double y2,
+                   double yaw2, double ax2, double ay2) {
+  const double c1 = std::cos(yaw1), s1 = std::sin(yaw1), c2 = std::cos(yaw2), s2 = std::sin(yaw2);
+  const double axes[4][2] = {{c1, s1}, {-s1, c1}, {c2, s2}, {-s2, c2}};
+  const double dx = x2 - x1, dy = y2 - y1;
+  for (const auto& n : axes) {
+    const double r1 =
+        ax1 * std::abs(c1 * n[0] + s1 * n[1]) + ay1 * std::abs(-s1 * n[0] + c1 * n[1]);
+    const double r2 =
+        ax2 * std::abs(c2 * n[0] + s2 * n[1]) + ay2 * std::abs(-s2 * n[0] + c2 * n[1]);
+    if (std::abs(dx * n[0] + dy * n[1]) > r1 + r2) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool Scene::overlaps_rect(double x, double y, double yaw, double half_x, double half_y, double z0,
+                          double z1) const {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const double ex = std::abs(c) * half_x + std::abs(s) * half_y;
+  const double ey = std::abs(s) * half_x + std::abs(c) * half_y;
+  // A circle's centre in the rectangle's frame, and whether the circle meets the rectangle.
+  auto meets_circle = [&](double cx, double cy, double r) {
+    const double px = c * (cx - x) + s * (cy - y), py = -s * (cx - x) + c * (cy - y);
+    return distance_to_rect(px, py, half_x, half_y) <= r;
+  };
+  int gx0, gy0, gx1, gy1;
+  cell_of(x - ex, y - ey, gx0, gy0);
+  cell_of(x + ex, y + ey, gx1, gy1);
+  gx0 = std::max(gx0, 0);
+  gy0 = std::max(gy0, 0);
+  gx1 = std::min(gx1, nx_ - 1);
+  gy1 = std::min(gy1, ny_ - 1);
+  for (int cy = gy0; cy <= gy1; ++cy) {
+    for (int cx = gx0; cx <= gx1; ++cx) {
+      for (std::uint32_t id : cell(cx, cy)) {
+        std::uint32_t i = 0;
+        switch (kind_of(id, i)) {
+          case Kind::kBox: {
+            const Box& o = world_.boxes[i];
+            if (o.z + o.sz / 2 < z0 || o.z - o.sz / 2 > z1) break;
+            if (rects_overlap(x, y, yaw, half_x, half_y, o.x, o.y, o.yaw, o.sx / 2, o.sy / 2)) {
+              return true;
+            }
+            break;
+          }
+          case Kind::kCylinder: {
+            const Cylinder& o = world_.cylinders[i];
+            if (o.z + o.length / 2 < z0 || o.z - o.length / 2 > z1) break;
+            if (meets_circle(o.x, o.y, o.radius)) return true;
+            break;
+          }
+          case Kind::kSphere: {
+            const Sphere& o = world_.spheres[i];
+            const double z = std::clamp(o.z, z0, z1);
+            const double r2 = o.radius * o.radius - (z - o.z) * (z - o.z);
+            if (r2 >= 0 && meets_circle(o.x, o.y, std::sqrt(r2))) return true;
+            break;
+          }
+        }
+      }
+    }
+  }
+  return false;
+}
+
 }  // namespace gpmppi::sim

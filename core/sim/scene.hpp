@@ -37,6 +37,12 @@ class Scene {
   /// True when the point (x, y) lies inside a primitive that overlaps the height band [z0, z1].
   bool occupied(double x, double y, double z0, double z1) const;
 
+  /// True when the rectangle centred at (x, y), turned by yaw, with half sizes half_x along its
+  /// axis and half_y across, meets (edges or area) a primitive that overlaps the band [z0, z1].
+  /// Exact for boxes and cylinders; a sphere counts by its widest section within the band.
+  bool overlaps_rect(double x, double y, double yaw, double half_x, double half_y, double z0,
+                     double z1) const;
+
  private:
   // Primitives are numbered boxes, then cylinders, then spheres.
   enum class Kind { kBox, kCylinder, kSphere };

@@ -21,6 +21,6 @@ processes:
   - name: recorder
     components:
       - type: recorder
-        params: {output: gp_mppi_rm_mu1_1s.mcap,
+        params: {output: gp_mppi_rm_mu1_1s.mcap, ros2_types: false,
                  topics: /gpmppi/goal /gpmppi/clock /gpmppi/odom /gpmppi/points /gpmppi/costmap
                          /gpmppi/subgoal /cmd_vel}

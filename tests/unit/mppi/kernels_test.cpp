@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -62,8 +63,7 @@ TEST(Kernels, OneRolloutsCostByHand) {
 
 TEST(Kernels, CrashCostPerStepOnAnOccupiedCell) {
   OneBlock b;
-  b.grid[5 * 10 + 1] =
-      1;  // the cell x in [1, 2), y in [0, 1): the front point at x = 1.22 at step 1
+  b.grid[5 * 10 + 1] = 1;  // the cell x in [1, 2), y in [0, 1): the centre at step 1
   rollouts(b.in, 0, 1, b.costs.data());
   EXPECT_NEAR(b.costs[0], 2.5 * 0.25 + 0.5 + 0.5 + 1000, 1e-3);
 }
@@ -83,6 +83,47 @@ struct ThroughAWall : OneBlock {
     for (int j = 0; j < 10; ++j) grid[static_cast<std::size_t>(j) * 10 + wall_column] = 1;
   }
 };
+
+// A 0.15 m post meets the front edge between the left corner and the edge's middle: no corner is
+// on it, but it lies within the inscribed radius of the centre, which the inflation marks 253.
+TEST(Kernels, APostBetweenTheCornersIsACrashThroughTheCentresInscribedBand) {
+  constexpr int kSide = 40;  // 5 cm cells over [-1, 1)^2
+  std::vector<float> grid(kSide * kSide, 0.f);
+  auto centre = [](int i) { return -1.0 + (i + 0.5) * 0.05; };
+  const double post_x0 = 0.20, post_x1 = 0.35, post_y0 = 0.05, post_y1 = 0.20;
+  for (int j = 0; j < kSide; ++j) {
+    for (int i = 0; i < kSide; ++i) {
+      const double x = centre(i), y = centre(j);
+      const double dx = std::max({post_x0 - x, 0.0, x - post_x1});
+      const double dy = std::max({post_y0 - y, 0.0, y - post_y1});
+      const double d = std::hypot(dx, dy);
+      grid[j * kSide + i] = d == 0 ? 254.f : (d <= 0.22 ? 253.f : 0.f);
+    }
+  }
+  for (const double x0 : {0.0, -0.12}) {  // the square meets the post, then stands 10 cm short
+    std::vector<float> u_v(1, 0.f), u_w(1, 0.f), dv(kLanes, 0.f), dw(kLanes, 0.f), costs(kLanes);
+    RolloutInputs in;
+    in.samples = 1;
+    in.padded = kLanes;
+    in.horizon = 1;
+    in.dt = 0.1f;
+    in.u_v = u_v.data();
+    in.u_w = u_w.data();
+    in.dv = dv.data();
+    in.dw = dw.data();
+    in.x0 = static_cast<float>(x0);
+    in.goal_x = static_cast<float>(x0);
+    in.crash_cost = 1000;
+    in.footprint_half = 0.22f;
+    in.crash_level = 254;
+    in.centre_crash_level = 253;
+    in.grid = {grid.data(), kSide, kSide, -1, -1, 20};
+    in.max_v = 1.5f;
+    in.max_w = 2;
+    rollouts(in, 0, 1, costs.data());
+    EXPECT_EQ(costs[0], x0 == 0 ? 1000.f : 0.f) << x0;
+  }
+}
 
 TEST(Kernels, AStoppingCrashHoldsTheRolloutAtTheWallAndPaysEveryStepAfter) {
   const double control = 3 * 0.5 * 1.5 * 1.5;

@@ -202,12 +202,13 @@ struct Trap {
 };
 
 TEST(Optimizer, SaysWhenTheBestPlanGoesThroughAWall) {
-  // A wide wall 1.5 m ahead, the target 6 m behind it: the paper's cost prices the wall per step,
-  // so the optimal plan crosses it; on an open map it does not touch anything.
+  // A wide wall 0.3 m thick 1.5 m ahead, the target 6 m behind it: the paper's cost prices the
+  // wall per step, so the optimal plan crosses it; on an open map it does not touch anything.
   CrashMap wall = empty_map();
-  add_box(wall, 1.5, -9, 1.7, 9, 0.1);
+  add_box(wall, 1.5, -9, 1.7, 9);
   MppiParams p;
-  p.crash_stop_time = 0;
+  p.crash_stop_time = 0;  // the paper's cost and footprint
+  p.footprint_padding = 0;
   Optimizer through(p), open(p);
   bool blocked = false, blocked_open = false;
   for (int k = 0; k < 60; ++k) {

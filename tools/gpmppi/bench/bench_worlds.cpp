@@ -1,5 +1,6 @@
 #include "bench/bench_worlds.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,7 +11,9 @@
 
 #include "command.hpp"
 #include "missions/missions.hpp"
+#include "planner/planner_component.hpp"
 #include "render/map_image.hpp"
+#include "sim/field_generator.hpp"
 #include "sim/world_file.hpp"
 #include "sim/world_generators.hpp"
 
@@ -20,18 +23,47 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kForestHalfSide = 20;  // [m]: forests of 40 m x 40 m
+constexpr double kForestHalfSide = 20;   // [m]: forests of 40 m x 40 m
+constexpr double kFieldTimeLimit = 100;  // [s]: a field's way is about 10 m
 
-// World k: forests at even k, their densities spread evenly over [0.1, 0.4]; mazes at odd k.
+// Mixed: forests at even k, their densities spread evenly over [0.1, 0.4]; mazes at odd k.
 bool is_forest(int k) { return k % 2 == 0; }
 
-Mission generate(int k, int worlds, int seed, const std::string& folder) {
+// Field k: six fills 0.10..0.35 by turns, then the next of four smoothing rounds 1..4 (unsmoothed
+// cells of 0.15 m at a fill of 0.15 or more left no way for the footprint in 1000 draws).
+sim::FieldParams field_params(int k, int seed) {
+  sim::FieldParams p;
+  p.fill = 0.10 + 0.05 * (k % 6);
+  p.smooth = 1 + (k / 6) % 4;
+  p.seed = static_cast<std::uint64_t>(seed);
+  return p;
+}
+
+struct Generated {
+  Mission mission;
+  std::string kind;  // forest, maze or field
+  double way = 0;    // the shortest way for the footprint [m], fields only
+};
+
+Generated generate(const std::string& kind, int k, int worlds, int seed,
+                   const std::string& folder) {
   const std::string name = "world_" + std::to_string(k + 1);
   const std::string file = fs::absolute(folder + "/" + name + ".yaml").string();
   char title[128];
+  Generated g;
   sim::World world;
   sim::Endpoints ends;
-  if (is_forest(k)) {
+  if (kind == "field") {
+    const sim::FieldParams p = field_params(k, seed);
+    const sim::Field field = sim::generate_field(p);
+    world = field.world;
+    ends = field.ends;
+    g.kind = "field";
+    g.way = field.way_length;
+    g.mission.time_limit = kFieldTimeLimit;
+    std::snprintf(title, sizeof title, "field fill %.2f smooth %d, seed %d", p.fill, p.smooth,
+                  seed);
+  } else if (is_forest(k)) {
     const int forests = (worlds + 1) / 2;
     const double density = forests > 1 ? 0.1 + 0.3 * (k / 2) / (forests - 1) : 0.25;
     const double h = kForestHalfSide;
@@ -42,6 +74,7 @@ Mission generate(int k, int worlds, int seed, const std::string& folder) {
       throw sim::WorldError(name + ": no start and goal with a drivable way between them");
     }
     ends = *e;
+    g.kind = "forest";
     std::snprintf(title, sizeof title, "forest %.2f trees/m^2, seed %d", density, seed);
   } else {
     sim::MazeParams p;
@@ -49,15 +82,25 @@ Mission generate(int k, int worlds, int seed, const std::string& folder) {
     const sim::Maze maze = sim::generate_maze(p);
     world = maze.world;
     ends = maze.ends;
+    g.kind = "maze";
     std::snprintf(title, sizeof title, "maze with U dead ends, seed %d", seed);
   }
   world.name = name;
   sim::save_world_yaml(world, file);
-  return {name,
-          title,
-          file,
-          {ends.start_x, ends.start_y, ends.start_yaw},
-          {ends.goal_x, ends.goal_y, ends.goal_yaw}};
+  g.mission.name = name;
+  g.mission.title = title;
+  g.mission.world = file;
+  g.mission.start = {ends.start_x, ends.start_y, ends.start_yaw};
+  g.mission.goal = {ends.goal_x, ends.goal_y, ends.goal_yaw};
+  return g;
+}
+
+// The time score of a trial: reached x T_opt / clip(t, 2 T_opt, 8 T_opt), T_opt the shortest way
+// at the base's top speed (full speed along the shortest way scores 0.5).
+double time_score(bool reached, double time, double way, double top_speed) {
+  if (!reached || !(way > 0)) return 0;
+  const double t_opt = way / top_speed;
+  return t_opt / std::clamp(time, 2 * t_opt, 8 * t_opt);
 }
 
 }  // namespace
@@ -66,15 +109,16 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
   const std::string out = o.output.empty() ? launch_dir + "../out/worlds" : o.output;
   fs::create_directories(out);
   std::vector<Trial> trials;
-  std::vector<std::string> kinds;  // of trials[i]'s world
+  std::vector<Generated> worlds;  // of trials[i]
   try {
     for (int k = 0; k < o.worlds; ++k) {
-      const Mission m = generate(k, o.worlds, o.first_seed + k, out);
+      const Generated g = generate(o.kind, k, o.worlds, o.first_seed + k, out);
       for (const std::string& c : o.controllers) {
-        Trial t{m, c, o.first_seed + k, fs::absolute(out + "/" + m.name + "_" + c).string()};
+        Trial t{g.mission, c, o.first_seed + k,
+                fs::absolute(out + "/" + g.mission.name + "_" + c).string()};
         t.planner_params = o.planner_params;
         trials.push_back(t);
-        kinds.push_back(is_forest(k) ? "forest" : "maze");
+        worlds.push_back(g);
       }
     }
   } catch (const sim::WorldError& e) {
@@ -89,12 +133,14 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
 
   // Tally per controller and kind of world; pictures of every trial that did not reach.
   struct Tally {
-    int trials = 0, reached = 0, collided = 0;
+    int trials = 0, reached = 0, collided = 0, stuck = 0, timed_out = 0;
+    double score = 0;
   };
+  const double top_speed = planner::PlannerComponent::Params{}.mppi.max_linear;
   std::map<std::string, std::map<std::string, Tally>> tally;  // [controller][kind or "all"]
   std::vector<std::string> failures, failures_close;
   std::ofstream csv(out + "/worlds.csv");
-  csv << "world,kind,title,controller,outcome,distance,time,straight_line\n";
+  csv << "world,kind,title,controller,outcome,distance,time,straight_line,way,score\n";
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const Trial& t = trials[i];
     TrialResult r;
@@ -106,14 +152,18 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
     }
     const auto& s = t.mission.start;
     const auto& g = t.mission.goal;
-    csv << t.mission.name << "," << kinds[i] << ",\"" << t.mission.title << "\"," << t.controller
-        << "," << r.outcome_name() << "," << r.distance << "," << r.time << ","
-        << std::hypot(g[0] - s[0], g[1] - s[1]) << "\n";
-    for (const std::string& key : {kinds[i], std::string("all")}) {
+    const double score = time_score(r.reached(), r.time, worlds[i].way, top_speed);
+    csv << t.mission.name << "," << worlds[i].kind << ",\"" << t.mission.title << "\","
+        << t.controller << "," << r.outcome_name() << "," << r.distance << "," << r.time << ","
+        << std::hypot(g[0] - s[0], g[1] - s[1]) << "," << worlds[i].way << "," << score << "\n";
+    for (const std::string& key : {worlds[i].kind, std::string("all")}) {
       Tally& c = tally[t.controller][key];
       ++c.trials;
       c.reached += r.reached();
       c.collided += r.outcome == sim::Outcome::kCollided;
+      c.stuck += r.outcome == sim::Outcome::kStuck;
+      c.timed_out += r.outcome == sim::Outcome::kTimedOut;
+      c.score += score;
     }
     if (!r.reached() && !r.trajectory.empty()) {
       render_trial(t, r, launch_dir, t.output + ".png");
@@ -124,18 +174,25 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
   }
   std::ostringstream md;
   md << o.worlds << " generated worlds (seeds " << o.first_seed << ".."
-     << o.first_seed + o.worlds - 1
-     << "): forests of 0.1-0.4 trees/m^2 and mazes with a U-shaped dead end across the way; "
-        "start and goal 15-30 m apart.\n\n| controller | worlds | reached | collided | success |\n"
-        "|---|---|---|---|---|\n";
+     << o.first_seed + o.worlds - 1 << "): "
+     << (o.kind == "field"
+             ? "constrained fields, 30 x 30 cells of 0.15 m between walls, fills 0.10-0.35, "
+               "1-4 rounds of smoothing, each with a way through for the footprint; the goal "
+               "10 m from the start"
+             : "forests of 0.1-0.4 trees/m^2 and mazes with a U-shaped dead end across the way; "
+               "start and goal 15-30 m apart")
+     << ". Score: the mean of reached x T_opt / clip(t, 2 T_opt, 8 T_opt), T_opt = shortest way "
+        "/ top speed (fields only).\n\n"
+        "| controller | worlds | reached | collided | stuck | timed out | success | score |\n"
+        "|---|---|---|---|---|---|---|---|\n";
   for (const auto& [controller, by_kind] : tally) {
-    for (const char* kind : {"forest", "maze", "all"}) {
+    for (const char* kind : {"forest", "maze", "field", "all"}) {
       if (!by_kind.count(kind)) continue;
       const Tally& c = by_kind.at(kind);
-      char row[160];
-      std::snprintf(row, sizeof row, "| %s | %s: %d | %d | %d | %.0f %% |\n", controller.c_str(),
-                    kind, c.trials, c.reached, c.collided,
-                    100.0 * c.reached / std::max(1, c.trials));
+      char row[200];
+      std::snprintf(row, sizeof row, "| %s | %s: %d | %d | %d | %d | %d | %.1f %% | %.3f |\n",
+                    controller.c_str(), kind, c.trials, c.reached, c.collided, c.stuck, c.timed_out,
+                    100.0 * c.reached / std::max(1, c.trials), c.score / std::max(1, c.trials));
       md << row;
     }
   }
@@ -154,7 +211,10 @@ namespace {
 const bool kBenchWorlds = register_command("bench", "worlds", [](CLI::App& bench) {
   auto o = std::make_shared<WorldsOptions>();
   auto* cmd = bench.add_subcommand(
-      "worlds", "generated forests and mazes with U dead ends: success rate, failures pictured");
+      "worlds",
+      "generated worlds (forests and mazes, or constrained fields): success, score, failures");
+  cmd->add_option("--kind", o->kind, "mixed (forests and mazes) or field")
+      ->check(CLI::IsMember({"mixed", "field"}));
   cmd->add_option("--worlds", o->worlds, "worlds to generate and run")->check(CLI::PositiveNumber);
   cmd->add_option("--first-seed", o->first_seed, "seed of the first world")
       ->check(CLI::PositiveNumber);

@@ -1,8 +1,10 @@
 #pragma once
-// `gpmppi bench worlds`: how the planner generalises. Generated worlds, half forests of 0.1–0.4
-// trees/m^2, half walled mazes with a U-shaped dead end across the way, each with a start and a
-// goal 15–30 m apart that a robot can drive between; one lockstep trial per world and
-// controller; the success rate, and pictures of every failure.
+// `gpmppi bench worlds`: how the planner generalises. Generated worlds of a kind: `mixed`, half
+// forests of 0.1–0.4 trees/m^2, half walled mazes with a U-shaped dead end across the way, each
+// with a start and a goal 15–30 m apart that a robot can drive between; or `field`, constrained
+// fields (field_generator.hpp) over fills 0.10–0.35 and 1–4 rounds of smoothing. One lockstep
+// trial per world and controller; the success rate, the time score, and pictures of every
+// failure.
 
 #include <string>
 #include <vector>
@@ -10,6 +12,7 @@
 namespace gpmppi::tools {
 
 struct WorldsOptions {
+  std::string kind = "mixed";  ///< mixed or field
   int worlds = 30;
   int first_seed = 1;  ///< world k (0..worlds-1) is generated and run with seed first_seed + k
   std::vector<std::string> controllers = {"gp_mppi_rm"};  ///< each one of controllers()

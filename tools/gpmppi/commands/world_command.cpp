@@ -50,6 +50,18 @@ int world_maze(const sim::MazeParams& params, const std::string& out) {
   return 0;
 }
 
+int world_field(const sim::FieldParams& params, const std::string& out) {
+  const sim::Field f = sim::generate_field(params);
+  sim::save_world_yaml(f.world, out);
+  const auto& e = f.ends;
+  std::printf(
+      "wrote %s (%zu boxes, draw %d)\n  start: [%.2f, %.2f, %.1fdeg]\n  goal: [%.2f, %.2f, "
+      "%.1fdeg]\n  shortest way for the footprint: %.2f m\n",
+      out.c_str(), f.world.boxes.size(), f.attempts, e.start_x, e.start_y, e.start_yaw * 180 / M_PI,
+      e.goal_x, e.goal_y, e.goal_yaw * 180 / M_PI, f.way_length);
+  return 0;
+}
+
 namespace {
 
 // Reads columns x, y and (if present) mode of a CSV with a header line.
@@ -165,6 +177,29 @@ const bool kWorldMaze = register_command("world", "maze", [](CLI::App& world) {
   cmd->add_option("--walls", maze->walls, "straight walls")->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", maze->seed, "random seed");
   return Command{cmd, [maze, out] { return world_maze(*maze, *out); }};
+});
+
+const bool kWorldField = register_command("world", "field", [](CLI::App& world) {
+  auto field = std::make_shared<sim::FieldParams>();
+  auto out = std::make_shared<std::string>();
+  auto* cmd = world.add_subcommand(
+      "field", "generate a constrained field: clusters of cells between walls, with a way through");
+  cmd->add_option("output", *out, "the .yaml to write")->required();
+  cmd->add_option("--seed", field->seed, "random seed");
+  cmd->add_option("--fill", field->fill, "probability that a cell starts filled")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--smooth", field->smooth, "rounds of the cellular automaton")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--cells", field->cells, "cells along each side")->check(CLI::Range(1, 46));
+  cmd->add_option("--cell", field->cell, "side of a cell [m]")->check(CLI::PositiveNumber);
+  return Command{cmd, [field, out] {
+                   try {
+                     return world_field(*field, *out);
+                   } catch (const sim::WorldError& e) {
+                     std::cerr << "gpmppi world field: " << e.what() << "\n";
+                     return 2;
+                   }
+                 }};
 });
 
 const bool kRender = register_command("", "render", [](CLI::App& app) {

@@ -1,10 +1,11 @@
 #pragma once
-// `gpmppi world info|convert|forest|maze` and `gpmppi render`.
+// `gpmppi world info|convert|forest|maze|field` and `gpmppi render`.
 
 #include <array>
 #include <optional>
 #include <string>
 
+#include "sim/field_generator.hpp"
 #include "sim/world_generators.hpp"
 
 namespace gpmppi::tools {
@@ -14,6 +15,8 @@ int world_convert(const std::string& in, const std::string& out);
 int world_forest(const sim::ForestParams& params, const std::string& out);
 /// Writes the maze and prints its start and goal.
 int world_maze(const sim::MazeParams& params, const std::string& out);
+/// Writes the field and prints its start, goal and shortest way.
+int world_field(const sim::FieldParams& params, const std::string& out);
 
 struct RenderOptions {
   std::string world;

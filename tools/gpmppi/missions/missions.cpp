@@ -176,7 +176,7 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
   sim["start"] = pose(t.mission.start);
   sim["goal"] = pose(t.mission.goal);
   sim["seed"] = t.seed;
-  sim["time_limit"] = kTimeLimit;
+  sim["time_limit"] = t.mission.time_limit;
   sim["stuck_time"] = kStuckTime;
   sim["trajectory"] = t.output + ".csv";
   sim["exit_on_end"] = true;

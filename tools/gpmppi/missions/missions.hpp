@@ -14,11 +14,16 @@
 
 namespace gpmppi::tools {
 
+/// Episode limits shared by every trial.
+inline constexpr double kTimeLimit = 120;  ///< [s of sim time]
+inline constexpr double kStuckTime = 30;   ///< no progress toward the goal for this long: stuck
+
 struct Mission {
   std::string name;                   ///< forest1, maze1_mu1, maze1_mu2
   std::string title;                  ///< "Forest #1", "Maze #1 MU1", ...
   std::string world;                  ///< absolute, or relative to launch_cfg/
   std::array<double, 3> start, goal;  ///< x, y [m], yaw [rad]
+  double time_limit = kTimeLimit;     ///< [s of sim time]
 };
 const std::vector<Mission>& missions();
 /// Throws std::invalid_argument for an unknown name.
@@ -30,10 +35,6 @@ const std::vector<std::string>& controllers();
 bool uses_perception(const std::string& controller);
 /// The mission's world file: as it is when absolute, else under launch_dir.
 std::string world_path(const Mission& mission, const std::string& launch_dir);
-
-/// Episode limits shared by every trial.
-inline constexpr double kTimeLimit = 120;  ///< [s of sim time]
-inline constexpr double kStuckTime = 30;   ///< no progress toward the goal for this long: stuck
 
 struct Trial {
   Mission mission;

@@ -1,0 +1,84 @@
+#include "mppi/recovery.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace gpmppi::mppi {
+namespace {
+
+// 10 m x 10 m at 5 cm about the origin; a wall across x = 1 from y = -5 to 3, with its inscribed
+// band: the way to a target behind it goes round its end at y = 3.
+CrashMap wall_with_an_end() {
+  CrashMap m;
+  m.width = m.height = 200;
+  m.origin_x = m.origin_y = -5;
+  m.resolution = 0.05;
+  m.cells.assign(200 * 200, 0.f);
+  for (int j = 0; j < 200; ++j) {
+    for (int i = 0; i < 200; ++i) {
+      const double x = -5 + (i + 0.5) * 0.05, y = -5 + (j + 0.5) * 0.05;
+      const double d = std::hypot(std::max(std::abs(x - 1) - 0.05, 0.0), std::max(y - 3, 0.0));
+      m.cells[j * 200 + i] = d == 0 ? 254.f : (d <= 0.22 ? 253.f : 0.f);
+    }
+  }
+  return m;
+}
+
+TEST(Recovery, TheWayGoesRoundTheWallAndKeepsOutOfItsBand) {
+  const CrashMap map = wall_with_an_end();
+  const std::vector<int> way = way_on_map(map, 0, 0, {3, 0, 0}, 253, 2.0);
+  ASSERT_GT(way.size(), 2u);
+  double top = -10;
+  for (int k : way) {
+    EXPECT_LT(map.cells[k], 253.f);
+    top = std::max(top, -5 + (k / 200 + 0.5) * 0.05);
+  }
+  EXPECT_GT(top, 3.2);  // round the wall's end
+  const int last = way.back();
+  EXPECT_NEAR(-5 + (last % 200 + 0.5) * 0.05, 3, 0.05);
+}
+
+TEST(Recovery, AfterStandingStillForTheStallTimeItSteersAlongTheWay) {
+  const CrashMap map = wall_with_an_end();
+  RecoveryParams p;
+  Recovery r(p);
+  const Target target{3, 0, 0};
+  std::optional<Target> point;
+  double t = 0;
+  for (; t < p.stall_time - 1e-9; t += 1.0 / 30) {
+    EXPECT_FALSE(r.update(t, 0, 0, 0, target, map)) << t;  // not yet stalled
+  }
+  point = r.update(t + 1.0 / 30, 0, 0, 0, target, map);
+  ASSERT_TRUE(point);
+  EXPECT_TRUE(r.active());
+  EXPECT_NEAR(std::hypot(point->x, point->y), p.lookahead, 0.15);
+  EXPECT_GT(point->y, 0.5);  // toward the wall's end, not into the wall
+  // Moving on releases it once the robot is release_distance from where it stood.
+  EXPECT_TRUE(r.update(t + 0.5, 0, 0.5, 1.0, target, map));
+  EXPECT_FALSE(r.update(t + 1.0, 0, 1.1, 1.2, target, map));
+  EXPECT_FALSE(r.active());
+}
+
+TEST(Recovery, AMovingRobotIsNeverRecoveredAndNoWayMeansNone) {
+  const CrashMap map = wall_with_an_end();
+  Recovery r(RecoveryParams{});
+  for (double t = 0; t < 5; t += 1.0 / 30) {
+    EXPECT_FALSE(r.update(t, 0.1 * t, 0, 0, {3, 0, 0}, map)) << t;
+  }
+  // Walled in all round: the robot stands still, and there is nothing to steer to.
+  CrashMap boxed = map;
+  for (int j = 0; j < 200; ++j) {
+    for (int i = 0; i < 200; ++i) {
+      const double x = -5 + (i + 0.5) * 0.05, y = -5 + (j + 0.5) * 0.05;
+      if (std::max(std::abs(x), std::abs(y)) > 0.8) boxed.cells[j * 200 + i] = 254;
+    }
+  }
+  Recovery stuck(RecoveryParams{});
+  for (double t = 0; t < 5; t += 1.0 / 30) {
+    EXPECT_FALSE(stuck.update(t, 0, 0, 0, {3, 0, 0}, boxed)) << t;
+  }
+}
+
+}  // namespace
+}  // namespace gpmppi::mppi
