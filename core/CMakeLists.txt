@@ -42,7 +42,7 @@ add_library(gpmppi_mppi STATIC
   mppi/optimizer.cpp
   mppi/params.cpp
   mppi/presets.cpp
-  mppi/recovery.cpp
+  mppi/escape.cpp
   mppi/savitzky_golay.cpp)
 target_include_directories(gpmppi_mppi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_mppi PUBLIC Eigen3::Eigen Threads::Threads gpmppi::config

@@ -35,7 +35,7 @@ std::vector<std::string> PlannerComponent::Params::validate() const {
   v.require(mppi.horizon <= 512, "mppi.horizon", mppi.horizon, "<= 512 (Plan capacity)");
   v.nested(mppi.validate());
   v.nested(guidance.validate());
-  v.nested(recovery.validate());
+  v.nested(escape.validate());
   return v.take();
 }
 
@@ -43,7 +43,7 @@ PlannerComponent::Params PlannerComponent::Params::with_preset() const {
   Params p;
   p.controller = controller;
   p.preset = preset;
-  mppi::apply_preset(preset, p.mppi, p.guidance, p.recovery);
+  mppi::apply_preset(preset, p.mppi, p.guidance, p.escape);
   return p;
 }
 
@@ -86,7 +86,7 @@ struct Planner final : rt::WorkerComponent {
         controller(mppi::parse_controller(p.controller)),
         optimizer(optimizer_params(p.mppi, controller)),
         guidance(controller, p.guidance),
-        recovery(p.recovery),
+        escape(p.escape),
         odom(c.runtime, rt::topics::kOdom, worker_.waker()),
         costmap(c.runtime, rt::topics::kCostmap, worker_.waker()),
         subgoal(c.runtime, rt::topics::kSubgoal, worker_.waker()),
@@ -150,7 +150,7 @@ struct Planner final : rt::WorkerComponent {
       }
       target_goal = from_message(m);
       optimizer.reset();
-      recovery.reset();
+      escape.reset();
     });
     clock.take([&](const gpmppi_msgs::msg::Clock& c, const rt::SampleMeta&) {
       clock_ns = to_ns(c.stamp());
@@ -189,8 +189,8 @@ struct Planner final : rt::WorkerComponent {
             guidance.choose(pose->x, pose->y, *target_goal, subgoal_stale ? kNone : latest_subgoal,
                             mean_speed_prev, blocked_prev);
         mode = guidance.mode();
-        if (auto way = recovery.update(1e-9 * static_cast<double>(stamp_ns), pose->x, pose->y,
-                                       pose->yaw, target, map)) {
+        if (auto way = escape.update(1e-9 * static_cast<double>(stamp_ns), pose->x, pose->y,
+                                     pose->yaw, target, map)) {
           target = *way;
         }
         const mppi::StepResult r = optimizer.step(pose->x, pose->y, pose->yaw, target, map);
@@ -261,7 +261,7 @@ struct Planner final : rt::WorkerComponent {
   mppi::Controller controller;
   mppi::Optimizer optimizer;
   mppi::Guidance guidance;
-  mppi::Recovery recovery;
+  mppi::Escape escape;
   rt::Reader<gpmppi_msgs::msg::Odometry> odom;
   rt::Reader<gpmppi_msgs::msg::Costmap> costmap;
   rt::Reader<gpmppi_msgs::msg::Subgoal> subgoal;

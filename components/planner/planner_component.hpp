@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "mppi/escape.hpp"
 #include "mppi/guidance.hpp"
 #include "mppi/params.hpp"
 #include "mppi/presets.hpp"
-#include "mppi/recovery.hpp"
 #include "runtime/component.hpp"
 #include "runtime/params.hpp"
 
@@ -39,7 +39,7 @@ struct PlannerComponent {
     std::string base_frame = "base_link";
     mppi::MppiParams mppi;          ///< the optimiser; its dt is also the realtime cycle period
     mppi::GuidanceParams guidance;  ///< what MPPI steers to (SM, RM)
-    mppi::RecoveryParams recovery;  ///< what it steers to once the robot has stood still
+    mppi::EscapeParams escape;      ///< what it steers to once the robot has stood still
 
     template <class V>
     void visit(V& v) {
@@ -55,7 +55,7 @@ struct PlannerComponent {
       v("base_frame", base_frame, rule("a frame name when cmd_vel_stamped"));
       v("mppi", mppi);
       v("guidance", guidance);
-      v("recovery", recovery);
+      v("escape", escape);
     }
     std::vector<std::string> validate() const;
     /// These params' controller and preset, with the preset's defaults (see parse_params).

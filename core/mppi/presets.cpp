@@ -9,7 +9,7 @@ const std::vector<std::string>& preset_names() {
 
 namespace {
 
-void paper(MppiParams& m, GuidanceParams& g, RecoveryParams& r) {
+void paper(MppiParams& m, GuidanceParams& g, EscapeParams& r) {
   m.crash_stop_time = 0;
   m.primitive_speeds = 0;
   m.primitive_pivots = false;
@@ -32,14 +32,14 @@ void paper(MppiParams& m, GuidanceParams& g, RecoveryParams& r) {
 }  // namespace
 
 bool apply_preset(const std::string& name, MppiParams& mppi, GuidanceParams& guidance,
-                  RecoveryParams& recovery) {
+                  EscapeParams& escape) {
   if (name == "gpmppi") return true;  // the structs' own defaults
   if (name == "paper") {
-    paper(mppi, guidance, recovery);
+    paper(mppi, guidance, escape);
     return true;
   }
   if (name == "authors") {
-    paper(mppi, guidance, recovery);
+    paper(mppi, guidance, escape);
     mppi.dt_scaled_cost = true;
     mppi.rollout_clamp = 0.6;
     mppi.aim_heading = true;

@@ -3,7 +3,7 @@
 //   gpmppi   the defaults: the paper's method plus this project's navigation changes
 //            (crash_stop_time, primitive_speeds, crash_level, proximity_cost, q_distance,
 //            approach_radius,
-//            RM hysteresis, sm_goal_radius, the recovery once stalled; the costmap's
+//            RM hysteresis, sm_goal_radius, the escape once stalled; the costmap's
 //            inflation_radius of 0.6 m)
 //   paper    the paper's method and nothing else
 //   authors  the paper plus the released code's choices (dt-scaled cost, 0.6 clamp, heading aim)
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "mppi/escape.hpp"
 #include "mppi/guidance.hpp"
 #include "mppi/params.hpp"
-#include "mppi/recovery.hpp"
 
 namespace gpmppi::mppi {
 
@@ -21,6 +21,6 @@ const std::vector<std::string>& preset_names();
 /// Sets, on structs holding their defaults, the fields preset `name` changes; false for an
 /// unknown name.
 bool apply_preset(const std::string& name, MppiParams& mppi, GuidanceParams& guidance,
-                  RecoveryParams& recovery);
+                  EscapeParams& escape);
 
 }  // namespace gpmppi::mppi

@@ -252,7 +252,8 @@ const bool kBenchTable1 = register_command("bench", "table1", [](CLI::App& bench
                   "extra planner params for every trial, e.g. \"preset: paper\" or \"mppi: "
                   "{crash_cost: 2000}\"");
   cmd->add_option("--costmap", o->costmap_params,
-                  "extra costmap params for every trial, e.g. \"inflation_radius: 0.22\"");
+                  "extra costmap params for every trial, e.g. \"inscribed_radius: 0.22, "
+                  "inflation_radius: 0.22\"");
   cmd->add_flag("--score-only", o->score_only,
                 "score the trials already in the folder, run nothing");
   return Command{cmd, [o] { return bench_table1(*o, launch_dir()); }};

@@ -15,7 +15,7 @@
 
 namespace gpmppi::mppi {
 
-struct RecoveryParams {
+struct EscapeParams {
   /// The robot has stood still when it has moved less than stall_distance and turned less than
   /// stall_turn over the last stall_time (0: never recover, the paper).
   double stall_time = 2.0;       ///< [s]
@@ -23,7 +23,7 @@ struct RecoveryParams {
   double stall_turn = 0.2;       ///< [rad]
   /// The point steered to lies this far along the way (or at its end, when nearer).
   double lookahead = 1.2;  ///< [m]
-  /// Recovery lasts until the robot is release_distance from where it stood, or release_time.
+  /// Escape lasts until the robot is release_distance from where it stood, or release_time.
   double release_distance = 1.0;  ///< [m]
   double release_time = 6.0;      ///< [s]
   /// A cell on the way costs its length times 1 + clearance_weight * (its cost / 253): the way
@@ -51,9 +51,9 @@ struct RecoveryParams {
 std::vector<int> way_on_map(const CrashMap& map, double x, double y, const Target& target,
                             float passable, double clearance_weight);
 
-class Recovery {
+class Escape {
  public:
-  explicit Recovery(const RecoveryParams& params);
+  explicit Escape(const EscapeParams& params);
   /// Called every cycle at time t [s] from the pose, toward target over map: the point to steer
   /// to instead while recovering, else nothing.
   std::optional<Target> update(double t, double x, double y, double yaw, const Target& target,
@@ -63,13 +63,13 @@ class Recovery {
   void reset();
 
  private:
-  RecoveryParams params_;
+  EscapeParams params_;
   struct Stamped {
     double t, x, y, yaw;
   };
   std::vector<Stamped> history_;  ///< the last stall_time of poses, oldest first
   bool active_ = false;
-  double since_ = 0, from_x_ = 0, from_y_ = 0;  ///< when and where recovery began
+  double since_ = 0, from_x_ = 0, from_y_ = 0;  ///< when and where the escape began
 };
 
 }  // namespace gpmppi::mppi

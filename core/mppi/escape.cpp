@@ -1,4 +1,4 @@
-#include "mppi/recovery.hpp"
+#include "mppi/escape.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 
 namespace gpmppi::mppi {
 
-std::vector<std::string> RecoveryParams::validate() const {
-  return config::range_violations(*this, "recovery");
+std::vector<std::string> EscapeParams::validate() const {
+  return config::range_violations(*this, "escape");
 }
 
 std::vector<int> way_on_map(const CrashMap& map, double x, double y, const Target& target,
@@ -101,15 +101,15 @@ std::vector<int> way_on_map(const CrashMap& map, double x, double y, const Targe
   return way;
 }
 
-Recovery::Recovery(const RecoveryParams& params) : params_(params) {}
+Escape::Escape(const EscapeParams& params) : params_(params) {}
 
-void Recovery::reset() {
+void Escape::reset() {
   history_.clear();
   active_ = false;
 }
 
-std::optional<Target> Recovery::update(double t, double x, double y, double yaw,
-                                       const Target& target, const CrashMap& map) {
+std::optional<Target> Escape::update(double t, double x, double y, double yaw, const Target& target,
+                                     const CrashMap& map) {
   if (params_.stall_time <= 0) return std::nullopt;
   history_.push_back({t, x, y, yaw});
   std::size_t old = 0;

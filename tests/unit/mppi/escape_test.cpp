@@ -1,0 +1,160 @@
+#include "mppi/escape.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "mppi/guidance.hpp"
+#include "sim/diff_drive.hpp"
+#include "sim/episode.hpp"
+#include "sim/scene.hpp"
+
+namespace gpmppi::mppi {
+namespace {
+
+// 10 m x 10 m at 5 cm about the origin; a wall across x = 1 from y = -5 to 3, with its inscribed
+// band: the way to a target behind it goes round its end at y = 3.
+CrashMap wall_with_an_end() {
+  CrashMap m;
+  m.width = m.height = 200;
+  m.origin_x = m.origin_y = -5;
+  m.resolution = 0.05;
+  m.cells.assign(200 * 200, 0.f);
+  for (int j = 0; j < 200; ++j) {
+    for (int i = 0; i < 200; ++i) {
+      const double x = -5 + (i + 0.5) * 0.05, y = -5 + (j + 0.5) * 0.05;
+      const double d = std::hypot(std::max(std::abs(x - 1) - 0.05, 0.0), std::max(y - 3, 0.0));
+      m.cells[j * 200 + i] = d == 0 ? 254.f : (d <= 0.22 ? 253.f : 0.f);
+    }
+  }
+  return m;
+}
+
+TEST(Escape, TheWayGoesRoundTheWallAndKeepsOutOfItsBand) {
+  const CrashMap map = wall_with_an_end();
+  const std::vector<int> way = way_on_map(map, 0, 0, {3, 0, 0}, 253, 2.0);
+  ASSERT_GT(way.size(), 2u);
+  double top = -10;
+  for (int k : way) {
+    EXPECT_LT(map.cells[k], 253.f);
+    top = std::max(top, -5 + (k / 200 + 0.5) * 0.05);
+  }
+  EXPECT_GT(top, 3.2);  // round the wall's end
+  const int last = way.back();
+  EXPECT_NEAR(-5 + (last % 200 + 0.5) * 0.05, 3, 0.05);
+}
+
+TEST(Escape, AfterStandingStillForTheStallTimeItSteersAlongTheWay) {
+  const CrashMap map = wall_with_an_end();
+  EscapeParams p;
+  Escape r(p);
+  const Target target{3, 0, 0};
+  std::optional<Target> point;
+  double t = 0;
+  for (; t < p.stall_time - 1e-9; t += 1.0 / 30) {
+    EXPECT_FALSE(r.update(t, 0, 0, 0, target, map)) << t;  // not yet stalled
+  }
+  point = r.update(t + 1.0 / 30, 0, 0, 0, target, map);
+  ASSERT_TRUE(point);
+  EXPECT_TRUE(r.active());
+  EXPECT_NEAR(std::hypot(point->x, point->y), p.lookahead, 0.15);
+  EXPECT_GT(point->y, 0.5);  // toward the wall's end, not into the wall
+  // Moving on releases it once the robot is release_distance from where it stood.
+  EXPECT_TRUE(r.update(t + 0.5, 0, 0.5, 1.0, target, map));
+  EXPECT_FALSE(r.update(t + 1.0, 0, 1.1, 1.2, target, map));
+  EXPECT_FALSE(r.active());
+}
+
+TEST(Escape, AMovingRobotNeverEscapesAndNoWayMeansNone) {
+  const CrashMap map = wall_with_an_end();
+  Escape r(EscapeParams{});
+  for (double t = 0; t < 5; t += 1.0 / 30) {
+    EXPECT_FALSE(r.update(t, 0.1 * t, 0, 0, {3, 0, 0}, map)) << t;
+  }
+  // Walled in all round: the robot stands still, and there is nothing to steer to.
+  CrashMap boxed = map;
+  for (int j = 0; j < 200; ++j) {
+    for (int i = 0; i < 200; ++i) {
+      const double x = -5 + (i + 0.5) * 0.05, y = -5 + (j + 0.5) * 0.05;
+      if (std::max(std::abs(x), std::abs(y)) > 0.8) boxed.cells[j * 200 + i] = 254;
+    }
+  }
+  Escape stuck(EscapeParams{});
+  for (double t = 0; t < 5; t += 1.0 / 30) {
+    EXPECT_FALSE(stuck.update(t, 0, 0, 0, {3, 0, 0}, boxed)) << t;
+  }
+}
+
+// A wall across the way 2 m ahead, 0.15 m thick, with a 0.7 m gap from y = 1.5 to 2.2; the cost
+// map the costmap would make of it (lethal, inscribed within 0.26 m, nav2's decay to 0.6 m).
+struct WallWithAGap {
+  sim::World world;
+  CrashMap map;
+  WallWithAGap() {
+    world.boxes.push_back({"below", 2, -1.25, 0.5, 0, 0.15, 5.5, 1});  // y in [-4, 1.5]
+    world.boxes.push_back({"above", 2, 3.1, 0.5, 0, 0.15, 1.8, 1});    // y in [2.2, 4]
+    map.width = map.height = 300;
+    map.origin_x = -5;
+    map.origin_y = -7.5;
+    map.resolution = 0.05;
+    map.cells.assign(300 * 300, 0.f);
+    for (int j = 0; j < 300; ++j) {
+      for (int i = 0; i < 300; ++i) {
+        const double x = map.origin_x + (i + 0.5) * 0.05, y = map.origin_y + (j + 0.5) * 0.05;
+        double d = 1e9;
+        for (const auto& b : world.boxes) {
+          d = std::min(d, std::hypot(std::max(std::abs(x - b.x) - b.sx / 2, 0.0),
+                                     std::max(std::abs(y - b.y) - b.sy / 2, 0.0)));
+        }
+        map.cells[j * 300 + i] =
+            d <= 0.025
+                ? 254.f
+                : (d <= 0.26
+                       ? 253.f
+                       : (d <= 0.6 ? static_cast<float>(252 * std::exp(-3 * (d - 0.26))) : 0.f));
+      }
+    }
+  }
+};
+
+// Plain MPPI toward (5, 0) for 16 s from the origin, with or without the escape: how close it came
+// and whether the footprint touched.
+std::pair<double, bool> drive_to_the_wall(bool escape) {
+  const WallWithAGap scene;
+  Optimizer opt(MppiParams{});
+  Escape e(EscapeParams{});
+  sim::DiffDrive base(sim::DiffDriveParams{}, {});
+  const sim::Scene world(scene.world);
+  sim::Episode episode(sim::EpisodeParams{});
+  const Target goal{5, 0, 0};
+  double closest = 1e9;
+  bool collided = false;
+  for (int k = 0; k < 480; ++k) {
+    const auto& s = base.state();
+    Target target = goal;
+    if (auto way = e.update(k / 30.0, s.x, s.y, s.yaw, goal, scene.map); way && escape) {
+      target = *way;
+    }
+    const StepResult r = opt.step(s.x, s.y, s.yaw, target, scene.map);
+    base.command(r.v, r.omega, k / 30.0);
+    base.step(k / 30.0, 1.0 / 30);
+    collided |= episode.collides(base.state(), world);
+    closest = std::min(closest, std::hypot(goal.x - base.state().x, goal.y - base.state().y));
+  }
+  return {closest, collided};
+}
+
+// Plain MPPI stands 1 m before the wall for good: every motion toward the gap 1.25 m to the side
+// costs more over the horizon than standing still. The escape takes it through the gap to the goal.
+TEST(Escape, PlainMppiFrozenBeforeAWallTakesTheGapBesideIt) {
+  const auto [frozen, touched_frozen] = drive_to_the_wall(false);
+  EXPECT_GT(frozen, 3.5);
+  EXPECT_FALSE(touched_frozen);
+  const auto [escaped, touched] = drive_to_the_wall(true);
+  EXPECT_LT(escaped, 0.3);
+  EXPECT_FALSE(touched);
+}
+
+}  // namespace
+}  // namespace gpmppi::mppi
