@@ -175,38 +175,7 @@ void Scene::cast_column(const Vec3& origin, double azimuth, const double* slopes
 }
 
 bool Scene::occupied(double x, double y, double z0, double z1) const {
-  int cx, cy;
-  if (!cell_of(x, y, cx, cy)) return false;
-  for (std::uint32_t id : cell(cx, cy)) {
-    std::uint32_t i = 0;
-    switch (kind_of(id, i)) {
-      case Kind::kBox: {
-        const Box& o = world_.boxes[i];
-        if (o.z + o.sz / 2 < z0 || o.z - o.sz / 2 > z1) break;
-        const double c = std::cos(o.yaw), s = std::sin(o.yaw);
-        const double px = x - o.x, py = y - o.y;
-        if (std::abs(c * px + s * py) <= o.sx / 2 && std::abs(-s * px + c * py) <= o.sy / 2) {
-          return true;
-        }
-        break;
-      }
-      case Kind::kCylinder: {
-        const Cylinder& o = world_.cylinders[i];
-        if (o.z + o.length / 2 < z0 || o.z - o.length / 2 > z1) break;
-        if (std::hypot(x - o.x, y - o.y) <= o.radius) return true;
-        break;
-      }
-      case Kind::kSphere: {
-        const Sphere& o = world_.spheres[i];
-        // The sphere's horizontal section at the height nearest its centre within the band.
-        const double z = std::clamp(o.z, z0, z1);
-        const double r2 = o.radius * o.radius - (z - o.z) * (z - o.z);
-        if (r2 >= 0 && (x - o.x) * (x - o.x) + (y - o.y) * (y - o.y) <= r2) return true;
-        break;
-      }
-    }
-  }
-  return false;
+  return overlaps_rect(x, y, 0, 0, 0, z0, z1);  // a point is a rectangle of no size
 }
 
 namespace {
