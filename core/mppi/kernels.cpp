@@ -191,6 +191,8 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
         float corner = 0, centre = 0, near = 0;
         const float px[5] = {x[i], x[i] + hx - hy, x[i] + hx + hy, x[i] - hx + hy, x[i] - hx - hy};
         const float py[5] = {y[i], y[i] + hy + hx, y[i] + hy - hx, y[i] - hy - hx, y[i] - hy + hx};
+        // Unrolled, or the lane loop around it does not vectorise.
+#pragma GCC unroll 5
         for (int p = 0; p < 5; ++p) {
           const int ix = static_cast<int>(__builtin_floorf((px[p] - in.grid.origin_x) * inv_res));
           const int iy = static_cast<int>(__builtin_floorf((py[p] - in.grid.origin_y) * inv_res));
