@@ -45,6 +45,7 @@ target_compile_definitions(world_file_test PRIVATE GPMPPI_TEST_DATA_DIR="${GPMPP
 target_include_directories(world_file_test PRIVATE support)
 foreach(t kernels savitzky_golay guidance optimizer escape)
   gpmppi_test(${t}_test unit/mppi/${t}_test.cpp gpmppi::mppi gpmppi::sim)
+  target_include_directories(${t}_test PRIVATE support)
   gtest_discover_tests(${t}_test)
 endforeach()
 # The kernels compiled for each x86-64 level must agree bit for bit (docs/design.md, "Determinism").

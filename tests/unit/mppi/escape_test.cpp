@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cost_map.hpp"
 #include "mppi/guidance.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/episode.hpp"
@@ -86,35 +87,14 @@ TEST(Escape, AMovingRobotNeverEscapesAndNoWayMeansNone) {
   }
 }
 
-// A wall across the way 2 m ahead, 0.15 m thick, with a 0.7 m gap from y = 1.5 to 2.2; the cost
-// map the costmap would make of it (lethal, inscribed within 0.26 m, nav2's decay to 0.6 m).
+// A wall across the way 2 m ahead, 0.15 m thick, with a 0.7 m gap from y = 1.5 to 2.2.
 struct WallWithAGap {
   sim::World world;
   CrashMap map;
   WallWithAGap() {
     world.boxes.push_back({"below", 2, -1.25, 0.5, 0, 0.15, 5.5, 1});  // y in [-4, 1.5]
     world.boxes.push_back({"above", 2, 3.1, 0.5, 0, 0.15, 1.8, 1});    // y in [2.2, 4]
-    map.width = map.height = 300;
-    map.origin_x = -5;
-    map.origin_y = -7.5;
-    map.resolution = 0.05;
-    map.cells.assign(300 * 300, 0.f);
-    for (int j = 0; j < 300; ++j) {
-      for (int i = 0; i < 300; ++i) {
-        const double x = map.origin_x + (i + 0.5) * 0.05, y = map.origin_y + (j + 0.5) * 0.05;
-        double d = 1e9;
-        for (const auto& b : world.boxes) {
-          d = std::min(d, std::hypot(std::max(std::abs(x - b.x) - b.sx / 2, 0.0),
-                                     std::max(std::abs(y - b.y) - b.sy / 2, 0.0)));
-        }
-        map.cells[j * 300 + i] =
-            d <= 0.025
-                ? 254.f
-                : (d <= 0.26
-                       ? 253.f
-                       : (d <= 0.6 ? static_cast<float>(252 * std::exp(-3 * (d - 0.26))) : 0.f));
-      }
-    }
+    map = testing::cost_map_of(world, -5, -7.5, 300, 300);
   }
 };
 

@@ -7,9 +7,11 @@
 
 #include <cmath>
 
+#include "cost_map.hpp"
 #include "mppi/guidance.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/episode.hpp"
+#include "sim/field_generator.hpp"
 
 namespace gpmppi::mppi {
 namespace {
@@ -243,6 +245,56 @@ TEST(Optimizer, RecoveryModeLeavesTheTrapTowardASubgoalAroundIt) {
   EXPECT_GT(o.recovery_steps, 0);
   EXPECT_TRUE(std::abs(o.end.y) > 2.0 || o.end.x > 3.3 || o.end.x < 0.5)
       << o.end.x << " " << o.end.y;
+}
+
+// The plan MPPI returns is a smoothed average, not a rollout that was costed. Through a constrained
+// field it never touches a crash cell within crash_stop_time from the robot's pose (without the
+// check after smoothing, 23 plans did and the robot stood 7 m short), and the robot reaches.
+TEST(Optimizer, ThePlanNeverCrashesWithinCrashStopTime) {
+  sim::FieldParams fp;
+  fp.fill = 0.25;
+  fp.smooth = 1;
+  fp.seed = 4;
+  const sim::Field field = sim::generate_field(fp);
+  const CrashMap map = testing::cost_map_of(field.world, -3, -3, 240, 120);
+  MppiParams p;
+  p.seed = 4;
+  Optimizer opt(p);
+  const double h = p.footprint_half + p.footprint_padding;
+  auto touches = [&](double x, double y, double yaw) {
+    const double c = std::cos(yaw) * h, s = std::sin(yaw) * h;
+    const double fx[5] = {x, x + c - s, x + c + s, x - c + s, x - c - s};
+    const double fy[5] = {y, y + s + c, y + s - c, y - s - c, y - s + c};
+    for (int q = 0; q < 5; ++q) {
+      const int i = static_cast<int>(std::floor((fx[q] - map.origin_x) / map.resolution));
+      const int j = static_cast<int>(std::floor((fy[q] - map.origin_y) / map.resolution));
+      if (i < 0 || j < 0 || i >= map.width || j >= map.height) continue;
+      if (map.cells[j * map.width + i] >= (q == 0 ? 253.f : 254.f)) return true;
+    }
+    return false;
+  };
+  sim::DiffDrive base(sim::DiffDriveParams{}, {field.ends.start_x, field.ends.start_y, 0, 0, 0});
+  const int stop_steps = static_cast<int>(std::lround(p.crash_stop_time / p.dt));
+  int crashing_plans = 0;
+  for (int k = 0; k < 600; ++k) {
+    const auto s = base.state();
+    const StepResult r = opt.step(s.x, s.y, s.yaw, {field.ends.goal_x, 0, 0}, map);
+    double x = s.x, y = s.y, yaw = s.yaw;
+    bool was_free = !touches(x, y, yaw), crashes = false;
+    for (int i = 0; i < stop_steps; ++i) {
+      x += opt.optimal_v()[i] * std::cos(yaw) * p.dt;
+      y += opt.optimal_v()[i] * std::sin(yaw) * p.dt;
+      yaw += opt.optimal_w()[i] * p.dt;
+      const bool hit = touches(x, y, yaw);
+      crashes = crashes || (hit && was_free);
+      was_free = was_free || !hit;
+    }
+    crashing_plans += crashes;
+    base.command(r.v, r.omega, k * p.dt);
+    base.step(k * p.dt, p.dt);
+  }
+  EXPECT_EQ(crashing_plans, 0);
+  EXPECT_NEAR(base.state().x, field.ends.goal_x, 0.3);
 }
 
 }  // namespace
