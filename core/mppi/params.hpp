@@ -73,7 +73,7 @@ struct MppiParams {
   double crash_level = 254;
   /// The rollouts' square is the footprint grown by this on every side (nav2's
   /// footprint_padding): the corners-and-centre test on 5 cm cells (kernels.hpp) is a little short
-  /// of the episode's exact geometry, and unpadded plain MPPI clipped a cell's corner by 2 mm at
+  /// of the episode's exact geometry, and unpadded plain MPPI clipped a cell's corner by 1.5 mm at
   /// 1.2 m/s. The costmap's inscribed_radius is footprint_half + footprint_padding.
   double footprint_padding = 0.04;  ///< [m]
   /// Below crash_level, each footprint point pays proximity_cost times its cell's cost as a
