@@ -189,10 +189,15 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
     for (const char* kind : {"forest", "maze", "field", "all"}) {
       if (!by_kind.count(kind)) continue;
       const Tally& c = by_kind.at(kind);
+      // Only a field knows its shortest way, so only fields have a score.
+      char score[16] = "-";
+      if (o.kind == "field") {
+        std::snprintf(score, sizeof score, "%.3f", c.score / std::max(1, c.trials));
+      }
       char row[200];
-      std::snprintf(row, sizeof row, "| %s | %s: %d | %d | %d | %d | %d | %.1f %% | %.3f |\n",
+      std::snprintf(row, sizeof row, "| %s | %s: %d | %d | %d | %d | %d | %.1f %% | %s |\n",
                     controller.c_str(), kind, c.trials, c.reached, c.collided, c.stuck, c.timed_out,
-                    100.0 * c.reached / std::max(1, c.trials), c.score / std::max(1, c.trials));
+                    100.0 * c.reached / std::max(1, c.trials), score);
       md << row;
     }
   }
