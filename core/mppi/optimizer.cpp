@@ -182,7 +182,7 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   in.q_distance = static_cast<float>(p.q_distance);
   in.crash_cost = static_cast<float>(p.crash_cost);
   in.crash_level = static_cast<float>(p.crash_level);
-  in.centre_crash_level = std::min(in.crash_level, CrashMap::kInscribed);
+  in.centre_crash_level = centre_crash_level();
   // Near its target the robot has to come close to whatever stands there: proximity fades out,
   // and is gone within align_radius, where only turning to the target's yaw is left (a corner
   // swinging into the inflation would cost more than the yaw it gains).
@@ -321,8 +321,7 @@ std::pair<double, double> Optimizer::yaw_target(double x, double y, double yaw, 
 bool Optimizer::touches(double x, double y, double yaw, const CrashMap& map,
                         const std::vector<float>& v, const std::vector<float>& w, int steps) const {
   const double h = params_.footprint_half + params_.footprint_padding;
-  const float centre_level =
-      std::min(static_cast<float>(params_.crash_level), CrashMap::kInscribed);
+  const float centre_level = centre_crash_level();
   // The rollouts' crash model (kernels.hpp): four corners on lethal, the centre on inscribed.
   auto hits = [&](double px, double py, double th) {
     const double c = std::cos(th) * h, s = std::sin(th) * h;

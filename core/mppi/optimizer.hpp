@@ -2,6 +2,7 @@
 // The MPPI optimiser (Algorithm 1, lines 3–25): sample, roll out, weigh, update, smooth, shift.
 // One object per planner; step() never allocates.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -76,6 +77,10 @@ class Optimizer {
   /// The yaw the state cost pulls toward from (x, y, yaw), distance from target, and its weight.
   std::pair<double, double> yaw_target(double x, double y, double yaw, double distance,
                                        const Target& target) const;
+  /// The footprint's centre crashes on this cost: the inscribed band, or crash_level if lower.
+  float centre_crash_level() const {
+    return std::min(static_cast<float>(params_.crash_level), CrashMap::kInscribed);
+  }
   /// Whether the sequence (v, w) driven from (x, y, yaw) touches a crash cell after a free pose
   /// within its first `steps` steps (the rollouts' crash model).
   bool touches(double x, double y, double yaw, const CrashMap& map, const std::vector<float>& v,
