@@ -43,6 +43,7 @@ add_library(gpmppi_mppi STATIC
   mppi/params.cpp
   mppi/presets.cpp
   mppi/escape.cpp
+  mppi/way.cpp
   mppi/savitzky_golay.cpp)
 target_include_directories(gpmppi_mppi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_mppi PUBLIC Eigen3::Eigen Threads::Threads gpmppi::config

@@ -43,7 +43,7 @@ endforeach()
 target_compile_definitions(world_file_test PRIVATE GPMPPI_TEST_DATA_DIR="${GPMPPI_TEST_DATA_DIR}"
                            GPMPPI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(world_file_test PRIVATE support)
-foreach(t kernels savitzky_golay guidance optimizer escape)
+foreach(t kernels savitzky_golay guidance optimizer escape way)
   gpmppi_test(${t}_test unit/mppi/${t}_test.cpp gpmppi::mppi gpmppi::sim)
   target_include_directories(${t}_test PRIVATE support)
   gtest_discover_tests(${t}_test)

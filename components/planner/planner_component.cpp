@@ -11,6 +11,7 @@
 #include "mppi/guidance.hpp"
 #include "mppi/optimizer.hpp"
 #include "mppi/presets.hpp"
+#include "mppi/way.hpp"
 #include "planner/conversions.hpp"
 #include "runtime/diagnostics.hpp"
 #include "runtime/log.hpp"
@@ -87,6 +88,7 @@ struct Planner final : rt::WorkerComponent {
         optimizer(optimizer_params(p.mppi, controller)),
         guidance(controller, p.guidance),
         escape(p.escape),
+        way_finder(p.mppi.way_clearance),
         odom(c.runtime, rt::topics::kOdom, worker_.waker()),
         costmap(c.runtime, rt::topics::kCostmap, worker_.waker()),
         subgoal(c.runtime, rt::topics::kSubgoal, worker_.waker()),
@@ -136,6 +138,7 @@ struct Planner final : rt::WorkerComponent {
       to_crash_map(m, map);
       map_source_ns = to_ns(m.source_stamp());
       has_map = true;
+      ++map_version;
     });
     subgoal.take([&](const gpmppi_msgs::msg::Subgoal& m, const rt::SampleMeta&) {
       if (auto e = check(m)) return refuse(*e);
@@ -189,11 +192,12 @@ struct Planner final : rt::WorkerComponent {
             guidance.choose(pose->x, pose->y, *target_goal, subgoal_stale ? kNone : latest_subgoal,
                             mean_speed_prev, blocked_prev);
         mode = guidance.mode();
-        if (auto way = escape.update(1e-9 * static_cast<double>(stamp_ns), pose->x, pose->y,
-                                     pose->yaw, target, map)) {
-          target = *way;
+        way = way_finder.find(map, map_version, pose->x, pose->y, target);
+        if (auto point = escape.update(1e-9 * static_cast<double>(stamp_ns), pose->x, pose->y,
+                                       pose->yaw, target, way)) {
+          target = *point;
         }
-        const mppi::StepResult r = optimizer.step(pose->x, pose->y, pose->yaw, target, map);
+        const mppi::StepResult r = optimizer.step(pose->x, pose->y, pose->yaw, target, map, way);
         mean_speed_prev = mean_speed = r.mean_speed;
         blocked_prev = r.plan_blocked;
         if (r.reset) refuse("a non-finite optimiser update (the optimiser reset)");
@@ -262,6 +266,8 @@ struct Planner final : rt::WorkerComponent {
   mppi::Optimizer optimizer;
   mppi::Guidance guidance;
   mppi::Escape escape;
+  mppi::WayFinder way_finder;
+  mppi::Way way;  ///< this cycle's, to the target (cut by the escape)
   rt::Reader<gpmppi_msgs::msg::Odometry> odom;
   rt::Reader<gpmppi_msgs::msg::Costmap> costmap;
   rt::Reader<gpmppi_msgs::msg::Subgoal> subgoal;
@@ -278,6 +284,7 @@ struct Planner final : rt::WorkerComponent {
 
   mppi::CrashMap map;
   bool has_map = false;
+  std::uint64_t map_version = 0;  ///< counts the costmaps taken
   std::int64_t map_source_ns = -1, subgoal_source_ns = -1, clock_ns = -1, scan_ns = -1;
   Clock::time_point odom_received{};
   std::optional<Pose> latest_pose;

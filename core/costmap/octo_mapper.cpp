@@ -98,13 +98,23 @@ InsertStats OctoMapper::insert(const std::vector<Point3>& points, const Point3& 
   const double range = params_.max_range, r2 = range * range;
   const octomap::point3d o(origin.x, origin.y, origin.z);
   const bool origin_in_band = origin.z >= lo && origin.z <= hi;
+  // A hit lies on a surface, and a surface on a voxel boundary (a box's face at a multiple of
+  // the resolution) would mark the free voxel in front of it half the time, by rounding: a 0.6 m
+  // door then looks 0.55 m wide. So a hit counts a quarter voxel on along its ray, inside.
+  const double past = params_.resolution / 4;
+  auto beyond = [&](const Point3& p, double d) {
+    const double s = d > 0 ? 1 + past / d : 1;
+    return octomap::point3d(origin.x + s * (p.x - origin.x), origin.y + s * (p.y - origin.y),
+                            origin.z + s * (p.z - origin.z));
+  };
   // Hits first, so that no ray of this scan clears a voxel this scan saw occupied.
   for (const Point3& p : points) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
     const double dx = p.x - origin.x, dy = p.y - origin.y, dz = p.z - origin.z;
-    if (p.z >= lo && p.z <= hi && dx * dx + dy * dy + dz * dz <= r2) {
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (p.z >= lo && p.z <= hi && d2 <= r2) {
       octomap::OcTreeKey key;
-      if (tree_.coordToKeyChecked(octomap::point3d(p.x, p.y, p.z), key)) update(key, true);
+      if (tree_.coordToKeyChecked(beyond(p, std::sqrt(d2)), key)) update(key, true);
     }
   }
   for (const Point3& p : points) {
@@ -128,7 +138,12 @@ InsertStats OctoMapper::insert(const std::vector<Point3>& points, const Point3& 
       t = std::min(((p.z > hi ? hi : lo) - origin.z) / dz, range / d);
     }
     if (t <= 0) continue;
-    clear_ray(o, octomap::point3d(origin.x + t * dx, origin.y + t * dy, origin.z + t * dz));
+    // Up to the voxel the hit went to (the ray's last voxel is not cleared).
+    if (t == 1) {
+      clear_ray(o, beyond(p, d));
+    } else {
+      clear_ray(o, octomap::point3d(origin.x + t * dx, origin.y + t * dy, origin.z + t * dz));
+    }
   }
   // The updates are lazy: they touch leaves only. Searches and leaf iteration do not need the
   // inner nodes, so they are brought up to date only for a snapshot (write()).

@@ -12,6 +12,7 @@
 
 #include "mppi/kernels.hpp"
 #include "mppi/savitzky_golay.hpp"
+#include "mppi/way.hpp"
 
 namespace gpmppi::mppi {
 
@@ -113,6 +114,8 @@ Optimizer::Optimizer(const MppiParams& params) : params_(params) {
   delta_v_.assign(n, 0);
   delta_w_.assign(n, 0);
   smooth_.assign(n, 0);
+  follow_v_.assign(n, 0);
+  follow_w_.assign(n, 0);
   dv_.assign(grid, 0);
   dw_.assign(grid, 0);
   costs_.assign(static_cast<std::size_t>(padded_), 0);
@@ -135,7 +138,7 @@ void Optimizer::reset() {
 }
 
 StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
-                           const CrashMap& map) {
+                           const CrashMap& map, const Way& way) {
   const MppiParams& p = params_;
   const int n = p.horizon, threads = p.threads;
   const int blocks = padded_ / kernels::kLanes;
@@ -157,6 +160,20 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
     }
   });
   ++cycle_;
+  // The way rollouts, after the primitives, at 1 / (n + 1) .. n / (n + 1) of max_linear: their
+  // "noise" is what turns the nominal into their controls.
+  if (!way.empty()) {
+    const int first = 1 + kernels::primitive_rollouts(p.primitive_speeds, p.primitive_pivots);
+    for (int g = 0; g < p.way_rollouts; ++g) {
+      const double speed = p.max_linear * (g + 1) / (p.way_rollouts + 1);
+      follow_way(way, x, y, yaw, speed, p.way_lookahead, p, follow_v_.data(), follow_w_.data());
+      for (int k = 0; k < n; ++k) {
+        const std::size_t i = static_cast<std::size_t>(k) * padded_ + first + g;
+        dv_[i] = follow_v_[k] - u_v_[k];
+        dw_[i] = follow_w_[k] - u_w_[k];
+      }
+    }
+  }
 
   // 2. Rollouts with their costs, toward the target's yaw, or its bearing (yaw_target()).
   const double to_target = std::hypot(target.x - x, target.y - y);

@@ -28,6 +28,9 @@ struct Target {
   double x = 0, y = 0, yaw = 0;
 };
 
+/// World positions [m] of the cells of a way to the target (way.hpp), from the robot's end.
+using Way = std::vector<std::array<double, 2>>;
+
 struct StepResult {
   double v = 0, omega = 0;  ///< the first control of the optimal sequence
   double min_cost = 0;      ///< S_min
@@ -47,9 +50,11 @@ class Optimizer {
   Optimizer(const Optimizer&) = delete;
   Optimizer& operator=(const Optimizer&) = delete;
 
-  /// One control cycle from the robot pose (x, y, yaw) toward target over map. Inputs are finite
-  /// (the planner component checks them).
-  StepResult step(double x, double y, double yaw, const Target& target, const CrashMap& map);
+  /// One control cycle from the robot pose (x, y, yaw) toward target over map; `way_rollouts` of
+  /// the rollouts follow `way` when it has one (way.hpp). Inputs are finite (the planner component
+  /// checks them).
+  StepResult step(double x, double y, double yaw, const Target& target, const CrashMap& map,
+                  const Way& way = {});
 
   /// Forgets the control sequence (all zero) and restarts the noise stream's cycle count.
   void reset();
@@ -91,6 +96,7 @@ class Optimizer {
   std::vector<float> u_v_, u_w_, dv_, dw_, costs_, weights_, delta_v_, delta_w_, smooth_;
   std::vector<float> optimal_v_, optimal_w_;
   std::vector<float> sampled_v_, sampled_w_;  ///< the nominal the last cycle's noise was added to
+  std::vector<float> follow_v_, follow_w_;    ///< a way rollout's controls
   std::vector<float> empty_grid_;
   float mu_y_ = 0, s_y_ = 0;
   std::unique_ptr<class SavitzkyGolay> filter_;

@@ -84,6 +84,15 @@ struct MppiParams {
   /// target, and with it alone the robot stalls a few centimetres short of the goal tolerance.
   double q_distance = 10;
   double primitive_turn_time = 1.0;  ///< [s]
+  /// Rollouts after the primitives that follow the costmap's shortest way to the target (way.hpp)
+  /// at 1 / (n + 1) .. n / (n + 1) of max_linear, toward a point way_lookahead ahead on it: in a
+  /// field of clutter the only motions that gain thread doors a few centimetres wider than the
+  /// padded square, which neither the noise nor the primitives' arcs find.
+  int way_rollouts = 2;
+  double way_lookahead = 0.3;  ///< [m]
+  /// A cell on the way costs its length times 1 + way_clearance * (its cost / 253): the way keeps
+  /// to the middle of a gap.
+  double way_clearance = 2.0;
   /// Within this distance of the target, and beyond align_radius, the yaw target is the bearing to
   /// the target (so the robot faces where it still has to go); within align_radius it is the
   /// target's own yaw. 0: the target's yaw everywhere (the paper).
@@ -137,6 +146,9 @@ struct MppiParams {
     v("proximity_cost", proximity_cost, ge(0));
     v("q_distance", q_distance, ge(0, "1/m"));
     v("primitive_turn_time", primitive_turn_time, ge(0, "s"));
+    v("way_rollouts", way_rollouts, rule(kPrimitivesRule));
+    v("way_lookahead", way_lookahead, gt(0, "m"));
+    v("way_clearance", way_clearance, ge(0));
     v("approach_radius", approach_radius, ge(0, "m"));
     v("align_radius", align_radius, rule(kAlignRule, "m"));
     v("dt_scaled_cost", dt_scaled_cost);
@@ -148,7 +160,8 @@ struct MppiParams {
   static constexpr const char* kSgWindowRule = "0 or odd, >= 3 and < 2 * horizon";
   static constexpr const char* kSgOrderRule = ">= 0 and < sg_window";
   static constexpr const char* kPrimitivesRule =
-      ">= 0 and leave room: 1 + 17 * (primitive_speeds + primitive_pivots) < samples";
+      ">= 0 and leave room: 1 + 17 * (primitive_speeds + primitive_pivots) + way_rollouts < "
+      "samples";
   static constexpr const char* kAlignRule = "in [0, approach_radius]";
 };
 

@@ -53,6 +53,25 @@ TEST(OctoMapper, BoxSeenFromSeveralPosesIsLethalWhereItStandsAndFreeInFront) {
   EXPECT_EQ(at(map, 3.0, -4.9), kUnknown);                                          // never seen
 }
 
+// A door 0.6 m wide between two boxes whose faces lie on voxel boundaries (y = -0.3 and 0.3),
+// seen from in front over several scans: it maps 0.6 m wide, 12 free cells, not 11 or 10 as when
+// hits on a face rounded into the voxel in front of it.
+TEST(OctoMapper, AFaceOnAVoxelBoundaryMarksTheVoxelBehindItNotInFront) {
+  sim::World w;
+  w.boxes.push_back({"low", 2.0, -1.3, 0.5, 0, 0.3, 2.0, 1.0});  // y in [-2.3, -0.3]
+  w.boxes.push_back({"high", 2.0, 1.3, 0.5, 0, 0.3, 2.0, 1.0});  // y in [0.3, 2.3]
+  OctoMapper mapper(MapperParams{});
+  for (int k = 0; k < 10; ++k) mapper.insert(scan(w, 0, 0.05 * (k % 3) - 0.05, 0, k), {0, 0, 0.385});
+  LocalCostmap map;
+  Inflator inflator;
+  project(mapper, 0, 0, 200, kNone, inflator, map);
+  int free = 0;
+  for (double y = -0.475; y < 0.5; y += 0.05) free += at(map, 1.875, y) != kLethal;
+  EXPECT_EQ(free, 12);
+  EXPECT_EQ(at(map, 1.875, -0.325), kLethal);
+  EXPECT_EQ(at(map, 1.875, 0.325), kLethal);
+}
+
 TEST(OctoMapper, AnObstacleThatLeavesIsClearedAfterTheConfiguredMisses) {
   MapperParams p;
   OctoMapper mapper(p);

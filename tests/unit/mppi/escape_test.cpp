@@ -7,6 +7,7 @@
 
 #include "cost_map.hpp"
 #include "mppi/guidance.hpp"
+#include "mppi/way.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/episode.hpp"
 #include "sim/scene.hpp"
@@ -32,18 +33,12 @@ CrashMap wall_with_an_end() {
   return m;
 }
 
-TEST(Escape, TheWayGoesRoundTheWallAndKeepsOutOfItsBand) {
-  const CrashMap map = wall_with_an_end();
-  const std::vector<int> way = way_on_map(map, 0, 0, {3, 0, 0}, 253, 2.0);
-  ASSERT_GT(way.size(), 2u);
-  double top = -10;
-  for (int k : way) {
-    EXPECT_LT(map.cells[k], 253.f);
-    top = std::max(top, -5 + (k / 200 + 0.5) * 0.05);
-  }
-  EXPECT_GT(top, 3.2);  // round the wall's end
-  const int last = way.back();
-  EXPECT_NEAR(-5 + (last % 200 + 0.5) * 0.05, 3, 0.05);
+// The escape's view of the way, as the planner gives it: found on map toward target.
+std::optional<Target> escape_at(Escape& e, double t, double x, double y, double yaw,
+                                const Target& target, const CrashMap& map) {
+  WayFinder finder(MppiParams{}.way_clearance);
+  Way way = finder.find(map, 0, x, y, target);
+  return e.update(t, x, y, yaw, target, way);
 }
 
 TEST(Escape, AfterStandingStillForTheStallTimeItSteersAlongTheWay) {
@@ -54,16 +49,16 @@ TEST(Escape, AfterStandingStillForTheStallTimeItSteersAlongTheWay) {
   std::optional<Target> point;
   double t = 0;
   for (; t < p.stall_time - 1e-9; t += 1.0 / 30) {
-    EXPECT_FALSE(r.update(t, 0, 0, 0, target, map)) << t;  // not yet stalled
+    EXPECT_FALSE(escape_at(r, t, 0, 0, 0, target, map)) << t;  // not yet stalled
   }
-  point = r.update(t + 1.0 / 30, 0, 0, 0, target, map);
+  point = escape_at(r, t + 1.0 / 30, 0, 0, 0, target, map);
   ASSERT_TRUE(point);
   EXPECT_TRUE(r.active());
   EXPECT_NEAR(std::hypot(point->x, point->y), p.lookahead, 0.15);
   EXPECT_GT(point->y, 0.5);  // toward the wall's end, not into the wall
   // Moving on releases it once the robot is release_distance from where it stood.
-  EXPECT_TRUE(r.update(t + 0.5, 0, 0.5, 1.0, target, map));
-  EXPECT_FALSE(r.update(t + 1.0, 0, 1.1, 1.2, target, map));
+  EXPECT_TRUE(escape_at(r, t + 0.5, 0, 0.5, 1.0, target, map));
+  EXPECT_FALSE(escape_at(r, t + 1.0, 0, 1.1, 1.2, target, map));
   EXPECT_FALSE(r.active());
 }
 
@@ -71,7 +66,7 @@ TEST(Escape, AMovingRobotNeverEscapesAndNoWayMeansNone) {
   const CrashMap map = wall_with_an_end();
   Escape r(EscapeParams{});
   for (double t = 0; t < 5; t += 1.0 / 30) {
-    EXPECT_FALSE(r.update(t, 0.1 * t, 0, 0, {3, 0, 0}, map)) << t;
+    EXPECT_FALSE(escape_at(r, t, 0.1 * t, 0, 0, {3, 0, 0}, map)) << t;
   }
   // Walled in all round: the robot stands still, and there is nothing to steer to.
   CrashMap boxed = map;
@@ -83,7 +78,7 @@ TEST(Escape, AMovingRobotNeverEscapesAndNoWayMeansNone) {
   }
   Escape stuck(EscapeParams{});
   for (double t = 0; t < 5; t += 1.0 / 30) {
-    EXPECT_FALSE(stuck.update(t, 0, 0, 0, {3, 0, 0}, boxed)) << t;
+    EXPECT_FALSE(escape_at(stuck, t, 0, 0, 0, {3, 0, 0}, boxed)) << t;
   }
 }
 
@@ -98,12 +93,15 @@ struct WallWithAGap {
   }
 };
 
-// Plain MPPI toward (5, 0) for 16 s from the origin, with or without the escape: how close it came
-// and whether the footprint touched.
-std::pair<double, bool> drive_to_the_wall(bool escape) {
+// Plain MPPI toward (5, 0) for 16 s from the origin, with or without the escape and the way
+// rollouts: how close it came and whether the footprint touched.
+std::pair<double, bool> drive_to_the_wall(bool escape, int way_rollouts) {
   const WallWithAGap scene;
-  Optimizer opt(MppiParams{});
+  MppiParams p;
+  p.way_rollouts = way_rollouts;
+  Optimizer opt(p);
   Escape e(EscapeParams{});
+  WayFinder finder(p.way_clearance);
   sim::DiffDrive base(sim::DiffDriveParams{}, {});
   const sim::Scene world(scene.world);
   sim::Episode episode(sim::EpisodeParams{});
@@ -113,10 +111,11 @@ std::pair<double, bool> drive_to_the_wall(bool escape) {
   for (int k = 0; k < 480; ++k) {
     const auto& s = base.state();
     Target target = goal;
-    if (auto way = e.update(k / 30.0, s.x, s.y, s.yaw, goal, scene.map); way && escape) {
-      target = *way;
+    Way way = finder.find(scene.map, 0, s.x, s.y, goal);
+    if (escape) {
+      if (auto point = e.update(k / 30.0, s.x, s.y, s.yaw, goal, way)) target = *point;
     }
-    const StepResult r = opt.step(s.x, s.y, s.yaw, target, scene.map);
+    const StepResult r = opt.step(s.x, s.y, s.yaw, target, scene.map, way);
     base.command(r.v, r.omega, k / 30.0);
     base.step(k / 30.0, 1.0 / 30);
     collided |= episode.collides(base.state(), world);
@@ -126,14 +125,18 @@ std::pair<double, bool> drive_to_the_wall(bool escape) {
 }
 
 // Plain MPPI stands 1 m before the wall for good: every motion toward the gap 1.25 m to the side
-// costs more over the horizon than standing still. The escape takes it through the gap to the goal.
+// costs more over the horizon than standing still (the way rollouts' too: the gap is a detour).
+// The escape takes it through the gap to the goal, with the way rollouts and without.
 TEST(Escape, PlainMppiFrozenBeforeAWallTakesTheGapBesideIt) {
-  const auto [frozen, touched_frozen] = drive_to_the_wall(false);
+  const auto [frozen, touched_frozen] = drive_to_the_wall(false, 0);
   EXPECT_GT(frozen, 3.5);
   EXPECT_FALSE(touched_frozen);
-  const auto [escaped, touched] = drive_to_the_wall(true);
+  const auto [escaped, touched] = drive_to_the_wall(true, 0);
   EXPECT_LT(escaped, 0.3);
   EXPECT_FALSE(touched);
+  const auto [followed, touched_following] = drive_to_the_wall(true, 2);
+  EXPECT_LT(followed, 0.3);
+  EXPECT_FALSE(touched_following);
 }
 
 }  // namespace

@@ -112,6 +112,9 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
   std::vector<Generated> worlds;  // of trials[i]
   try {
     for (int k = 0; k < o.worlds; ++k) {
+      if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), k + 1) == o.only.end()) {
+        continue;
+      }
       const Generated g = generate(o.kind, k, o.worlds, o.first_seed + k, out);
       for (const std::string& c : o.controllers) {
         Trial t{g.mission, c, o.first_seed + k,
@@ -173,6 +176,7 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
     }
   }
   std::ostringstream md;
+  if (!o.only.empty()) md << worlds.size() / o.controllers.size() << " of ";
   md << o.worlds << " generated worlds (seeds " << o.first_seed << ".."
      << o.first_seed + o.worlds - 1 << "): "
      << (o.kind == "field"
@@ -222,6 +226,9 @@ const bool kBenchWorlds = register_command("bench", "worlds", [](CLI::App& bench
       ->check(CLI::IsMember({"mixed", "field"}));
   cmd->add_option("--worlds", o->worlds, "worlds to generate and run")->check(CLI::PositiveNumber);
   cmd->add_option("--first-seed", o->first_seed, "seed of the first world")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--only", o->only,
+                  "run only these worlds of the set, by their number in worlds.csv (world_N)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--controllers", o->controllers, "controllers to run")
       ->check(CLI::IsMember(controllers()));

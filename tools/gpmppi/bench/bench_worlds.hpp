@@ -15,6 +15,8 @@ struct WorldsOptions {
   std::string kind = "mixed";  ///< mixed or field
   int worlds = 30;
   int first_seed = 1;  ///< world k (0..worlds-1) is generated and run with seed first_seed + k
+  /// Run only these of the set, numbered 1..worlds as in worlds.csv (world_<n>); empty: all.
+  std::vector<int> only;
   std::vector<std::string> controllers = {"gp_mppi_rm"};  ///< each one of controllers()
   int jobs = 1;
   std::string output;          ///< folder (default out/worlds beside launch_cfg)
