@@ -167,6 +167,11 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
     for (int g = 0; g < p.way_rollouts; ++g) {
       const double speed = p.max_linear * (g + 1) / (p.way_rollouts + 1);
       follow_way(way, x, y, yaw, speed, p.way_lookahead, p, follow_v_.data(), follow_w_.data());
+      // It goes along the way as far as the footprint stays clear, and stands there: the way is
+      // clear for the centre, not always for the corners.
+      for (int k = first_touch(x, y, yaw, map, follow_v_, follow_w_, n); k < n; ++k) {
+        follow_v_[k] = follow_w_[k] = 0;
+      }
       for (int k = 0; k < n; ++k) {
         const std::size_t i = static_cast<std::size_t>(k) * padded_ + first + g;
         dv_[i] = follow_v_[k] - u_v_[k];
@@ -278,7 +283,8 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   if (in.crash_stop_steps > 0 && has_map) {
     std::copy(u_v_.begin(), u_v_.end(), optimal_v_.begin());
     std::copy(u_w_.begin(), u_w_.end(), optimal_w_.begin());
-    if (touches(x, y, yaw, map, optimal_v_, optimal_w_, in.crash_stop_steps)) {
+    if (first_touch(x, y, yaw, map, optimal_v_, optimal_w_, in.crash_stop_steps) <
+        in.crash_stop_steps) {
       const int best = static_cast<int>(
           std::min_element(costs_.begin(), costs_.begin() + p.samples) - costs_.begin());
       for (int k = 0; k < n; ++k) {
@@ -286,7 +292,8 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
         optimal_v_[k] = sampled_v_[k] + dv_[i];
         optimal_w_[k] = sampled_w_[k] + dw_[i];
       }
-      if (!touches(x, y, yaw, map, optimal_v_, optimal_w_, in.crash_stop_steps)) {
+      if (first_touch(x, y, yaw, map, optimal_v_, optimal_w_, in.crash_stop_steps) ==
+          in.crash_stop_steps) {
         std::copy(optimal_v_.begin(), optimal_v_.end(), u_v_.begin());
         std::copy(optimal_w_.begin(), optimal_w_.end(), u_w_.begin());
       }
@@ -311,7 +318,7 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   std::copy(u_v_.begin(), u_v_.end(), optimal_v_.begin());
   std::copy(u_w_.begin(), u_w_.end(), optimal_w_.begin());
   StepResult result{u_v_[0], u_w_[0], s_min, speed / n,
-                    has_map && touches(x, y, yaw, map, optimal_v_, optimal_w_, n)};
+                    has_map && first_touch(x, y, yaw, map, optimal_v_, optimal_w_, n) < n};
 
   // 6. Shift, and re-initialise the last control.
   std::copy(u_v_.begin() + 1, u_v_.end(), u_v_.begin());
@@ -335,8 +342,9 @@ std::pair<double, double> Optimizer::yaw_target(double x, double y, double yaw, 
   return {bearing, p.aim_heading ? p.q_yaw_heading : p.q_yaw};
 }
 
-bool Optimizer::touches(double x, double y, double yaw, const CrashMap& map,
-                        const std::vector<float>& v, const std::vector<float>& w, int steps) const {
+int Optimizer::first_touch(double x, double y, double yaw, const CrashMap& map,
+                           const std::vector<float>& v, const std::vector<float>& w,
+                           int steps) const {
   const double h = params_.footprint_half + params_.footprint_padding;
   const float centre_level = centre_crash_level();
   // The rollouts' crash model (kernels.hpp): four corners on lethal, the centre on inscribed.
@@ -353,16 +361,17 @@ bool Optimizer::touches(double x, double y, double yaw, const CrashMap& map,
     }
     return false;
   };
+  steps = std::min(steps, params_.horizon);
   bool was_free = !hits(x, y, yaw);
-  for (int k = 0; k < std::min(steps, params_.horizon); ++k) {
+  for (int k = 0; k < steps; ++k) {
     x += v[k] * std::cos(yaw) * params_.dt;
     y += v[k] * std::sin(yaw) * params_.dt;
     yaw += w[k] * params_.dt;
     const bool hit = hits(x, y, yaw);
-    if (hit && was_free) return true;
+    if (hit && was_free) return k;
     was_free = was_free || !hit;
   }
-  return false;
+  return steps;
 }
 
 void Optimizer::predict(double x, double y, double yaw,
@@ -400,3 +409,4 @@ void Optimizer::sampled_rollouts(double x0, double y0, double yaw0, int count, i
 }
 
 }  // namespace gpmppi::mppi
+

@@ -86,10 +86,10 @@ class Optimizer {
   float centre_crash_level() const {
     return std::min(static_cast<float>(params_.crash_level), CrashMap::kInscribed);
   }
-  /// Whether the sequence (v, w) driven from (x, y, yaw) touches a crash cell after a free pose
-  /// within its first `steps` steps (the rollouts' crash model).
-  bool touches(double x, double y, double yaw, const CrashMap& map, const std::vector<float>& v,
-               const std::vector<float>& w, int steps) const;
+  /// The first of the first `steps` steps at which the sequence (v, w) driven from (x, y, yaw)
+  /// touches a crash cell after a free pose (the rollouts' crash model), or `steps` if none.
+  int first_touch(double x, double y, double yaw, const CrashMap& map, const std::vector<float>& v,
+                  const std::vector<float>& w, int steps) const;
   MppiParams params_;
   int padded_ = 0;
   std::uint64_t cycle_ = 0;

@@ -18,7 +18,6 @@ std::vector<std::string> MppiParams::validate() const {
   const bool room =
       1 + kernels::primitive_rollouts(primitive_speeds, primitive_pivots) + way_rollouts < samples;
   v.require(primitive_speeds >= 0 && room, "primitive_speeds", primitive_speeds, kPrimitivesRule);
-  v.require(way_rollouts >= 0 && room, "way_rollouts", way_rollouts, kPrimitivesRule);
   v.require(std::isfinite(align_radius) && align_radius >= 0 && align_radius <= approach_radius,
             "align_radius", align_radius, kAlignRule);
   return v.take();

@@ -146,7 +146,7 @@ struct MppiParams {
     v("proximity_cost", proximity_cost, ge(0));
     v("q_distance", q_distance, ge(0, "1/m"));
     v("primitive_turn_time", primitive_turn_time, ge(0, "s"));
-    v("way_rollouts", way_rollouts, rule(kPrimitivesRule));
+    v("way_rollouts", way_rollouts, ge(0));
     v("way_lookahead", way_lookahead, gt(0, "m"));
     v("way_clearance", way_clearance, ge(0));
     v("approach_radius", approach_radius, ge(0, "m"));

@@ -159,7 +159,14 @@ Field generate_field(const FieldParams& p) {
     f.attempts = attempt;
     f.way_length = footprint_way_length(f.world, area, start_x, 0, 0, goal_x, 0, 0.1,
                                         p.footprint_half + p.spare);
-    if (f.way_length >= 0) return f;
+    if (f.way_length < 0) continue;
+    double half = p.footprint_half + p.spare;
+    while (half < p.footprint_half + p.spare + 0.095 &&
+           footprint_way_length(f.world, area, start_x, 0, 0, goal_x, 0, 0.1, half + 0.01) >= 0) {
+      half += 0.01;
+    }
+    f.passage = 2 * half;
+    return f;
   }
   char text[160];
   std::snprintf(

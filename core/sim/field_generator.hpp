@@ -27,7 +27,10 @@ struct Field {
   World world;
   Endpoints ends;
   double way_length = 0;  ///< the shortest way from start to goal for the footprint [m]
-  int attempts = 0;       ///< fields drawn until one had a way through
+  /// The side [m] of the widest square that still has a way through, in 1 cm steps from the
+  /// footprint with its spare up to 10 cm more: the field's narrowest passage, as a robot sees it.
+  double passage = 0;
+  int attempts = 0;  ///< fields drawn until one had a way through
 };
 
 /// The field occupies x in [0, cells * cell], y in [-width / 2, width / 2], walls along both long

@@ -131,7 +131,7 @@ TEST(Optimizer, RefusesBadParams) {
         std::string(e.what()),
         "mppi.samples (1) must be in 2..65536; mppi.sg_window (50) must be 0 or odd, >= 3 and "
         "< 2 * horizon; mppi.primitive_speeds (3) must be >= 0 and leave room: 1 + 17 * "
-        "(primitive_speeds + primitive_pivots) < samples");
+        "(primitive_speeds + primitive_pivots) + way_rollouts < samples");
   }
 }
 

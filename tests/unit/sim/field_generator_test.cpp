@@ -70,6 +70,23 @@ TEST(Field, TheSameSeedMakesTheSameFieldAndEveryFieldHasAWay) {
   EXPECT_FALSE(scene.overlaps_rect(a.ends.goal_x, 0, 0, 0.27, 0.27, 0.05, 1));
 }
 
+// The passage is the widest square with a way: it has one, and a square 1 cm wider has none.
+TEST(Field, ThePassageIsTheWidestSquareThatStillDrivesThrough) {
+  FieldParams p;
+  p.fill = 0.3;
+  p.smooth = 1;
+  p.seed = 5;
+  const Field f = generate_field(p);
+  const double half = f.passage / 2;
+  EXPECT_GE(half, p.footprint_half + p.spare - 1e-9);
+  const double width = p.cells * p.cell;
+  const Bounds area{-p.start_gap - 0.6 + p.cell / 2, -width / 2, p.goal_distance - p.start_gap + 1,
+                    width / 2};
+  const double x0 = f.ends.start_x, x1 = f.ends.goal_x;
+  EXPECT_GE(footprint_way_length(f.world, area, x0, 0, 0, x1, 0, 0.1, half), 0);
+  EXPECT_LT(footprint_way_length(f.world, area, x0, 0, 0, x1, 0, 0.1, half + 0.01), 0);
+}
+
 TEST(Field, SmoothingGrowsClustersAndAFullFieldIsRefused) {
   FieldParams p;
   p.fill = 0.3;

@@ -42,7 +42,8 @@ sim::FieldParams field_params(int k, int seed) {
 struct Generated {
   Mission mission;
   std::string kind;  // forest, maze or field
-  double way = 0;    // the shortest way for the footprint [m], fields only
+  double way = 0;      // the shortest way for the footprint [m], fields only
+  double passage = 0;  // the widest square with a way through [m], fields only
 };
 
 Generated generate(const std::string& kind, int k, int worlds, int seed,
@@ -60,6 +61,7 @@ Generated generate(const std::string& kind, int k, int worlds, int seed,
     ends = field.ends;
     g.kind = "field";
     g.way = field.way_length;
+    g.passage = field.passage;
     g.mission.time_limit = kFieldTimeLimit;
     std::snprintf(title, sizeof title, "field fill %.2f smooth %d, seed %d", p.fill, p.smooth,
                   seed);
@@ -143,7 +145,7 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
   std::map<std::string, std::map<std::string, Tally>> tally;  // [controller][kind or "all"]
   std::vector<std::string> failures, failures_close;
   std::ofstream csv(out + "/worlds.csv");
-  csv << "world,kind,title,controller,outcome,distance,time,straight_line,way,score\n";
+  csv << "world,kind,title,controller,outcome,distance,time,straight_line,way,passage,score\n";
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const Trial& t = trials[i];
     TrialResult r;
@@ -158,7 +160,8 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
     const double score = time_score(r.reached(), r.time, worlds[i].way, top_speed);
     csv << t.mission.name << "," << worlds[i].kind << ",\"" << t.mission.title << "\","
         << t.controller << "," << r.outcome_name() << "," << r.distance << "," << r.time << ","
-        << std::hypot(g[0] - s[0], g[1] - s[1]) << "," << worlds[i].way << "," << score << "\n";
+        << std::hypot(g[0] - s[0], g[1] - s[1]) << "," << worlds[i].way << "," << worlds[i].passage
+        << "," << score << "\n";
     for (const std::string& key : {worlds[i].kind, std::string("all")}) {
       Tally& c = tally[t.controller][key];
       ++c.trials;

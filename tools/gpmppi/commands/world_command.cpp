@@ -56,9 +56,10 @@ int world_field(const sim::FieldParams& params, const std::string& out) {
   const auto& e = f.ends;
   std::printf(
       "wrote %s (%zu boxes, draw %d)\n  start: [%.2f, %.2f, %.1fdeg]\n  goal: [%.2f, %.2f, "
-      "%.1fdeg]\n  shortest way for the footprint: %.2f m\n",
+      "%.1fdeg]\n  shortest way for the footprint: %.2f m\n  narrowest passage: the widest square "
+      "through is %.2f m\n",
       out.c_str(), f.world.boxes.size(), f.attempts, e.start_x, e.start_y, e.start_yaw * 180 / M_PI,
-      e.goal_x, e.goal_y, e.goal_yaw * 180 / M_PI, f.way_length);
+      e.goal_x, e.goal_y, e.goal_yaw * 180 / M_PI, f.way_length, f.passage);
   return 0;
 }
 
