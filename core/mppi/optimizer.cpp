@@ -160,25 +160,7 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
     }
   });
   ++cycle_;
-  // The way rollouts, after the primitives, at 1 / (n + 1) .. n / (n + 1) of max_linear: their
-  // "noise" is what turns the nominal into their controls.
-  if (!way.empty()) {
-    const int first = 1 + kernels::primitive_rollouts(p.primitive_speeds, p.primitive_pivots);
-    for (int g = 0; g < p.way_rollouts; ++g) {
-      const double speed = p.max_linear * (g + 1) / (p.way_rollouts + 1);
-      follow_way(way, x, y, yaw, speed, p.way_lookahead, p, follow_v_.data(), follow_w_.data());
-      // It goes along the way as far as the footprint stays clear, and stands there: the way is
-      // clear for the centre, not always for the corners.
-      for (int k = first_touch(x, y, yaw, map, follow_v_, follow_w_, n); k < n; ++k) {
-        follow_v_[k] = follow_w_[k] = 0;
-      }
-      for (int k = 0; k < n; ++k) {
-        const std::size_t i = static_cast<std::size_t>(k) * padded_ + first + g;
-        dv_[i] = follow_v_[k] - u_v_[k];
-        dw_[i] = follow_w_[k] - u_w_[k];
-      }
-    }
-  }
+  if (!way.empty()) follow_in_rollouts(x, y, yaw, map, way);
 
   // 2. Rollouts with their costs, toward the target's yaw, or its bearing (yaw_target()).
   const double to_target = std::hypot(target.x - x, target.y - y);
@@ -328,6 +310,29 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   return result;
 }
 
+// The way rollouts, after the primitives, at 1 / (n + 1) .. n / (n + 1) of max_linear: their
+// "noise" is what turns the nominal into their controls.
+void Optimizer::follow_in_rollouts(double x, double y, double yaw, const CrashMap& map,
+                                   const Way& way) {
+  const MppiParams& p = params_;
+  const int n = p.horizon;
+  const int first = 1 + kernels::primitive_rollouts(p.primitive_speeds, p.primitive_pivots);
+  for (int g = 0; g < p.way_rollouts; ++g) {
+    const double speed = p.max_linear * (g + 1) / (p.way_rollouts + 1);
+    follow_way(way, x, y, yaw, speed, p.way_lookahead, p, follow_v_.data(), follow_w_.data());
+    // Along the way as far as the footprint stays clear, then standing: the way is clear for the
+    // centre, not always for the corners.
+    for (int k = first_touch(x, y, yaw, map, follow_v_, follow_w_, n); k < n; ++k) {
+      follow_v_[k] = follow_w_[k] = 0;
+    }
+    for (int k = 0; k < n; ++k) {
+      const std::size_t i = static_cast<std::size_t>(k) * padded_ + first + g;
+      dv_[i] = follow_v_[k] - u_v_[k];
+      dw_[i] = follow_w_[k] - u_w_[k];
+    }
+  }
+}
+
 std::pair<double, double> Optimizer::yaw_target(double x, double y, double yaw, double distance,
                                                 const Target& target) const {
   const MppiParams& p = params_;
@@ -409,4 +414,3 @@ void Optimizer::sampled_rollouts(double x0, double y0, double yaw0, int count, i
 }
 
 }  // namespace gpmppi::mppi
-

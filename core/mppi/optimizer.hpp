@@ -82,6 +82,8 @@ class Optimizer {
   /// The yaw the state cost pulls toward from (x, y, yaw), distance from target, and its weight.
   std::pair<double, double> yaw_target(double x, double y, double yaw, double distance,
                                        const Target& target) const;
+  /// Sets the noise of the way rollouts so that they follow way (MppiParams::way_rollouts).
+  void follow_in_rollouts(double x, double y, double yaw, const CrashMap& map, const Way& way);
   /// The footprint's centre crashes on this cost: the inscribed band, or crash_level if lower.
   float centre_crash_level() const {
     return std::min(static_cast<float>(params_.crash_level), CrashMap::kInscribed);

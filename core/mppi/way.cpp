@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
-#include <queue>
 
 namespace gpmppi::mppi {
 
@@ -22,12 +22,16 @@ void WayFinder::wavefront(const CrashMap& map, const Target& target) {
   const double res = map.resolution;
   auto open = [&](int k) { return map.cells[static_cast<std::size_t>(k)] < CrashMap::kInscribed; };
   dist_.assign(static_cast<std::size_t>(w) * h, std::numeric_limits<double>::infinity());
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  // A binary heap on a member vector: no allocation once it has grown.
+  heap_.clear();
+  auto push = [&](double d, int k) {
+    heap_.push_back({d, k});
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  };
   auto seed = [&](int k, double d) {
     if (open(k) && d < dist_[k]) {
       dist_[k] = d;
-      queue.push({d, k});
+      push(d, k);
     }
   };
   const int ti = static_cast<int>(std::floor((target.x - map.origin_x) / res));
@@ -43,9 +47,10 @@ void WayFinder::wavefront(const CrashMap& map, const Target& target) {
       }
     }
   }
-  while (!queue.empty()) {
-    const auto [d, k] = queue.top();
-    queue.pop();
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    const auto [d, k] = heap_.back();
+    heap_.pop_back();
     if (d > dist_[k]) continue;
     const int i = k % w, j = k / w;
     for (int n = 0; n < 8; ++n) {
@@ -55,10 +60,10 @@ void WayFinder::wavefront(const CrashMap& map, const Target& target) {
       if (!open(q)) continue;
       const double length = (n < 4 ? 1.0 : std::sqrt(2.0)) * res;
       const double step = length * (1 + clearance_weight_ * map.cells[static_cast<std::size_t>(q)] /
-                                             CrashMap::kInscribed);
+                                            CrashMap::kInscribed);
       if (d + step < dist_[q]) {
         dist_[q] = d + step;
-        queue.push({d + step, q});
+        push(d + step, q);
       }
     }
   }

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "mppi/optimizer.hpp"
@@ -27,6 +28,7 @@ class WayFinder {
   void wavefront(const CrashMap& map, const Target& target);
   double clearance_weight_;
   std::vector<double> dist_;  ///< [cell]: the way's cost from there to the target
+  std::vector<std::pair<double, int>> heap_;
   std::uint64_t version_ = 0;
   long target_cell_ = -1;
   bool valid_ = false;

@@ -1,6 +1,6 @@
 #pragma once
-// The cost map the costmap would make of a world seen whole: lethal within 2.5 cm of a box, the
-// inscribed band to 0.26 m, nav2's decay to 0.6 m (core/costmap/inflation.hpp's defaults).
+// Cost maps for the planner's tests: the one the costmap would make of a world seen whole, and a
+// wall with an end.
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +10,8 @@
 
 namespace gpmppi::testing {
 
+/// Lethal within 2.5 cm of a box, the inscribed band to 0.26 m, nav2's decay to 0.6 m
+/// (core/costmap/inflation.hpp's defaults).
 inline mppi::CrashMap cost_map_of(const sim::World& world, double origin_x, double origin_y,
                                   int width, int height) {
   mppi::CrashMap m;
@@ -33,6 +35,24 @@ inline mppi::CrashMap cost_map_of(const sim::World& world, double origin_x, doub
               : (d <= 0.26
                      ? 253.f
                      : (d <= 0.6 ? static_cast<float>(252 * std::exp(-3 * (d - 0.26))) : 0.f));
+    }
+  }
+  return m;
+}
+
+/// 10 m x 10 m at 5 cm about the origin; a wall across x = 1 from y = -5 to 3, with its inscribed
+/// band: the way to a target behind it goes round its end at y = 3.
+inline mppi::CrashMap wall_with_an_end() {
+  mppi::CrashMap m;
+  m.width = m.height = 200;
+  m.origin_x = m.origin_y = -5;
+  m.resolution = 0.05;
+  m.cells.assign(200 * 200, 0.f);
+  for (int j = 0; j < 200; ++j) {
+    for (int i = 0; i < 200; ++i) {
+      const double x = -5 + (i + 0.5) * 0.05, y = -5 + (j + 0.5) * 0.05;
+      const double d = std::hypot(std::max(std::abs(x - 1) - 0.05, 0.0), std::max(y - 3, 0.0));
+      m.cells[j * 200 + i] = d == 0 ? 254.f : (d <= 0.22 ? 253.f : 0.f);
     }
   }
   return m;

@@ -15,23 +15,7 @@
 namespace gpmppi::mppi {
 namespace {
 
-// 10 m x 10 m at 5 cm about the origin; a wall across x = 1 from y = -5 to 3, with its inscribed
-// band: the way to a target behind it goes round its end at y = 3.
-CrashMap wall_with_an_end() {
-  CrashMap m;
-  m.width = m.height = 200;
-  m.origin_x = m.origin_y = -5;
-  m.resolution = 0.05;
-  m.cells.assign(200 * 200, 0.f);
-  for (int j = 0; j < 200; ++j) {
-    for (int i = 0; i < 200; ++i) {
-      const double x = -5 + (i + 0.5) * 0.05, y = -5 + (j + 0.5) * 0.05;
-      const double d = std::hypot(std::max(std::abs(x - 1) - 0.05, 0.0), std::max(y - 3, 0.0));
-      m.cells[j * 200 + i] = d == 0 ? 254.f : (d <= 0.22 ? 253.f : 0.f);
-    }
-  }
-  return m;
-}
+using testing::wall_with_an_end;
 
 // The escape's view of the way, as the planner gives it: found on map toward target.
 std::optional<Target> escape_at(Escape& e, double t, double x, double y, double yaw,

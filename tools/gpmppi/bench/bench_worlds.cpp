@@ -41,7 +41,7 @@ sim::FieldParams field_params(int k, int seed) {
 
 struct Generated {
   Mission mission;
-  std::string kind;  // forest, maze or field
+  std::string kind;    // forest, maze or field
   double way = 0;      // the shortest way for the footprint [m], fields only
   double passage = 0;  // the widest square with a way through [m], fields only
 };
