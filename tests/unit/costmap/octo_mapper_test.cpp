@@ -61,8 +61,10 @@ TEST(OctoMapper, AFaceOnAVoxelBoundaryMarksTheVoxelBehindItNotInFront) {
   w.boxes.push_back({"low", 2.0, -1.3, 0.5, 0, 0.3, 2.0, 1.0});  // y in [-2.3, -0.3]
   w.boxes.push_back({"high", 2.0, 1.3, 0.5, 0, 0.3, 2.0, 1.0});  // y in [0.3, 2.3]
   OctoMapper mapper(MapperParams{});
-  for (int k = 0; k < 10; ++k)
-    mapper.insert(scan(w, 0, 0.05 * (k % 3) - 0.05, 0, k), {0, 0, 0.385});
+  for (int k = 0; k < 10; ++k) {
+    const double y = 0.05 * (k % 3) - 0.05;
+    mapper.insert(scan(w, 0, y, 0, k), {0, y, 0.385});
+  }
   LocalCostmap map;
   Inflator inflator;
   project(mapper, 0, 0, 200, kNone, inflator, map);
