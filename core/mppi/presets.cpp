@@ -13,7 +13,6 @@ void paper(MppiParams& m, GuidanceParams& g, EscapeParams& r) {
   m.crash_stop_time = 0;
   m.primitive_speeds = 0;
   m.primitive_pivots = false;
-  m.way_rollouts = 0;
   m.crash_level = 1;  // any cell above 0
   m.footprint_padding = 0;
   m.proximity_cost = 0;
