@@ -192,11 +192,14 @@ struct Planner final : rt::WorkerComponent {
             guidance.choose(pose->x, pose->y, *target_goal, subgoal_stale ? kNone : latest_subgoal,
                             mean_speed_prev, blocked_prev);
         mode = guidance.mode();
-        way = way_finder.find(map, map_version, pose->x, pose->y, target);
-        if (auto point = escape.update(1e-9 * static_cast<double>(stamp_ns), pose->x, pose->y,
-                                       pose->yaw, target, way)) {
-          target = *point;
+        // The way only when something follows it: a wavefront per costmap is not free.
+        const bool escaping =
+            escape.update(1e-9 * static_cast<double>(stamp_ns), pose->x, pose->y, pose->yaw);
+        way.clear();
+        if (escaping || params_.mppi.way_rollouts > 0) {
+          way = way_finder.find(map, map_version, pose->x, pose->y, target);
         }
+        if (auto point = escape.point(target, way)) target = *point;
         const mppi::StepResult r = optimizer.step(pose->x, pose->y, pose->yaw, target, map, way);
         mean_speed_prev = mean_speed = r.mean_speed;
         blocked_prev = r.plan_blocked;

@@ -18,9 +18,8 @@ void Escape::reset() {
   active_ = false;
 }
 
-std::optional<Target> Escape::update(double t, double x, double y, double yaw, const Target& target,
-                                     Way& way) {
-  if (params_.stall_time <= 0) return std::nullopt;
+bool Escape::update(double t, double x, double y, double yaw) {
+  if (params_.stall_time <= 0) return false;
   history_.push_back({t, x, y, yaw});
   std::size_t old = 0;
   while (old + 1 < history_.size() && history_[old + 1].t <= t - params_.stall_time) ++old;
@@ -32,19 +31,23 @@ std::optional<Target> Escape::update(double t, double x, double y, double yaw, c
   }
   if (!active_) {
     const Stamped& first = history_.front();
-    if (t - first.t < params_.stall_time) return std::nullopt;
+    if (t - first.t < params_.stall_time) return false;
     bool still = true;
     for (const Stamped& s : history_) {
       still = still && std::hypot(s.x - x, s.y - y) < params_.stall_distance &&
               std::abs(std::remainder(s.yaw - yaw, 2 * M_PI)) < params_.stall_turn;
     }
-    if (!still) return std::nullopt;
+    if (!still) return false;
     active_ = true;
     since_ = t;
     from_x_ = x;
     from_y_ = y;
   }
-  if (way.size() < 2) return std::nullopt;  // no way on the map, or already at its end
+  return true;
+}
+
+std::optional<Target> Escape::point(const Target& target, Way& way) const {
+  if (!active_ || way.size() < 2) return std::nullopt;  // no way on the map, or already at its end
   // The point lookahead along the way, or its last (the target, when the way ends there).
   std::size_t n = 1;
   double length = std::hypot(way[1][0] - way[0][0], way[1][1] - way[0][1]);

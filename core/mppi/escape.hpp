@@ -42,10 +42,12 @@ struct EscapeParams {
 class Escape {
  public:
   explicit Escape(const EscapeParams& params);
-  /// Called every cycle at time t [s] from the pose, toward target along way (to the target):
-  /// while escaping, the point to steer to instead, and way cut there; else nothing.
-  std::optional<Target> update(double t, double x, double y, double yaw, const Target& target,
-                               Way& way);
+  /// Called every cycle at time t [s] with the pose: whether the robot is escaping (it stood still
+  /// for stall_time and has not yet moved release_distance or spent release_time since).
+  bool update(double t, double x, double y, double yaw);
+  /// While escaping, the point to steer to instead of target, along way (to the target), and way
+  /// cut there; nothing when the way has no step.
+  std::optional<Target> point(const Target& target, Way& way) const;
   bool active() const { return active_; }
   /// Forgets the pose history (a new goal).
   void reset();

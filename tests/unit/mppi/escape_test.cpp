@@ -20,9 +20,10 @@ using testing::wall_with_an_end;
 // The escape's view of the way, as the planner gives it: found on map toward target.
 std::optional<Target> escape_at(Escape& e, double t, double x, double y, double yaw,
                                 const Target& target, const CrashMap& map) {
+  if (!e.update(t, x, y, yaw)) return std::nullopt;
   WayFinder finder(MppiParams{}.way_clearance);
   Way way = finder.find(map, 0, x, y, target);
-  return e.update(t, x, y, yaw, target, way);
+  return e.point(target, way);
 }
 
 TEST(Escape, AfterStandingStillForTheStallTimeItSteersAlongTheWay) {
@@ -96,8 +97,8 @@ std::pair<double, bool> drive_to_the_wall(bool escape, int way_rollouts) {
     const auto& s = base.state();
     Target target = goal;
     Way way = finder.find(scene.map, 0, s.x, s.y, goal);
-    if (escape) {
-      if (auto point = e.update(k / 30.0, s.x, s.y, s.yaw, goal, way)) target = *point;
+    if (escape && e.update(k / 30.0, s.x, s.y, s.yaw)) {
+      if (auto point = e.point(goal, way)) target = *point;
     }
     const StepResult r = opt.step(s.x, s.y, s.yaw, target, scene.map, way);
     base.command(r.v, r.omega, k / 30.0);
