@@ -99,8 +99,8 @@ InsertStats OctoMapper::insert(const std::vector<Point3>& points, const Point3& 
   const octomap::point3d o(origin.x, origin.y, origin.z);
   const bool origin_in_band = origin.z >= lo && origin.z <= hi;
   // A hit lies on a surface, and a surface on a voxel boundary (a box's face at a multiple of
-  // the resolution) would mark the free voxel in front of it half the time, by rounding: a 0.6 m
-  // door then looks 0.55 m wide. So a hit counts a quarter voxel on along its ray, inside.
+  // the resolution) marked the free voxel in front of it about half the time, by rounding and
+  // range noise: a 0.6 m door mapped 0.5 m wide. So a hit counts a quarter voxel on, inside.
   const double past = params_.resolution / 4;
   auto beyond = [&](const Point3& p, double d) {
     const double s = d > 0 ? 1 + past / d : 1;
