@@ -29,7 +29,8 @@ struct Frontier {
 struct FrontierParams {
   /// V_th = k_m * mean variance. The paper gives 0.4; on our surfaces that threshold lies below
   /// nearly every cell, so the whole grid is one region (measured in a closed room: 1,148 of
-  /// 1,397 cells). At 1.0 the regions are the openings. README "Perception" has the figures.
+  /// 1,397 cells). At 1.0 the regions are the openings. docs/measurements.md, Perception, has the
+  /// figures.
   double k_m = 1.0;
   int min_cells = 25;  ///< smaller regions are noise
 

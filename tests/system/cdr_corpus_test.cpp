@@ -1,8 +1,8 @@
-// The CDR corpus of the README's fault table: while the realtime split stack drives the forest, a
-// foreign participant publishes malformed payloads under our type names on each of the 7 topics
-// the stack reads or writes (9 kinds each: empty, header only, half, one byte short, random, all
-// 0xFF, all 0x7F, twice the size, big-endian). No process may die, and the stack must drive again
-// once the garbage stops.
+// The CDR corpus of the fault table (docs/measurements.md): while the realtime split stack drives
+// the forest, a foreign participant publishes malformed payloads under our type names on each of
+// the 7 topics the stack reads or writes (9 kinds each: empty, header only, half, one byte short,
+// random, all 0xFF, all 0x7F, twice the size, big-endian). No process may die, and the stack must
+// drive again once the garbage stops.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -68,8 +68,8 @@ TEST(ClosedLoop, GpMppiRmReachesTheMu1GoalWherePlainMppiIsTrapped) {
     // Every seed leaves the U in which MPPI stays (under 3 m travelled).
     EXPECT_GT(testing::episode_distance(rm), 10.0) << "seed " << seed << ": " << rm;
   }
-  // A rate, not one trajectory (README "Closed loop": all 5 reach today, as do 20 of seeds
-  // 1-20 in bench table1): at least 4 of 5, and none may collide.
+  // A rate, not one trajectory (docs/measurements.md, "Closed loop": all 5 reach today, as do 20 of
+  // seeds 1-20 in bench table1): at least 4 of 5, and none may collide.
   EXPECT_GE(reached, 4) << "of 5 seeds";
   EXPECT_EQ(collided, 0);
   fs::remove_all(dir);

@@ -1,9 +1,9 @@
-// The README's fault table, measured: a realtime split stack (sim, nav = costmap + planner,
-// perception, recorder) drives the forest while each process in turn is killed (SIGKILL) and then
-// stopped for 2 s (SIGSTOP, SIGCONT), and at the end the launcher itself is killed. For each fault
-// it prints whether the robot stopped and how long until every stream flowed again, and checks
-// that it did: the launcher restarts a killed child, a stopped one resumes, the robot never drives
-// on commands that no longer come, and a killed launcher takes its children with it.
+// The fault table of docs/measurements.md, measured: a realtime split stack (sim, nav = costmap +
+// planner, perception, recorder) drives the forest while each process in turn is killed (SIGKILL)
+// and then stopped for 2 s (SIGSTOP, SIGCONT), and at the end the launcher itself is killed. For
+// each fault it prints whether the robot stopped and how long until every stream flowed again, and
+// checks that it did: the launcher restarts a killed child, a stopped one resumes, the robot never
+// drives on commands that no longer come, and a killed launcher takes its children with it.
 #include <gtest/gtest.h>
 
 #include <cmath>
