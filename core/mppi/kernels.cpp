@@ -3,8 +3,10 @@
 // before they reach this file.
 #include "mppi/kernels.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace gpmppi::mppi::kernels {
 
@@ -146,7 +148,9 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
       prim_stop[i] = prim_start[i] + (prim_v[i] > 0 ? in.primitive_reach / (prim_v[i] * dt) : 0.0f);
       if constexpr (kStops) crashed[i] = armed[i] = 0;
     }
-    for (int k = 0; k < in.horizon; ++k) {
+    // One step of the block's lanes, testing the first `points` footprint points.
+    auto advance = [&](auto points_count, int k) {
+      constexpr int points = decltype(points_count)::value;
       const float uv = in.u_v[k], uw = in.u_w[k];
       float* dvk = in.dv + static_cast<std::size_t>(k) * in.padded + m0;
       float* dwk = in.dw + static_cast<std::size_t>(k) * in.padded + m0;
@@ -184,18 +188,16 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
         eth -= kTwoPi * rint_f(eth * (1.0f / kTwoPi));
         float q = in.q_x * ex * ex + in.q_y * ey * ey + in.q_yaw * eth * eth +
                   in.q_distance * __builtin_sqrtf(ex * ex + ey * ey);
-        // The footprint's four corners crash on a lethal cell, its centre within the inscribed
-        // band: an obstacle that meets an edge between two corners lies within the inscribed
-        // radius of the centre (kernels.hpp, crash model).
-        const float hx = h * c, hy = h * s;
+        // The perimeter crashes on a lethal cell, the centre within the inscribed band
+        // (kernels.hpp, crash model); the corners pay the proximity cost.
         float corner = 0, centre = 0, near = 0;
-        const float px[5] = {x[i], x[i] + hx - hy, x[i] + hx + hy, x[i] - hx + hy, x[i] - hx - hy};
-        const float py[5] = {y[i], y[i] + hy + hx, y[i] + hy - hx, y[i] - hy - hx, y[i] - hy + hx};
         // Unrolled, or the lane loop around it does not vectorise.
-#pragma GCC unroll 5
-        for (int p = 0; p < 5; ++p) {
-          const int ix = static_cast<int>(__builtin_floorf((px[p] - in.grid.origin_x) * inv_res));
-          const int iy = static_cast<int>(__builtin_floorf((py[p] - in.grid.origin_y) * inv_res));
+#pragma GCC unroll 17
+        for (int p = 0; p < points; ++p) {
+          const float bx = kFootprintX[p] * h, by = kFootprintY[p] * h;
+          const float px = x[i] + bx * c - by * s, py = y[i] + bx * s + by * c;
+          const int ix = static_cast<int>(__builtin_floorf((px - in.grid.origin_x) * inv_res));
+          const int iy = static_cast<int>(__builtin_floorf((py - in.grid.origin_y) * inv_res));
           const bool inside = ix >= 0 && iy >= 0 && ix < gw && iy < gh;
           // Read every lane's cell (index 0 outside) and select after: a load under a condition
           // becomes a masked load, and the loop no longer vectorises with gathers.
@@ -204,7 +206,7 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
           const bool lethal = cell >= (p == 0 ? in.centre_crash_level : in.crash_level);
           centre = p == 0 && lethal ? 1.0f : centre;
           corner = p > 0 && lethal ? 1.0f : corner;
-          near += lethal || p == 0 ? 0.0f : cell;
+          near += lethal || p == 0 || p >= kCornerPoints ? 0.0f : cell;
         }
         if constexpr (kStops) {
           // Only a touch within the first crash_stop_steps, after a free step, stops the
@@ -225,6 +227,15 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
                               (in.r_v * uv * ev + in.r_w * uw * ew) + nominal;
         cost[i] += (q + control) * step_scale;
       }
+    };
+    // The whole perimeter where a touch stops the rollout, the corners after: later touches
+    // only pay (kernels.hpp), and the perimeter costs more lookups than the rest of a step.
+    const int perimeter_steps = kStops ? std::min(in.crash_stop_steps, in.horizon) : 0;
+    for (int k = 0; k < perimeter_steps; ++k) {
+      advance(std::integral_constant<int, kFootprintPoints>{}, k);
+    }
+    for (int k = perimeter_steps; k < in.horizon; ++k) {
+      advance(std::integral_constant<int, kCornerPoints>{}, k);
     }
     for (int i = 0; i < kLanes; ++i) {
       costs[m0 + i] = m0 + i < in.samples ? cost[i] : 3.0e38f;  // padding: never weighted

@@ -17,6 +17,16 @@ inline constexpr int primitive_rollouts(int speeds, bool pivots) {
   return speeds > 0 ? (speeds + (pivots ? 1 : 0)) * kPrimitiveTurns : 0;
 }
 
+/// The footprint's test points, body frame, in units of the half side: the centre, the four
+/// corners, then three more on each edge (a point every quarter side, so that an obstacle at
+/// least 0.15 m across that meets an edge of the padded 0.52 m square covers one of them).
+/// The paper's cost (crash_stop_steps 0) tests the first kCornerPoints, the stopping cost all.
+inline constexpr int kCornerPoints = 5, kFootprintPoints = 17;
+inline constexpr float kFootprintX[kFootprintPoints] = {
+    0, 1, 1, -1, -1, 1, 1, 1, 0.5f, 0, -0.5f, -1, -1, -1, -0.5f, 0, 0.5f};
+inline constexpr float kFootprintY[kFootprintPoints] = {
+    0, 1, -1, -1, 1, 0.5f, 0, -0.5f, -1, -1, -1, -0.5f, 0, 0.5f, 1, 1, 1};
+
 /// A cost grid for crash checks: cell (i, j) at [j * width + i], its cost in costmap_2d's units
 /// (254 lethal, 253 inscribed, 0 free or unknown).
 struct CrashGrid {
@@ -38,10 +48,9 @@ struct RolloutInputs {
   float q_x = 0, q_y = 0, q_yaw = 0;
   float q_distance = 0;  ///< times the distance to the goal, per step
   /// Crash model: the footprint is a square of side 2 footprint_half. A rollout step is a crash
-  /// when one of its corners lies on a cell >= crash_level, or its centre on a cell >=
-  /// centre_crash_level (the inscribed band, an obstacle within footprint_half of the centre).
-  /// An obstacle that meets an edge between two corners is then caught by the centre: one at
-  /// least 0.15 m wide gets at most 1.1 cm into the square unseen.
+  /// when one of its perimeter points (kFootprintX/Y) lies on a cell >= crash_level, or its
+  /// centre on a cell >= centre_crash_level (the inscribed band, an obstacle within
+  /// footprint_half of the centre).
   float crash_cost = 0, footprint_half = 0;
   float crash_level = 1;
   float centre_crash_level = 1;

@@ -212,7 +212,7 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   in.r_w = static_cast<float>(lambda / sigma_w);
   in.gamma_u = static_cast<float>(p.gamma_u());
   in.dt_scaled = p.dt_scaled_cost;
-  in.crash_stop_steps = static_cast<int>(std::lround(p.crash_stop_time / p.dt));
+  in.crash_stop_steps = crash_stop_steps();
   in.primitive_speeds = p.primitive_speeds;
   in.primitive_pivots = p.primitive_pivots;
   in.primitive_turn_steps = static_cast<int>(std::lround(p.primitive_turn_time / p.dt));
@@ -352,14 +352,17 @@ int Optimizer::first_touch(double x, double y, double yaw, const CrashMap& map,
                            int steps) const {
   const double h = params_.footprint_half + params_.footprint_padding;
   const float centre_level = centre_crash_level();
-  // The rollouts' crash model (kernels.hpp): four corners on lethal, the centre on inscribed.
-  auto hits = [&](double px, double py, double th) {
+  // The rollouts' crash model (kernels.hpp): the perimeter on lethal while a touch stops a
+  // rollout, the corners after; the centre on inscribed.
+  const int perimeter_steps = crash_stop_steps();
+  auto hits = [&](double px, double py, double th, int k) {
+    const int points = k < perimeter_steps ? kernels::kFootprintPoints : kernels::kCornerPoints;
     const double c = std::cos(th) * h, s = std::sin(th) * h;
-    const double fx[5] = {px, px + c - s, px + c + s, px - c + s, px - c - s};
-    const double fy[5] = {py, py + s + c, py + s - c, py - s - c, py - s + c};
-    for (int i = 0; i < 5; ++i) {
-      const int ix = static_cast<int>(std::floor((fx[i] - map.origin_x) / map.resolution));
-      const int iy = static_cast<int>(std::floor((fy[i] - map.origin_y) / map.resolution));
+    for (int i = 0; i < points; ++i) {
+      const double bx = kernels::kFootprintX[i], by = kernels::kFootprintY[i];
+      const double fx = px + bx * c - by * s, fy = py + bx * s + by * c;
+      const int ix = static_cast<int>(std::floor((fx - map.origin_x) / map.resolution));
+      const int iy = static_cast<int>(std::floor((fy - map.origin_y) / map.resolution));
       if (ix < 0 || iy < 0 || ix >= map.width || iy >= map.height) continue;
       const float cell = map.cells[static_cast<std::size_t>(iy) * map.width + ix];
       if (cell >= (i == 0 ? centre_level : params_.crash_level)) return true;
@@ -367,12 +370,12 @@ int Optimizer::first_touch(double x, double y, double yaw, const CrashMap& map,
     return false;
   };
   steps = std::min(steps, params_.horizon);
-  bool was_free = !hits(x, y, yaw);
+  bool was_free = !hits(x, y, yaw, 0);
   for (int k = 0; k < steps; ++k) {
     x += v[k] * std::cos(yaw) * params_.dt;
     y += v[k] * std::sin(yaw) * params_.dt;
     yaw += w[k] * params_.dt;
-    const bool hit = hits(x, y, yaw);
+    const bool hit = hits(x, y, yaw, k);
     if (hit && was_free) return k;
     was_free = was_free || !hit;
   }

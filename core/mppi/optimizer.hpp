@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -87,6 +88,9 @@ class Optimizer {
   /// The footprint's centre crashes on this cost: the inscribed band, or crash_level if lower.
   float centre_crash_level() const {
     return std::min(static_cast<float>(params_.crash_level), CrashMap::kInscribed);
+  }
+  int crash_stop_steps() const {
+    return static_cast<int>(std::lround(params_.crash_stop_time / params_.dt));
   }
   /// The first of the first `steps` steps at which the sequence (v, w) driven from (x, y, yaw)
   /// touches a crash cell after a free pose (the rollouts' crash model), or `steps` if none.

@@ -125,6 +125,46 @@ TEST(Kernels, APostBetweenTheCornersIsACrashThroughTheCentresInscribedBand) {
   }
 }
 
+// In a door the centre may stand in the inscribed band all along (the rollout never arms it): a
+// post that meets the front edge between a corner and the edge's middle is still a crash, through
+// the points along the edge.
+TEST(Kernels, APostOnAnEdgeIsACrashWhileTheCentreStandsInTheBand) {
+  constexpr int kSide = 40;  // 5 cm cells over [-1, 1)^2
+  auto cost_with = [](bool post) {
+    std::vector<float> grid(kSide * kSide, 0.f);
+    for (int j = 0; j < kSide; ++j) {
+      for (int i = 0; i < kSide; ++i) {
+        const double x = -1.0 + (i + 0.5) * 0.05, y = -1.0 + (j + 0.5) * 0.05;
+        const bool on_post = post && x > 0.25 && x < 0.40 && y > 0.05 && y < 0.20;
+        grid[j * kSide + i] = on_post ? 254.f : (std::abs(y) < 0.05 ? 253.f : 0.f);
+      }
+    }
+    std::vector<float> u_v(2, 0.5f), u_w(2, 0.f), dv(2 * kLanes, 0.f), dw(2 * kLanes, 0.f),
+        costs(kLanes);
+    RolloutInputs in;
+    in.samples = 1;
+    in.padded = kLanes;
+    in.horizon = 2;
+    in.dt = 0.1f;
+    in.u_v = u_v.data();
+    in.u_w = u_w.data();
+    in.dv = dv.data();
+    in.dw = dw.data();
+    in.x0 = -0.1f;  // the front edge at 0.21 m, then 0.26 m: on the post at the second step
+    in.crash_cost = 1000;
+    in.footprint_half = 0.26f;
+    in.crash_level = 254;
+    in.centre_crash_level = 253;
+    in.crash_stop_steps = 2;
+    in.grid = {grid.data(), kSide, kSide, -1, -1, 20};
+    in.max_v = 1.5f;
+    in.max_w = 2;
+    rollouts(in, 0, 1, costs.data());
+    return costs[0];
+  };
+  EXPECT_NEAR(cost_with(true) - cost_with(false), 1000.f, 1e-2);
+}
+
 TEST(Kernels, AStoppingCrashHoldsTheRolloutAtTheWallAndPaysEveryStepAfter) {
   const double control = 3 * 0.5 * 1.5 * 1.5;
   ThroughAWall paper(1);

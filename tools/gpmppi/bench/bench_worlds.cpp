@@ -122,6 +122,7 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
         Trial t{g.mission, c, o.first_seed + k,
                 fs::absolute(out + "/" + g.mission.name + "_" + c).string()};
         t.planner_params = o.planner_params;
+        t.costmap_params = o.costmap_params;
         trials.push_back(t);
         worlds.push_back(g);
       }
@@ -239,6 +240,8 @@ const bool kBenchWorlds = register_command("bench", "worlds", [](CLI::App& bench
   cmd->add_option("-o,--output", o->output, "folder (default out/worlds)");
   cmd->add_option("--planner", o->planner_params,
                   "extra planner params for every trial, as bench table1 takes them");
+  cmd->add_option("--costmap", o->costmap_params,
+                  "extra costmap params for every trial, as bench table1 takes them");
   return Command{cmd, [o] { return bench_worlds(*o, launch_dir()); }};
 });
 }  // namespace

@@ -21,6 +21,7 @@ struct WorldsOptions {
   int jobs = 1;
   std::string output;          ///< folder (default out/worlds beside launch_cfg)
   std::string planner_params;  ///< extra planner params for every trial, "key: value, ..."
+  std::string costmap_params;  ///< extra costmap params for every trial
 };
 
 int bench_worlds(const WorldsOptions& options, const std::string& launch_dir);
