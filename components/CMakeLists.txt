@@ -7,6 +7,7 @@ add_library(gpmppi_runtime STATIC
   runtime/params.cpp
   runtime/qos.cpp
   runtime/registry.cpp
+  runtime/ros2_discovery.cpp
   runtime/runtime.cpp
   runtime/security.cpp
   runtime/shm_cleaner.cpp)

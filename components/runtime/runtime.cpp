@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "config/enum_names.hpp"
+#include "ros2_discovery.hpp"
 
 namespace gpmppi::runtime {
 
@@ -34,7 +35,7 @@ SerializationCounts serialization_counts() {
 
 namespace {
 const config::EnumNames<Transport>& transport_names() {
-  static const config::EnumNames<Transport> names{"transport", {"loopback", "loopback-udp", "udp"}};
+  static const config::EnumNames<Transport> names{"transport", {"ros2", "loopback", "loopback-udp", "udp"}};
   return names;
 }
 }  // namespace
@@ -88,6 +89,43 @@ void configure_loopback(dds::DomainParticipantQos& qos, bool with_shm) {
   builtin.discovery_config.leaseDuration_announcementperiod = {1, 0};
 }
 
+// ROS 2 Jazzy's rmw_fastrtps for each range, except that LOCALHOST without static peers keeps
+// every socket on 127.0.0.1 (configure_loopback), and OFF does too, with nobody to announce to.
+void configure_ros2(dds::DomainParticipantQos& qos, const Ros2Discovery& discovery) {
+  const std::vector<std::string> peers = peer_addresses(discovery);
+  auto& builtin = qos.wire_protocol().builtin;
+  auto add_peer = [&](const std::string& address) {
+    Locator_t locator;
+    IPLocator::setIPv4(locator, address);
+    builtin.initialPeersList.push_back(locator);
+  };
+  switch (discovery.range) {
+    case DiscoveryRange::kOff:
+      configure_loopback(qos, true);
+      builtin.initialPeersList.clear();
+      break;
+    case DiscoveryRange::kLocalhost:
+      configure_loopback(qos, true);
+      if (peers.empty()) break;
+      // Peers on other hosts: listen on every interface, announce to this host and to them by
+      // unicast, never by multicast.
+      static_cast<rtps::UDPv4TransportDescriptor&>(*qos.transport().user_transports.back())
+          .interfaceWhiteList.clear();
+      builtin.metatrafficUnicastLocatorList.clear();
+      builtin.metatrafficUnicastLocatorList.push_back(Locator_t{});
+      for (const auto& p : peers) add_peer(p);
+      break;
+    case DiscoveryRange::kSubnet:
+      if (peers.empty()) break;
+      // Initial peers replace the multicast announcement unless it is listed too.
+      for (const auto& p : peers) add_peer(p);
+      add_peer("239.255.0.1");
+      break;
+    case DiscoveryRange::kSystemDefault:
+      break;
+  }
+}
+
 }  // namespace
 
 Runtime::Runtime(RuntimeOptions options) : options_(std::move(options)) {
@@ -111,6 +149,9 @@ Runtime::Runtime(RuntimeOptions options) : options_(std::move(options)) {
   qos.wire_protocol().builtin.typelookup_config.use_client = false;
   qos.wire_protocol().builtin.typelookup_config.use_server = false;
   switch (options_.transport) {
+    case Transport::kRos2:
+      configure_ros2(qos, read_ros2_discovery());
+      break;
     case Transport::kLoopback:
       configure_loopback(qos, true);
       break;

@@ -16,9 +16,9 @@ inline constexpr std::uint8_t kLethal = 254;
 inline constexpr std::uint8_t kUnknown = 255;
 
 struct InflationParams {
-  /// [m]: the planner's footprint_half (0.22) and footprint_padding (0.04); the planner counts
+  /// [m]: the planner's footprint_half (0.22) and footprint_padding (0.02); the planner counts
   /// the footprint's centre on this band a crash. The paper's is 0.22.
-  double inscribed_radius = 0.26;
+  double inscribed_radius = 0.24;
   /// [m]; the paper inflates by 0.22 m. Beyond the inscribed radius the cost decays (nav2's
   /// formula); the planner pays it as proximity, and crashes only within 0.22 m.
   double inflation_radius = 0.6;

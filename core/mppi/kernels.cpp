@@ -191,10 +191,11 @@ void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, floa
         // The perimeter crashes on a lethal cell, the centre within the inscribed band
         // (kernels.hpp, crash model); the corners pay the proximity cost.
         float corner = 0, centre = 0, near = 0;
+        const float hv = h + in.padding_per_speed * (v < 0 ? -v : v);
         // Unrolled, or the lane loop around it does not vectorise.
 #pragma GCC unroll 17
         for (int p = 0; p < points; ++p) {
-          const float bx = kFootprintX[p] * h, by = kFootprintY[p] * h;
+          const float bx = kFootprintX[p] * hv, by = kFootprintY[p] * hv;
           const float px = x[i] + bx * c - by * s, py = y[i] + bx * s + by * c;
           const int ix = static_cast<int>(__builtin_floorf((px - in.grid.origin_x) * inv_res));
           const int iy = static_cast<int>(__builtin_floorf((py - in.grid.origin_y) * inv_res));

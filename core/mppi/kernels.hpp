@@ -52,6 +52,7 @@ struct RolloutInputs {
   /// centre on a cell >= centre_crash_level (the inscribed band, an obstacle within
   /// footprint_half of the centre).
   float crash_cost = 0, footprint_half = 0;
+  float padding_per_speed = 0;  ///< the square's half side grows by this times the step's |v|
   float crash_level = 1;
   float centre_crash_level = 1;
   float proximity_cost = 0;  ///< per step and corner, times the cell's cost, below crash_level

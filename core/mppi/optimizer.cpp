@@ -197,6 +197,7 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
           : 1.0;
   in.proximity_cost = static_cast<float>(p.proximity_cost / CrashMap::kInscribed * fade);
   in.footprint_half = static_cast<float>(p.footprint_half + p.footprint_padding);
+  in.padding_per_speed = static_cast<float>(p.padding_per_speed);
   const bool has_map = map.width > 0 && map.height > 0 &&
                        map.cells.size() == static_cast<std::size_t>(map.width) * map.height;
   in.grid.cells = has_map ? map.cells.data() : empty_grid_.data();
@@ -355,9 +356,10 @@ int Optimizer::first_touch(double x, double y, double yaw, const CrashMap& map,
   // The rollouts' crash model (kernels.hpp): the perimeter on lethal while a touch stops a
   // rollout, the corners after; the centre on inscribed.
   const int perimeter_steps = crash_stop_steps();
-  auto hits = [&](double px, double py, double th, int k) {
+  auto hits = [&](double px, double py, double th, double speed, int k) {
     const int points = k < perimeter_steps ? kernels::kFootprintPoints : kernels::kCornerPoints;
-    const double c = std::cos(th) * h, s = std::sin(th) * h;
+    const double hv = h + params_.padding_per_speed * std::abs(speed);
+    const double c = std::cos(th) * hv, s = std::sin(th) * hv;
     for (int i = 0; i < points; ++i) {
       const double bx = kernels::kFootprintX[i], by = kernels::kFootprintY[i];
       const double fx = px + bx * c - by * s, fy = py + bx * s + by * c;
@@ -370,12 +372,12 @@ int Optimizer::first_touch(double x, double y, double yaw, const CrashMap& map,
     return false;
   };
   steps = std::min(steps, params_.horizon);
-  bool was_free = !hits(x, y, yaw, 0);
+  bool was_free = !hits(x, y, yaw, 0, 0);
   for (int k = 0; k < steps; ++k) {
     x += v[k] * std::cos(yaw) * params_.dt;
     y += v[k] * std::sin(yaw) * params_.dt;
     yaw += w[k] * params_.dt;
-    const bool hit = hits(x, y, yaw, k);
+    const bool hit = hits(x, y, yaw, v[k], k);
     if (hit && was_free) return k;
     was_free = was_free || !hit;
   }

@@ -71,11 +71,13 @@ struct MppiParams {
   /// centimetres of pose decided from cycle to cycle whether the gap beside a pillar could be
   /// driven through (MU1 RM seed 3).
   double crash_level = 254;
-  /// The rollouts' square is the footprint grown by this on every side (nav2's
-  /// footprint_padding): the corners-and-centre test on 5 cm cells (kernels.hpp) is a little short
-  /// of the episode's exact geometry, and unpadded plain MPPI clipped a cell's corner by 1.5 mm at
-  /// 1.2 m/s. The costmap's inscribed_radius is footprint_half + footprint_padding.
-  double footprint_padding = 0.04;  ///< [m]
+  /// The rollouts' square is the footprint grown on every side by footprint_padding (nav2's
+  /// footprint_padding) plus padding_per_speed times the step's |v|: what the robot drives departs
+  /// from the rollout that chose it more the faster it goes (unpadded, plain MPPI clipped a
+  /// cell's corner by 1.5 mm at 1.2 m/s), while a door 8 cm wider than the robot is threaded
+  /// slowly. The costmap's inscribed_radius is footprint_half + footprint_padding.
+  double footprint_padding = 0.02;  ///< [m]
+  double padding_per_speed = 0.02;  ///< [m per m/s]
   /// Below crash_level, each footprint point pays proximity_cost times its cell's cost as a
   /// fraction of the inscribed cost per step: the robot keeps away from walls instead of grazing
   /// them. Within approach_radius of the target it fades out linearly, to nothing at align_radius.
@@ -90,7 +92,7 @@ struct MppiParams {
   /// padded square, which neither the noise nor the primitives' arcs find. Off by default: with 2,
   /// the constrained fields went from 65 to 72 % but MU2 RM seed 20 drove a front corner 1 cm
   /// into a wall at 1 m/s (docs/constrained_fields.md, Results).
-  int way_rollouts = 0;
+  int way_rollouts = 2;
   double way_lookahead = 0.3;  ///< [m]
   /// A cell on the way costs its length times 1 + way_clearance * (its cost / 253): the way keeps
   /// to the middle of a gap.
@@ -145,6 +147,7 @@ struct MppiParams {
     v("primitive_pivots", primitive_pivots);
     v("crash_level", crash_level, in_above(0, 254));
     v("footprint_padding", footprint_padding, ge(0, "m"));
+    v("padding_per_speed", padding_per_speed, ge(0, "s"));
     v("proximity_cost", proximity_cost, ge(0));
     v("q_distance", q_distance, ge(0, "1/m"));
     v("primitive_turn_time", primitive_turn_time, ge(0, "s"));

@@ -15,6 +15,8 @@ void paper(MppiParams& m, GuidanceParams& g, EscapeParams& r) {
   m.primitive_pivots = false;
   m.crash_level = 1;  // any cell above 0
   m.footprint_padding = 0;
+  m.padding_per_speed = 0;
+  m.way_rollouts = 0;
   m.proximity_cost = 0;
   m.q_distance = 0;
   m.approach_radius = 0;

@@ -5,15 +5,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "costmap/inflation.hpp"
 #include "mppi/optimizer.hpp"
 #include "sim/world.hpp"
 
 namespace gpmppi::testing {
 
-/// Lethal within 2.5 cm of a box, the inscribed band to 0.26 m, nav2's decay to 0.6 m
-/// (core/costmap/inflation.hpp's defaults).
+/// Lethal within 2.5 cm of a box, then the costmap's inflation with its default params.
 inline mppi::CrashMap cost_map_of(const sim::World& world, double origin_x, double origin_y,
                                   int width, int height) {
+  const costmap::InflationParams inflation;
   mppi::CrashMap m;
   m.width = width;
   m.height = height;
@@ -30,11 +31,7 @@ inline mppi::CrashMap cost_map_of(const sim::World& world, double origin_x, doub
                                    std::max(std::abs(y - b.y) - b.sy / 2, 0.0)));
       }
       m.cells[static_cast<std::size_t>(j) * width + i] =
-          d <= 0.025
-              ? 254.f
-              : (d <= 0.26
-                     ? 253.f
-                     : (d <= 0.6 ? static_cast<float>(252 * std::exp(-3 * (d - 0.26))) : 0.f));
+          d <= 0.025 ? 254.f : static_cast<float>(costmap::inflation_cost(d, inflation));
     }
   }
   return m;

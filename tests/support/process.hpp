@@ -24,6 +24,16 @@ extern char** environ;
 
 namespace gpmppi::testing {
 
+// gpmppi's commands discover as ROS 2 nodes do, on the subnet unless told otherwise: every
+// process a test starts keeps to this host, whatever the shell that runs the tests says. A test
+// that wants more says so on its command line, inside network namespaces it makes.
+inline const bool kDiscoveryOnThisHost = [] {
+  setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST", 1);
+  unsetenv("ROS_STATIC_PEERS");
+  unsetenv("ROS_LOCALHOST_ONLY");
+  return true;
+}();
+
 /// A file's whole text ("" when it cannot be read).
 inline std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path);

@@ -13,64 +13,25 @@
 #include <fstream>
 
 #include "process.hpp"
+#include "two_hosts.hpp"
 
 namespace gpmppi {
 namespace {
 
 namespace fs = std::filesystem;
 using testing::Process;
+using testing::TwoHosts;
 
 const std::string kGpmppi = GPMPPI_BIN;
 const std::string kWorld = std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/maze1.yaml";
 constexpr int kDomain = 194;
 
-bool sh(const std::string& command) { return std::system(command.c_str()) == 0; }
-
-// Two namespaces named after this process, 10.231.0.1 and .2 on their veth ends; gone with it.
-class TwoHosts : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (geteuid() != 0 || !sh("ip netns list > /dev/null 2>&1")) {
-      GTEST_SKIP() << "needs root and iproute2's ip netns to make two hosts";
-    }
-    const std::string id = std::to_string(getpid() % 100000);
-    robot_ = "gpmppi_robot_" + id;
-    nav_ = "gpmppi_nav_" + id;
-    const std::string a = "gpv" + id + "a", b = "gpv" + id + "b";
-    made_ = sh("ip netns add " + robot_) && sh("ip netns add " + nav_);
-    ASSERT_TRUE(
-        made_ && sh("ip link add " + a + " type veth peer name " + b) &&
-        sh("ip link set " + a + " netns " + robot_) && sh("ip link set " + b + " netns " + nav_) &&
-        sh("ip -n " + robot_ + " addr add 10.231.0.1/24 dev " + a) &&
-        sh("ip -n " + nav_ + " addr add 10.231.0.2/24 dev " + b) &&
-        sh("ip -n " + robot_ + " link set " + a + " up") &&
-        sh("ip -n " + nav_ + " link set " + b + " up") &&
-        sh("ip -n " + robot_ + " link set lo up") && sh("ip -n " + nav_ + " link set lo up"))
-        << "could not make the two hosts";
-  }
-  void TearDown() override {
-    if (!robot_.empty()) sh("ip netns del " + robot_ + " 2>/dev/null");
-    if (!nav_.empty()) sh("ip netns del " + nav_ + " 2>/dev/null");
-  }
-  // One process entry of file on host ns, with a /dev/shm of its own. Each step execs the next,
-  // so the process id is gpmppi's.
-  std::vector<std::string> on(const std::string& ns, const std::string& file,
-                              const std::string& process) const {
-    return in(ns, "launch " + file + " --process " + process + " --transport udp --domain " +
-                      std::to_string(kDomain));
-  }
-  // gpmppi with args on host ns, with a /dev/shm of its own (or this machine's: two processes
-  // of one host share theirs, and Fast DDS uses it between them).
-  static std::vector<std::string> in(const std::string& ns, const std::string& args,
-                                     bool own_shm = true) {
-    if (!own_shm) return {"/bin/sh", "-c", "exec ip netns exec " + ns + " " + kGpmppi + " " + args};
-    return {"/bin/sh", "-c",
-            "exec ip netns exec " + ns + " unshare -m /bin/sh -c 'mount -t tmpfs tmpfs /dev/shm" +
-                " && exec " + kGpmppi + " " + args + "'"};
-  }
-  std::string robot_, nav_;
-  bool made_ = false;
-};
+// One process entry of file on host ns, with a /dev/shm of its own.
+std::vector<std::string> on(const std::string& ns, const std::string& file,
+                            const std::string& process) {
+  return TwoHosts::in(ns, kGpmppi + " launch " + file + " --process " + process +
+                              " --transport udp --domain " + std::to_string(kDomain));
+}
 
 TEST_F(TwoHosts, TheRobotReachesWithTheStackOnAnotherHostOverUdp) {
   const fs::path dir = testing::test_dir("gpmppi_two_hosts");
@@ -109,12 +70,12 @@ TEST_F(TwoHosts, ADefaultFastDdsParticipantAndTheLoopbackStackFindEachOther) {
   for (const bool stack_is_default : {true, false}) {
     const std::string tag = stack_is_default ? "stack_publishes" : "default_publishes";
     Process publisher(in(nav_,
-                         "launch " + demo + " --composed --duration 20" + domain +
+                         kGpmppi + " launch " + demo + " --composed --duration 20" + domain +
                              (stack_is_default ? "" : " --transport udp"),
                          false),
                       (dir / (tag + "_launch.log")).string());
     Process echo(in(nav_,
-                    "topic echo /cmd_vel -n 1 --duration 15" + domain +
+                    kGpmppi + " topic echo /cmd_vel -n 1 --duration 15" + domain +
                         (stack_is_default ? " --transport udp" : ""),
                     false),
                  (dir / (tag + "_echo.log")).string());

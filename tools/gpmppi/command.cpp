@@ -57,8 +57,14 @@ void add_domain_options(CLI::App* app, int& domain, std::string& transport) {
                   "DDS domain id (0..232; default GPMPPI_DOMAIN_ID, then ROS_DOMAIN_ID)")
       ->envname("GPMPPI_DOMAIN_ID")
       ->check(CLI::Range(0, 232));
-  app->add_option("--transport", transport, "loopback, loopback-udp or udp")
-      ->check(CLI::IsMember({"loopback", "loopback-udp", "udp"}));
+  add_transport_option(app, transport);
+}
+
+void add_transport_option(CLI::App* app, std::string& transport) {
+  app->add_option("--transport", transport,
+                  "ros2 (the default: discovery as a ROS 2 node, from ROS_AUTOMATIC_DISCOVERY_RANGE, "
+                  "ROS_STATIC_PEERS and ROS_LOCALHOST_ONLY), loopback, loopback-udp or udp")
+      ->check(CLI::IsMember({"ros2", "loopback", "loopback-udp", "udp"}));
 }
 
 int run_command_line(int argc, char** argv) {

@@ -33,5 +33,7 @@ std::string launch_dir();
 
 /// The --domain and --transport options every command that joins a domain has.
 void add_domain_options(CLI::App* app, int& domain, std::string& transport);
+/// --transport, as every command that joins a stack's domain takes it.
+void add_transport_option(CLI::App* app, std::string& transport);
 
 }  // namespace gpmppi::tools

@@ -210,7 +210,7 @@ TEST(Optimizer, SaysWhenTheBestPlanGoesThroughAWall) {
   add_box(wall, 1.5, -9, 1.7, 9);
   MppiParams p;
   p.crash_stop_time = 0;  // the paper's cost and footprint
-  p.footprint_padding = 0;
+  p.footprint_padding = p.padding_per_speed = 0;
   Optimizer through(p), open(p);
   bool blocked = false, blocked_open = false;
   for (int k = 0; k < 60; ++k) {

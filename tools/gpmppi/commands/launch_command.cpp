@@ -20,6 +20,7 @@
 #include "runtime/container.hpp"
 #include "runtime/launch_file.hpp"
 #include "runtime/registry.hpp"
+#include "runtime/ros2_discovery.hpp"
 #include "runtime/runtime.hpp"
 #include "runtime/shm_cleaner.hpp"
 #include "signals.hpp"
@@ -306,11 +307,26 @@ int launch(const LaunchOptions& options) {
     break;
   }
   if (options.domain) domain = *options.domain;
+  rt::Transport transport;
   try {
-    (void)rt::parse_transport(options.transport);
+    transport = rt::parse_transport(options.transport);
   } catch (const std::invalid_argument& e) {
     std::cerr << "--" << e.what() << "\n";
     return 2;
+  }
+  if (transport == rt::Transport::kRos2) {
+    const rt::Ros2Discovery discovery = rt::read_ros2_discovery();
+    try {
+      (void)rt::peer_addresses(discovery);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << e.what() << "\n";
+      return 2;
+    }
+    // Once, by the launcher; its children read the same environment.
+    if (!options.process) {
+      for (const auto& w : discovery.warnings) log("warning: " + w);
+      log("discovery: " + rt::describe(discovery) + " (ROS 2's variables; --transport chooses)");
+    }
   }
 
   try {
@@ -326,7 +342,7 @@ int launch(const LaunchOptions& options) {
     const auto before_probe = rt::fastdds_shm_names();
     rt::RuntimeOptions probe;
     probe.domain_id = domain;
-    probe.transport = rt::parse_transport(options.transport);
+    probe.transport = transport;
     probe.name = "gpmppi/launch_probe";
     std::vector<const rt::ProcessEntry*> all;
     for (const auto& p : file.processes) all.push_back(&p);
@@ -386,8 +402,7 @@ const bool kLaunch = register_command("", "launch", [](CLI::App& app) {
   cmd->add_option("--domain,-d", o->domain,
                   "DDS domain id, overrides the file and GPMPPI_DOMAIN_ID")
       ->check(CLI::Range(0, 232));
-  cmd->add_option("--transport", o->launch.transport, "loopback, loopback-udp or udp")
-      ->check(CLI::IsMember({"loopback", "loopback-udp", "udp"}));
+  add_transport_option(cmd, o->launch.transport);
   cmd->add_option("--duration", o->launch.duration, "stop after this many seconds (0: on SIGINT)");
   cmd->add_option("--mode", o->mode, "realtime or lockstep, overrides the file")
       ->check(CLI::IsMember({"realtime", "lockstep"}));

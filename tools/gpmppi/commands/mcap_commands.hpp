@@ -8,7 +8,7 @@ namespace gpmppi::tools {
 
 struct RecordOptions {
   int domain = 0;
-  std::string transport = "loopback";
+  std::string transport = "ros2";
   std::string output = "recording.mcap";
   std::vector<std::string> topics;  ///< empty with all false and regex empty: every topic
   bool all = false;
@@ -21,7 +21,7 @@ struct RecordOptions {
 
 struct PlayOptions {
   int domain = 0;
-  std::string transport = "loopback";
+  std::string transport = "ros2";
   std::string file;
   double rate = 1.0;
   bool loop = false;

@@ -22,6 +22,7 @@ int run_main_job(double duration) {
   LaunchOptions o;
   o.file = dir + launch_file_stem(mission, "gp_mppi_rm") + ".yaml";
   o.composed = true;
+  o.transport = "loopback";  // a self-contained simulation: nothing leaves this host
   o.duration = duration;
   const auto t0 = std::chrono::steady_clock::now();
   const int status = launch(o);

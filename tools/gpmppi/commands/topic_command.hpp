@@ -7,7 +7,7 @@ namespace gpmppi::tools {
 
 struct TopicOptions {
   int domain = 0;
-  std::string transport = "loopback";
+  std::string transport = "ros2";
   std::string topic;
   double wait = 2.0;    ///< list: seconds of discovery
   int count = 0;        ///< echo: stop after this many messages; 0 = until SIGINT
