@@ -3,7 +3,7 @@
 # inputs to the stack and the stack's outputs. After a change that is meant to change what the
 # stack does, make it again and say why in the commit. Record it with the default (portable,
 # x86-64-v3) build: its bytes then hold on every CPU of that level (docs/design.md, Determinism).
-#   build/tools/gpmppi/gpmppi launch tests/data/record_fixture.yaml --composed -d 9
+#   build/tools/gpmppi/gpmppi launch tests/data/record_fixture.yaml --composed -d 9 --transport loopback
 mode: lockstep
 processes:
   - name: nav
