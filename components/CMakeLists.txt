@@ -3,6 +3,7 @@ add_library(gpmppi_runtime STATIC
   runtime/clear_loan.cpp
   runtime/component.cpp
   runtime/container.cpp
+  runtime/input_watch.cpp
   runtime/launch_file.cpp
   runtime/params.cpp
   runtime/qos.cpp

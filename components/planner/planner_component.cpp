@@ -14,6 +14,7 @@
 #include "mppi/way.hpp"
 #include "planner/conversions.hpp"
 #include "runtime/diagnostics.hpp"
+#include "runtime/input_watch.hpp"
 #include "runtime/log.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/schedule.hpp"
@@ -346,18 +347,21 @@ void Planner::run() {
         char why[160];
         if (!target_goal) {
           if (!said_waiting_for_goal) {
-            log.say("waiting for a goal on %s (%d writers)", rt::topics::kGoal.name.data(),
-                    goal.matched_writers());
+            const int n = goal.matched_writers();
+            log.say("waiting for a goal on %s (%d publisher%s)",
+                    rt::ros_topic_name(std::string(rt::topics::kGoal.name)).c_str(), n,
+                    n == 1 ? "" : "s");
             said_waiting_for_goal = true;
           }
         } else {
           if (now - odom_received >= max_age) {
-            std::snprintf(why, sizeof why, "no odometry on %s within %.1f s (%d writers)",
-                          rt::topics::kOdom.name.data(), params_.max_input_age,
-                          odom.matched_writers());
+            std::snprintf(why, sizeof why, "no odometry on %s within %.1f s (%d publishers)",
+                          rt::ros_topic_name(std::string(rt::topics::kOdom.name)).c_str(),
+                          params_.max_input_age, odom.matched_writers());
           } else if (!has_map) {
-            std::snprintf(why, sizeof why, "no costmap yet on %s (%d writers)",
-                          rt::topics::kCostmap.name.data(), costmap.matched_writers());
+            std::snprintf(why, sizeof why, "no costmap yet on %s (%d publishers)",
+                          rt::ros_topic_name(std::string(rt::topics::kCostmap.name)).c_str(),
+                          costmap.matched_writers());
           } else {
             std::snprintf(why, sizeof why,
                           "the costmap is of a scan %.1f s old (max_input_age %.1f s)",

@@ -8,6 +8,7 @@
 
 #include "conversions.hpp"
 #include "ros2_bridge/standard_outputs.hpp"
+#include "runtime/input_watch.hpp"
 #include "runtime/log.hpp"
 #include "runtime/reader.hpp"
 #include "runtime/stamp.hpp"
@@ -140,6 +141,33 @@ struct Bridge final : rt::WorkerComponent {
   std::vector<Point> points;
   std::uint32_t seq = 0, goal_id = 0;
   rt::Log log{"ros2_bridge"};
+
+  // Refused inputs, for the watch: how many, and why the last.
+  struct Refused {
+    std::uint64_t count = 0;
+    std::string why;
+    void operator()(std::string reason) {
+      ++count;
+      why = std::move(reason);
+    }
+  };
+  Refused points_refused, pose_refused, goal_refused;
+  rt::InputWatch watch;
+  template <class T>
+  static rt::InputStatus status(const std::string& topic, const rt::Reader<T>& reader,
+                                const Refused& refused, bool once = false) {
+    return {rt::ros_topic_name(topic), rt::ros_type_name(reader.type_name()),
+            reader.matched_writers(), reader.received(), refused.count, refused.why, once};
+  }
+  // Says what the robot's inputs lack, by the names the launch file gave them.
+  void watch_inputs(bool tf_pose) {
+    const std::string line = watch.update(
+        rt::InputWatch::Clock::now(),
+        {status(points_name, points_in, points_refused),
+         tf_pose ? status(tf_name, tf_in, pose_refused) : status(odom_name, odom_in, pose_refused),
+         status(goal_name, goal_in, goal_refused, true)});
+    if (!line.empty()) log.say("%s", line.c_str());
+  }
 };
 }  // namespace
 
@@ -175,6 +203,7 @@ void Bridge::run() {
           }
           PoseSample pose;
           if (auto error = to_pose(t, pose)) {
+            pose_refused(*error);
             log("tf", tf_name + " " + params_.frame_id + " <- " + params_.base_frame + ": " +
                           *error + "; dropped");
             continue;
@@ -189,6 +218,7 @@ void Bridge::run() {
       odom_in.take([&](const nav_msgs::msg::Odometry& m, const rt::SampleMeta&) {
         gpmppi_msgs::msg::Odometry odom;
         if (auto error = to_internal(m, odom)) {
+          pose_refused(*error);
           return (void)log("odom", odom_name + ": " + *error + "; dropped");
         }
         add_pose({rt::to_ns(m.header().stamp()), odom.x(), odom.y(), odom.yaw()}, odom);
@@ -196,6 +226,7 @@ void Bridge::run() {
     goal_in.take([&](const geometry_msgs::msg::PoseStamped& m, const rt::SampleMeta&) {
       gpmppi_msgs::msg::Goal goal;
       if (auto error = to_internal(m, ++goal_id, goal)) {
+        goal_refused(*error);
         return (void)log("goal", goal_name + ": " + *error + "; ignored");
       }
       log.say("goal %u (%.2f, %.2f, %.2f rad)", goal.id(), goal.x(), goal.y(), goal.yaw());
@@ -204,6 +235,7 @@ void Bridge::run() {
     points_in.take_latest([&](const sensor_msgs::msg::PointCloud2& m, const rt::SampleMeta&) {
       CloudRead read;
       if (auto error = read_points(m, static_cast<std::size_t>(params_.max_points), points, read)) {
+        points_refused(*error);
         return (void)log("cloud", points_name + ": " + *error + "; dropped");
       }
       if (read.stride > 1) {
@@ -214,6 +246,7 @@ void Bridge::run() {
       const std::int64_t stamp = rt::to_ns(m.header().stamp());
       const std::optional<PoseSample> base = history.at(stamp, max_gap_ns);
       if (!base) {
+        points_refused("no base pose on " + pose_topic + " near its stamp");
         return (void)log("pose", points_name + ": no base pose on " + pose_topic + " within " +
                                      std::to_string(params_.max_pose_gap) +
                                      " s of the cloud's stamp (" + std::to_string(stamp * 1e-9) +
@@ -237,6 +270,7 @@ void Bridge::run() {
       c.clock(m.stamp());
       clock_out.write(c);
     });
+    watch_inputs(tf_pose);
   }
 }
 

@@ -77,6 +77,7 @@ class Reader {
         ++handled;
       }
     }
+    received_.fetch_add(static_cast<std::uint64_t>(handled), std::memory_order_relaxed);
     return handled;
   }
 
@@ -97,6 +98,7 @@ class Reader {
         SampleMeta meta{infos[i].source_timestamp.to_ns(), infos[i].sample_identity.writer_guid()};
         call_aligned(data[i], meta, handle);
         handled = true;
+        received_.fetch_add(1, std::memory_order_relaxed);
       } else {
         skipped_.fetch_add(1, std::memory_order_relaxed);
       }
@@ -105,6 +107,10 @@ class Reader {
   }
 
   std::uint64_t skipped() const { return skipped_.load(); }
+  /// Samples handed to a handler so far.
+  std::uint64_t received() const { return received_.load(); }
+  /// The topic's type as DDS names it (sensor_msgs::msg::dds_::PointCloud2_).
+  std::string type_name() const { return reader_->type().get_type_name(); }
   std::uint64_t lost() const { return listener_.lost.load(); }
   /// Writers found with incompatible QoS so far (each also printed).
   std::uint64_t incompatible_writers() const { return listener_.incompatible.load(); }
@@ -174,7 +180,7 @@ class Reader {
   Runtime& runtime_;
   Listener listener_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
-  std::atomic<std::uint64_t> skipped_{0};
+  std::atomic<std::uint64_t> skipped_{0}, received_{0};
 };
 
 }  // namespace gpmppi::runtime

@@ -250,7 +250,7 @@ TEST(PlannerComponent, RealtimeJudgesInputAgesByTheirStamps) {
   }
   planner->stop();
   const std::string err = ::testing::internal::GetCapturedStderr();
-  const std::string waiting = "planner: waiting for a goal on rt/gpmppi/goal (1 writers)";
+  const std::string waiting = "planner: waiting for a goal on /gpmppi/goal (1 publisher)";
   ASSERT_NE(err.find(waiting), std::string::npos) << err;
   EXPECT_EQ(err.find(waiting, err.find(waiting) + 1), std::string::npos) << err;
   EXPECT_NE(err.find("planner: the subgoal is 3.0 s old"), std::string::npos) << err;

@@ -9,6 +9,7 @@
 
 #include "process.hpp"
 #include "runtime/reader.hpp"
+#include "runtime/writer.hpp"
 
 namespace gpmppi {
 namespace {
@@ -236,6 +237,27 @@ TEST(LaunchSystem, ABenchRefusesBadExtraParamsBeforeAnyTrial) {
     EXPECT_NE(p.log().find("gpmppi bench table1: --planner: "), std::string::npos) << p.log();
     EXPECT_FALSE(fs::exists(out + "/forest1_mppi_1.yaml"));  // no trial was started
   }
+}
+
+TEST(LaunchSystem, TopicListMarksAReaderThatNoWriterMatchesInQos) {
+  constexpr int kDomain = 178;
+  namespace rt = gpmppi::runtime;
+  rt::RuntimeOptions options;
+  options.domain_id = kDomain;
+  rt::Runtime runtime(options);
+  // A best-effort goal writer (a sensor's QoS) before the stack's reliable goal reader.
+  rt::Writer<gpmppi_msgs::msg::Goal> writer(runtime, {"rt/gpmppi/goal", rt::QosProfile::kSensorData});
+  const std::string log = write_file("list.log", "");
+  auto list = [&] {
+    Process p({kGpmppi, "topic", "list", "--domain", std::to_string(kDomain), "--wait", "2"}, log);
+    p.wait();
+    return p.log();
+  };
+  EXPECT_EQ(list().find("no QoS match"), std::string::npos);  // no reader yet: nothing to match
+  rt::Reader<gpmppi_msgs::msg::Goal> reader(runtime, rt::topics::kGoal);
+  const std::string out = list();
+  EXPECT_NE(out.find("no QoS match: a reliable reader, best-effort writers"), std::string::npos)
+      << out;
 }
 
 TEST(LaunchSystem, TopicHzSaysNoNewMessagesOnceTheTopicStops) {

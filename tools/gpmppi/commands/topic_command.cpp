@@ -11,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <sstream>
 
 #include "command.hpp"
 #include "message_text.hpp"
@@ -55,34 +56,61 @@ int unknown_topic(const std::string& name) {
 }
 
 struct Discovery : dds::DomainParticipantListener {
+  // An endpoint's QoS as matching reads it: reliability, then durability (a reader that asks for
+  // either gets nothing from a writer that does not offer it).
+  struct Offer {
+    bool reliable = false, durable = false;
+  };
   struct Entry {
     std::string type;
-    int writers = 0;
-    int readers = 0;
+    std::map<std::string, Offer> writers, readers;  // by GUID
+    /// Why a reader here matches no writer, or "".
+    std::string mismatch() const {
+      for (const auto& [r, want] : readers) {
+        bool matched = writers.empty();
+        bool reliable_missing = false, durable_missing = false;
+        for (const auto& [w, offer] : writers) {
+          const bool reliable_ok = offer.reliable || !want.reliable;
+          const bool durable_ok = offer.durable || !want.durable;
+          reliable_missing |= !reliable_ok;
+          durable_missing |= !durable_ok;
+          matched |= reliable_ok && durable_ok;
+        }
+        if (!matched) {
+          return reliable_missing ? "a reliable reader, best-effort writers"
+                                  : "a transient-local reader, volatile writers";
+        }
+      }
+      return "";
+    }
   };
   void on_publisher_discovery(dds::DomainParticipant*,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
-    seen(info.info, &Entry::writers,
-         info.status == S::DISCOVERED_WRITER ? 1
-         : info.status == S::REMOVED_WRITER  ? -1
-                                             : 0);
+    seen(info.info, &Entry::writers, info.status == S::DISCOVERED_WRITER,
+         info.status == S::REMOVED_WRITER);
   }
   void on_subscriber_discovery(dds::DomainParticipant*,
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
-    seen(info.info, &Entry::readers,
-         info.status == S::DISCOVERED_READER ? 1
-         : info.status == S::REMOVED_READER  ? -1
-                                             : 0);
+    seen(info.info, &Entry::readers, info.status == S::DISCOVERED_READER,
+         info.status == S::REMOVED_READER);
   }
-  // A writer or reader of a topic came (+1) or went (-1).
+  // A writer or reader of a topic came or went.
   template <class Proxy>
-  void seen(const Proxy& endpoint, int Entry::*count, int change) {
+  void seen(const Proxy& endpoint, std::map<std::string, Offer> Entry::*side, bool came,
+            bool went) {
     std::lock_guard lock(mutex);
     auto& e = topics[endpoint.topicName().to_string()];
     e.type = endpoint.typeName().to_string();
-    e.*count += change;
+    std::ostringstream guid;
+    guid << endpoint.guid();
+    if (came) {
+      (e.*side)[guid.str()] = {
+          endpoint.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS,
+          endpoint.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS};
+    }
+    if (went) (e.*side).erase(guid.str());
   }
   std::mutex mutex;
   std::map<std::string, Entry> topics;
@@ -104,9 +132,11 @@ int topic_list(const TopicOptions& options) {
   std::size_t width = 0;
   for (const auto& [name, e] : discovery.topics) width = std::max(width, name.size());
   for (const auto& [name, e] : discovery.topics) {
-    std::printf("%-*s  %s  (%d publisher%s, %d subscriber%s)\n", static_cast<int>(width),
-                name.c_str(), e.type.c_str(), e.writers, e.writers == 1 ? "" : "s", e.readers,
-                e.readers == 1 ? "" : "s");
+    const std::size_t w = e.writers.size(), r = e.readers.size();
+    const std::string mismatch = e.mismatch();
+    std::printf("%-*s  %s  (%zu publisher%s, %zu subscriber%s)%s\n", static_cast<int>(width),
+                name.c_str(), e.type.c_str(), w, w == 1 ? "" : "s", r, r == 1 ? "" : "s",
+                mismatch.empty() ? "" : ("  no QoS match: " + mismatch).c_str());
   }
   return 0;
 }
