@@ -119,15 +119,21 @@ void ParamReader::adopt(const char* key, ParamReader& child) {
 std::vector<ParamError> ParamReader::finish() {
   if (map_ && map_.IsMap()) {
     for (const auto& entry : map_) {
-      // A complex key ({? [a, b] : 1}) is no parameter name: it is shown as "?".
-      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
-      if (!entry.first.IsScalar() || !known_.count(key)) {
-        std::string known;
-        for (const auto& k : known_) known += (known.empty() ? "" : ", ") + k;
+      if (entry.first.IsScalar() && known_.count(entry.first.Scalar())) continue;
+      std::string known;
+      for (const auto& k : known_) known += (known.empty() ? "" : ", ") + k;
+      const std::string value = entry.second.IsScalar() ? entry.second.Scalar() : "…";
+      if (entry.first.IsScalar()) {
         errors_.push_back({entry.first.Mark().line + 1,
-                           component_ + "." + key + " (" +
-                               (entry.second.IsScalar() ? entry.second.Scalar() : "…") +
+                           component_ + "." + entry.first.Scalar() + " (" + value +
                                ") must be one of the known parameters: " + known});
+      } else {
+        // A complex key ({? [a, b] : 1}): shown as written, since it names no parameter.
+        YAML::Emitter key;
+        key << YAML::Flow << entry.first;
+        errors_.push_back({entry.first.Mark().line + 1,
+                           component_ + ": the key " + key.c_str() + " (" + value +
+                               ") must be a parameter name, one of: " + known});
       }
     }
   }

@@ -270,12 +270,16 @@ void Reader::scan() {
       break;
     }
     if (op == kChunk) {
-      const std::string fixed = bytes(at + 9, std::min<std::uint64_t>(len, 8 * 3 + 4 + 4 + 16));
+      // The chunk's header up to its records' length, with a compression name of up to 16 bytes.
+      const std::string fixed = bytes(at + 9, std::min<std::uint64_t>(len, 8 * 3 + 4 + 4 + 16 + 8));
       Cursor c(fixed.data(), fixed.size(), at + 9);
       ChunkIndex ci;
       ci.message_start_time = c.le<std::uint64_t>("chunk");
       ci.message_end_time = c.le<std::uint64_t>("chunk");
       ci.uncompressed_size = c.le<std::uint64_t>("chunk");
+      c.le<std::uint32_t>("chunk crc");
+      ci.compression = c.str("chunk compression");
+      ci.compressed_size = c.le<std::uint64_t>("chunk records");
       ci.chunk_start_offset = at;
       ci.chunk_length = 9 + len;
       chunks_.push_back(ci);

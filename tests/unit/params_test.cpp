@@ -83,7 +83,8 @@ TEST(Params, AComplexKeyIsAnErrorNotACrash) {
   auto errors = parse("{? [a, b] : 1}", e);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].message,
-            "example.? (1) must be one of the known parameters: enabled, name, points, rate_hz");
+            "example: the key [a, b] (1) must be a parameter name, one of: enabled, name, points, "
+            "rate_hz");
 }
 
 TEST(Params, ValidateReportsEveryViolationOnItsLine) {

@@ -140,6 +140,14 @@ TEST(Mcap, KilledWriterLeavesItsCompleteChunksReadable) {
   EXPECT_EQ(got.size(), written.size() - last);
   for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].data, written[i].data) << i;
   EXPECT_EQ(r.statistics().message_count, got.size());
+  // Each recovered chunk says how it is compressed and how big it is, as the summary's index
+  // would (`gpmppi mcap info` prints them).
+  for (std::size_t i = 0; i + 1 < closed.chunk_indexes().size(); ++i) {
+    const auto& recovered = r.chunk_indexes().at(i);
+    EXPECT_EQ(recovered.compression, "zstd") << i;
+    EXPECT_EQ(recovered.compressed_size, closed.chunk_indexes()[i].compressed_size) << i;
+    EXPECT_EQ(recovered.uncompressed_size, closed.chunk_indexes()[i].uncompressed_size) << i;
+  }
   // The time range comes from the chunks' headers before any read: a player schedules from it.
   Reader fresh(path);
   EXPECT_EQ(fresh.statistics().message_start_time, got.front().log_time);
