@@ -1,4 +1,5 @@
 # DDS adapters: the runtime, then one folder per component.
+find_package(OpenSSL REQUIRED)  # the keystore's certificates, checked before a launch starts
 add_library(gpmppi_runtime STATIC
   runtime/clear_loan.cpp
   runtime/component.cpp
@@ -14,7 +15,7 @@ add_library(gpmppi_runtime STATIC
   runtime/shm_cleaner.cpp)
 target_include_directories(gpmppi_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_runtime PUBLIC gpmppi::msgs gpmppi::config fastrtps fastcdr yaml-cpp Threads::Threads
-                      PRIVATE gpmppi::flags)
+                      PRIVATE gpmppi::flags OpenSSL::Crypto)
 add_library(gpmppi::runtime ALIAS gpmppi_runtime)
 
 add_library(gpmppi_demo STATIC demo/cloud_source.cpp demo/cloud_follower.cpp)

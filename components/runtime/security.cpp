@@ -1,9 +1,15 @@
 #include "security.hpp"
 
+#include <openssl/pem.h>
+#include <openssl/x509.h>
+
 #include <algorithm>
+#include <cstdio>
+#include <ctime>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -37,6 +43,50 @@ std::string missing_enclave_file(const Security& security) {
       return "keystore " + security.keystore + ": enclave " + security.enclave + " has no " + f +
              " (make it with: gpmppi security init " + security.keystore + " --launch <file>)";
     }
+  }
+  return "";
+}
+
+namespace {
+
+struct X509Deleter {
+  void operator()(X509* x) const { X509_free(x); }
+};
+using X509Ptr = std::unique_ptr<X509, X509Deleter>;
+
+X509Ptr read_certificate(const fs::path& path) {
+  std::FILE* f = std::fopen(path.c_str(), "r");
+  if (f == nullptr) return nullptr;
+  X509Ptr cert(PEM_read_X509(f, nullptr, nullptr, nullptr));
+  std::fclose(f);
+  return cert;
+}
+
+std::string time_text(const ASN1_TIME* t) {
+  std::tm tm{};
+  if (ASN1_TIME_to_tm(t, &tm) != 1) return "?";
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S UTC", &tm);
+  return text;
+}
+
+}  // namespace
+
+std::string certificate_problem(const Security& security) {
+  const fs::path dir = enclave_dir(security);
+  const fs::path cert_path = dir / "cert.pem", ca_path = dir / "identity_ca.cert.pem";
+  const X509Ptr cert = read_certificate(cert_path), ca = read_certificate(ca_path);
+  if (!cert) return cert_path.string() + " is no PEM certificate";
+  if (!ca) return ca_path.string() + " is no PEM certificate";
+  if (X509_cmp_current_time(X509_get0_notAfter(cert.get())) < 0) {
+    return cert_path.string() + " expired on " + time_text(X509_get0_notAfter(cert.get()));
+  }
+  if (X509_cmp_current_time(X509_get0_notBefore(cert.get())) > 0) {
+    return cert_path.string() + " is not valid before " +
+           time_text(X509_get0_notBefore(cert.get()));
+  }
+  if (X509_verify(cert.get(), X509_get0_pubkey(ca.get())) != 1) {
+    return cert_path.string() + " is not signed by " + ca_path.string();
   }
   return "";
 }

@@ -44,6 +44,11 @@ const std::vector<std::string>& enclave_files();
 /// it, or "" when it has them all.
 std::string missing_enclave_file(const Security& security);
 
+/// What is wrong with the enclave's identity certificate (cert.pem), checked against the
+/// current time and its identity_ca.cert.pem, or "": not PEM, expired, not yet valid, or not
+/// signed by that CA. Fast DDS finds each of these only when the participant is made.
+std::string certificate_problem(const Security& security);
+
 /// Sets the authentication (PKI-DH), access-control and crypto (AES-GCM) plugins and the
 /// enclave's files on qos. Throws std::runtime_error with missing_enclave_file().
 void apply_security(const Security& security, eprosima::fastdds::dds::DomainParticipantQos& qos);

@@ -4,9 +4,12 @@
 // keystore's teleop identity can.
 #include <gtest/gtest.h>
 
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <thread>
 
 #include "process.hpp"
@@ -80,7 +83,19 @@ TEST_F(Security, AnUnauthenticatedParticipantNeitherSeesTheTopicsNorMovesTheRobo
     const int status = plain.wait(300s);
     ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << plain.log();
   }
-  rt::Runtime stranger(participant(kDomain, ""));
+  // What any participant can read of the stack's: its participants' user_data, sent in the clear.
+  struct Announced : eprosima::fastdds::dds::DomainParticipantListener {
+    void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                  eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+      std::lock_guard lock(mutex);
+      text += std::string(info.info.m_userData.begin(), info.info.m_userData.end()) + "\n";
+    }
+    std::mutex mutex;
+    std::string text;
+  } announced;
+  rt::RuntimeOptions stranger_options = participant(kDomain, "");
+  stranger_options.listener = &announced;
+  rt::Runtime stranger(stranger_options);
   rt::Writer<Twist> spin(stranger, rt::topics::kCmdVel);
   rt::Reader<gpmppi_msgs::msg::Odometry> odom(stranger, rt::topics::kOdom);
   std::atomic<bool> done{false};
@@ -95,6 +110,12 @@ TEST_F(Security, AnUnauthenticatedParticipantNeitherSeesTheTopicsNorMovesTheRobo
   });
   Process secure({kGpmppi, "launch", secure_.string(), "--domain", domain},
                  (dir_ / "secure.log").string());
+  // A tool without an identity hears nothing, and says why instead of exiting 0 in silence.
+  Process echo({kGpmppi, "topic", "echo", "/gpmppi/odom", "--duration", "5", "--domain", domain},
+               (dir_ / "echo.log").string());
+  const int echo_status = echo.wait(60s);
+  EXPECT_TRUE(WIFEXITED(echo_status) && WEXITSTATUS(echo_status) == 1) << echo.log();
+  EXPECT_NE(echo.log().find("no publisher matched"), std::string::npos) << echo.log();
   const int status = secure.wait(300s);
   done = true;
   attacker.join();
@@ -105,10 +126,28 @@ TEST_F(Security, AnUnauthenticatedParticipantNeitherSeesTheTopicsNorMovesTheRobo
   EXPECT_EQ(spin.matched_readers(), 0) << "the sim's cmd_vel reader matched the stranger";
   const std::string end = testing::episode_line(secure.log());
   EXPECT_EQ(end.rfind("sim: reached at", 0), 0u) << secure.log();
+  {
+    std::lock_guard lock(announced.mutex);
+    EXPECT_NE(announced.text.find("gpmppi_stack=secured;"), std::string::npos) << announced.text;
+    EXPECT_EQ(announced.text.find(" pid "), std::string::npos) << announced.text;
+  }
   const std::string plain_run = testing::read_file(dir_ / "plain.csv");
   EXPECT_FALSE(plain_run.empty());
   EXPECT_TRUE(plain_run == testing::read_file(dir_ / "secure.csv"))
       << "the secure run's trajectory differs from the run without security or stranger";
+}
+
+TEST_F(Security, ABadCertificateExitsTwoBeforeAnythingStarts) {
+  constexpr int kDomain = 180;
+  const fs::path cert = keystore_ / "enclaves" / "gpmppi" / "nav" / "cert.pem";
+  std::ofstream(cert) << "garbage\n";
+  Process launch({kGpmppi, "launch", secure_.string(), "--domain", std::to_string(kDomain)},
+                 (dir_ / "bad_cert.log").string());
+  const int status = launch.wait(60s);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << launch.log();
+  EXPECT_NE(launch.log().find(cert.string() + " is no PEM certificate"), std::string::npos)
+      << launch.log();
+  EXPECT_EQ(launch.log().find("started"), std::string::npos) << launch.log();
 }
 
 TEST_F(Security, AnIdentityWithoutTheCmdVelGrantCannotPublishItAndTeleopCan) {

@@ -44,6 +44,8 @@ std::string stack_id() {
   return std::string(host) + " pid " + (launcher ? launcher : std::to_string(::getpid()));
 }
 
+constexpr const char* kSecuredStack = "secured";
+
 constexpr auto kStopGrace = std::chrono::seconds(5);  // SIGTERM → SIGKILL
 
 void log(const std::string& line) { std::cerr << "[launch] " << line << std::endl; }
@@ -87,6 +89,10 @@ bool keystore_has_enclaves(const rt::LaunchFile& file, const std::vector<rt::Sec
       std::cerr << file.path << ": security." << missing << "\n";
       return false;
     }
+    if (const std::string problem = rt::certificate_problem(s); !problem.empty()) {
+      std::cerr << file.path << ": security: enclave " << s.enclave << ": " << problem << "\n";
+      return false;
+    }
   }
   return true;
 }
@@ -104,8 +110,10 @@ int run_in_process(const rt::LaunchFile& file, const std::vector<const rt::Proce
     ro.transport = rt::parse_transport(options.transport);
     ro.data_sharing = data_sharing;
     ro.name = "gpmppi/" + (entries.size() == 1 ? entries[0]->name : std::string("composed"));
-    ro.stack = stack_id();
     ro.security = security_of(file, entries);
+    // Participant data is announced in the clear even with DDS-Security: a secured stack says
+    // only that it is one.
+    ro.stack = ro.security.enabled() ? kSecuredStack : stack_id();
     rt::Runtime runtime(ro);
     const std::string base_dir = std::filesystem::path(file.path).parent_path().string();
     std::vector<std::unique_ptr<rt::Container>> containers;
@@ -359,7 +367,9 @@ int launch(const LaunchOptions& options) {
     }
     if (const std::string other = rt::find_running_stack(probe, kStackProbeWait); !other.empty()) {
       std::cerr << options.file << ": a gpmppi stack already runs on domain " << domain
-                << " (launched on " << other << "); stop it or choose another --domain\n";
+                << (other == kSecuredStack ? " (a secured one, which does not announce its host)"
+                                           : " (launched on " + other + ")")
+                << "; stop it or choose another --domain\n";
       return 2;
     }
     {

@@ -144,9 +144,15 @@ int topic_list(const TopicOptions& options) {
 namespace {
 
 // Runs a reader on the topic until a shutdown signal, the duration, or handle() returning false.
+// How a read ended: the most writers matched at once, and whether a signal ended it.
+struct ReadEnd {
+  int writers = 0;
+  bool interrupted = false;
+};
+
 template <class Spec, class Handle>
-void read_until_done(const TopicOptions& options, const Spec& spec, const char* role,
-                     Handle&& handle, std::function<void()> tick = {}) {
+ReadEnd read_until_done(const TopicOptions& options, const Spec& spec, const char* role,
+                        Handle&& handle, std::function<void()> tick = {}) {
   using T = typename Spec::Message;
   rt::Runtime runtime(
       observer_options(options.domain, options.transport, std::string("topic_") + role));
@@ -155,17 +161,23 @@ void read_until_done(const TopicOptions& options, const Spec& spec, const char* 
   const auto end = deadline_after(options.duration);
   auto next_tick = Clock::now() + std::chrono::seconds(1);
   bool done = false;
+  ReadEnd ended;
   while (!done && Clock::now() < end) {
     wakeup.wait_until(std::min({end, next_tick, Clock::now() + std::chrono::milliseconds(100)}));
     reader.take([&](const T& sample, const rt::SampleMeta& meta) {
       if (!done && !handle(sample, meta)) done = true;
     });
-    if (shutdown_requested(Clock::duration::zero())) break;
+    ended.writers = std::max(ended.writers, reader.matched_writers());
+    if (shutdown_requested(Clock::duration::zero())) {
+      ended.interrupted = true;
+      break;
+    }
     if (Clock::now() >= next_tick) {
       if (tick) tick();
       next_tick += std::chrono::seconds(1);
     }
   }
+  return ended;
 }
 
 }  // namespace
@@ -173,13 +185,24 @@ void read_until_done(const TopicOptions& options, const Spec& spec, const char* 
 int topic_echo(const TopicOptions& options) {
   const std::string name = dds_topic_name(options.topic);
   int printed = 0;
+  ReadEnd ended;
   const bool known = with_topic(name, [&](const auto& spec) {
-    read_until_done(options, spec, "echo", [&](const auto& sample, const rt::SampleMeta&) {
+    ended = read_until_done(options, spec, "echo", [&](const auto& sample, const rt::SampleMeta&) {
       std::cout << to_text(sample) << "\n---" << std::endl;
-      return options.count == 0 || ++printed < options.count;
+      ++printed;
+      return options.count == 0 || printed < options.count;
     });
   });
-  return known ? 0 : unknown_topic(name);
+  if (!known) return unknown_topic(name);
+  if (printed > 0 || ended.interrupted) return 0;
+  // Silence and status 0 read as "the topic is quiet"; say which of the two it was.
+  std::cerr << "gpmppi topic echo: nothing on " << name << " in " << options.duration << " s: "
+            << (ended.writers == 0
+                    ? "no publisher matched (on a domain with DDS-Security a participant without "
+                      "an identity of its CA is refused)"
+                    : std::to_string(ended.writers) + " publisher(s) matched, no message")
+            << "\n";
+  return 1;
 }
 
 int topic_hz(const TopicOptions& options) {
