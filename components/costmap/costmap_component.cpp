@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "costmap/conversions.hpp"
+#include "runtime/bounds.hpp"
 #include "runtime/diagnostics.hpp"
 #include "runtime/log.hpp"
 #include "runtime/reader.hpp"
@@ -154,7 +155,11 @@ void Costmap::run() {
       odom.take_latest([&](const gpmppi_msgs::msg::Odometry& o, const rt::SampleMeta&) {
         const float x = o.x(), y = o.y();
         const std::int64_t ns = rt::to_ns(o.stamp());
-        if (stats.cycles == 0 || !std::isfinite(x) || !std::isfinite(y)) return;
+        if (stats.cycles == 0) return;
+        // NaN fails both: a pose beyond physical bounds would move the window there.
+        if (!(std::abs(x) <= rt::kWorldExtent && std::abs(y) <= rt::kWorldExtent)) {
+          return (void)log("odom", "odometry beyond physical bounds refused; the window stays");
+        }
         project(mapper, x, y, params_.size_cells, inflation, inflator, map);
         publish(ns, scan_ns);
       });

@@ -126,18 +126,21 @@ TEST(CostmapComponent, InRealtimeTheWindowFollowsTheOdometryAndKeepsTheScansSour
   ASSERT_TRUE(got);
   EXPECT_EQ(got->first, 7);
   // Odometry of 8 s and 9 s, the robot 1 m further: the window moves, the source stays the scan.
+  // At 10 s an odometry beyond physical bounds is refused (the window stays), at 11 s a good one.
   std::vector<std::pair<std::int32_t, std::int32_t>> stamps;  // (stamp, source) in s
-  for (const std::int32_t sec : {8, 9}) {
+  for (const std::int32_t sec : {8, 9, 10, 11}) {
+    if (sec == 11) std::this_thread::sleep_for(300ms);  // the refused one had its chance
     odom.publish([&](gpmppi_msgs::msg::Odometry& o) {
       o.stamp().sec(sec);
       o.stamp().nanosec(0);
-      o.x(1);
+      o.x(sec == 10 ? 3e38f : 1.0f);
       o.y(0);
       o.yaw(0);
       o.linear_velocity(0);
       o.angular_velocity(0);
     });
-    for (int i = 0; i < 100 && (stamps.empty() || stamps.back().first != sec); ++i) {
+    for (int i = 0; i < 100 && sec != 10 && (stamps.empty() || stamps.back().first != sec);
+         ++i) {
       h.wakeup.wait_for(100ms);
       h.costmap.take([&](const gpmppi_msgs::msg::Costmap& m, const rt::SampleMeta&) {
         stamps.emplace_back(m.stamp().sec(), m.source_stamp().sec());
@@ -146,7 +149,8 @@ TEST(CostmapComponent, InRealtimeTheWindowFollowsTheOdometryAndKeepsTheScansSour
     }
   }
   component->stop();
-  EXPECT_EQ(stamps, (std::vector<std::pair<std::int32_t, std::int32_t>>{{8, 7}, {9, 7}}));
+  EXPECT_EQ(stamps,
+            (std::vector<std::pair<std::int32_t, std::int32_t>>{{8, 7}, {9, 7}, {11, 7}}));
 }
 
 TEST(CostmapComponent, SavesTheOctoMapOnRequestAsOctoMapReadsIt) {
