@@ -89,9 +89,8 @@ struct MppiParams {
   /// Rollouts after the primitives that follow the costmap's shortest way to the target (way.hpp)
   /// at 1 / (n + 1) .. n / (n + 1) of max_linear, toward a point way_lookahead ahead on it: in a
   /// field of clutter the only motions that gain thread doors a few centimetres wider than the
-  /// padded square, which neither the noise nor the primitives' arcs find. Off by default: with 2,
-  /// the constrained fields went from 65 to 72 % but MU2 RM seed 20 drove a front corner 1 cm
-  /// into a wall at 1 m/s (docs/constrained_fields.md, Results).
+  /// padded square, which neither the noise nor the primitives' arcs find
+  /// (docs/constrained_fields.md).
   int way_rollouts = 2;
   double way_lookahead = 0.3;  ///< [m]
   /// A cell on the way costs its length times 1 + way_clearance * (its cost / 253): the way keeps

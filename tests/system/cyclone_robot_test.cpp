@@ -2,9 +2,10 @@
 // for the robot's drivers. It turns the simulator's data into sensor_msgs/PointCloud2,
 // nav_msgs/Odometry, /tf, /tf_static and a geometry_msgs/PoseStamped goal, and forwards the
 // geometry_msgs/Twist it receives on /cmd_vel to the simulated base. The stack (ros2_bridge,
-// costmap, perception, planner) sees only those standard topics, in realtime, on the default
-// loopback transport, and drives the base to the MU1 goal; the robot reads the OccupancyGrid and
-// Path the stack sends back and the test checks their values.
+// costmap, perception, planner) sees only those standard topics, in realtime, both sides on their
+// default discovery (in a network namespace the test makes, so no packet leaves this machine),
+// and drives the base to the MU1 goal; the robot reads the OccupancyGrid and Path the stack sends
+// back and the test checks their values. Needs root (ip netns); skipped without it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,24 +16,16 @@
 #include <sstream>
 
 #include "process.hpp"
+#include "two_hosts.hpp"
 
 namespace gpmppi {
 namespace {
 
 namespace fs = std::filesystem;
 using testing::Process;
+using testing::TwoHosts;
 
 constexpr int kDomain = 197;
-
-// Cyclone on loopback only, with the peer 127.0.0.1 (docs/ros2.md, Discovery on one host), deep
-// socket buffers for the simulator's 1 MiB clouds.
-constexpr const char* kCycloneConfig =
-    "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface address=\"127.0.0.1\"/>"
-    "</Interfaces><AllowMulticast>false</AllowMulticast></General>"
-    "<Internal><SocketReceiveBufferSize min=\"8MB\"/></Internal>"
-    "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
-    "<MaxAutoParticipantIndex>31</MaxAutoParticipantIndex>"
-    "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
 
 // "key=value key=value ..." of the robot's summary line.
 std::map<std::string, std::string> fields_of(const std::string& log) {
@@ -53,8 +46,7 @@ std::pair<double, double> pair_of(const std::string& s) {
   return {std::atof(s.substr(0, comma).c_str()), std::atof(s.substr(comma + 1).c_str())};
 }
 
-TEST(CycloneRobot, StandardTopicsAloneDriveTheSimulatedBaseToTheGoal) {
-  setenv("CYCLONEDDS_URI", kCycloneConfig, 1);
+TEST_F(TwoHosts, AStandardRobotOnCyclonesDefaultsDrivesTheSimulatedBaseToTheGoal) {
   const fs::path dir = testing::test_dir("gpmppi_cyclone_robot");
   const fs::path file = dir / "robot.yaml";
   // The simulator publishes under /sim/* only, as Gazebo would before its ROS plugins; the
@@ -77,11 +69,16 @@ TEST(CycloneRobot, StandardTopicsAloneDriveTheSimulatedBaseToTheGoal) {
       << "      - {type: perception, params: {inducing_points: 400, mode: fixed}}\n"
       << "      - {type: planner, params: {controller: gp_mppi_rm}}\n";
 
-  Process robot({CYCLONE_ROBOT, std::to_string(kDomain), "0.385"}, (dir / "robot.log").string());
+  // Both on their defaults, on a host of their own with an interface besides lo, as a robot has:
+  // Cyclone without CYCLONEDDS_URI, the stack without --transport or a ROS_* variable.
+  Process robot(in(nav_, "env -u CYCLONEDDS_URI " + std::string(CYCLONE_ROBOT) + " " +
+                             std::to_string(kDomain) + " 0.385"),
+                (dir / "robot.log").string());
   ASSERT_TRUE(testing::eventually([&] { return robot.log().find("ready") != std::string::npos; },
                                   std::chrono::seconds(20)))
       << robot.log();
-  Process stack({GPMPPI_BIN, "launch", file.string(), "--domain", std::to_string(kDomain)},
+  Process stack(in(nav_, "env -u ROS_AUTOMATIC_DISCOVERY_RANGE " + std::string(GPMPPI_BIN) +
+                             " launch " + file.string() + " --domain " + std::to_string(kDomain)),
                 (dir / "stack.log").string());
   const int status = stack.wait(std::chrono::seconds(300));
   robot.signal(SIGTERM);
