@@ -337,6 +337,29 @@ TEST(Ros2Bridge, WithPoseSourceTfTheCloudIsPlacedByOdomToBaseLinkOnTf) {
   bridge->stop();
 }
 
+// A robot whose LiDAR driver is up but silent, with no odometry and no goal yet: the bridge names
+// what it waits for, by the configured names and their ROS 2 types, then that the clouds came.
+TEST(Ros2Bridge, SaysWhatItsInputsLackByTheirRosNames) {
+  constexpr int kDomain = 179;
+  rt::Runtime stack(options(kDomain, "stack"));
+  rt::Runtime robot(options(kDomain, "robot"));
+  rt::Writer<sensor_msgs::msg::PointCloud2> lidar(
+      robot, {"rt/velodyne_points", rt::QosProfile::kSensorData});
+  rt::Context context{stack, rt::Mode::kRealtime, "test", ""};
+  auto bridge = BridgeComponent::make(context, BridgeComponent::Params{});
+  StderrToFile err(testing::test_dir("gpmppi_bridge_watch") / "stderr.txt");
+  bridge->start();
+  ASSERT_TRUE(lidar.wait_for_readers(1, 10s));
+  const std::string waiting =
+      "ros2_bridge: waiting for /velodyne_points (sensor_msgs/msg/PointCloud2): 1 publisher, no "
+      "data yet; /odom (nav_msgs/msg/Odometry): no publisher; /goal_pose "
+      "(geometry_msgs/msg/PoseStamped): no publisher\n";
+  EXPECT_TRUE(testing::eventually([&] { return err.text().find(waiting) != std::string::npos; },
+                                  15s))
+      << err.text();
+  bridge->stop();
+}
+
 TEST(Ros2Bridge, AQosMismatchIsNamedOnBothSides) {
   constexpr int kDomain = 192;
   rt::Runtime stack(options(kDomain, "stack"));
