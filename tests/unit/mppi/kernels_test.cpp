@@ -84,44 +84,52 @@ struct ThroughAWall : OneBlock {
   }
 };
 
+// One rollout of `steps` steps at speed v from (x0, 0) over a 40 x 40 grid of 5 cm cells on
+// [-1, 1)^2, whose cell at (x, y) costs cost(x, y); the footprint's half side h. Its cost.
+template <class Cost>
+float one_rollout(double x0, float v, int steps, float h, int crash_stop_steps, Cost&& cost) {
+  constexpr int kSide = 40;
+  std::vector<float> grid(kSide * kSide, 0.f);
+  for (int j = 0; j < kSide; ++j) {
+    for (int i = 0; i < kSide; ++i) {
+      grid[j * kSide + i] = cost(-1.0 + (i + 0.5) * 0.05, -1.0 + (j + 0.5) * 0.05);
+    }
+  }
+  std::vector<float> u_v(steps, v), u_w(steps, 0.f), dv(steps * kLanes, 0.f),
+      dw(steps * kLanes, 0.f), costs(kLanes);
+  RolloutInputs in;
+  in.samples = 1;
+  in.padded = kLanes;
+  in.horizon = steps;
+  in.dt = 0.1f;
+  in.u_v = u_v.data();
+  in.u_w = u_w.data();
+  in.dv = dv.data();
+  in.dw = dw.data();
+  in.x0 = static_cast<float>(x0);
+  in.goal_x = v == 0 ? static_cast<float>(x0) : 0.f;
+  in.crash_cost = 1000;
+  in.footprint_half = h;
+  in.crash_level = 254;
+  in.centre_crash_level = 253;
+  in.crash_stop_steps = crash_stop_steps;
+  in.grid = {grid.data(), kSide, kSide, -1, -1, 20};
+  in.max_v = 1.5f;
+  in.max_w = 2;
+  rollouts(in, 0, 1, costs.data());
+  return costs[0];
+}
+
 // A 0.15 m post meets the front edge between the left corner and the edge's middle: no corner is
 // on it, but it lies within the inscribed radius of the centre, which the inflation marks 253.
 TEST(Kernels, APostBetweenTheCornersIsACrashThroughTheCentresInscribedBand) {
-  constexpr int kSide = 40;  // 5 cm cells over [-1, 1)^2
-  std::vector<float> grid(kSide * kSide, 0.f);
-  auto centre = [](int i) { return -1.0 + (i + 0.5) * 0.05; };
-  const double post_x0 = 0.20, post_x1 = 0.35, post_y0 = 0.05, post_y1 = 0.20;
-  for (int j = 0; j < kSide; ++j) {
-    for (int i = 0; i < kSide; ++i) {
-      const double x = centre(i), y = centre(j);
-      const double dx = std::max({post_x0 - x, 0.0, x - post_x1});
-      const double dy = std::max({post_y0 - y, 0.0, y - post_y1});
-      const double d = std::hypot(dx, dy);
-      grid[j * kSide + i] = d == 0 ? 254.f : (d <= 0.22 ? 253.f : 0.f);
-    }
-  }
+  auto post = [](double x, double y) {
+    const double dx = std::max({0.20 - x, 0.0, x - 0.35}), dy = std::max({0.05 - y, 0.0, y - 0.20});
+    const double d = std::hypot(dx, dy);
+    return d == 0 ? 254.f : (d <= 0.22 ? 253.f : 0.f);
+  };
   for (const double x0 : {0.0, -0.12}) {  // the square meets the post, then stands 10 cm short
-    std::vector<float> u_v(1, 0.f), u_w(1, 0.f), dv(kLanes, 0.f), dw(kLanes, 0.f), costs(kLanes);
-    RolloutInputs in;
-    in.samples = 1;
-    in.padded = kLanes;
-    in.horizon = 1;
-    in.dt = 0.1f;
-    in.u_v = u_v.data();
-    in.u_w = u_w.data();
-    in.dv = dv.data();
-    in.dw = dw.data();
-    in.x0 = static_cast<float>(x0);
-    in.goal_x = static_cast<float>(x0);
-    in.crash_cost = 1000;
-    in.footprint_half = 0.22f;
-    in.crash_level = 254;
-    in.centre_crash_level = 253;
-    in.grid = {grid.data(), kSide, kSide, -1, -1, 20};
-    in.max_v = 1.5f;
-    in.max_w = 2;
-    rollouts(in, 0, 1, costs.data());
-    EXPECT_EQ(costs[0], x0 == 0 ? 1000.f : 0.f) << x0;
+    EXPECT_EQ(one_rollout(x0, 0, 1, 0.22f, 0, post), x0 == 0 ? 1000.f : 0.f) << x0;
   }
 }
 
@@ -129,40 +137,16 @@ TEST(Kernels, APostBetweenTheCornersIsACrashThroughTheCentresInscribedBand) {
 // post that meets the front edge between a corner and the edge's middle is still a crash, through
 // the points along the edge.
 TEST(Kernels, APostOnAnEdgeIsACrashWhileTheCentreStandsInTheBand) {
-  constexpr int kSide = 40;  // 5 cm cells over [-1, 1)^2
-  auto cost_with = [](bool post) {
-    std::vector<float> grid(kSide * kSide, 0.f);
-    for (int j = 0; j < kSide; ++j) {
-      for (int i = 0; i < kSide; ++i) {
-        const double x = -1.0 + (i + 0.5) * 0.05, y = -1.0 + (j + 0.5) * 0.05;
-        const bool on_post = post && x > 0.25 && x < 0.40 && y > 0.05 && y < 0.20;
-        grid[j * kSide + i] = on_post ? 254.f : (std::abs(y) < 0.05 ? 253.f : 0.f);
-      }
-    }
-    std::vector<float> u_v(2, 0.5f), u_w(2, 0.f), dv(2 * kLanes, 0.f), dw(2 * kLanes, 0.f),
-        costs(kLanes);
-    RolloutInputs in;
-    in.samples = 1;
-    in.padded = kLanes;
-    in.horizon = 2;
-    in.dt = 0.1f;
-    in.u_v = u_v.data();
-    in.u_w = u_w.data();
-    in.dv = dv.data();
-    in.dw = dw.data();
-    in.x0 = -0.1f;  // the front edge at 0.21 m, then 0.26 m: on the post at the second step
-    in.crash_cost = 1000;
-    in.footprint_half = 0.26f;
-    in.crash_level = 254;
-    in.centre_crash_level = 253;
-    in.crash_stop_steps = 2;
-    in.grid = {grid.data(), kSide, kSide, -1, -1, 20};
-    in.max_v = 1.5f;
-    in.max_w = 2;
-    rollouts(in, 0, 1, costs.data());
-    return costs[0];
+  auto door = [](bool post) {
+    return [post](double x, double y) {
+      const bool on_post = post && x > 0.25 && x < 0.40 && y > 0.05 && y < 0.20;
+      return on_post ? 254.f : (std::abs(y) < 0.05 ? 253.f : 0.f);
+    };
   };
-  EXPECT_NEAR(cost_with(true) - cost_with(false), 1000.f, 1e-2);
+  // The front edge at 0.21 m, then 0.26 m: on the post at the second step.
+  EXPECT_NEAR(one_rollout(-0.1, 0.5f, 2, 0.26f, 2, door(true)) -
+                  one_rollout(-0.1, 0.5f, 2, 0.26f, 2, door(false)),
+              1000.f, 1e-2);
 }
 
 TEST(Kernels, AStoppingCrashHoldsTheRolloutAtTheWallAndPaysEveryStepAfter) {
