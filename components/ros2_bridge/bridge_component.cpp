@@ -156,8 +156,13 @@ struct Bridge final : rt::WorkerComponent {
   template <class T>
   static rt::InputStatus status(const std::string& topic, const rt::Reader<T>& reader,
                                 const Refused& refused, bool once = false) {
-    return {rt::ros_topic_name(topic), rt::ros_type_name(reader.type_name()),
-            reader.matched_writers(), reader.received(), refused.count, refused.why, once};
+    return {rt::ros_topic_name(topic),
+            rt::ros_type_name(reader.type_name()),
+            reader.matched_writers(),
+            reader.received(),
+            refused.count,
+            refused.why,
+            once};
   }
   // Says what the robot's inputs lack, by the names the launch file gave them.
   void watch_inputs(bool tf_pose) {

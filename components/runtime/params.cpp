@@ -124,16 +124,16 @@ std::vector<ParamError> ParamReader::finish() {
       for (const auto& k : known_) known += (known.empty() ? "" : ", ") + k;
       const std::string value = entry.second.IsScalar() ? entry.second.Scalar() : "…";
       if (entry.first.IsScalar()) {
-        errors_.push_back({entry.first.Mark().line + 1,
-                           component_ + "." + entry.first.Scalar() + " (" + value +
-                               ") must be one of the known parameters: " + known});
+        errors_.push_back(
+            {entry.first.Mark().line + 1, component_ + "." + entry.first.Scalar() + " (" + value +
+                                              ") must be one of the known parameters: " + known});
       } else {
         // A complex key ({? [a, b] : 1}): shown as written, since it names no parameter.
         YAML::Emitter key;
         key << YAML::Flow << entry.first;
-        errors_.push_back({entry.first.Mark().line + 1,
-                           component_ + ": the key " + key.c_str() + " (" + value +
-                               ") must be a parameter name, one of: " + known});
+        errors_.push_back(
+            {entry.first.Mark().line + 1, component_ + ": the key " + key.c_str() + " (" + value +
+                                              ") must be a parameter name, one of: " + known});
       }
     }
   }

@@ -19,6 +19,10 @@ std::string trimmed(const std::string& s) {
 
 }  // namespace
 
+Ros2Discovery read_ros2_discovery() {
+  return read_ros2_discovery([](const char* name) -> const char* { return std::getenv(name); });
+}
+
 Ros2Discovery read_ros2_discovery(const std::function<const char*(const char*)>& env) {
   auto value = [&](const char* name) {
     const char* v = env(name);
@@ -72,8 +76,8 @@ std::vector<std::string> peer_addresses(const Ros2Discovery& discovery) {
     hints.ai_family = AF_INET;
     addrinfo* found = nullptr;
     if (getaddrinfo(peer.c_str(), nullptr, &hints, &found) != 0 || found == nullptr) {
-      throw std::invalid_argument("ROS_STATIC_PEERS: " + peer + " is no IPv4 address or host name " +
-                                  "that resolves");
+      throw std::invalid_argument("ROS_STATIC_PEERS: " + peer +
+                                  " is no IPv4 address or host name " + "that resolves");
     }
     char text[INET_ADDRSTRLEN] = {};
     inet_ntop(AF_INET, &reinterpret_cast<sockaddr_in*>(found->ai_addr)->sin_addr, text,

@@ -3,7 +3,6 @@
 // default of `gpmppi launch` and the tools beside it): ROS_AUTOMATIC_DISCOVERY_RANGE,
 // ROS_STATIC_PEERS and ROS_LOCALHOST_ONLY, read as ROS 2 Jazzy's rcl reads them (docs/ros2.md).
 
-#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
@@ -11,9 +10,9 @@
 namespace gpmppi::runtime {
 
 enum class DiscoveryRange {
-  kOff,        ///< no other process (participants in this one still meet)
-  kLocalhost,  ///< this host: shared memory and 127.0.0.1, plus the static peers
-  kSubnet,     ///< multicast on every interface, plus the static peers (ROS 2's default)
+  kOff,            ///< no other process (participants in this one still meet)
+  kLocalhost,      ///< this host: shared memory and 127.0.0.1, plus the static peers
+  kSubnet,         ///< multicast on every interface, plus the static peers (ROS 2's default)
   kSystemDefault,  ///< Fast DDS's own defaults or XML profile, untouched
 };
 
@@ -23,11 +22,9 @@ struct Ros2Discovery {
   std::vector<std::string> warnings;      ///< values read and not used, and why
 };
 
-/// Reads the three variables through `env` (std::getenv by default).
-Ros2Discovery read_ros2_discovery(
-    const std::function<const char*(const char*)>& env = [](const char* name) {
-      return static_cast<const char*>(std::getenv(name));
-    });
+/// Reads the three variables from the environment, or through env (a test's).
+Ros2Discovery read_ros2_discovery();
+Ros2Discovery read_ros2_discovery(const std::function<const char*(const char*)>& env);
 
 /// The static peers' IPv4 addresses, host names resolved; throws std::invalid_argument naming
 /// the first that does not resolve.

@@ -35,7 +35,8 @@ SerializationCounts serialization_counts() {
 
 namespace {
 const config::EnumNames<Transport>& transport_names() {
-  static const config::EnumNames<Transport> names{"transport", {"ros2", "loopback", "loopback-udp", "udp"}};
+  static const config::EnumNames<Transport> names{"transport",
+                                                  {"ros2", "loopback", "loopback-udp", "udp"}};
   return names;
 }
 }  // namespace

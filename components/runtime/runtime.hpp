@@ -58,8 +58,8 @@ Endpoint subscribes(const Spec& spec) {
 inline Endpoint subscribes(const char* key) { return {Endpoint::kSubscribe, key}; }
 /// Which network a participant uses.
 enum class Transport {
-  kRos2,         ///< as a ROS 2 node: ROS_AUTOMATIC_DISCOVERY_RANGE and friends (ros2_discovery.hpp)
-  kLoopback,     ///< shared memory + UDP on 127.0.0.1 only, unicast discovery (tests, one host)
+  kRos2,      ///< as a ROS 2 node: ROS_AUTOMATIC_DISCOVERY_RANGE and friends (ros2_discovery.hpp)
+  kLoopback,  ///< shared memory + UDP on 127.0.0.1 only, unicast discovery (tests, one host)
   kLoopbackUdp,  ///< UDP on 127.0.0.1 only, no shared-memory transport (benchmarks)
   kUdp,          ///< Fast DDS's built-in transports on every interface (several hosts)
 };

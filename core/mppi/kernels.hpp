@@ -20,12 +20,13 @@ inline constexpr int primitive_rollouts(int speeds, bool pivots) {
 /// The footprint's test points, body frame, in units of the half side: the centre, the four
 /// corners, then three more on each edge (a point every quarter side, so that an obstacle at
 /// least 0.15 m across that meets an edge of the padded 0.52 m square covers one of them).
-/// The paper's cost (crash_stop_steps 0) tests the first kCornerPoints, the stopping cost all.
+/// The paper's cost (crash_stop_steps 0) tests the first kCornerPoints; the stopping cost tests
+/// all of them in the steps where a touch stops a rollout.
 inline constexpr int kCornerPoints = 5, kFootprintPoints = 17;
-inline constexpr float kFootprintX[kFootprintPoints] = {
-    0, 1, 1, -1, -1, 1, 1, 1, 0.5f, 0, -0.5f, -1, -1, -1, -0.5f, 0, 0.5f};
-inline constexpr float kFootprintY[kFootprintPoints] = {
-    0, 1, -1, -1, 1, 0.5f, 0, -0.5f, -1, -1, -1, -0.5f, 0, 0.5f, 1, 1, 1};
+inline constexpr float kFootprintX[kFootprintPoints] = {0, 1,     1,  -1, -1, 1,     1, 1,   0.5f,
+                                                        0, -0.5f, -1, -1, -1, -0.5f, 0, 0.5f};
+inline constexpr float kFootprintY[kFootprintPoints] = {0,  1,  -1,    -1, 1,    0.5f, 0, -0.5f, -1,
+                                                        -1, -1, -0.5f, 0,  0.5f, 1,    1, 1};
 
 /// A cost grid for crash checks: cell (i, j) at [j * width + i], its cost in costmap_2d's units
 /// (254 lethal, 253 inscribed, 0 free or unknown).

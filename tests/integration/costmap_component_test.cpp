@@ -139,8 +139,7 @@ TEST(CostmapComponent, InRealtimeTheWindowFollowsTheOdometryAndKeepsTheScansSour
       o.linear_velocity(0);
       o.angular_velocity(0);
     });
-    for (int i = 0; i < 100 && sec != 10 && (stamps.empty() || stamps.back().first != sec);
-         ++i) {
+    for (int i = 0; i < 100 && sec != 10 && (stamps.empty() || stamps.back().first != sec); ++i) {
       h.wakeup.wait_for(100ms);
       h.costmap.take([&](const gpmppi_msgs::msg::Costmap& m, const rt::SampleMeta&) {
         stamps.emplace_back(m.stamp().sec(), m.source_stamp().sec());
@@ -149,8 +148,7 @@ TEST(CostmapComponent, InRealtimeTheWindowFollowsTheOdometryAndKeepsTheScansSour
     }
   }
   component->stop();
-  EXPECT_EQ(stamps,
-            (std::vector<std::pair<std::int32_t, std::int32_t>>{{8, 7}, {9, 7}, {11, 7}}));
+  EXPECT_EQ(stamps, (std::vector<std::pair<std::int32_t, std::int32_t>>{{8, 7}, {9, 7}, {11, 7}}));
 }
 
 TEST(CostmapComponent, SavesTheOctoMapOnRequestAsOctoMapReadsIt) {

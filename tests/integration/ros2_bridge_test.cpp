@@ -354,8 +354,8 @@ TEST(Ros2Bridge, SaysWhatItsInputsLackByTheirRosNames) {
       "ros2_bridge: waiting for /velodyne_points (sensor_msgs/msg/PointCloud2): 1 publisher, no "
       "data yet; /odom (nav_msgs/msg/Odometry): no publisher; /goal_pose "
       "(geometry_msgs/msg/PoseStamped): no publisher\n";
-  EXPECT_TRUE(testing::eventually([&] { return err.text().find(waiting) != std::string::npos; },
-                                  15s))
+  EXPECT_TRUE(
+      testing::eventually([&] { return err.text().find(waiting) != std::string::npos; }, 15s))
       << err.text();
   bridge->stop();
 }

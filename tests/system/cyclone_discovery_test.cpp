@@ -2,8 +2,8 @@
 // default configuration (no CYCLONEDDS_URI), as rmw_cyclonedds makes one, finds the stack on its
 // defaults (no --transport, no ROS_* variable) on the same host and across a veth pair; with
 // ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST the other host does not find it; ROS_STATIC_PEERS joins
-// two LOCALHOST hosts. The hosts are network namespaces the test makes (tests/support/two_hosts.hpp),
-// so no packet leaves this machine.
+// two LOCALHOST hosts. The hosts are network namespaces the test makes
+// (tests/support/two_hosts.hpp), so no packet leaves this machine.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -34,8 +34,8 @@ Process stack_on(const std::string& ns, const std::string& ros_env, const fs::pa
 
 // Cyclone's subscriber takes one cloud and one command within 30 s, or exits 1.
 Process cyclone_on(const std::string& ns, const fs::path& log) {
-  return Process(TwoHosts::in(ns, "env -u CYCLONEDDS_URI " + std::string(CYCLONE_SUBSCRIBER) +
-                                      " " + std::to_string(kDomain)),
+  return Process(TwoHosts::in(ns, "env -u CYCLONEDDS_URI " + std::string(CYCLONE_SUBSCRIBER) + " " +
+                                      std::to_string(kDomain)),
                  log.string());
 }
 
@@ -71,12 +71,14 @@ TEST_F(TwoHosts, LocalhostKeepsTheStackFromTheOtherHost) {
 
 TEST_F(TwoHosts, StaticPeersJoinTwoLocalhostHosts) {
   const fs::path dir = testing::test_dir("gpmppi_static_peers");
-  Process stack = stack_on(nav_, "ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_STATIC_PEERS=10.231.0.1",
-                           dir / "stack.log");
-  Process echo(TwoHosts::in(robot_, "env ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST "
-                                    "ROS_STATIC_PEERS=10.231.0.2 " +
-                                        kGpmppi + " topic echo /cmd_vel -n 1 --duration 30" +
-                                        " --domain " + std::to_string(kDomain)),
+  Process stack =
+      stack_on(nav_, "ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_STATIC_PEERS=10.231.0.1",
+               dir / "stack.log");
+  Process echo(TwoHosts::in(robot_,
+                            "env ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST "
+                            "ROS_STATIC_PEERS=10.231.0.2 " +
+                                kGpmppi + " topic echo /cmd_vel -n 1 --duration 30" + " --domain " +
+                                std::to_string(kDomain)),
                (dir / "echo.log").string());
   const int status = echo.wait(std::chrono::seconds(45));
   stack.signal(SIGINT);

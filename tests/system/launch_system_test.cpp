@@ -246,7 +246,8 @@ TEST(LaunchSystem, TopicListMarksAReaderThatNoWriterMatchesInQos) {
   options.domain_id = kDomain;
   rt::Runtime runtime(options);
   // A best-effort goal writer (a sensor's QoS) before the stack's reliable goal reader.
-  rt::Writer<gpmppi_msgs::msg::Goal> writer(runtime, {"rt/gpmppi/goal", rt::QosProfile::kSensorData});
+  rt::Writer<gpmppi_msgs::msg::Goal> writer(runtime,
+                                            {"rt/gpmppi/goal", rt::QosProfile::kSensorData});
   const std::string log = write_file("list.log", "");
   auto list = [&] {
     Process p({kGpmppi, "topic", "list", "--domain", std::to_string(kDomain), "--wait", "2"}, log);

@@ -4,9 +4,8 @@
 // keystore's teleop identity can.
 #include <gtest/gtest.h>
 
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
-
 #include <atomic>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -85,8 +84,9 @@ TEST_F(Security, AnUnauthenticatedParticipantNeitherSeesTheTopicsNorMovesTheRobo
   }
   // What any participant can read of the stack's: its participants' user_data, sent in the clear.
   struct Announced : eprosima::fastdds::dds::DomainParticipantListener {
-    void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
-                                  eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    void on_participant_discovery(
+        eprosima::fastdds::dds::DomainParticipant*,
+        eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
       std::lock_guard lock(mutex);
       text += std::string(info.info.m_userData.begin(), info.info.m_userData.end()) + "\n";
     }

@@ -5,6 +5,8 @@
 // with Fast DDS's default transports and discovery (as rmw_fastrtps, humble's and jazzy's default,
 // makes one) and the stack on its default loopback transport find each other. Needs root (ip
 // netns); skipped without it, saying so.
+#include "two_hosts.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -13,7 +15,6 @@
 #include <fstream>
 
 #include "process.hpp"
-#include "two_hosts.hpp"
 
 namespace gpmppi {
 namespace {

@@ -73,9 +73,9 @@ TEST_F(Certificate, EachProblemIsNamedWithItsFile) {
   const std::string cert = (enclave_ / "cert.pem").string();
   EXPECT_EQ(problem_with(make_cert(key_, ca_key_, -7200, -3600)).rfind(cert + " expired on ", 0),
             0u);
-  EXPECT_EQ(problem_with(make_cert(key_, ca_key_, 3600, 7200))
-                .rfind(cert + " is not valid before ", 0),
-            0u);
+  EXPECT_EQ(
+      problem_with(make_cert(key_, ca_key_, 3600, 7200)).rfind(cert + " is not valid before ", 0),
+      0u);
   EVP_PKEY* stranger = make_key();
   EXPECT_EQ(problem_with(make_cert(key_, stranger, -60, 3600)),
             cert + " is not signed by " + (enclave_ / "identity_ca.cert.pem").string());

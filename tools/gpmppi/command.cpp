@@ -61,9 +61,10 @@ void add_domain_options(CLI::App* app, int& domain, std::string& transport) {
 }
 
 void add_transport_option(CLI::App* app, std::string& transport) {
-  app->add_option("--transport", transport,
-                  "ros2 (the default: discovery as a ROS 2 node, from ROS_AUTOMATIC_DISCOVERY_RANGE, "
-                  "ROS_STATIC_PEERS and ROS_LOCALHOST_ONLY), loopback, loopback-udp or udp")
+  app->add_option(
+         "--transport", transport,
+         "ros2 (the default: discovery as a ROS 2 node, from ROS_AUTOMATIC_DISCOVERY_RANGE, "
+         "ROS_STATIC_PEERS and ROS_LOCALHOST_ONLY), loopback, loopback-udp or udp")
       ->check(CLI::IsMember({"ros2", "loopback", "loopback-udp", "udp"}));
 }
 

@@ -11,7 +11,7 @@ struct LaunchOptions {
   bool composed = false;               ///< everything in this process
   std::optional<int> domain;           ///< overrides GPMPPI_DOMAIN_ID and the file
   std::optional<std::string> process;  ///< run only this entry (how the launcher starts children)
-  std::string transport = "ros2";  ///< ros2, loopback, loopback-udp or udp
+  std::string transport = "ros2";      ///< ros2, loopback, loopback-udp or udp
   double duration = 0;                 ///< stop after this many seconds; 0 = until SIGINT/SIGTERM
   std::optional<std::string> mode;     ///< realtime or lockstep: overrides the file
 };

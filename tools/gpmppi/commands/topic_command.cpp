@@ -106,9 +106,8 @@ struct Discovery : dds::DomainParticipantListener {
     std::ostringstream guid;
     guid << endpoint.guid();
     if (came) {
-      (e.*side)[guid.str()] = {
-          endpoint.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS,
-          endpoint.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS};
+      (e.*side)[guid.str()] = {endpoint.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS,
+                               endpoint.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS};
     }
     if (went) (e.*side).erase(guid.str());
   }

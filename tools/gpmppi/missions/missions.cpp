@@ -208,8 +208,9 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
 int spawn_launch(const std::string& yaml, int domain, const std::string& log,
                  const std::vector<std::string>& extra) {
   // A trial is a self-contained simulation: its discovery stays on this host.
-  std::vector<std::string> args{"gpmppi",   "launch",      yaml, "--composed", "--domain",
-                                std::to_string(domain), "--transport", "loopback"};
+  std::vector<std::string> args{"gpmppi",      "launch",   yaml,
+                                "--composed",  "--domain", std::to_string(domain),
+                                "--transport", "loopback"};
   args.insert(args.end(), extra.begin(), extra.end());
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
