@@ -54,6 +54,15 @@ namespace {
 // Sampled rollouts each Plan carries for pictures (Plan.idl).
 constexpr int kShownRollouts = 32;
 
+namespace plan_terms = gpmppi_msgs::msg::Plan_Constants;
+static_assert(plan_terms::TERMS == mppi::kernels::kTerms &&
+              plan_terms::GOAL == mppi::kernels::kGoal &&
+              plan_terms::DISTANCE == mppi::kernels::kDistance &&
+              plan_terms::COLLISION == mppi::kernels::kCollision &&
+              plan_terms::INSCRIBED == mppi::kernels::kInscribed &&
+              plan_terms::PROXIMITY == mppi::kernels::kProximity &&
+              plan_terms::CONTROL == mppi::kernels::kControl);
+
 // The controller decides the sampler; every other optimiser parameter comes from the file.
 mppi::MppiParams optimizer_params(mppi::MppiParams m, mppi::Controller controller) {
   m.sampler = mppi::sampler_of(controller);
@@ -181,6 +190,7 @@ struct Planner final : rt::WorkerComponent {
     mppi::Mode mode = mppi::Mode::kDirect;
     double mean_speed = 0;
     mppi::Target target{};
+    mppi::kernels::TermCosts terms{}, lethal_share{};
     bool planned = false;
     if (pose && target_goal && has_map && inputs_fresh) {
       const double d = std::hypot(target_goal->x - pose->x, target_goal->y - pose->y);
@@ -207,6 +217,8 @@ struct Planner final : rt::WorkerComponent {
         if (r.reset) refuse("a non-finite optimiser update (the optimiser reset)");
         v = r.v;
         w = r.omega;
+        terms = r.terms;
+        lethal_share = r.lethal_share;
         planned = true;
       }
     }
@@ -250,6 +262,8 @@ struct Planner final : rt::WorkerComponent {
           p.rollouts()[i].y(rollouts[i][1]);
           p.rollouts()[i].yaw(rollouts[i][2]);
         }
+        std::copy(terms.begin(), terms.end(), p.term_costs().begin());
+        std::copy(lethal_share.begin(), lethal_share.end(), p.lethal_share().begin());
       });
     }
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();

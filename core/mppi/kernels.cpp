@@ -110,148 +110,243 @@ float exp_poly(float x) { return exp_f(x); }
 
 namespace {
 
-// kStops is a template parameter so that the paper's cost keeps a loop without the latches.
-template <bool kStops>
-void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, float* costs) {
-  const float dt = in.dt, h = in.footprint_half;
-  const float lim_v = in.max_v, lim_w = in.max_w;
-  const float set_v = in.clamp_factor * lim_v, set_w = in.clamp_factor * lim_w;
-  const float inv_res = in.grid.inv_resolution;
-  const int gw = in.grid.width, gh = in.grid.height;
-  const float* grid = in.grid.cells;
-  const float step_scale = in.dt_scaled ? dt : 1.0f;
+// The rollout cost, one named term per function (kernels.hpp, Term): each gives one step's cost
+// of one lane, its weight a field of RolloutInputs named after the MppiParams field.
+#define GPMPPI_TERM [[gnu::always_inline]] inline
+
+// kGoal: Q on the error to the target, q_x e_x^2 + q_y e_y^2 + q_yaw e_yaw^2 [1/m^2, 1/rad^2].
+GPMPPI_TERM float goal_term(const RolloutInputs& in, float ex, float ey, float th) {
+  float eth = th - in.goal_yaw;
+  eth -= kTwoPi * rint_f(eth * (1.0f / kTwoPi));
+  return in.q_x * ex * ex + in.q_y * ey * ey + in.q_yaw * eth * eth;
+}
+
+// kDistance: q_distance times the distance to the target [1/m].
+GPMPPI_TERM float distance_term(const RolloutInputs& in, float ex, float ey) {
+  return in.q_distance * __builtin_sqrtf(ex * ex + ey * ey);
+}
+
+// kProximity: proximity_cost times the corners' cells below crash_level, as a fraction of the
+// inscribed cost [per corner and step].
+GPMPPI_TERM float proximity_term(const RolloutInputs& in, float near) {
+  return near * in.proximity_cost;
+}
+
+// kControl: the control cost of the noise actually applied (ev, ew) about the nominal (uv, uw),
+// R = lambda / sigma per channel; `nominal` is its part that is the same for every rollout.
+GPMPPI_TERM float control_term(const RolloutInputs& in, float uv, float uw, float ev, float ew,
+                               float nominal) {
+  return in.gamma_u * (in.r_v * ev * ev + in.r_w * ew * ew) +
+         (in.r_v * uv * ev + in.r_w * uw * ew) + nominal;
+}
+
+// What the footprint's first `points` test points stand on: body (a perimeter point on a cell
+// >= crash_level), band (the centre on a cell >= centre_crash_level) and near (the corners' cells
+// below crash_level, summed), for the square of half side hv at (x, y) facing (c, s).
+struct Footprint {
+  float body, band, near;
+};
+template <int kPoints>
+GPMPPI_TERM Footprint probe(const RolloutInputs& in, float x, float y, float c, float s, float hv) {
+  const CrashGrid& g = in.grid;
+  Footprint f{0, 0, 0};
+  // Unrolled, or the lane loop around it does not vectorise.
+#pragma GCC unroll 17
+  for (int p = 0; p < kPoints; ++p) {
+    const float bx = kFootprintX[p] * hv, by = kFootprintY[p] * hv;
+    const float px = x + bx * c - by * s, py = y + bx * s + by * c;
+    const int ix = static_cast<int>(__builtin_floorf((px - g.origin_x) * g.inv_resolution));
+    const int iy = static_cast<int>(__builtin_floorf((py - g.origin_y) * g.inv_resolution));
+    const bool inside = ix >= 0 && iy >= 0 && ix < g.width && iy < g.height;
+    // Read every lane's cell (index 0 outside) and select after: a load under a condition
+    // becomes a masked load, and the loop no longer vectorises with gathers.
+    const float read = g.cells[inside ? iy * g.width + ix : 0];
+    const float cell = inside ? read : 0.0f;
+    const bool lethal = cell >= (p == 0 ? in.centre_crash_level : in.crash_level);
+    f.band = p == 0 && lethal ? 1.0f : f.band;
+    f.body = p > 0 && lethal ? 1.0f : f.body;
+    f.near += lethal || p == 0 || p >= kCornerPoints ? 0.0f : cell;
+  }
+  return f;
+}
+
+// The state of a block's kLanes rollouts. Floats, not bools: a bool array in the lane loop stops
+// GCC from vectorising it.
+struct Lanes {
+  float x[kLanes], y[kLanes], th[kLanes], cost[kLanes];
+  // Motion primitives: rollouts 1..primitive_rollouts() hold a fixed speed and turn rate.
+  float primitive[kLanes], prim_v[kLanes], prim_w[kLanes], prim_start[kLanes], prim_stop[kLanes];
+  float crashed[kLanes], armed[kLanes], crashed_body[kLanes];  // the crash latch (kStops)
+  float hit_body[kLanes], hit_band[kLanes];  // paid the crash cost for the body, the band
+  float term[kTerms][kLanes];                // per-term costs (kRecord)
+};
+
+void start_lanes(const RolloutInputs& in, int m0, Lanes& l) {
   const int primitives = primitive_rollouts(in.primitive_speeds, in.primitive_pivots);
+  const float lim_v = in.max_v, lim_w = in.max_w;
+  for (int i = 0; i < kLanes; ++i) {
+    l.x[i] = in.x0;
+    l.y[i] = in.y0;
+    l.th[i] = in.yaw0;
+    l.cost[i] = 0;
+    const int j = m0 + i - 1;
+    const bool is_primitive = j >= 0 && j < primitives;
+    l.primitive[i] = is_primitive ? 1.0f : 0.0f;
+    const int level = is_primitive ? j / kPrimitiveTurns : 0;
+    const int turn = is_primitive ? j % kPrimitiveTurns : kPrimitiveTurns / 2;
+    const bool pivot = level == in.primitive_speeds;
+    const float speeds = static_cast<float>(in.primitive_speeds > 0 ? in.primitive_speeds : 1);
+    l.prim_v[i] = lim_v * static_cast<float>(pivot ? 1 : level) / speeds;
+    l.prim_w[i] = lim_w * static_cast<float>(turn - kPrimitiveTurns / 2) /
+                  static_cast<float>(kPrimitiveTurns / 2);
+    l.prim_start[i] = pivot ? static_cast<float>(in.primitive_turn_steps) : 0.0f;
+    l.prim_stop[i] =
+        l.prim_start[i] + (l.prim_v[i] > 0 ? in.primitive_reach / (l.prim_v[i] * in.dt) : 0.0f);
+    l.crashed[i] = l.armed[i] = l.crashed_body[i] = l.hit_body[i] = l.hit_band[i] = 0;
+    for (int t = 0; t < kTerms; ++t) l.term[t][i] = 0;
+  }
+}
+
+// Step k of the block at m0, testing the first kPoints footprint points. kStops: a touch within
+// crash_stop_steps stops a rollout (a template parameter, so that the paper's cost keeps a loop
+// without the latch); kRecord: the per-term costs are kept.
+template <bool kStops, bool kRecord, int kPoints>
+[[gnu::always_inline]] inline void advance(const RolloutInputs& in, int m0, int k, Lanes& l) {
+  const float dt = in.dt, lim_v = in.max_v, lim_w = in.max_w;
+  const float set_v = in.clamp_factor * lim_v, set_w = in.clamp_factor * lim_w;
+  const float step_scale = in.dt_scaled ? dt : 1.0f;
+  const float uv = in.u_v[k], uw = in.u_w[k];
+  float* dvk = in.dv + static_cast<std::size_t>(k) * in.padded + m0;
+  float* dwk = in.dw + static_cast<std::size_t>(k) * in.padded + m0;
+  const float nominal = 0.5f * (in.r_v * uv * uv + in.r_w * uw * uw);
+#pragma GCC ivdep
+  for (int i = 0; i < kLanes; ++i) {
+    float v = uv + dvk[i], w = uw + dwk[i];
+    v = v > lim_v ? set_v : (v < -lim_v ? -set_v : v);
+    w = w > lim_w ? set_w : (w < -lim_w ? -set_w : w);
+    const bool held = l.primitive[i] > 0;
+    const float kf = static_cast<float>(k);
+    const bool moving = kf >= l.prim_start[i] && kf < l.prim_stop[i];
+    v = held ? (moving ? l.prim_v[i] : 0.0f) : v;
+    w = held ? (k < in.primitive_turn_steps ? l.prim_w[i] : 0.0f) : w;
+    const float ev = v - uv, ew = w - uw;  // the noise actually applied
+    dvk[i] = ev;
+    dwk[i] = ew;
+    float s, c;
+    sincos_f(l.th[i], s, c);
+    const float go = kStops ? 1.0f - l.crashed[i] : 1.0f;  // a crashed rollout stays where it hit
+    if constexpr (kStops) {
+      l.x[i] += go * (v * c * dt);
+      l.y[i] += go * (v * s * dt);
+      l.th[i] += go * (w * dt);
+    } else {
+      l.x[i] += v * c * dt;
+      l.y[i] += v * s * dt;
+      l.th[i] += w * dt;
+    }
+    sincos_f(l.th[i], s, c);
+    const float ex = l.x[i] - in.goal_x, ey = l.y[i] - in.goal_y;
+    const float goal = goal_term(in, ex, ey, l.th[i]);
+    const float distance = distance_term(in, ex, ey);
+    const float hv = in.footprint_half + in.padding_per_speed * (v < 0 ? -v : v);
+    const Footprint f = probe<kPoints>(in, l.x[i], l.y[i], c, s, hv);
+    // kCollision and kInscribed: crash_cost per step on the body's or the band's touch.
+    float body, band;
+    if constexpr (kStops) {
+      // Only a touch within the first crash_stop_steps, after a free step, stops the rollout:
+      // one that starts in contact pays while in contact and may leave, and a touch later on
+      // pays per step, as in the paper. The centre's band counts only once the rollout has been
+      // clear: a robot standing in a gap that the 5 cm cells make look narrower than it is may
+      // drive on through it. A stopped rollout pays for the touch that stopped it.
+      const float band_armed = f.band * l.armed[i];
+      const float hit = f.body > band_armed ? f.body : band_armed;
+      const float touch = k < in.crash_stop_steps ? hit * l.armed[i] : 0.0f;
+      const float was_crashed = l.crashed[i];
+      l.crashed[i] = touch > l.crashed[i] ? touch : l.crashed[i];
+      l.armed[i] = f.body + f.band > 0 ? l.armed[i] : 1.0f;
+      l.crashed_body[i] = was_crashed > 0 ? l.crashed_body[i] : f.body;
+      const float paid = l.crashed[i] > 0 ? 1.0f : hit;
+      const float by_body =
+          l.crashed[i] > 0 ? l.crashed_body[i] : f.body;  // not a bool: vectorises
+      body = by_body > 0 ? paid : 0.0f;
+      band = by_body > 0 ? 0.0f : paid;
+    } else {
+      body = f.body;
+      band = f.body > 0 ? 0.0f : f.band;
+    }
+    l.hit_body[i] = body > l.hit_body[i] ? body : l.hit_body[i];
+    l.hit_band[i] = band > l.hit_band[i] ? band : l.hit_band[i];
+    const float crash = (body > band ? body : band) * in.crash_cost;
+    const float proximity = proximity_term(in, f.near);
+    const float control = control_term(in, uv, uw, ev, ew, nominal);
+    // The order of the sum is part of the result (docs/design.md, "Determinism").
+    l.cost[i] += ((((goal + distance) + crash) + proximity) + control) * step_scale;
+    if constexpr (kRecord) {
+      l.term[kGoal][i] += goal * step_scale;
+      l.term[kDistance][i] += distance * step_scale;
+      l.term[kCollision][i] += body * in.crash_cost * step_scale;
+      l.term[kInscribed][i] += band * in.crash_cost * step_scale;
+      l.term[kProximity][i] += proximity * step_scale;
+      l.term[kControl][i] += control * step_scale;
+    }
+  }
+}
+
+// The block's whole horizon: the whole perimeter where a touch stops the rollout, the corners
+// after, where touches only pay (kernels.hpp) and the perimeter would cost more lookups than the
+// rest of a step.
+template <bool kStops, bool kRecord>
+[[gnu::always_inline]] inline void roll_block(const RolloutInputs& in, int m0, Lanes& l) {
+  start_lanes(in, m0, l);
+  const int perimeter_steps = kStops ? std::min(in.crash_stop_steps, in.horizon) : 0;
+  for (int k = 0; k < perimeter_steps; ++k) {
+    advance<kStops, kRecord, kFootprintPoints>(in, m0, k, l);
+  }
+  for (int k = perimeter_steps; k < in.horizon; ++k) {
+    advance<kStops, kRecord, kCornerPoints>(in, m0, k, l);
+  }
+}
+
+template <bool kStops>
+void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, float* costs,
+                   float* lethal) {
   for (int block = block_begin; block < block_end; ++block) {
     const int m0 = block * kLanes;
-    float x[kLanes], y[kLanes], th[kLanes], cost[kLanes];
-    // Motion primitives: rollouts 1..primitive_rollouts() hold a fixed speed and turn rate.
-    // Floats, not bools: a bool array in the lane loop stops GCC from vectorising it.
-    float primitive[kLanes];
-    float prim_v[kLanes], prim_w[kLanes], prim_start[kLanes], prim_stop[kLanes];
-    [[maybe_unused]] float crashed[kLanes], armed[kLanes];
+    Lanes l;
+    roll_block<kStops, false>(in, m0, l);
     for (int i = 0; i < kLanes; ++i) {
-      x[i] = in.x0;
-      y[i] = in.y0;
-      th[i] = in.yaw0;
-      cost[i] = 0;
-      const int j = m0 + i - 1;
-      const bool is_primitive = j >= 0 && j < primitives;
-      primitive[i] = is_primitive ? 1.0f : 0.0f;
-      const int level = is_primitive ? j / kPrimitiveTurns : 0;
-      const int turn = is_primitive ? j % kPrimitiveTurns : kPrimitiveTurns / 2;
-      const bool pivot = level == in.primitive_speeds;
-      const float speeds = static_cast<float>(in.primitive_speeds > 0 ? in.primitive_speeds : 1);
-      prim_v[i] = lim_v * static_cast<float>(pivot ? 1 : level) / speeds;
-      prim_w[i] = lim_w * static_cast<float>(turn - kPrimitiveTurns / 2) /
-                  static_cast<float>(kPrimitiveTurns / 2);
-      prim_start[i] = pivot ? static_cast<float>(in.primitive_turn_steps) : 0.0f;
-      prim_stop[i] = prim_start[i] + (prim_v[i] > 0 ? in.primitive_reach / (prim_v[i] * dt) : 0.0f);
-      if constexpr (kStops) crashed[i] = armed[i] = 0;
+      const bool live = m0 + i < in.samples;
+      costs[m0 + i] = live ? l.cost[i] : 3.0e38f;  // padding: never weighted
     }
-    // One step of the block's lanes, testing the first `points` footprint points.
-    auto advance = [&](auto points_count, int k) {
-      constexpr int points = decltype(points_count)::value;
-      const float uv = in.u_v[k], uw = in.u_w[k];
-      float* dvk = in.dv + static_cast<std::size_t>(k) * in.padded + m0;
-      float* dwk = in.dw + static_cast<std::size_t>(k) * in.padded + m0;
-      // The part of the control cost that is the same for every rollout.
-      const float nominal = 0.5f * (in.r_v * uv * uv + in.r_w * uw * uw);
-#pragma GCC ivdep
+    if (lethal) {
       for (int i = 0; i < kLanes; ++i) {
-        float v = uv + dvk[i], w = uw + dwk[i];
-        v = v > lim_v ? set_v : (v < -lim_v ? -set_v : v);
-        w = w > lim_w ? set_w : (w < -lim_w ? -set_w : w);
-        const bool held = primitive[i] > 0;
-        const float kf = static_cast<float>(k);
-        const bool moving = kf >= prim_start[i] && kf < prim_stop[i];
-        v = held ? (moving ? prim_v[i] : 0.0f) : v;
-        w = held ? (k < in.primitive_turn_steps ? prim_w[i] : 0.0f) : w;
-        const float ev = v - uv, ew = w - uw;  // the noise actually applied
-        dvk[i] = ev;
-        dwk[i] = ew;
-        float s, c;
-        sincos_f(th[i], s, c);
-        if constexpr (kStops) {
-          // A crashed rollout stays where it hit.
-          const float go = 1.0f - crashed[i];
-          x[i] += go * (v * c * dt);
-          y[i] += go * (v * s * dt);
-          th[i] += go * (w * dt);
-        } else {
-          x[i] += v * c * dt;
-          y[i] += v * s * dt;
-          th[i] += w * dt;
-        }
-        sincos_f(th[i], s, c);
-        const float ex = x[i] - in.goal_x, ey = y[i] - in.goal_y;
-        float eth = th[i] - in.goal_yaw;
-        eth -= kTwoPi * rint_f(eth * (1.0f / kTwoPi));
-        float q = in.q_x * ex * ex + in.q_y * ey * ey + in.q_yaw * eth * eth +
-                  in.q_distance * __builtin_sqrtf(ex * ex + ey * ey);
-        // The perimeter crashes on a lethal cell, the centre within the inscribed band
-        // (kernels.hpp, crash model); the corners pay the proximity cost.
-        float corner = 0, centre = 0, near = 0;
-        const float hv = h + in.padding_per_speed * (v < 0 ? -v : v);
-        // Unrolled, or the lane loop around it does not vectorise.
-#pragma GCC unroll 17
-        for (int p = 0; p < points; ++p) {
-          const float bx = kFootprintX[p] * hv, by = kFootprintY[p] * hv;
-          const float px = x[i] + bx * c - by * s, py = y[i] + bx * s + by * c;
-          const int ix = static_cast<int>(__builtin_floorf((px - in.grid.origin_x) * inv_res));
-          const int iy = static_cast<int>(__builtin_floorf((py - in.grid.origin_y) * inv_res));
-          const bool inside = ix >= 0 && iy >= 0 && ix < gw && iy < gh;
-          // Read every lane's cell (index 0 outside) and select after: a load under a condition
-          // becomes a masked load, and the loop no longer vectorises with gathers.
-          const float read = grid[inside ? iy * gw + ix : 0];
-          const float cell = inside ? read : 0.0f;
-          const bool lethal = cell >= (p == 0 ? in.centre_crash_level : in.crash_level);
-          centre = p == 0 && lethal ? 1.0f : centre;
-          corner = p > 0 && lethal ? 1.0f : corner;
-          near += lethal || p == 0 || p >= kCornerPoints ? 0.0f : cell;
-        }
-        if constexpr (kStops) {
-          // Only a touch within the first crash_stop_steps, after a free step, stops the
-          // rollout: one that starts in contact pays while in contact and may leave, and a touch
-          // later on pays per step, as in the paper. The centre's band counts only once the
-          // rollout has been clear: a robot standing in a gap that the 5 cm cells make look
-          // narrower than it is may drive on through it.
-          const float hit = corner > centre * armed[i] ? corner : centre * armed[i];
-          const float touch = k < in.crash_stop_steps ? hit * armed[i] : 0.0f;
-          crashed[i] = touch > crashed[i] ? touch : crashed[i];
-          armed[i] = corner + centre > 0 ? armed[i] : 1.0f;
-          q += (crashed[i] > 0 ? 1.0f : hit) * in.crash_cost;
-        } else {
-          q += (corner > centre ? corner : centre) * in.crash_cost;
-        }
-        q += near * in.proximity_cost;
-        const float control = in.gamma_u * (in.r_v * ev * ev + in.r_w * ew * ew) +
-                              (in.r_v * uv * ev + in.r_w * uw * ew) + nominal;
-        cost[i] += (q + control) * step_scale;
+        lethal[m0 + i] = m0 + i < in.samples ? l.hit_body[i] + 2 * l.hit_band[i] : 0.0f;
       }
-    };
-    // The whole perimeter where a touch stops the rollout, the corners after: later touches
-    // only pay (kernels.hpp), and the perimeter costs more lookups than the rest of a step.
-    const int perimeter_steps = kStops ? std::min(in.crash_stop_steps, in.horizon) : 0;
-    for (int k = 0; k < perimeter_steps; ++k) {
-      advance(std::integral_constant<int, kFootprintPoints>{}, k);
-    }
-    for (int k = perimeter_steps; k < in.horizon; ++k) {
-      advance(std::integral_constant<int, kCornerPoints>{}, k);
-    }
-    for (int i = 0; i < kLanes; ++i) {
-      costs[m0 + i] = m0 + i < in.samples ? cost[i] : 3.0e38f;  // padding: never weighted
     }
   }
 }
 
 }  // namespace
 
-void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs) {
+void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs,
+              float* lethal) {
   if (in.crash_stop_steps > 0) {
-    rollouts_impl<true>(in, block_begin, block_end, costs);
+    rollouts_impl<true>(in, block_begin, block_end, costs, lethal);
   } else {
-    rollouts_impl<false>(in, block_begin, block_end, costs);
+    rollouts_impl<false>(in, block_begin, block_end, costs, lethal);
   }
+}
+
+TermCosts nominal_terms(const RolloutInputs& in) {
+  Lanes l;
+  if (in.crash_stop_steps > 0) {
+    roll_block<true, true>(in, 0, l);
+  } else {
+    roll_block<false, true>(in, 0, l);
+  }
+  TermCosts out{};
+  for (int t = 0; t < kTerms; ++t) out[static_cast<std::size_t>(t)] = l.term[t][0];
+  return out;
 }
 
 void gaussian_noise(std::uint64_t seed, std::uint64_t cycle, int samples, int padded, int k_begin,

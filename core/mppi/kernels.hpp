@@ -5,6 +5,7 @@
 // Layouts are structure-of-arrays, step-major: element (k, m) of an N x Mp array is [k * Mp + m],
 // with Mp = the rollout count rounded up to a multiple of kLanes.
 
+#include <array>
 #include <cstdint>
 
 namespace gpmppi::mppi::kernels {
@@ -28,6 +29,17 @@ inline constexpr float kFootprintX[kFootprintPoints] = {0, 1,     1,  -1, -1, 1,
 inline constexpr float kFootprintY[kFootprintPoints] = {0,  1,  -1,    -1, 1,    0.5f, 0, -0.5f, -1,
                                                         -1, -1, -0.5f, 0,  0.5f, 1,    1, 1};
 
+/// The terms of a rollout's cost, each a function in kernels.cpp with its weight in RolloutInputs
+/// (docs/design.md, "Adding a cost term"). Per step: goal Q (q_x, q_y, q_yaw) on the error to the
+/// target; distance q_distance times the distance to it; collision crash_cost when a perimeter
+/// point is on a cell >= crash_level; inscribed crash_cost when, instead, the centre is on a cell
+/// >= centre_crash_level; proximity from the corners' cells below crash_level; control the
+/// control cost R of the noise about the nominal.
+enum Term { kGoal, kDistance, kCollision, kInscribed, kProximity, kControl, kTerms };
+inline constexpr const char* kTermNames[kTerms] = {"goal",      "distance",  "collision",
+                                                   "inscribed", "proximity", "control"};
+using TermCosts = std::array<float, kTerms>;
+
 /// A cost grid for crash checks: cell (i, j) at [j * width + i], its cost in costmap_2d's units
 /// (254 lethal, 253 inscribed, 0 free or unknown).
 struct CrashGrid {
@@ -48,10 +60,8 @@ struct RolloutInputs {
   float goal_x = 0, goal_y = 0, goal_yaw = 0;
   float q_x = 0, q_y = 0, q_yaw = 0;
   float q_distance = 0;  ///< times the distance to the goal, per step
-  /// Crash model: the footprint is a square of side 2 footprint_half. A rollout step is a crash
-  /// when one of its perimeter points (kFootprintX/Y) lies on a cell >= crash_level, or its
-  /// centre on a cell >= centre_crash_level (the inscribed band, an obstacle within
-  /// footprint_half of the centre).
+  /// Crash model: the footprint is a square of side 2 footprint_half; a step pays crash_cost
+  /// (Term: collision, inscribed). The centre's band is an obstacle within footprint_half.
   float crash_cost = 0, footprint_half = 0;
   float padding_per_speed = 0;  ///< the square's half side grows by this times the step's |v|
   float crash_level = 1;
@@ -77,9 +87,15 @@ struct RolloutInputs {
   float clamp_factor = 1;  ///< an over-limit sample becomes clamp_factor * limit
 };
 
-/// Rolls out the blocks [block_begin, block_end) of kLanes rollouts and writes their costs.
-/// Rollouts beyond `samples` (padding) get 3e38.
-void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs);
+/// Rolls out the blocks [block_begin, block_end) of kLanes rollouts and writes their costs, and
+/// in `lethal` (when given) which crash terms each paid: 1 collision, 2 inscribed, 3 both, 0
+/// neither. Rollouts beyond `samples` (padding) get cost 3e38 and lethal 0.
+void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs,
+              float* lethal = nullptr);
+
+/// The cost of rollout 0 term by term, for inputs of one block (padded = kLanes) whose noise is
+/// zero: the nominal sequence's costs. The terms' sum is the rollout's cost up to rounding.
+TermCosts nominal_terms(const RolloutInputs& in);
 
 /// Gaussian noise for rows [k_begin, k_end) and rollouts [m_begin, m_end): dv = sigma_v z,
 /// dw = sigma_w z'. Rollout 0 and the padding get 0. Counter-based: the value at

@@ -127,6 +127,48 @@ Optimizer::Optimizer(const MppiParams& params) : params_(params) {
     filter_ = std::make_unique<SavitzkyGolay>(params_.sg_window, params_.sg_order);
   }
   team_ = std::make_unique<Team>(params_.threads);
+  lethal_.assign(static_cast<std::size_t>(padded_), 0);
+  nominal_dv_.assign(n * kernels::kLanes, 0);
+  nominal_dw_.assign(n * kernels::kLanes, 0);
+  constant_inputs_ = constant_inputs();
+}
+
+// The part of a cycle's kernel inputs that only the parameters decide.
+kernels::RolloutInputs Optimizer::constant_inputs() {
+  const MppiParams& p = params_;
+  const bool log_normal = p.sampler == Sampler::kNormalLogNormal;
+  kernels::RolloutInputs in;
+  in.samples = p.samples;
+  in.padded = padded_;
+  in.horizon = p.horizon;
+  in.dt = static_cast<float>(p.dt);
+  in.u_v = u_v_.data();
+  in.u_w = u_w_.data();
+  in.dv = dv_.data();
+  in.dw = dw_.data();
+  in.q_x = static_cast<float>(p.q_x);
+  in.q_y = static_cast<float>(p.q_y);
+  in.q_distance = static_cast<float>(p.q_distance);
+  in.crash_cost = static_cast<float>(p.crash_cost);
+  in.crash_level = static_cast<float>(p.crash_level);
+  in.centre_crash_level = centre_crash_level();
+  in.footprint_half = static_cast<float>(p.footprint_half + p.footprint_padding);
+  in.padding_per_speed = static_cast<float>(p.padding_per_speed);
+  const double lambda = p.temperature();
+  const double sigma_v = log_normal ? p.log_sigma_v : p.sigma_v;
+  const double sigma_w = log_normal ? p.log_sigma_w : p.sigma_w;
+  in.r_v = static_cast<float>(lambda / sigma_v);  // R = lambda Sigma^(-1/2)
+  in.r_w = static_cast<float>(lambda / sigma_w);
+  in.gamma_u = static_cast<float>(p.gamma_u());
+  in.dt_scaled = p.dt_scaled_cost;
+  in.crash_stop_steps = crash_stop_steps();
+  in.primitive_speeds = p.primitive_speeds;
+  in.primitive_pivots = p.primitive_pivots;
+  in.primitive_turn_steps = static_cast<int>(std::lround(p.primitive_turn_time / p.dt));
+  in.max_v = static_cast<float>(p.max_linear);
+  in.max_w = static_cast<float>(p.max_angular);
+  in.clamp_factor = static_cast<float>(p.rollout_clamp);
+  return in;
 }
 
 Optimizer::~Optimizer() = default;
@@ -165,28 +207,14 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   // 2. Rollouts with their costs, toward the target's yaw, or its bearing (yaw_target()).
   const double to_target = std::hypot(target.x - x, target.y - y);
   const auto [goal_yaw, q_yaw] = yaw_target(x, y, yaw, to_target, target);
-  kernels::RolloutInputs in;
-  in.samples = p.samples;
-  in.padded = padded_;
-  in.horizon = n;
-  in.dt = static_cast<float>(p.dt);
-  in.u_v = u_v_.data();
-  in.u_w = u_w_.data();
-  in.dv = dv_.data();
-  in.dw = dw_.data();
+  kernels::RolloutInputs in = constant_inputs_;
   in.x0 = static_cast<float>(x);
   in.y0 = static_cast<float>(y);
   in.yaw0 = static_cast<float>(yaw);
   in.goal_x = static_cast<float>(target.x);
   in.goal_y = static_cast<float>(target.y);
   in.goal_yaw = static_cast<float>(goal_yaw);
-  in.q_x = static_cast<float>(p.q_x);
-  in.q_y = static_cast<float>(p.q_y);
   in.q_yaw = static_cast<float>(q_yaw);
-  in.q_distance = static_cast<float>(p.q_distance);
-  in.crash_cost = static_cast<float>(p.crash_cost);
-  in.crash_level = static_cast<float>(p.crash_level);
-  in.centre_crash_level = centre_crash_level();
   // Near its target the robot has to come close to whatever stands there: proximity fades out,
   // and is gone within align_radius, where only turning to the target's yaw is left (a corner
   // swinging into the inflation would cost more than the yaw it gains).
@@ -196,8 +224,6 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
                        1.0)
           : 1.0;
   in.proximity_cost = static_cast<float>(p.proximity_cost / CrashMap::kInscribed * fade);
-  in.footprint_half = static_cast<float>(p.footprint_half + p.footprint_padding);
-  in.padding_per_speed = static_cast<float>(p.padding_per_speed);
   const bool has_map = map.width > 0 && map.height > 0 &&
                        map.cells.size() == static_cast<std::size_t>(map.width) * map.height;
   in.grid.cells = has_map ? map.cells.data() : empty_grid_.data();
@@ -206,33 +232,19 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   in.grid.origin_x = static_cast<float>(map.origin_x);
   in.grid.origin_y = static_cast<float>(map.origin_y);
   in.grid.inv_resolution = static_cast<float>(1.0 / map.resolution);
-  const double lambda = p.temperature();
-  const double sigma_v = log_normal ? p.log_sigma_v : p.sigma_v;
-  const double sigma_w = log_normal ? p.log_sigma_w : p.sigma_w;
-  in.r_v = static_cast<float>(lambda / sigma_v);  // R = lambda Sigma^(-1/2)
-  in.r_w = static_cast<float>(lambda / sigma_w);
-  in.gamma_u = static_cast<float>(p.gamma_u());
-  in.dt_scaled = p.dt_scaled_cost;
-  in.crash_stop_steps = crash_stop_steps();
-  in.primitive_speeds = p.primitive_speeds;
-  in.primitive_pivots = p.primitive_pivots;
-  in.primitive_turn_steps = static_cast<int>(std::lround(p.primitive_turn_time / p.dt));
   // Primitives stop at the target's distance: near it, one that held its speed for the whole
   // horizon would overshoot into whatever stands beyond, and standing still would win.
   in.primitive_reach = static_cast<float>(to_target);
-  in.max_v = static_cast<float>(p.max_linear);
-  in.max_w = static_cast<float>(p.max_angular);
-  in.clamp_factor = static_cast<float>(p.rollout_clamp);
   team_->run([&](int t) {
     const auto [b0, b1] = share(blocks, threads, t);
-    kernels::rollouts(in, b0, b1, costs_.data());
+    kernels::rollouts(in, b0, b1, costs_.data(), lethal_.data());
   });
 
   // 3. Weights, shifted by S_min so the best rollout weighs exp(0) = 1.
   const float s_min = *std::min_element(costs_.begin(), costs_.begin() + p.samples);
   double eta = 0;
   for (int m = 0; m < p.samples; ++m) {
-    const double w = std::exp(-(static_cast<double>(costs_[m]) - s_min) / lambda);
+    const double w = std::exp(-(static_cast<double>(costs_[m]) - s_min) / p.temperature());
     weights_[m] = static_cast<float>(w);
     eta += w;
   }
@@ -302,6 +314,7 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   std::copy(u_w_.begin(), u_w_.end(), optimal_w_.begin());
   StepResult result{u_v_[0], u_w_[0], s_min, speed / n,
                     has_map && first_touch(x, y, yaw, map, optimal_v_, optimal_w_, n) < n};
+  explain(in, result);
 
   // 6. Shift, and re-initialise the last control.
   std::copy(u_v_.begin() + 1, u_v_.end(), u_v_.begin());
@@ -309,6 +322,29 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
   u_v_[n - 1] = p.hold_last_control ? u_v_[n - 2] : 0.f;
   u_w_[n - 1] = p.hold_last_control ? u_w_[n - 2] : 0.f;
   return result;
+}
+
+// The plan's cost term by term, and the share of the rollouts each crash term reached.
+void Optimizer::explain(kernels::RolloutInputs in, StepResult& result) {
+  in.samples = 1;
+  in.padded = kernels::kLanes;
+  in.u_v = optimal_v_.data();
+  in.u_w = optimal_w_.data();
+  std::fill(nominal_dv_.begin(), nominal_dv_.end(), 0.f);
+  std::fill(nominal_dw_.begin(), nominal_dw_.end(), 0.f);
+  in.dv = nominal_dv_.data();
+  in.dw = nominal_dw_.data();
+  in.primitive_speeds = 0;
+  result.terms = kernels::nominal_terms(in);
+  int collision = 0, inscribed = 0;
+  for (int m = 0; m < params_.samples; ++m) {
+    const int code = static_cast<int>(lethal_[m]);
+    collision += code & 1;
+    inscribed += (code >> 1) & 1;
+  }
+  const double samples = params_.samples;
+  result.lethal_share[kernels::kCollision] = static_cast<float>(collision / samples);
+  result.lethal_share[kernels::kInscribed] = static_cast<float>(inscribed / samples);
 }
 
 // The way rollouts, after the primitives, at 1 / (n + 1) .. n / (n + 1) of max_linear: their

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "mppi/kernels.hpp"
 #include "mppi/params.hpp"
 
 namespace gpmppi::mppi {
@@ -41,6 +42,11 @@ struct StepResult {
   bool plan_blocked = false;
   /// The update was not finite (a cost overflowed): the optimiser reset, and v = omega = 0.
   bool reset = false;
+  /// The optimal sequence's cost per term (kernels::Term), as a rollout from the same pose.
+  kernels::TermCosts terms{};
+  /// Per term, the share of the cycle's rollouts it made pay the crash cost (only collision and
+  /// inscribed can): 1 for both when every way ahead was blocked.
+  kernels::TermCosts lethal_share{};
 };
 
 class Optimizer {
@@ -83,6 +89,9 @@ class Optimizer {
   /// The yaw the state cost pulls toward from (x, y, yaw), distance from target, and its weight.
   std::pair<double, double> yaw_target(double x, double y, double yaw, double distance,
                                        const Target& target) const;
+  kernels::RolloutInputs constant_inputs();
+  /// Fills result's terms and lethal shares from the cycle's inputs in and its rollouts.
+  void explain(kernels::RolloutInputs in, StepResult& result);
   /// Sets the noise of the way rollouts so that they follow way (MppiParams::way_rollouts).
   void follow_in_rollouts(double x, double y, double yaw, const CrashMap& map, const Way& way);
   /// The footprint's centre crashes on this cost: the inscribed band, or crash_level if lower.
@@ -104,6 +113,9 @@ class Optimizer {
   std::vector<float> sampled_v_, sampled_w_;  ///< the nominal the last cycle's noise was added to
   std::vector<float> follow_v_, follow_w_;    ///< a way rollout's controls
   std::vector<float> empty_grid_;
+  std::vector<float> lethal_;                   ///< per rollout (kernels::rollouts)
+  std::vector<float> nominal_dv_, nominal_dw_;  ///< zero noise, for explain()
+  kernels::RolloutInputs constant_inputs_;
   float mu_y_ = 0, s_y_ = 0;
   std::unique_ptr<class SavitzkyGolay> filter_;
   std::unique_ptr<Team> team_;

@@ -59,6 +59,8 @@ class MapImage {
   void draw_title(const std::string& text);
   /// Coloured entries, top right.
   void draw_legend(const std::vector<std::pair<std::string, Color>>& entries);
+  /// Lines of text on a pale box, bottom left.
+  void draw_notes(const std::vector<std::string>& lines);
   /// Throws std::runtime_error when the file cannot be written.
   void save_png(const std::string& path) const;
 

@@ -30,7 +30,7 @@ TEST(MessageLayout, OurTypesArePlainWithRos2Names) {
                                           16 + 5 * 4 + 512 * 512);
   expect_plain<gpmppi_msgs::msg::Subgoal>("gpmppi_msgs::msg::dds_::Subgoal_", 16 + 5 * 4 + 64 * 16);
   expect_plain<gpmppi_msgs::msg::Plan>("gpmppi_msgs::msg::dds_::Plan_",
-                                       16 + 5 * 4 + 512 * 12 + 2 * 4 + 2048 * 12);
+                                       16 + 5 * 4 + 512 * 12 + 2 * 4 + 2048 * 12 + 2 * 6 * 4);
   expect_plain<gpmppi_msgs::msg::Surface>("gpmppi_msgs::msg::dds_::Surface_",
                                           16 + 8 * 4 + 2 * 2048 * 4 + 64 * 16);
   expect_plain<gpmppi_msgs::msg::Clock>("gpmppi_msgs::msg::dds_::Clock_", 8 + 8);

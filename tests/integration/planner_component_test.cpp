@@ -137,6 +137,10 @@ TEST(PlannerComponent, LockstepDrivesABaseToAGoalFiveMetresAway) {
     h.plan.take([&](const gpmppi_msgs::msg::Plan& p, const rt::SampleMeta&) {
       EXPECT_EQ(p.mode(), 0u);
       EXPECT_EQ(p.count(), 180u);
+      // An open map: the plan pays the goal's terms and nothing for crashes.
+      EXPECT_GT(p.term_costs()[gpmppi_msgs::msg::Plan_Constants::DISTANCE], 0.f);
+      EXPECT_EQ(p.term_costs()[gpmppi_msgs::msg::Plan_Constants::COLLISION], 0.f);
+      EXPECT_EQ(p.lethal_share()[gpmppi_msgs::msg::Plan_Constants::COLLISION], 0.f);
       ++plans;
     });
   }

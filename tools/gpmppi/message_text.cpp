@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "mppi/kernels.hpp"
 #include "sim/episode.hpp"
 
 namespace gpmppi::tools {
@@ -112,6 +113,14 @@ std::string to_text(const gpmppi_msgs::msg::Plan& m) {
     const auto& last = m.poses()[m.count() - 1];
     o << " (last: {x: " << last.x() << ", y: " << last.y() << ", yaw: " << last.yaw() << "})";
   }
+  o << "\nterm_costs: {";
+  for (int t = 0; t < mppi::kernels::kTerms; ++t) {
+    o << (t ? ", " : "") << mppi::kernels::kTermNames[t] << ": " << m.term_costs()[t];
+  }
+  o << "}\nlethal_share: {" << mppi::kernels::kTermNames[mppi::kernels::kCollision] << ": "
+    << m.lethal_share()[mppi::kernels::kCollision] << ", "
+    << mppi::kernels::kTermNames[mppi::kernels::kInscribed] << ": "
+    << m.lethal_share()[mppi::kernels::kInscribed] << "}";
   return o.str();
 }
 

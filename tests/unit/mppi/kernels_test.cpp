@@ -64,8 +64,27 @@ TEST(Kernels, OneRolloutsCostByHand) {
 TEST(Kernels, CrashCostPerStepOnAnOccupiedCell) {
   OneBlock b;
   b.grid[5 * 10 + 1] = 1;  // the cell x in [1, 2), y in [0, 1): the centre at step 1
-  rollouts(b.in, 0, 1, b.costs.data());
+  std::vector<float> lethal(kLanes, 0.f);
+  rollouts(b.in, 0, 1, b.costs.data(), lethal.data());
   EXPECT_NEAR(b.costs[0], 2.5 * 0.25 + 0.5 + 0.5 + 1000, 1e-3);
+  EXPECT_EQ(lethal[0], 1.f);  // the collision term: the body's front edge is on the cell too
+}
+
+TEST(Kernels, TheNominalsTermsAddUpToItsCost) {
+  OneBlock b;
+  b.grid[5 * 10 + 1] = 1;
+  b.in.samples = 1;
+  rollouts(b.in, 0, 1, b.costs.data());
+  const TermCosts t = nominal_terms(b.in);
+  EXPECT_NEAR(t[kGoal], 2.5 * 0.25, 1e-5);
+  EXPECT_NEAR(t[kControl], 0.5 + 0.5, 1e-5);
+  EXPECT_NEAR(t[kCollision], 1000, 1e-3);
+  EXPECT_EQ(t[kInscribed], 0.f);
+  EXPECT_EQ(t[kDistance], 0.f);
+  EXPECT_EQ(t[kProximity], 0.f);
+  float sum = 0;
+  for (float term : t) sum += term;
+  EXPECT_NEAR(sum, b.costs[0], 1e-3);
 }
 
 // Three steps of 1.5 m/s (0.75 m each) through a wall one cell thick at x in [1, 2): only the

@@ -212,13 +212,37 @@ TEST(Optimizer, SaysWhenTheBestPlanGoesThroughAWall) {
   p.crash_stop_time = 0;  // the paper's cost and footprint
   p.footprint_padding = p.padding_per_speed = 0;
   Optimizer through(p), open(p);
-  bool blocked = false, blocked_open = false;
+  StepResult last;
+  bool blocked_open = false;
   for (int k = 0; k < 60; ++k) {
-    blocked = through.step(0, 0, 0, {8, 0, 0}, wall).plan_blocked;
+    last = through.step(0, 0, 0, {8, 0, 0}, wall);
     blocked_open |= open.step(0, 0, 0, {8, 0, 0}, empty_map()).plan_blocked;
   }
-  EXPECT_TRUE(blocked);
+  EXPECT_TRUE(last.plan_blocked);
+  EXPECT_GE(last.terms[kernels::kCollision], p.crash_cost);  // and it pays for the wall
   EXPECT_FALSE(blocked_open);
+}
+
+TEST(Optimizer, SaysWhichTermsThePlanPaysAndWhichCrashTermsBlockedTheRollouts) {
+  // A wall 0.35 m ahead of the front edge, the target behind it.
+  CrashMap wall = empty_map();
+  add_box(wall, 0.6, -9, 0.9, 9, 0);
+  MppiParams p;
+  Optimizer blocked(p), open(p);
+  StepResult b, o;
+  for (int k = 0; k < 30; ++k) {
+    b = blocked.step(0, 0, 0, {8, 0, 0}, wall);
+    o = open.step(0, 0, 0, {8, 0, 0}, empty_map());
+  }
+  using kernels::kCollision, kernels::kInscribed, kernels::kGoal;
+  // Most rollouts drive on into the wall; the plan stands short of it and pays no crash.
+  EXPECT_GT(b.lethal_share[kCollision], 0.5f);
+  EXPECT_LE(b.lethal_share[kCollision], 1.f);
+  EXPECT_EQ(b.terms[kCollision], 0.f);
+  EXPECT_GT(b.terms[kGoal], 0.f);
+  EXPECT_EQ(o.lethal_share[kCollision], 0.f);
+  EXPECT_EQ(o.lethal_share[kInscribed], 0.f);
+  EXPECT_LT(o.terms[kGoal], b.terms[kGoal]);  // on the open map the plan gets closer
 }
 
 TEST(Optimizer, PlainMppiStallsInAUShapedTrap) {

@@ -22,6 +22,7 @@
 #include "command.hpp"
 #include "mcap/reader.hpp"
 #include "mppi/guidance.hpp"
+#include "mppi/kernels.hpp"
 #include "planner/planner_component.hpp"
 #include "render/chart.hpp"
 #include "render/map_image.hpp"
@@ -343,6 +344,8 @@ TrialResult score(const Trial& trial) {
       last.time = t;
       last.mode = static_cast<int>(p->mode());
       last.target = {p->target_x(), p->target_y()};
+      last.term_costs.assign(p->term_costs().begin(), p->term_costs().end());
+      last.lethal_share.assign(p->lethal_share().begin(), p->lethal_share().end());
       last.plan.clear();
       for (std::uint32_t i = 0; i < std::min<std::uint32_t>(p->count(), p->poses().size()); ++i) {
         last.plan.push_back({p->poses()[i].x(), p->poses()[i].y()});
@@ -427,6 +430,25 @@ void render_trial(const Trial& trial, const TrialResult& result, const std::stri
   image.save_png(png);
 }
 
+namespace {
+// What the last plan cost term by term, and which crash terms the rollouts paid: why it stood.
+std::vector<std::string> term_lines(const TrialResult::LastCycle& last) {
+  namespace k = mppi::kernels;
+  if (last.term_costs.size() != k::kTerms || last.lethal_share.size() != k::kTerms) return {};
+  std::string costs = "plan cost:";
+  for (int t = 0; t < k::kTerms; ++t) {
+    char part[48];
+    std::snprintf(part, sizeof part, " %s %.0f", k::kTermNames[t], last.term_costs[t]);
+    costs += part;
+  }
+  char lethal[128];
+  std::snprintf(lethal, sizeof lethal,
+                "rollouts paying the crash cost: collision %.0f %%, inscribed %.0f %%",
+                100 * last.lethal_share[k::kCollision], 100 * last.lethal_share[k::kInscribed]);
+  return {costs, lethal};
+}
+}  // namespace
+
 void render_last_seconds(const Trial& trial, const TrialResult& result,
                          const std::string& launch_dir, const std::string& png) {
   constexpr double kSeconds = 10;   // of trajectory drawn
@@ -483,6 +505,7 @@ void render_last_seconds(const Trial& trial, const TrialResult& result,
                 trial.mission.title.c_str(), trial.controller.c_str(), trial.seed,
                 result.outcome_name().c_str(), end[0], mode_name.c_str());
   image.draw_title(title);
+  image.draw_notes(term_lines(last));
   image.save_png(png);
 }
 

@@ -76,6 +76,7 @@ struct TrialResult {
     std::array<double, 2> target{};
     std::vector<std::array<double, 3>> candidates;  ///< the last subgoal's: x, y, J_gp
     int selected = -1;                              ///< index of the chosen one, else -1
+    std::vector<float> term_costs, lethal_share;    ///< the last plan's (Plan.idl)
   } last;
   bool reached() const { return outcome == sim::Outcome::kReached; }
   /// The outcome's name, "failed" when there is none.

@@ -5,6 +5,14 @@ uint32 ROLLOUT_CAPACITY=2048  # poses of the sampled rollouts shown
 uint32 DIRECT=0
 uint32 SM=1
 uint32 RM=2
+# The cost terms, in the order of term_costs and lethal_share (core/mppi/kernels.hpp, Term).
+uint32 GOAL=0
+uint32 DISTANCE=1
+uint32 COLLISION=2
+uint32 INSCRIBED=3
+uint32 PROXIMITY=4
+uint32 CONTROL=5
+uint32 TERMS=6
 builtin_interfaces/Time stamp
 builtin_interfaces/Time source_stamp  # of the Odometry it planned from
 uint32 mode
@@ -16,3 +24,5 @@ Pose2f[512] poses
 uint32 rollout_count  # rollout_count * rollout_steps <= ROLLOUT_CAPACITY
 uint32 rollout_steps  # poses per rollout: every k-th step of the horizon, the last included
 Pose2f[2048] rollouts # rollout r's pose s at [r * rollout_steps + s]
+float32[6] term_costs    # the plan's cost per term over the horizon, driven as a rollout
+float32[6] lethal_share  # per term, the share of the cycle's rollouts it made pay the crash cost
