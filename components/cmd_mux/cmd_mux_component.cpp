@@ -59,7 +59,6 @@ struct CmdMux final : rt::WorkerComponent {
         cmd(c.runtime, {c.topic("cmd_vel", CmdMuxComponent::topics()), rt::QosProfile::kCommand}),
         diagnostics(c.runtime, rt::topics::kDiagnostics) {}
 
-  ~CmdMux() override { stop(); }
   void run() override;
 
   double now() const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -89,8 +88,8 @@ struct CmdMux final : rt::WorkerComponent {
 };
 }  // namespace
 
-std::unique_ptr<rt::Component> CmdMuxComponent::make(rt::Context& context, const Params& params) {
-  return std::make_unique<CmdMux>(context, params);
+rt::ComponentPtr CmdMuxComponent::make(rt::Context& context, const Params& params) {
+  return rt::make_component<CmdMux>(context, params);
 }
 
 void CmdMux::run() {

@@ -38,7 +38,7 @@ struct CmdMuxComponent {
 
   static const runtime::Endpoints& endpoints();
   /// The component, not started.
-  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
+  static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::cmd_mux

@@ -56,7 +56,6 @@ struct Costmap final : rt::WorkerComponent {
       params_.snapshot = (std::filesystem::path(c.base_dir) / params_.snapshot).string();
     }
   }
-  ~Costmap() override { stop(); }
   void run() override;
   void stopped() override;  ///< writes the snapshot
   void save() override {
@@ -98,8 +97,8 @@ struct Costmap final : rt::WorkerComponent {
 };
 }  // namespace
 
-std::unique_ptr<rt::Component> CostmapComponent::make(rt::Context& context, const Params& params) {
-  return std::make_unique<Costmap>(context, params);
+rt::ComponentPtr CostmapComponent::make(rt::Context& context, const Params& params) {
+  return rt::make_component<Costmap>(context, params);
 }
 
 void Costmap::stopped() {

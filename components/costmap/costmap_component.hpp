@@ -35,7 +35,7 @@ struct CostmapComponent {
   static const runtime::Endpoints& endpoints();
   /// The component, not started. Its save() writes the OctoMap snapshot from the worker thread,
   /// between two clouds; so does its stop().
-  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
+  static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::costmap

@@ -38,7 +38,6 @@ class Follower final : public runtime::WorkerComponent {
         points(context.runtime, runtime::topics::kPoints, worker_.waker()),
         cmd(context.runtime, runtime::topics::kCmdVel),
         diagnostics(context.runtime, runtime::topics::kDiagnostics) {}
-  ~Follower() override { stop(); }
 
  private:
   void run() override;
@@ -53,9 +52,8 @@ class Follower final : public runtime::WorkerComponent {
 };
 }  // namespace
 
-std::unique_ptr<runtime::Component> CloudFollower::make(runtime::Context& context,
-                                                        const Params& params) {
-  return std::make_unique<Follower>(context, params);
+runtime::ComponentPtr CloudFollower::make(runtime::Context& context, const Params& params) {
+  return runtime::make_component<Follower>(context, params);
 }
 
 void Follower::run() {

@@ -27,7 +27,6 @@ namespace {
 class Source final : public runtime::WorkerComponent {
  public:
   Source(runtime::Context& context, const CloudSource::Params& params);
-  ~Source() override { stop(); }
 
  private:
   void run() override;
@@ -38,9 +37,8 @@ class Source final : public runtime::WorkerComponent {
 };
 }  // namespace
 
-std::unique_ptr<runtime::Component> CloudSource::make(runtime::Context& context,
-                                                      const Params& params) {
-  return std::make_unique<Source>(context, params);
+runtime::ComponentPtr CloudSource::make(runtime::Context& context, const Params& params) {
+  return runtime::make_component<Source>(context, params);
 }
 
 Source::Source(runtime::Context& context, const CloudSource::Params& params)

@@ -36,7 +36,7 @@ struct CloudSource {
   };
 
   static const runtime::Endpoints& endpoints();
-  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
+  static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::demo

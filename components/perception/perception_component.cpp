@@ -58,7 +58,6 @@ struct Perception final : rt::WorkerComponent {
         goal(c.runtime, rt::topics::kGoal, worker_.waker()),
         surface(c.runtime, rt::topics::kSurface),
         runtime(c.runtime) {}
-  ~Perception() override { stop(); }
   void run() override;
 
   void process(const gpmppi_msgs::msg::PointCloud& cloud) {
@@ -143,9 +142,8 @@ struct Perception final : rt::WorkerComponent {
 };
 }  // namespace
 
-std::unique_ptr<rt::Component> PerceptionComponent::make(rt::Context& context,
-                                                         const Params& params) {
-  return std::make_unique<Perception>(context, params);
+rt::ComponentPtr PerceptionComponent::make(rt::Context& context, const Params& params) {
+  return rt::make_component<Perception>(context, params);
 }
 
 void Perception::run() {

@@ -29,7 +29,7 @@ struct PerceptionComponent {
 
   static const runtime::Endpoints& endpoints();
   /// The component, not started.
-  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
+  static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::perception

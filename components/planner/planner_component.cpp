@@ -117,7 +117,6 @@ struct Planner final : rt::WorkerComponent {
     rollout_stride = (p.mppi.horizon + steps_per_rollout - 1) / steps_per_rollout;
     rollouts.reserve(gpmppi_msgs::msg::Plan_Constants::ROLLOUT_CAPACITY);
   }
-  ~Planner() override { stop(); }
   void run() override;
 
   // The one cmd_vel topic carries one type: Twist, or TwistStamped for a robot that wants it.
@@ -325,8 +324,8 @@ struct Planner final : rt::WorkerComponent {
 };
 }  // namespace
 
-std::unique_ptr<rt::Component> PlannerComponent::make(rt::Context& context, const Params& params) {
-  return std::make_unique<Planner>(context, params);
+rt::ComponentPtr PlannerComponent::make(rt::Context& context, const Params& params) {
+  return rt::make_component<Planner>(context, params);
 }
 
 void Planner::run() {

@@ -67,7 +67,7 @@ struct PlannerComponent {
 
   static const runtime::Endpoints& endpoints();
   /// The component, not started.
-  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
+  static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::planner

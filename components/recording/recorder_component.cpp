@@ -313,8 +313,8 @@ const rt::Endpoints& RecorderComponent::endpoints() {
   return endpoints;
 }
 
-std::unique_ptr<rt::Component> RecorderComponent::make(rt::Context& context, const Params& params) {
-  return std::make_unique<RecorderComponent>(context, params);
+rt::ComponentPtr RecorderComponent::make(rt::Context& context, const Params& params) {
+  return rt::make_component<RecorderComponent>(context, params);
 }
 
 RecorderComponent::RecorderComponent(rt::Context& context, const Params& params)
@@ -330,6 +330,7 @@ RecorderComponent::RecorderComponent(rt::Context& context, const Params& params)
   }
 }
 
+// Also used by value (gpmppi mcap record), not only through a ComponentPtr.
 RecorderComponent::~RecorderComponent() { stop(); }
 
 void RecorderComponent::stopped() {

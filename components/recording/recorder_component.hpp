@@ -62,7 +62,7 @@ class RecorderComponent : public runtime::WorkerComponent {
   static const runtime::Endpoints& endpoints();
 
   /// The component, not started (for the registry; status() needs the type itself).
-  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
+  static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 
   RecorderComponent(runtime::Context& context, const Params& params);
   ~RecorderComponent() override;

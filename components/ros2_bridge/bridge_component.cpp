@@ -94,7 +94,6 @@ struct Bridge final : rt::WorkerComponent {
         path_out(c.runtime, {path_name, rt::QosProfile::kStream}),
         markers_out(c.runtime, {markers_name, rt::QosProfile::kStream}),
         clock_out(c.runtime, {clock_name, rt::QosProfile::kCommand}) {}
-  ~Bridge() override { stop(); }
   void run() override;
 
   const BridgeComponent::Params params_;
@@ -176,8 +175,8 @@ struct Bridge final : rt::WorkerComponent {
 };
 }  // namespace
 
-std::unique_ptr<rt::Component> BridgeComponent::make(rt::Context& context, const Params& params) {
-  return std::make_unique<Bridge>(context, params);
+rt::ComponentPtr BridgeComponent::make(rt::Context& context, const Params& params) {
+  return rt::make_component<Bridge>(context, params);
 }
 
 void Bridge::run() {

@@ -53,7 +53,7 @@ struct BridgeComponent {
 
   static const runtime::Endpoints& endpoints();
   /// The component, not started.
-  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
+  static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::ros2_bridge

@@ -3,6 +3,7 @@
 // params), start() and stop(), its own worker thread, no main.
 
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -69,5 +70,21 @@ class Component {
   /// process); it does so on its own thread, soon. Most components keep nothing to write.
   virtual void save() {}
 };
+
+/// Deletes a component once stopped: a derived class's members go before its base's, and its
+/// thread may be using them.
+struct StopThenDelete {
+  void operator()(Component* c) const {
+    c->stop();
+    delete c;
+  }
+};
+using ComponentPtr = std::unique_ptr<Component, StopThenDelete>;
+
+/// A component of type C built from args, not started.
+template <class C, class... Args>
+ComponentPtr make_component(Args&&... args) {
+  return ComponentPtr(new C(std::forward<Args>(args)...));
+}
 
 }  // namespace gpmppi::runtime

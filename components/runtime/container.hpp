@@ -29,7 +29,7 @@ class Container {
 
  private:
   std::vector<std::unique_ptr<Context>> contexts_;  // one per component: its own remap
-  std::vector<std::unique_ptr<Component>> components_;
+  std::vector<ComponentPtr> components_;
   std::size_t started_ = 0;
 };
 

@@ -21,7 +21,7 @@ struct ComponentFactory {
   std::function<std::vector<ParamError>(const YAML::Node& params, const std::string& base_dir)>
       check;
   /// Builds the component from params that passed check().
-  std::function<std::unique_ptr<Component>(Context&, const YAML::Node& params)> create;
+  std::function<ComponentPtr(Context&, const YAML::Node& params)> create;
   /// The default params, one "name: value" per line.
   std::function<std::string()> defaults;
   /// The topics a launch file may remap (C::topics(); none when C has no such function).
@@ -54,7 +54,7 @@ class Registry {
       }
       return errors;
     };
-    f.create = [type](Context& context, const YAML::Node& node) -> std::unique_ptr<Component> {
+    f.create = [type](Context& context, const YAML::Node& node) -> ComponentPtr {
       P params;
       if (!parse_params(node, type, params).empty()) return nullptr;
       return C::make(context, params);

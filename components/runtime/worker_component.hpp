@@ -47,8 +47,7 @@ class WorkerComponent : public Component {
     return true;
   }
 
-  // A derived class's destructor calls stop(): its members go before this base's, and the thread
-  // may be using them.
+  // Owned by a ComponentPtr, which stops the thread before any member goes.
   const Mode mode_;
   Worker worker_;
 };

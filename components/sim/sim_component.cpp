@@ -122,7 +122,6 @@ struct Sim final : rt::WorkerComponent {
             worker_.waker()),
         diagnostics(c.runtime, rt::topics::kDiagnostics),
         episode_end(c.runtime, rt::topics::kEpisode) {}
-  ~Sim() override { stop(); }
   void run() override;
 
   // The world and the trajectory relative to the launch file.
@@ -166,8 +165,8 @@ struct Sim final : rt::WorkerComponent {
 };
 }  // namespace
 
-std::unique_ptr<rt::Component> SimComponent::make(rt::Context& context, const Params& params) {
-  return std::make_unique<Sim>(context, params);
+rt::ComponentPtr SimComponent::make(rt::Context& context, const Params& params) {
+  return rt::make_component<Sim>(context, params);
 }
 
 const rt::TopicKeys& SimComponent::topics() {

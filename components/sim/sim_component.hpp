@@ -59,7 +59,7 @@ struct SimComponent {
   static const runtime::TopicKeys& topics();
   static const runtime::Endpoints& endpoints();
   /// The component, not started. Throws runtime::ConfigError when the world cannot be loaded.
-  static std::unique_ptr<runtime::Component> make(runtime::Context& context, const Params& params);
+  static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };
 
 }  // namespace gpmppi::sim

@@ -22,9 +22,7 @@ class Probe : public Component {
       return v.take();
     }
   };
-  static std::unique_ptr<Component> make(Context&, const Params&) {
-    return std::make_unique<Probe>();
-  }
+  static ComponentPtr make(Context&, const Params&) { return make_component<Probe>(); }
   static const Endpoints& endpoints() {
     static const Endpoints e;
     return e;
