@@ -182,118 +182,24 @@ void Optimizer::reset() {
 StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
                            const CrashMap& map, const Way& way) {
   const MppiParams& p = params_;
-  const int n = p.horizon, threads = p.threads;
-  const int blocks = padded_ / kernels::kLanes;
-  const bool log_normal = p.sampler == Sampler::kNormalLogNormal;
-
-  // 1. Noise, split as the rollouts are, so that each thread's noise is still in its own cache
-  // when it rolls out.
-  team_->run([&](int t) {
-    const auto [b0, b1] = share(blocks, threads, t);
-    const int m0 = b0 * kernels::kLanes, m1 = b1 * kernels::kLanes;
-    if (log_normal) {
-      kernels::log_normal_noise(
-          p.seed, cycle_, p.samples, padded_, 0, n, m0, m1, static_cast<float>(p.log_sigma_v),
-          static_cast<float>(p.log_sigma_w), mu_y_, s_y_, dv_.data(), dw_.data());
-    } else {
-      kernels::gaussian_noise(p.seed, cycle_, p.samples, padded_, 0, n, m0, m1,
-                              static_cast<float>(p.sigma_v), static_cast<float>(p.sigma_w),
-                              dv_.data(), dw_.data());
-    }
-  });
-  ++cycle_;
+  const int n = p.horizon;
+  sample_noise();
   if (!way.empty()) follow_in_rollouts(x, y, yaw, map, way);
-
-  // 2. Rollouts with their costs, toward the target's yaw, or its bearing (yaw_target()).
-  const double to_target = std::hypot(target.x - x, target.y - y);
-  const auto [goal_yaw, q_yaw] = yaw_target(x, y, yaw, to_target, target);
-  kernels::RolloutInputs in = constant_inputs_;
-  in.x0 = static_cast<float>(x);
-  in.y0 = static_cast<float>(y);
-  in.yaw0 = static_cast<float>(yaw);
-  in.goal_x = static_cast<float>(target.x);
-  in.goal_y = static_cast<float>(target.y);
-  in.goal_yaw = static_cast<float>(goal_yaw);
-  in.q_yaw = static_cast<float>(q_yaw);
-  // Near its target the robot has to come close to whatever stands there: proximity fades out,
-  // and is gone within align_radius, where only turning to the target's yaw is left (a corner
-  // swinging into the inflation would cost more than the yaw it gains).
-  const double fade =
-      p.approach_radius > p.align_radius
-          ? std::clamp((to_target - p.align_radius) / (p.approach_radius - p.align_radius), 0.0,
-                       1.0)
-          : 1.0;
-  in.proximity_cost = static_cast<float>(p.proximity_cost / CrashMap::kInscribed * fade);
   const bool has_map = map.width > 0 && map.height > 0 &&
                        map.cells.size() == static_cast<std::size_t>(map.width) * map.height;
-  in.grid.cells = has_map ? map.cells.data() : empty_grid_.data();
-  in.grid.width = has_map ? map.width : 0;
-  in.grid.height = has_map ? map.height : 0;
-  in.grid.origin_x = static_cast<float>(map.origin_x);
-  in.grid.origin_y = static_cast<float>(map.origin_y);
-  in.grid.inv_resolution = static_cast<float>(1.0 / map.resolution);
-  // Primitives stop at the target's distance: near it, one that held its speed for the whole
-  // horizon would overshoot into whatever stands beyond, and standing still would win.
-  in.primitive_reach = static_cast<float>(to_target);
+  const kernels::RolloutInputs in = cycle_inputs(x, y, yaw, target, map, has_map);
+  const int blocks = padded_ / kernels::kLanes;
   team_->run([&](int t) {
-    const auto [b0, b1] = share(blocks, threads, t);
+    const auto [b0, b1] = share(blocks, p.threads, t);
     kernels::rollouts(in, b0, b1, costs_.data(), lethal_.data());
   });
-
-  // 3. Weights, shifted by S_min so the best rollout weighs exp(0) = 1.
-  const float s_min = *std::min_element(costs_.begin(), costs_.begin() + p.samples);
-  double eta = 0;
-  for (int m = 0; m < p.samples; ++m) {
-    const double w = std::exp(-(static_cast<double>(costs_[m]) - s_min) / p.temperature());
-    weights_[m] = static_cast<float>(w);
-    eta += w;
-  }
-  for (int m = 0; m < p.samples; ++m) weights_[m] = static_cast<float>(weights_[m] / eta);
-  std::fill(weights_.begin() + p.samples, weights_.end(), 0.f);
-
-  // 4. Update u_k += sum_m w_m du_{k,m}.
-  std::copy(u_v_.begin(), u_v_.end(), sampled_v_.begin());
-  std::copy(u_w_.begin(), u_w_.end(), sampled_w_.begin());
-  team_->run([&](int t) {
-    const auto [k0, k1] = share(n, threads, t);
-    kernels::weighted_sum(weights_.data(), dv_.data(), padded_, k0, k1, delta_v_.data());
-    kernels::weighted_sum(weights_.data(), dw_.data(), padded_, k0, k1, delta_w_.data());
-  });
-  for (int k = 0; k < n; ++k) {
-    u_v_[k] += delta_v_[k];
-    u_w_[k] += delta_w_[k];
-  }
-
-  // 5. Smoothing, then the limits.
-  if (filter_) {
-    filter_->apply(u_v_.data(), n, smooth_.data());
-    std::copy(smooth_.begin(), smooth_.end(), u_v_.begin());
-    filter_->apply(u_w_.data(), n, smooth_.data());
-    std::copy(smooth_.begin(), smooth_.end(), u_w_.begin());
-  }
-  const float vmax = static_cast<float>(p.max_linear), wmax = static_cast<float>(p.max_angular);
+  const float s_min = weigh();
+  update();
   // The weighted average, smoothed, is not a rollout that was costed: when it would crash within
   // crash_stop_time where the best rollout does not, the best rollout's controls are the plan.
   // (A smoothed turn past a post 0.35 m ahead cut its corner and drove plain MPPI into it.)
-  if (in.crash_stop_steps > 0 && has_map) {
-    std::copy(u_v_.begin(), u_v_.end(), optimal_v_.begin());
-    std::copy(u_w_.begin(), u_w_.end(), optimal_w_.begin());
-    if (first_touch(x, y, yaw, map, optimal_v_, optimal_w_, in.crash_stop_steps) <
-        in.crash_stop_steps) {
-      const int best = static_cast<int>(
-          std::min_element(costs_.begin(), costs_.begin() + p.samples) - costs_.begin());
-      for (int k = 0; k < n; ++k) {
-        const std::size_t i = static_cast<std::size_t>(k) * padded_ + best;
-        optimal_v_[k] = sampled_v_[k] + dv_[i];
-        optimal_w_[k] = sampled_w_[k] + dw_[i];
-      }
-      if (first_touch(x, y, yaw, map, optimal_v_, optimal_w_, in.crash_stop_steps) ==
-          in.crash_stop_steps) {
-        std::copy(optimal_v_.begin(), optimal_v_.end(), u_v_.begin());
-        std::copy(optimal_w_.begin(), optimal_w_.end(), u_w_.begin());
-      }
-    }
-  }
+  if (in.crash_stop_steps > 0 && has_map) keep_clear(x, y, yaw, map, in.crash_stop_steps);
+  const float vmax = static_cast<float>(p.max_linear), wmax = static_cast<float>(p.max_angular);
   double speed = 0, turn = 0;
   for (int k = 0; k < n; ++k) {
     u_v_[k] = std::clamp(u_v_[k], -vmax, vmax);
@@ -316,12 +222,125 @@ StepResult Optimizer::step(double x, double y, double yaw, const Target& target,
                     has_map && first_touch(x, y, yaw, map, optimal_v_, optimal_w_, n) < n};
   explain(in, result);
 
-  // 6. Shift, and re-initialise the last control.
+  // Shift, and re-initialise the last control.
   std::copy(u_v_.begin() + 1, u_v_.end(), u_v_.begin());
   std::copy(u_w_.begin() + 1, u_w_.end(), u_w_.begin());
   u_v_[n - 1] = p.hold_last_control ? u_v_[n - 2] : 0.f;
   u_w_[n - 1] = p.hold_last_control ? u_w_[n - 2] : 0.f;
   return result;
+}
+
+// The cycle's noise, split as the rollouts are, so that each thread's noise is still in its own
+// cache when it rolls out.
+void Optimizer::sample_noise() {
+  const MppiParams& p = params_;
+  const int blocks = padded_ / kernels::kLanes;
+  team_->run([&](int t) {
+    const auto [b0, b1] = share(blocks, p.threads, t);
+    const int m0 = b0 * kernels::kLanes, m1 = b1 * kernels::kLanes;
+    if (p.sampler == Sampler::kNormalLogNormal) {
+      kernels::log_normal_noise(p.seed, cycle_, p.samples, padded_, 0, p.horizon, m0, m1,
+                                static_cast<float>(p.log_sigma_v),
+                                static_cast<float>(p.log_sigma_w), mu_y_, s_y_, dv_.data(),
+                                dw_.data());
+    } else {
+      kernels::gaussian_noise(p.seed, cycle_, p.samples, padded_, 0, p.horizon, m0, m1,
+                              static_cast<float>(p.sigma_v), static_cast<float>(p.sigma_w),
+                              dv_.data(), dw_.data());
+    }
+  });
+  ++cycle_;
+}
+
+// The kernel inputs of this cycle: toward the target's yaw, or its bearing (yaw_target()).
+kernels::RolloutInputs Optimizer::cycle_inputs(double x, double y, double yaw, const Target& target,
+                                               const CrashMap& map, bool has_map) const {
+  const MppiParams& p = params_;
+  const double to_target = std::hypot(target.x - x, target.y - y);
+  const auto [goal_yaw, q_yaw] = yaw_target(x, y, yaw, to_target, target);
+  kernels::RolloutInputs in = constant_inputs_;
+  in.x0 = static_cast<float>(x);
+  in.y0 = static_cast<float>(y);
+  in.yaw0 = static_cast<float>(yaw);
+  in.goal_x = static_cast<float>(target.x);
+  in.goal_y = static_cast<float>(target.y);
+  in.goal_yaw = static_cast<float>(goal_yaw);
+  in.q_yaw = static_cast<float>(q_yaw);
+  // Near its target the robot has to come close to whatever stands there: proximity fades out,
+  // and is gone within align_radius, where only turning to the target's yaw is left (a corner
+  // swinging into the inflation would cost more than the yaw it gains).
+  const double fade =
+      p.approach_radius > p.align_radius
+          ? std::clamp((to_target - p.align_radius) / (p.approach_radius - p.align_radius), 0.0,
+                       1.0)
+          : 1.0;
+  in.proximity_cost = static_cast<float>(p.proximity_cost / CrashMap::kInscribed * fade);
+  in.grid.cells = has_map ? map.cells.data() : empty_grid_.data();
+  in.grid.width = has_map ? map.width : 0;
+  in.grid.height = has_map ? map.height : 0;
+  in.grid.origin_x = static_cast<float>(map.origin_x);
+  in.grid.origin_y = static_cast<float>(map.origin_y);
+  in.grid.inv_resolution = static_cast<float>(1.0 / map.resolution);
+  // Primitives stop at the target's distance: near it, one that held its speed for the whole
+  // horizon would overshoot into whatever stands beyond, and standing still would win.
+  in.primitive_reach = static_cast<float>(to_target);
+  return in;
+}
+
+// The weights, shifted by S_min so the best rollout weighs exp(0) = 1; returns S_min.
+float Optimizer::weigh() {
+  const int samples = params_.samples;
+  const float s_min = *std::min_element(costs_.begin(), costs_.begin() + samples);
+  double eta = 0;
+  for (int m = 0; m < samples; ++m) {
+    const double w = std::exp(-(static_cast<double>(costs_[m]) - s_min) / params_.temperature());
+    weights_[m] = static_cast<float>(w);
+    eta += w;
+  }
+  for (int m = 0; m < samples; ++m) weights_[m] = static_cast<float>(weights_[m] / eta);
+  std::fill(weights_.begin() + samples, weights_.end(), 0.f);
+  return s_min;
+}
+
+// u_k += sum_m w_m du_{k,m}, then the smoothing.
+void Optimizer::update() {
+  const int n = params_.horizon;
+  std::copy(u_v_.begin(), u_v_.end(), sampled_v_.begin());
+  std::copy(u_w_.begin(), u_w_.end(), sampled_w_.begin());
+  team_->run([&](int t) {
+    const auto [k0, k1] = share(n, params_.threads, t);
+    kernels::weighted_sum(weights_.data(), dv_.data(), padded_, k0, k1, delta_v_.data());
+    kernels::weighted_sum(weights_.data(), dw_.data(), padded_, k0, k1, delta_w_.data());
+  });
+  for (int k = 0; k < n; ++k) {
+    u_v_[k] += delta_v_[k];
+    u_w_[k] += delta_w_[k];
+  }
+  if (filter_) {
+    filter_->apply(u_v_.data(), n, smooth_.data());
+    std::copy(smooth_.begin(), smooth_.end(), u_v_.begin());
+    filter_->apply(u_w_.data(), n, smooth_.data());
+    std::copy(smooth_.begin(), smooth_.end(), u_w_.begin());
+  }
+}
+
+// When the updated sequence touches within `steps`, the best rollout's controls replace it if
+// they do not.
+void Optimizer::keep_clear(double x, double y, double yaw, const CrashMap& map, int steps) {
+  std::copy(u_v_.begin(), u_v_.end(), optimal_v_.begin());
+  std::copy(u_w_.begin(), u_w_.end(), optimal_w_.begin());
+  if (first_touch(x, y, yaw, map, optimal_v_, optimal_w_, steps) == steps) return;
+  const int best = static_cast<int>(
+      std::min_element(costs_.begin(), costs_.begin() + params_.samples) - costs_.begin());
+  for (int k = 0; k < params_.horizon; ++k) {
+    const std::size_t i = static_cast<std::size_t>(k) * padded_ + best;
+    optimal_v_[k] = sampled_v_[k] + dv_[i];
+    optimal_w_[k] = sampled_w_[k] + dw_[i];
+  }
+  if (first_touch(x, y, yaw, map, optimal_v_, optimal_w_, steps) == steps) {
+    std::copy(optimal_v_.begin(), optimal_v_.end(), u_v_.begin());
+    std::copy(optimal_w_.begin(), optimal_w_.end(), u_w_.begin());
+  }
 }
 
 // The plan's cost term by term, and the share of the rollouts each crash term reached.

@@ -90,6 +90,13 @@ class Optimizer {
   std::pair<double, double> yaw_target(double x, double y, double yaw, double distance,
                                        const Target& target) const;
   kernels::RolloutInputs constant_inputs();
+  // The stages of step(), in order.
+  void sample_noise();
+  kernels::RolloutInputs cycle_inputs(double x, double y, double yaw, const Target& target,
+                                      const CrashMap& map, bool has_map) const;
+  float weigh();
+  void update();
+  void keep_clear(double x, double y, double yaw, const CrashMap& map, int steps);
   /// Fills result's terms and lethal shares from the cycle's inputs in and its rollouts.
   void explain(kernels::RolloutInputs in, StepResult& result);
   /// Sets the noise of the way rollouts so that they follow way (MppiParams::way_rollouts).
