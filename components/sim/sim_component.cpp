@@ -123,6 +123,16 @@ struct Sim final : rt::WorkerComponent {
         diagnostics(c.runtime, rt::topics::kDiagnostics),
         episode_end(c.runtime, rt::topics::kEpisode) {}
   void run() override;
+  void publish_goal();
+  bool wait_for_readers();
+  void publish_tick(std::uint64_t k, std::int64_t stamp_ns, const BaseState& state,
+                    std::uint32_t* scan_seq);
+  void drain(double t);
+  bool wait_for_command(std::uint64_t k, double t);
+  void publish_diagnostics(std::uint64_t ticks, std::int64_t stamp_ns);
+  void show_progress(double t, const BaseState& state) const;
+  void finish(Outcome ended);
+  void write_trajectory();
 
   // The world and the trajectory relative to the launch file.
   static SimComponent::Params with_paths(SimComponent::Params p, const std::string& base_dir) {
@@ -182,65 +192,10 @@ const rt::TopicKeys& SimComponent::topics() {
 void Sim::run() {
   const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / params_.control_hz));
   const double dt = period_ns * 1e-9;
-  goal.publish([&](gpmppi_msgs::msg::Goal& g) {
-    to_stamp(0, g.stamp());
-    g.id(1);
-    g.x(static_cast<float>(params_.goal.x));
-    g.y(static_cast<float>(params_.goal.y));
-    g.yaw(static_cast<float>(params_.goal.yaw));
-  });
-
-  // Applies every command received so far; in lockstep each one is the command of one tick.
-  auto drain = [&](double t) {
-    cmd.take([&](const geometry_msgs::msg::Twist& twist, const rt::SampleMeta&) {
-      ++commands;
-      double v = 0, w = 0;
-      if (!from_message(twist, v, w)) {
-        ++rejected;
-        drive.command(NAN, NAN, t);  // refused: the base stops
-        return;
-      }
-      drive.command(v, w, t);
-    });
-  };
-
-  // Once per second of sim time and at the end: ticks done, commands refused.
-  auto publish_diagnostics = [&](std::uint64_t ticks, std::int64_t stamp_ns) {
-    diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
-      rt::CycleStats stats;
-      stats.cycles = ticks;
-      stats.rejected = rejected;
-      rt::fill_diagnostics("sim", stamp_ns, stats, d);
-    });
-  };
+  publish_goal();
   const auto ticks_per_second =
       static_cast<std::uint64_t>(std::max(1.0, std::round(params_.control_hz)));
-
-  if (lockstep()) {
-    // Tick 0 must not be published before every reader listens: a reader that matches later
-    // misses it (volatile QoS), never answers, and the run stalls. Wait for a cmd_vel writer,
-    // then until the matches of the sim's writers have not changed for a moment (under
-    // DDS-Security each match waits for a handshake, and they came in over a second).
-    const auto give_up = Clock::now() + rt::to_duration(params_.lockstep_deadline);
-    while (cmd.matched_writers() < 1 && Clock::now() < give_up) {
-      if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
-    }
-    const auto matches = [&] {
-      return std::array{clock.matched_readers(), odom.matched_readers(), points.matched_readers(),
-                        goal.matched_readers()};
-    };
-    auto seen = matches();
-    auto unchanged_since = Clock::now();
-    while (Clock::now() - unchanged_since < std::chrono::milliseconds(300) &&
-           Clock::now() < give_up) {
-      if (!worker_.wait_for(std::chrono::milliseconds(10))) return;
-      if (const auto now_seen = matches(); now_seen != seen) {
-        seen = now_seen;
-        unchanged_since = Clock::now();
-      }
-    }
-    cmd.take([](const geometry_msgs::msg::Twist&, const rt::SampleMeta&) {});  // none is ours yet
-  }
+  if (lockstep() && !wait_for_readers()) return;
   auto next_tick = Clock::now();
   std::uint32_t scan_seq = 0;
   Outcome ended = Outcome::kStopped;  // unless the episode or the lockstep ends it
@@ -250,41 +205,15 @@ void Sim::run() {
     const BaseState state = drive.state();
     const bool scan_tick = k % static_cast<std::uint64_t>(params_.scan_every) == 0;
     trajectory.push_back({t, state.x, state.y, state.yaw, state.v, state.omega});
-
-    clock.publish([&](gpmppi_msgs::msg::Clock& c) {
-      to_stamp(stamp_ns, c.stamp());
-      c.tick(static_cast<std::uint32_t>(k));
-      c.scan_tick(scan_tick ? 1 : 0);
-    });
-    odom.publish([&](gpmppi_msgs::msg::Odometry& o) { to_message(state, stamp_ns, o); });
-    if (scan_tick) {
-      lidar.scan(scene, state.x, state.y, state.yaw, scan_seq, cloud);
-      points.publish([&](gpmppi_msgs::msg::PointCloud& c) {
-        to_message(cloud, state, lidar.params().mount_height, stamp_ns, scan_seq, c);
-      });
-      ++scan_seq;
-    }
+    publish_tick(k, stamp_ns, state, scan_tick ? &scan_seq : nullptr);
     const Outcome outcome = episode.update(t, state, scene);
     if (outcome != Outcome::kRunning) {
       ended = outcome;
       break;
     }
-
     if (lockstep()) {
-      // Never advance before the command for this tick has arrived.
-      const auto deadline = Clock::now() + rt::to_duration(params_.lockstep_deadline);
-      drain(t);
-      while (commands <= k && Clock::now() < deadline) {
-        if (!worker_.wait_until(deadline)) break;
-        drain(t);
-      }
-      if (worker_.cancelled()) break;
-      if (commands <= k) {
-        log.say(
-            "lockstep tick %llu (t = %.3f s): no rt/cmd_vel within %.1f s; "
-            "waiting for the planner's command for this tick, stopping",
-            static_cast<unsigned long long>(k), t, params_.lockstep_deadline);
-        ended = Outcome::kStalled;
+      if (!wait_for_command(k, t)) {
+        if (!worker_.cancelled()) ended = Outcome::kStalled;
         break;
       }
     } else {
@@ -293,29 +222,137 @@ void Sim::run() {
     }
     if ((k + 1) % ticks_per_second == 0) {
       publish_diagnostics(k + 1, stamp_ns);
-      if (params_.progress) {
-        const double left = std::hypot(params_.goal.x - state.x, params_.goal.y - state.y);
-        const int filled = static_cast<int>(20 * std::min(1.0, t / params_.episode.time_limit));
-        std::fprintf(stderr,
-                     "\rsim: [%-20.*s] t = %5.1f s, %5.1f m travelled, %4.1f m to the goal ",
-                     filled, "####################", t, distance, left);
-      }
+      show_progress(t, state);
     }
     drive.step(t, dt);
     const BaseState& n = drive.state();
     distance += std::hypot(n.x - state.x, n.y - state.y);
   }
-
   if (params_.progress) std::fprintf(stderr, "\n");
+  finish(ended);
+  if (!params_.trajectory.empty()) write_trajectory();
+  if (params_.exit_on_end && !worker_.cancelled()) {
+    // The launcher exports its pid to its children; alone, this process is the launcher.
+    const char* launcher = std::getenv("GPMPPI_LAUNCHER_PID");
+    ::kill(launcher ? static_cast<pid_t>(std::atol(launcher)) : ::getpid(), SIGTERM);
+  }
+}
+
+void Sim::publish_goal() {
+  goal.publish([&](gpmppi_msgs::msg::Goal& g) {
+    to_stamp(0, g.stamp());
+    g.id(1);
+    g.x(static_cast<float>(params_.goal.x));
+    g.y(static_cast<float>(params_.goal.y));
+    g.yaw(static_cast<float>(params_.goal.yaw));
+  });
+}
+
+// Tick 0 must not be published before every reader listens: a reader that matches later misses
+// it (volatile QoS), never answers, and the run stalls. Waits for a cmd_vel writer, then until the
+// matches of the sim's writers have not changed for a moment (under DDS-Security each match
+// waits for a handshake, and they came in over a second). False when stopped.
+bool Sim::wait_for_readers() {
+  const auto give_up = Clock::now() + rt::to_duration(params_.lockstep_deadline);
+  while (cmd.matched_writers() < 1 && Clock::now() < give_up) {
+    if (!worker_.wait_for(std::chrono::milliseconds(10))) return false;
+  }
+  const auto matches = [&] {
+    return std::array{clock.matched_readers(), odom.matched_readers(), points.matched_readers(),
+                      goal.matched_readers()};
+  };
+  auto seen = matches();
+  auto unchanged_since = Clock::now();
+  while (Clock::now() - unchanged_since < std::chrono::milliseconds(300) &&
+         Clock::now() < give_up) {
+    if (!worker_.wait_for(std::chrono::milliseconds(10))) return false;
+    if (const auto now_seen = matches(); now_seen != seen) {
+      seen = now_seen;
+      unchanged_since = Clock::now();
+    }
+  }
+  cmd.take([](const geometry_msgs::msg::Twist&, const rt::SampleMeta&) {});  // none is ours yet
+  return true;
+}
+
+// Clock and odometry of tick k, and a scan numbered *scan_seq when given (then counted on).
+void Sim::publish_tick(std::uint64_t k, std::int64_t stamp_ns, const BaseState& state,
+                       std::uint32_t* scan_seq) {
+  clock.publish([&](gpmppi_msgs::msg::Clock& c) {
+    to_stamp(stamp_ns, c.stamp());
+    c.tick(static_cast<std::uint32_t>(k));
+    c.scan_tick(scan_seq ? 1 : 0);
+  });
+  odom.publish([&](gpmppi_msgs::msg::Odometry& o) { to_message(state, stamp_ns, o); });
+  if (!scan_seq) return;
+  lidar.scan(scene, state.x, state.y, state.yaw, *scan_seq, cloud);
+  points.publish([&](gpmppi_msgs::msg::PointCloud& c) {
+    to_message(cloud, state, lidar.params().mount_height, stamp_ns, *scan_seq, c);
+  });
+  ++*scan_seq;
+}
+
+// Applies every command received so far; in lockstep each one is the command of one tick.
+void Sim::drain(double t) {
+  cmd.take([&](const geometry_msgs::msg::Twist& twist, const rt::SampleMeta&) {
+    ++commands;
+    double v = 0, w = 0;
+    if (!from_message(twist, v, w)) {
+      ++rejected;
+      drive.command(NAN, NAN, t);  // refused: the base stops
+      return;
+    }
+    drive.command(v, w, t);
+  });
+}
+
+// Lockstep: never advance before the command for tick k has arrived. False when stopped, or
+// when none came within the deadline (said on the log).
+bool Sim::wait_for_command(std::uint64_t k, double t) {
+  const auto deadline = Clock::now() + rt::to_duration(params_.lockstep_deadline);
+  drain(t);
+  while (commands <= k && Clock::now() < deadline) {
+    if (!worker_.wait_until(deadline)) break;
+    drain(t);
+  }
+  if (worker_.cancelled()) return false;
+  if (commands > k) return true;
+  log.say(
+      "lockstep tick %llu (t = %.3f s): no rt/cmd_vel within %.1f s; "
+      "waiting for the planner's command for this tick, stopping",
+      static_cast<unsigned long long>(k), t, params_.lockstep_deadline);
+  return false;
+}
+
+// Once per second of sim time and at the end: ticks done, commands refused.
+void Sim::publish_diagnostics(std::uint64_t ticks, std::int64_t stamp_ns) {
+  diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
+    rt::CycleStats stats;
+    stats.cycles = ticks;
+    stats.rejected = rejected;
+    rt::fill_diagnostics("sim", stamp_ns, stats, d);
+  });
+}
+
+void Sim::show_progress(double t, const BaseState& state) const {
+  if (!params_.progress) return;
+  const double left = std::hypot(params_.goal.x - state.x, params_.goal.y - state.y);
+  const int filled = static_cast<int>(20 * std::min(1.0, t / params_.episode.time_limit));
+  std::fprintf(stderr, "\rsim: [%-20.*s] t = %5.1f s, %5.1f m travelled, %4.1f m to the goal ",
+               filled, "####################", t, distance, left);
+}
+
+// Says how the episode ended, and publishes its end for the recorder and the tools that score
+// runs (gpmppi run, bench table1): before the launch ends, the recorder must have it.
+void Sim::finish(Outcome ended) {
   const auto& last = trajectory.back();
-  publish_diagnostics(trajectory.size(), static_cast<std::int64_t>(std::llround(last[0] * 1e9)));
+  const auto end_ns = static_cast<std::int64_t>(std::llround(last[0] * 1e9));
+  publish_diagnostics(trajectory.size(), end_ns);
   log.say("%s at t = %.2f s, %.2f m travelled, %llu commands (%llu refused)", to_string(ended),
           last[0], distance, static_cast<unsigned long long>(commands),
           static_cast<unsigned long long>(rejected));
-  // The episode's end, for the recorder and the tools that score runs (gpmppi run, bench table1);
-  // before the launch ends, the recorder must have it.
   episode_end.publish([&](gpmppi_msgs::msg::Episode& e) {
-    to_stamp(static_cast<std::int64_t>(std::llround(last[0] * 1e9)), e.stamp());
+    to_stamp(end_ns, e.stamp());
     e.outcome(static_cast<std::uint32_t>(ended));
     e.time(static_cast<float>(last[0]));
     e.distance(static_cast<float>(distance));
@@ -323,27 +360,21 @@ void Sim::run() {
     e.refused(static_cast<std::uint32_t>(rejected));
   });
   episode_end.wait_for_acknowledgments(std::chrono::seconds(2));
-  if (!params_.trajectory.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(std::filesystem::path(params_.trajectory).parent_path(),
-                                        ec);
-    std::ofstream out(params_.trajectory);
-    out << "t,x,y,yaw,v,omega\n";
-    out.precision(9);
-    for (const auto& r : trajectory) {
-      out << r[0] << "," << r[1] << "," << r[2] << "," << r[3] << "," << r[4] << "," << r[5]
-          << "\n";
-    }
-    out.close();
-    if (!out) {
-      log.say("could not write the trajectory %s: %s", params_.trajectory.c_str(),
-              std::strerror(errno));
-    }
+}
+
+void Sim::write_trajectory() {
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(params_.trajectory).parent_path(), ec);
+  std::ofstream out(params_.trajectory);
+  out << "t,x,y,yaw,v,omega\n";
+  out.precision(9);
+  for (const auto& r : trajectory) {
+    out << r[0] << "," << r[1] << "," << r[2] << "," << r[3] << "," << r[4] << "," << r[5] << "\n";
   }
-  if (params_.exit_on_end && !worker_.cancelled()) {
-    // The launcher exports its pid to its children; alone, this process is the launcher.
-    const char* launcher = std::getenv("GPMPPI_LAUNCHER_PID");
-    ::kill(launcher ? static_cast<pid_t>(std::atol(launcher)) : ::getpid(), SIGTERM);
+  out.close();
+  if (!out) {
+    log.say("could not write the trajectory %s: %s", params_.trajectory.c_str(),
+            std::strerror(errno));
   }
 }
 
