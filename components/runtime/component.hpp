@@ -1,5 +1,5 @@
 #pragma once
-// The shape every component has (docs/design.md, Launch files): built from (context, validated
+// The shape every component has (docs/design.md, Components): built from (context, validated
 // params), start() and stop(), its own worker thread, no main.
 
 #include <map>

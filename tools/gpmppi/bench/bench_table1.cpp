@@ -71,11 +71,10 @@ const render::Color kControllerColors[] = {{0.85, 0.15, 0.15, 0.8},
                                            {0.15, 0.55, 0.20, 0.8},
                                            {0.10, 0.35, 0.85, 0.8}};
 
-}  // namespace
+using Cell = std::vector<std::pair<double, TrialResult>>;  // (T_c, result) per trial
+using Cells = std::map<std::pair<std::string, std::string>, Cell>;
 
-int bench_table1(const Table1Options& o, const std::string& launch_dir) {
-  const std::string out = o.output.empty() ? launch_dir + "../out/table1" : o.output;
-  fs::create_directories(out);
+std::vector<Trial> table1_trials(const Table1Options& o, const std::string& out) {
   std::vector<Trial> trials;  // names are checked on the command line
   for (const std::string& m : o.missions) {
     for (const std::string& c : o.controllers) {
@@ -88,60 +87,39 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
       }
     }
   }
+  return trials;
+}
 
-  if (!params_ok(trials, "table1")) return 2;
-  if (!o.score_only && !run_trials(trials, o.jobs, "table1", launch_dir)) {
-    std::cerr << "gpmppi bench table1: interrupted\n";
-    return 130;
-  }
-
-  // Score. T_c as the paper's figures imply (their MPPI on MU1: 3.58 m of RM's 32.74 m is
-  // 10.93 %): 100 when reached, else the distance travelled over the mean length of the runs that
-  // reached that goal (any controller; the straight line when none did).
-  std::vector<TrialResult> results(trials.size());
+// T_c of each trial as the paper's figures imply (their MPPI on MU1: 3.58 m of RM's 32.74 m is
+// 10.93 %): 100 when reached, else the distance travelled over the mean length of the runs that
+// reached that goal (any controller; the straight line when none did).
+std::vector<double> completion(const std::vector<Trial>& trials,
+                               const std::vector<TrialResult>& results) {
   std::map<std::string, std::vector<double>> reached_lengths;
   for (std::size_t i = 0; i < trials.size(); ++i) {
-    try {
-      results[i] = score(trials[i]);
-    } catch (const std::exception& e) {
-      std::cerr << "gpmppi bench table1: " << e.what() << " (see " << trials[i].output << ".log)\n";
-      results[i].outcome.reset();
-    }
-    if (results[i].reached()) {
+    if (results[i].reached())
       reached_lengths[trials[i].mission.name].push_back(results[i].distance);
-    }
   }
-  auto t_c = [&](const Trial& t, const TrialResult& r) {
-    if (r.reached()) return 100.0;
+  std::vector<double> t_c;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const Trial& t = trials[i];
+    const TrialResult& r = results[i];
+    if (r.reached()) {
+      t_c.push_back(100.0);
+      continue;
+    }
     const auto& lengths = reached_lengths[t.mission.name];
     const auto& s = t.mission.start;
     const auto& g = t.mission.goal;
     const double length =
         lengths.empty() ? std::hypot(g[0] - s[0], g[1] - s[1]) : stat(lengths).mean;
-    return std::min(100.0, 100.0 * r.distance / length);
-  };
-  using Cell = std::vector<std::pair<double, TrialResult>>;  // (T_c, result) per trial
-  std::ofstream csv(out + "/trials.csv");
-  csv << "mission,controller,trial,outcome,t_c,distance,time,mean_speed,a_gp\n";
-  std::map<std::pair<std::string, std::string>, Cell> cells;
-  std::map<std::string, std::vector<std::pair<std::string, TrialResult>>> by_mission;
-  for (std::size_t i = 0; i < trials.size(); ++i) {
-    const Trial& t = trials[i];
-    const TrialResult& r = results[i];
-    const double tc = t_c(t, r);
-    csv << t.mission.name << "," << t.controller << "," << t.seed << "," << r.outcome_name() << ","
-        << tc << "," << r.distance << "," << r.time << "," << r.mean_speed << "," << r.a_gp << "\n";
-    cells[{t.mission.name, t.controller}].push_back({tc, r});
-    if (!r.trajectory.empty()) by_mission[t.mission.name].push_back({t.controller, r});
-    if (!r.reached() && !r.trajectory.empty()) {
-      render_last_seconds(t, r, launch_dir, t.output + "_last_seconds.png");
-    }
-    if (t.seed == 1 && t.controller == "gp_mppi_rm" && !r.trajectory.empty()) {
-      render_velocity_profile(t, r, out + "/" + t.mission.name + "_gp_mppi_rm_velocity.png");
-    }
+    t_c.push_back(std::min(100.0, 100.0 * r.distance / length));
   }
+  return t_c;
+}
 
-  // The table, ours beside the paper's.
+// The table, ours beside the paper's.
+std::string table1_markdown(const Table1Options& o, Cells& cells) {
   std::ostringstream md;
   md << "Table I, " << o.trials << " trials per cell (seeds " << o.first_seed << ".."
      << o.first_seed + o.trials - 1 << "); each cell: ours / the paper's.\n\n| mission | metric |";
@@ -195,37 +173,85 @@ int bench_table1(const Table1Options& o, const std::string& launch_dir) {
       return std::to_string(reached) + " / " + std::to_string(collided);
     });
   }
-  std::ofstream(out + "/table1.md") << md.str();
-  std::cout << md.str();
+  return md.str();
+}
 
-  // Trajectories per mission, coloured by controller.
+// Trajectories of one mission, coloured by controller.
+void draw_trajectories(const Table1Options& o, const Mission& mission,
+                       const std::vector<std::pair<std::string, TrialResult>>& runs,
+                       const std::string& launch_dir, const std::string& png) {
+  const sim::World world = sim::load_world(world_path(mission, launch_dir));
+  render::MapImage image(render::view_of(world));
+  image.draw_world(world);
+  std::vector<std::pair<std::string, render::Color>> legend;
+  for (std::size_t c = 0; c < controllers().size(); ++c) {
+    if (std::find(o.controllers.begin(), o.controllers.end(), controllers()[c]) ==
+        o.controllers.end()) {
+      continue;
+    }
+    legend.push_back({controllers()[c], kControllerColors[c]});
+  }
+  for (const auto& [c, r] : runs) {
+    const auto idx = static_cast<std::size_t>(
+        std::find(controllers().begin(), controllers().end(), c) - controllers().begin());
+    std::vector<std::array<double, 2>> xy;
+    for (const auto& row : r.trajectory) xy.push_back({row[1], row[2]});
+    image.draw_path_colored(xy, kControllerColors[idx], 0.05);
+  }
+  image.draw_pose(mission.start[0], mission.start[1], mission.start[2], render::colors::kStart,
+                  "start");
+  image.draw_pose(mission.goal[0], mission.goal[1], mission.goal[2], render::colors::kGoal, "goal");
+  image.draw_legend(legend);
+  image.draw_title(mission.title + ": " + std::to_string(o.trials) + " trials per controller");
+  image.save_png(png);
+}
+
+}  // namespace
+
+int bench_table1(const Table1Options& o, const std::string& launch_dir) {
+  const std::string out = o.output.empty() ? launch_dir + "../out/table1" : o.output;
+  fs::create_directories(out);
+  const std::vector<Trial> trials = table1_trials(o, out);
+  if (!params_ok(trials, "table1")) return 2;
+  if (!o.score_only && !run_trials(trials, o.jobs, "table1", launch_dir)) {
+    std::cerr << "gpmppi bench table1: interrupted\n";
+    return 130;
+  }
+
+  std::vector<TrialResult> results(trials.size());
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    try {
+      results[i] = score(trials[i]);
+    } catch (const std::exception& e) {
+      std::cerr << "gpmppi bench table1: " << e.what() << " (see " << trials[i].output << ".log)\n";
+      results[i].outcome.reset();
+    }
+  }
+  const std::vector<double> t_c = completion(trials, results);
+  std::ofstream csv(out + "/trials.csv");
+  csv << "mission,controller,trial,outcome,t_c,distance,time,mean_speed,a_gp\n";
+  Cells cells;
+  std::map<std::string, std::vector<std::pair<std::string, TrialResult>>> by_mission;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const Trial& t = trials[i];
+    const TrialResult& r = results[i];
+    csv << t.mission.name << "," << t.controller << "," << t.seed << "," << r.outcome_name() << ","
+        << t_c[i] << "," << r.distance << "," << r.time << "," << r.mean_speed << "," << r.a_gp
+        << "\n";
+    cells[{t.mission.name, t.controller}].push_back({t_c[i], r});
+    if (!r.trajectory.empty()) by_mission[t.mission.name].push_back({t.controller, r});
+    if (!r.reached() && !r.trajectory.empty()) {
+      render_last_seconds(t, r, launch_dir, t.output + "_last_seconds.png");
+    }
+    if (t.seed == 1 && t.controller == "gp_mppi_rm" && !r.trajectory.empty()) {
+      render_velocity_profile(t, r, out + "/" + t.mission.name + "_gp_mppi_rm_velocity.png");
+    }
+  }
+  const std::string md = table1_markdown(o, cells);
+  std::ofstream(out + "/table1.md") << md;
+  std::cout << md;
   for (const auto& [m, runs] : by_mission) {
-    const Mission& mission = find_mission(m);
-    const sim::World world = sim::load_world(world_path(mission, launch_dir));
-    render::MapImage image(render::view_of(world));
-    image.draw_world(world);
-    std::vector<std::pair<std::string, render::Color>> legend;
-    for (std::size_t c = 0; c < controllers().size(); ++c) {
-      if (std::find(o.controllers.begin(), o.controllers.end(), controllers()[c]) ==
-          o.controllers.end()) {
-        continue;
-      }
-      legend.push_back({controllers()[c], kControllerColors[c]});
-    }
-    for (const auto& [c, r] : runs) {
-      const auto idx = static_cast<std::size_t>(
-          std::find(controllers().begin(), controllers().end(), c) - controllers().begin());
-      std::vector<std::array<double, 2>> xy;
-      for (const auto& row : r.trajectory) xy.push_back({row[1], row[2]});
-      image.draw_path_colored(xy, kControllerColors[idx], 0.05);
-    }
-    image.draw_pose(mission.start[0], mission.start[1], mission.start[2], render::colors::kStart,
-                    "start");
-    image.draw_pose(mission.goal[0], mission.goal[1], mission.goal[2], render::colors::kGoal,
-                    "goal");
-    image.draw_legend(legend);
-    image.draw_title(mission.title + ": " + std::to_string(o.trials) + " trials per controller");
-    image.save_png(out + "/" + m + "_trajectories.png");
+    draw_trajectories(o, find_mission(m), runs, launch_dir, out + "/" + m + "_trajectories.png");
   }
   std::cout
       << "\nwrote " << out << "/table1.md, trials.csv, *_trajectories.png, "
