@@ -6,6 +6,7 @@
 
 #include "costmap/inflation.hpp"
 #include "runtime/message_types.hpp"
+#include "runtime/stamp.hpp"
 
 namespace gpmppi::planner {
 
@@ -98,6 +99,43 @@ void to_crash_map(const gpmppi_msgs::msg::Costmap& m, mppi::CrashMap& out) {
     const std::uint8_t c = m.cells()[i];
     out.cells[i] = c == costmap::kUnknown ? 0.f : static_cast<float>(c);
   }
+}
+
+namespace plan_terms = gpmppi_msgs::msg::Plan_Constants;
+static_assert(plan_terms::TERMS == mppi::kernels::kTerms &&
+              plan_terms::GOAL == mppi::kernels::kGoal &&
+              plan_terms::DISTANCE == mppi::kernels::kDistance &&
+              plan_terms::COLLISION == mppi::kernels::kCollision &&
+              plan_terms::INSCRIBED == mppi::kernels::kInscribed &&
+              plan_terms::PROXIMITY == mppi::kernels::kProximity &&
+              plan_terms::CONTROL == mppi::kernels::kControl);
+
+void to_message(const PlanOf& plan, gpmppi_msgs::msg::Plan& p) {
+  runtime::to_stamp(plan.stamp_ns, p.stamp());
+  runtime::to_stamp(plan.stamp_ns, p.source_stamp());
+  p.mode(static_cast<std::uint32_t>(plan.mode));
+  p.count(static_cast<std::uint32_t>(plan.poses.size()));
+  p.mean_speed(static_cast<float>(plan.result.mean_speed));
+  p.target_x(static_cast<float>(plan.target.x));
+  p.target_y(static_cast<float>(plan.target.y));
+  for (std::size_t i = 0; i < plan.poses.size(); ++i) {
+    p.poses()[i].x(plan.poses[i][0]);
+    p.poses()[i].y(plan.poses[i][1]);
+    p.poses()[i].yaw(plan.poses[i][2]);
+  }
+  const auto stride = static_cast<std::size_t>(plan.rollout_stride);
+  const std::size_t steps = (plan.poses.size() + stride - 1) / stride;
+  const std::size_t shown = std::min(plan.rollouts.size(), p.rollouts().size());
+  p.rollout_count(static_cast<std::uint32_t>(steps > 0 ? shown / steps : 0));
+  p.rollout_steps(static_cast<std::uint32_t>(steps));
+  for (std::size_t i = 0; i < shown; ++i) {
+    p.rollouts()[i].x(plan.rollouts[i][0]);
+    p.rollouts()[i].y(plan.rollouts[i][1]);
+    p.rollouts()[i].yaw(plan.rollouts[i][2]);
+  }
+  std::copy(plan.result.terms.begin(), plan.result.terms.end(), p.term_costs().begin());
+  std::copy(plan.result.lethal_share.begin(), plan.result.lethal_share.end(),
+            p.lethal_share().begin());
 }
 
 }  // namespace gpmppi::planner

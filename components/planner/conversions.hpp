@@ -1,8 +1,11 @@
 #pragma once
 // Between planner messages and core MPPI types; every incoming message is checked here.
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "mppi/guidance.hpp"
 #include "mppi/optimizer.hpp"
@@ -45,5 +48,18 @@ mppi::Target from_message(const gpmppi_msgs::msg::Goal& m);
 std::vector<mppi::Candidate> from_message(const gpmppi_msgs::msg::Subgoal& m);
 /// Occupied = any cell > 0 but unknown (255), which counts as free (the paper's rule).
 void to_crash_map(const gpmppi_msgs::msg::Costmap& m, mppi::CrashMap& out);
+
+/// What one cycle planned: its result, the poses of the plan (Optimizer::predict) and of the
+/// sampled rollouts shown (Optimizer::sampled_rollouts, every rollout_stride-th step).
+struct PlanOf {
+  std::int64_t stamp_ns = 0;
+  mppi::Mode mode = mppi::Mode::kDirect;
+  mppi::Target target;
+  const mppi::StepResult& result;
+  const std::vector<std::array<float, 3>>& poses;
+  const std::vector<std::array<float, 3>>& rollouts;
+  int rollout_stride = 1;
+};
+void to_message(const PlanOf& plan, gpmppi_msgs::msg::Plan& m);
 
 }  // namespace gpmppi::planner

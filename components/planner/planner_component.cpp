@@ -54,15 +54,6 @@ namespace {
 // Sampled rollouts each Plan carries for pictures (Plan.idl).
 constexpr int kShownRollouts = 32;
 
-namespace plan_terms = gpmppi_msgs::msg::Plan_Constants;
-static_assert(plan_terms::TERMS == mppi::kernels::kTerms &&
-              plan_terms::GOAL == mppi::kernels::kGoal &&
-              plan_terms::DISTANCE == mppi::kernels::kDistance &&
-              plan_terms::COLLISION == mppi::kernels::kCollision &&
-              plan_terms::INSCRIBED == mppi::kernels::kInscribed &&
-              plan_terms::PROXIMITY == mppi::kernels::kProximity &&
-              plan_terms::CONTROL == mppi::kernels::kControl);
-
 // The controller decides the sampler; every other optimiser parameter comes from the file.
 mppi::MppiParams optimizer_params(mppi::MppiParams m, mppi::Controller controller) {
   m.sampler = mppi::sampler_of(controller);
@@ -118,6 +109,11 @@ struct Planner final : rt::WorkerComponent {
     rollouts.reserve(gpmppi_msgs::msg::Plan_Constants::ROLLOUT_CAPACITY);
   }
   void run() override;
+  void run_realtime();
+  void run_lockstep();
+  double input_age(std::int64_t source_ns) const;
+  void say_why_not_fresh(bool odometry_old);
+  const char* missing_for(std::int64_t stamp_ns) const;
 
   // The one cmd_vel topic carries one type: Twist, or TwistStamped for a robot that wants it.
   void make_cmd_writer() {
@@ -185,12 +181,9 @@ struct Planner final : rt::WorkerComponent {
   // One cycle from pose, stamped stamp_ns; nullopt pose, no goal or no map: zero velocity.
   void cycle(std::int64_t stamp_ns, const std::optional<Pose>& pose, bool inputs_fresh) {
     const auto t0 = Clock::now();
-    double v = 0, w = 0;
+    std::optional<mppi::StepResult> planned;
     mppi::Mode mode = mppi::Mode::kDirect;
-    double mean_speed = 0;
     mppi::Target target{};
-    mppi::kernels::TermCosts terms{}, lethal_share{};
-    bool planned = false;
     if (pose && target_goal && has_map && inputs_fresh) {
       const double d = std::hypot(target_goal->x - pose->x, target_goal->y - pose->y);
       const double dyaw = std::abs(std::remainder(target_goal->yaw - pose->yaw, 2 * M_PI));
@@ -210,64 +203,40 @@ struct Planner final : rt::WorkerComponent {
           way = way_finder.find(map, map_version, pose->x, pose->y, target);
         }
         if (auto point = escape.point(target, way)) target = *point;
-        const mppi::StepResult r = optimizer.step(pose->x, pose->y, pose->yaw, target, map, way);
-        mean_speed_prev = mean_speed = r.mean_speed;
-        blocked_prev = r.plan_blocked;
-        if (r.reset) refuse("a non-finite optimiser update (the optimiser reset)");
-        v = r.v;
-        w = r.omega;
-        terms = r.terms;
-        lethal_share = r.lethal_share;
-        planned = true;
+        planned = optimizer.step(pose->x, pose->y, pose->yaw, target, map, way);
+        mean_speed_prev = planned->mean_speed;
+        blocked_prev = planned->plan_blocked;
+        if (planned->reset) refuse("a non-finite optimiser update (the optimiser reset)");
       }
     }
-    geometry_msgs::msg::Twist twist;
-    twist.linear().x(v);
-    twist.angular().z(w);
-    if (cmd) {
-      cmd->write(twist);
-    } else {
-      geometry_msgs::msg::TwistStamped stamped;
-      to_stamp(stamp_ns, stamped.header().stamp());
-      stamped.header().frame_id(base_frame);
-      stamped.twist(twist);
-      cmd_stamped->write(stamped);
-    }
+    write_command(stamp_ns, planned ? planned->v : 0, planned ? planned->omega : 0);
     if (planned) {
       optimizer.predict(pose->x, pose->y, pose->yaw, predicted);
       optimizer.sampled_rollouts(pose->x, pose->y, pose->yaw, kShownRollouts, rollout_stride,
                                  rollouts);
       plan.publish([&](gpmppi_msgs::msg::Plan& p) {
-        to_stamp(stamp_ns, p.stamp());
-        to_stamp(stamp_ns, p.source_stamp());
-        p.mode(static_cast<std::uint32_t>(mode));
-        p.count(static_cast<std::uint32_t>(predicted.size()));
-        p.mean_speed(static_cast<float>(mean_speed));
-        p.target_x(static_cast<float>(target.x));
-        p.target_y(static_cast<float>(target.y));
-        for (std::size_t i = 0; i < predicted.size(); ++i) {
-          p.poses()[i].x(predicted[i][0]);
-          p.poses()[i].y(predicted[i][1]);
-          p.poses()[i].yaw(predicted[i][2]);
-        }
-        const std::size_t steps = static_cast<std::size_t>(
-            (predicted.size() + static_cast<std::size_t>(rollout_stride) - 1) /
-            static_cast<std::size_t>(rollout_stride));
-        const std::size_t shown = std::min(rollouts.size(), p.rollouts().size());
-        p.rollout_count(static_cast<std::uint32_t>(steps > 0 ? shown / steps : 0));
-        p.rollout_steps(static_cast<std::uint32_t>(steps));
-        for (std::size_t i = 0; i < shown; ++i) {
-          p.rollouts()[i].x(rollouts[i][0]);
-          p.rollouts()[i].y(rollouts[i][1]);
-          p.rollouts()[i].yaw(rollouts[i][2]);
-        }
-        std::copy(terms.begin(), terms.end(), p.term_costs().begin());
-        std::copy(lethal_share.begin(), lethal_share.end(), p.lethal_share().begin());
+        to_message(PlanOf{stamp_ns, mode, target, *planned, predicted, rollouts, rollout_stride},
+                   p);
       });
     }
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     stats.add_cycle(ms);
     if (stats.cycles % 30 == 0) publish_diagnostics(stamp_ns);
+  }
+
+  void write_command(std::int64_t stamp_ns, double v, double w) {
+    geometry_msgs::msg::Twist twist;
+    twist.linear().x(v);
+    twist.angular().z(w);
+    if (cmd) {
+      cmd->write(twist);
+      return;
+    }
+    geometry_msgs::msg::TwistStamped stamped;
+    to_stamp(stamp_ns, stamped.header().stamp());
+    stamped.header().frame_id(base_frame);
+    stamped.twist(twist);
+    cmd_stamped->write(stamped);
   }
 
   void publish_diagnostics(std::int64_t stamp_ns) {
@@ -330,68 +299,80 @@ rt::ComponentPtr PlannerComponent::make(rt::Context& context, const Params& para
 
 void Planner::run() {
   if (mode_ == rt::Mode::kRealtime) {
-    make_cmd_writer();
-    const auto period = rt::to_duration(params_.mppi.dt);
-    const auto max_age = std::chrono::duration<double>(params_.max_input_age);
-    auto next = Clock::now();
-    while (!worker_.cancelled()) {
-      if (!pace(next, period, log, "cycles", [&] { drain(nullptr); })) return;
-      const auto now = Clock::now();
-      // Ages by the inputs' own stamps against the last odometry's.
-      const auto age = [&](std::int64_t source_ns) { return (odom_ns - source_ns) * 1e-9; };
-      const bool fresh =
-          now - odom_received < max_age && has_map && age(map_source_ns) < params_.max_input_age;
-      const bool stale = uses_subgoal() && !latest_subgoal.empty() &&
-                         age(subgoal_source_ns) > params_.max_subgoal_age;
-      if (stale && !subgoal_stale) {
-        log.say(
-            "the subgoal is %.1f s old (max_subgoal_age %.1f s); steering to "
-            "the goal until a fresh one arrives",
-            age(subgoal_source_ns), params_.max_subgoal_age);
-      }
-      subgoal_stale = stale;
-      // Zero for over 2 s (a start takes about one): say which input is missing or old. Waiting
-      // for a goal is said once, as an idle robot may wait long.
-      if (fresh && target_goal) {
-        unfresh_since.reset();
-      } else if (!unfresh_since) {
-        unfresh_since = now;
-      } else if (now - *unfresh_since > std::chrono::seconds(2)) {
-        char why[160];
-        if (!target_goal) {
-          if (!said_waiting_for_goal) {
-            const int n = goal.matched_writers();
-            log.say("waiting for a goal on %s (%d publisher%s)",
-                    rt::ros_topic_name(std::string(rt::topics::kGoal.name)).c_str(), n,
-                    n == 1 ? "" : "s");
-            said_waiting_for_goal = true;
-          }
-        } else {
-          if (now - odom_received >= max_age) {
-            std::snprintf(why, sizeof why, "no odometry on %s within %.1f s (%d publishers)",
-                          rt::ros_topic_name(std::string(rt::topics::kOdom.name)).c_str(),
-                          params_.max_input_age, odom.matched_writers());
-          } else if (!has_map) {
-            std::snprintf(why, sizeof why, "no costmap yet on %s (%d publishers)",
-                          rt::ros_topic_name(std::string(rt::topics::kCostmap.name)).c_str(),
-                          costmap.matched_writers());
-          } else {
-            std::snprintf(why, sizeof why,
-                          "the costmap is of a scan %.1f s old (max_input_age %.1f s)",
-                          age(map_source_ns), params_.max_input_age);
-          }
-          log("not fresh", why, "; commanding zero");
-        }
-      }
-      const auto wall_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                               std::chrono::system_clock::now().time_since_epoch())
-                               .count();
-      cycle(wall_ns, latest_pose, fresh);
+    run_realtime();
+  } else {
+    run_lockstep();
+  }
+}
+
+// One cycle per period on the latest inputs; their ages by their own stamps against the last
+// odometry's.
+void Planner::run_realtime() {
+  make_cmd_writer();
+  const auto period = rt::to_duration(params_.mppi.dt);
+  const auto max_age = std::chrono::duration<double>(params_.max_input_age);
+  auto next = Clock::now();
+  while (!worker_.cancelled()) {
+    if (!pace(next, period, log, "cycles", [&] { drain(nullptr); })) return;
+    const auto now = Clock::now();
+    const bool fresh = now - odom_received < max_age && has_map &&
+                       input_age(map_source_ns) < params_.max_input_age;
+    const bool stale = uses_subgoal() && !latest_subgoal.empty() &&
+                       input_age(subgoal_source_ns) > params_.max_subgoal_age;
+    if (stale && !subgoal_stale) {
+      log.say(
+          "the subgoal is %.1f s old (max_subgoal_age %.1f s); steering to "
+          "the goal until a fresh one arrives",
+          input_age(subgoal_source_ns), params_.max_subgoal_age);
+    }
+    subgoal_stale = stale;
+    // Zero for over 2 s (a start takes about one): say which input is missing or old.
+    if (fresh && target_goal) {
+      unfresh_since.reset();
+    } else if (!unfresh_since) {
+      unfresh_since = now;
+    } else if (now - *unfresh_since > std::chrono::seconds(2)) {
+      say_why_not_fresh(now - odom_received >= max_age);
+    }
+    const auto wall_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                             std::chrono::system_clock::now().time_since_epoch())
+                             .count();
+    cycle(wall_ns, latest_pose, fresh);
+  }
+}
+
+double Planner::input_age(std::int64_t source_ns) const { return (odom_ns - source_ns) * 1e-9; }
+
+// Waiting for a goal is said once, as an idle robot may wait long.
+void Planner::say_why_not_fresh(bool odometry_old) {
+  if (!target_goal) {
+    if (!said_waiting_for_goal) {
+      const int n = goal.matched_writers();
+      log.say("waiting for a goal on %s (%d publisher%s)",
+              rt::ros_topic_name(std::string(rt::topics::kGoal.name)).c_str(), n,
+              n == 1 ? "" : "s");
+      said_waiting_for_goal = true;
     }
     return;
   }
+  char why[160];
+  if (odometry_old) {
+    std::snprintf(why, sizeof why, "no odometry on %s within %.1f s (%d publishers)",
+                  rt::ros_topic_name(std::string(rt::topics::kOdom.name)).c_str(),
+                  params_.max_input_age, odom.matched_writers());
+  } else if (!has_map) {
+    std::snprintf(why, sizeof why, "no costmap yet on %s (%d publishers)",
+                  rt::ros_topic_name(std::string(rt::topics::kCostmap.name)).c_str(),
+                  costmap.matched_writers());
+  } else {
+    std::snprintf(why, sizeof why, "the costmap is of a scan %.1f s old (max_input_age %.1f s)",
+                  input_age(map_source_ns), params_.max_input_age);
+  }
+  log("not fresh", why, "; commanding zero");
+}
 
-  // Lockstep: one command per odometry, once the inputs of the latest scan are in.
+// One command per odometry, once the inputs of the latest scan are in.
+void Planner::run_lockstep() {
   if (!worker_.wait_until_true([&] { return inputs_matched(); })) return;
   make_cmd_writer();
   std::vector<std::pair<std::int64_t, std::optional<Pose>>> queue;
@@ -405,21 +386,12 @@ void Planner::run() {
       continue;
     }
     const auto [stamp, pose] = queue[head];
-    auto missing = [&]() -> const char* {
-      if (!target_goal) return rt::topics::kGoal.name.data();
-      if (clock_ns < stamp) return rt::topics::kClock.name.data();
-      if (map_source_ns != scan_ns) return rt::topics::kCostmap.name.data();
-      if (uses_subgoal() && subgoal_source_ns != scan_ns) {
-        return rt::topics::kSubgoal.name.data();
-      }
-      return nullptr;
-    };
     const auto deadline = Clock::now() + rt::to_duration(params_.lockstep_deadline);
-    while (missing() != nullptr && Clock::now() < deadline) {
+    while (missing_for(stamp) != nullptr && Clock::now() < deadline) {
       if (!worker_.wait_until(deadline)) return;
       drain(&queue);
     }
-    if (const char* what = missing()) {
+    if (const char* what = missing_for(stamp)) {
       log.say(
           "lockstep odometry at t = %.3f s: no %s for it within %.1f s; "
           "commanding zero",
@@ -430,6 +402,15 @@ void Planner::run() {
     }
     ++head;
   }
+}
+
+// The input that the odometry stamped stamp_ns still lacks in lockstep, or nullptr.
+const char* Planner::missing_for(std::int64_t stamp_ns) const {
+  if (!target_goal) return rt::topics::kGoal.name.data();
+  if (clock_ns < stamp_ns) return rt::topics::kClock.name.data();
+  if (map_source_ns != scan_ns) return rt::topics::kCostmap.name.data();
+  if (uses_subgoal() && subgoal_source_ns != scan_ns) return rt::topics::kSubgoal.name.data();
+  return nullptr;
 }
 
 }  // namespace gpmppi::planner
