@@ -304,6 +304,78 @@ int write_mission_launch_files(const std::string& launch_dir) {
   return 0;
 }
 
+namespace {
+
+// The last cycle's plan, for the last-seconds picture.
+void take_plan(const gpmppi_msgs::msg::Plan& p, TrialResult::LastCycle& last) {
+  last.time = 1e-9 * static_cast<double>(runtime::to_ns(p.source_stamp()));
+  last.mode = static_cast<int>(p.mode());
+  last.target = {p.target_x(), p.target_y()};
+  last.term_costs.assign(p.term_costs().begin(), p.term_costs().end());
+  last.lethal_share.assign(p.lethal_share().begin(), p.lethal_share().end());
+  last.plan.clear();
+  for (std::uint32_t i = 0; i < std::min<std::uint32_t>(p.count(), p.poses().size()); ++i) {
+    last.plan.push_back({p.poses()[i].x(), p.poses()[i].y()});
+  }
+  last.rollouts.clear();
+  const std::uint32_t steps = p.rollout_steps();
+  for (std::uint32_t j = 0;
+       steps > 0 && j < p.rollout_count() && (j + 1) * steps <= p.rollouts().size(); ++j) {
+    auto& path = last.rollouts.emplace_back();
+    for (std::uint32_t i = 0; i < steps; ++i) {
+      const auto& q = p.rollouts()[j * steps + i];
+      path.push_back({q.x(), q.y()});
+    }
+  }
+}
+
+// A subgoal: the frontiers chosen for the trajectory picture, the candidates for the last one.
+void take_subgoal(const gpmppi_msgs::msg::Subgoal& sg, TrialResult& r) {
+  const bool frontier = sg.status() == gpmppi_msgs::msg::Subgoal_Constants::FRONTIER;
+  if (frontier) r.subgoals.push_back({sg.x(), sg.y()});
+  r.last.candidates.clear();
+  for (std::uint32_t i = 0;
+       i < std::min<std::uint32_t>(sg.candidate_count(), sg.candidates().size()); ++i) {
+    const auto& c = sg.candidates()[i];
+    r.last.candidates.push_back({c.x(), c.y(), c.cost()});
+  }
+  r.last.selected = frontier ? static_cast<int>(sg.selected()) : -1;
+}
+
+void take_costmap(const gpmppi_msgs::msg::Costmap& cm, TrialResult::LastCycle& last) {
+  const std::size_t n = static_cast<std::size_t>(cm.width()) * cm.height();
+  if (n == 0 || n > cm.cells().size()) return;
+  last.costmap.assign(cm.cells().begin(), cm.cells().begin() + static_cast<std::ptrdiff_t>(n));
+  last.costmap_origin_x = cm.origin_x();
+  last.costmap_origin_y = cm.origin_y();
+  last.costmap_resolution = cm.resolution();
+  last.costmap_width = static_cast<int>(cm.width());
+  last.costmap_height = static_cast<int>(cm.height());
+}
+
+// Plans, one per tick, matched to the trajectory by the odometry stamp they planned from.
+struct PlanTick {
+  double t;
+  int mode;
+  float mean_speed;
+};
+
+void place_plans(const std::vector<PlanTick>& plan_ticks, TrialResult& r) {
+  r.mode.assign(r.trajectory.size(), 0);
+  r.mean_speed_plan.assign(r.trajectory.size(), 0.f);
+  const double period =
+      r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
+  for (const PlanTick& tick : plan_ticks) {
+    const auto k = static_cast<std::size_t>(std::llround(tick.t / period));
+    if (k < r.mode.size()) {
+      r.mode[k] = tick.mode;
+      r.mean_speed_plan[k] = tick.mean_speed;
+    }
+  }
+}
+
+}  // namespace
+
 TrialResult score(const Trial& trial) {
   TrialResult r;
   const std::string file = trial.output + ".mcap";
@@ -317,15 +389,8 @@ TrialResult score(const Trial& trial) {
   gpmppi_msgs::msg::Odometry odom;
   gpmppi_msgs::msg::Episode episode;
   bool ended = false;
-  // Plans: one per tick, matched to the trajectory (below) by the odometry stamp they planned from.
-  struct PlanTick {
-    double t;
-    int mode;
-    float mean_speed;
-  };
   std::vector<PlanTick> plan_ticks;
   std::vector<std::byte> last_costmap;
-  TrialResult::LastCycle& last = r.last;
   mcap.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
     if (ch.topic == runtime::ros_name(runtime::topics::kOdom.name)) {
       if (!runtime::from_cdr(m.data, m.size, odom, payload)) return;
@@ -336,41 +401,13 @@ TrialResult score(const Trial& trial) {
       ended = runtime::from_cdr(m.data, m.size, episode, payload);
     } else if (ch.topic == runtime::ros_name(runtime::topics::kPlan.name)) {
       if (!runtime::from_cdr(m.data, m.size, *p, payload)) return;
-      const double t = 1e-9 * static_cast<double>(runtime::to_ns(p->source_stamp()));
       ++plans;
       guided += p->mode() == gpmppi_msgs::msg::Plan_Constants::RM ||
                 p->mode() == gpmppi_msgs::msg::Plan_Constants::SM;
-      plan_ticks.push_back({t, static_cast<int>(p->mode()), p->mean_speed()});
-      last.time = t;
-      last.mode = static_cast<int>(p->mode());
-      last.target = {p->target_x(), p->target_y()};
-      last.term_costs.assign(p->term_costs().begin(), p->term_costs().end());
-      last.lethal_share.assign(p->lethal_share().begin(), p->lethal_share().end());
-      last.plan.clear();
-      for (std::uint32_t i = 0; i < std::min<std::uint32_t>(p->count(), p->poses().size()); ++i) {
-        last.plan.push_back({p->poses()[i].x(), p->poses()[i].y()});
-      }
-      last.rollouts.clear();
-      const std::uint32_t steps = p->rollout_steps();
-      for (std::uint32_t j = 0;
-           steps > 0 && j < p->rollout_count() && (j + 1) * steps <= p->rollouts().size(); ++j) {
-        auto& path = last.rollouts.emplace_back();
-        for (std::uint32_t i = 0; i < steps; ++i) {
-          const auto& q = p->rollouts()[j * steps + i];
-          path.push_back({q.x(), q.y()});
-        }
-      }
+      take_plan(*p, r.last);
+      plan_ticks.push_back({r.last.time, r.last.mode, p->mean_speed()});
     } else if (ch.topic == runtime::ros_name(runtime::topics::kSubgoal.name)) {
-      if (!runtime::from_cdr(m.data, m.size, *sg, payload)) return;
-      const bool frontier = sg->status() == gpmppi_msgs::msg::Subgoal_Constants::FRONTIER;
-      if (frontier) r.subgoals.push_back({sg->x(), sg->y()});
-      last.candidates.clear();
-      for (std::uint32_t i = 0;
-           i < std::min<std::uint32_t>(sg->candidate_count(), sg->candidates().size()); ++i) {
-        const auto& c = sg->candidates()[i];
-        last.candidates.push_back({c.x(), c.y(), c.cost()});
-      }
-      last.selected = frontier ? static_cast<int>(sg->selected()) : -1;
+      if (runtime::from_cdr(m.data, m.size, *sg, payload)) take_subgoal(*sg, r);
     } else if (ch.topic == runtime::ros_name(runtime::topics::kCostmap.name)) {
       // Only the last one is drawn: keep its bytes, decode it once after the read.
       last_costmap.assign(m.data, m.data + m.size);
@@ -382,29 +419,10 @@ TrialResult score(const Trial& trial) {
   r.time = episode.time();
   r.distance = episode.distance();
   r.mean_speed = r.time > 0 ? r.distance / r.time : 0;
-  r.mode.assign(r.trajectory.size(), 0);
-  r.mean_speed_plan.assign(r.trajectory.size(), 0.f);
-  const double period =
-      r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
-  for (const PlanTick& tick : plan_ticks) {
-    const auto k = static_cast<std::size_t>(std::llround(tick.t / period));
-    if (k < r.mode.size()) {
-      r.mode[k] = tick.mode;
-      r.mean_speed_plan[k] = tick.mean_speed;
-    }
-  }
+  place_plans(plan_ticks, r);
   if (!last_costmap.empty() &&
       runtime::from_cdr(last_costmap.data(), last_costmap.size(), *cm, payload)) {
-    const std::size_t n = static_cast<std::size_t>(cm->width()) * cm->height();
-    if (n > 0 && n <= cm->cells().size()) {
-      last.costmap.assign(cm->cells().begin(),
-                          cm->cells().begin() + static_cast<std::ptrdiff_t>(n));
-      last.costmap_origin_x = cm->origin_x();
-      last.costmap_origin_y = cm->origin_y();
-      last.costmap_resolution = cm->resolution();
-      last.costmap_width = static_cast<int>(cm->width());
-      last.costmap_height = static_cast<int>(cm->height());
-    }
+    take_costmap(*cm, r.last);
   }
   r.a_gp = plans > 0 ? 100.0 * static_cast<double>(guided) / static_cast<double>(plans) : 0;
   return r;
