@@ -95,6 +95,11 @@ struct Bridge final : rt::WorkerComponent {
         markers_out(c.runtime, {markers_name, rt::QosProfile::kStream}),
         clock_out(c.runtime, {clock_name, rt::QosProfile::kCommand}) {}
   void run() override;
+  void add_pose(const PoseSample& pose, const gpmppi_msgs::msg::Odometry& odom);
+  void take_tf_poses();
+  void take_odometry();
+  void take_goals();
+  void take_points(bool tf_pose);
 
   const BridgeComponent::Params params_;
 
@@ -180,11 +185,7 @@ rt::ComponentPtr BridgeComponent::make(rt::Context& context, const Params& param
 }
 
 void Bridge::run() {
-  const Mount from_params{params_.sensor_x, params_.sensor_y, params_.sensor_z, params_.sensor_yaw};
-  const auto max_gap_ns = static_cast<std::int64_t>(params_.max_pose_gap * 1e9);
   const bool tf_pose = params_.pose_source == "tf";
-  const std::string pose_topic =
-      tf_pose ? tf_name + " (" + params_.frame_id + " <- " + params_.base_frame + ")" : odom_name;
   while (worker_.wait_for(std::chrono::milliseconds(100))) {
     tf_static_in.take([&](const tf2_msgs::msg::TFMessage& m, const rt::SampleMeta&) {
       for (const auto& t : m.transforms()) {
@@ -193,74 +194,13 @@ void Bridge::run() {
       mounts.clear();  // a frame may be linked now, or linked otherwise
     });
     // The base pose first, so that a cloud that came with it finds its pose.
-    const auto add_pose = [&](const PoseSample& pose, const gpmppi_msgs::msg::Odometry& odom) {
-      history.add(pose);
-      last_pose = pose;
-      odom_out.publish([&](gpmppi_msgs::msg::Odometry& out) { out = odom; });
-    };
     if (tf_pose) {
-      tf_in.take([&](const tf2_msgs::msg::TFMessage& m, const rt::SampleMeta&) {
-        for (const auto& t : m.transforms()) {
-          if (t.header().frame_id() != params_.frame_id ||
-              t.child_frame_id() != params_.base_frame) {
-            continue;  // the rest of the robot's tree: the mount comes from /tf_static
-          }
-          PoseSample pose;
-          if (auto error = to_pose(t, pose)) {
-            pose_refused(*error);
-            log("tf", tf_name + " " + params_.frame_id + " <- " + params_.base_frame + ": " +
-                          *error + "; dropped");
-            continue;
-          }
-          gpmppi_msgs::msg::Odometry odom;
-          to_internal(pose, last_pose, odom);
-          add_pose(pose, odom);
-        }
-      });
+      take_tf_poses();
+    } else {
+      take_odometry();
     }
-    if (!tf_pose)
-      odom_in.take([&](const nav_msgs::msg::Odometry& m, const rt::SampleMeta&) {
-        gpmppi_msgs::msg::Odometry odom;
-        if (auto error = to_internal(m, odom)) {
-          pose_refused(*error);
-          return (void)log("odom", odom_name + ": " + *error + "; dropped");
-        }
-        add_pose({rt::to_ns(m.header().stamp()), odom.x(), odom.y(), odom.yaw()}, odom);
-      });
-    goal_in.take([&](const geometry_msgs::msg::PoseStamped& m, const rt::SampleMeta&) {
-      gpmppi_msgs::msg::Goal goal;
-      if (auto error = to_internal(m, ++goal_id, goal)) {
-        goal_refused(*error);
-        return (void)log("goal", goal_name + ": " + *error + "; ignored");
-      }
-      log.say("goal %u (%.2f, %.2f, %.2f rad)", goal.id(), goal.x(), goal.y(), goal.yaw());
-      goal_out.publish([&](gpmppi_msgs::msg::Goal& out) { out = goal; });
-    });
-    points_in.take_latest([&](const sensor_msgs::msg::PointCloud2& m, const rt::SampleMeta&) {
-      CloudRead read;
-      if (auto error = read_points(m, static_cast<std::size_t>(params_.max_points), points, read)) {
-        points_refused(*error);
-        return (void)log("cloud", points_name + ": " + *error + "; dropped");
-      }
-      if (read.stride > 1) {
-        log("stride", points_name + ": " + std::to_string(read.finite) + " finite points; every " +
-                          std::to_string(read.stride) + "th kept (max_points " +
-                          std::to_string(params_.max_points) + ")");
-      }
-      const std::int64_t stamp = rt::to_ns(m.header().stamp());
-      const std::optional<PoseSample> base = history.at(stamp, max_gap_ns);
-      if (!base) {
-        points_refused("no base pose on " + pose_topic + " near its stamp");
-        return (void)log("pose", points_name + ": no base pose on " + pose_topic + " within " +
-                                     std::to_string(params_.max_pose_gap) +
-                                     " s of the cloud's stamp (" + std::to_string(stamp * 1e-9) +
-                                     " s); cloud dropped");
-      }
-      const Mount& mount = mount_of(m.header().frame_id(), from_params, params_.base_frame);
-      points_out.publish([&](gpmppi_msgs::msg::PointCloud& out) {
-        to_internal(points, *base, mount, m.header().stamp(), seq++, out);
-      });
-    });
+    take_goals();
+    take_points(tf_pose);
     costmap_in.take_latest(
         [&](const Costmap& m, const rt::SampleMeta&) { grid_out.write(outputs.of(m)); });
     plan_in.take_latest(
@@ -276,6 +216,89 @@ void Bridge::run() {
     });
     watch_inputs(tf_pose);
   }
+}
+
+void Bridge::add_pose(const PoseSample& pose, const gpmppi_msgs::msg::Odometry& odom) {
+  history.add(pose);
+  last_pose = pose;
+  odom_out.publish([&](gpmppi_msgs::msg::Odometry& out) { out = odom; });
+}
+
+// The base pose from /tf: only frame_id <- base_frame; the mount comes from /tf_static.
+void Bridge::take_tf_poses() {
+  tf_in.take([&](const tf2_msgs::msg::TFMessage& m, const rt::SampleMeta&) {
+    for (const auto& t : m.transforms()) {
+      if (t.header().frame_id() != params_.frame_id || t.child_frame_id() != params_.base_frame) {
+        continue;
+      }
+      PoseSample pose;
+      if (auto error = to_pose(t, pose)) {
+        pose_refused(*error);
+        log("tf", tf_name + " " + params_.frame_id + " <- " + params_.base_frame + ": " + *error +
+                      "; dropped");
+        continue;
+      }
+      gpmppi_msgs::msg::Odometry odom;
+      to_internal(pose, last_pose, odom);
+      add_pose(pose, odom);
+    }
+  });
+}
+
+void Bridge::take_odometry() {
+  odom_in.take([&](const nav_msgs::msg::Odometry& m, const rt::SampleMeta&) {
+    gpmppi_msgs::msg::Odometry odom;
+    if (auto error = to_internal(m, odom)) {
+      pose_refused(*error);
+      return (void)log("odom", odom_name + ": " + *error + "; dropped");
+    }
+    add_pose({rt::to_ns(m.header().stamp()), odom.x(), odom.y(), odom.yaw()}, odom);
+  });
+}
+
+void Bridge::take_goals() {
+  goal_in.take([&](const geometry_msgs::msg::PoseStamped& m, const rt::SampleMeta&) {
+    gpmppi_msgs::msg::Goal goal;
+    if (auto error = to_internal(m, ++goal_id, goal)) {
+      goal_refused(*error);
+      return (void)log("goal", goal_name + ": " + *error + "; ignored");
+    }
+    log.say("goal %u (%.2f, %.2f, %.2f rad)", goal.id(), goal.x(), goal.y(), goal.yaw());
+    goal_out.publish([&](gpmppi_msgs::msg::Goal& out) { out = goal; });
+  });
+}
+
+// The latest cloud, placed in the map frame by the base pose at its stamp.
+void Bridge::take_points(bool tf_pose) {
+  const Mount from_params{params_.sensor_x, params_.sensor_y, params_.sensor_z, params_.sensor_yaw};
+  const auto max_gap_ns = static_cast<std::int64_t>(params_.max_pose_gap * 1e9);
+  const std::string pose_topic =
+      tf_pose ? tf_name + " (" + params_.frame_id + " <- " + params_.base_frame + ")" : odom_name;
+  points_in.take_latest([&](const sensor_msgs::msg::PointCloud2& m, const rt::SampleMeta&) {
+    CloudRead read;
+    if (auto error = read_points(m, static_cast<std::size_t>(params_.max_points), points, read)) {
+      points_refused(*error);
+      return (void)log("cloud", points_name + ": " + *error + "; dropped");
+    }
+    if (read.stride > 1) {
+      log("stride", points_name + ": " + std::to_string(read.finite) + " finite points; every " +
+                        std::to_string(read.stride) + "th kept (max_points " +
+                        std::to_string(params_.max_points) + ")");
+    }
+    const std::int64_t stamp = rt::to_ns(m.header().stamp());
+    const std::optional<PoseSample> base = history.at(stamp, max_gap_ns);
+    if (!base) {
+      points_refused("no base pose on " + pose_topic + " near its stamp");
+      return (void)log("pose", points_name + ": no base pose on " + pose_topic + " within " +
+                                   std::to_string(params_.max_pose_gap) +
+                                   " s of the cloud's stamp (" + std::to_string(stamp * 1e-9) +
+                                   " s); cloud dropped");
+    }
+    const Mount& mount = mount_of(m.header().frame_id(), from_params, params_.base_frame);
+    points_out.publish([&](gpmppi_msgs::msg::PointCloud& out) {
+      to_internal(points, *base, mount, m.header().stamp(), seq++, out);
+    });
+  });
 }
 
 }  // namespace gpmppi::ros2_bridge
