@@ -174,7 +174,6 @@ const Recommendation& Recommender::update(const std::vector<SensorPoint>& points
     return r;
   }
   const double goal_distance = std::hypot(goal_x - x, goal_y - y);
-  const double goal_azimuth = std::remainder(std::atan2(goal_y - y, goal_x - x) - yaw, 2 * M_PI);
   const double r_oc = params_.surface.r_oc;
   if (rows < 2) {
     // Nothing within r_oc: free all round, so a goal that near is in sight; nothing to learn.
@@ -206,10 +205,19 @@ const Recommendation& Recommender::update(const std::vector<SensorPoint>& points
     r.mean[static_cast<std::size_t>(i)] = mean[i];
     r.variance[static_cast<std::size_t>(i)] = var[i];
   }
-  t0 = Clock::now();
-  r.threshold = find_frontiers(g, r.variance, params_.frontiers, r.frontiers);
+  recommend(x, y, yaw, goal_x, goal_y);
+  return r;
+}
 
-  // The goal, when nothing stands between it and the robot within the free radius there.
+// The frontiers of the fitted surface, and what to steer to: the goal when nothing stands between
+// it and the robot within the free radius there, else the frontier of least J_gp.
+void Recommender::recommend(double x, double y, double yaw, double goal_x, double goal_y) {
+  Recommendation& r = out_;
+  const auto t0 = std::chrono::steady_clock::now();
+  r.threshold = find_frontiers(params_.grid, r.variance, params_.frontiers, r.frontiers);
+  const double goal_distance = std::hypot(goal_x - x, goal_y - y);
+  const double goal_azimuth = std::remainder(std::atan2(goal_y - y, goal_x - x) - yaw, 2 * M_PI);
+  const double r_oc = params_.surface.r_oc;
   Eigen::MatrixXd q(1, 2);
   q << goal_azimuth, 0.0;
   Eigen::VectorXd q_mean, q_var;
@@ -234,13 +242,13 @@ const Recommendation& Recommender::update(const std::vector<SensorPoint>& points
     }
     r.candidates.push_back(c);
   }
-  r.frontiers_ms = since(t0);
+  r.frontiers_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (r.status != Status::kGoalVisible && r.selected >= 0) {
     r.status = Status::kFrontier;
     r.x = r.candidates[static_cast<std::size_t>(r.selected)].x;
     r.y = r.candidates[static_cast<std::size_t>(r.selected)].y;
   }
-  return r;
 }
 
 }  // namespace gpmppi::perception

@@ -107,6 +107,7 @@ class Recommender {
  private:
   // False when the model is unusable (the factorisations failed).
   bool fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen::MatrixXd& Z);
+  void recommend(double x, double y, double yaw, double goal_x, double goal_y);
 
   RecommenderParams params_;
   sgp::Hyper hyper_;  // warm start: the last scan's optimum
