@@ -34,7 +34,6 @@ std::vector<std::string> PlannerComponent::Params::validate() const {
   config::check_ranges(*this, v);
   v.require(!cmd_vel_stamped || !base_frame.empty(), "base_frame", base_frame,
             "a frame name when cmd_vel_stamped");
-  v.require(mppi.horizon <= 512, "mppi.horizon", mppi.horizon, "<= 512 (Plan capacity)");
   v.nested(mppi.validate());
   v.nested(guidance.validate());
   v.nested(escape.validate());

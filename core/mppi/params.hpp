@@ -119,7 +119,7 @@ struct MppiParams {
   void visit(V& v) {
     using namespace config;
     v("samples", samples, in(2, 65536));
-    v("horizon", horizon, in(2, 1000));
+    v("horizon", horizon, in(2, 512).because("Plan capacity"));
     v("dt", dt, gt(0, "s"));
     v("lambda", lambda, gt(0));
     v("log_lambda", log_lambda, gt(0));

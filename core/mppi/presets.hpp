@@ -1,11 +1,8 @@
 #pragma once
-// Named sets of planner parameters, defined here once (docs/paper.md):
-//   gpmppi   the defaults: the paper's method plus this project's navigation changes
-//            (crash_stop_time, primitive_speeds, crash_level, proximity_cost, q_distance,
-//            approach_radius,
-//            RM hysteresis, sm_goal_radius, the escape once stalled; the costmap's
-//            inflation_radius of 0.6 m)
-//   paper    the paper's method and nothing else
+// Named sets of the planner's parameters, defined here once (docs/paper.md lists each change):
+//   gpmppi   the defaults: the paper's method plus this project's changes
+//   paper    the paper's planner and nothing else (the costmap's radii are the costmap's params:
+//            docs/measurements.md gives the --costmap that goes with it)
 //   authors  the paper plus the released code's choices (dt-scaled cost, 0.6 clamp, heading aim)
 
 #include <string>

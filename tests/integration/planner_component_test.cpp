@@ -395,7 +395,7 @@ TEST(PlannerComponent, ParamsAreValidated) {
   const auto v = p.validate();
   ASSERT_EQ(v.size(), 2u);
   EXPECT_EQ(v[0], "planner.controller (pid) must be mppi, log_mppi, gp_mppi_sm or gp_mppi_rm");
-  EXPECT_EQ(v[1], "planner.mppi.horizon (600) must be <= 512 (Plan capacity)");
+  EXPECT_EQ(v[1], "planner.mppi.horizon (600) must be in 2..512 (Plan capacity)");
 }
 
 }  // namespace
