@@ -53,4 +53,21 @@ bool from_message(const geometry_msgs::msg::Twist& twist, double& v, double& ome
   return true;
 }
 
+void to_message(double x, double y, double yaw, std::uint32_t id, gpmppi_msgs::msg::Goal& out) {
+  to_stamp(0, out.stamp());
+  out.id(id);
+  out.x(static_cast<float>(x));
+  out.y(static_cast<float>(y));
+  out.yaw(static_cast<float>(yaw));
+}
+
+void to_message(const EpisodeEnd& end, gpmppi_msgs::msg::Episode& out) {
+  to_stamp(static_cast<std::int64_t>(std::llround(end.time * 1e9)), out.stamp());
+  out.outcome(static_cast<std::uint32_t>(end.outcome));
+  out.time(static_cast<float>(end.time));
+  out.distance(static_cast<float>(end.distance));
+  out.commands(static_cast<std::uint32_t>(end.commands));
+  out.refused(static_cast<std::uint32_t>(end.refused));
+}
+
 }  // namespace gpmppi::sim

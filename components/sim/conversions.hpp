@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sim/diff_drive.hpp"
+#include "sim/episode.hpp"
 #include "sim/lidar.hpp"
 
 namespace gpmppi_msgs::msg {
@@ -12,6 +13,7 @@ class Odometry;
 class PointCloud;
 class Clock;
 class Goal;
+class Episode;
 }  // namespace gpmppi_msgs::msg
 namespace geometry_msgs::msg {
 class Twist;
@@ -24,6 +26,15 @@ void to_message(const BaseState& state, std::int64_t stamp_ns, gpmppi_msgs::msg:
 /// message's capacity (nothing is then valid).
 bool to_message(const std::vector<LidarPoint>& points, const BaseState& pose, double mount_height,
                 std::int64_t stamp_ns, std::uint32_t seq, gpmppi_msgs::msg::PointCloud& out);
+/// The mission's goal, numbered id, at time 0.
+void to_message(double x, double y, double yaw, std::uint32_t id, gpmppi_msgs::msg::Goal& out);
+/// How an episode ended, for the recorder and the tools that score runs.
+struct EpisodeEnd {
+  Outcome outcome = Outcome::kStopped;
+  double time = 0, distance = 0;  ///< [s], [m]
+  std::uint64_t commands = 0, refused = 0;
+};
+void to_message(const EpisodeEnd& end, gpmppi_msgs::msg::Episode& out);
 /// The command a Twist asks for; false (and nothing set) when a value is NaN or infinite.
 bool from_message(const geometry_msgs::msg::Twist& twist, double& v, double& omega);
 

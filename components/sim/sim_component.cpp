@@ -240,11 +240,7 @@ void Sim::run() {
 
 void Sim::publish_goal() {
   goal.publish([&](gpmppi_msgs::msg::Goal& g) {
-    to_stamp(0, g.stamp());
-    g.id(1);
-    g.x(static_cast<float>(params_.goal.x));
-    g.y(static_cast<float>(params_.goal.y));
-    g.yaw(static_cast<float>(params_.goal.yaw));
+    to_message(params_.goal.x, params_.goal.y, params_.goal.yaw, 1, g);
   });
 }
 
@@ -352,12 +348,7 @@ void Sim::finish(Outcome ended) {
           last[0], distance, static_cast<unsigned long long>(commands),
           static_cast<unsigned long long>(rejected));
   episode_end.publish([&](gpmppi_msgs::msg::Episode& e) {
-    to_stamp(end_ns, e.stamp());
-    e.outcome(static_cast<std::uint32_t>(ended));
-    e.time(static_cast<float>(last[0]));
-    e.distance(static_cast<float>(distance));
-    e.commands(static_cast<std::uint32_t>(commands));
-    e.refused(static_cast<std::uint32_t>(rejected));
+    to_message(EpisodeEnd{ended, last[0], distance, commands, rejected}, e);
   });
   episode_end.wait_for_acknowledgments(std::chrono::seconds(2));
 }
