@@ -181,6 +181,7 @@ struct Lanes {
   float term[kTerms][kLanes];                // per-term costs (kRecord)
 };
 
+template <bool kRecord>
 void start_lanes(const RolloutInputs& in, int m0, Lanes& l) {
   const int primitives = primitive_rollouts(in.primitive_speeds, in.primitive_pivots);
   const float lim_v = in.max_v, lim_w = in.max_w;
@@ -203,7 +204,9 @@ void start_lanes(const RolloutInputs& in, int m0, Lanes& l) {
     l.prim_stop[i] =
         l.prim_start[i] + (l.prim_v[i] > 0 ? in.primitive_reach / (l.prim_v[i] * in.dt) : 0.0f);
     l.crashed[i] = l.armed[i] = l.crashed_body[i] = l.hit_body[i] = l.hit_band[i] = 0;
-    for (int t = 0; t < kTerms; ++t) l.term[t][i] = 0;
+    if constexpr (kRecord) {
+      for (int t = 0; t < kTerms; ++t) l.term[t][i] = 0;
+    }
   }
 }
 
@@ -297,7 +300,7 @@ template <bool kStops, bool kRecord, int kPoints>
 // rest of a step.
 template <bool kStops, bool kRecord>
 [[gnu::always_inline]] inline void roll_block(const RolloutInputs& in, int m0, Lanes& l) {
-  start_lanes(in, m0, l);
+  start_lanes<kRecord>(in, m0, l);
   const int perimeter_steps = kStops ? std::min(in.crash_stop_steps, in.horizon) : 0;
   for (int k = 0; k < perimeter_steps; ++k) {
     advance<kStops, kRecord, kFootprintPoints>(in, m0, k, l);
@@ -306,6 +309,8 @@ template <bool kStops, bool kRecord>
     advance<kStops, kRecord, kCornerPoints>(in, m0, k, l);
   }
 }
+
+#undef GPMPPI_TERM
 
 template <bool kStops>
 void rollouts_impl(const RolloutInputs& in, int block_begin, int block_end, float* costs,

@@ -159,20 +159,20 @@ void MapImage::draw_legend(const std::vector<std::pair<std::string, Color>>& ent
 void MapImage::draw_notes(const std::vector<std::string>& lines) {
   Impl& m = *impl_;
   cairo_select_font_face(m.cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(m.cr, 13);
+  cairo_set_font_size(m.cr, 11);
   double widest = 0;
   for (const auto& line : lines) {
     cairo_text_extents_t e;
     cairo_text_extents(m.cr, line.c_str(), &e);
     widest = std::max(widest, e.x_advance);
   }
-  const double top = m.height - 8 - 18.0 * static_cast<double>(lines.size());
+  const double top = m.height - 8 - 15.0 * static_cast<double>(lines.size());
   cairo_set_source_rgba(m.cr, 1, 1, 1, 0.85);
-  cairo_rectangle(m.cr, 8, top - 4, widest + 12, 18.0 * static_cast<double>(lines.size()) + 6);
+  cairo_rectangle(m.cr, 8, top - 4, widest + 12, 15.0 * static_cast<double>(lines.size()) + 6);
   cairo_fill(m.cr);
   cairo_set_source_rgb(m.cr, 0.1, 0.1, 0.1);
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    cairo_move_to(m.cr, 14, top + 12 + 18.0 * static_cast<double>(i));
+    cairo_move_to(m.cr, 14, top + 10 + 15.0 * static_cast<double>(i));
     cairo_show_text(m.cr, lines[i].c_str());
   }
 }

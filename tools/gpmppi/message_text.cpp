@@ -1,6 +1,7 @@
 #include "message_text.hpp"
 
 #include <algorithm>
+#include <iomanip>
 #include <sstream>
 
 #include "mppi/kernels.hpp"
@@ -103,6 +104,25 @@ std::string to_text(const gpmppi_msgs::msg::Subgoal& m) {
   return o.str();
 }
 
+std::string term_costs_text(const float* costs) {
+  std::ostringstream o;
+  o << std::setprecision(4) << "term_costs: {";
+  for (int t = 0; t < mppi::kernels::kTerms; ++t) {
+    o << (t ? ", " : "") << mppi::kernels::kTermNames[t] << ": " << costs[t];
+  }
+  o << "}";
+  return o.str();
+}
+
+std::string lethal_share_text(const float* share) {
+  namespace k = mppi::kernels;
+  std::ostringstream o;
+  o << std::setprecision(3) << "lethal_share: {" << k::kTermNames[k::kCollision] << ": "
+    << share[k::kCollision] << ", " << k::kTermNames[k::kInscribed] << ": " << share[k::kInscribed]
+    << "}";
+  return o.str();
+}
+
 std::string to_text(const gpmppi_msgs::msg::Plan& m) {
   std::ostringstream o;
   static const char* kMode[] = {"DIRECT", "SM", "RM"};
@@ -113,14 +133,9 @@ std::string to_text(const gpmppi_msgs::msg::Plan& m) {
     const auto& last = m.poses()[m.count() - 1];
     o << " (last: {x: " << last.x() << ", y: " << last.y() << ", yaw: " << last.yaw() << "})";
   }
-  o << "\nterm_costs: {";
-  for (int t = 0; t < mppi::kernels::kTerms; ++t) {
-    o << (t ? ", " : "") << mppi::kernels::kTermNames[t] << ": " << m.term_costs()[t];
-  }
-  o << "}\nlethal_share: {" << mppi::kernels::kTermNames[mppi::kernels::kCollision] << ": "
-    << m.lethal_share()[mppi::kernels::kCollision] << ", "
-    << mppi::kernels::kTermNames[mppi::kernels::kInscribed] << ": "
-    << m.lethal_share()[mppi::kernels::kInscribed] << "}";
+  o << "\n"
+    << term_costs_text(m.term_costs().data()) << "\n"
+    << lethal_share_text(m.lethal_share().data());
   return o.str();
 }
 

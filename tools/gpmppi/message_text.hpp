@@ -19,4 +19,9 @@ std::string to_text(const gpmppi_msgs::msg::Diagnostics& m);
 std::string to_text(const gpmppi_msgs::msg::Episode& m);
 std::string to_text(const geometry_msgs::msg::Twist& m);
 
+/// A Plan's cost per term, "term_costs: {goal: 559, …}", from its kernels::kTerms values.
+std::string term_costs_text(const float* costs);
+/// The share of rollouts each crash term made pay, "lethal_share: {collision: 0.08, …}".
+std::string lethal_share_text(const float* share);
+
 }  // namespace gpmppi::tools

@@ -142,13 +142,13 @@ int topic_list(const TopicOptions& options) {
 
 namespace {
 
-// Runs a reader on the topic until a shutdown signal, the duration, or handle() returning false.
 // How a read ended: the most writers matched at once, and whether a signal ended it.
 struct ReadEnd {
   int writers = 0;
   bool interrupted = false;
 };
 
+// Runs a reader on the topic until a shutdown signal, the duration, or handle() returning false.
 template <class Spec, class Handle>
 ReadEnd read_until_done(const TopicOptions& options, const Spec& spec, const char* role,
                         Handle&& handle, std::function<void()> tick = {}) {

@@ -21,6 +21,7 @@
 
 #include "command.hpp"
 #include "mcap/reader.hpp"
+#include "message_text.hpp"
 #include "mppi/guidance.hpp"
 #include "mppi/kernels.hpp"
 #include "planner/planner_component.hpp"
@@ -453,17 +454,7 @@ namespace {
 std::vector<std::string> term_lines(const TrialResult::LastCycle& last) {
   namespace k = mppi::kernels;
   if (last.term_costs.size() != k::kTerms || last.lethal_share.size() != k::kTerms) return {};
-  std::string costs = "plan cost:";
-  for (int t = 0; t < k::kTerms; ++t) {
-    char part[48];
-    std::snprintf(part, sizeof part, " %s %.0f", k::kTermNames[t], last.term_costs[t]);
-    costs += part;
-  }
-  char lethal[128];
-  std::snprintf(lethal, sizeof lethal,
-                "rollouts paying the crash cost: collision %.0f %%, inscribed %.0f %%",
-                100 * last.lethal_share[k::kCollision], 100 * last.lethal_share[k::kInscribed]);
-  return {costs, lethal};
+  return {term_costs_text(last.term_costs.data()), lethal_share_text(last.lethal_share.data())};
 }
 }  // namespace
 
