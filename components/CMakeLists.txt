@@ -1,18 +1,19 @@
 # DDS adapters: the runtime, then one folder per component.
 find_package(OpenSSL REQUIRED)  # the keystore's certificates, checked before a launch starts
 add_library(gpmppi_runtime STATIC
-  runtime/clear_loan.cpp
-  runtime/component.cpp
-  runtime/container.cpp
-  runtime/input_watch.cpp
-  runtime/launch_file.cpp
-  runtime/params.cpp
-  runtime/qos.cpp
-  runtime/registry.cpp
-  runtime/ros2_discovery.cpp
-  runtime/runtime.cpp
-  runtime/security.cpp
-  runtime/shm_cleaner.cpp)
+  runtime/dds/clear_loan.cpp
+  runtime/component/component.cpp
+  runtime/launch/container.cpp
+  runtime/component/input_watch.cpp
+  runtime/launch/launch_file.cpp
+  runtime/component/params.cpp
+  runtime/dds/qos.cpp
+  runtime/component/registry.cpp
+  runtime/dds/ros2_discovery.cpp
+  runtime/dds/runtime.cpp
+  runtime/dds/security.cpp
+  runtime/launch/keystore.cpp
+  runtime/launch/shm_cleaner.cpp)
 target_include_directories(gpmppi_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_runtime PUBLIC gpmppi::msgs gpmppi::config fastrtps fastcdr yaml-cpp Threads::Threads
                       PRIVATE gpmppi::flags OpenSSL::Crypto)

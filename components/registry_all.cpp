@@ -7,7 +7,7 @@
 #include "planner/planner_component.hpp"
 #include "recording/recorder_component.hpp"
 #include "ros2_bridge/bridge_component.hpp"
-#include "runtime/registry.hpp"
+#include "runtime/component/registry.hpp"
 #include "sim/sim_component.hpp"
 
 namespace gpmppi::runtime {

@@ -8,7 +8,7 @@ processes:
       - type: costmap
         params: {resolution: 0.05, size_cells: 200}
       - type: planner
-        params: {controller: gp_mppi_sm, mppi: {seed: 1}}
+        params: {controller: gp_mppi_sm, seed: 1}
   - name: perception
     components:
       - type: perception

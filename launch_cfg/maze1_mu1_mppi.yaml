@@ -8,7 +8,7 @@ processes:
       - type: costmap
         params: {resolution: 0.05, size_cells: 200}
       - type: planner
-        params: {controller: mppi, mppi: {seed: 1}}
+        params: {controller: mppi, seed: 1}
   - name: sim
     components:
       - type: sim

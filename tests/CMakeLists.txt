@@ -6,6 +6,10 @@ include(GoogleTest)
 # core/ must stay free of middleware (docs/design.md, Layout).
 add_test(NAME core_has_no_middleware
          COMMAND sh -c "! grep -rnE '#include *[<\"](fastdds/|fastrtps/|fastcdr/|yaml-cpp/|dds/)|PubSubTypes' ${PROJECT_SOURCE_DIR}/core")
+# The runtime's floors: dds/ knows no component, component/ no launch (docs/design.md, Layout).
+set(runtime_dir ${PROJECT_SOURCE_DIR}/components/runtime)
+add_test(NAME runtime_floors_point_down
+         COMMAND sh -c "! grep -rnE '#include \"runtime/(component|launch)/' ${runtime_dir}/dds && ! grep -rnE '#include \"runtime/launch/' ${runtime_dir}/component")
 
 function(gpmppi_test name source)
   add_executable(${name} ${source})

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "runtime/diagnostics.hpp"
-#include "runtime/log.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/worker_component.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/diagnostics.hpp"
+#include "runtime/component/log.hpp"
+#include "runtime/component/worker_component.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi::cmd_mux {
 
@@ -17,13 +17,7 @@ using Clock = std::chrono::steady_clock;
 using geometry_msgs::msg::Twist;
 
 std::vector<std::string> CmdMuxComponent::Params::validate() const {
-  rt::Violations v("cmd_mux");
-  config::check_ranges(*this, v);
-  std::vector<std::string> out = v.take();
-  for (const auto& [name, input] : {std::pair{"navigation", &navigation}, {"teleop", &teleop}}) {
-    for (auto& e : input->validate(name)) out.push_back(std::move(e));
-  }
-  return out;
+  return config::range_violations(*this, "cmd_mux");
 }
 
 const rt::TopicKeys& CmdMuxComponent::topics() {
@@ -57,7 +51,7 @@ struct CmdMux final : rt::WorkerComponent {
         estop(c.runtime, {c.topic("estop", CmdMuxComponent::topics()), rt::QosProfile::kLatched},
               worker_.waker()),
         cmd(c.runtime, {c.topic("cmd_vel", CmdMuxComponent::topics()), rt::QosProfile::kCommand}),
-        diagnostics(c.runtime, rt::topics::kDiagnostics) {}
+        report(c.runtime, "cmd_mux") {}
 
   void run() override;
 
@@ -72,7 +66,8 @@ struct CmdMux final : rt::WorkerComponent {
     t.linear().x(c.v);
     t.angular().z(c.omega);
     cmd.write(t);
-    stats.add_cycle(std::chrono::duration<double, std::milli>(Clock::now() - started).count());
+    report.stats.add_cycle(
+        std::chrono::duration<double, std::milli>(Clock::now() - started).count());
   }
 
   const CmdMuxComponent::Params params_;
@@ -80,8 +75,7 @@ struct CmdMux final : rt::WorkerComponent {
   rt::Reader<Twist> navigation, teleop;
   rt::Reader<std_msgs::msg::Bool> estop;
   rt::Writer<Twist> cmd;
-  rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
-  rt::CycleStats stats;  // cycles: commands to the base; rejected: non-finite input commands
+  rt::Report report;  // cycles: commands to the base; rejected: non-finite input commands
   Clock::time_point t0 = Clock::now();
   std::string said = "none";
   rt::Log log{"cmd_mux"};
@@ -94,9 +88,14 @@ rt::ComponentPtr CmdMuxComponent::make(rt::Context& context, const Params& param
 
 void CmdMux::run() {
   const auto period = rt::to_duration(1.0 / params_.rate_hz);
-  const auto diag_period = rt::to_duration(1.0 / params_.diagnostics_hz);
-  auto next = Clock::now() + period, next_diag = Clock::now() + diag_period;
-  while (worker_.wait_until(lockstep() ? next_diag : std::min(next, next_diag))) {
+  // Lockstep wakes on its inputs; the timeout only keeps the reports going without them.
+  constexpr auto kIdle = std::chrono::milliseconds(200);
+  auto next = Clock::now() + period;
+  const auto wake_at = [&] {
+    const auto idle = Clock::now() + kIdle;
+    return lockstep() ? idle : std::min(next, idle);
+  };
+  while (worker_.wait_until(wake_at())) {
     const auto woke = Clock::now();
     bool commanded = false;
     estop.take(
@@ -106,7 +105,7 @@ void CmdMux::run() {
         if (mux.command(input, {m.linear().x(), m.angular().z()}, now())) {
           commanded = true;
         } else {
-          ++stats.rejected;
+          ++report.stats.rejected;
           log("input", mux.inputs()[input].name + ": a non-finite command; ignored");
         }
       });
@@ -122,15 +121,7 @@ void CmdMux::run() {
       log.say("%s -> %s", said.c_str(), current.c_str());
       said = current;
     }
-    if (at >= next_diag) {
-      diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
-        const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                            std::chrono::system_clock::now().time_since_epoch())
-                            .count();
-        rt::fill_diagnostics("cmd_mux", ns, stats, d, said);
-      });
-      while (next_diag <= at) next_diag += diag_period;
-    }
+    report.tick(rt::wall_ns(), said);
   }
 }
 

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "cmd_mux/command_mux.hpp"
-#include "runtime/component.hpp"
-#include "runtime/params.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/params.hpp"
 
 namespace gpmppi::cmd_mux {
 
@@ -21,14 +21,15 @@ struct CmdMuxComponent {
     /// Realtime: commands to the base per second (zero once every input is silent). Lockstep:
     /// one for each input command, as the sim waits for one per tick.
     double rate_hz = 30;
-    double diagnostics_hz = 1;
 
     template <class V>
     void visit(V& v) {
-      v("navigation", navigation);
-      v("teleop", teleop);
-      v("rate_hz", rate_hz, config::in(1, 1000, "Hz"));
-      v("diagnostics_hz", diagnostics_hz, config::in_above(0, 100, "Hz"));
+      using namespace config;
+      v("navigation_priority", navigation.priority);
+      v("navigation_timeout", navigation.timeout, in_above(0, 60, "s"));
+      v("teleop_priority", teleop.priority);
+      v("teleop_timeout", teleop.timeout, in_above(0, 60, "s"));
+      v("rate_hz", rate_hz, in(1, 1000, "Hz"));
     }
     std::vector<std::string> validate() const;
   };

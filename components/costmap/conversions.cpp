@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "runtime/message_types.hpp"
+#include "runtime/dds/message_types.hpp"
 
 namespace gpmppi::costmap {
 

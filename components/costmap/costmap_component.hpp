@@ -9,8 +9,8 @@
 
 #include "costmap/inflation.hpp"
 #include "costmap/octo_mapper.hpp"
-#include "runtime/component.hpp"
-#include "runtime/params.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/params.hpp"
 
 namespace gpmppi::costmap {
 

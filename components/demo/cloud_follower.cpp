@@ -6,16 +6,15 @@
 #include <cstdio>
 #include <cstring>
 
-#include "runtime/diagnostics.hpp"
-#include "runtime/log.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/stamp.hpp"
-#include "runtime/worker_component.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/diagnostics.hpp"
+#include "runtime/component/log.hpp"
+#include "runtime/component/worker_component.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/stamp.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi::demo {
 
-using gpmppi_msgs::msg::Diagnostics;
 using gpmppi_msgs::msg::PointCloud;
 
 std::vector<std::string> CloudFollower::Params::validate() const {
@@ -37,7 +36,7 @@ class Follower final : public runtime::WorkerComponent {
         params_(params),
         points(context.runtime, runtime::topics::kPoints, worker_.waker()),
         cmd(context.runtime, runtime::topics::kCmdVel),
-        diagnostics(context.runtime, runtime::topics::kDiagnostics) {}
+        report(context.runtime, "cloud_follower") {}
 
  private:
   void run() override;
@@ -45,8 +44,7 @@ class Follower final : public runtime::WorkerComponent {
   const CloudFollower::Params params_;
   runtime::Reader<PointCloud> points;
   runtime::Writer<geometry_msgs::msg::Twist> cmd;
-  runtime::Writer<Diagnostics> diagnostics;
-  runtime::CycleStats stats;  // cycles: clouds received; dropped: seqs never seen
+  runtime::Report report;  // cycles: clouds received; dropped: seqs never seen
   std::int64_t last_seq = -1;
   runtime::Log log{"cloud_follower"};
 };
@@ -58,20 +56,8 @@ runtime::ComponentPtr CloudFollower::make(runtime::Context& context, const Param
 
 void Follower::run() {
   using clock = std::chrono::steady_clock;
-  const auto diag_period = std::chrono::duration_cast<clock::duration>(
-      std::chrono::duration<double>(1.0 / params_.diagnostics_hz));
-  auto next_diag = clock::now() + diag_period;
-
-  auto publish_diagnostics = [&] {
-    diagnostics.publish([&](Diagnostics& d) {
-      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                          std::chrono::system_clock::now().time_since_epoch())
-                          .count();
-      runtime::fill_diagnostics("cloud_follower", ns, stats, d);
-    });
-  };
-
-  while (worker_.wait_until(next_diag)) {
+  runtime::CycleStats& stats = report.stats;
+  while (worker_.wait_for(std::chrono::milliseconds(200))) {
     points.take([&](const PointCloud& cloud, const runtime::SampleMeta&) {
       const auto t0 = clock::now();
       if (cloud.count() > cloud.points().size()) {
@@ -105,12 +91,9 @@ void Follower::run() {
       const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
       stats.add_cycle(ms);
     });
-    if (clock::now() >= next_diag) {
-      publish_diagnostics();
-      next_diag += diag_period;
-    }
+    report.tick(runtime::wall_ns());
   }
-  publish_diagnostics();
+  report.publish(runtime::wall_ns());
   log.say("%u clouds received, %u missing, %u rejected, %.3f ms mean",
           static_cast<unsigned>(stats.cycles), static_cast<unsigned>(stats.dropped),
           static_cast<unsigned>(stats.rejected), stats.cycles ? stats.ms_sum / stats.cycles : 0.0);

@@ -6,23 +6,21 @@
 #include <string>
 #include <vector>
 
-#include "runtime/component.hpp"
-#include "runtime/params.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/params.hpp"
 
 namespace gpmppi::demo {
 
 struct CloudFollower {
   struct Params {
-    double gain = 0.5;            ///< linear speed per metre of centroid distance [1/s]
-    double max_speed = 1.5;       ///< [m/s]
-    double diagnostics_hz = 1.0;  ///< Diagnostics rate [Hz]
+    double gain = 0.5;       ///< linear speed per metre of centroid distance [1/s]
+    double max_speed = 1.5;  ///< [m/s]
 
     template <class V>
     void visit(V& v) {
       using namespace config;
       v("gain", gain, gt(0, "1/s"));
       v("max_speed", max_speed, gt(0, "m/s"));
-      v("diagnostics_hz", diagnostics_hz, in_above(0, 100, "Hz"));
     }
     std::vector<std::string> validate() const;
   };

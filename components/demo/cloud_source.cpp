@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstring>
 
-#include "runtime/schedule.hpp"
-#include "runtime/stamp.hpp"
-#include "runtime/worker_component.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/schedule.hpp"
+#include "runtime/component/worker_component.hpp"
+#include "runtime/dds/stamp.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi::demo {
 

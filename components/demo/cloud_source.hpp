@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/component.hpp"
-#include "runtime/params.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/params.hpp"
 
 namespace gpmppi::demo {
 

@@ -6,11 +6,11 @@
 #include <optional>
 
 #include "perception/recommender.hpp"
-#include "runtime/log.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/stamp.hpp"
-#include "runtime/worker_component.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/log.hpp"
+#include "runtime/component/worker_component.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/stamp.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi::perception {
 
@@ -24,13 +24,6 @@ static_assert(static_cast<std::uint32_t>(Status::kFrontier) == k::FRONTIER &&
               static_cast<std::uint32_t>(Status::kBadInput) == k::BAD_INPUT &&
               static_cast<std::uint32_t>(Status::kTooFewPoints) == k::TOO_FEW_POINTS &&
               static_cast<std::uint32_t>(Status::kFitFailed) == k::FIT_FAILED);
-
-// The recommender's params with the mode the component names (validate() has refused others).
-RecommenderParams recommender_params(const PerceptionComponent::Params& p) {
-  RecommenderParams r = p.recommender;
-  r.mode = parse_fit_mode(p.mode);
-  return r;
-}
 
 }  // namespace
 
@@ -53,7 +46,7 @@ namespace {
 struct Perception final : rt::WorkerComponent {
   Perception(rt::Context& c, const PerceptionComponent::Params& p)
       : WorkerComponent(c),
-        recommender(recommender_params(p)),
+        recommender(p.recommender),
         points(c.runtime, rt::topics::kPoints, worker_.waker()),
         goal(c.runtime, rt::topics::kGoal, worker_.waker()),
         surface(c.runtime, rt::topics::kSurface),

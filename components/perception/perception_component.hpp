@@ -8,20 +8,19 @@
 #include <vector>
 
 #include "perception/recommender.hpp"
-#include "runtime/component.hpp"
-#include "runtime/params.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/params.hpp"
 
 namespace gpmppi::perception {
 
 struct PerceptionComponent {
   struct Params {
-    std::string mode = "fixed";  ///< fixed (the authors' code), hyper, full (the paper)
-    /// The SGP, the surface, the frontiers and J_gp (flat keys: inducing_points, r_oc, k_m, …).
+    /// The fit's mode, the SGP, the surface, the frontiers and J_gp (mode, inducing_points, r_oc,
+    /// k_m, …).
     RecommenderParams recommender;
 
     template <class V>
     void visit(V& v) {
-      v("mode", mode, config::choice(fit_mode_names()));
       v(config::flat, recommender);
     }
     std::vector<std::string> validate() const;

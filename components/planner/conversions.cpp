@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "costmap/inflation.hpp"
-#include "runtime/message_types.hpp"
-#include "runtime/stamp.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/stamp.hpp"
 
 namespace gpmppi::planner {
 

@@ -9,7 +9,7 @@
 
 #include "mppi/guidance.hpp"
 #include "mppi/optimizer.hpp"
-#include "runtime/bounds.hpp"
+#include "runtime/component/bounds.hpp"
 
 namespace gpmppi_msgs::msg {
 class Odometry;

@@ -13,14 +13,14 @@
 #include "mppi/presets.hpp"
 #include "mppi/way.hpp"
 #include "planner/conversions.hpp"
-#include "runtime/diagnostics.hpp"
-#include "runtime/input_watch.hpp"
-#include "runtime/log.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/schedule.hpp"
-#include "runtime/stamp.hpp"
-#include "runtime/worker_component.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/diagnostics.hpp"
+#include "runtime/component/input_watch.hpp"
+#include "runtime/component/log.hpp"
+#include "runtime/component/schedule.hpp"
+#include "runtime/component/worker_component.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/stamp.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi::planner {
 
@@ -34,9 +34,9 @@ std::vector<std::string> PlannerComponent::Params::validate() const {
   config::check_ranges(*this, v);
   v.require(!cmd_vel_stamped || !base_frame.empty(), "base_frame", base_frame,
             "a frame name when cmd_vel_stamped");
-  v.nested(mppi.validate());
-  v.nested(guidance.validate());
-  v.nested(escape.validate());
+  v.flat(mppi.validate());
+  v.flat(guidance.validate());
+  v.flat(escape.validate());
   return v.take();
 }
 
@@ -52,12 +52,6 @@ namespace {
 
 // Sampled rollouts each Plan carries for pictures (Plan.idl).
 constexpr int kShownRollouts = 32;
-
-// The controller decides the sampler; every other optimiser parameter comes from the file.
-mppi::MppiParams optimizer_params(mppi::MppiParams m, mppi::Controller controller) {
-  m.sampler = mppi::sampler_of(controller);
-  return m;
-}
 
 }  // namespace
 
@@ -84,9 +78,8 @@ struct Planner final : rt::WorkerComponent {
   Planner(rt::Context& c, const PlannerComponent::Params& p)
       : WorkerComponent(c),
         params_(p),
-        controller(mppi::parse_controller(p.controller)),
-        optimizer(optimizer_params(p.mppi, controller)),
-        guidance(controller, p.guidance),
+        optimizer(p.mppi, mppi::sampler_of(p.controller)),
+        guidance(p.controller, p.guidance),
         escape(p.escape),
         way_finder(p.mppi.way_clearance),
         odom(c.runtime, rt::topics::kOdom, worker_.waker()),
@@ -95,7 +88,7 @@ struct Planner final : rt::WorkerComponent {
         goal(c.runtime, rt::topics::kGoal, worker_.waker()),
         clock(c.runtime, rt::topics::kClock, worker_.waker()),
         plan(c.runtime, rt::topics::kPlan),
-        diagnostics(c.runtime, rt::topics::kDiagnostics),
+        report(c.runtime, "planner"),
         runtime(c.runtime),
         cmd_vel_name(c.topic("cmd_vel", PlannerComponent::topics())),
         cmd_vel_stamped(p.cmd_vel_stamped),
@@ -132,7 +125,8 @@ struct Planner final : rt::WorkerComponent {
   }
 
   bool uses_subgoal() const {
-    return controller == mppi::Controller::kGpMppiSm || controller == mppi::Controller::kGpMppiRm;
+    return params_.controller == mppi::Controller::kGpMppiSm ||
+           params_.controller == mppi::Controller::kGpMppiRm;
   }
 
   // Takes everything new into the state below, refusing what fails its check.
@@ -219,8 +213,10 @@ struct Planner final : rt::WorkerComponent {
       });
     }
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    stats.add_cycle(ms);
-    if (stats.cycles % 30 == 0) publish_diagnostics(stamp_ns);
+    report.stats.add_cycle(ms);
+    report.stats.dropped = odom.skipped();
+    report.stats.rejected = log.total();
+    report.tick(stamp_ns);
   }
 
   void write_command(std::int64_t stamp_ns, double v, double w) {
@@ -238,16 +234,7 @@ struct Planner final : rt::WorkerComponent {
     cmd_stamped->write(stamped);
   }
 
-  void publish_diagnostics(std::int64_t stamp_ns) {
-    diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
-      stats.dropped = odom.skipped();
-      stats.rejected = log.total();
-      rt::fill_diagnostics("planner", stamp_ns, stats, d);
-    });
-  }
-
   const PlannerComponent::Params params_;
-  mppi::Controller controller;
   mppi::Optimizer optimizer;
   mppi::Guidance guidance;
   mppi::Escape escape;
@@ -261,7 +248,7 @@ struct Planner final : rt::WorkerComponent {
   std::optional<rt::Writer<geometry_msgs::msg::Twist>> cmd;
   std::optional<rt::Writer<geometry_msgs::msg::TwistStamped>> cmd_stamped;
   rt::Writer<gpmppi_msgs::msg::Plan> plan;
-  rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
+  rt::Report report;
   rt::Runtime& runtime;
   std::string cmd_vel_name;
   bool cmd_vel_stamped = false;
@@ -288,7 +275,6 @@ struct Planner final : rt::WorkerComponent {
   rt::Log log{"planner"};
   std::optional<Clock::time_point> unfresh_since;  // realtime: inputs missing or old since
   bool said_waiting_for_goal = false;
-  rt::CycleStats stats;
 };
 }  // namespace
 
@@ -333,10 +319,7 @@ void Planner::run_realtime() {
     } else if (now - *unfresh_since > std::chrono::seconds(2)) {
       say_why_not_fresh(now - odom_received >= max_age);
     }
-    const auto wall_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                             std::chrono::system_clock::now().time_since_epoch())
-                             .count();
-    cycle(wall_ns, latest_pose, fresh);
+    cycle(rt::wall_ns(), latest_pose, fresh);
   }
 }
 

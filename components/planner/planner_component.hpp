@@ -11,17 +11,17 @@
 #include "mppi/guidance.hpp"
 #include "mppi/params.hpp"
 #include "mppi/presets.hpp"
-#include "runtime/component.hpp"
-#include "runtime/params.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/params.hpp"
 
 namespace gpmppi::planner {
 
 struct PlannerComponent {
   struct Params {
-    std::string controller = "gp_mppi_rm";  ///< mppi, log_mppi, gp_mppi_sm, gp_mppi_rm
-    /// Sets the defaults of mppi and guidance (core/mppi/presets.hpp): gpmppi, paper, authors.
-    /// Keys given in the file still win.
-    std::string preset = "gpmppi";
+    mppi::Controller controller = mppi::Controller::kGpMppiRm;
+    /// Sets the defaults of mppi, guidance and escape (core/mppi/presets.hpp). Keys given in the
+    /// file still win.
+    mppi::Preset preset = mppi::Preset::kGpmppi;
     double goal_tolerance = 0.25;      ///< stop within this of the goal [m] …
     double goal_yaw_tolerance = 0.15;  ///< … and this of its heading [rad]
     /// realtime: zero velocity when the last odometry came longer ago, or the costmap's scan is
@@ -53,9 +53,9 @@ struct PlannerComponent {
       v("lockstep_deadline", lockstep_deadline, gt(0, "s"));
       v("cmd_vel_stamped", cmd_vel_stamped);
       v("base_frame", base_frame, rule("a frame name when cmd_vel_stamped"));
-      v("mppi", mppi);
-      v("guidance", guidance);
-      v("escape", escape);
+      v(flat, mppi);
+      v(flat, guidance);
+      v(flat, escape);
     }
     std::vector<std::string> validate() const;
     /// These params' controller and preset, with the preset's defaults (see parse_params).

@@ -6,9 +6,9 @@
 #include <thread>
 
 #include "recording/recorder_component.hpp"
-#include "runtime/message_types.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi::recording {
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "mcap/reader.hpp"
-#include "runtime/log.hpp"
-#include "runtime/runtime.hpp"
+#include "runtime/component/log.hpp"
+#include "runtime/dds/runtime.hpp"
 
 namespace gpmppi::recording {
 

@@ -12,10 +12,10 @@
 #include "ros2_bridge/bridge_component.hpp"
 #include "ros2_bridge/conversions.hpp"
 #include "ros2_bridge/standard_outputs.hpp"
-#include "runtime/log.hpp"
-#include "runtime/message_types.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/stamp.hpp"
+#include "runtime/component/log.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/stamp.hpp"
 
 namespace gpmppi::recording {
 
@@ -239,7 +239,7 @@ struct RecorderComponent::Impl {
     }
     if (path != first.string()) log.say("recording to %s", path.c_str());
     mcap::WriterOptions o;
-    o.compression = mcap::compression_names().parse(params.compression);
+    o.compression = params.compression;
     writer = std::make_unique<mcap::Writer>(path, o);
     files.push_back(path);
     opened = std::chrono::steady_clock::now();

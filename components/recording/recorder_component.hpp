@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "mcap/records.hpp"
-#include "runtime/component.hpp"
-#include "runtime/params.hpp"
-#include "runtime/worker_component.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/params.hpp"
+#include "runtime/component/worker_component.hpp"
 
 namespace gpmppi::recording {
 
@@ -25,9 +25,9 @@ class RecorderComponent : public runtime::WorkerComponent {
     std::string output = "out/recording.mcap";
     std::string topics;  ///< space-separated topic names (/gpmppi/points or rt/gpmppi/points)
     std::string regex;   ///< topics whose name matches; with neither, every topic of the stack
-    std::string compression = "zstd";  ///< zstd, lz4, none
-    double max_size_mb = 0;            ///< start a new file beyond this size (0: never)
-    double max_duration_s = 0;         ///< start a new file after this long (0: never)
+    mcap::Compression compression = mcap::Compression::kZstd;
+    double max_size_mb = 0;     ///< start a new file beyond this size (0: never)
+    double max_duration_s = 0;  ///< start a new file after this long (0: never)
     /// Also the ROS 2 standard types of the recorded topics (docs/ros2.md, Recordings):
     /// /gpmppi/cloud, /tf, /gpmppi/costmap_grid, /gpmppi/path, /gpmppi/markers.
     bool ros2_types = true;

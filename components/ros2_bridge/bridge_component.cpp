@@ -8,12 +8,12 @@
 
 #include "conversions.hpp"
 #include "ros2_bridge/standard_outputs.hpp"
-#include "runtime/input_watch.hpp"
-#include "runtime/log.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/stamp.hpp"
-#include "runtime/worker_component.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/input_watch.hpp"
+#include "runtime/component/log.hpp"
+#include "runtime/component/worker_component.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/stamp.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi::ros2_bridge {
 
@@ -185,7 +185,7 @@ rt::ComponentPtr BridgeComponent::make(rt::Context& context, const Params& param
 }
 
 void Bridge::run() {
-  const bool tf_pose = params_.pose_source == "tf";
+  const bool tf_pose = params_.pose_source == BridgeComponent::Params::PoseSource::kTf;
   while (worker_.wait_for(std::chrono::milliseconds(100))) {
     tf_static_in.take([&](const tf2_msgs::msg::TFMessage& m, const rt::SampleMeta&) {
       for (const auto& t : m.transforms()) {

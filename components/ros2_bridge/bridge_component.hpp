@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "runtime/component.hpp"
-#include "runtime/params.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/params.hpp"
 
 namespace gpmppi::ros2_bridge {
 
@@ -20,9 +20,10 @@ struct BridgeComponent {
   struct Params {
     std::string frame_id = "odom";         ///< frame of the outputs: the odometry's parent frame
     std::string base_frame = "base_link";  ///< the odometry's child frame
-    /// Where the base pose comes from: "odom" (nav_msgs/Odometry) or "tf" (frame_id <- base_frame
-    /// on /tf, as a diff_drive_controller or a simulator broadcasts it).
-    std::string pose_source = "odom";
+    /// Where the base pose comes from: odom (nav_msgs/Odometry) or tf (frame_id <- base_frame on
+    /// /tf, as a diff_drive_controller or a simulator broadcasts it).
+    enum class PoseSource { kOdom, kTf };
+    PoseSource pose_source = PoseSource::kOdom;
     /// Where the LiDAR sits on base_frame when /tf_static does not link the cloud's frame to it
     /// (its points are in its own frame) [m, rad].
     double sensor_x = 0, sensor_y = 0, sensor_z = 0.385, sensor_yaw = 0;
@@ -37,7 +38,7 @@ struct BridgeComponent {
       using namespace config;
       v("frame_id", frame_id, rule("a frame name"));
       v("base_frame", base_frame, rule("a frame name"));
-      v("pose_source", pose_source, choice({"odom", "tf"}));
+      v("pose_source", pose_source, choice({"odom", "tf"}));  // in the order of PoseSource
       v("sensor_x", sensor_x, in(-10, 10, "m"));
       v("sensor_y", sensor_y, in(-10, 10, "m"));
       v("sensor_z", sensor_z, in(-10, 10, "m"));

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "runtime/message_types.hpp"
-#include "runtime/stamp.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/stamp.hpp"
 
 namespace gpmppi::sim {
 

@@ -14,14 +14,14 @@
 #include <filesystem>
 #include <fstream>
 
-#include "runtime/bounds.hpp"
-#include "runtime/diagnostics.hpp"
-#include "runtime/log.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/schedule.hpp"
-#include "runtime/stamp.hpp"
-#include "runtime/worker_component.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/bounds.hpp"
+#include "runtime/component/diagnostics.hpp"
+#include "runtime/component/log.hpp"
+#include "runtime/component/schedule.hpp"
+#include "runtime/component/worker_component.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/stamp.hpp"
+#include "runtime/dds/writer.hpp"
 #include "sim/conversions.hpp"
 #include "sim/episode.hpp"
 #include "sim/world_file.hpp"
@@ -59,8 +59,8 @@ std::vector<std::string> SimComponent::Params::validate() const {
     v.require(std::abs(pose.x) <= rt::kWorldExtent && std::abs(pose.y) <= rt::kWorldExtent, name,
               pose, kPoseRule);
   }
-  v.nested(lidar.validate());
-  v.nested(base.validate());
+  v.flat(lidar.validate());
+  v.flat(base.validate());
   v.flat(episode.validate());
   return v.take();
 }
@@ -110,9 +110,9 @@ struct Sim final : rt::WorkerComponent {
       : WorkerComponent(c),
         params_(with_paths(p, c.base_dir)),
         scene(load(params_.world)),
-        lidar(lidar_of(p), static_cast<std::uint64_t>(p.seed)),
+        lidar(p.lidar, static_cast<std::uint64_t>(p.seed)),
         drive(p.base, BaseState{p.start.x, p.start.y, p.start.yaw, 0, 0}),
-        episode(episode_of(p)),
+        episode(p.episode, {p.goal.x, p.goal.y, p.goal.yaw}),
         clock(c.runtime, rt::renamed(rt::topics::kClock, c.topic("clock", SimComponent::topics()))),
         odom(c.runtime, rt::renamed(rt::topics::kOdom, c.topic("odom", SimComponent::topics()))),
         points(c.runtime,
@@ -120,7 +120,7 @@ struct Sim final : rt::WorkerComponent {
         goal(c.runtime, rt::renamed(rt::topics::kGoal, c.topic("goal", SimComponent::topics()))),
         cmd(c.runtime, rt::renamed(rt::topics::kCmdVel, c.topic("cmd_vel", SimComponent::topics())),
             worker_.waker()),
-        diagnostics(c.runtime, rt::topics::kDiagnostics),
+        report(c.runtime, "sim"),
         episode_end(c.runtime, rt::topics::kEpisode) {}
   void run() override;
   void publish_goal();
@@ -129,7 +129,6 @@ struct Sim final : rt::WorkerComponent {
                     std::uint32_t* scan_seq);
   void drain(double t);
   bool wait_for_command(std::uint64_t k, double t);
-  void publish_diagnostics(std::uint64_t ticks, std::int64_t stamp_ns);
   void show_progress(double t, const BaseState& state) const;
   void finish(Outcome ended);
   void write_trajectory();
@@ -139,20 +138,6 @@ struct Sim final : rt::WorkerComponent {
     p.world = resolve(p.world, base_dir);
     if (!p.trajectory.empty()) p.trajectory = resolve(p.trajectory, base_dir);
     return p;
-  }
-
-  // The LiDAR scans once every scan_every ticks; the episode ends at the goal pose.
-  static LidarParams lidar_of(const SimComponent::Params& p) {
-    LidarParams l = p.lidar;
-    l.rate_hz = p.control_hz / p.scan_every;
-    return l;
-  }
-  static EpisodeParams episode_of(const SimComponent::Params& p) {
-    EpisodeParams e = p.episode;
-    e.goal_x = p.goal.x;
-    e.goal_y = p.goal.y;
-    e.goal_yaw = p.goal.yaw;
-    return e;
   }
 
   const SimComponent::Params params_;
@@ -166,7 +151,7 @@ struct Sim final : rt::WorkerComponent {
   rt::Writer<gpmppi_msgs::msg::PointCloud> points;
   rt::Writer<gpmppi_msgs::msg::Goal> goal;
   rt::Reader<geometry_msgs::msg::Twist> cmd;
-  rt::Writer<gpmppi_msgs::msg::Diagnostics> diagnostics;
+  rt::Report report;  // cycles: ticks done; rejected: commands refused
   rt::Writer<gpmppi_msgs::msg::Episode> episode_end;
   std::uint64_t commands = 0, rejected = 0;
   std::vector<std::array<double, 6>> trajectory;
@@ -220,10 +205,10 @@ void Sim::run() {
       // A stop ends the wait; the loop's condition then ends the run.
       pace(next_tick, std::chrono::nanoseconds(period_ns), log, "ticks", [&] { drain(t); });
     }
-    if ((k + 1) % ticks_per_second == 0) {
-      publish_diagnostics(k + 1, stamp_ns);
-      show_progress(t, state);
-    }
+    report.stats.cycles = k + 1;
+    report.stats.rejected = rejected;
+    report.tick(stamp_ns);
+    if ((k + 1) % ticks_per_second == 0) show_progress(t, state);
     drive.step(t, dt);
     const BaseState& n = drive.state();
     distance += std::hypot(n.x - state.x, n.y - state.y);
@@ -320,16 +305,6 @@ bool Sim::wait_for_command(std::uint64_t k, double t) {
   return false;
 }
 
-// Once per second of sim time and at the end: ticks done, commands refused.
-void Sim::publish_diagnostics(std::uint64_t ticks, std::int64_t stamp_ns) {
-  diagnostics.publish([&](gpmppi_msgs::msg::Diagnostics& d) {
-    rt::CycleStats stats;
-    stats.cycles = ticks;
-    stats.rejected = rejected;
-    rt::fill_diagnostics("sim", stamp_ns, stats, d);
-  });
-}
-
 void Sim::show_progress(double t, const BaseState& state) const {
   if (!params_.progress) return;
   const double left = std::hypot(params_.goal.x - state.x, params_.goal.y - state.y);
@@ -343,7 +318,9 @@ void Sim::show_progress(double t, const BaseState& state) const {
 void Sim::finish(Outcome ended) {
   const auto& last = trajectory.back();
   const auto end_ns = static_cast<std::int64_t>(std::llround(last[0] * 1e9));
-  publish_diagnostics(trajectory.size(), end_ns);
+  report.stats.cycles = trajectory.size();
+  report.stats.rejected = rejected;
+  report.publish(end_ns);
   log.say("%s at t = %.2f s, %.2f m travelled, %llu commands (%llu refused)", to_string(ended),
           last[0], distance, static_cast<unsigned long long>(commands),
           static_cast<unsigned long long>(rejected));

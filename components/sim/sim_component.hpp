@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/component.hpp"
-#include "runtime/params.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/params.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/episode.hpp"
 #include "sim/lidar.hpp"
@@ -23,9 +23,9 @@ struct SimComponent {
     int seed = 1;                   ///< LiDAR noise
     double control_hz = 30;         ///< ticks per second [Hz]
     int scan_every = 3;             ///< ticks per LiDAR scan (10 Hz at 30 Hz)
-    sim::LidarParams lidar;         ///< `lidar: {beams: 16, …}`; scans at control_hz / scan_every
-    sim::DiffDriveParams base;      ///< `base: {max_linear: 1.5, …}`
-    sim::EpisodeParams episode;     ///< flat keys (time_limit, stuck_time, …); its goal is `goal`
+    sim::LidarParams lidar;         ///< beams, columns, …; scans at control_hz / scan_every
+    sim::DiffDriveParams base;      ///< max_linear, max_angular_accel, …
+    sim::EpisodeParams episode;     ///< time_limit, stuck_time, … (it ends at `goal`)
     double lockstep_deadline = 10;  ///< wall seconds to wait for a command before giving up [s]
     std::string trajectory;         ///< CSV of the run (t, x, y, yaw, v, omega); "" for none
     bool exit_on_end = false;       ///< end the launch (SIGTERM to the launcher) with the episode
@@ -40,8 +40,8 @@ struct SimComponent {
       v("seed", seed);
       v("control_hz", control_hz, in(1, 1000, "Hz"));
       v("scan_every", scan_every, ge(1, "ticks"));
-      v("lidar", lidar);
-      v("base", base);
+      v(flat, lidar);
+      v(flat, base);
       v(flat, episode);
       v("lockstep_deadline", lockstep_deadline, gt(0, "s"));
       v("trajectory", trajectory);

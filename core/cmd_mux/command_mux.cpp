@@ -2,13 +2,7 @@
 
 #include <cmath>
 
-#include "config/violations.hpp"
-
 namespace gpmppi::cmd_mux {
-
-std::vector<std::string> InputParams::validate(const std::string& name) const {
-  return config::range_violations(*this, "cmd_mux." + name);
-}
 
 CommandMux::CommandMux(std::vector<Input> inputs)
     : inputs_(std::move(inputs)), last_(inputs_.size()) {}

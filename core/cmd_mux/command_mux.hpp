@@ -8,20 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "config/field.hpp"
-
 namespace gpmppi::cmd_mux {
 
 struct InputParams {
   int priority = 0;      ///< the higher wins
   double timeout = 0.5;  ///< an input is silent once its last command is this old [s]
-
-  std::vector<std::string> validate(const std::string& name) const;
-  template <class V>
-  void visit(V& v) {
-    v("priority", priority);
-    v("timeout", timeout, config::in_above(0, 60, "s"));
-  }
 };
 
 struct Command {

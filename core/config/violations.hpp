@@ -43,10 +43,6 @@ class Violations {
                           ") must be " + std::string(must));
     }
   }
-  /// Adds a nested struct's messages under this prefix: "planner." + "mppi.samples (…) …".
-  void nested(const std::vector<std::string>& messages) {
-    for (const auto& m : messages) messages_.push_back(prefix_ + "." + m);
-  }
   /// Adds the messages of a struct whose keys are mapped flat into this one's: "episode.time_limit
   /// (…) …" becomes "sim.time_limit (…) …".
   void flat(const std::vector<std::string>& messages) {

@@ -99,6 +99,34 @@ Channel parse_channel(Cursor c) {
   return ch;
 }
 
+Statistics parse_statistics(Cursor r) {
+  Statistics st;
+  st.message_count = r.le<std::uint64_t>("statistics");
+  st.schema_count = r.le<std::uint16_t>("statistics");
+  st.channel_count = r.le<std::uint32_t>("statistics");
+  st.attachment_count = r.le<std::uint32_t>("statistics");
+  st.metadata_count = r.le<std::uint32_t>("statistics");
+  st.chunk_count = r.le<std::uint32_t>("statistics");
+  st.message_start_time = r.le<std::uint64_t>("statistics");
+  st.message_end_time = r.le<std::uint64_t>("statistics");
+  st.channel_message_counts = r.channel_map("statistics counts");
+  return st;
+}
+
+ChunkIndex parse_chunk_index(Cursor r) {
+  ChunkIndex ci;
+  ci.message_start_time = r.le<std::uint64_t>("chunk index");
+  ci.message_end_time = r.le<std::uint64_t>("chunk index");
+  ci.chunk_start_offset = r.le<std::uint64_t>("chunk index");
+  ci.chunk_length = r.le<std::uint64_t>("chunk index");
+  ci.message_index_offsets = r.channel_map("chunk index offsets");
+  ci.message_index_length = r.le<std::uint64_t>("chunk index");
+  ci.compression = r.str("chunk index compression");
+  ci.compressed_size = r.le<std::uint64_t>("chunk index");
+  ci.uncompressed_size = r.le<std::uint64_t>("chunk index");
+  return ci;
+}
+
 }  // namespace
 
 bool ends_with_magic(const std::string& path) {
@@ -208,29 +236,11 @@ bool Reader::open_indexed() {
         channels_[ch.id] = std::move(ch);
         break;
       }
-      case kStatistics: {
-        stats_.message_count = r.le<std::uint64_t>("statistics");
-        stats_.schema_count = r.le<std::uint16_t>("statistics");
-        stats_.channel_count = r.le<std::uint32_t>("statistics");
-        stats_.attachment_count = r.le<std::uint32_t>("statistics");
-        stats_.metadata_count = r.le<std::uint32_t>("statistics");
-        stats_.chunk_count = r.le<std::uint32_t>("statistics");
-        stats_.message_start_time = r.le<std::uint64_t>("statistics");
-        stats_.message_end_time = r.le<std::uint64_t>("statistics");
-        stats_.channel_message_counts = r.channel_map("statistics counts");
+      case kStatistics:
+        stats_ = parse_statistics(r);
         break;
-      }
       case kChunkIndex: {
-        ChunkIndex ci;
-        ci.message_start_time = r.le<std::uint64_t>("chunk index");
-        ci.message_end_time = r.le<std::uint64_t>("chunk index");
-        ci.chunk_start_offset = r.le<std::uint64_t>("chunk index");
-        ci.chunk_length = r.le<std::uint64_t>("chunk index");
-        ci.message_index_offsets = r.channel_map("chunk index offsets");
-        ci.message_index_length = r.le<std::uint64_t>("chunk index");
-        ci.compression = r.str("chunk index compression");
-        ci.compressed_size = r.le<std::uint64_t>("chunk index");
-        ci.uncompressed_size = r.le<std::uint64_t>("chunk index");
+        ChunkIndex ci = parse_chunk_index(r);
         if (ci.chunk_start_offset > size_ || ci.chunk_length > size_ - ci.chunk_start_offset) {
           throw Error(path_ + ": chunk index points outside the file", at);
         }

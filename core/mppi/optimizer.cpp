@@ -94,7 +94,8 @@ namespace {
 std::pair<int, int> share(int n, int parts, int t) { return {n * t / parts, n * (t + 1) / parts}; }
 }  // namespace
 
-Optimizer::Optimizer(const MppiParams& params) : params_(params) {
+Optimizer::Optimizer(const MppiParams& params, Sampler sampler)
+    : params_(params), sampler_(sampler) {
   const auto problems = params_.validate();
   if (!problems.empty()) {
     std::string all;
@@ -136,7 +137,7 @@ Optimizer::Optimizer(const MppiParams& params) : params_(params) {
 // The part of a cycle's kernel inputs that only the parameters decide.
 kernels::RolloutInputs Optimizer::constant_inputs() {
   const MppiParams& p = params_;
-  const bool log_normal = p.sampler == Sampler::kNormalLogNormal;
+  const bool log_normal = sampler_ == Sampler::kNormalLogNormal;
   kernels::RolloutInputs in;
   in.samples = p.samples;
   in.padded = padded_;
@@ -154,7 +155,7 @@ kernels::RolloutInputs Optimizer::constant_inputs() {
   in.centre_crash_level = centre_crash_level();
   in.footprint_half = static_cast<float>(p.footprint_half + p.footprint_padding);
   in.padding_per_speed = static_cast<float>(p.padding_per_speed);
-  const double lambda = p.temperature();
+  const double lambda = p.temperature(sampler_);
   const double sigma_v = log_normal ? p.log_sigma_v : p.sigma_v;
   const double sigma_w = log_normal ? p.log_sigma_w : p.sigma_w;
   in.r_v = static_cast<float>(lambda / sigma_v);  // R = lambda Sigma^(-1/2)
@@ -238,7 +239,7 @@ void Optimizer::sample_noise() {
   team_->run([&](int t) {
     const auto [b0, b1] = share(blocks, p.threads, t);
     const int m0 = b0 * kernels::kLanes, m1 = b1 * kernels::kLanes;
-    if (p.sampler == Sampler::kNormalLogNormal) {
+    if (sampler_ == Sampler::kNormalLogNormal) {
       kernels::log_normal_noise(p.seed, cycle_, p.samples, padded_, 0, p.horizon, m0, m1,
                                 static_cast<float>(p.log_sigma_v),
                                 static_cast<float>(p.log_sigma_w), mu_y_, s_y_, dv_.data(),
@@ -293,7 +294,8 @@ float Optimizer::weigh() {
   const float s_min = *std::min_element(costs_.begin(), costs_.begin() + samples);
   double eta = 0;
   for (int m = 0; m < samples; ++m) {
-    const double w = std::exp(-(static_cast<double>(costs_[m]) - s_min) / params_.temperature());
+    const double w =
+        std::exp(-(static_cast<double>(costs_[m]) - s_min) / params_.temperature(sampler_));
     weights_[m] = static_cast<float>(w);
     eta += w;
   }

@@ -51,8 +51,9 @@ struct StepResult {
 
 class Optimizer {
  public:
-  /// Throws std::invalid_argument listing every violation of params.validate().
-  explicit Optimizer(const MppiParams& params);
+  /// sampler: MPPI's Gaussian noise or log-MPPI's normal–log-normal (the controller decides it,
+  /// sampler_of()). Throws std::invalid_argument listing every violation of params.validate().
+  explicit Optimizer(const MppiParams& params, Sampler sampler = Sampler::kGaussian);
   ~Optimizer();
   Optimizer(const Optimizer&) = delete;
   Optimizer& operator=(const Optimizer&) = delete;
@@ -113,6 +114,7 @@ class Optimizer {
   int first_touch(double x, double y, double yaw, const CrashMap& map, const std::vector<float>& v,
                   const std::vector<float>& w, int steps) const;
   MppiParams params_;
+  Sampler sampler_;
   int padded_ = 0;
   std::uint64_t cycle_ = 0;
   std::vector<float> u_v_, u_w_, dv_, dw_, costs_, weights_, delta_v_, delta_w_, smooth_;

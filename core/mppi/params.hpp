@@ -16,11 +16,9 @@ enum class Sampler {
 };
 
 struct MppiParams {
-  int samples = 2528;    ///< rollouts M (a multiple of 16 is fastest)
-  int horizon = 180;     ///< steps N
-  double dt = 1.0 / 30;  ///< control period [s]; the planner's realtime rate is 1 / dt
-  /// Which noise; not a parameter of its own: the controller decides it (sampler_of()).
-  Sampler sampler = Sampler::kGaussian;
+  int samples = 2528;         ///< rollouts M (a multiple of 16 is fastest)
+  int horizon = 180;          ///< steps N
+  double dt = 1.0 / 30;       ///< control period [s]; the planner's realtime rate is 1 / dt
   double lambda = 0.572;      ///< inverse temperature of MPPI's Gaussian sampler
   double log_lambda = 0.169;  ///< inverse temperature of log-MPPI's normal–log-normal sampler
   double sigma_v = 0.152;     ///< noise std of v [m/s] (Sigma_u = diag(0.023, 0.028))
@@ -112,7 +110,9 @@ struct MppiParams {
 
   double gamma_u() const { return (nu - 1) / (2 * nu); }
   /// lambda or log_lambda, as the sampler needs.
-  double temperature() const { return sampler == Sampler::kNormalLogNormal ? log_lambda : lambda; }
+  double temperature(Sampler sampler) const {
+    return sampler == Sampler::kNormalLogNormal ? log_lambda : lambda;
+  }
   std::vector<std::string> validate() const;
 
   template <class V>

@@ -33,22 +33,21 @@ void paper(MppiParams& m, GuidanceParams& g, EscapeParams& r) {
 
 }  // namespace
 
-bool apply_preset(const std::string& name, MppiParams& mppi, GuidanceParams& guidance,
-                  EscapeParams& escape) {
-  if (name == "gpmppi") return true;  // the structs' own defaults
-  if (name == "paper") {
-    paper(mppi, guidance, escape);
-    return true;
+void apply_preset(Preset preset, MppiParams& mppi, GuidanceParams& guidance, EscapeParams& escape) {
+  switch (preset) {
+    case Preset::kGpmppi:  // the structs' own defaults
+      return;
+    case Preset::kPaper:
+      paper(mppi, guidance, escape);
+      return;
+    case Preset::kAuthors:
+      paper(mppi, guidance, escape);
+      mppi.dt_scaled_cost = true;
+      mppi.rollout_clamp = 0.6;
+      mppi.aim_heading = true;
+      mppi.q_yaw_heading = 30;
+      return;
   }
-  if (name == "authors") {
-    paper(mppi, guidance, escape);
-    mppi.dt_scaled_cost = true;
-    mppi.rollout_clamp = 0.6;
-    mppi.aim_heading = true;
-    mppi.q_yaw_heading = 30;
-    return true;
-  }
-  return false;
 }
 
 }  // namespace gpmppi::mppi

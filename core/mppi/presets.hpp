@@ -14,10 +14,10 @@
 
 namespace gpmppi::mppi {
 
+enum class Preset { kGpmppi, kPaper, kAuthors };
+/// "gpmppi", "paper", "authors", in the order of Preset.
 const std::vector<std::string>& preset_names();
-/// Sets, on structs holding their defaults, the fields preset `name` changes; false for an
-/// unknown name.
-bool apply_preset(const std::string& name, MppiParams& mppi, GuidanceParams& guidance,
-                  EscapeParams& escape);
+/// Sets, on structs holding their defaults, the fields the preset changes.
+void apply_preset(Preset preset, MppiParams& mppi, GuidanceParams& guidance, EscapeParams& escape);
 
 }  // namespace gpmppi::mppi

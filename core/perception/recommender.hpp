@@ -28,17 +28,17 @@ struct RecommenderParams {
   SurfaceParams surface;
   Grid grid;
   FrontierParams frontiers;
-  int inducing = 400;  ///< inducing points m (every floor(n/m)-th azimuth-sorted point)
-  FitMode mode = FitMode::kFixed;
-  int max_iterations = 5;       ///< L-BFGS iterations per scan (hyper, full)
-  sgp::Hyper hyper;             ///< initial (fixed mode: constant) hyper-parameters
-  double k_dst = 5, k_dir = 4;  ///< J_gp weights
+  int inducing = 400;              ///< inducing points m (every floor(n/m)-th azimuth-sorted point)
+  FitMode mode = FitMode::kFixed;  ///< fixed (the authors' code), hyper, full (the paper)
+  int max_iterations = 5;          ///< L-BFGS iterations per scan (hyper, full)
+  sgp::Hyper hyper;                ///< initial (fixed mode: constant) hyper-parameters
+  double k_dst = 5, k_dir = 4;     ///< J_gp weights
 
   RecommenderParams() { hyper.lengthscales = {0.09, 0.11}; }
-  /// Flat keys; the mode is the component's (a name: parse_fit_mode).
   template <class V>
   void visit(V& v) {
     using namespace config;
+    v("mode", mode, choice(fit_mode_names()));
     v("inducing_points", inducing, in(2, 4000));
     v("max_iterations", max_iterations, ge(0));
     v(flat, surface);

@@ -14,15 +14,10 @@ const char* to_string(Outcome outcome) {
 }
 
 std::vector<std::string> EpisodeParams::validate() const {
-  config::Violations check("episode");
-  check.require(std::isfinite(goal_x), "goal_x", goal_x, "finite");
-  check.require(std::isfinite(goal_y), "goal_y", goal_y, "finite");
-  check.require(std::isfinite(goal_yaw), "goal_yaw", goal_yaw, "finite");
-  config::check_ranges(*this, check);
-  return check.take();
+  return config::range_violations(*this, "episode");
 }
 
-Episode::Episode(const EpisodeParams& params) : params_(params) {}
+Episode::Episode(const EpisodeParams& params, const Goal& goal) : params_(params), goal_(goal) {}
 
 bool Episode::collides(const BaseState& s, const Scene& scene) const {
   return scene.overlaps_rect(s.x, s.y, s.yaw, params_.footprint_half, params_.footprint_half, 0.05,
@@ -31,8 +26,8 @@ bool Episode::collides(const BaseState& s, const Scene& scene) const {
 
 Outcome Episode::update(double t, const BaseState& s, const Scene& scene) {
   if (outcome_ != Outcome::kRunning) return outcome_;
-  const double d = std::hypot(params_.goal_x - s.x, params_.goal_y - s.y);
-  const double yaw_error = std::abs(std::remainder(params_.goal_yaw - s.yaw, 2 * M_PI));
+  const double d = std::hypot(goal_.x - s.x, goal_.y - s.y);
+  const double yaw_error = std::abs(std::remainder(goal_.yaw - s.yaw, 2 * M_PI));
   if (collides(s, scene)) {
     outcome_ = Outcome::kCollided;
   } else if (d <= params_.reach_distance && yaw_error <= params_.reach_yaw) {

@@ -16,9 +16,8 @@ enum class Outcome { kRunning, kReached, kCollided, kStuck, kTimedOut, kStalled,
 const char* to_string(Outcome outcome);
 
 struct EpisodeParams {
-  double goal_x = 0, goal_y = 0, goal_yaw = 0;  ///< [m, rad]
-  double reach_distance = 0.25;                 ///< [m]
-  double reach_yaw = 0.15;                      ///< [rad]
+  double reach_distance = 0.25;  ///< [m]
+  double reach_yaw = 0.15;       ///< [rad]
   /// Stuck: the distance to the goal has not shrunk by stuck_progress within stuck_time.
   double stuck_time = 15.0;      ///< [s]
   double stuck_progress = 0.5;   ///< [m]
@@ -26,7 +25,6 @@ struct EpisodeParams {
   double footprint_half = 0.22;  ///< the footprint is a square of twice this side [m]
   double body_height = 0.5;      ///< the body spans [0.05, body_height] above the ground [m]
 
-  /// Every field but the goal (the simulator's `goal` pose sets it).
   template <class V>
   void visit(V& v) {
     using namespace config;
@@ -42,9 +40,14 @@ struct EpisodeParams {
   std::vector<std::string> validate() const;
 };
 
+/// Where an episode ends [m, m, rad].
+struct Goal {
+  double x = 0, y = 0, yaw = 0;
+};
+
 class Episode {
  public:
-  explicit Episode(const EpisodeParams& params);
+  Episode(const EpisodeParams& params, const Goal& goal);
   /// The outcome once the robot is at state at time t [s]; stays final once not kRunning.
   Outcome update(double t, const BaseState& state, const Scene& scene);
   Outcome outcome() const { return outcome_; }
@@ -53,6 +56,7 @@ class Episode {
 
  private:
   EpisodeParams params_;
+  Goal goal_;
   Outcome outcome_ = Outcome::kRunning;
   double best_distance_ = 1e300;
   double best_time_ = 0;

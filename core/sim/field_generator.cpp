@@ -93,6 +93,73 @@ double footprint_way_length(const World& world, const Bounds& area, double x0, d
   return -1;
 }
 
+namespace {
+
+// One draw of the field's cells: filled with probability fill, then smooth rounds of the
+// cellular automaton that grows clusters. [j * n + i], i along x.
+std::vector<std::uint8_t> draw_cells(const FieldParams& p, int attempt) {
+  const int n = p.cells;
+  std::mt19937_64 rng(p.seed * 1000003ull + static_cast<std::uint64_t>(attempt));
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::vector<std::uint8_t> cells(static_cast<std::size_t>(n) * n);
+  for (auto& c : cells) c = u01(rng) < p.fill;
+  for (int round = 0; round < p.smooth; ++round) {
+    std::vector<std::uint8_t> next = cells;
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        int count = 0;
+        for (int dj = -1; dj <= 1; ++dj) {
+          for (int di = -1; di <= 1; ++di) {
+            if (di == 0 && dj == 0) continue;
+            const int a = i + di, b = j + dj;
+            // Beyond the field counts as filled: clusters grow from its edges too.
+            const bool outside = a < 0 || b < 0 || a >= n || b >= n;
+            count += outside ? 1 : cells[static_cast<std::size_t>(b) * n + a];
+          }
+        }
+        auto& c = next[static_cast<std::size_t>(j) * n + i];
+        c = count >= 5 ? 1 : (count <= 3 ? 0 : c);
+      }
+    }
+    cells.swap(next);
+  }
+  return cells;
+}
+
+// The field's world: each row's runs of obstacle cells as one box, walls on both sides and
+// behind the start.
+World field_world(const FieldParams& p, const std::vector<std::uint8_t>& cells, double back_x,
+                  double end_x) {
+  const int n = p.cells;
+  const double width = n * p.cell;
+  World w;
+  w.name = "field";
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n;) {
+      if (!cells[static_cast<std::size_t>(j) * n + i]) {
+        ++i;
+        continue;
+      }
+      int e = i;
+      while (e < n && cells[static_cast<std::size_t>(j) * n + e]) ++e;
+      w.boxes.push_back({"cells" + std::to_string(w.boxes.size()), (i + e) * p.cell / 2,
+                         -width / 2 + (j + 0.5) * p.cell, p.height / 2, 0, (e - i) * p.cell, p.cell,
+                         p.height});
+      i = e;
+    }
+  }
+  const double wall_y = width / 2 + p.cell / 2;
+  for (double side : {-1.0, 1.0}) {
+    w.boxes.push_back({side < 0 ? "wall_right" : "wall_left", (back_x + end_x) / 2, side * wall_y,
+                       p.height / 2, 0, end_x - back_x, p.cell, p.height});
+  }
+  w.boxes.push_back(
+      {"wall_back", back_x, 0, p.height / 2, 0, p.cell, width + 2 * p.cell, p.height});
+  return w;
+}
+
+}  // namespace
+
 Field generate_field(const FieldParams& p) {
   const double length = p.cells * p.cell, width = length;
   if (p.cells < 1 || !(p.cell > 0) || !(p.fill >= 0 && p.fill <= 1) || p.smooth < 0 ||
@@ -102,64 +169,18 @@ Field generate_field(const FieldParams& p) {
         "field: cells >= 1, cell > 0, fill in [0, 1], smooth >= 0, and the goal must lie at least "
         "0.5 m beyond the field");
   }
-  const int n = p.cells;
   const double start_x = -p.start_gap, goal_x = p.goal_distance - p.start_gap;
   const double back_x = start_x - 0.6, end_x = goal_x + 1.0;
   const Bounds area{back_x + p.cell / 2, -width / 2, end_x, width / 2};
   for (int attempt = 1; attempt <= kDraws; ++attempt) {
-    std::mt19937_64 rng(p.seed * 1000003ull + static_cast<std::uint64_t>(attempt));
-    std::uniform_real_distribution<double> u01(0, 1);
-    std::vector<std::uint8_t> cells(static_cast<std::size_t>(n) * n);  // [j * n + i], i along x
-    for (auto& c : cells) c = u01(rng) < p.fill;
-    for (int round = 0; round < p.smooth; ++round) {
-      std::vector<std::uint8_t> next = cells;
-      for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-          int count = 0;
-          for (int dj = -1; dj <= 1; ++dj) {
-            for (int di = -1; di <= 1; ++di) {
-              if (di == 0 && dj == 0) continue;
-              const int a = i + di, b = j + dj;
-              // Beyond the field counts as filled: clusters grow from its edges too.
-              const bool outside = a < 0 || b < 0 || a >= n || b >= n;
-              count += outside ? 1 : cells[static_cast<std::size_t>(b) * n + a];
-            }
-          }
-          auto& c = next[static_cast<std::size_t>(j) * n + i];
-          c = count >= 5 ? 1 : (count <= 3 ? 0 : c);
-        }
-      }
-      cells.swap(next);
-    }
     Field f;
-    f.world.name = "field";
-    // Each row's runs of obstacle cells as one box.
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n;) {
-        if (!cells[static_cast<std::size_t>(j) * n + i]) {
-          ++i;
-          continue;
-        }
-        int e = i;
-        while (e < n && cells[static_cast<std::size_t>(j) * n + e]) ++e;
-        f.world.boxes.push_back({"cells" + std::to_string(f.world.boxes.size()),
-                                 (i + e) * p.cell / 2, -width / 2 + (j + 0.5) * p.cell,
-                                 p.height / 2, 0, (e - i) * p.cell, p.cell, p.height});
-        i = e;
-      }
-    }
-    const double wall_y = width / 2 + p.cell / 2;
-    for (double side : {-1.0, 1.0}) {
-      f.world.boxes.push_back({side < 0 ? "wall_right" : "wall_left", (back_x + end_x) / 2,
-                               side * wall_y, p.height / 2, 0, end_x - back_x, p.cell, p.height});
-    }
-    f.world.boxes.push_back(
-        {"wall_back", back_x, 0, p.height / 2, 0, p.cell, width + 2 * p.cell, p.height});
+    f.world = field_world(p, draw_cells(p, attempt), back_x, end_x);
     f.ends = {start_x, 0, 0, goal_x, 0, 0};
     f.attempts = attempt;
     f.way_length = footprint_way_length(f.world, area, start_x, 0, 0, goal_x, 0, 0.1,
                                         p.footprint_half + p.spare);
     if (f.way_length < 0) continue;
+    // The widest footprint that still passes, up to 9.5 cm more, in 1 cm steps.
     double half = p.footprint_half + p.spare;
     while (half < p.footprint_half + p.spare + 0.095 &&
            footprint_way_length(f.world, area, start_x, 0, 0, goal_x, 0, 0.1, half + 0.01) >= 0) {

@@ -16,7 +16,6 @@ std::vector<std::string> LidarParams::validate() const {
   check.require(beams * columns <= 65536, "columns", columns, "such that beams * columns <= 65536");
   check.require(std::isfinite(max_range) && max_range > min_range, "max_range", max_range,
                 "> min_range");
-  check.require(std::isfinite(rate_hz) && rate_hz > 0, "rate_hz", rate_hz, "> 0");
   return check.take();
 }
 

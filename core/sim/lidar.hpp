@@ -19,7 +19,6 @@ struct LidarParams {
   double max_range = 100;          ///< [m]
   double mount_height = 0.385;     ///< sensor height above the ground [m]
   double noise_std = 0.008;        ///< Gaussian range noise [m], >= 0
-  double rate_hz = 10;             ///< scans per second [Hz] (the simulator's: not a key)
 
   template <class V>
   void visit(V& v) {

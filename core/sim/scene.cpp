@@ -78,38 +78,97 @@ double Scene::cast(const Ray& ray, double max_range) const {
   return best <= max_range ? best : kInf;
 }
 
+// A column's beams in the plane of its azimuth: beam b rises slopes[b] per metre of horizontal
+// distance, and s[b] is its nearest hit so far [m], up to max_s[b].
+struct Scene::Column {
+  const Vec3& origin;
+  double dx, dy;
+  const double* slopes;
+  const double* max_s;
+  int beams;
+  double* s;
+
+  // The farthest horizontal distance a beam still needs.
+  double reach() const {
+    double r = 0;
+    for (int b = 0; b < beams; ++b) r = std::max(r, std::isinf(s[b]) ? max_s[b] : s[b]);
+    return r;
+  }
+};
+
+// Where the column enters the grid within reach (the origin may lie outside it); none: never.
+std::optional<double> Scene::enter_grid(const Vec3& origin, double dx, double dy,
+                                        double reach) const {
+  double lo = 0, hi = reach;
+  const double gx1 = x0_ + nx_ * cell_, gy1 = y0_ + ny_ * cell_;
+  auto clip = [&](double o, double d, double mn, double mx) {
+    if (d == 0) return o >= mn && o <= mx;
+    double a = (mn - o) / d, c = (mx - o) / d;
+    if (a > c) std::swap(a, c);
+    lo = std::max(lo, a);
+    hi = std::min(hi, c);
+    return lo <= hi;
+  };
+  if (!clip(origin.x, dx, x0_, gx1) || !clip(origin.y, dy, y0_, gy1)) return std::nullopt;
+  return lo;
+}
+
+// Shortens the column's beams to their hits on object id.
+void Scene::hit_object(std::uint32_t id, const Column& c) const {
+  std::uint32_t i = 0;
+  const Kind kind = kind_of(id, i);
+  if (kind == Kind::kSphere) {
+    const Sphere& o = world_.spheres[i];
+    for (int b = 0; b < c.beams; ++b) {
+      const double cos_b = 1.0 / std::sqrt(1 + c.slopes[b] * c.slopes[b]);
+      const Ray ray{c.origin, {cos_b * c.dx, cos_b * c.dy, cos_b * c.slopes[b]}};
+      if (auto t = intersect(ray, o); t && *t * cos_b < c.s[b] && *t * cos_b <= c.max_s[b]) {
+        c.s[b] = *t * cos_b;
+      }
+    }
+    return;
+  }
+  std::optional<Span> span;
+  double zmin, zmax;
+  if (kind == Kind::kBox) {
+    const Box& o = world_.boxes[i];
+    span = span_xy(c.origin.x, c.origin.y, c.dx, c.dy, o);
+    zmin = o.z - o.sz / 2;
+    zmax = o.z + o.sz / 2;
+  } else {
+    const Cylinder& o = world_.cylinders[i];
+    span = span_xy(c.origin.x, c.origin.y, c.dx, c.dy, o);
+    zmin = o.z - o.length / 2;
+    zmax = o.z + o.length / 2;
+  }
+  if (!span) return;
+  for (int b = 0; b < c.beams; ++b) {
+    if (span->enter >= c.s[b]) continue;
+    if (auto hit = first_inside(*span, c.origin.z, c.slopes[b], zmin, zmax);
+        hit && *hit < c.s[b] && *hit <= c.max_s[b]) {
+      c.s[b] = *hit;
+    }
+  }
+}
+
 void Scene::cast_column(const Vec3& origin, double azimuth, const double* slopes,
                         const double* max_s, int beams, double* s, Scratch& scratch) const {
   const double dx = std::cos(azimuth), dy = std::sin(azimuth);
-  double reach = 0;  // farthest distance any beam still needs
+  const Column column{origin, dx, dy, slopes, max_s, beams, s};
   for (int b = 0; b < beams; ++b) {
     s[b] = slopes[b] < 0 && origin.z >= 0 ? -origin.z / slopes[b] : kInf;  // the ground
     if (s[b] > max_s[b]) s[b] = kInf;
-    reach = std::max(reach, std::isinf(s[b]) ? max_s[b] : s[b]);
   }
+  double reach = column.reach();
   if (scratch.visited.size() != world_.size()) scratch.visited.assign(world_.size(), 0);
   if (++scratch.stamp == 0) {
     std::fill(scratch.visited.begin(), scratch.visited.end(), 0);
     scratch.stamp = 1;
   }
 
-  // Enter the grid (the origin may lie outside it).
-  double s_enter = 0;
-  {
-    double lo = 0, hi = reach;
-    const double gx1 = x0_ + nx_ * cell_, gy1 = y0_ + ny_ * cell_;
-    auto clip = [&](double o, double d, double mn, double mx) {
-      if (d == 0) return o >= mn && o <= mx;
-      double a = (mn - o) / d, c = (mx - o) / d;
-      if (a > c) std::swap(a, c);
-      lo = std::max(lo, a);
-      hi = std::min(hi, c);
-      return lo <= hi;
-    };
-    if (!clip(origin.x, dx, x0_, gx1) || !clip(origin.y, dy, y0_, gy1)) return;
-    s_enter = lo;
-  }
-  const double px = origin.x + s_enter * dx, py = origin.y + s_enter * dy;
+  const std::optional<double> s_enter = enter_grid(origin, dx, dy, reach);
+  if (!s_enter) return;
+  const double px = origin.x + *s_enter * dx, py = origin.y + *s_enter * dy;
   int cx = std::clamp(static_cast<int>(std::floor((px - x0_) / cell_)), 0, nx_ - 1);
   int cy = std::clamp(static_cast<int>(std::floor((py - y0_) / cell_)), 0, ny_ - 1);
   const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
@@ -117,49 +176,17 @@ void Scene::cast_column(const Vec3& origin, double azimuth, const double* slopes
   const double delta_y = dy != 0 ? cell_ / std::abs(dy) : kInf;
   double next_x = dx != 0 ? ((x0_ + (cx + (dx > 0)) * cell_) - origin.x) / dx : kInf;
   double next_y = dy != 0 ? ((y0_ + (cy + (dy > 0)) * cell_) - origin.y) / dy : kInf;
-  double cell_start = s_enter;
+  double cell_start = *s_enter;
 
   while (cell_start <= reach) {
     for (std::uint32_t id : cell(cx, cy)) {
       if (scratch.visited[id] == scratch.stamp) continue;
       scratch.visited[id] = scratch.stamp;
-      std::uint32_t i = 0;
-      const Kind kind = kind_of(id, i);
-      if (kind == Kind::kSphere) {
-        const Sphere& o = world_.spheres[i];
-        for (int b = 0; b < beams; ++b) {
-          const double c = 1.0 / std::sqrt(1 + slopes[b] * slopes[b]);
-          const Ray ray{origin, {c * dx, c * dy, c * slopes[b]}};
-          if (auto t = intersect(ray, o); t && *t * c < s[b] && *t * c <= max_s[b]) s[b] = *t * c;
-        }
-        continue;
-      }
-      std::optional<Span> span;
-      double zmin, zmax;
-      if (kind == Kind::kBox) {
-        const Box& o = world_.boxes[i];
-        span = span_xy(origin.x, origin.y, dx, dy, o);
-        zmin = o.z - o.sz / 2;
-        zmax = o.z + o.sz / 2;
-      } else {
-        const Cylinder& o = world_.cylinders[i];
-        span = span_xy(origin.x, origin.y, dx, dy, o);
-        zmin = o.z - o.length / 2;
-        zmax = o.z + o.length / 2;
-      }
-      if (!span) continue;
-      for (int b = 0; b < beams; ++b) {
-        if (span->enter >= s[b]) continue;
-        if (auto hit = first_inside(*span, origin.z, slopes[b], zmin, zmax);
-            hit && *hit < s[b] && *hit <= max_s[b]) {
-          s[b] = *hit;
-        }
-      }
+      hit_object(id, column);
     }
     // Done when every beam has a hit nearer than where the next cell starts.
     const double cell_end = std::min(next_x, next_y);
-    reach = 0;
-    for (int b = 0; b < beams; ++b) reach = std::max(reach, std::isinf(s[b]) ? max_s[b] : s[b]);
+    reach = column.reach();
     if (cell_end > reach) break;
     if (next_x < next_y) {
       cx += step_x;

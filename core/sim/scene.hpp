@@ -2,6 +2,7 @@
 // A world with a uniform 2D grid index, for fast ray casting and collision queries.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "sim/ray.hpp"
@@ -47,6 +48,9 @@ class Scene {
   // Primitives are numbered boxes, then cylinders, then spheres.
   enum class Kind { kBox, kCylinder, kSphere };
   Kind kind_of(std::uint32_t id, std::uint32_t& index) const;
+  struct Column;  // cast_column's beams
+  std::optional<double> enter_grid(const Vec3& origin, double dx, double dy, double reach) const;
+  void hit_object(std::uint32_t id, const Column& c) const;
   bool cell_of(double x, double y, int& cx, int& cy) const;
   const std::vector<std::uint32_t>& cell(int cx, int cy) const {
     return cells_[static_cast<std::size_t>(cy) * nx_ + cx];

@@ -12,9 +12,8 @@ void run(benchmark::State& state, gpmppi::mppi::Sampler sampler) {
   p.samples = static_cast<int>(state.range(0));
   p.horizon = static_cast<int>(state.range(1));
   p.threads = static_cast<int>(state.range(2));
-  p.sampler = sampler;
   if (sampler == gpmppi::mppi::Sampler::kNormalLogNormal) p.lambda = 0.169;
-  gpmppi::mppi::Optimizer optimizer(p);
+  gpmppi::mppi::Optimizer optimizer(p, sampler);
   const auto map = gpmppi::tools::bench_crash_map();
   for (auto _ : state) {
     auto r = optimizer.step(0, 0, 0.3, {4, 1, 0}, map);

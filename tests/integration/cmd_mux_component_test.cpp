@@ -10,8 +10,8 @@
 #include <cstring>
 
 #include "process.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi::cmd_mux {
 namespace {
@@ -38,7 +38,6 @@ TEST(CmdMuxComponent, TeleopOverridesTheNavigationAndTheEstopHoldsZero) {
   rt::Reader<gpmppi_msgs::msg::Diagnostics> diagnostics(runtime, rt::topics::kDiagnostics);
   rt::Context context{runtime, rt::Mode::kRealtime, "test", ""};
   CmdMuxComponent::Params p;
-  p.diagnostics_hz = 20;
   auto mux = CmdMuxComponent::make(context, p);
   ::testing::internal::CaptureStderr();
   mux->start();
@@ -88,6 +87,16 @@ TEST(CmdMuxComponent, TeleopOverridesTheNavigationAndTheEstopHoldsZero) {
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("cmd_mux: navigation -> teleop"), std::string::npos) << err;
   EXPECT_NE(err.find("cmd_mux: teleop -> e-stop"), std::string::npos) << err;
+}
+
+TEST(CmdMuxComponent, AnInputsParamsAreFlatKeysNamedAfterIt) {
+  CmdMuxComponent::Params p;
+  EXPECT_TRUE(rt::parse_params(YAML::Load("teleop_priority: 5\n"), "cmd_mux", p).empty());
+  EXPECT_EQ(p.teleop.priority, 5);
+  EXPECT_EQ(p.navigation.priority, 10);
+  const auto errors = rt::parse_params(YAML::Load("teleop_timeout: 0\n"), "cmd_mux", p);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message, "cmd_mux.teleop_timeout (0) must be in (0, 60]");
 }
 
 }  // namespace

@@ -9,9 +9,9 @@
 #include <filesystem>
 
 #include "process.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/worker.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/worker.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/writer.hpp"
 #include "sim/lidar.hpp"
 
 namespace gpmppi::costmap {

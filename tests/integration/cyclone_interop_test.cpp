@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "process.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi {
 namespace {

@@ -9,8 +9,8 @@
 #include <string>
 #include <thread>
 
-#include "runtime/container.hpp"
-#include "runtime/registry.hpp"
+#include "runtime/component/registry.hpp"
+#include "runtime/launch/container.hpp"
 
 namespace gpmppi::runtime {
 namespace {

@@ -2,8 +2,8 @@
 // aligned so a loan is usable at 4 mod 8, and carries its ROS 2 DDS type name.
 #include <gtest/gtest.h>
 
-#include "runtime/message_types.hpp"
-#include "runtime/topics.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/topics.hpp"
 
 namespace gpmppi::runtime {
 namespace {

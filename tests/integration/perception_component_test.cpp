@@ -8,10 +8,10 @@
 #include <cmath>
 #include <optional>
 
-#include "runtime/params.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/worker.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/params.hpp"
+#include "runtime/component/worker.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/writer.hpp"
 #include "sim/lidar.hpp"
 
 namespace gpmppi::perception {
@@ -185,15 +185,17 @@ TEST(PerceptionComponent, ParamsAreTheCoresAndEachMessageNamesItsKey) {
   EXPECT_EQ(p.recommender.surface.columns, 1024);
   EXPECT_EQ(p.recommender.frontiers.k_m, 0.4);
   EXPECT_EQ(p.recommender.hyper.lengthscales[1], 0.2);
+  EXPECT_EQ(p.recommender.mode, FitMode::kFull);
+  errors = rt::parse_params(YAML::Load("mode: exact\n"), "perception", p);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message, "perception.mode (exact) must be fixed, hyper or full");
   p = {};
-  p.mode = "exact";
   p.recommender.inducing = 1;
   p.recommender.surface.columns = 0;
   p.recommender.frontiers.min_cells = 0;
   p.recommender.hyper.alpha = -1;
   EXPECT_EQ(p.validate(),
-            (std::vector<std::string>{"perception.mode (exact) must be fixed, hyper or full",
-                                      "perception.inducing_points (1) must be in 2..4000",
+            (std::vector<std::string>{"perception.inducing_points (1) must be in 2..4000",
                                       "perception.lidar_columns (0) must be >= 1",
                                       "perception.min_cells (0) must be >= 1",
                                       "perception.alpha (-1) must be > 0"}));

@@ -9,10 +9,10 @@
 #include <memory>
 
 #include "planner/conversions.hpp"
-#include "runtime/message_types.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/worker.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/worker.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/writer.hpp"
 #include "sim/diff_drive.hpp"
 
 namespace gpmppi::planner {
@@ -114,7 +114,7 @@ struct Harness {
 
 PlannerComponent::Params params() {
   PlannerComponent::Params p;
-  p.controller = "mppi";
+  p.controller = mppi::Controller::kMppi;
   p.lockstep_deadline = 20;
   return p;
 }
@@ -222,7 +222,7 @@ TEST(PlannerComponent, RealtimeJudgesInputAgesByTheirStamps) {
   Harness h(154);
   rt::Context context{h.runtime, rt::Mode::kRealtime, "test", ""};
   auto p = params();
-  p.controller = "gp_mppi_sm";
+  p.controller = mppi::Controller::kGpMppiSm;
   auto planner = PlannerComponent::make(context, p);
   ::testing::internal::CaptureStderr();
   planner->start();
@@ -389,13 +389,15 @@ TEST(PlannerComponent, CmdVelIsTwistStampedWhenAskedWithTheOdometrysStamp) {
 }
 
 TEST(PlannerComponent, ParamsAreValidated) {
-  auto p = params();
-  p.controller = "pid";
-  p.mppi.horizon = 600;
-  const auto v = p.validate();
-  ASSERT_EQ(v.size(), 2u);
-  EXPECT_EQ(v[0], "planner.controller (pid) must be mppi, log_mppi, gp_mppi_sm or gp_mppi_rm");
-  EXPECT_EQ(v[1], "planner.mppi.horizon (600) must be in 2..512 (Plan capacity)");
+  PlannerComponent::Params p;
+  auto errors = rt::parse_params(YAML::Load("controller: pid\n"), "planner", p);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message,
+            "planner.controller (pid) must be mppi, log_mppi, gp_mppi_sm or gp_mppi_rm");
+  errors = rt::parse_params(YAML::Load("controller: log_mppi\nhorizon: 600\n"), "planner", p);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message, "planner.horizon (600) must be in 2..512 (Plan capacity)");
+  EXPECT_EQ(errors[0].line, 2);
 }
 
 }  // namespace

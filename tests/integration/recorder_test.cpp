@@ -16,8 +16,8 @@
 
 #include "mcap/reader.hpp"
 #include "recording/recorder_component.hpp"
-#include "runtime/message_types.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi::recording {
 namespace {

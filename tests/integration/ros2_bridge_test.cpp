@@ -12,9 +12,9 @@
 
 #include "process.hpp"
 #include "ros2_bridge/bridge_component.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/worker.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/worker.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi::ros2_bridge {
 namespace {
@@ -300,7 +300,7 @@ TEST(Ros2Bridge, WithPoseSourceTfTheCloudIsPlacedByOdomToBaseLinkOnTf) {
   rt::Writer<tf2_msgs::msg::TFMessage> tf(robot, {"rt/tf", rt::QosProfile::kStream});
   rt::Context context{stack, rt::Mode::kRealtime, "test", ""};
   BridgeComponent::Params p;
-  p.pose_source = "tf";
+  p.pose_source = BridgeComponent::Params::PoseSource::kTf;
   p.sensor_x = 0.5;
   auto bridge = BridgeComponent::make(context, p);
   StderrToFile err(testing::test_dir("gpmppi_bridge_tf") / "stderr.txt");

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstring>
 
-#include "runtime/params.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/worker.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/params.hpp"
+#include "runtime/component/worker.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi::sim {
 namespace {
@@ -159,26 +159,24 @@ TEST(SimComponent, LockstepWaitsForTheCommandAndGivesUpAtTheDeadline) {
       << err;
 }
 
-// The core's LiDAR and base params nest (lidar: {...}, base: {...}); the episode's keys are the
-// sim's own; every message names the key as the file spells it.
-TEST(SimComponent, ParamsNestTheCoresLidarAndBaseAndKeepTheEpisodeFlat) {
+// The core's LiDAR, base and episode params are keys of the sim's one flat map; every message
+// names the key as the file spells it.
+TEST(SimComponent, ParamsOfTheCoresLidarBaseAndEpisodeAreTheSimsKeys) {
   SimComponent::Params p;
   auto errors = rt::parse_params(
-      YAML::Load("world: w.yaml\nlidar: {beams: 32, columns: 1024}\nbase: {max_linear: 1.0}\n"
-                 "time_limit: 60\n"),
+      YAML::Load("world: w.yaml\nbeams: 32\ncolumns: 1024\nmax_linear: 1.0\ntime_limit: 60\n"),
       "sim", p);
   EXPECT_TRUE(errors.empty());
   EXPECT_EQ(p.lidar.beams, 32);
   EXPECT_EQ(p.lidar.columns, 1024);
   EXPECT_EQ(p.base.max_linear, 1.0);
   EXPECT_EQ(p.episode.time_limit, 60);
-  errors = rt::parse_params(
-      YAML::Load("world: w.yaml\nlidar: {beams: 0}\nbase: {max_linear: -1}\ntime_limit: -5\n"),
-      "sim", p);
+  errors = rt::parse_params(YAML::Load("world: w.yaml\nbeams: 0\nmax_linear: -1\ntime_limit: -5\n"),
+                            "sim", p);
   std::vector<std::string> messages;
   for (const auto& e : errors) messages.push_back(e.message);
-  EXPECT_EQ(messages, (std::vector<std::string>{"sim.lidar.beams (0) must be in 1..128",
-                                                "sim.base.max_linear (-1) must be > 0",
+  EXPECT_EQ(messages, (std::vector<std::string>{"sim.beams (0) must be in 1..128",
+                                                "sim.max_linear (-1) must be > 0",
                                                 "sim.time_limit (-5) must be > 0"}));
 }
 

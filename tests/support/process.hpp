@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "runtime/shm_cleaner.hpp"
+#include "runtime/launch/shm_cleaner.hpp"
 #include "test_dir.hpp"
 
 extern char** environ;

@@ -6,7 +6,7 @@
 #include <set>
 #include <string>
 
-#include "runtime/shm_cleaner.hpp"
+#include "runtime/launch/shm_cleaner.hpp"
 
 namespace {
 

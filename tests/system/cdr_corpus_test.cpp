@@ -15,7 +15,7 @@
 
 #include "forest_stack.hpp"
 #include "process.hpp"
-#include "runtime/reader.hpp"
+#include "runtime/dds/reader.hpp"
 
 namespace gpmppi {
 namespace {

@@ -8,8 +8,8 @@
 #include <filesystem>
 
 #include "process.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/writer.hpp"
 
 namespace gpmppi {
 namespace {
@@ -31,7 +31,7 @@ std::string demo_file(bool split, int count) {
   const std::string source =
       "{type: cloud_source, params: {rate_hz: 10, points: 28800, count: " + std::to_string(count) +
       ", wait_for_readers: 1}}";
-  const std::string follower = "{type: cloud_follower, params: {diagnostics_hz: 5}}";
+  const std::string follower = "{type: cloud_follower}";
   if (split) {
     return "processes:\n  - {name: source, components: [" + source +
            "]}\n  - {name: follower, components: [" + follower + "]}\n";
@@ -227,7 +227,7 @@ TEST(LaunchSystem, BadFilesExitWithStatusTwoAndStartNothing) {
 
 TEST(LaunchSystem, ABenchRefusesBadExtraParamsBeforeAnyTrial) {
   const std::string out = testing::test_dir("gpmppi_bench_params").string();
-  for (const std::string extra : {"mppi: {foo: 1}", "? [a]: 1", "mppi: {"}) {
+  for (const std::string extra : {"foo: 1", "? [a]: 1", "horizon: {"}) {
     SCOPED_TRACE(extra);
     Process p({kGpmppi, "bench", "table1", "--trials", "1", "--missions", "forest1",
                "--controllers", "mppi", "--planner", extra, "-o", out},

@@ -16,8 +16,8 @@
 
 #include "process.hpp"
 #include "recording/player.hpp"
-#include "runtime/message_types.hpp"
-#include "runtime/reader.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/reader.hpp"
 
 namespace gpmppi {
 namespace {

@@ -12,8 +12,9 @@
 #include <thread>
 
 #include "process.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/writer.hpp"
+#include "runtime/launch/keystore.hpp"
 
 namespace gpmppi {
 namespace {

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "runtime/security.hpp"
+#include "runtime/dds/security.hpp"
 #include "test_dir.hpp"
 
 namespace gpmppi::runtime {

@@ -1,4 +1,4 @@
-#include "runtime/input_watch.hpp"
+#include "runtime/component/input_watch.hpp"
 
 #include <gtest/gtest.h>
 

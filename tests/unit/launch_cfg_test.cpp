@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "runtime/launch_file.hpp"
-#include "runtime/registry.hpp"
+#include "runtime/component/registry.hpp"
+#include "runtime/launch/launch_file.hpp"
 
 namespace gpmppi::runtime {
 namespace {

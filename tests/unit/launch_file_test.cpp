@@ -1,4 +1,4 @@
-#include "runtime/launch_file.hpp"
+#include "runtime/launch/launch_file.hpp"
 
 #include <gtest/gtest.h>
 

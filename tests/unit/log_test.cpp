@@ -1,6 +1,6 @@
 // The rate-limited log: the first of a kind is printed, repeats within the period only counted,
 // one after the period printed with the count so far; kinds are apart.
-#include "runtime/log.hpp"
+#include "runtime/component/log.hpp"
 
 #include <gtest/gtest.h>
 

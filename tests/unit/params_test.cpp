@@ -1,4 +1,4 @@
-#include "runtime/params.hpp"
+#include "runtime/component/params.hpp"
 
 #include <gtest/gtest.h>
 
@@ -145,35 +145,41 @@ TEST(Params, RangesReadAsTheyAreChecked) {
   EXPECT_TRUE(rule("checked by validate()").contains(-1e9));
 }
 
-// An outer struct nesting Example under its own name (as validate() names it), with a preset
-// that changes one nested default.
+enum class Speed { kSlow, kFast };
+const std::vector<std::string>& speed_names() {
+  static const std::vector<std::string> names{"slow", "fast"};
+  return names;
+}
+
+// A component's params over a core struct (Example), whose keys are its own, with an enum preset
+// that changes one of the core struct's defaults.
 struct Outer {
-  std::string preset = "plain";
+  Speed preset = Speed::kSlow;
   int level = 1;
   Example inner;
   template <class V>
   void visit(V& v) {
-    v("preset", preset);
+    v("preset", preset, config::choice(speed_names()));
     v("level", level);
-    v("example", inner);
+    v(config::flat, inner);
   }
   std::vector<std::string> validate() const {
     Violations v("outer");
     v.require(level >= 0, "level", level, ">= 0");
-    v.nested(inner.validate());
+    v.flat(inner.validate());
     return v.take();
   }
   Outer with_preset() const {
     Outer o;
     o.preset = preset;
-    if (preset == "fast") o.inner.rate_hz = 50;
+    if (preset == Speed::kFast) o.inner.rate_hz = 50;
     return o;
   }
 };
 
-TEST(Params, NestedStructsAreMapsWhoseKeysAndValuesAreChecked) {
+TEST(Params, ACoreStructsKeysAreTheComponentsOwn) {
   Outer o;
-  auto errors = parse_params(YAML::Load("level: 2\nexample: {points: 7, name: b}\n"), "outer", o);
+  auto errors = parse_params(YAML::Load("level: 2\npoints: 7\nname: b\n"), "outer", o);
   EXPECT_TRUE(errors.empty());
   EXPECT_EQ(o.level, 2);
   EXPECT_EQ(o.inner.points, 7);
@@ -181,19 +187,28 @@ TEST(Params, NestedStructsAreMapsWhoseKeysAndValuesAreChecked) {
   EXPECT_EQ(o.inner.rate_hz, 10);
 
   Outer bad;
-  errors = parse_params(YAML::Load("example:\n  points: 0\n  colour: red\n"), "outer", bad);
+  errors = parse_params(YAML::Load("level: 1\npoints: 0\n"), "outer", bad);
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0].line, 3);
-  EXPECT_EQ(errors[0].message,
-            "outer.example.colour (red) must be one of the known parameters: enabled, name, "
-            "points, rate_hz");
-  errors = parse_params(YAML::Load("example:\n  points: 0\n"), "outer", bad);
-  ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0].message, "outer.example.points (0) must be in 1..1000");
+  EXPECT_EQ(errors[0].message, "outer.points (0) must be in 1..1000");
   EXPECT_EQ(errors[0].line, 2);
-  errors = parse_params(YAML::Load("example: 3\n"), "outer", bad);
+  errors = parse_params(YAML::Load("colour: red\n"), "outer", bad);
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0].message, "outer.example (3) must be a map of name: value");
+  EXPECT_EQ(errors[0].message,
+            "outer.colour (red) must be one of the known parameters: enabled, level, name, "
+            "points, preset, rate_hz");
+}
+
+TEST(Params, AnEnumIsReadAndPrintedByItsNames) {
+  Outer o;
+  EXPECT_TRUE(parse_params(YAML::Load("preset: fast\n"), "outer", o).empty());
+  EXPECT_EQ(o.preset, Speed::kFast);
+  const auto errors = parse_params(YAML::Load("preset: warp\n"), "outer", o);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message, "outer.preset (warp) must be slow or fast");
+  ParamPrinter p;
+  o.visit(p);
+  EXPECT_EQ(p.str().substr(0, p.str().find('\n')),
+            "  preset: fast                      # slow or fast");
 }
 
 TEST(Params, APresetSetsTheDefaultsAndTheFileStillWins) {
@@ -201,22 +216,25 @@ TEST(Params, APresetSetsTheDefaultsAndTheFileStillWins) {
   EXPECT_TRUE(parse_params(YAML::Load("preset: fast\n"), "outer", o).empty());
   EXPECT_EQ(o.inner.rate_hz, 50);
   Outer p;
-  EXPECT_TRUE(
-      parse_params(YAML::Load("preset: fast\nexample: {rate_hz: 20}\n"), "outer", p).empty());
+  EXPECT_TRUE(parse_params(YAML::Load("preset: fast\nrate_hz: 20\n"), "outer", p).empty());
   EXPECT_EQ(p.inner.rate_hz, 20);
-  EXPECT_EQ(p.preset, "fast");
+  EXPECT_EQ(p.preset, Speed::kFast);
 }
 
-TEST(Params, PrinterIndentsNestedStructs) {
-  Outer o;
-  ParamPrinter p;
-  o.visit(p);
-  EXPECT_EQ(p.str(),
-            "  preset: plain\n  level: 1\n  example:\n"
-            "    rate_hz: 10                       # [Hz] > 0\n"
-            "    points: 100                       # in 1..1000\n"
-            "    enabled: true\n"
-            "    name: a                           # a or b\n");
+// Two core structs in one map may not both declare a key: one would silently take the other's.
+struct Twice {
+  Example a, b;
+  template <class V>
+  void visit(V& v) {
+    v(config::flat, a);
+    v(config::flat, b);
+  }
+  std::vector<std::string> validate() const { return {}; }
+};
+
+TEST(Params, AKeyDeclaredTwiceIsAProgrammingError) {
+  Twice t;
+  EXPECT_THROW(parse_params(YAML::Load("points: 3\n"), "twice", t), std::logic_error);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "runtime/ros2_discovery.hpp"
+#include "runtime/dds/ros2_discovery.hpp"
 
 #include <gtest/gtest.h>
 

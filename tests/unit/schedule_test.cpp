@@ -1,4 +1,4 @@
-#include "runtime/schedule.hpp"
+#include "runtime/component/schedule.hpp"
 
 #include <gtest/gtest.h>
 

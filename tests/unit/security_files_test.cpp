@@ -4,9 +4,10 @@
 
 #include <algorithm>
 
-#include "runtime/launch_file.hpp"
-#include "runtime/registry.hpp"
-#include "runtime/security.hpp"
+#include "runtime/component/registry.hpp"
+#include "runtime/dds/security.hpp"
+#include "runtime/launch/keystore.hpp"
+#include "runtime/launch/launch_file.hpp"
 
 namespace gpmppi::runtime {
 namespace {

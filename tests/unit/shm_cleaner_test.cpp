@@ -1,4 +1,4 @@
-#include "runtime/shm_cleaner.hpp"
+#include "runtime/launch/shm_cleaner.hpp"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "runtime/message_types.hpp"
+#include "runtime/dds/message_types.hpp"
 
 namespace gpmppi::tools {
 

@@ -8,7 +8,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "runtime/runtime.hpp"
+#include "runtime/dds/runtime.hpp"
+#include "runtime/launch/keystore.hpp"
 
 namespace gpmppi::tools {
 

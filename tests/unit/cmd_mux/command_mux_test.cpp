@@ -51,12 +51,5 @@ TEST(CommandMux, ANonFiniteCommandIsNotTaken) {
   EXPECT_EQ(mux.output(0.1).v, 0.3);
 }
 
-TEST(CommandMux, ATimeoutMustBePositive) {
-  EXPECT_TRUE((InputParams{1, 0.5}.validate("teleop").empty()));
-  const auto v = InputParams{1, 0.0}.validate("teleop");
-  ASSERT_EQ(v.size(), 1u);
-  EXPECT_EQ(v[0], "cmd_mux.teleop.timeout (0) must be in (0, 60]");
-}
-
 }  // namespace
 }  // namespace gpmppi::cmd_mux

@@ -89,7 +89,7 @@ std::pair<double, bool> drive_to_the_wall(bool escape, int way_rollouts) {
   WayFinder finder(p.way_clearance);
   sim::DiffDrive base(sim::DiffDriveParams{}, {});
   const sim::Scene world(scene.world);
-  sim::Episode episode(sim::EpisodeParams{});
+  sim::Episode episode(sim::EpisodeParams{}, {});  // for its crash test
   const Target goal{5, 0, 0};
   double closest = 1e9;
   bool collided = false;

@@ -60,8 +60,7 @@ Outcome drive(Optimizer& opt, Guidance& guidance, const CrashMap& map, const sim
               sim::BaseState start = {}) {
   sim::DiffDrive base(sim::DiffDriveParams{}, start);
   const sim::Scene scene(world);
-  sim::EpisodeParams ep;
-  sim::Episode episode(ep);
+  sim::Episode episode(sim::EpisodeParams{}, {});  // for its crash test
   Outcome o;
   StepResult last;
   for (int k = 0; k < steps; ++k) {
@@ -138,8 +137,7 @@ TEST(Optimizer, RefusesBadParams) {
 TEST(Optimizer, ReachesAGoalFiveMetresAwayOnAnEmptyMap) {
   for (Sampler sampler : {Sampler::kGaussian, Sampler::kNormalLogNormal}) {
     MppiParams p;
-    p.sampler = sampler;
-    Optimizer opt(p);
+    Optimizer opt(p, sampler);
     Guidance g(Controller::kMppi, {});
     const Outcome o = drive(opt, g, empty_map(), {}, {5, 0, 0}, {}, 300);
     EXPECT_LT(o.closest, 0.25) << static_cast<int>(sampler);

@@ -18,9 +18,9 @@
 
 #include "command.hpp"
 #include "commands/security_command.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/worker.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/component/worker.hpp"
+#include "runtime/dds/reader.hpp"
+#include "runtime/dds/writer.hpp"
 #include "signals.hpp"
 
 namespace gpmppi::tools {

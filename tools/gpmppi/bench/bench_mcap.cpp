@@ -13,8 +13,8 @@
 #include "command.hpp"
 #include "mcap/reader.hpp"
 #include "mcap/writer.hpp"
-#include "runtime/message_types.hpp"
-#include "runtime/stamp.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/stamp.hpp"
 #include "sim/lidar.hpp"
 #include "sim/world_file.hpp"
 
@@ -39,14 +39,14 @@ void serialize(const T& m, eprosima::fastrtps::rtps::SerializedPayload_t& payloa
   write(payload.data, payload.length);
 }
 
-}  // namespace
+using Clouds = std::vector<std::unique_ptr<gpmppi_msgs::msg::PointCloud>>;
 
-int bench_mcap(double seconds, double big_file_gb) {
-  // Ten distinct Forest #1 scans (noise differs), as the sim publishes them.
+// Ten distinct Forest #1 scans (noise differs), as the sim publishes them.
+Clouds forest_clouds() {
   const sim::Scene scene(
       sim::load_world(std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/forest1.yaml"));
   sim::Lidar lidar(sim::LidarParams{}, 7);
-  std::vector<std::unique_ptr<gpmppi_msgs::msg::PointCloud>> clouds;
+  Clouds clouds;
   std::vector<sim::LidarPoint> points;
   for (int k = 0; k < 10; ++k) {
     lidar.scan(scene, -5 + 0.3 * k, -8, 0.1 * k, static_cast<std::uint32_t>(k), points);
@@ -60,100 +60,112 @@ int bench_mcap(double seconds, double big_file_gb) {
     }
     clouds.push_back(std::move(c));
   }
-  const std::size_t cloud_points = points.size();
+  return clouds;
+}
+
+// One row of the table: seconds of the recorder's traffic written with this compression, then
+// read back.
+void bench_compression(const char* name, const std::string& dir, double seconds,
+                       const Clouds& clouds) {
   gpmppi_msgs::msg::Odometry odom;
   geometry_msgs::msg::Twist twist;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload;
+  const std::string path = dir + "/bench_" + name + ".mcap";
+  mcap::WriterOptions o;
+  o.compression = mcap::compression_names().parse(name);
+  const double cpu0 = thread_cpu_s();
+  const auto wall0 = Clock::now();
+  std::uint64_t bytes = 0;
+  {
+    mcap::Writer w(path, o);
+    const std::uint16_t s = w.add_schema("x", "omgidl", "");
+    const std::uint16_t cc = w.add_channel(s, "/gpmppi/points", "cdr", {});
+    const std::uint16_t co = w.add_channel(s, "/gpmppi/odom", "cdr", {});
+    const std::uint16_t ct = w.add_channel(s, "/cmd_vel", "cdr", {});
+    const int ticks = static_cast<int>(seconds * 30);
+    for (int k = 0; k < ticks; ++k) {
+      const std::uint64_t t = static_cast<std::uint64_t>(k) * 33'333'333ull;
+      auto put = [&](std::uint16_t ch) {
+        return [&, ch](const void* d, std::size_t n) {
+          w.write(ch, static_cast<std::uint32_t>(k), t, t, d, n);
+          bytes += n;
+        };
+      };
+      odom.x(0.01f * static_cast<float>(k));
+      serialize(odom, payload, put(co));
+      twist.linear().x(0.5 + 1e-3 * k);
+      serialize(twist, payload, put(ct));
+      if (k % 3 == 0)
+        serialize(*clouds[static_cast<std::size_t>(k / 3) % clouds.size()], payload, put(cc));
+    }
+  }
+  const double cpu = thread_cpu_s() - cpu0;
+  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+  const auto file = fs::file_size(path);
+  const auto r0 = Clock::now();
+  std::uint64_t read = 0;
+  {
+    mcap::Reader r(path);
+    r.read({}, [&](const mcap::Channel&, const mcap::MessageView& m) { read += m.size; });
+  }
+  const double read_s = std::chrono::duration<double>(Clock::now() - r0).count();
+  std::printf("| %s | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f |\n", name,
+              static_cast<double>(bytes) / 1e6, static_cast<double>(file) / 1e6, cpu,
+              100 * cpu / seconds, static_cast<double>(bytes) / 1e6 / wall,
+              static_cast<double>(read) / 1e6 / read_s);
+  std::fflush(stdout);
+  fs::remove(path);
+}
 
+// A big uncompressed file, then only its index: open, summary, statistics.
+void bench_big_file(const std::string& dir, double gb, const gpmppi_msgs::msg::PointCloud& cloud) {
+  const std::string path = dir + "/bench_big.mcap";
+  {
+    mcap::WriterOptions o;
+    o.compression = mcap::Compression::kNone;
+    mcap::Writer w(path, o);
+    const std::uint16_t s = w.add_schema("x", "omgidl", "");
+    const std::uint16_t cc = w.add_channel(s, "/gpmppi/points", "cdr", {});
+    eprosima::fastrtps::rtps::SerializedPayload_t payload;
+    serialize(cloud, payload, [&](const void*, std::size_t) {});
+    const auto n = static_cast<std::uint64_t>(gb * 1e9 / payload.length);
+    for (std::uint64_t k = 0; k < n; ++k)
+      w.write(cc, static_cast<std::uint32_t>(k), k, k, payload.data, payload.length);
+  }
+  std::vector<double> ms;
+  std::uint64_t messages = 0;
+  std::size_t chunks = 0;
+  for (int i = 0; i < 5; ++i) {
+    const auto t0 = Clock::now();
+    mcap::Reader r(path);
+    messages = r.statistics().message_count;
+    chunks = r.chunk_indexes().size();
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  std::printf(
+      "\nOpening a %.2f GB file from its index (%zu chunks, %lu messages): %.2f ms median "
+      "of 5\n",
+      static_cast<double>(fs::file_size(path)) / 1e9, chunks, static_cast<unsigned long>(messages),
+      ms[2]);
+  fs::remove(path);
+}
+
+}  // namespace
+
+int bench_mcap(double seconds, double big_file_gb) {
+  const Clouds clouds = forest_clouds();
   const std::string dir = (fs::temp_directory_path() / "gpmppi_bench_mcap").string();
   fs::create_directories(dir);
   std::printf(
-      "Recording %.0f s of 10 Hz clouds (%zu points, %u-point capacity) and 30 Hz odometry "
+      "Recording %.0f s of 10 Hz clouds (%u points, %u-point capacity) and 30 Hz odometry "
       "and commands, serialized and written as the recorder does, one core:\n\n",
-      seconds, cloud_points, gpmppi_msgs::msg::PointCloud_Constants::CAPACITY);
+      seconds, clouds.back()->count(), gpmppi_msgs::msg::PointCloud_Constants::CAPACITY);
   std::printf(
       "| compression | messages MB | file MB | write CPU s | CPU %% of a core | write MB/s | "
       "read MB/s |\n|---|---:|---:|---:|---:|---:|---:|\n");
-  eprosima::fastrtps::rtps::SerializedPayload_t payload;
-  for (const char* name : {"zstd", "lz4", "none"}) {
-    const std::string path = dir + "/bench_" + name + ".mcap";
-    mcap::WriterOptions o;
-    o.compression = mcap::compression_names().parse(name);
-    const double cpu0 = thread_cpu_s();
-    const auto wall0 = Clock::now();
-    std::uint64_t bytes = 0;
-    {
-      mcap::Writer w(path, o);
-      const std::uint16_t s = w.add_schema("x", "omgidl", "");
-      const std::uint16_t cc = w.add_channel(s, "/gpmppi/points", "cdr", {});
-      const std::uint16_t co = w.add_channel(s, "/gpmppi/odom", "cdr", {});
-      const std::uint16_t ct = w.add_channel(s, "/cmd_vel", "cdr", {});
-      const int ticks = static_cast<int>(seconds * 30);
-      for (int k = 0; k < ticks; ++k) {
-        const std::uint64_t t = static_cast<std::uint64_t>(k) * 33'333'333ull;
-        auto put = [&](std::uint16_t ch) {
-          return [&, ch](const void* d, std::size_t n) {
-            w.write(ch, static_cast<std::uint32_t>(k), t, t, d, n);
-            bytes += n;
-          };
-        };
-        odom.x(0.01f * static_cast<float>(k));
-        serialize(odom, payload, put(co));
-        twist.linear().x(0.5 + 1e-3 * k);
-        serialize(twist, payload, put(ct));
-        if (k % 3 == 0)
-          serialize(*clouds[static_cast<std::size_t>(k / 3) % clouds.size()], payload, put(cc));
-      }
-    }
-    const double cpu = thread_cpu_s() - cpu0;
-    const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
-    const auto file = fs::file_size(path);
-    const auto r0 = Clock::now();
-    std::uint64_t read = 0;
-    {
-      mcap::Reader r(path);
-      r.read({}, [&](const mcap::Channel&, const mcap::MessageView& m) { read += m.size; });
-    }
-    const double read_s = std::chrono::duration<double>(Clock::now() - r0).count();
-    std::printf("| %s | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f |\n", name,
-                static_cast<double>(bytes) / 1e6, static_cast<double>(file) / 1e6, cpu,
-                100 * cpu / seconds, static_cast<double>(bytes) / 1e6 / wall,
-                static_cast<double>(read) / 1e6 / read_s);
-    std::fflush(stdout);
-    fs::remove(path);
-  }
-
-  if (big_file_gb > 0) {
-    // A big uncompressed file, then only its index: open, summary, statistics.
-    const std::string path = dir + "/bench_big.mcap";
-    {
-      mcap::WriterOptions o;
-      o.compression = mcap::Compression::kNone;
-      mcap::Writer w(path, o);
-      const std::uint16_t s = w.add_schema("x", "omgidl", "");
-      const std::uint16_t cc = w.add_channel(s, "/gpmppi/points", "cdr", {});
-      serialize(*clouds[0], payload, [&](const void*, std::size_t) {});
-      const auto n = static_cast<std::uint64_t>(big_file_gb * 1e9 / payload.length);
-      for (std::uint64_t k = 0; k < n; ++k)
-        w.write(cc, static_cast<std::uint32_t>(k), k, k, payload.data, payload.length);
-    }
-    std::vector<double> ms;
-    std::uint64_t messages = 0;
-    std::size_t chunks = 0;
-    for (int i = 0; i < 5; ++i) {
-      const auto t0 = Clock::now();
-      mcap::Reader r(path);
-      messages = r.statistics().message_count;
-      chunks = r.chunk_indexes().size();
-      ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-    }
-    std::sort(ms.begin(), ms.end());
-    std::printf(
-        "\nOpening a %.2f GB file from its index (%zu chunks, %lu messages): %.2f ms median "
-        "of 5\n",
-        static_cast<double>(fs::file_size(path)) / 1e9, chunks,
-        static_cast<unsigned long>(messages), ms[2]);
-    fs::remove(path);
-  }
+  for (const char* name : {"zstd", "lz4", "none"}) bench_compression(name, dir, seconds, clouds);
+  if (big_file_gb > 0) bench_big_file(dir, big_file_gb, *clouds[0]);
   fs::remove_all(dir);
   return 0;
 }

@@ -27,11 +27,10 @@ int bench_mppi(int cycles, int threads) {
   cases.push_back({mppi::Sampler::kNormalLogNormal, 2528, 180});
   for (const Case& c : cases) {
     mppi::MppiParams p;
-    p.sampler = c.sampler;
     p.samples = c.m;
     p.horizon = c.n;
     p.threads = threads;
-    mppi::Optimizer optimizer(p);
+    mppi::Optimizer optimizer(p, c.sampler);
     std::vector<double> ms;
     for (int i = 0; i < cycles + 5; ++i) {
       const auto t0 = std::chrono::steady_clock::now();

@@ -11,7 +11,7 @@
 #include "command.hpp"
 #include "gpmppi_msgs/msg/PointCloud.h"
 #include "ros2_bridge/conversions.hpp"
-#include "runtime/message_types.hpp"
+#include "runtime/dds/message_types.hpp"
 #include "sensor_msgs/msg/PointCloud2.h"
 
 namespace gpmppi::tools {

@@ -105,46 +105,38 @@ double time_score(bool reached, double time, double way, double top_speed) {
   return t_opt / std::clamp(time, 2 * t_opt, 8 * t_opt);
 }
 
-}  // namespace
+struct Tally {
+  int trials = 0, reached = 0, collided = 0, stuck = 0, timed_out = 0;
+  double score = 0;
+};
+using Tallies = std::map<std::string, std::map<std::string, Tally>>;  // [controller][kind or all]
 
-int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
-  const std::string out = o.output.empty() ? launch_dir + "../out/worlds" : o.output;
-  fs::create_directories(out);
-  std::vector<Trial> trials;
-  std::vector<Generated> worlds;  // of trials[i]
-  try {
-    for (int k = 0; k < o.worlds; ++k) {
-      if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), k + 1) == o.only.end()) {
-        continue;
-      }
-      const Generated g = generate(o.kind, k, o.worlds, o.first_seed + k, out);
-      for (const std::string& c : o.controllers) {
-        Trial t{g.mission, c, o.first_seed + k,
-                fs::absolute(out + "/" + g.mission.name + "_" + c).string()};
-        t.planner_params = o.planner_params;
-        t.costmap_params = o.costmap_params;
-        trials.push_back(t);
-        worlds.push_back(g);
-      }
+// Every generated world (of --only, when given) with every controller.
+void plan_trials(const WorldsOptions& o, const std::string& out, std::vector<Trial>& trials,
+                 std::vector<Generated>& worlds) {
+  for (int k = 0; k < o.worlds; ++k) {
+    if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), k + 1) == o.only.end()) {
+      continue;
     }
-  } catch (const sim::WorldError& e) {
-    std::cerr << "gpmppi bench worlds: " << e.what() << "\n";
-    return 2;
+    const Generated g = generate(o.kind, k, o.worlds, o.first_seed + k, out);
+    for (const std::string& c : o.controllers) {
+      Trial t{g.mission, c, o.first_seed + k,
+              fs::absolute(out + "/" + g.mission.name + "_" + c).string()};
+      t.planner_params = o.planner_params;
+      t.costmap_params = o.costmap_params;
+      trials.push_back(t);
+      worlds.push_back(g);
+    }
   }
-  if (!params_ok(trials, "worlds")) return 2;
-  if (!run_trials(trials, o.jobs, "worlds", launch_dir)) {
-    std::cerr << "gpmppi bench worlds: interrupted\n";
-    return 130;
-  }
+}
 
-  // Tally per controller and kind of world; pictures of every trial that did not reach.
-  struct Tally {
-    int trials = 0, reached = 0, collided = 0, stuck = 0, timed_out = 0;
-    double score = 0;
-  };
+// Scores every trial into worlds.csv and the tallies per controller and kind of world, and
+// draws every trial that did not reach: the whole run and its last seconds.
+Tallies score_trials(const std::vector<Trial>& trials, const std::vector<Generated>& worlds,
+                     const std::string& out, const std::string& launch_dir,
+                     std::vector<std::string>& failures, std::vector<std::string>& failures_close) {
   const double top_speed = planner::PlannerComponent::Params{}.mppi.max_linear;
-  std::map<std::string, std::map<std::string, Tally>> tally;  // [controller][kind or "all"]
-  std::vector<std::string> failures, failures_close;
+  Tallies tally;
   std::ofstream csv(out + "/worlds.csv");
   csv << "world,kind,title,controller,outcome,distance,time,straight_line,way,passage,score\n";
   for (std::size_t i = 0; i < trials.size(); ++i) {
@@ -179,8 +171,13 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
       failures_close.push_back(t.output + "_last_seconds.png");
     }
   }
+  return tally;
+}
+
+// worlds.md: what was run, then a row per controller and kind of world.
+std::string worlds_table(const WorldsOptions& o, const Tallies& tally, std::size_t trials) {
   std::ostringstream md;
-  if (!o.only.empty()) md << worlds.size() / o.controllers.size() << " of ";
+  if (!o.only.empty()) md << trials / o.controllers.size() << " of ";
   md << o.worlds << " generated worlds (seeds " << o.first_seed << ".."
      << o.first_seed + o.worlds - 1 << "): "
      << (o.kind == "field"
@@ -209,8 +206,32 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
       md << row;
     }
   }
-  std::ofstream(out + "/worlds.md") << md.str();
-  std::cout << md.str();
+  return md.str();
+}
+
+}  // namespace
+
+int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
+  const std::string out = o.output.empty() ? launch_dir + "../out/worlds" : o.output;
+  fs::create_directories(out);
+  std::vector<Trial> trials;
+  std::vector<Generated> worlds;  // of trials[i]
+  try {
+    plan_trials(o, out, trials, worlds);
+  } catch (const sim::WorldError& e) {
+    std::cerr << "gpmppi bench worlds: " << e.what() << "\n";
+    return 2;
+  }
+  if (!params_ok(trials, "worlds")) return 2;
+  if (!run_trials(trials, o.jobs, "worlds", launch_dir)) {
+    std::cerr << "gpmppi bench worlds: interrupted\n";
+    return 130;
+  }
+  std::vector<std::string> failures, failures_close;
+  const Tallies tally = score_trials(trials, worlds, out, launch_dir, failures, failures_close);
+  const std::string md = worlds_table(o, tally, worlds.size());
+  std::ofstream(out + "/worlds.md") << md;
+  std::cout << md;
   if (!failures.empty()) {
     render::contact_sheet(failures, 4, 400, out + "/failures.png");
     render::contact_sheet(failures_close, 4, 400, out + "/failures_last_seconds.png");

@@ -17,12 +17,13 @@
 
 #include "command.hpp"
 #include "exec_child.hpp"
-#include "runtime/container.hpp"
-#include "runtime/launch_file.hpp"
-#include "runtime/registry.hpp"
-#include "runtime/ros2_discovery.hpp"
-#include "runtime/runtime.hpp"
-#include "runtime/shm_cleaner.hpp"
+#include "runtime/component/registry.hpp"
+#include "runtime/dds/ros2_discovery.hpp"
+#include "runtime/dds/runtime.hpp"
+#include "runtime/launch/container.hpp"
+#include "runtime/launch/keystore.hpp"
+#include "runtime/launch/launch_file.hpp"
+#include "runtime/launch/shm_cleaner.hpp"
 #include "signals.hpp"
 
 namespace gpmppi::tools {
@@ -172,121 +173,242 @@ pid_t spawn(const LaunchOptions& options, const rt::ProcessEntry& entry, int dom
   exec_child("/proc/self/exe", std::move(args));
 }
 
-int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& options) {
-  std::vector<Child> children;
-  for (const auto& entry : file.processes) children.push_back({&entry});
-  for (auto& c : children) {
-    c.pid = spawn(options, *c.entry, domain);
-    c.running = c.pid > 0;
-    log("started " + c.entry->name + " (pid " + std::to_string(c.pid) + ")");
+// The children of a split launch, started, restarted and stopped by their entries' policies.
+class Supervisor {
+ public:
+  Supervisor(const rt::LaunchFile& file, int domain, const LaunchOptions& options)
+      : domain_(domain), options_(options) {
+    for (const auto& entry : file.processes) children_.push_back({&entry});
+    for (auto& c : children_) {
+      start(c);
+      log("started " + c.entry->name + " (pid " + std::to_string(c.pid) + ")");
+    }
   }
-  auto live = [&] {
+
+  int run() {
+    const auto end = deadline_after(options_.duration);
+    while (live() > 0) {
+      std::vector<int> pids;
+      for (const auto& c : children_) {
+        if (c.running) pids.push_back(c.pid);
+      }
+      ledger_.record(pids);
+      auto wake = std::min({end, kill_at_, Clock::now() + std::chrono::seconds(1)});
+      for (const auto& c : children_) wake = std::min(wake, c.restart_at);
+      const int sig = wait_signal(wake);
+      if (sig == SIGUSR1) {
+        for (auto& c : children_) {
+          if (c.running) kill(c.pid, SIGUSR1);
+        }
+      }
+      if (!stopping_ && (sig == SIGINT || sig == SIGTERM || Clock::now() >= end)) {
+        stopping_ = true;
+        log("stopping");
+        stop_next();
+      }
+      restart_due();
+      kill_overdue();
+      reap();
+    }
+    clean_shm(ledger_, "at the end");
+    return config_error_ ? 2 : failed_ ? 1 : 0;
+  }
+
+ private:
+  void start(Child& c) {
+    c.pid = spawn(options_, *c.entry, domain_);
+    c.running = c.pid > 0;
+  }
+
+  int live() const {
     int n = 0;
-    for (auto& c : children) n += c.running || c.restart_at != Clock::time_point::max();
+    for (const auto& c : children_) n += c.running || c.restart_at != Clock::time_point::max();
     return n;
-  };
-  bool stopping = false;
-  bool failed = false;
-  bool config_error = false;
-  Clock::time_point kill_at = Clock::time_point::max();
+  }
+
   // Children stop one at a time, the last of the file first: a reader must not hold a zero-copy
   // loan when the writer's process goes, for its segment is unmapped then (the costmap crashed
   // reading a stamp of the sim's that had just stopped). Files list producers first.
-  auto stop_next = [&] {
-    for (auto it = children.rbegin(); it != children.rend(); ++it) {
+  void stop_next() {
+    for (auto it = children_.rbegin(); it != children_.rend(); ++it) {
       if (!it->running) continue;
       if (!it->told_to_stop) {
         kill(it->pid, SIGTERM);
         it->told_to_stop = true;
-        kill_at = Clock::now() + kStopGrace;
+        kill_at_ = Clock::now() + kStopGrace;
       }
       return;
     }
-  };
-  const auto end = deadline_after(options.duration);
-  rt::ShmLedger ledger;
-  while (live() > 0) {
-    std::vector<int> pids;
-    for (const auto& c : children) {
-      if (c.running) pids.push_back(c.pid);
-    }
-    ledger.record(pids);
-    auto wake = std::min({end, kill_at, Clock::now() + std::chrono::seconds(1)});
-    for (const auto& c : children) wake = std::min(wake, c.restart_at);
-    const int sig = wait_signal(wake);
-    if (sig == SIGUSR1) {
-      for (auto& c : children) {
-        if (c.running) kill(c.pid, SIGUSR1);
-      }
-    }
-    if (!stopping && (sig == SIGINT || sig == SIGTERM || Clock::now() >= end)) {
-      stopping = true;
-      log("stopping");
-      stop_next();
-    }
-    for (auto& c : children) {
-      if (c.restart_at == Clock::time_point::max() || (!stopping && Clock::now() < c.restart_at)) {
+  }
+
+  void restart_due() {
+    for (auto& c : children_) {
+      if (c.restart_at == Clock::time_point::max() || (!stopping_ && Clock::now() < c.restart_at)) {
         continue;
       }
       c.restart_at = Clock::time_point::max();
-      if (stopping) continue;  // a restart still waiting when the launch stops: none
+      if (stopping_) continue;  // a restart still waiting when the launch stops: none
       // A killed child leaves its segments behind; remove them before its successor starts.
-      clean_shm(ledger, "of " + c.entry->name);
-      c.pid = spawn(options, *c.entry, domain);
-      c.running = c.pid > 0;
+      clean_shm(ledger_, "of " + c.entry->name);
+      start(c);
     }
-    if (stopping && Clock::now() >= kill_at) {
-      for (auto& c : children) {
-        if (c.running && c.told_to_stop) {
-          log(c.entry->name + " did not stop in time: SIGKILL");
-          kill(c.pid, SIGKILL);
-        }
+  }
+
+  void kill_overdue() {
+    if (!stopping_ || Clock::now() < kill_at_) return;
+    for (auto& c : children_) {
+      if (c.running && c.told_to_stop) {
+        log(c.entry->name + " did not stop in time: SIGKILL");
+        kill(c.pid, SIGKILL);
       }
-      kill_at = Clock::time_point::max();
     }
+    kill_at_ = Clock::time_point::max();
+  }
+
+  void reap() {
     int status = 0;
     pid_t pid;
     while ((pid = waitpid(-1, &status, WNOHANG)) > 0) {
-      for (auto& c : children) {
+      for (auto& c : children_) {
         if (c.pid != pid || !c.running) continue;
-        c.running = false;
-        c.last_status = status;
-        const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-        if (!stopping && WIFEXITED(status) && WEXITSTATUS(status) == 2) {
-          // Bad configuration: a restart would fail the same way.
-          log(c.entry->name + " refused its configuration; stopping");
-          config_error = true;
-          stopping = true;
-          stop_next();
-          break;
-        }
-        if (stopping) {
-          if (!ok) failed = true;
-          log(c.entry->name + " stopped (" + describe_status(status) + ")");
-          stop_next();
-          break;
-        }
-        const bool restart = c.entry->restart == rt::Restart::kAlways ||
-                             (c.entry->restart == rt::Restart::kOnFailure && !ok);
-        if (restart && c.restarts < c.entry->max_restarts) {
-          ++c.restarts;
-          const auto delay = restart_delay(c.restarts);
-          char in[32];
-          std::snprintf(in, sizeof in, " in %.2f s", std::chrono::duration<double>(delay).count());
-          log(c.entry->name + " exited (" + describe_status(status) + "); restart " +
-              std::to_string(c.restarts) + "/" + std::to_string(c.entry->max_restarts) + in);
-          c.restart_at = Clock::now() + delay;
-        } else {
-          if (!ok) failed = true;
-          log(c.entry->name + " exited (" + describe_status(status) + ")" +
-              (restart ? "; no restarts left" : ""));
-        }
+        exited(c, status);
         break;
       }
     }
   }
-  clean_shm(ledger, "at the end");
-  return config_error ? 2 : failed ? 1 : 0;
+
+  void exited(Child& c, int status) {
+    c.running = false;
+    c.last_status = status;
+    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!stopping_ && WIFEXITED(status) && WEXITSTATUS(status) == 2) {
+      // Bad configuration: a restart would fail the same way.
+      log(c.entry->name + " refused its configuration; stopping");
+      config_error_ = true;
+      stopping_ = true;
+      stop_next();
+      return;
+    }
+    if (stopping_) {
+      if (!ok) failed_ = true;
+      log(c.entry->name + " stopped (" + describe_status(status) + ")");
+      stop_next();
+      return;
+    }
+    const bool restart = c.entry->restart == rt::Restart::kAlways ||
+                         (c.entry->restart == rt::Restart::kOnFailure && !ok);
+    if (restart && c.restarts < c.entry->max_restarts) {
+      ++c.restarts;
+      const auto delay = restart_delay(c.restarts);
+      char in[32];
+      std::snprintf(in, sizeof in, " in %.2f s", std::chrono::duration<double>(delay).count());
+      log(c.entry->name + " exited (" + describe_status(status) + "); restart " +
+          std::to_string(c.restarts) + "/" + std::to_string(c.entry->max_restarts) + in);
+      c.restart_at = Clock::now() + delay;
+    } else {
+      if (!ok) failed_ = true;
+      log(c.entry->name + " exited (" + describe_status(status) + ")" +
+          (restart ? "; no restarts left" : ""));
+    }
+  }
+
+  const int domain_;
+  const LaunchOptions& options_;
+  std::vector<Child> children_;
+  bool stopping_ = false, failed_ = false, config_error_ = false;
+  Clock::time_point kill_at_ = Clock::time_point::max();
+  rt::ShmLedger ledger_;
+};
+
+int supervise(const rt::LaunchFile& file, int domain, const LaunchOptions& options) {
+  return Supervisor(file, domain, options).run();
+}
+
+// The launch's domain: --domain, else GPMPPI_DOMAIN_ID, else ROS_DOMAIN_ID (a ROS 2 user's shell
+// sets it), else the file's; -1 when a variable set is not a domain (said on stderr).
+int launch_domain(const rt::LaunchFile& file, const LaunchOptions& options) {
+  int domain = file.domain_id;
+  for (const char* name : {"GPMPPI_DOMAIN_ID", "ROS_DOMAIN_ID"}) {
+    const char* env = std::getenv(name);
+    if (env == nullptr || *env == '\0') continue;
+    char* rest = nullptr;
+    const long v = std::strtol(env, &rest, 10);
+    if (*rest != '\0' || v < 0 || v > 232) {
+      std::cerr << name << " (" << env << ") must be an integer in 0..232\n";
+      return -1;
+    }
+    domain = static_cast<int>(v);
+    break;
+  }
+  return options.domain ? *options.domain : domain;
+}
+
+// ROS 2's discovery variables, when the transport follows them: false when they are unusable
+// (said on stderr). The launcher says what they choose, once; its children read the same.
+bool ros2_discovery_usable(rt::Transport transport, const LaunchOptions& options) {
+  if (transport != rt::Transport::kRos2) return true;
+  const rt::Ros2Discovery discovery = rt::read_ros2_discovery();
+  try {
+    (void)rt::peer_addresses(discovery);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << e.what() << "\n";
+    return false;
+  }
+  if (!options.process) {
+    for (const auto& w : discovery.warnings) log("warning: " + w);
+    log("discovery: " + rt::describe(discovery) + " (ROS 2's variables; --transport chooses)");
+  }
+  return true;
+}
+
+// The whole file, composed or split, once no other stack runs on the domain and what earlier
+// launches left in /dev/shm is gone.
+int launch_stack(const rt::LaunchFile& file, int domain, rt::Transport transport,
+                 const LaunchOptions& options) {
+  // One stack per domain: two sims fed both planners and two recorders wrote one file.
+  const auto before_probe = rt::fastdds_shm_names();
+  rt::RuntimeOptions probe;
+  probe.domain_id = domain;
+  probe.transport = transport;
+  probe.name = "gpmppi/launch_probe";
+  std::vector<const rt::ProcessEntry*> all;
+  for (const auto& p : file.processes) all.push_back(&p);
+  const bool composed = options.composed || file.processes.size() == 1;
+  if (!file.keystore.empty()) {
+    probe.security = {file.keystore, rt::kLauncherEnclave};
+    std::vector<rt::Security> needed = {probe.security};
+    if (composed) {
+      needed.push_back(security_of(file, all));
+    } else {
+      for (const auto* p : all) needed.push_back(security_of(file, {p}));
+    }
+    if (!keystore_has_enclaves(file, needed)) return 2;
+  }
+  if (const std::string other = rt::find_running_stack(probe, kStackProbeWait); !other.empty()) {
+    std::cerr << options.file << ": a gpmppi stack already runs on domain " << domain
+              << (other == kSecuredStack ? " (a secured one, which does not announce its host)"
+                                         : " (launched on " + other + ")")
+              << "; stop it or choose another --domain\n";
+    return 2;
+  }
+  {
+    std::uintmax_t bytes = 0;
+    const auto removed = rt::ShmLedger::clean_orphans("/dev/shm", "/dev/shm", &bytes);
+    say_removed(removed, bytes, "of an earlier launch that was killed");
+  }
+  // The probe's participant is gone; Fast DDS leaves its ports' mutexes behind.
+  rt::clean_stale_shm("/dev/shm", std::chrono::seconds(0), nullptr,
+                      [&](const std::string& n) { return before_probe.count(n) == 0; });
+  // Children (and components that end the launch, such as a sim with exit_on_end) find us here.
+  setenv("GPMPPI_LAUNCHER_PID", std::to_string(getpid()).c_str(), 1);
+  if (composed) {
+    log("composed: " + std::to_string(all.size()) + " process entries in one process, domain " +
+        std::to_string(domain));
+    return run_in_process(file, all, domain, false, options);
+  }
+  log("split: " + std::to_string(file.processes.size()) + " processes, domain " +
+      std::to_string(domain));
+  return supervise(file, domain, options);
 }
 
 }  // namespace
@@ -300,21 +422,8 @@ int launch(const LaunchOptions& options) {
     for (const auto& line : e.lines()) std::cerr << line << "\n";
     return 2;
   }
-  int domain = file.domain_id;
-  // Ours first, then ROS 2's: a ROS 2 user's shell sets ROS_DOMAIN_ID.
-  for (const char* name : {"GPMPPI_DOMAIN_ID", "ROS_DOMAIN_ID"}) {
-    const char* env = std::getenv(name);
-    if (env == nullptr || *env == '\0') continue;
-    char* rest = nullptr;
-    const long v = std::strtol(env, &rest, 10);
-    if (*rest != '\0' || v < 0 || v > 232) {
-      std::cerr << name << " (" << env << ") must be an integer in 0..232\n";
-      return 2;
-    }
-    domain = static_cast<int>(v);
-    break;
-  }
-  if (options.domain) domain = *options.domain;
+  const int domain = launch_domain(file, options);
+  if (domain < 0) return 2;
   rt::Transport transport;
   try {
     transport = rt::parse_transport(options.transport);
@@ -322,21 +431,7 @@ int launch(const LaunchOptions& options) {
     std::cerr << "--" << e.what() << "\n";
     return 2;
   }
-  if (transport == rt::Transport::kRos2) {
-    const rt::Ros2Discovery discovery = rt::read_ros2_discovery();
-    try {
-      (void)rt::peer_addresses(discovery);
-    } catch (const std::invalid_argument& e) {
-      std::cerr << e.what() << "\n";
-      return 2;
-    }
-    // Once, by the launcher; its children read the same environment.
-    if (!options.process) {
-      for (const auto& w : discovery.warnings) log("warning: " + w);
-      log("discovery: " + rt::describe(discovery) + " (ROS 2's variables; --transport chooses)");
-    }
-  }
-
+  if (!ros2_discovery_usable(transport, options)) return 2;
   try {
     if (options.process) {
       for (const auto& p : file.processes) {
@@ -346,50 +441,7 @@ int launch(const LaunchOptions& options) {
                 << ") must name a process of the file\n";
       return 2;
     }
-    // One stack per domain: two sims fed both planners and two recorders wrote one file.
-    const auto before_probe = rt::fastdds_shm_names();
-    rt::RuntimeOptions probe;
-    probe.domain_id = domain;
-    probe.transport = transport;
-    probe.name = "gpmppi/launch_probe";
-    std::vector<const rt::ProcessEntry*> all;
-    for (const auto& p : file.processes) all.push_back(&p);
-    const bool composed = options.composed || file.processes.size() == 1;
-    if (!file.keystore.empty()) {
-      probe.security = {file.keystore, rt::kLauncherEnclave};
-      std::vector<rt::Security> needed = {probe.security};
-      if (composed) {
-        needed.push_back(security_of(file, all));
-      } else {
-        for (const auto* p : all) needed.push_back(security_of(file, {p}));
-      }
-      if (!keystore_has_enclaves(file, needed)) return 2;
-    }
-    if (const std::string other = rt::find_running_stack(probe, kStackProbeWait); !other.empty()) {
-      std::cerr << options.file << ": a gpmppi stack already runs on domain " << domain
-                << (other == kSecuredStack ? " (a secured one, which does not announce its host)"
-                                           : " (launched on " + other + ")")
-                << "; stop it or choose another --domain\n";
-      return 2;
-    }
-    {
-      std::uintmax_t bytes = 0;
-      const auto removed = rt::ShmLedger::clean_orphans("/dev/shm", "/dev/shm", &bytes);
-      say_removed(removed, bytes, "of an earlier launch that was killed");
-    }
-    // The probe's participant is gone; Fast DDS leaves its ports' mutexes behind.
-    rt::clean_stale_shm("/dev/shm", std::chrono::seconds(0), nullptr,
-                        [&](const std::string& n) { return before_probe.count(n) == 0; });
-    // Children (and components that end the launch, such as a sim with exit_on_end) find us here.
-    setenv("GPMPPI_LAUNCHER_PID", std::to_string(getpid()).c_str(), 1);
-    if (composed) {
-      log("composed: " + std::to_string(all.size()) + " process entries in one process, domain " +
-          std::to_string(domain));
-      return run_in_process(file, all, domain, false, options);
-    }
-    log("split: " + std::to_string(file.processes.size()) + " processes, domain " +
-        std::to_string(domain));
-    return supervise(file, domain, options);
+    return launch_stack(file, domain, transport, options);
   } catch (const rt::ConfigError& e) {
     std::cerr << options.file << ": " << e.what() << "\n";
     return 2;

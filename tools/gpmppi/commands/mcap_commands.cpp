@@ -15,9 +15,10 @@
 #include "observer_runtime.hpp"
 #include "recording/player.hpp"
 #include "recording/recorder_component.hpp"
-#include "runtime/message_types.hpp"
-#include "runtime/stamp.hpp"
-#include "runtime/writer.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/stamp.hpp"
+#include "runtime/dds/writer.hpp"
+#include "runtime/launch/keystore.hpp"
 #include "signals.hpp"
 
 namespace gpmppi::tools {
@@ -40,7 +41,7 @@ int record(const RecordOptions& o) {
   p.output = o.output;
   for (const auto& t : o.topics) p.topics += t + " ";
   p.regex = o.regex;
-  p.compression = o.compression;
+  p.compression = mcap::compression_names().parse(o.compression);
   p.max_size_mb = o.max_size_mb;
   p.max_duration_s = o.max_duration_s;
   p.ros2_types = o.ros2_types;
@@ -200,7 +201,7 @@ const bool kRecord = register_command("", "record", [](CLI::App& app) {
   cmd->add_flag("--all", o->all, "every topic of the stack (the default without topics)");
   cmd->add_option("--regex", o->regex, "topics whose name matches");
   cmd->add_option("--compression", o->compression, "chunk compression")
-      ->check(CLI::IsMember({"zstd", "lz4", "none"}));
+      ->check(CLI::IsMember(mcap::compression_names().all()));
   cmd->add_option("--max-size", o->max_size_mb, "start a new file beyond this many MB")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-duration", o->max_duration_s, "start a new file after this many s")

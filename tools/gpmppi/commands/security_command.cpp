@@ -17,9 +17,10 @@
 
 #include "command.hpp"
 #include "exec_child.hpp"
-#include "runtime/launch_file.hpp"
-#include "runtime/registry.hpp"
-#include "runtime/security.hpp"
+#include "runtime/component/registry.hpp"
+#include "runtime/dds/security.hpp"
+#include "runtime/launch/keystore.hpp"
+#include "runtime/launch/launch_file.hpp"
 
 namespace gpmppi::tools {
 

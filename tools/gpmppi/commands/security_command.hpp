@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/security.hpp"
+#include "runtime/launch/keystore.hpp"
 
 namespace gpmppi::tools {
 

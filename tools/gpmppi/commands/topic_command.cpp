@@ -16,8 +16,8 @@
 #include "command.hpp"
 #include "message_text.hpp"
 #include "observer_runtime.hpp"
-#include "runtime/reader.hpp"
-#include "runtime/worker.hpp"
+#include "runtime/component/worker.hpp"
+#include "runtime/dds/reader.hpp"
 #include "signals.hpp"
 
 namespace gpmppi::tools {

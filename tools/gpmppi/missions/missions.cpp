@@ -27,10 +27,10 @@
 #include "planner/planner_component.hpp"
 #include "render/chart.hpp"
 #include "render/map_image.hpp"
-#include "runtime/message_types.hpp"
-#include "runtime/registry.hpp"
-#include "runtime/stamp.hpp"
-#include "runtime/topics.hpp"
+#include "runtime/component/registry.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/stamp.hpp"
+#include "runtime/dds/topics.hpp"
 #include "signals.hpp"
 #include "sim/world_file.hpp"
 
@@ -84,25 +84,16 @@ const std::vector<std::string>& controllers() { return mppi::controller_names();
 
 namespace {
 
-// b's keys into a, maps merged key by key, anything else replaced.
-void merge(YAML::Node a, const YAML::Node& b) {
-  for (const auto& entry : b) {
+// base, then the extra params (a YAML map's contents, "preset: paper, crash_cost: 2000") over
+// them, key by key.
+YAML::Node with_extra(YAML::Node base, const std::string& extra) {
+  if (extra.empty()) return base;
+  for (const auto& entry : YAML::Load("{" + extra + "}")) {
     if (!entry.first.IsScalar()) {
       throw std::invalid_argument("params: a key must be a name, not a list or a map");
     }
-    const std::string key = entry.first.Scalar();
-    if (a[key] && a[key].IsMap() && entry.second.IsMap()) {
-      merge(a[key], entry.second);
-    } else {
-      a[key] = entry.second;
-    }
+    base[entry.first.Scalar()] = entry.second;
   }
-}
-
-// base, then the extra params (a YAML map's contents, "preset: paper, mppi: {crash_cost: 2000}")
-// over them.
-YAML::Node with_extra(YAML::Node base, const std::string& extra) {
-  if (!extra.empty()) merge(base, YAML::Load("{" + extra + "}"));
   return base;
 }
 
@@ -110,7 +101,7 @@ YAML::Node with_extra(YAML::Node base, const std::string& extra) {
 YAML::Node planner_params(const Trial& t) {
   YAML::Node p;
   p["controller"] = t.controller;
-  p["mppi"]["seed"] = t.seed;
+  p["seed"] = t.seed;
   return with_extra(p, t.planner_params);
 }
 

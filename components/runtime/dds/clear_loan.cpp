@@ -1,4 +1,4 @@
-#include "clear_loan.hpp"
+#include "runtime/dds/clear_loan.hpp"
 
 #include <emmintrin.h>
 

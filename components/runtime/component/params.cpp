@@ -1,9 +1,10 @@
-#include "params.hpp"
+#include "runtime/component/params.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
+#include <stdexcept>
 
 namespace gpmppi::runtime {
 
@@ -21,7 +22,10 @@ ParamReader::ParamReader(const YAML::Node& map, std::string component)
 }
 
 std::optional<YAML::Node> ParamReader::find(const char* key) {
-  known_.insert(key);
+  // The core structs' keys share the component's map: one of them may not reuse another's.
+  if (!known_.insert(key).second) {
+    throw std::logic_error(component_ + "." + key + " is declared by two of its params structs");
+  }
   if (!map_ || !map_.IsMap()) return std::nullopt;
   const YAML::Node& map = map_;  // const indexing never inserts
   YAML::Node value = map[key];
@@ -83,6 +87,18 @@ void ParamReader::operator()(const char* key, std::string& field, const config::
   field = node->Scalar();
 }
 
+std::optional<std::size_t> ParamReader::choice(const char* key, const config::Field& f) {
+  const std::optional<YAML::Node> node = find(key);
+  if (!node) return std::nullopt;
+  const std::vector<std::string>& names = f.range.names;
+  if (node->IsScalar()) {
+    const auto it = std::find(names.begin(), names.end(), node->Scalar());
+    if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
+  }
+  error(*node, key, config::one_of(names));
+  return std::nullopt;
+}
+
 void ParamReader::operator()(const char* key, Pose2D& field, const config::Field&) {
   const std::optional<YAML::Node> node = find(key);
   if (!node) return;
@@ -109,11 +125,6 @@ void ParamReader::operator()(const char* key, Pose2D& field, const config::Field
     v[i] *= scale;
   }
   field = {v[0], v[1], v[2]};
-}
-
-void ParamReader::adopt(const char* key, ParamReader& child) {
-  for (ParamError& e : child.finish()) errors_.push_back(std::move(e));
-  for (const auto& [k, line] : child.lines_) lines_[std::string(key) + "." + k] = line;
 }
 
 std::vector<ParamError> ParamReader::finish() {

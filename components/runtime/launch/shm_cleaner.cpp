@@ -1,4 +1,4 @@
-#include "shm_cleaner.hpp"
+#include "runtime/launch/shm_cleaner.hpp"
 
 #include <unistd.h>
 

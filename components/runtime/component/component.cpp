@@ -1,4 +1,4 @@
-#include "component.hpp"
+#include "runtime/component/component.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -21,9 +21,9 @@
 #include <string>
 #include <thread>
 
-#include "message_types.hpp"
-#include "runtime.hpp"
-#include "topics.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/runtime.hpp"
+#include "runtime/dds/topics.hpp"
 
 namespace gpmppi::runtime {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "component.hpp"
-#include "registry.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/registry.hpp"
 
 namespace gpmppi::runtime {
 

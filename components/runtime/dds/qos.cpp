@@ -1,4 +1,4 @@
-#include "qos.hpp"
+#include "runtime/dds/qos.hpp"
 
 #include <map>
 

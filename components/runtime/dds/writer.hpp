@@ -18,10 +18,10 @@
 #include <thread>
 #include <vector>
 
-#include "clear_loan.hpp"
-#include "message_types.hpp"
-#include "runtime.hpp"
-#include "topics.hpp"
+#include "runtime/dds/clear_loan.hpp"
+#include "runtime/dds/message_types.hpp"
+#include "runtime/dds/runtime.hpp"
+#include "runtime/dds/topics.hpp"
 
 namespace gpmppi::runtime {
 

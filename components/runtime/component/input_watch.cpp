@@ -1,4 +1,4 @@
-#include "input_watch.hpp"
+#include "runtime/component/input_watch.hpp"
 
 #include <algorithm>
 

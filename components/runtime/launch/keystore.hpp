@@ -1,31 +1,15 @@
 #pragma once
-// DDS-Security (docs/security.md): the keystore's layout, the governance and permissions documents
-// `gpmppi security init` signs, and the properties that turn the plugins on for a participant.
-// The layout is sros2's, so that a ROS 2 node given ROS_SECURITY_KEYSTORE and an enclave of ours
-// joins the stack.
+// The keystore's documents for a set of launch files (docs/security.md): each process's enclave,
+// what it may publish and subscribe to, and the governance and permissions `gpmppi security init`
+// signs.
 
 #include <string>
 #include <vector>
-
-namespace eprosima::fastdds::dds {
-class DomainParticipantQos;
-}  // namespace eprosima::fastdds::dds
 
 namespace gpmppi::runtime {
 
 struct LaunchFile;
 class Registry;
-
-/// A participant's identity: the keystore and its enclave in it ("/gpmppi/planner"). An empty
-/// keystore: no security.
-struct Security {
-  std::string keystore;
-  std::string enclave;
-  bool enabled() const { return !keystore.empty(); }
-};
-
-/// The folder of an enclave: <keystore>/enclaves/gpmppi/planner for "/gpmppi/planner".
-std::string enclave_dir(const Security& security);
 
 /// The enclave name of a launch file's process entry.
 std::string enclave_of_process(const std::string& process);
@@ -36,22 +20,6 @@ inline constexpr const char* kLauncherEnclave = "/gpmppi/launcher";  ///< its st
 inline constexpr const char* kTeleopEnclave = "/gpmppi/teleop";      ///< a joystick, an e-stop
 inline constexpr const char* kObserverEnclave = "/gpmppi/observer";  ///< topic, record: read only
 inline constexpr const char* kPlayerEnclave = "/gpmppi/player";      ///< play: the stack's inputs
-
-/// The files an enclave's folder must hold, as rmw_fastrtps reads them.
-const std::vector<std::string>& enclave_files();
-
-/// The first file of enclave_files() the enclave's folder lacks, with the command that makes
-/// it, or "" when it has them all.
-std::string missing_enclave_file(const Security& security);
-
-/// What is wrong with the enclave's identity certificate (cert.pem), checked against the
-/// current time and its identity_ca.cert.pem, or "": not PEM, expired, not yet valid, or not
-/// signed by that CA. Fast DDS finds each of these only when the participant is made.
-std::string certificate_problem(const Security& security);
-
-/// Sets the authentication (PKI-DH), access-control and crypto (AES-GCM) plugins and the
-/// enclave's files on qos. Throws std::runtime_error with missing_enclave_file().
-void apply_security(const Security& security, eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 /// What an enclave may do: DDS topic names or fnmatch patterns.
 struct Grant {

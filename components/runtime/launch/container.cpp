@@ -1,4 +1,4 @@
-#include "container.hpp"
+#include "runtime/launch/container.hpp"
 
 #include <stdexcept>
 

@@ -3,7 +3,7 @@
 
 #include <string_view>
 
-#include "qos.hpp"
+#include "runtime/dds/qos.hpp"
 
 namespace gpmppi_msgs::msg {
 class PointCloud;

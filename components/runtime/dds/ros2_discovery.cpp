@@ -1,4 +1,4 @@
-#include "ros2_discovery.hpp"
+#include "runtime/dds/ros2_discovery.hpp"
 
 #include <arpa/inet.h>
 #include <netdb.h>

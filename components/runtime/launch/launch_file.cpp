@@ -1,4 +1,4 @@
-#include "launch_file.hpp"
+#include "runtime/launch/launch_file.hpp"
 
 #include <filesystem>
 #include <fstream>

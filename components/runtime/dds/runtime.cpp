@@ -1,4 +1,4 @@
-#include "runtime.hpp"
+#include "runtime/dds/runtime.hpp"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
@@ -15,7 +15,7 @@
 #include <stdexcept>
 
 #include "config/enum_names.hpp"
-#include "ros2_discovery.hpp"
+#include "runtime/dds/ros2_discovery.hpp"
 
 namespace gpmppi::runtime {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "component.hpp"
-#include "params.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/params.hpp"
 
 namespace gpmppi::runtime {
 

@@ -27,7 +27,7 @@
 #include "nav_msgs/msg/OdometryPubSubTypes.h"
 #include "nav_msgs/msg/PathPubSubTypes.h"
 #include "rosgraph_msgs/msg/ClockPubSubTypes.h"
-#include "runtime.hpp"
+#include "runtime/dds/runtime.hpp"
 #include "sensor_msgs/msg/PointCloud2PubSubTypes.h"
 #include "std_msgs/msg/BoolPubSubTypes.h"
 #include "tf2_msgs/msg/TFMessagePubSubTypes.h"

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "config/field.hpp"
@@ -40,7 +41,7 @@ using config::format_value;
 using config::Violations;
 std::string format_value(const Pose2D& value);
 
-/// A params struct nested in another: it lists its own fields with visit().
+/// A core params struct in a component's: it lists its own fields with visit().
 template <class S, class V>
 concept Visitable = requires(S& s, V& v) {
   s.visit(v);
@@ -57,21 +58,17 @@ class ParamReader {
   void operator()(const char* key, bool& field, const config::Field& = {});
   void operator()(const char* key, std::string& field, const config::Field& = {});
   void operator()(const char* key, Pose2D& field, const config::Field& = {});
-  /// A struct whose keys are this map's.
+  /// An enum, written as one of its names: f is config::choice() of them, in the order of its
+  /// values.
+  template <class E>
+  requires std::is_enum_v<E>
+  void operator()(const char* key, E& field, const config::Field& f) {
+    if (const std::optional<std::size_t> i = choice(key, f)) field = static_cast<E>(*i);
+  }
+  /// A core struct whose keys are this map's (every params file is one flat map).
   template <class S>
   requires Visitable<S, ParamReader>
   void operator()(config::Flat, S& part) { part.visit(*this); }
-  /// A nested struct, written as a map under key; its keys are checked as this struct's are.
-  template <class S>
-  requires Visitable<S, ParamReader>
-  void operator()(const char* key, S& nested) {
-    const std::optional<YAML::Node> node = find(key);
-    if (!node) return;
-    if (!node->IsMap()) return error(*node, key, "a map of name: value");
-    ParamReader child(*node, component_ + "." + key);
-    nested.visit(child);
-    adopt(key, child);
-  }
 
   /// Errors so far plus one per unknown key. Call after visit().
   std::vector<ParamError> finish();
@@ -80,7 +77,7 @@ class ParamReader {
 
  private:
   std::optional<YAML::Node> find(const char* key);
-  void adopt(const char* key, ParamReader& child);
+  std::optional<std::size_t> choice(const char* key, const config::Field& f);
   void error(const YAML::Node& node, const char* key, const std::string& must);
 
   YAML::Node map_;
@@ -109,18 +106,14 @@ class ParamPrinter {
   void operator()(const char* key, const Pose2D& field, const config::Field& f = {}) {
     line(key, format_value(field), f, false);
   }
+  template <class E>
+  requires std::is_enum_v<E>
+  void operator()(const char* key, E field, const config::Field& f) {
+    line(key, f.range.names.at(static_cast<std::size_t>(field)), f, false);
+  }
   template <class S>
   requires Visitable<S, ParamPrinter>
   void operator()(config::Flat, S& part) { part.visit(*this); }
-  template <class S>
-  requires Visitable<S, ParamPrinter>
-  void operator()(const char* key, S& nested) {
-    ParamPrinter child;
-    nested.visit(child);
-    out_ << "  " << key << ":\n";
-    std::istringstream lines(child.str());
-    for (std::string line; std::getline(lines, line);) out_ << "  " << line << "\n";
-  }
   std::string str() const { return out_.str(); }
 
  private:

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "security.hpp"
+#include "runtime/dds/security.hpp"
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;

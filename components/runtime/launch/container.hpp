@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "component.hpp"
-#include "launch_file.hpp"
-#include "registry.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/registry.hpp"
+#include "runtime/launch/launch_file.hpp"
 
 namespace gpmppi::runtime {
 

@@ -1,4 +1,4 @@
-#include "registry.hpp"
+#include "runtime/component/registry.hpp"
 
 namespace gpmppi::runtime {
 

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "runtime.hpp"
+#include "runtime/dds/runtime.hpp"
 
 namespace gpmppi::runtime {
 

@@ -3,10 +3,10 @@
 // (docs/design.md, Components): the derived class builds its readers and writers, and keeps its
 // loop in run(); this base starts and stops the thread.
 
-#include "component.hpp"
-#include "log.hpp"
-#include "schedule.hpp"
-#include "worker.hpp"
+#include "runtime/component/component.hpp"
+#include "runtime/component/log.hpp"
+#include "runtime/component/schedule.hpp"
+#include "runtime/component/worker.hpp"
 
 namespace gpmppi::runtime {
 
