@@ -41,7 +41,8 @@ target_link_libraries(gpmppi_perception_component PUBLIC gpmppi::runtime gpmppi:
 target_compile_options(gpmppi_perception_component PRIVATE -Wno-maybe-uninitialized)
 add_library(gpmppi::perception_component ALIAS gpmppi_perception_component)
 
-add_library(gpmppi_recording STATIC recording/recorder_component.cpp recording/player.cpp)
+add_library(gpmppi_recording STATIC recording/recorder_component.cpp recording/player.cpp
+            recording/record_types.cpp)
 target_link_libraries(gpmppi_recording PUBLIC gpmppi::runtime gpmppi::mcap
                       PRIVATE gpmppi::ros2_bridge gpmppi::idl_schema gpmppi::flags)
 add_library(gpmppi::recording ALIAS gpmppi_recording)

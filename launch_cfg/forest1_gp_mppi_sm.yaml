@@ -23,7 +23,6 @@ processes:
           seed: 1
           time_limit: 120
           stuck_time: 30
-          trajectory: ../out/forest1_gp_mppi_sm.csv
           exit_on_end: true
           progress: true
   - name: recorder

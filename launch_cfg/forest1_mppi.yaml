@@ -19,7 +19,6 @@ processes:
           seed: 1
           time_limit: 120
           stuck_time: 30
-          trajectory: ../out/forest1_mppi.csv
           exit_on_end: true
           progress: true
   - name: recorder

@@ -39,7 +39,8 @@ namespace {
 
 struct CmdMux final : rt::WorkerComponent {
   CmdMux(rt::Context& c, const CmdMuxComponent::Params& p)
-      : WorkerComponent(c),
+      // Diagnostics' cycles: commands to the base; rejected: non-finite input commands
+      : WorkerComponent(c, "cmd_mux"),
         params_(p),
         mux({{"navigation", p.navigation}, {"teleop", p.teleop}}),
         navigation(c.runtime,
@@ -50,8 +51,7 @@ struct CmdMux final : rt::WorkerComponent {
         // Transient-local, so that a mux started after the e-stop was pressed still holds it.
         estop(c.runtime, {c.topic("estop", CmdMuxComponent::topics()), rt::QosProfile::kLatched},
               worker_.waker()),
-        cmd(c.runtime, {c.topic("cmd_vel", CmdMuxComponent::topics()), rt::QosProfile::kCommand}),
-        report(c.runtime, "cmd_mux") {}
+        cmd(c.runtime, {c.topic("cmd_vel", CmdMuxComponent::topics()), rt::QosProfile::kCommand}) {}
 
   void run() override;
 
@@ -66,7 +66,7 @@ struct CmdMux final : rt::WorkerComponent {
     t.linear().x(c.v);
     t.angular().z(c.omega);
     cmd.write(t);
-    report.stats.add_cycle(
+    report().stats.add_cycle(
         std::chrono::duration<double, std::milli>(Clock::now() - started).count());
   }
 
@@ -75,7 +75,6 @@ struct CmdMux final : rt::WorkerComponent {
   rt::Reader<Twist> navigation, teleop;
   rt::Reader<std_msgs::msg::Bool> estop;
   rt::Writer<Twist> cmd;
-  rt::Report report;  // cycles: commands to the base; rejected: non-finite input commands
   Clock::time_point t0 = Clock::now();
   std::string said = "none";
   rt::Log log{"cmd_mux"};
@@ -105,7 +104,7 @@ void CmdMux::run() {
         if (mux.command(input, {m.linear().x(), m.angular().z()}, now())) {
           commanded = true;
         } else {
-          ++report.stats.rejected;
+          ++report().stats.rejected;
           log("input", mux.inputs()[input].name + ": a non-finite command; ignored");
         }
       });
@@ -121,7 +120,7 @@ void CmdMux::run() {
       log.say("%s -> %s", said.c_str(), current.c_str());
       said = current;
     }
-    report.tick(rt::wall_ns(), said);
+    report().tick(rt::wall_ns(), said);
   }
 }
 

@@ -43,13 +43,13 @@ namespace {
 
 struct Costmap final : rt::WorkerComponent {
   Costmap(rt::Context& c, const CostmapComponent::Params& p)
-      : WorkerComponent(c),
+      // Diagnostics' cycles: clouds inserted; dropped: non-finite points
+      : WorkerComponent(c, "costmap"),
         params_(p),
         mapper(p.mapper),
         inflation(p.inflation),
         points(c.runtime, rt::topics::kPoints, worker_.waker()),
         odom(c.runtime, rt::topics::kOdom, worker_.waker()),
-        report(c.runtime, "costmap"),
         runtime(c.runtime) {
     if (!params_.snapshot.empty() && std::filesystem::path(params_.snapshot).is_relative() &&
         !c.base_dir.empty()) {
@@ -75,7 +75,7 @@ struct Costmap final : rt::WorkerComponent {
   }
 
   void refuse(const std::string& what) {
-    ++report.stats.rejected;
+    ++report().stats.rejected;
     log(what, "refused " + what);
   }
 
@@ -86,7 +86,6 @@ struct Costmap final : rt::WorkerComponent {
   std::vector<Point3> world;
   rt::Reader<gpmppi_msgs::msg::PointCloud> points;
   rt::Reader<gpmppi_msgs::msg::Odometry> odom;
-  rt::Report report;  // cycles: clouds inserted; dropped: non-finite points
   rt::Runtime& runtime;
   /// Made when the worker starts; in lockstep once the sim's writers are matched (the
   /// planner's waits for this one: docs/design.md, Lockstep).
@@ -133,15 +132,16 @@ void Costmap::run() {
       if (auto e = to_world(cloud, world, origin)) return refuse(*e);
       const InsertStats inserted = mapper.insert(world, origin);
       if (inserted.non_finite > 0) {
-        report.stats.dropped += inserted.non_finite;
+        report().stats.dropped += inserted.non_finite;
         refuse(std::to_string(inserted.non_finite) + " non-finite points of a cloud");
       }
       mapper.trim(origin.x, origin.y);
       project(mapper, origin.x, origin.y, params_.size_cells, inflation, inflator, map);
       publish(ns, ns);
       scan_ns = ns;
-      report.stats.add_cycle(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-      report.tick(ns);
+      report().stats.add_cycle(
+          std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      report().tick(ns);
     });
     if (mode_ == rt::Mode::kRealtime) {
       // Between scans the window follows the robot at the odometry rate; the map is still the
@@ -149,7 +149,7 @@ void Costmap::run() {
       odom.take_latest([&](const gpmppi_msgs::msg::Odometry& o, const rt::SampleMeta&) {
         const float x = o.x(), y = o.y();
         const std::int64_t ns = rt::to_ns(o.stamp());
-        if (report.stats.cycles == 0) return;
+        if (report().stats.cycles == 0) return;
         // NaN fails both: a pose beyond physical bounds would move the window there.
         if (!(std::abs(x) <= rt::kWorldExtent && std::abs(y) <= rt::kWorldExtent)) {
           return (void)log("odom", "odometry beyond physical bounds refused; the window stays");

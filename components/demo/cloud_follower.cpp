@@ -32,11 +32,11 @@ namespace {
 class Follower final : public runtime::WorkerComponent {
  public:
   Follower(runtime::Context& context, const CloudFollower::Params& params)
-      : WorkerComponent(context),
+      // Diagnostics' cycles: clouds received; dropped: seqs never seen
+      : WorkerComponent(context, "cloud_follower"),
         params_(params),
         points(context.runtime, runtime::topics::kPoints, worker_.waker()),
-        cmd(context.runtime, runtime::topics::kCmdVel),
-        report(context.runtime, "cloud_follower") {}
+        cmd(context.runtime, runtime::topics::kCmdVel) {}
 
  private:
   void run() override;
@@ -44,7 +44,6 @@ class Follower final : public runtime::WorkerComponent {
   const CloudFollower::Params params_;
   runtime::Reader<PointCloud> points;
   runtime::Writer<geometry_msgs::msg::Twist> cmd;
-  runtime::Report report;  // cycles: clouds received; dropped: seqs never seen
   std::int64_t last_seq = -1;
   runtime::Log log{"cloud_follower"};
 };
@@ -56,7 +55,7 @@ runtime::ComponentPtr CloudFollower::make(runtime::Context& context, const Param
 
 void Follower::run() {
   using clock = std::chrono::steady_clock;
-  runtime::CycleStats& stats = report.stats;
+  runtime::CycleStats& stats = report().stats;
   while (worker_.wait_for(std::chrono::milliseconds(200))) {
     points.take([&](const PointCloud& cloud, const runtime::SampleMeta&) {
       const auto t0 = clock::now();
@@ -91,9 +90,9 @@ void Follower::run() {
       const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
       stats.add_cycle(ms);
     });
-    report.tick(runtime::wall_ns());
+    report().tick(runtime::wall_ns());
   }
-  report.publish(runtime::wall_ns());
+  report().publish(runtime::wall_ns());
   log.say("%u clouds received, %u missing, %u rejected, %.3f ms mean",
           static_cast<unsigned>(stats.cycles), static_cast<unsigned>(stats.dropped),
           static_cast<unsigned>(stats.rejected), stats.cycles ? stats.ms_sum / stats.cycles : 0.0);

@@ -76,7 +76,7 @@ namespace {
 
 struct Planner final : rt::WorkerComponent {
   Planner(rt::Context& c, const PlannerComponent::Params& p)
-      : WorkerComponent(c),
+      : WorkerComponent(c, "planner"),
         params_(p),
         optimizer(p.mppi, mppi::sampler_of(p.controller)),
         guidance(p.controller, p.guidance),
@@ -88,7 +88,6 @@ struct Planner final : rt::WorkerComponent {
         goal(c.runtime, rt::topics::kGoal, worker_.waker()),
         clock(c.runtime, rt::topics::kClock, worker_.waker()),
         plan(c.runtime, rt::topics::kPlan),
-        report(c.runtime, "planner"),
         runtime(c.runtime),
         cmd_vel_name(c.topic("cmd_vel", PlannerComponent::topics())),
         cmd_vel_stamped(p.cmd_vel_stamped),
@@ -213,10 +212,10 @@ struct Planner final : rt::WorkerComponent {
       });
     }
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    report.stats.add_cycle(ms);
-    report.stats.dropped = odom.skipped();
-    report.stats.rejected = log.total();
-    report.tick(stamp_ns);
+    report().stats.add_cycle(ms);
+    report().stats.dropped = odom.skipped();
+    report().stats.rejected = log.total();
+    report().tick(stamp_ns);
   }
 
   void write_command(std::int64_t stamp_ns, double v, double w) {
@@ -248,7 +247,6 @@ struct Planner final : rt::WorkerComponent {
   std::optional<rt::Writer<geometry_msgs::msg::Twist>> cmd;
   std::optional<rt::Writer<geometry_msgs::msg::TwistStamped>> cmd_stamped;
   rt::Writer<gpmppi_msgs::msg::Plan> plan;
-  rt::Report report;
   rt::Runtime& runtime;
   std::string cmd_vel_name;
   bool cmd_vel_stamped = false;

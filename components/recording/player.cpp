@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <thread>
 
-#include "recording/recorder_component.hpp"
+#include "recording/record_types.hpp"
 #include "runtime/dds/message_types.hpp"
 #include "runtime/dds/reader.hpp"
+#include "runtime/dds/stamp.hpp"
 #include "runtime/dds/writer.hpp"
 
 namespace gpmppi::recording {
@@ -34,20 +36,57 @@ struct TypedOutlet : Player::Outlet {
   eprosima::fastrtps::rtps::SerializedPayload_t payload;
 };
 
+// The stack's cloud from its recorded form (record_types.hpp): the PointCloud2 and the sensor's
+// pose that /tf holds at its stamp; numbered in the order played.
+struct CloudOutlet : Player::Outlet {
+  CloudOutlet(rt::Runtime& runtime, mcap::Reader& file) : writer(runtime, rt::topics::kPoints) {
+    mcap::ReadOptions tf;
+    tf.topics = {"/tf"};
+    tf2_msgs::msg::TFMessage transforms;
+    file.read(tf, [&](const mcap::Channel&, const mcap::MessageView& m) {
+      if (!rt::from_cdr(m.data, m.size, transforms, payload)) return;
+      for (const auto& t : transforms.transforms()) {
+        if (t.child_frame_id() == kSensorFrame) poses[rt::to_ns(t.header().stamp())] = t;
+      }
+    });
+  }
+  bool publish(const mcap::MessageView& m) override {
+    if (!rt::from_cdr(m.data, m.size, points, payload)) return false;
+    const auto pose = poses.find(rt::to_ns(points.header().stamp()));
+    if (pose == poses.end()) return false;
+    bool ok = false;
+    writer.publish([&](gpmppi_msgs::msg::PointCloud& cloud) {
+      ok = from_record(points, pose->second, seq, cloud);
+    });
+    seq += ok;
+    return ok;
+  }
+  rt::Writer<gpmppi_msgs::msg::PointCloud> writer;
+  std::map<std::int64_t, geometry_msgs::msg::TransformStamped> poses;  // by stamp [ns]
+  sensor_msgs::msg::PointCloud2 points;
+  std::uint32_t seq = 0;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload;
+};
+
 }  // namespace
 
 Player::Player(rt::Runtime& runtime, const std::string& file, std::vector<std::string> topics)
     : runtime_(runtime), reader_(std::make_unique<mcap::Reader>(file)) {
+  const auto is_ros2msg = [&](const mcap::Channel& ch) {
+    const auto it = reader_->schemas().find(ch.schema_id);
+    return it != reader_->schemas().end() && it->second.encoding == "ros2msg";
+  };
   for (const auto& [id, ch] : reader_->channels()) {
     if (!topics.empty() && std::find(topics.begin(), topics.end(), ch.topic) == topics.end()) {
       continue;
     }
-    // The recorder's ROS 2 views of the stack's topics are for viewers: the topics themselves
-    // are played.
-    if (const auto it = reader_->schemas().find(ch.schema_id);
-        it != reader_->schemas().end() && it->second.encoding == "ros2msg") {
+    if (ch.topic == rt::ros_name(rt::topics::kPoints.name) && is_ros2msg(ch)) {
+      outlets_.emplace_back(ch.topic, std::make_unique<CloudOutlet>(runtime, *reader_));
       continue;
     }
+    // The recording's other ROS 2 types are drawings or outputs of the stack: the stack's
+    // inputs are played.
+    if (is_ros2msg(ch)) continue;
     bool known = false;
     rt::for_each_topic([&](const auto& spec) {
       using T = typename std::decay_t<decltype(spec)>::Message;

@@ -9,6 +9,7 @@
 #include "idl_schema.hpp"
 #include "mcap/reader.hpp"
 #include "mcap/writer.hpp"
+#include "recording/record_types.hpp"
 #include "ros2_bridge/bridge_component.hpp"
 #include "ros2_bridge/conversions.hpp"
 #include "ros2_bridge/standard_outputs.hpp"
@@ -41,11 +42,7 @@ const char* qos_name(rt::QosProfile q) {
   return "?";
 }
 
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
+std::uint64_t now_ns() { return static_cast<std::uint64_t>(rt::wall_ns()); }
 
 template <class T>
 std::uint64_t stamp_ns(const T& m, std::uint64_t otherwise) {
@@ -116,29 +113,53 @@ struct RecorderComponent::Impl {
     void drain(Impl& impl) override {
       reader.take([&](const T& m, const rt::SampleMeta&) {
         const std::uint64_t received = now_ns();
-        const std::uint64_t stamp = stamp_ns(m, received);
-        impl.put(*this, m, received, stamp);
-        if (impl.params.ros2_types) impl.views.put(impl, m, received, stamp);
+        impl.record(*this, m, received, stamp_ns(m, received));
       });
     }
     rt::Reader<T> reader;
   };
 
-  // The ROS 2 standard types of the stack's topics, for Foxglove's 3D panel and RViz
-  // (docs/ros2.md, Recordings): the cloud in the odometry frame, the base on /tf, the costmap as
-  // an OccupancyGrid, the plan as a Path, the guidance as a MarkerArray, under the bridge's names.
+  // The type a topic is recorded as: its ROS 2 standard type where that holds it, else its own.
+  template <class T>
+  static std::pair<std::string, bool> recorded_type(const rt::TopicSpec<T>& spec) {
+    namespace g = gpmppi_msgs::msg;
+    if constexpr (std::is_same_v<T, g::PointCloud>) return {"sensor_msgs::msg::PointCloud2", true};
+    if constexpr (std::is_same_v<T, g::Costmap>) return {"nav_msgs::msg::OccupancyGrid", true};
+    return {std::string(spec.type_name), false};
+  }
+
+  // Writes one message of a tap, in its recorded type, and what is drawn from it.
+  template <class T>
+  void record(Tap& tap, const T& m, std::uint64_t log_time, std::uint64_t stamp) {
+    namespace g = gpmppi_msgs::msg;
+    if constexpr (std::is_same_v<T, g::PointCloud>) {
+      to_record(m, Views::kFrame, views.cloud, views.sensor.transforms()[0]);
+      put(views.tf, views.sensor, log_time, stamp);  // the player finds it by the stamp
+      put(tap, views.cloud, log_time, stamp);
+    } else if constexpr (std::is_same_v<T, g::Costmap>) {
+      put(tap, views.outputs.of(m), log_time, stamp);
+    } else {
+      put(tap, m, log_time, stamp);
+      if (params.ros2_types) views.put(*this, m, log_time, stamp);
+    }
+  }
+
+  // What Foxglove's 3D panel and RViz draw the recording with (docs/ros2.md, Recordings): the
+  // frames on /tf (the base from the odometry, the sensor from each cloud), and the guidance as a
+  // MarkerArray under the bridge's name; and the buffers of the recorded standard types.
   struct Views {
     static constexpr const char* kFrame = "odom";
     static constexpr const char* kBase = "base_link";
-    Channel cloud = view("/gpmppi/cloud", "sensor_msgs::msg::PointCloud2", "sensor_data"),
-            tf = view(bridge_name("tf"), "tf2_msgs::msg::TFMessage", "stream"),
-            grid = view(bridge_name("costmap_grid"), "nav_msgs::msg::OccupancyGrid", "latched"),
-            path = view(bridge_name("path"), "nav_msgs::msg::Path", "latched"),
+    Channel tf = view(bridge_name("tf"), "tf2_msgs::msg::TFMessage", "stream"),
             markers =
                 view(bridge_name("markers"), "visualization_msgs::msg::MarkerArray", "latched");
-    sensor_msgs::msg::PointCloud2 cloud2;
-    tf2_msgs::msg::TFMessage transforms;
-    ros2_bridge::StandardOutputs outputs{kFrame};  // the costmap, plan and guidance, as the bridge
+    sensor_msgs::msg::PointCloud2 cloud;
+    tf2_msgs::msg::TFMessage transforms, sensor{[] {
+      tf2_msgs::msg::TFMessage m;
+      m.transforms().resize(1);
+      return m;
+    }()};
+    ros2_bridge::StandardOutputs outputs{kFrame};  // the costmap and guidance, as the bridge
 
     static Channel view(const std::string& topic, const std::string& type, const std::string& qos) {
       Channel c;
@@ -152,14 +173,13 @@ struct RecorderComponent::Impl {
       return std::string(
           rt::ros_name(rt::topic_name({}, key, ros2_bridge::BridgeComponent::topics())));
     }
-    // The view of the tap whose messages are T, if it has one.
+    // The drawing of the tap whose messages are T, if it has one.
     template <class T>
-    Channel* of() {
+    Channel* of(bool ros2_types) {
       namespace m = gpmppi_msgs::msg;
-      if constexpr (std::is_same_v<T, m::PointCloud>) return &cloud;
+      if constexpr (std::is_same_v<T, m::PointCloud>) return &tf;  // the sensor's pose
+      if (!ros2_types) return nullptr;
       if constexpr (std::is_same_v<T, m::Odometry>) return &tf;
-      if constexpr (std::is_same_v<T, m::Costmap>) return &grid;
-      if constexpr (std::is_same_v<T, m::Plan>) return &path;
       if constexpr (std::is_same_v<T, m::Subgoal>) return &markers;
       return nullptr;
     }
@@ -167,14 +187,13 @@ struct RecorderComponent::Impl {
     void put(Impl& impl, const T& m, std::uint64_t log_time, std::uint64_t stamp) {
       namespace rb = ros2_bridge;
       namespace g = gpmppi_msgs::msg;
-      if constexpr (std::is_same_v<T, g::PointCloud>) {
-        rb::to_point_cloud2(m, kFrame, cloud2);
-        impl.put(cloud, cloud2, log_time, stamp);
-      } else if constexpr (std::is_same_v<T, g::Odometry>) {
+      if constexpr (std::is_same_v<T, g::Odometry>) {
         rb::to_transform(m, kFrame, kBase, transforms);
         impl.put(tf, transforms, log_time, stamp);
-      } else if constexpr (requires { outputs.of(m); }) {
-        impl.put(*of<T>(), outputs.of(m), log_time, stamp);
+      } else if constexpr (std::is_same_v<T, g::Plan>) {
+        outputs.remember(m);
+      } else if constexpr (std::is_same_v<T, g::Subgoal>) {
+        impl.put(markers, outputs.of(m), log_time, stamp);
       }
     }
   };
@@ -202,10 +221,13 @@ struct RecorderComponent::Impl {
       if (!pick) return;
       auto tap = std::make_unique<TypedTap<T>>(runtime, spec, wake);
       tap->topic = topic;
-      tap->type = std::string(spec.type_name);
+      std::tie(tap->type, tap->ros2msg) = recorded_type(spec);
       tap->qos = qos_name(spec.qos);
       tap->status.topic = topic;
-      if (Channel* view = views.of<T>(); view && p.ros2_types) channels.push_back(view);
+      if (Channel* view = views.of<T>(p.ros2_types);
+          view && std::find(channels.begin(), channels.end(), view) == channels.end()) {
+        channels.push_back(view);
+      }
       channels.push_back(tap.get());
       taps.push_back(std::move(tap));
     });

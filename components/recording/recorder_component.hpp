@@ -1,10 +1,12 @@
 #pragma once
-// Records topics to MCAP: each message serialized as the wire has it (CDR with its encapsulation
-// header), log time = receive time, publish time = the message's stamp, an omgidl schema per
-// type and the QoS profile in each channel's metadata; beside the stack's topics, their ROS 2
-// standard types (ros2msg schemas) for Foxglove's 3D panel, unless ros2_types is off. In a composed
-// launch it takes loans like any reader, so recording costs no copy before the serialization.
-// Splits by size or duration.
+// Records topics to MCAP, each message once, serialized as CDR with its encapsulation header:
+// log time = receive time, publish time = the message's stamp, the QoS profile in each channel's
+// metadata. A topic with a ROS 2 standard type that holds it is recorded as that type (ros2msg
+// schema): the cloud as a PointCloud2 with its sensor pose on /tf, the costmap as an
+// OccupancyGrid; the others in their own (omgidl schema). Beside them, what Foxglove's 3D panel
+// draws with, unless ros2_types is off: the base's frame on /tf and the guidance's markers
+// (docs/ros2.md, Recordings). In a composed launch it takes loans like any reader, so recording
+// costs no copy before the serialization. Splits by size or duration.
 
 #include <cstdint>
 #include <memory>
@@ -28,8 +30,8 @@ class RecorderComponent : public runtime::WorkerComponent {
     mcap::Compression compression = mcap::Compression::kZstd;
     double max_size_mb = 0;     ///< start a new file beyond this size (0: never)
     double max_duration_s = 0;  ///< start a new file after this long (0: never)
-    /// Also the ROS 2 standard types of the recorded topics (docs/ros2.md, Recordings):
-    /// /gpmppi/cloud, /tf, /gpmppi/costmap_grid, /gpmppi/path, /gpmppi/markers.
+    /// Also the drawings of the recorded topics (docs/ros2.md, Recordings): the base on /tf,
+    /// /gpmppi/markers.
     bool ros2_types = true;
 
     template <class V>

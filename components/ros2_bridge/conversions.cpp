@@ -115,6 +115,17 @@ std::int8_t occupancy_value(std::uint8_t cost) {
   return static_cast<std::int8_t>(1 + (97 * (cost - 1)) / 251);
 }
 
+std::uint8_t cost_of_occupancy(std::int8_t value) {
+  if (value < 0) return 255;
+  if (value == 0) return 0;
+  if (value >= 100) return 254;
+  if (value == 99) return 253;
+  // occupancy_value maps the costs 1 + ceil(251 (v - 1) / 97) … to v.
+  const int first = 1 + (251 * (value - 1) + 96) / 97;
+  const int last = std::min(252, (251 * value + 96) / 97);
+  return static_cast<std::uint8_t>((first + last) / 2);
+}
+
 void to_occupancy_grid(const gpmppi_msgs::msg::Costmap& costmap, const std::string& frame,
                        nav_msgs::msg::OccupancyGrid& grid) {
   grid.header().stamp(costmap.stamp());
@@ -447,44 +458,6 @@ void to_internal(const std::vector<Point>& points, const PoseSample& base, const
       q.z(points[i].z);
     }
     q.intensity(points[i].intensity);
-  }
-}
-
-void to_point_cloud2(const gpmppi_msgs::msg::PointCloud& cloud, const std::string& frame,
-                     sensor_msgs::msg::PointCloud2& out) {
-  out.header().stamp(cloud.stamp());
-  out.header().frame_id(frame);
-  const std::size_t n = std::min<std::size_t>(cloud.count(), cloud.points().size());
-  out.height(1);
-  out.width(static_cast<std::uint32_t>(n));
-  out.fields().resize(4);
-  const char* names[4] = {"x", "y", "z", "intensity"};
-  for (std::uint32_t f = 0; f < 4; ++f) {
-    out.fields()[f].name(names[f]);
-    out.fields()[f].offset(4 * f);
-    out.fields()[f].datatype(sensor_msgs::msg::PointField_Constants::FLOAT32);
-    out.fields()[f].count(1);
-  }
-  out.is_bigendian(std::endian::native == std::endian::big);
-  out.point_step(16);
-  out.row_step(static_cast<std::uint32_t>(16 * n));
-  out.is_dense(true);
-  out.data().resize(16 * n);
-  const auto& s = cloud.sensor_pose();
-  const double q[4] = {s.qx(), s.qy(), s.qz(), s.qw()};
-  double m[9];
-  matrix_of(q, m);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& p = cloud.points()[i];
-    float v[4];
-    for (int r = 0; r < 3; ++r) {
-      v[r] = static_cast<float>(m[3 * r] * p.x() + m[3 * r + 1] * p.y() + m[3 * r + 2] * p.z());
-    }
-    v[0] += s.x();
-    v[1] += s.y();
-    v[2] += s.z();
-    v[3] = p.intensity();
-    std::memcpy(out.data().data() + 16 * i, v, sizeof v);
   }
 }
 

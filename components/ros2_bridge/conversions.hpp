@@ -66,6 +66,9 @@ std::optional<std::string> read_points(const sensor_msgs::msg::PointCloud2& clou
 /// costmap_2d's translation of a cost (0 free … 253 inscribed, 254 lethal, 255 unknown) to an
 /// OccupancyGrid value: 0 → 0, 1…252 → 1…98, 253 → 99, 254 → 100, 255 → −1.
 std::int8_t occupancy_value(std::uint8_t cost);
+/// The cost an OccupancyGrid value stands for: occupancy_value's inverse where it has one (0,
+/// 253, 254, 255), else the middle of the costs it maps there.
+std::uint8_t cost_of_occupancy(std::int8_t value);
 
 /// The costmap as an OccupancyGrid in frame (row-major from the origin corner, as both are).
 void to_occupancy_grid(const gpmppi_msgs::msg::Costmap& costmap, const std::string& frame,
@@ -74,11 +77,6 @@ void to_occupancy_grid(const gpmppi_msgs::msg::Costmap& costmap, const std::stri
 /// The plan's optimal trajectory as a Path in frame.
 void to_path(const gpmppi_msgs::msg::Plan& plan, const std::string& frame,
              nav_msgs::msg::Path& path);
-
-/// The stack's cloud as a PointCloud2 in frame (float32 x, y, z, intensity), its points placed
-/// there with the cloud's sensor pose: what a viewer draws without the sensor's transform.
-void to_point_cloud2(const gpmppi_msgs::msg::PointCloud& cloud, const std::string& frame,
-                     sensor_msgs::msg::PointCloud2& out);
 
 /// The odometry as one transform parent <- child (odom -> base_link), as /tf carries it.
 void to_transform(const gpmppi_msgs::msg::Odometry& odom, const std::string& parent,

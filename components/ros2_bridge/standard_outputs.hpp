@@ -1,6 +1,6 @@
 #pragma once
 // The stack's outputs as standard ROS 2 messages, for the bridge (which publishes them) and the
-// recorder (which records them beside the stack's own): the messages' buffers are kept from one
+// recorder (the costmap's grid, the guidance's markers): the messages' buffers are kept from one
 // to the next, and the markers keep what they need of the last plan.
 
 #include <optional>
@@ -27,6 +27,8 @@ class StandardOutputs {
     marks_ = marks_of(plan);
     return path_;
   }
+  /// What the markers show of a plan, without its Path.
+  void remember(const gpmppi_msgs::msg::Plan& plan) { marks_ = marks_of(plan); }
   const visualization_msgs::msg::MarkerArray& of(const gpmppi_msgs::msg::Subgoal& subgoal) {
     to_markers(subgoal, marks_, frame_, markers_);
     return markers_;

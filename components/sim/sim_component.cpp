@@ -6,13 +6,10 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 
 #include "runtime/component/bounds.hpp"
 #include "runtime/component/diagnostics.hpp"
@@ -72,23 +69,6 @@ std::vector<std::string> SimComponent::Params::check_files(const std::string& ba
   } catch (const rt::ConfigError& e) {
     errors.push_back(e.what());
   }
-  if (!trajectory.empty()) {
-    // The folder is made at the end if missing: its nearest existing ancestor must be writable.
-    std::filesystem::path dir = std::filesystem::absolute(resolve(trajectory, base_dir));
-    do {
-      dir = dir.parent_path();
-    } while (!std::filesystem::exists(dir) && dir != dir.root_path());
-    // A file made and removed, not access(): root passes access() where nothing can be made.
-    std::string probe = (dir / ".gpmppi_write_probe_XXXXXX").string();
-    const int fd = std::filesystem::is_directory(dir) ? ::mkstemp(probe.data()) : -1;
-    if (fd >= 0) {
-      ::close(fd);
-      ::unlink(probe.c_str());
-    } else {
-      errors.push_back("sim.trajectory (" + trajectory + ") cannot be written: " + dir.string() +
-                       " is not writable");
-    }
-  }
   return errors;
 }
 
@@ -107,7 +87,8 @@ namespace {
 
 struct Sim final : rt::WorkerComponent {
   Sim(rt::Context& c, const SimComponent::Params& p)
-      : WorkerComponent(c),
+      // Diagnostics' cycles: ticks done; rejected: commands refused
+      : WorkerComponent(c, "sim"),
         params_(with_paths(p, c.base_dir)),
         scene(load(params_.world)),
         lidar(p.lidar, static_cast<std::uint64_t>(p.seed)),
@@ -120,7 +101,6 @@ struct Sim final : rt::WorkerComponent {
         goal(c.runtime, rt::renamed(rt::topics::kGoal, c.topic("goal", SimComponent::topics()))),
         cmd(c.runtime, rt::renamed(rt::topics::kCmdVel, c.topic("cmd_vel", SimComponent::topics())),
             worker_.waker()),
-        report(c.runtime, "sim"),
         episode_end(c.runtime, rt::topics::kEpisode) {}
   void run() override;
   void publish_goal();
@@ -131,12 +111,10 @@ struct Sim final : rt::WorkerComponent {
   bool wait_for_command(std::uint64_t k, double t);
   void show_progress(double t, const BaseState& state) const;
   void finish(Outcome ended);
-  void write_trajectory();
 
-  // The world and the trajectory relative to the launch file.
+  // The world relative to the launch file.
   static SimComponent::Params with_paths(SimComponent::Params p, const std::string& base_dir) {
     p.world = resolve(p.world, base_dir);
-    if (!p.trajectory.empty()) p.trajectory = resolve(p.trajectory, base_dir);
     return p;
   }
 
@@ -151,10 +129,10 @@ struct Sim final : rt::WorkerComponent {
   rt::Writer<gpmppi_msgs::msg::PointCloud> points;
   rt::Writer<gpmppi_msgs::msg::Goal> goal;
   rt::Reader<geometry_msgs::msg::Twist> cmd;
-  rt::Report report;  // cycles: ticks done; rejected: commands refused
   rt::Writer<gpmppi_msgs::msg::Episode> episode_end;
   std::uint64_t commands = 0, rejected = 0;
-  std::vector<std::array<double, 6>> trajectory;
+  std::uint64_t ticks = 0;  // done
+  double last_t = 0;        // the last tick's time [s]
   double distance = 0;
   rt::Log log{"sim"};
 };
@@ -189,7 +167,8 @@ void Sim::run() {
     const double t = stamp_ns * 1e-9;
     const BaseState state = drive.state();
     const bool scan_tick = k % static_cast<std::uint64_t>(params_.scan_every) == 0;
-    trajectory.push_back({t, state.x, state.y, state.yaw, state.v, state.omega});
+    ++ticks;
+    last_t = t;
     publish_tick(k, stamp_ns, state, scan_tick ? &scan_seq : nullptr);
     const Outcome outcome = episode.update(t, state, scene);
     if (outcome != Outcome::kRunning) {
@@ -205,9 +184,9 @@ void Sim::run() {
       // A stop ends the wait; the loop's condition then ends the run.
       pace(next_tick, std::chrono::nanoseconds(period_ns), log, "ticks", [&] { drain(t); });
     }
-    report.stats.cycles = k + 1;
-    report.stats.rejected = rejected;
-    report.tick(stamp_ns);
+    report().stats.cycles = k + 1;
+    report().stats.rejected = rejected;
+    report().tick(stamp_ns);
     if ((k + 1) % ticks_per_second == 0) show_progress(t, state);
     drive.step(t, dt);
     const BaseState& n = drive.state();
@@ -215,7 +194,6 @@ void Sim::run() {
   }
   if (params_.progress) std::fprintf(stderr, "\n");
   finish(ended);
-  if (!params_.trajectory.empty()) write_trajectory();
   if (params_.exit_on_end && !worker_.cancelled()) {
     // The launcher exports its pid to its children; alone, this process is the launcher.
     const char* launcher = std::getenv("GPMPPI_LAUNCHER_PID");
@@ -316,34 +294,17 @@ void Sim::show_progress(double t, const BaseState& state) const {
 // Says how the episode ended, and publishes its end for the recorder and the tools that score
 // runs (gpmppi run, bench table1): before the launch ends, the recorder must have it.
 void Sim::finish(Outcome ended) {
-  const auto& last = trajectory.back();
-  const auto end_ns = static_cast<std::int64_t>(std::llround(last[0] * 1e9));
-  report.stats.cycles = trajectory.size();
-  report.stats.rejected = rejected;
-  report.publish(end_ns);
+  const auto end_ns = static_cast<std::int64_t>(std::llround(last_t * 1e9));
+  report().stats.cycles = ticks;
+  report().stats.rejected = rejected;
+  report().publish(end_ns);
   log.say("%s at t = %.2f s, %.2f m travelled, %llu commands (%llu refused)", to_string(ended),
-          last[0], distance, static_cast<unsigned long long>(commands),
+          last_t, distance, static_cast<unsigned long long>(commands),
           static_cast<unsigned long long>(rejected));
   episode_end.publish([&](gpmppi_msgs::msg::Episode& e) {
-    to_message(EpisodeEnd{ended, last[0], distance, commands, rejected}, e);
+    to_message(EpisodeEnd{ended, last_t, distance, commands, rejected}, e);
   });
   episode_end.wait_for_acknowledgments(std::chrono::seconds(2));
-}
-
-void Sim::write_trajectory() {
-  std::error_code ec;
-  std::filesystem::create_directories(std::filesystem::path(params_.trajectory).parent_path(), ec);
-  std::ofstream out(params_.trajectory);
-  out << "t,x,y,yaw,v,omega\n";
-  out.precision(9);
-  for (const auto& r : trajectory) {
-    out << r[0] << "," << r[1] << "," << r[2] << "," << r[3] << "," << r[4] << "," << r[5] << "\n";
-  }
-  out.close();
-  if (!out) {
-    log.say("could not write the trajectory %s: %s", params_.trajectory.c_str(),
-            std::strerror(errno));
-  }
 }
 
 }  // namespace gpmppi::sim

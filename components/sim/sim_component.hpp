@@ -27,7 +27,6 @@ struct SimComponent {
     sim::DiffDriveParams base;      ///< max_linear, max_angular_accel, …
     sim::EpisodeParams episode;     ///< time_limit, stuck_time, … (it ends at `goal`)
     double lockstep_deadline = 10;  ///< wall seconds to wait for a command before giving up [s]
-    std::string trajectory;         ///< CSV of the run (t, x, y, yaw, v, omega); "" for none
     bool exit_on_end = false;       ///< end the launch (SIGTERM to the launcher) with the episode
     bool progress = false;          ///< a progress line on stderr every simulated second
 
@@ -44,13 +43,12 @@ struct SimComponent {
       v(flat, base);
       v(flat, episode);
       v("lockstep_deadline", lockstep_deadline, gt(0, "s"));
-      v("trajectory", trajectory);
       v("exit_on_end", exit_on_end);
       v("progress", progress);
     }
     static constexpr const char* kPoseRule = "within 1,000 km of the origin";
     std::vector<std::string> validate() const;
-    /// The world loads, and the trajectory's folder can be written (paths relative to base_dir).
+    /// The world loads (relative to base_dir).
     std::vector<std::string> check_files(const std::string& base_dir) const;
   };
 

@@ -120,6 +120,16 @@ class Process {
   std::string log_;
 };
 
+/// The trajectory of a recording as `gpmppi mcap export` writes it (t,x,y,yaw,v,omega), "" when
+/// the export fails: what two runs are compared by.
+inline std::string exported_trajectory(const std::string& gpmppi,
+                                       const std::filesystem::path& mcap) {
+  const std::filesystem::path csv = std::filesystem::path(mcap).replace_extension(".csv");
+  Process p({gpmppi, "mcap", "export", mcap.string(), "-o", csv.string()}, csv.string() + ".log");
+  const int status = p.wait();
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? read_file(csv) : "";
+}
+
 inline std::string cmdline(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline");
   std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -18,7 +18,8 @@ function(gpmppi_system_test name timeout lock)
 endfunction()
 
 gpmppi_system_test(launch_system_test 600 dev_shm gpmppi::runtime)
-gpmppi_system_test(recording_system_test 600 dev_shm gpmppi::recording nlohmann_json::nlohmann_json)
+gpmppi_system_test(recording_system_test 600 dev_shm gpmppi::recording gpmppi::ros2_bridge
+                   nlohmann_json::nlohmann_json)
 gpmppi_system_test(closed_loop_test 900 dev_shm gpmppi::runtime)
 gpmppi_system_test(two_hosts_test 600 dev_shm gpmppi::runtime)
 gpmppi_system_test(security_test 600 dev_shm gpmppi::runtime)

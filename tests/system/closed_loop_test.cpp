@@ -81,8 +81,10 @@ TEST(ClosedLoop, LockstepIsBitIdenticalComposedAndSplit) {
   run(staged("maze1_mu1_gp_mppi_rm", dir, "_composed", "6"), 187, true, dir / "composed.log");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run(staged("maze1_mu1_gp_mppi_rm", dir, "_split", "6"), 188, false, dir / "split.log");
-  const std::string composed = testing::read_file(dir / "maze1_mu1_gp_mppi_rm_composed.csv");
-  const std::string split = testing::read_file(dir / "maze1_mu1_gp_mppi_rm_split.csv");
+  const std::string composed =
+      testing::exported_trajectory(kGpmppi, dir / "maze1_mu1_gp_mppi_rm_composed.mcap");
+  const std::string split =
+      testing::exported_trajectory(kGpmppi, dir / "maze1_mu1_gp_mppi_rm_split.mcap");
   ASSERT_GT(std::count(composed.begin(), composed.end(), '\n'), 150);  // 6 s at 30 Hz
   EXPECT_TRUE(composed == split) << "the trajectories differ";
   std::printf("6 s of sim time composed in %.1f s of wall time (with start-up)\n", wall);

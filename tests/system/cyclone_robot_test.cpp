@@ -58,7 +58,6 @@ TEST_F(TwoHosts, AStandardRobotOnCyclonesDefaultsDrivesTheSimulatedBaseToTheGoal
       << "          world: " << GPMPPI_SOURCE_DIR << "/launch_cfg/worlds/maze1.yaml\n"
       << "          start: [-5, -8, 60deg]\n          goal: [4, 4, 45deg]\n"
       << "          time_limit: 120\n          stuck_time: 30\n"
-      << "          trajectory: " << (dir / "robot.csv").string() << "\n"
       << "          exit_on_end: true\n"
       << "        remap: {clock: /sim/clock, odom: /sim/odom, points: /sim/points,"
       << " goal: /sim/goal, cmd_vel: /sim/cmd_vel}\n"

@@ -202,7 +202,6 @@ TEST(LaunchSystem, BadFilesExitWithStatusTwoAndStartNothing) {
       // Found by the launch, not by the sim once the processes run:
       {"missing_world.yaml", sim("world: nope.yaml")},
       {"garbage_world.yaml", sim("world: garbage_world.yaml")},  // a launch file is no world
-      {"unwritable.yaml", sim("world: " + kWorld + ", trajectory: /proc/gpmppi/t.csv")},
       {"slow_clock.yaml", sim("world: " + kWorld + ", control_hz: 1e-300")},
       {"far_start.yaml", sim("world: " + kWorld + ", start: [1e30, 1e30, 0]")},
   };

@@ -12,10 +12,12 @@
 #include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "process.hpp"
 #include "recording/player.hpp"
+#include "ros2_bridge/standard_outputs.hpp"
 #include "runtime/dds/message_types.hpp"
 #include "runtime/dds/reader.hpp"
 
@@ -70,17 +72,32 @@ Bytes recorded_outputs(const std::string& file) {
   return out;
 }
 
-// Takes the outputs of a stack as CDR bytes, serialized as the recorder serializes them.
+// True when the recording holds the costmap as an OccupancyGrid (the fixture predates that).
+bool costmap_as_grid(const std::string& file) {
+  mcap::Reader r(file);
+  for (const auto& [id, ch] : r.channels()) {
+    if (ch.topic == "/gpmppi/costmap") return r.schemas().at(ch.schema_id).encoding == "ros2msg";
+  }
+  return false;
+}
+
+// Takes the outputs of a stack as CDR bytes, serialized as the recorder serializes them (the
+// costmap as its OccupancyGrid, when as_grid).
 struct Outputs {
-  explicit Outputs(rt::Runtime& runtime)
-      : costmap(runtime, rt::topics::kCostmap, {}, 64),
+  Outputs(rt::Runtime& runtime, bool as_grid)
+      : as_grid(as_grid),
+        costmap(runtime, rt::topics::kCostmap, {}, 64),
         subgoal(runtime, rt::topics::kSubgoal, {}, 64),
         twist(runtime, rt::topics::kCmdVel, {}, 64) {}  // cmd_vel's own depth is 1
   template <class T>
   void take(rt::Reader<T>& reader, const std::string& topic) {
     reader.take([&](const T& m, const rt::SampleMeta&) {
       eprosima::fastrtps::rtps::SerializedPayload_t payload;
-      ASSERT_TRUE(rt::to_cdr(m, payload));
+      if constexpr (std::is_same_v<T, gpmppi_msgs::msg::Costmap>) {
+        ASSERT_TRUE(as_grid ? rt::to_cdr(grids.of(m), payload) : rt::to_cdr(m, payload));
+      } else {
+        ASSERT_TRUE(rt::to_cdr(m, payload));
+      }
       got[topic].emplace_back(reinterpret_cast<const char*>(payload.data), payload.length);
     });
   }
@@ -89,9 +106,11 @@ struct Outputs {
     take(subgoal, "/gpmppi/subgoal");
     take(twist, "/cmd_vel");
   }
+  bool as_grid;
   rt::Reader<gpmppi_msgs::msg::Costmap> costmap;
   rt::Reader<gpmppi_msgs::msg::Subgoal> subgoal;
   rt::Reader<geometry_msgs::msg::Twist> twist;
+  ros2_bridge::StandardOutputs grids{"odom"};
   Bytes got;
 };
 
@@ -110,7 +129,7 @@ void expect_replay_matches(const std::string& recording, int domain) {
   o.name = "playback_test";
   o.data_sharing = true;
   rt::Runtime runtime(o);
-  Outputs outputs(runtime);
+  Outputs outputs(runtime, costmap_as_grid(recording));
   recording::Player player(runtime, recording,
                            {"/gpmppi/goal", "/gpmppi/clock", "/gpmppi/odom", "/gpmppi/points"});
   const auto ticks = player.play_lockstep(std::chrono::seconds(60), [&](std::uint64_t) {
@@ -199,15 +218,14 @@ void expect_foxglove_decodes(const std::string& recording, bool with_views) {
   }
   EXPECT_EQ(theirs.size(), ours.size());
   for (const auto& [topic, keys] : ours) EXPECT_EQ(theirs[topic], keys) << topic;
-  // The ROS 2 views, under the schema names Foxglove's 3D panel draws; and every topic the
-  // shipped layout shows is in the recording.
+  // The ROS 2 standard types, under the schema names Foxglove's 3D panel draws; and every topic
+  // the shipped layout shows is in the recording.
   const std::map<std::string, std::string> views{
-      {"/gpmppi/cloud", "sensor_msgs/msg/PointCloud2"},
+      {"/gpmppi/points", "sensor_msgs/msg/PointCloud2"},
       {"/tf", "tf2_msgs/msg/TFMessage"},
-      {"/gpmppi/costmap_grid", "nav_msgs/msg/OccupancyGrid"},
-      {"/gpmppi/path", "nav_msgs/msg/Path"},
+      {"/gpmppi/costmap", "nav_msgs/msg/OccupancyGrid"},
       {"/gpmppi/markers", "visualization_msgs/msg/MarkerArray"}};
-  if (!with_views) return;  // the fixture was recorded before there were views
+  if (!with_views) return;  // the fixture was recorded before the standard types
   for (const auto& [topic, schema] : views) {
     EXPECT_EQ(schemas.value(topic, ""), schema) << topic;
     EXPECT_GT(theirs[topic].size(), 0u) << topic;
@@ -243,7 +261,7 @@ TEST(Playback, TheFixtureReplaysBitForBit) {
 }
 
 // A demo publishing 10 clouds/s on `domain`, and `gpmppi record` of its clouds into file; the
-// recorder gets `sig` once it has written at least two chunks (4 MB each before compression).
+// recorder gets `sig` once its file holds 300 kB (a chunk closes at 4 MB before compression).
 void record_demo(int domain, int sig, const std::string& file) {
   const fs::path dir = testing::test_dir("gpmppi_playback");
   const std::string demo = write(dir / ("demo_" + std::to_string(domain) + ".yaml"),
@@ -254,7 +272,7 @@ void record_demo(int domain, int sig, const std::string& file) {
   Process rec({kGpmppi, "record", "-o", file, "/gpmppi/points", "--no-ros2-types", "--domain",
                std::to_string(domain)},
               (dir / ("record_" + std::to_string(domain) + ".log")).string());
-  // Until the file holds two chunks (a chunk closes every 4 clouds): at most 60 s.
+  // Until the file holds a chunk or two: at most 60 s.
   for (int i = 0; i < 600 && (!fs::exists(file) || fs::file_size(file) < 300'000); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -275,7 +293,9 @@ TEST(Record, SigintClosesTheFileWithItsSummary) {
   mcap::Reader r(file);
   EXPECT_TRUE(r.indexed()) << r.recovery_note();
   EXPECT_GE(r.statistics().message_count, 8u);
-  EXPECT_EQ(r.channels().begin()->second.topic, "/gpmppi/points");
+  std::set<std::string> topics;
+  for (const auto& [id, ch] : r.channels()) topics.insert(ch.topic);
+  EXPECT_EQ(topics, (std::set<std::string>{"/gpmppi/points", "/tf"}));  // the sensor's pose
   fs::remove(file);
 }
 
@@ -286,11 +306,12 @@ TEST(Record, SigkillLeavesItsCompleteChunksReadable) {
   EXPECT_FALSE(r.indexed());
   std::uint64_t n = 0;
   r.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
+    if (ch.topic == "/tf") return;  // the clouds' sensor poses
     EXPECT_EQ(ch.topic, "/gpmppi/points");
     EXPECT_GT(m.size, 28800u * 16);
     ++n;
   });
-  EXPECT_GE(n, 8u);  // two chunks of four clouds at least
+  EXPECT_GE(n, 8u);  // a whole chunk at least
   // A recorder started again on it (a launcher's restart) keeps it and goes on in sigkill.1.mcap.
   const auto size = fs::file_size(file);
   const std::string next = fs::path(file).replace_extension(".1.mcap").string();

@@ -42,7 +42,7 @@ class Security : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // MU1 with GP-MPPI RM, split in four processes, in lockstep; trajectory <name>.csv.
+  // MU1 with GP-MPPI RM, split in five processes, in lockstep; its odometry in <name>.mcap.
   fs::path write_launch(const std::string& name, bool secure) {
     const fs::path file = dir_ / name;
     std::ofstream out(file);
@@ -58,8 +58,10 @@ class Security : public ::testing::Test {
         << "          world: " << kWorld << "\n"
         << "          start: [-5, -8, 60deg]\n          goal: [4, 4, 45deg]\n"
         << "          time_limit: 120\n          stuck_time: 30\n"
-        << "          trajectory: " << (dir_ / (file.stem().string() + ".csv")).string() << "\n"
-        << "          exit_on_end: true\n";
+        << "          exit_on_end: true\n"
+        << "  - name: recorder\n    components:\n"
+        << "      - {type: recorder, params: {topics: /gpmppi/odom, output: "
+        << (dir_ / (file.stem().string() + ".mcap")).string() << "}}\n";
     return file;
   }
 
@@ -132,9 +134,9 @@ TEST_F(Security, AnUnauthenticatedParticipantNeitherSeesTheTopicsNorMovesTheRobo
     EXPECT_NE(announced.text.find("gpmppi_stack=secured;"), std::string::npos) << announced.text;
     EXPECT_EQ(announced.text.find(" pid "), std::string::npos) << announced.text;
   }
-  const std::string plain_run = testing::read_file(dir_ / "plain.csv");
+  const std::string plain_run = testing::exported_trajectory(kGpmppi, dir_ / "plain.mcap");
   EXPECT_FALSE(plain_run.empty());
-  EXPECT_TRUE(plain_run == testing::read_file(dir_ / "secure.csv"))
+  EXPECT_TRUE(plain_run == testing::exported_trajectory(kGpmppi, dir_ / "secure.mcap"))
       << "the secure run's trajectory differs from the run without security or stranger";
 }
 

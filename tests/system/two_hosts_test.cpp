@@ -47,7 +47,6 @@ TEST_F(TwoHosts, TheRobotReachesWithTheStackOnAnotherHostOverUdp) {
                       << "          world: " << kWorld << "\n"
                       << "          start: [-5, -8, 60deg]\n          goal: [4, 4, 45deg]\n"
                       << "          time_limit: 120\n          stuck_time: 30\n"
-                      << "          trajectory: " << (dir / "robot.csv").string() << "\n"
                       << "          exit_on_end: true\n";
   Process nav(on(nav_, file.string(), "nav"), (dir / "nav.log").string());
   Process robot(on(robot_, file.string(), "robot"), (dir / "robot.log").string());

@@ -3,7 +3,12 @@
 // (docs/design.md, Components): the derived class builds its readers and writers, and keeps its
 // loop in run(); this base starts and stops the thread.
 
+#include <optional>
+#include <string>
+#include <utility>
+
 #include "runtime/component/component.hpp"
+#include "runtime/component/diagnostics.hpp"
 #include "runtime/component/log.hpp"
 #include "runtime/component/schedule.hpp"
 #include "runtime/component/worker.hpp"
@@ -24,6 +29,10 @@ class WorkerComponent : public Component {
 
  protected:
   explicit WorkerComponent(const Context& context) : mode_(context.mode) {}
+  /// A component that reports on rt/gpmppi/diagnostics under its name: report() paces it.
+  WorkerComponent(const Context& context, std::string reports_as)
+      : mode_(context.mode), report_(std::in_place, context.runtime, std::move(reports_as)) {}
+  Report& report() { return *report_; }
   /// The loop: returns once a wait of worker_ returns false (stop()).
   virtual void run() = 0;
   /// What the component writes or closes once its thread has ended (every stop()).
@@ -50,6 +59,9 @@ class WorkerComponent : public Component {
   // Owned by a ComponentPtr, which stops the thread before any member goes.
   const Mode mode_;
   Worker worker_;
+
+ private:
+  std::optional<Report> report_;
 };
 
 }  // namespace gpmppi::runtime

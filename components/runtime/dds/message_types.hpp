@@ -121,6 +121,9 @@ bool to_cdr(const T& m, eprosima::fastrtps::rtps::SerializedPayload_t& payload) 
   thread_local typename PubSubTypeOf<T>::Type pubsub;
   const std::uint32_t need = pubsub.getSerializedSizeProvider(const_cast<T*>(&m))();
   if (payload.max_size < need) payload.reserve(need);
+  // CDR's alignment padding is skipped, not written: zeroed, the same message gives the same
+  // bytes whatever the buffer held before (a recording is reproducible byte for byte).
+  std::memset(payload.data, 0, need);
   payload.length = 0;
   payload.pos = 0;
   return pubsub.serialize(const_cast<T*>(&m), &payload);

@@ -13,6 +13,7 @@
 #include "command.hpp"
 #include "mcap/reader.hpp"
 #include "mcap/writer.hpp"
+#include "recording/record_types.hpp"
 #include "runtime/dds/message_types.hpp"
 #include "runtime/dds/stamp.hpp"
 #include "sim/lidar.hpp"
@@ -69,6 +70,9 @@ void bench_compression(const char* name, const std::string& dir, double seconds,
                        const Clouds& clouds) {
   gpmppi_msgs::msg::Odometry odom;
   geometry_msgs::msg::Twist twist;
+  sensor_msgs::msg::PointCloud2 points;
+  tf2_msgs::msg::TFMessage pose;
+  pose.transforms().resize(1);
   eprosima::fastrtps::rtps::SerializedPayload_t payload;
   const std::string path = dir + "/bench_" + name + ".mcap";
   mcap::WriterOptions o;
@@ -82,6 +86,7 @@ void bench_compression(const char* name, const std::string& dir, double seconds,
     const std::uint16_t cc = w.add_channel(s, "/gpmppi/points", "cdr", {});
     const std::uint16_t co = w.add_channel(s, "/gpmppi/odom", "cdr", {});
     const std::uint16_t ct = w.add_channel(s, "/cmd_vel", "cdr", {});
+    const std::uint16_t cf = w.add_channel(s, "/tf", "cdr", {});
     const int ticks = static_cast<int>(seconds * 30);
     for (int k = 0; k < ticks; ++k) {
       const std::uint64_t t = static_cast<std::uint64_t>(k) * 33'333'333ull;
@@ -95,8 +100,12 @@ void bench_compression(const char* name, const std::string& dir, double seconds,
       serialize(odom, payload, put(co));
       twist.linear().x(0.5 + 1e-3 * k);
       serialize(twist, payload, put(ct));
-      if (k % 3 == 0)
-        serialize(*clouds[static_cast<std::size_t>(k / 3) % clouds.size()], payload, put(cc));
+      if (k % 3 == 0) {  // a cloud as the recorder keeps it: a PointCloud2 and its sensor pose
+        recording::to_record(*clouds[static_cast<std::size_t>(k / 3) % clouds.size()], "odom",
+                             points, pose.transforms()[0]);
+        serialize(pose, payload, put(cf));
+        serialize(points, payload, put(cc));
+      }
     }
   }
   const double cpu = thread_cpu_s() - cpu0;
@@ -158,9 +167,9 @@ int bench_mcap(double seconds, double big_file_gb) {
   const std::string dir = (fs::temp_directory_path() / "gpmppi_bench_mcap").string();
   fs::create_directories(dir);
   std::printf(
-      "Recording %.0f s of 10 Hz clouds (%u points, %u-point capacity) and 30 Hz odometry "
-      "and commands, serialized and written as the recorder does, one core:\n\n",
-      seconds, clouds.back()->count(), gpmppi_msgs::msg::PointCloud_Constants::CAPACITY);
+      "Recording %.0f s of 10 Hz clouds of %u points (as PointCloud2 and sensor pose) and 30 Hz "
+      "odometry and commands, serialized and written as the recorder does, one core:\n\n",
+      seconds, clouds.back()->count());
   std::printf(
       "| compression | messages MB | file MB | write CPU s | CPU %% of a core | write MB/s | "
       "read MB/s |\n|---|---:|---:|---:|---:|---:|---:|\n");

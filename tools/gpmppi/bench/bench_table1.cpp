@@ -275,8 +275,8 @@ const bool kBenchTable1 = register_command("bench", "table1", [](CLI::App& bench
   cmd->add_option("--jobs,-j", o->jobs, "trials run at once")->check(CLI::Range(1, 32));
   cmd->add_option("-o,--output", o->output, "folder (default out/table1)");
   cmd->add_option("--planner", o->planner_params,
-                  "extra planner params for every trial, e.g. \"preset: paper\" or \"mppi: "
-                  "{crash_cost: 2000}\"");
+                  "extra planner params for every trial, e.g. \"preset: paper\" or "
+                  "\"crash_cost: 2000\"");
   cmd->add_option("--costmap", o->costmap_params,
                   "extra costmap params for every trial, e.g. \"inscribed_radius: 0.22, "
                   "inflation_radius: 0.22\"");

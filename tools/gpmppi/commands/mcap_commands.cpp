@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -12,6 +13,7 @@
 
 #include "command.hpp"
 #include "mcap/reader.hpp"
+#include "missions/missions.hpp"
 #include "observer_runtime.hpp"
 #include "recording/player.hpp"
 #include "recording/recorder_component.hpp"
@@ -239,6 +241,34 @@ const bool kMcapInfo = register_command("mcap", "info", [](CLI::App& mcap) {
   auto* cmd = mcap.add_subcommand("info", "topics, counts, time range, chunks");
   cmd->add_option("file", *file, "the MCAP file")->required()->check(CLI::ExistingFile);
   return Command{cmd, [file] { return mcap_info(*file); }};
+});
+
+// The robot's trajectory is the recording's odometry: the CSV is made from it, not kept beside.
+int mcap_export(const std::string& file, std::string output) {
+  if (output.empty()) output = std::filesystem::path(file).replace_extension(".csv").string();
+  try {
+    const Trajectory trajectory = read_trajectory(file);
+    if (trajectory.empty()) {
+      std::cerr << "gpmppi mcap export: " << file << " holds no /gpmppi/odom\n";
+      return 1;
+    }
+    write_trajectory_csv(trajectory, output);
+    std::printf("wrote %s: %zu rows (t,x,y,yaw,v,omega)\n", output.c_str(), trajectory.size());
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "gpmppi mcap export: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+const bool kMcapExport = register_command("mcap", "export", [](CLI::App& mcap) {
+  auto file = std::make_shared<std::string>();
+  auto output = std::make_shared<std::string>();
+  auto* cmd = mcap.add_subcommand(
+      "export", "the robot's trajectory (the odometry) as CSV: t, x, y, yaw, v, omega");
+  cmd->add_option("file", *file, "the MCAP file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", *output, "the CSV file (default: the MCAP's name, .csv)");
+  return Command{cmd, [file, output] { return mcap_export(*file, *output); }};
 });
 
 }  // namespace

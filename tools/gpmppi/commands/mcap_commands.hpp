@@ -1,5 +1,6 @@
 #pragma once
-// `gpmppi record`, `gpmppi play` and `gpmppi mcap info`: topics to an MCAP file and back.
+// `gpmppi record`, `gpmppi play`, `gpmppi mcap info` and `mcap export`: topics to an MCAP file
+// and back.
 
 #include <string>
 #include <vector>

@@ -36,6 +36,7 @@ int run_main_job(double duration) {
       "time\n",
       trial.mission.title.c_str(), r.outcome_name().c_str(), r.distance, r.time, r.mean_speed,
       r.a_gp, r.time, wall, r.time / wall);
+  write_trajectory_csv(r.trajectory, trial.output + ".csv");  // as `gpmppi mcap export`
   render_trial(trial, r, dir, trial.output + ".png");
   render_velocity_profile(trial, r, trial.output + "_velocity.png");
   std::printf(

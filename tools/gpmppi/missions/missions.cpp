@@ -27,6 +27,7 @@
 #include "planner/planner_component.hpp"
 #include "render/chart.hpp"
 #include "render/map_image.hpp"
+#include "ros2_bridge/conversions.hpp"
 #include "runtime/component/registry.hpp"
 #include "runtime/dds/message_types.hpp"
 #include "runtime/dds/stamp.hpp"
@@ -171,7 +172,6 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
   sim["seed"] = t.seed;
   sim["time_limit"] = t.mission.time_limit;
   sim["stuck_time"] = kStuckTime;
-  sim["trajectory"] = t.output + ".csv";
   sim["exit_on_end"] = true;
   sim["progress"] = t.progress;
   file["processes"].push_back(process("sim", {component("sim", sim, false)}));
@@ -334,15 +334,29 @@ void take_subgoal(const gpmppi_msgs::msg::Subgoal& sg, TrialResult& r) {
   r.last.selected = frontier ? static_cast<int>(sg.selected()) : -1;
 }
 
-void take_costmap(const gpmppi_msgs::msg::Costmap& cm, TrialResult::LastCycle& last) {
-  const std::size_t n = static_cast<std::size_t>(cm.width()) * cm.height();
-  if (n == 0 || n > cm.cells().size()) return;
-  last.costmap.assign(cm.cells().begin(), cm.cells().begin() + static_cast<std::ptrdiff_t>(n));
-  last.costmap_origin_x = cm.origin_x();
-  last.costmap_origin_y = cm.origin_y();
-  last.costmap_resolution = cm.resolution();
-  last.costmap_width = static_cast<int>(cm.width());
-  last.costmap_height = static_cast<int>(cm.height());
+// The costmap as the recording holds it, an OccupancyGrid (docs/ros2.md, Recordings).
+void take_costmap(const nav_msgs::msg::OccupancyGrid& grid, TrialResult::LastCycle& last) {
+  const auto& info = grid.info();
+  const std::size_t n = static_cast<std::size_t>(info.width()) * info.height();
+  if (n == 0 || n != grid.data().size()) return;
+  last.costmap.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    last.costmap[i] = ros2_bridge::cost_of_occupancy(grid.data()[i]);
+  }
+  last.costmap_origin_x = info.origin().position().x();
+  last.costmap_origin_y = info.origin().position().y();
+  last.costmap_resolution = info.resolution();
+  last.costmap_width = static_cast<int>(info.width());
+  last.costmap_height = static_cast<int>(info.height());
+}
+
+std::array<double, 6> trajectory_row(const gpmppi_msgs::msg::Odometry& odom) {
+  return {1e-9 * static_cast<double>(runtime::to_ns(odom.stamp())),
+          odom.x(),
+          odom.y(),
+          odom.yaw(),
+          odom.linear_velocity(),
+          odom.angular_velocity()};
 }
 
 // Plans, one per tick, matched to the trajectory by the odometry stamp they planned from.
@@ -372,12 +386,11 @@ TrialResult score(const Trial& trial) {
   TrialResult r;
   const std::string file = trial.output + ".mcap";
   mcap::Reader mcap(file);
-  std::size_t plans = 0, guided = 0;
   // Reused message to message (a Plan holds its whole horizon).
   eprosima::fastrtps::rtps::SerializedPayload_t payload;
   auto p = std::make_unique<gpmppi_msgs::msg::Plan>();
   auto sg = std::make_unique<gpmppi_msgs::msg::Subgoal>();
-  auto cm = std::make_unique<gpmppi_msgs::msg::Costmap>();
+  nav_msgs::msg::OccupancyGrid grid;
   gpmppi_msgs::msg::Odometry odom;
   gpmppi_msgs::msg::Episode episode;
   bool ended = false;
@@ -385,17 +398,12 @@ TrialResult score(const Trial& trial) {
   std::vector<std::byte> last_costmap;
   mcap.read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
     if (ch.topic == runtime::ros_name(runtime::topics::kOdom.name)) {
-      if (!runtime::from_cdr(m.data, m.size, odom, payload)) return;
-      r.trajectory.push_back({1e-9 * static_cast<double>(runtime::to_ns(odom.stamp())), odom.x(),
-                              odom.y(), odom.yaw(), odom.linear_velocity(),
-                              odom.angular_velocity()});
+      if (runtime::from_cdr(m.data, m.size, odom, payload))
+        r.trajectory.push_back(trajectory_row(odom));
     } else if (ch.topic == runtime::ros_name(runtime::topics::kEpisode.name)) {
       ended = runtime::from_cdr(m.data, m.size, episode, payload);
     } else if (ch.topic == runtime::ros_name(runtime::topics::kPlan.name)) {
       if (!runtime::from_cdr(m.data, m.size, *p, payload)) return;
-      ++plans;
-      guided += p->mode() == gpmppi_msgs::msg::Plan_Constants::RM ||
-                p->mode() == gpmppi_msgs::msg::Plan_Constants::SM;
       take_plan(*p, r.last);
       plan_ticks.push_back({r.last.time, r.last.mode, p->mean_speed()});
     } else if (ch.topic == runtime::ros_name(runtime::topics::kSubgoal.name)) {
@@ -413,11 +421,49 @@ TrialResult score(const Trial& trial) {
   r.mean_speed = r.time > 0 ? r.distance / r.time : 0;
   place_plans(plan_ticks, r);
   if (!last_costmap.empty() &&
-      runtime::from_cdr(last_costmap.data(), last_costmap.size(), *cm, payload)) {
-    take_costmap(*cm, r.last);
+      runtime::from_cdr(last_costmap.data(), last_costmap.size(), grid, payload)) {
+    take_costmap(grid, r.last);
+  }
+  // The plans of the ticks before the last two. The last tick's is made after the episode ended,
+  // and the one before it is published after its command, on which the sim steps to the end:
+  // whether the recorder, stopped then, still has either depends on the machine's load.
+  const double period =
+      r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
+  const long long last_counted = std::llround(r.time / period) - 2;
+  std::size_t plans = 0, guided = 0;
+  for (const PlanTick& tick : plan_ticks) {
+    if (std::llround(tick.t / period) > last_counted) continue;
+    ++plans;
+    const auto mode = static_cast<std::uint32_t>(tick.mode);
+    guided += mode == gpmppi_msgs::msg::Plan_Constants::RM ||
+              mode == gpmppi_msgs::msg::Plan_Constants::SM;
   }
   r.a_gp = plans > 0 ? 100.0 * static_cast<double>(guided) / static_cast<double>(plans) : 0;
   return r;
+}
+
+Trajectory read_trajectory(const std::string& mcap_file) {
+  Trajectory out;
+  mcap::Reader mcap(mcap_file);
+  mcap::ReadOptions o;
+  o.topics = {std::string(runtime::ros_name(runtime::topics::kOdom.name))};
+  eprosima::fastrtps::rtps::SerializedPayload_t payload;
+  gpmppi_msgs::msg::Odometry odom;
+  mcap.read(o, [&](const mcap::Channel&, const mcap::MessageView& m) {
+    if (runtime::from_cdr(m.data, m.size, odom, payload)) out.push_back(trajectory_row(odom));
+  });
+  return out;
+}
+
+void write_trajectory_csv(const Trajectory& trajectory, const std::string& path) {
+  std::ofstream out(path);
+  out << "t,x,y,yaw,v,omega\n";
+  out.precision(9);
+  for (const auto& r : trajectory) {
+    out << r[0] << "," << r[1] << "," << r[2] << "," << r[3] << "," << r[4] << "," << r[5] << "\n";
+  }
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path);
 }
 
 void render_trial(const Trial& trial, const TrialResult& result, const std::string& launch_dir,

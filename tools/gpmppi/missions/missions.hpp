@@ -100,8 +100,15 @@ Trial launch_file_trial(const Mission& mission, const std::string& controller);
 /// Writes launch_cfg/<mission>_<controller>.yaml for every mission and controller.
 int write_mission_launch_files(const std::string& launch_dir);
 
-/// Reads a finished trial; throws std::runtime_error when its files are missing or malformed.
+/// Reads a finished trial's MCAP; throws std::runtime_error when it is missing or malformed.
 TrialResult score(const Trial& trial);
+
+/// t, x, y, yaw, v, omega per odometry message of a recording, in its order.
+using Trajectory = std::vector<std::array<double, 6>>;
+Trajectory read_trajectory(const std::string& mcap_file);
+/// The trajectory as CSV (t,x,y,yaw,v,omega): 9 significant digits give the odometry's floats
+/// back exactly. Throws std::runtime_error when the file cannot be written.
+void write_trajectory_csv(const Trajectory& trajectory, const std::string& path);
 
 /// The trajectory over the world: RM (and SM) segments coloured, subgoals marked.
 void render_trial(const Trial& trial, const TrialResult& result, const std::string& launch_dir,
