@@ -28,13 +28,6 @@ const rt::TopicKeys& CmdMuxComponent::topics() {
   return topics;
 }
 
-const rt::Endpoints& CmdMuxComponent::endpoints() {
-  static const rt::Endpoints endpoints{
-      rt::publishes("cmd_vel"), rt::publishes(rt::topics::kDiagnostics),
-      rt::subscribes("navigation"), rt::subscribes("teleop"), rt::subscribes("estop")};
-  return endpoints;
-}
-
 namespace {
 
 struct CmdMux final : rt::WorkerComponent {

@@ -36,8 +36,6 @@ struct CmdMuxComponent {
 
   /// navigation (/cmd_vel_nav), teleop (/cmd_vel_teleop), estop (/e_stop), cmd_vel (/cmd_vel).
   static const runtime::TopicKeys& topics();
-
-  static const runtime::Endpoints& endpoints();
   /// The component, not started.
   static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };

@@ -32,13 +32,6 @@ std::vector<std::string> CostmapComponent::Params::validate() const {
   return out;
 }
 
-const rt::Endpoints& CostmapComponent::endpoints() {
-  static const rt::Endpoints endpoints{
-      rt::publishes(rt::topics::kCostmap), rt::publishes(rt::topics::kDiagnostics),
-      rt::subscribes(rt::topics::kPoints), rt::subscribes(rt::topics::kOdom)};
-  return endpoints;
-}
-
 namespace {
 
 struct Costmap final : rt::WorkerComponent {
@@ -50,7 +43,7 @@ struct Costmap final : rt::WorkerComponent {
         inflation(p.inflation),
         points(c.runtime, rt::topics::kPoints, worker_.waker()),
         odom(c.runtime, rt::topics::kOdom, worker_.waker()),
-        runtime(c.runtime) {
+        costmap(c.runtime, rt::topics::kCostmap) {
     if (!params_.snapshot.empty() && std::filesystem::path(params_.snapshot).is_relative() &&
         !c.base_dir.empty()) {
       params_.snapshot = (std::filesystem::path(c.base_dir) / params_.snapshot).string();
@@ -86,10 +79,9 @@ struct Costmap final : rt::WorkerComponent {
   std::vector<Point3> world;
   rt::Reader<gpmppi_msgs::msg::PointCloud> points;
   rt::Reader<gpmppi_msgs::msg::Odometry> odom;
-  rt::Runtime& runtime;
   /// Made when the worker starts; in lockstep once the sim's writers are matched (the
   /// planner's waits for this one: docs/design.md, Lockstep).
-  std::optional<rt::Writer<gpmppi_msgs::msg::Costmap>> costmap;
+  rt::LaterWriter<gpmppi_msgs::msg::Costmap> costmap;
   std::int64_t scan_ns = 0;  // the last cloud inserted
   rt::Log log{"costmap"};
 };
@@ -120,7 +112,7 @@ void Costmap::run() {
   if (lockstep() && !worker_.wait_until_true([&] { return points.matched_writers() > 0; })) {
     return;
   }
-  costmap.emplace(runtime, rt::topics::kCostmap);
+  costmap.make();
   while (worker_.wait_for(std::chrono::milliseconds(200))) {
     // Every cloud is inserted, oldest first: the map is the sum of what was seen. The loaned
     // cloud is read first and only then (to_world copies it): its writer's segment may be gone

@@ -31,8 +31,6 @@ struct CostmapComponent {
     }
     std::vector<std::string> validate() const;
   };
-
-  static const runtime::Endpoints& endpoints();
   /// The component, not started. Its save() writes the OctoMap snapshot from the worker thread,
   /// between two clouds; so does its stop().
   static runtime::ComponentPtr make(runtime::Context& context, const Params& params);

@@ -21,13 +21,6 @@ std::vector<std::string> CloudFollower::Params::validate() const {
   return config::range_violations(*this, "cloud_follower");
 }
 
-const runtime::Endpoints& CloudFollower::endpoints() {
-  static const runtime::Endpoints endpoints{runtime::publishes(runtime::topics::kCmdVel),
-                                            runtime::publishes(runtime::topics::kDiagnostics),
-                                            runtime::subscribes(runtime::topics::kPoints)};
-  return endpoints;
-}
-
 namespace {
 class Follower final : public runtime::WorkerComponent {
  public:

@@ -24,8 +24,6 @@ struct CloudFollower {
     }
     std::vector<std::string> validate() const;
   };
-
-  static const runtime::Endpoints& endpoints();
   static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };
 

@@ -18,11 +18,6 @@ std::vector<std::string> CloudSource::Params::validate() const {
   return config::range_violations(*this, "cloud_source");
 }
 
-const runtime::Endpoints& CloudSource::endpoints() {
-  static const runtime::Endpoints endpoints{runtime::publishes(runtime::topics::kPoints)};
-  return endpoints;
-}
-
 namespace {
 class Source final : public runtime::WorkerComponent {
  public:

@@ -34,8 +34,6 @@ struct CloudSource {
     }
     std::vector<std::string> validate() const;
   };
-
-  static const runtime::Endpoints& endpoints();
   static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };
 

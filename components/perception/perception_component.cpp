@@ -34,13 +34,6 @@ std::vector<std::string> PerceptionComponent::Params::validate() const {
   return v.take();
 }
 
-const rt::Endpoints& PerceptionComponent::endpoints() {
-  static const rt::Endpoints endpoints{
-      rt::publishes(rt::topics::kSubgoal), rt::publishes(rt::topics::kSurface),
-      rt::subscribes(rt::topics::kPoints), rt::subscribes(rt::topics::kGoal)};
-  return endpoints;
-}
-
 namespace {
 
 struct Perception final : rt::WorkerComponent {
@@ -50,7 +43,7 @@ struct Perception final : rt::WorkerComponent {
         points(c.runtime, rt::topics::kPoints, worker_.waker()),
         goal(c.runtime, rt::topics::kGoal, worker_.waker()),
         surface(c.runtime, rt::topics::kSurface),
-        runtime(c.runtime) {}
+        subgoal(c.runtime, rt::topics::kSubgoal) {}
   void run() override;
 
   void process(const gpmppi_msgs::msg::PointCloud& cloud) {
@@ -125,10 +118,9 @@ struct Perception final : rt::WorkerComponent {
   rt::Reader<gpmppi_msgs::msg::PointCloud> points;
   rt::Reader<gpmppi_msgs::msg::Goal> goal;
   rt::Writer<gpmppi_msgs::msg::Surface> surface;
-  rt::Runtime& runtime;
   /// Made when the worker starts; in lockstep once the sim's writers are matched (the
   /// planner's waits for this one: docs/design.md, Lockstep).
-  std::optional<rt::Writer<gpmppi_msgs::msg::Subgoal>> subgoal;
+  rt::LaterWriter<gpmppi_msgs::msg::Subgoal> subgoal;
   std::optional<std::pair<double, double>> goal_xy;
   std::vector<SensorPoint> sensor;
   rt::Log log{"perception"};
@@ -145,7 +137,7 @@ void Perception::run() {
       })) {
     return;
   }
-  subgoal.emplace(runtime, rt::topics::kSubgoal);
+  subgoal.make();
   while (worker_.wait_for(std::chrono::milliseconds(200))) {
     goal.take([&](const gpmppi_msgs::msg::Goal& g, const rt::SampleMeta&) {
       if (std::isfinite(g.x()) && std::isfinite(g.y())) goal_xy = {{g.x(), g.y()}};

@@ -25,8 +25,6 @@ struct PerceptionComponent {
     }
     std::vector<std::string> validate() const;
   };
-
-  static const runtime::Endpoints& endpoints();
   /// The component, not started.
   static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };

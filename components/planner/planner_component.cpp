@@ -60,18 +60,6 @@ const rt::TopicKeys& PlannerComponent::topics() {
   return topics;
 }
 
-const rt::Endpoints& PlannerComponent::endpoints() {
-  static const rt::Endpoints endpoints{rt::publishes("cmd_vel"),
-                                       rt::publishes(rt::topics::kPlan),
-                                       rt::publishes(rt::topics::kDiagnostics),
-                                       rt::subscribes(rt::topics::kOdom),
-                                       rt::subscribes(rt::topics::kCostmap),
-                                       rt::subscribes(rt::topics::kSubgoal),
-                                       rt::subscribes(rt::topics::kGoal),
-                                       rt::subscribes(rt::topics::kClock)};
-  return endpoints;
-}
-
 namespace {
 
 struct Planner final : rt::WorkerComponent {
@@ -87,10 +75,14 @@ struct Planner final : rt::WorkerComponent {
         subgoal(c.runtime, rt::topics::kSubgoal, worker_.waker()),
         goal(c.runtime, rt::topics::kGoal, worker_.waker()),
         clock(c.runtime, rt::topics::kClock, worker_.waker()),
-        plan(c.runtime, rt::topics::kPlan),
-        runtime(c.runtime),
         cmd_vel_name(c.topic("cmd_vel", PlannerComponent::topics())),
         cmd_vel_stamped(p.cmd_vel_stamped),
+        cmd(c.runtime, rt::renamed(rt::topics::kCmdVel, cmd_vel_name), !p.cmd_vel_stamped),
+        cmd_stamped(
+            c.runtime,
+            rt::TopicSpec<geometry_msgs::msg::TwistStamped>{cmd_vel_name, rt::topics::kCmdVel.qos},
+            p.cmd_vel_stamped),
+        plan(c.runtime, rt::topics::kPlan),
         base_frame(p.base_frame) {
     predicted.reserve(static_cast<std::size_t>(p.mppi.horizon));
     // Every stride-th step, so that kShownRollouts whole rollouts fit the message.
@@ -109,10 +101,9 @@ struct Planner final : rt::WorkerComponent {
   // The one cmd_vel topic carries one type: Twist, or TwistStamped for a robot that wants it.
   void make_cmd_writer() {
     if (cmd_vel_stamped) {
-      cmd_stamped.emplace(runtime, rt::TopicSpec<geometry_msgs::msg::TwistStamped>{
-                                       cmd_vel_name, rt::topics::kCmdVel.qos});
+      cmd_stamped.make();
     } else {
-      cmd.emplace(runtime, rt::renamed(rt::topics::kCmdVel, cmd_vel_name));
+      cmd.make();
     }
   }
 
@@ -244,12 +235,11 @@ struct Planner final : rt::WorkerComponent {
   rt::Reader<gpmppi_msgs::msg::Subgoal> subgoal;
   rt::Reader<gpmppi_msgs::msg::Goal> goal;
   rt::Reader<gpmppi_msgs::msg::Clock> clock;
-  std::optional<rt::Writer<geometry_msgs::msg::Twist>> cmd;
-  std::optional<rt::Writer<geometry_msgs::msg::TwistStamped>> cmd_stamped;
-  rt::Writer<gpmppi_msgs::msg::Plan> plan;
-  rt::Runtime& runtime;
   std::string cmd_vel_name;
   bool cmd_vel_stamped = false;
+  rt::LaterWriter<geometry_msgs::msg::Twist> cmd;
+  rt::LaterWriter<geometry_msgs::msg::TwistStamped> cmd_stamped;
+  rt::Writer<gpmppi_msgs::msg::Plan> plan;
   std::string base_frame;
 
   mppi::CrashMap map;

@@ -64,8 +64,6 @@ struct PlannerComponent {
 
   /// cmd_vel (/cmd_vel): remap it to a command mux's input (cmd_mux, navigation).
   static const runtime::TopicKeys& topics();
-
-  static const runtime::Endpoints& endpoints();
   /// The component, not started.
   static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };

@@ -330,11 +330,6 @@ struct RecorderComponent::Impl {
   std::string error;
 };
 
-const rt::Endpoints& RecorderComponent::endpoints() {
-  static const rt::Endpoints endpoints{rt::subscribes("*")};
-  return endpoints;
-}
-
 rt::ComponentPtr RecorderComponent::make(rt::Context& context, const Params& params) {
   return rt::make_component<RecorderComponent>(context, params);
 }
@@ -345,6 +340,7 @@ RecorderComponent::RecorderComponent(rt::Context& context, const Params& params)
     params_.output = (std::filesystem::path(context.base_dir) / params_.output).string();
   }
   impl_ = std::make_unique<Impl>(context.runtime, params_, worker_.waker());
+  if (context.runtime.census()) return;  // its readers counted: no file
   try {
     impl_->open_file();
   } catch (const std::exception& e) {

@@ -60,9 +60,6 @@ class RecorderComponent : public runtime::WorkerComponent {
     std::string error;
   };
 
-  /// Subscribes to any topic (which ones its params pick); publishes none.
-  static const runtime::Endpoints& endpoints();
-
   /// The component, not started (for the registry; status() needs the type itself).
   static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 

@@ -42,26 +42,6 @@ const rt::TopicKeys& BridgeComponent::topics() {
   return topics;
 }
 
-const rt::Endpoints& BridgeComponent::endpoints() {
-  static const rt::Endpoints endpoints{rt::publishes(rt::topics::kPoints),
-                                       rt::publishes(rt::topics::kOdom),
-                                       rt::publishes(rt::topics::kGoal),
-                                       rt::publishes("costmap_grid"),
-                                       rt::publishes("path"),
-                                       rt::publishes("markers"),
-                                       rt::publishes("clock"),
-                                       rt::subscribes("points"),
-                                       rt::subscribes("odom"),
-                                       rt::subscribes("goal"),
-                                       rt::subscribes(rt::topics::kCostmap),
-                                       rt::subscribes(rt::topics::kPlan),
-                                       rt::subscribes(rt::topics::kSubgoal),
-                                       rt::subscribes(rt::topics::kClock),
-                                       rt::subscribes("tf"),
-                                       rt::subscribes("tf_static")};
-  return endpoints;
-}
-
 namespace {
 
 struct Bridge final : rt::WorkerComponent {

@@ -51,8 +51,6 @@ struct BridgeComponent {
 
   /// The topics a launch file may remap (remap: {points: /velodyne_points}), with their defaults.
   static const runtime::TopicKeys& topics();
-
-  static const runtime::Endpoints& endpoints();
   /// The component, not started.
   static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };

@@ -72,17 +72,6 @@ std::vector<std::string> SimComponent::Params::check_files(const std::string& ba
   return errors;
 }
 
-const rt::Endpoints& SimComponent::endpoints() {
-  static const rt::Endpoints endpoints{rt::publishes("clock"),
-                                       rt::publishes("odom"),
-                                       rt::publishes("points"),
-                                       rt::publishes("goal"),
-                                       rt::publishes(rt::topics::kDiagnostics),
-                                       rt::publishes(rt::topics::kEpisode),
-                                       rt::subscribes("cmd_vel")};
-  return endpoints;
-}
-
 namespace {
 
 struct Sim final : rt::WorkerComponent {

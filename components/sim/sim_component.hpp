@@ -55,7 +55,6 @@ struct SimComponent {
   /// The topics a launch file may remap: a robot driver in between (docs/ros2.md) takes the
   /// simulator's data off the stack's names.
   static const runtime::TopicKeys& topics();
-  static const runtime::Endpoints& endpoints();
   /// The component, not started. Throws runtime::ConfigError when the world cannot be loaded.
   static runtime::ComponentPtr make(runtime::Context& context, const Params& params);
 };

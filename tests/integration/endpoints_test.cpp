@@ -1,6 +1,7 @@
-// Every component type makes readers and writers only on topics its endpoints() declares: they are
-// what a process's DDS-Security permissions grant (docs/security.md), and a topic missing from
-// them is a writer Fast DDS refuses under security.
+// Every component type, started, makes exactly the readers and writers its census counts (built on
+// a participant-less runtime, never started): they are what a process's DDS-Security permissions
+// grant (docs/security.md), and a topic missing from them is a writer Fast DDS refuses under
+// security. A writer made later on the component's thread must be declared where it is built.
 #include <fnmatch.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -36,7 +37,7 @@ YAML::Node params_of(const std::string& type, const std::string& output) {
   return YAML::Node(YAML::NodeType::Map);
 }
 
-TEST(Endpoints, EveryComponentMakesOnlyTheEndpointsItDeclares) {
+TEST(Endpoints, WhatAComponentMakesRunningIsWhatItsCensusCounts) {
   const Registry& registry = component_registry();
   const std::string output = "/tmp/gpmppi_endpoints_test_" + std::to_string(getpid()) + ".mcap";
   // A remap must move the declared endpoint with it.
@@ -62,11 +63,12 @@ TEST(Endpoints, EveryComponentMakesOnlyTheEndpointsItDeclares) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       container.stop();
     }
-    const Endpoints want = resolve(f->endpoints, entry.remap, f->topics);
+    const Endpoints want = f->endpoints(entry.params, entry.remap, "", Mode::kRealtime);
     const Endpoints made = runtime.endpoints();
     EXPECT_FALSE(made.empty());
     for (const Endpoint& e : made) {
-      EXPECT_TRUE(declared(want, e)) << kind_name(e.kind) << " " << e.topic << " is not declared";
+      EXPECT_TRUE(declared(want, e))
+          << kind_name(e.kind) << " " << e.topic << " is not counted by its census";
     }
     // And nothing declared that it does not make (patterns aside).
     for (const Endpoint& d : want) {
@@ -74,7 +76,7 @@ TEST(Endpoints, EveryComponentMakesOnlyTheEndpointsItDeclares) {
       const bool made_it = std::any_of(made.begin(), made.end(), [&](const Endpoint& e) {
         return e.kind == d.kind && e.topic == d.topic;
       });
-      EXPECT_TRUE(made_it) << kind_name(d.kind) << " " << d.topic << " is declared, not made";
+      EXPECT_TRUE(made_it) << kind_name(d.kind) << " " << d.topic << " is counted, not made";
     }
   }
   std::filesystem::remove(output);

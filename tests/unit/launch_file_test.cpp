@@ -23,10 +23,6 @@ class Probe : public Component {
     }
   };
   static ComponentPtr make(Context&, const Params&) { return make_component<Probe>(); }
-  static const Endpoints& endpoints() {
-    static const Endpoints e;
-    return e;
-  }
   void start() override {}
   void stop() override {}
 };

@@ -21,17 +21,6 @@ std::string topic_name(const std::map<std::string, std::string>& remap, const st
   throw std::invalid_argument("no topic " + key + " to name");
 }
 
-Endpoints resolve(const Endpoints& endpoints, const std::map<std::string, std::string>& remap,
-                  const TopicKeys& topics) {
-  Endpoints out;
-  for (const Endpoint& e : endpoints) {
-    const bool is_key = std::any_of(topics.begin(), topics.end(),
-                                    [&](const auto& t) { return t.first == e.topic; });
-    out.push_back({e.kind, is_key ? topic_name(remap, e.topic, topics) : e.topic});
-  }
-  return out;
-}
-
 const char* to_string(Mode mode) { return mode == Mode::kLockstep ? "lockstep" : "realtime"; }
 
 }  // namespace gpmppi::runtime

@@ -48,10 +48,6 @@ struct Context {
 
 using Endpoints = std::vector<Endpoint>;
 
-/// The DDS names (or patterns) of endpoints under remap.
-Endpoints resolve(const Endpoints& endpoints, const std::map<std::string, std::string>& remap,
-                  const TopicKeys& topics);
-
 /// Thrown by a component's constructor when its configuration cannot be used (a missing world
 /// file, say): the launcher reports it and exits with status 2, and does not restart the process.
 class ConfigError : public std::runtime_error {

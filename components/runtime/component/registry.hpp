@@ -26,8 +26,12 @@ struct ComponentFactory {
   std::function<std::string()> defaults;
   /// The topics a launch file may remap (C::topics(); none when C has no such function).
   TopicKeys topics;
-  /// What it publishes and subscribes to (C::endpoints()).
-  Endpoints endpoints;
+  /// The topics it publishes and subscribes to with these params (which passed check()) under
+  /// this remap, as DDS names: the readers and writers it makes, counted on a census runtime
+  /// (the DDS-Security grants, docs/security.md). Throws ConfigError as building it does.
+  std::function<Endpoints(const YAML::Node& params, const std::map<std::string, std::string>& remap,
+                          const std::string& base_dir, Mode mode)>
+      endpoints;
 };
 
 class Registry {
@@ -36,8 +40,8 @@ class Registry {
   /// C::Params&) builds one, not started; C::Params has visit() and validate(), and may have
   /// check_files(base_dir): what is wrong with the files it names (a world that does not load), so
   /// that a launch refuses them before anything starts. C may have a static topics(): the topic
-  /// keys its launch entry may remap. C has a static endpoints(): the topics it publishes and
-  /// subscribes to (DDS-Security permissions, docs/security.md).
+  /// keys its launch entry may remap. Its topics are its readers and writers, declared nowhere
+  /// else: ComponentFactory::endpoints builds it on a census runtime and counts them.
   template <class C>
   void add(const std::string& type, std::string summary) {
     using P = typename C::Params;
@@ -60,7 +64,14 @@ class Registry {
       return C::make(context, params);
     };
     if constexpr (requires { C::topics(); }) f.topics = C::topics();
-    f.endpoints = C::endpoints();
+    f.endpoints = [create = f.create](const YAML::Node& node,
+                                      const std::map<std::string, std::string>& remap,
+                                      const std::string& base_dir, Mode mode) {
+      Runtime census{Runtime::Census{}};
+      Context context{census, mode, "census", base_dir, remap};
+      create(context, node);  // built, counted, deleted unstarted
+      return census.endpoints();
+    };
     f.defaults = [] {
       P params;
       ParamPrinter printer;

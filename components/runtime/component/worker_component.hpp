@@ -19,12 +19,14 @@ class WorkerComponent : public Component {
  public:
   /// Runs run() on the worker thread.
   void start() final {
+    started_ = true;
     worker_.start([this] { run(); });
   }
-  /// Cancels the loop's waits, joins the thread, then calls stopped(); safe to call twice.
+  /// Cancels the loop's waits, joins the thread, then calls stopped() if it had started (a census
+  /// builds components it never starts); safe to call twice.
   void stop() final {
     worker_.stop();
-    stopped();
+    if (started_) stopped();
   }
 
  protected:
@@ -61,6 +63,7 @@ class WorkerComponent : public Component {
   Worker worker_;
 
  private:
+  bool started_ = false;
   std::optional<Report> report_;
 };
 

@@ -42,6 +42,8 @@ class Reader {
   Reader(Runtime& runtime, const TopicSpec<T>& topic, std::function<void()> on_data = {},
          int history = 0)
       : runtime_(runtime), listener_(std::move(on_data), std::string(topic.name)) {
+    runtime.note_endpoint(Endpoint::kSubscribe, std::string(topic.name));
+    if (runtime.census()) return;
     auto& dds_topic = runtime.topic(std::string(topic.name), make_type_support<T>());
     reader_ = runtime.subscriber().create_datareader(
         &dds_topic, reader_qos(topic.qos, runtime.options().data_sharing, history), &listener_);
@@ -49,9 +51,9 @@ class Reader {
       throw std::runtime_error("cannot create a reader on " + std::string(topic.name) +
                                runtime.why_refused());
     }
-    runtime.note_endpoint(Endpoint::kSubscribe, std::string(topic.name));
   }
   ~Reader() {
+    if (reader_ == nullptr) return;  // a census's
     reader_->set_listener(nullptr);
     runtime_.subscriber().delete_datareader(reader_);
   }

@@ -229,6 +229,8 @@ std::string find_running_stack(const RuntimeOptions& probe,
   return found;
 }
 
+Runtime::Runtime(Census) {}
+
 Runtime::~Runtime() {
   if (participant_ == nullptr) return;
   participant_->delete_contained_entities();

@@ -25,10 +25,9 @@ class TypeSupport;
 
 namespace gpmppi::runtime {
 
-/// A topic a component publishes or subscribes to, as its static endpoints() lists them: what
-/// the DDS-Security permissions of its process grant (docs/security.md). topic is a key of the
-/// component's topics() (so a remap follows it), else a DDS topic name or an fnmatch pattern of
-/// names ("rt/gpmppi/odom", "rt/*"), as permissions files take them.
+/// A topic a reader or writer is made on (Runtime::endpoints): what the DDS-Security permissions
+/// of its process grant (docs/security.md). topic is a DDS topic name, or, in a grant, an fnmatch
+/// pattern of names ("rt/*"), as permissions files take them.
 struct Endpoint {
   enum Kind { kPublish, kSubscribe } kind;
   std::string topic;
@@ -45,17 +44,6 @@ bool poll_until(Pred pred, std::chrono::milliseconds timeout) {
   return true;
 }
 
-/// endpoints() lists read as what they say: {publishes(topics::kPlan), subscribes("cmd_vel")}.
-template <class Spec>
-Endpoint publishes(const Spec& spec) {
-  return {Endpoint::kPublish, std::string(spec.name)};
-}
-inline Endpoint publishes(const char* key) { return {Endpoint::kPublish, key}; }
-template <class Spec>
-Endpoint subscribes(const Spec& spec) {
-  return {Endpoint::kSubscribe, std::string(spec.name)};
-}
-inline Endpoint subscribes(const char* key) { return {Endpoint::kSubscribe, key}; }
 /// Which network a participant uses.
 enum class Transport {
   kRos2,      ///< as a ROS 2 node: ROS_AUTOMATIC_DISCOVERY_RANGE and friends (ros2_discovery.hpp)
@@ -113,6 +101,11 @@ extern std::atomic<std::uint64_t> deserialized;
 class Runtime {
  public:
   explicit Runtime(RuntimeOptions options);
+  /// A runtime without a participant, on which readers and writers are only counted: what a
+  /// component built on it makes is its endpoints (docs/design.md, Components).
+  struct Census {};
+  explicit Runtime(Census);
+  bool census() const { return participant_ == nullptr; }
   ~Runtime();
   Runtime(const Runtime&) = delete;
   Runtime& operator=(const Runtime&) = delete;
@@ -126,10 +119,9 @@ class Runtime {
   eprosima::fastdds::dds::Topic& topic(const std::string& name,
                                        const eprosima::fastdds::dds::TypeSupport& type);
 
-  /// Called by every Reader and Writer made on this participant; endpoints() lists them, so that
-  /// a test can hold the components' endpoints() to what they make.
   /// Why a reader or writer may have been refused, for its error message: "" without security.
   std::string why_refused() const;
+  /// Called by every Reader and Writer made on this runtime; endpoints() lists them, in order.
   void note_endpoint(Endpoint::Kind kind, const std::string& topic);
   std::vector<Endpoint> endpoints() const;
 

@@ -13,6 +13,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -31,6 +32,8 @@ class Writer {
   /// Throws std::runtime_error when the writer cannot be created.
   Writer(Runtime& runtime, const TopicSpec<T>& topic)
       : runtime_(runtime), name_(std::string(topic.name)), listener_(name_) {
+    runtime.note_endpoint(Endpoint::kPublish, name_);
+    if (runtime.census()) return;
     auto& dds_topic = runtime.topic(std::string(topic.name), make_type_support<T>());
     writer_ = runtime.publisher().create_datawriter(
         &dds_topic, writer_qos(topic.qos, runtime.options().data_sharing), &listener_);
@@ -38,9 +41,9 @@ class Writer {
       throw std::runtime_error("cannot create a writer on " + std::string(topic.name) +
                                runtime.why_refused());
     }
-    runtime.note_endpoint(Endpoint::kPublish, name_);
   }
   ~Writer() {
+    if (writer_ == nullptr) return;  // a census's
     writer_->set_listener(nullptr);
     runtime_.publisher().delete_datawriter(writer_);
     for (auto* w : retired_) runtime_.publisher().delete_datawriter(w);
@@ -182,6 +185,27 @@ class Writer {
   std::uint64_t remade_ = 0;
   std::vector<eprosima::fastdds::dds::DataWriter*> retired_;
   std::chrono::steady_clock::time_point refusal_logged_{};
+};
+
+/// A writer its component makes later, on its own thread (the lockstep start, docs/design.md),
+/// declared where the component is built, so that a census counts it there. used: false for a
+/// writer the component's params leave out.
+template <class T>
+class LaterWriter {
+ public:
+  LaterWriter(Runtime& runtime, const TopicSpec<T>& topic, bool used = true)
+      : runtime_(runtime), topic_(topic) {
+    if (used && runtime.census())
+      runtime.note_endpoint(Endpoint::kPublish, std::string(topic.name));
+  }
+  Writer<T>& make() { return writer_.emplace(runtime_, topic_); }
+  explicit operator bool() const { return writer_.has_value(); }
+  Writer<T>* operator->() { return &*writer_; }
+
+ private:
+  Runtime& runtime_;
+  TopicSpec<T> topic_;
+  std::optional<Writer<T>> writer_;
 };
 
 }  // namespace gpmppi::runtime

@@ -1,5 +1,6 @@
 #include "runtime/launch/keystore.hpp"
 
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -19,12 +20,13 @@ std::vector<Grant> grants_of(const std::vector<LaunchFile>& files, const Registr
     (e.kind == Endpoint::kPublish ? publish : subscribe).insert(e.topic);
   };
   for (const LaunchFile& file : files) {
+    const std::string base_dir = std::filesystem::path(file.path).parent_path().string();
     for (const ProcessEntry& process : file.processes) {
       by_enclave[enclave_of_process(process.name)];
       for (const ComponentEntry& c : process.components) {
         const ComponentFactory* f = registry.find(c.type);
         if (f == nullptr) continue;  // a loaded launch file names known types only
-        for (const Endpoint& e : resolve(f->endpoints, c.remap, f->topics)) {
+        for (const Endpoint& e : f->endpoints(c.params, c.remap, base_dir, file.mode)) {
           grant(enclave_of_process(process.name), e);
           grant(kComposedEnclave, e);
         }
