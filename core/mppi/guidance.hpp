@@ -41,13 +41,12 @@ struct GuidanceParams {
   /// The subgoal steered to is kept while its frontier is still a candidate (one within
   /// subgoal_reached of where it was; a frontier moves with the robot) whose cost is within
   /// subgoal_margin of the best one's, and the robot is not within subgoal_reached of it (0: the
-  /// best every cycle, as the paper): frontiers of about the same cost, each best in turn as the
-  /// robot moves, turned it back and forth (MU2 SM seed 18 circled in the pillar pocket).
+  /// best every cycle, as the paper): frontiers of about the same cost must not take turns
+  /// (docs/paper.md, What gpmppi does differently by default).
   double subgoal_margin = 5;     ///< [J_gp: 5 is 1 m nearer the goal at k_dst = 5]
   double subgoal_reached = 1.5;  ///< [m]
   /// A candidate within visited_radius of where the robot has been costs visited_cost more
-  /// (0: J_gp alone, as the paper): a frontier back where the robot came from would lead it
-  /// round the same loop again (MU2's pillar pocket) [J_gp].
+  /// (0: J_gp alone, as the paper), so that it does not go round the same loop again [J_gp].
   double visited_cost = 25;
   double visited_radius = 1.0;  ///< [m]
   /// RM engages on mu_u only after a cycle toward the goal (false: after any cycle, the paper,

@@ -41,33 +41,23 @@ struct MppiParams {
 
   // Beyond the paper (docs/paper.md; the preset "paper" turns them off):
   /// A rollout whose footprint touches a lethal cell within this time [s] stops there and pays
-  /// crash_cost for that step and every later one, as a robot's run ends at a crash: a plan may
-  /// not go through a wall it is about to meet. 0: the paper's cost (a rollout goes on through
-  /// the wall and pays only for the steps inside it), which is also how later touches pay: a
-  /// crash seconds ahead will be planned again, and pricing it as final makes the robot stand
-  /// still in a forest. A rollout that starts in contact is free to leave: only a touch after a
-  /// free step stops it.
+  /// crash_cost for that step and every later one, so that no plan goes through a wall it is
+  /// about to meet; later touches pay as in the paper (0), since they will be planned again. Only
+  /// a touch after a free step stops a rollout: one that starts in contact may leave.
   double crash_stop_time = 2.0;
   /// Motion primitives: 17 * primitive_speeds rollouts after rollout 0 hold a fixed speed
   /// (0, 1/n, … (n-1)/n of max_linear) until they have covered the distance to the target, then
   /// stop; they turn at one of 17 rates over -max..max angular for primitive_turn_time, then drive
-  /// straight. (One that held its speed past a target in front of a trunk lost to standing still.)
-  /// The sampled noise (std 0.15 m/s, 0.17 rad/s per step) moves a rollout's heading by about 0.03
-  /// rad in a second: alone it can neither brake before a wall seen late nor find the turn around a
-  /// corner. The primitives can, and when every other rollout crashes one of them (at worst
-  /// standing still) wins instead of an average of crashes.
+  /// straight. The noise alone turns a rollout by some 0.03 rad a second, too little to brake
+  /// before a wall seen late or to find a corner's turn (docs/paper.md).
   int primitive_speeds = 3;
   /// 17 more primitives turn in place at one of the 17 rates for primitive_turn_time, then drive
   /// at max_linear / primitive_speeds: between a wall ahead and one beside, every primitive that
   /// turns while it drives touched one, and standing still won for 30 s.
   bool primitive_pivots = true;
   /// A footprint point on a cell whose cost (costmap_2d's units: 254 lethal, 253 inscribed) is
-  /// at least crash_level is a crash. The paper counts any cell > 0 (1; its costmap inflates no
-  /// further than the inscribed radius). 254 counts only lethal cells, the obstacles themselves, as
-  /// the episode judges a collision (a footprint point inside an obstacle); the inscribed band
-  /// then pays proximity. With 253 a point on that 0.22 m band was a crash too, and two
-  /// centimetres of pose decided from cycle to cycle whether the gap beside a pillar could be
-  /// driven through (MU1 RM seed 3).
+  /// at least crash_level is a crash: 254, only the obstacles, as the episode judges a collision;
+  /// the inscribed band then pays proximity (the paper: 1, any cell > 0; docs/paper.md says why).
   double crash_level = 254;
   /// The rollouts' square is the footprint grown on every side by footprint_padding (nav2's
   /// footprint_padding) plus padding_per_speed times the step's |v|: what the robot drives departs
