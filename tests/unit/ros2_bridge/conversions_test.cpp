@@ -149,6 +149,17 @@ TEST(Ros2Conversions, CostsTranslateAsCostmap2dDoes) {
   EXPECT_EQ(occupancy_value(255), -1);
 }
 
+// A recorded grid (docs/ros2.md, Recordings) gives back a cost that translates to the same value,
+// and exactly the costs that have their own: free, inscribed, lethal, unknown.
+TEST(Ros2Conversions, AnOccupancyValueGivesBackACostOfItsOwn) {
+  for (int v = -1; v <= 100; ++v) {
+    EXPECT_EQ(occupancy_value(cost_of_occupancy(static_cast<std::int8_t>(v))), v) << v;
+  }
+  for (const int cost : {0, 253, 254, 255}) {
+    EXPECT_EQ(cost_of_occupancy(occupancy_value(static_cast<std::uint8_t>(cost))), cost);
+  }
+}
+
 TEST(Ros2Conversions, TheGridKeepsTheCostmapsGeometryAndOrder) {
   gpmppi_msgs::msg::Costmap c;
   c.stamp().sec(12);
