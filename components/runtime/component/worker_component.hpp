@@ -1,7 +1,7 @@
 #pragma once
 // The one shape of a component that works on a thread of its own, in realtime or lockstep
 // (docs/design.md, Components): the derived class builds its readers and writers, and keeps its
-// loop in run(); this base starts and stops the thread.
+// loop in run(); this base starts and stops the thread, and paces its diagnostics.
 
 #include <optional>
 #include <string>
@@ -37,7 +37,7 @@ class WorkerComponent : public Component {
   Report& report() { return *report_; }
   /// The loop: returns once a wait of worker_ returns false (stop()).
   virtual void run() = 0;
-  /// What the component writes or closes once its thread has ended (every stop()).
+  /// What the component writes or closes once its thread has ended (every stop() after start()).
   virtual void stopped() {}
   bool lockstep() const { return mode_ == Mode::kLockstep; }
   /// Realtime pacing: moves next on by period and waits for it, calling drain() at each wake-up
