@@ -20,9 +20,14 @@ struct Player::Outlet {
   virtual ~Outlet() = default;
   /// Deserializes the recorded bytes into a loaned sample and publishes it.
   virtual bool publish(const mcap::MessageView& m) = 0;
+  /// A /tf message of the recording, seen before what it places (the cloud's outlet keeps its
+  /// sensor poses from them).
+  virtual void sees_tf(const mcap::MessageView&) {}
 };
 
 namespace {
+
+constexpr const char* kTf = "/tf";
 
 template <class T>
 struct TypedOutlet : Player::Outlet {
@@ -37,18 +42,14 @@ struct TypedOutlet : Player::Outlet {
 };
 
 // The stack's cloud from its recorded form (record_types.hpp): the PointCloud2 and the sensor's
-// pose that /tf holds at its stamp; numbered in the order played.
+// pose that /tf holds at its stamp, written just before it; numbered in the order played.
 struct CloudOutlet : Player::Outlet {
-  CloudOutlet(rt::Runtime& runtime, mcap::Reader& file) : writer(runtime, rt::topics::kPoints) {
-    mcap::ReadOptions tf;
-    tf.topics = {"/tf"};
-    tf2_msgs::msg::TFMessage transforms;
-    file.read(tf, [&](const mcap::Channel&, const mcap::MessageView& m) {
-      if (!rt::from_cdr(m.data, m.size, transforms, payload)) return;
-      for (const auto& t : transforms.transforms()) {
-        if (t.child_frame_id() == kSensorFrame) poses[rt::to_ns(t.header().stamp())] = t;
-      }
-    });
+  explicit CloudOutlet(rt::Runtime& runtime) : writer(runtime, rt::topics::kPoints) {}
+  void sees_tf(const mcap::MessageView& m) override {
+    if (!rt::from_cdr(m.data, m.size, transforms, payload)) return;
+    for (const auto& t : transforms.transforms()) {
+      if (t.child_frame_id() == kSensorFrame) poses[rt::to_ns(t.header().stamp())] = t;
+    }
   }
   bool publish(const mcap::MessageView& m) override {
     if (!rt::from_cdr(m.data, m.size, points, payload)) return false;
@@ -63,6 +64,7 @@ struct CloudOutlet : Player::Outlet {
   }
   rt::Writer<gpmppi_msgs::msg::PointCloud> writer;
   std::map<std::int64_t, geometry_msgs::msg::TransformStamped> poses;  // by stamp [ns]
+  tf2_msgs::msg::TFMessage transforms;
   sensor_msgs::msg::PointCloud2 points;
   std::uint32_t seq = 0;
   eprosima::fastrtps::rtps::SerializedPayload_t payload;
@@ -81,7 +83,8 @@ Player::Player(rt::Runtime& runtime, const std::string& file, std::vector<std::s
       continue;
     }
     if (ch.topic == rt::ros_name(rt::topics::kPoints.name) && is_ros2msg(ch)) {
-      outlets_.emplace_back(ch.topic, std::make_unique<CloudOutlet>(runtime, *reader_));
+      outlets_.emplace_back(ch.topic, std::make_unique<CloudOutlet>(runtime));
+      tf_reader_ = outlets_.back().second.get();
       continue;
     }
     // The recording's other ROS 2 types are drawings or outputs of the stack: the stack's
@@ -116,6 +119,7 @@ std::uint64_t Player::play(
   mcap::ReadOptions o;
   o.start = start;
   reader_->read(o, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
+    if (tf_reader_ != nullptr && ch.topic == kTf) return tf_reader_->sees_tf(m);
     Outlet* out = stop ? nullptr : outlet(ch.topic);
     if (out == nullptr) return;
     if (!pace(ch, m)) {
@@ -148,6 +152,7 @@ std::uint64_t Player::play_lockstep(std::chrono::duration<double> deadline,
   std::string goal;
   mcap::MessageView goal_view;
   reader_->read({}, [&](const mcap::Channel& ch, const mcap::MessageView& m) {
+    if (tf_reader_ != nullptr && ch.topic == kTf) return tf_reader_->sees_tf(m);
     if (ch.topic == goal_topic && goal.empty()) {
       goal.assign(reinterpret_cast<const char*>(m.data), m.size);
       goal_view = m;

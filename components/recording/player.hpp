@@ -49,6 +49,7 @@ class Player {
   std::unique_ptr<mcap::Reader> reader_;
   std::vector<std::string> unknown_;
   std::vector<std::pair<std::string, std::unique_ptr<Outlet>>> outlets_;  // by MCAP topic
+  Outlet* tf_reader_ = nullptr;  // the one that sees /tf (the cloud's), if any
   runtime::Log log_{"play"};
   Outlet* outlet(const std::string& topic);
 };

@@ -42,8 +42,6 @@ const char* qos_name(rt::QosProfile q) {
   return "?";
 }
 
-std::uint64_t now_ns() { return static_cast<std::uint64_t>(rt::wall_ns()); }
-
 template <class T>
 std::uint64_t stamp_ns(const T& m, std::uint64_t otherwise) {
   if constexpr (requires { m.stamp().sec(); }) {
@@ -112,7 +110,7 @@ struct RecorderComponent::Impl {
         : reader(runtime, spec, std::move(wake), kHistory) {}
     void drain(Impl& impl) override {
       reader.take([&](const T& m, const rt::SampleMeta&) {
-        const std::uint64_t received = now_ns();
+        const auto received = static_cast<std::uint64_t>(rt::wall_ns());
         impl.record(*this, m, received, stamp_ns(m, received));
       });
     }

@@ -173,7 +173,7 @@ void Sim::run() {
       // A stop ends the wait; the loop's condition then ends the run.
       pace(next_tick, std::chrono::nanoseconds(period_ns), log, "ticks", [&] { drain(t); });
     }
-    report().stats.cycles = k + 1;
+    report().stats.cycles = ticks;
     report().stats.rejected = rejected;
     report().tick(stamp_ns);
     if ((k + 1) % ticks_per_second == 0) show_progress(t, state);

@@ -366,11 +366,15 @@ struct PlanTick {
   float mean_speed;
 };
 
+// The sim's tick [s], from the trajectory's first two.
+double tick_period(const Trajectory& trajectory) {
+  return trajectory.size() > 1 ? trajectory[1][0] - trajectory[0][0] : 1 / 30.0;
+}
+
 void place_plans(const std::vector<PlanTick>& plan_ticks, TrialResult& r) {
   r.mode.assign(r.trajectory.size(), 0);
   r.mean_speed_plan.assign(r.trajectory.size(), 0.f);
-  const double period =
-      r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
+  const double period = tick_period(r.trajectory);
   for (const PlanTick& tick : plan_ticks) {
     const auto k = static_cast<std::size_t>(std::llround(tick.t / period));
     if (k < r.mode.size()) {
@@ -427,8 +431,7 @@ TrialResult score(const Trial& trial) {
   // The plans of the ticks before the last two. The last tick's is made after the episode ended,
   // and the one before it is published after its command, on which the sim steps to the end:
   // whether the recorder, stopped then, still has either depends on the machine's load.
-  const double period =
-      r.trajectory.size() > 1 ? r.trajectory[1][0] - r.trajectory[0][0] : 1 / 30.0;
+  const double period = tick_period(r.trajectory);
   const long long last_counted = std::llround(r.time / period) - 2;
   std::size_t plans = 0, guided = 0;
   for (const PlanTick& tick : plan_ticks) {

@@ -55,15 +55,18 @@ bool params_ok(const std::vector<Trial>& trials, const std::string& label);
 /// The launch file (lockstep) of a trial; paths in it are absolute or relative to base_dir.
 std::string launch_yaml(const Trial& trial, const std::string& launch_dir);
 
+/// t, x, y, yaw, v, omega per odometry message of a recording (a tick), in its order.
+using Trajectory = std::vector<std::array<double, 6>>;
+
 struct TrialResult {
   /// How the episode ended, from its Episode message; none when the trial could not be scored.
   std::optional<sim::Outcome> outcome;
   double distance = 0, time = 0, mean_speed = 0;  ///< [m], [s], [m/s]
   double a_gp = 0;                                ///< control steps steered by a GP subgoal [%]
-  std::vector<std::array<double, 6>> trajectory;  ///< t, x, y, yaw, v, omega per tick
-  std::vector<int> mode;                          ///< per tick: 0 goal, 1 SM, 2 RM
-  std::vector<float> mean_speed_plan;             ///< per tick: mu_u
-  std::vector<std::array<double, 2>> subgoals;    ///< every FRONTIER subgoal
+  Trajectory trajectory;
+  std::vector<int> mode;                        ///< per tick: 0 goal, 1 SM, 2 RM
+  std::vector<float> mean_speed_plan;           ///< per tick: mu_u
+  std::vector<std::array<double, 2>> subgoals;  ///< every FRONTIER subgoal
   /// What the planner saw and did last (a failure's picture), from the MCAP.
   struct LastCycle {
     double time = 0;  ///< of the last plan [s]
@@ -103,8 +106,6 @@ int write_mission_launch_files(const std::string& launch_dir);
 /// Reads a finished trial's MCAP; throws std::runtime_error when it is missing or malformed.
 TrialResult score(const Trial& trial);
 
-/// t, x, y, yaw, v, omega per odometry message of a recording, in its order.
-using Trajectory = std::vector<std::array<double, 6>>;
 Trajectory read_trajectory(const std::string& mcap_file);
 /// The trajectory as CSV (t,x,y,yaw,v,omega): 9 significant digits give the odometry's floats
 /// back exactly. Throws std::runtime_error when the file cannot be written.
