@@ -13,6 +13,7 @@ add_executable(gpmppi
   bench/bench_costmap.cpp
   bench/bench_dds.cpp
   bench/bench_lidar.cpp
+  bench/bench_merge.cpp
   bench/bench_mcap.cpp
   bench/bench_mppi.cpp
   bench/bench_realtime.cpp
@@ -20,6 +21,8 @@ add_executable(gpmppi
   bench/bench_sgp.cpp
   bench/bench_table1.cpp
   bench/bench_worlds.cpp
+  bench/campaign.cpp
+  missions/domain_lease.cpp
   missions/missions.cpp)
 target_link_libraries(gpmppi PRIVATE gpmppi::components gpmppi::render gpmppi::mppi gpmppi::costmap gpmppi::perception gpmppi::mcap nlohmann_json::nlohmann_json CLI11::CLI11 gpmppi::flags)
 target_include_directories(gpmppi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

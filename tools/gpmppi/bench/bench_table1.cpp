@@ -208,14 +208,36 @@ void draw_trajectories(const Table1Options& o, const Mission& mission,
 
 }  // namespace
 
+nlohmann::json to_json(const Table1Options& o) {
+  return {{"trials", o.trials},          {"first_seed", o.first_seed},
+          {"missions", o.missions},      {"controllers", o.controllers},
+          {"planner", o.planner_params}, {"costmap", o.costmap_params}};
+}
+
+Table1Options table1_options_from_json(const nlohmann::json& j) {
+  Table1Options o;
+  o.trials = j.at("trials");
+  o.first_seed = j.at("first_seed");
+  o.missions = j.at("missions").get<std::vector<std::string>>();
+  o.controllers = j.at("controllers").get<std::vector<std::string>>();
+  o.planner_params = j.at("planner");
+  o.costmap_params = j.at("costmap");
+  return o;
+}
+
 int bench_table1(const Table1Options& o, const std::string& launch_dir) {
   const std::string out = o.output.empty() ? launch_dir + "../out/table1" : o.output;
   fs::create_directories(out);
   const std::vector<Trial> trials = table1_trials(o, out);
   if (!params_ok(trials, "table1")) return 2;
-  if (!o.score_only && !run_trials(trials, o.jobs, "table1", launch_dir)) {
+  const std::vector<Trial> mine = trials_of(trials, o.shard);
+  if (!o.score_only && !run_trials(mine, o.jobs, "table1", launch_dir)) {
     std::cerr << "gpmppi bench table1: interrupted\n";
     return 130;
+  }
+  if (!o.shard.whole()) {
+    write_shard_file(out, "table1", to_json(o), o.shard, mine.size());
+    return 0;
   }
 
   std::vector<TrialResult> results(trials.size());
@@ -282,6 +304,7 @@ const bool kBenchTable1 = register_command("bench", "table1", [](CLI::App& bench
                   "inflation_radius: 0.22\"");
   cmd->add_flag("--score-only", o->score_only,
                 "score the trials already in the folder, run nothing");
+  add_shard_option(cmd, o->shard);
   return Command{cmd, [o] { return bench_table1(*o, launch_dir()); }};
 });
 }  // namespace

@@ -3,9 +3,11 @@
 // composed lockstep launch (a child process, --jobs at a time, seeds differing per trial); then
 // per-trial CSV, the table in the paper's layout beside the paper's numbers, and pictures.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "bench/campaign.hpp"
 #include "missions/missions.hpp"
 
 namespace gpmppi::tools {
@@ -20,7 +22,12 @@ struct Table1Options {
   bool score_only = false;     ///< score the trials already in the folder, run nothing
   std::string planner_params;  ///< extra planner params for every trial, "key: value, ..."
   std::string costmap_params;  ///< extra costmap params for every trial
+  Shard shard;                 ///< run only this shard of the trials (bench/campaign.hpp)
 };
+
+/// The campaign's options (what every shard shares), and back.
+nlohmann::json to_json(const Table1Options& options);
+Table1Options table1_options_from_json(const nlohmann::json& j);
 
 int bench_table1(const Table1Options& options, const std::string& launch_dir);
 

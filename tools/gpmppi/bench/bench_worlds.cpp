@@ -211,6 +211,28 @@ std::string worlds_table(const WorldsOptions& o, const Tallies& tally, std::size
 
 }  // namespace
 
+nlohmann::json to_json(const WorldsOptions& o) {
+  return {{"kind", o.kind},
+          {"worlds", o.worlds},
+          {"first_seed", o.first_seed},
+          {"only", o.only},
+          {"controllers", o.controllers},
+          {"planner", o.planner_params},
+          {"costmap", o.costmap_params}};
+}
+
+WorldsOptions worlds_options_from_json(const nlohmann::json& j) {
+  WorldsOptions o;
+  o.kind = j.at("kind");
+  o.worlds = j.at("worlds");
+  o.first_seed = j.at("first_seed");
+  o.only = j.at("only").get<std::vector<int>>();
+  o.controllers = j.at("controllers").get<std::vector<std::string>>();
+  o.planner_params = j.at("planner");
+  o.costmap_params = j.at("costmap");
+  return o;
+}
+
 int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
   const std::string out = o.output.empty() ? launch_dir + "../out/worlds" : o.output;
   fs::create_directories(out);
@@ -223,9 +245,14 @@ int bench_worlds(const WorldsOptions& o, const std::string& launch_dir) {
     return 2;
   }
   if (!params_ok(trials, "worlds")) return 2;
-  if (!run_trials(trials, o.jobs, "worlds", launch_dir)) {
+  const std::vector<Trial> mine = trials_of(trials, o.shard);
+  if (!o.score_only && !run_trials(mine, o.jobs, "worlds", launch_dir)) {
     std::cerr << "gpmppi bench worlds: interrupted\n";
     return 130;
+  }
+  if (!o.shard.whole()) {
+    write_shard_file(out, "worlds", to_json(o), o.shard, mine.size());
+    return 0;
   }
   std::vector<std::string> failures, failures_close;
   const Tallies tally = score_trials(trials, worlds, out, launch_dir, failures, failures_close);
@@ -263,6 +290,9 @@ const bool kBenchWorlds = register_command("bench", "worlds", [](CLI::App& bench
                   "extra planner params for every trial, as bench table1 takes them");
   cmd->add_option("--costmap", o->costmap_params,
                   "extra costmap params for every trial, as bench table1 takes them");
+  cmd->add_flag("--score-only", o->score_only,
+                "score the trials already in the folder, run nothing");
+  add_shard_option(cmd, o->shard);
   return Command{cmd, [o] { return bench_worlds(*o, launch_dir()); }};
 });
 }  // namespace

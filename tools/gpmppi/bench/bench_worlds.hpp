@@ -6,8 +6,11 @@
 // trial per world and controller; the success rate, the time score, and pictures of every
 // failure.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "bench/campaign.hpp"
 
 namespace gpmppi::tools {
 
@@ -22,7 +25,13 @@ struct WorldsOptions {
   std::string output;          ///< folder (default out/worlds beside launch_cfg)
   std::string planner_params;  ///< extra planner params for every trial, "key: value, ..."
   std::string costmap_params;  ///< extra costmap params for every trial
+  bool score_only = false;     ///< score the trials already in the folder, run nothing
+  Shard shard;                 ///< run only this shard of the trials (bench/campaign.hpp)
 };
+
+/// The campaign's options (what every shard shares), and back.
+nlohmann::json to_json(const WorldsOptions& options);
+WorldsOptions worlds_options_from_json(const nlohmann::json& j);
 
 int bench_worlds(const WorldsOptions& options, const std::string& launch_dir);
 

@@ -22,6 +22,7 @@
 #include "command.hpp"
 #include "mcap/reader.hpp"
 #include "message_text.hpp"
+#include "missions/domain_lease.hpp"
 #include "mppi/guidance.hpp"
 #include "mppi/kernels.hpp"
 #include "planner/planner_component.hpp"
@@ -199,11 +200,11 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
 }
 
 int spawn_launch(const std::string& yaml, int domain, const std::string& log,
-                 const std::vector<std::string>& extra) {
+                 const std::vector<std::string>& extra, bool composed) {
   // A trial is a self-contained simulation: its discovery stays on this host.
-  std::vector<std::string> args{"gpmppi",      "launch",   yaml,
-                                "--composed",  "--domain", std::to_string(domain),
+  std::vector<std::string> args{"gpmppi",      "launch",  yaml, "--domain", std::to_string(domain),
                                 "--transport", "loopback"};
+  if (composed) args.push_back("--composed");
   args.insert(args.end(), extra.begin(), extra.end());
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -223,11 +224,9 @@ bool run_trials(const std::vector<Trial>& trials, int jobs, const std::string& l
                 const std::string& launch_dir) {
   struct Running {
     pid_t pid = -1;
-    int slot = 0;  // its domain is 200 + slot
+    DomainLease domain;
   };
   std::vector<Running> running;
-  std::vector<int> free_slots;
-  for (int s = jobs - 1; s >= 0; --s) free_slots.push_back(s);
   std::size_t next = 0, done = 0;
   const auto t0 = std::chrono::steady_clock::now();
   auto progress = [&] {
@@ -240,14 +239,15 @@ bool run_trials(const std::vector<Trial>& trials, int jobs, const std::string& l
   bool interrupted = false;
   progress();
   while (done < trials.size() && !interrupted) {
-    while (next < trials.size() && !free_slots.empty()) {
-      const int slot = free_slots.back();
-      free_slots.pop_back();
+    while (next < trials.size() && running.size() < static_cast<std::size_t>(jobs)) {
+      std::optional<DomainLease> domain = DomainLease::take();
+      if (!domain) break;  // other benches hold every domain: wait for one of ours or theirs
       const Trial& t = trials[next];
       const std::string yaml = t.output + ".yaml";
       std::ofstream(yaml) << launch_yaml(t, launch_dir);
       std::filesystem::remove(t.output + ".mcap");
-      running.push_back({spawn_launch(yaml, 200 + slot, t.output + ".log"), slot});
+      const pid_t pid = spawn_launch(yaml, domain->id(), t.output + ".log");
+      running.push_back({pid, std::move(*domain)});
       ++next;
     }
     const int sig = wait_signal(std::chrono::steady_clock::now() + std::chrono::milliseconds(200));
@@ -258,7 +258,6 @@ bool run_trials(const std::vector<Trial>& trials, int jobs, const std::string& l
         ++it;
         continue;
       }
-      free_slots.push_back(it->slot);
       ++done;
       progress();
       it = running.erase(it);

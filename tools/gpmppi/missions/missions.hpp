@@ -86,13 +86,14 @@ struct TrialResult {
   std::string outcome_name() const { return outcome ? sim::to_string(*outcome) : "failed"; }
 };
 
-/// Starts `gpmppi launch yaml --composed --domain domain [extra…]` as a child of this program,
+/// Starts `gpmppi launch yaml [--composed] --domain domain [extra…]` as a child of this program,
 /// stdout and stderr to log; returns its pid, or -1.
 int spawn_launch(const std::string& yaml, int domain, const std::string& log,
-                 const std::vector<std::string>& extra = {});
+                 const std::vector<std::string>& extra = {}, bool composed = true);
 
-/// Runs the trials, jobs at a time, each a child on its own domain (200 + slot), with a progress
-/// bar labelled label; false when SIGINT or SIGTERM stopped them (the running ones are ended).
+/// Runs the trials, jobs at a time, each a child on a domain it holds (DomainLease), with a
+/// progress bar labelled label; false when SIGINT or SIGTERM stopped them (the running ones are
+/// ended).
 bool run_trials(const std::vector<Trial>& trials, int jobs, const std::string& label,
                 const std::string& launch_dir);
 
