@@ -25,3 +25,8 @@ gpmppi_system_test(two_hosts_test 600 dev_shm gpmppi::runtime)
 gpmppi_system_test(security_test 600 dev_shm gpmppi::runtime)
 gpmppi_system_test(fault_table_test 600 dev_shm gpmppi::runtime)
 gpmppi_system_test(cdr_corpus_test 600 dev_shm gpmppi::runtime)
+# A campaign on a single-node Slurm cluster the test starts (munged, slurmctld, slurmd on loopback).
+add_test(NAME SlurmCampaign.FourArrayTasksMergeIntoTheWholeRunsCsv
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_campaign_test.sh $<TARGET_FILE:gpmppi>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(SlurmCampaign.FourArrayTasksMergeIntoTheWholeRunsCsv PROPERTIES TIMEOUT 900)
