@@ -76,20 +76,26 @@ Recommender::Recommender(const RecommenderParams& params) : params_(params), hyp
   }
 }
 
-bool Recommender::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen::MatrixXd& Z) {
-  out_.iterations = 0;
-  out_.fits = 1;
-  out_.gradients = 0;
-  if (params_.mode == FitMode::kFixed || params_.max_iterations == 0) {
-    return model_.fit(X, y, Z, hyper_);
-  }
-  // Minimise -ELBO over log(var, l0, l1, alpha, s), and Z in full mode.
-  out_.fits = 0;
-  const bool full = params_.mode == FitMode::kFull;
+Recommender::~Recommender() {
+  if (optimising_.valid()) optimising_.wait();
+}
+
+void Recommender::reset() {
+  if (optimising_.valid()) optimising_.get();
+  hyper_ = params_.hyper;
+  inducing_.resize(0, 2);
+  scans_ = 0;
+}
+
+Optimised optimise(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eigen::MatrixXd& Z,
+                   const sgp::Hyper& hyper, bool full, int max_iterations) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Optimised out;
+  sgp::Sgpr model;  // its own: the scans' fits go on beside it
   const Eigen::Index m = Z.rows(), k = 5 + (full ? 2 * m : 0);
   Eigen::VectorXd theta(k);
-  theta << std::log(hyper_.var), std::log(hyper_.lengthscales[0]), std::log(hyper_.lengthscales[1]),
-      std::log(hyper_.alpha), std::log(hyper_.likelihood_variance);
+  theta << std::log(hyper.var), std::log(hyper.lengthscales[0]), std::log(hyper.lengthscales[1]),
+      std::log(hyper.alpha), std::log(hyper.likelihood_variance);
   if (full) {
     for (Eigen::Index i = 0; i < m; ++i) {
       theta[5 + 2 * i] = Z(i, 0);
@@ -97,7 +103,7 @@ bool Recommender::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen:
     }
   }
   auto unpack = [&](const Eigen::VectorXd& t, sgp::Hyper& h, Eigen::MatrixXd& z) {
-    h = hyper_;
+    h = hyper;
     h.var = std::exp(t[0]);
     h.lengthscales = {std::exp(t[1]), std::exp(t[2])};
     h.alpha = std::exp(t[3]);
@@ -115,13 +121,13 @@ bool Recommender::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen:
     unpack(t, h, z);
     if (fitted_at.size() != t.size() || fitted_at != t) {
       fitted_at = t;
-      ++out_.fits;
+      ++out.fits;
       fitted_value =
-          model_.fit(X, y, z, h) ? -model_.elbo() : std::numeric_limits<double>::infinity();
+          model.fit(X, y, z, h) ? -model.elbo() : std::numeric_limits<double>::infinity();
     }
     if (grad == nullptr || !std::isfinite(fitted_value)) return fitted_value;
-    const sgp::Gradient g = model_.gradient();
-    ++out_.gradients;
+    const sgp::Gradient g = model.gradient();
+    ++out.gradients;
     // d(-F)/d(log p) = -p dF/dp.
     grad->resize(k);
     *grad << -h.var * g.var, -h.lengthscales[0] * g.lengthscales[0],
@@ -135,13 +141,41 @@ bool Recommender::fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, Eigen:
     }
     return fitted_value;
   };
-  out_.iterations = sgp::minimize_lbfgs(objective, theta, params_.max_iterations);
-  unpack(theta, hyper_, Z);
+  out.iterations = sgp::minimize_lbfgs(objective, theta, max_iterations);
+  unpack(theta, out.hyper, out.inducing);
   if (fitted_at != theta) {
-    ++out_.fits;
-    return model_.fit(X, y, Z, hyper_);
+    ++out.fits;
+    fitted_value =
+        model.fit(X, y, out.inducing, out.hyper) ? 0.0 : std::numeric_limits<double>::infinity();
   }
-  return std::isfinite(fitted_value);
+  out.ok = std::isfinite(fitted_value);
+  out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+void Recommender::refresh(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
+  if (params_.mode == FitMode::kFixed || params_.max_iterations == 0) return;
+  if (scans_++ % params_.refresh_scans != 0) return;
+  auto& h = out_.handover;
+  if (optimising_.valid()) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Optimised o = optimising_.get();
+    h.wait_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    h.taken = true;
+    h.iterations = o.iterations;
+    h.fits = o.fits;
+    h.gradients = o.gradients;
+    h.optimise_ms = o.ms;
+    if (o.ok) {
+      hyper_ = o.hyper;
+      if (params_.mode == FitMode::kFull) inducing_ = o.inducing;
+    }
+  }
+  const bool full = params_.mode == FitMode::kFull;
+  Eigen::MatrixXd Z = inducing_.rows() > 0 ? inducing_ : pick_inducing(X, params_.inducing);
+  optimising_ = std::async(std::launch::async, optimise, X, y, std::move(Z), hyper_, full,
+                           params_.max_iterations);
 }
 
 const Recommendation& Recommender::update(const std::vector<SensorPoint>& points, double x,
@@ -161,7 +195,8 @@ const Recommendation& Recommender::update(const std::vector<SensorPoint>& points
   r.points = occupancy_surface(points, params_.surface, X, t);
   r.surface_ms = since(t0);
   r.fit_ms = r.predict_ms = r.frontiers_ms = 0;
-  r.inducing = r.iterations = r.fits = r.gradients = 0;
+  r.inducing = 0;
+  r.handover = {};
   r.threshold = 0;
   const int rows = static_cast<int>(X.rows());  // with the seam copies
   const Grid& g = params_.grid;
@@ -186,11 +221,11 @@ const Recommendation& Recommender::update(const std::vector<SensorPoint>& points
     return r;
   }
   sort_by_azimuth(X, t);  // once, so that no fit of the optimiser sorts again
-  Eigen::MatrixXd Z = pick_inducing(X, params_.inducing);
-  const int m = static_cast<int>(Z.rows());
-  r.inducing = m;
+  refresh(X, t);
+  const Eigen::MatrixXd Z = inducing_.rows() > 0 ? inducing_ : pick_inducing(X, params_.inducing);
+  r.inducing = static_cast<int>(Z.rows());
   t0 = Clock::now();
-  const bool fitted = fit(X, t, Z);
+  const bool fitted = model_.fit(X, t, Z, hyper_);
   r.fit_ms = since(t0);
   t0 = Clock::now();
   Eigen::VectorXd mean, var;

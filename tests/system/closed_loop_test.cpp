@@ -26,10 +26,13 @@ void replace_all(std::string& s, const std::string& from, const std::string& to)
 }
 
 // launch_cfg/<name>.yaml with its worlds found and its outputs (and nothing else) moved to dir;
-// an optional time limit in place of the file's, and a seed (sim and planner) in place of 1.
+// an optional time limit in place of the file's, a seed (sim and planner) in place of 1, and a
+// perception mode in place of fixed.
 std::string staged(const std::string& name, const fs::path& dir, const std::string& tag,
-                   const std::string& time_limit = "", int seed = 1) {
+                   const std::string& time_limit = "", int seed = 1,
+                   const std::string& perception_mode = "fixed") {
   std::string text = testing::read_file(kLaunch + name + ".yaml");
+  replace_all(text, "mode: fixed", "mode: " + perception_mode);
   replace_all(text, "seed: 1", "seed: " + std::to_string(seed));
   replace_all(text, "world: worlds/", "world: " + kLaunch + "worlds/");
   replace_all(text, "../out/" + name, (dir / (name + tag)).string());
@@ -88,6 +91,22 @@ TEST(ClosedLoop, LockstepIsBitIdenticalComposedAndSplit) {
   ASSERT_GT(std::count(composed.begin(), composed.end(), '\n'), 150);  // 6 s at 30 Hz
   EXPECT_TRUE(composed == split) << "the trajectories differ";
   std::printf("6 s of sim time composed in %.1f s of wall time (with start-up)\n", wall);
+  fs::remove_all(dir);
+}
+
+// Full mode's optimiser runs on its own thread and hands over at fixed scan counts, so its pace
+// (another process's load, here) changes no bit.
+TEST(ClosedLoop, FullModeLockstepIsBitIdenticalComposedAndSplit) {
+  const fs::path dir = testing::test_dir("gpmppi_closed_loop");
+  run(staged("maze1_mu1_gp_mppi_rm", dir, "_composed", "6", 1, "full"), 198, true,
+      dir / "composed.log");
+  run(staged("maze1_mu1_gp_mppi_rm", dir, "_split", "6", 1, "full"), 199, false, dir / "split.log");
+  const std::string composed =
+      testing::exported_trajectory(kGpmppi, dir / "maze1_mu1_gp_mppi_rm_composed.mcap");
+  const std::string split =
+      testing::exported_trajectory(kGpmppi, dir / "maze1_mu1_gp_mppi_rm_split.mcap");
+  ASSERT_GT(std::count(composed.begin(), composed.end(), '\n'), 150);  // 6 s at 30 Hz
+  EXPECT_TRUE(composed == split) << "the trajectories differ";
   fs::remove_all(dir);
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <thread>
 
 #include "sim/lidar.hpp"
 
@@ -179,8 +180,10 @@ TEST(Recommender, ReconstructsTheSurfaceAtTheTrainingPoints) {
     RecommenderParams p;
     p.mode = mode;
     p.max_iterations = 3;
+    p.refresh_scans = 1;  // the second scan takes up what the optimiser made of the first
     Recommender rec(p);
     const auto points = scan(w, 0.4, -0.3, 0.0);
+    rec.update(points, 0.4, -0.3, 0.0, 0, 20);
     rec.update(points, 0.4, -0.3, 0.0, 0, 20);
     Eigen::MatrixXd X;
     Eigen::VectorXd y;
@@ -206,6 +209,7 @@ TEST(Recommender, ResetFitsTheNextScanFromTheInitialValues) {
   RecommenderParams p;
   p.mode = FitMode::kHyper;
   p.max_iterations = 2;
+  p.refresh_scans = 1;
   const auto points = scan(w, 0.4, -0.3, 0.0);
   Recommender fresh(p), reused(p);
   const std::vector<double> first = fresh.update(points, 0.4, -0.3, 0.0, 0, 20).variance;
@@ -214,6 +218,71 @@ TEST(Recommender, ResetFitsTheNextScanFromTheInitialValues) {
   reused.reset();
   EXPECT_EQ(reused.hyper().alpha, p.hyper.alpha);
   EXPECT_EQ(reused.update(points, 0.4, -0.3, 0.0, 0, 20).variance, first);
+}
+
+// The optimiser's result is taken up at every refresh_scans-th scan and at no other: the scans
+// between are fitted with what the last hand-over gave.
+TEST(Recommender, TheOptimiserHandsOverAtFixedScanCounts) {
+  const sim::World w = room_with_a_door();
+  RecommenderParams p;
+  p.mode = FitMode::kFull;
+  p.max_iterations = 2;
+  p.refresh_scans = 3;
+  Recommender rec(p);
+  const auto points = scan(w, 0.4, -0.3, 0.0);
+  std::vector<sgp::Hyper> used;
+  for (int k = 0; k < 7; ++k) {
+    const Recommendation& r = rec.update(points, 0.4, -0.3, 0.0, 0, 20);
+    EXPECT_EQ(r.handover.taken, k == 3 || k == 6) << "scan " << k;
+    if (r.handover.taken) {
+      EXPECT_GT(r.handover.gradients, 0);
+    }
+    used.push_back(rec.hyper());
+  }
+  for (int k : {0, 1, 2}) EXPECT_EQ(used[k].alpha, p.hyper.alpha) << "scan " << k;
+  EXPECT_NE(used[3].alpha, p.hyper.alpha);
+  EXPECT_EQ(used[4].alpha, used[3].alpha);
+  EXPECT_EQ(used[5].alpha, used[3].alpha);
+}
+
+// What a scan is fitted with depends on the scan count alone: scans that come slowly (the
+// optimiser always done) and back to back (it always late, waited for) give the same bits.
+TEST(Recommender, TheOptimisersPaceDoesNotChangeAnyScansResult) {
+  const sim::World w = room_with_a_door();
+  RecommenderParams p;
+  p.mode = FitMode::kFull;
+  p.max_iterations = 2;
+  p.refresh_scans = 2;
+  Recommender fast(p), slow(p);
+  for (int k = 0; k < 6; ++k) {
+    const double x = 0.4 + 0.1 * k;
+    const auto points = scan(w, x, -0.3, 0.0);
+    const std::vector<double> back_to_back = fast.update(points, x, -0.3, 0.0, 0, 20).variance;
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    EXPECT_EQ(slow.update(points, x, -0.3, 0.0, 0, 20).variance, back_to_back) << "scan " << k;
+  }
+}
+
+TEST(Recommender, AnOptimisationRaisesTheBound) {
+  const sim::World w = room_with_a_door();
+  const RecommenderParams p;
+  Eigen::MatrixXd X;
+  Eigen::VectorXd y;
+  occupancy_surface(scan(w, 0.4, -0.3, 0.0), p.surface, X, y);
+  sort_by_azimuth(X, y);
+  const Eigen::MatrixXd Z = pick_inducing(X, p.inducing);
+  sgp::Sgpr model;
+  ASSERT_TRUE(model.fit(X, y, Z, p.hyper));
+  const double before = model.elbo();
+  for (bool full : {false, true}) {
+    const Optimised o = optimise(X, y, Z, p.hyper, full, 3);
+    ASSERT_TRUE(o.ok);
+    EXPECT_EQ(o.iterations, 3);
+    EXPECT_EQ(o.inducing.rows(), Z.rows());
+    EXPECT_EQ(full, o.inducing != Z);
+    ASSERT_TRUE(model.fit(X, y, o.inducing, o.hyper));
+    EXPECT_GT(model.elbo(), before) << (full ? "full" : "hyper");
+  }
 }
 
 }  // namespace

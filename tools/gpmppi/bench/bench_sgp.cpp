@@ -1,11 +1,13 @@
 #include "bench/bench_sgp.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bench/bench_stats.hpp"
@@ -21,6 +23,8 @@ namespace {
 // The drive's step per scan: 1.5 m/s at the LiDAR's 10 Hz, along the start heading (free for the
 // 15 scans of the default at both starts).
 constexpr double kDriveStep = 0.15;
+constexpr int kDriveLength = 15;       // poses of the drive, gone along and back
+constexpr double kScanPeriodMs = 100;  // the LiDAR's 10 Hz: the drive's scans come this far apart
 
 struct Start {
   const char* world;
@@ -28,22 +32,36 @@ struct Start {
 };
 
 struct Row {
-  std::vector<double> surface, fit, predict, frontiers, total, n, fits, gradients;
+  std::vector<double> surface, fit, predict, frontiers, wait, total, n;
+  std::vector<double> optimise, iterations, fits, gradients;  // per hand-over
+  int waits = 0;                                              // hand-overs that waited
   void add(const perception::Recommendation& r) {
     surface.push_back(r.surface_ms);
     fit.push_back(r.fit_ms);
     predict.push_back(r.predict_ms);
     frontiers.push_back(r.frontiers_ms);
-    total.push_back(r.surface_ms + r.fit_ms + r.predict_ms + r.frontiers_ms);
+    wait.push_back(r.handover.wait_ms);
+    total.push_back(r.surface_ms + r.handover.wait_ms + r.fit_ms + r.predict_ms + r.frontiers_ms);
     n.push_back(r.points);
-    fits.push_back(r.fits);
-    gradients.push_back(r.gradients);
+    if (!r.handover.taken) return;
+    optimise.push_back(r.handover.optimise_ms);
+    iterations.push_back(r.handover.iterations);
+    fits.push_back(r.handover.fits);
+    gradients.push_back(r.handover.gradients);
+    waits += r.handover.wait_ms > 0.1;
   }
   void print(const char* world, const char* scans, const std::string& mode) const {
     auto med = [](const std::vector<double>& v) { return percentile(v, 0.5); };
-    std::printf("| %s | %s | %s | %.0f | %.0f / %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n",
-                world, scans, mode.c_str(), med(n), med(fits), med(gradients), med(surface),
-                med(fit), med(predict), med(frontiers), med(total), percentile(total, 0.9));
+    std::printf("| %s | %s | %s | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", world,
+                scans, mode.c_str(), med(n), med(surface), med(wait), med(fit), med(predict),
+                med(frontiers), med(total), percentile(total, 0.99));
+    std::fflush(stdout);
+  }
+  void print_optimiser(const char* world, const std::string& mode, int refresh) const {
+    auto med = [](const std::vector<double>& v) { return percentile(v, 0.5); };
+    std::printf("| %s | %s | %zu | %d (%.0f ms) | %.0f / %.0f / %.0f | %.0f | %.0f | %d |\n", world,
+                mode.c_str(), optimise.size(), refresh, refresh * kScanPeriodMs, med(iterations),
+                med(fits), med(gradients), med(optimise), percentile(optimise, 0.99), waits);
     std::fflush(stdout);
   }
 };
@@ -102,11 +120,18 @@ void floor_row(const char* world, const char* which,
 
 }  // namespace
 
+// The drive's k-th pose index: along the kDriveLength poses from the start, then back, and again.
+int drive_pose(int k) {
+  const int period = 2 * (kDriveLength - 1);
+  const int i = k % period;
+  return i < kDriveLength ? i : period - i;
+}
+
 int bench_sgp(const SgpBenchOptions& o) {
   const Start starts[] = {{"forest1.yaml", -5, -8, 0, 20, 20}, {"maze1.yaml", -5, -8, 1.047, 4, 4}};
   std::printf(
-      "| world | scans | mode | n (median) | fits / gradients | surface ms | fit ms | predict ms | "
-      "frontiers ms | total ms | total p90 ms |\n"
+      "| world | scans | mode | n (median) | surface ms | wait ms | fit ms | predict ms | "
+      "frontiers ms | total ms | total p99 ms |\n"
       "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   struct Floor {
     const Start* start;
@@ -115,11 +140,20 @@ int bench_sgp(const SgpBenchOptions& o) {
     sgp::Hyper hyper;
   };
   std::vector<Floor> floors;
+  struct Optimiser {
+    std::string world, mode;
+    Row drive;
+  };
+  std::vector<Optimiser> optimisers;
   for (const Start& s : starts) {
     const sim::Scene scene(
         sim::load_world(std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/" + s.world));
     sim::Lidar lidar(sim::LidarParams{}, 1);
     std::vector<sim::LidarPoint> cloud;
+    auto pose = [&](int i) {
+      return std::array<double, 2>{s.x + i * kDriveStep * std::cos(s.yaw),
+                                   s.y + i * kDriveStep * std::sin(s.yaw)};
+    };
     auto scan_at = [&](double x, double y) {
       lidar.scan(scene, x, y, s.yaw, 0, cloud);
       std::vector<perception::SensorPoint> points;
@@ -128,10 +162,7 @@ int bench_sgp(const SgpBenchOptions& o) {
     };
     const std::vector<perception::SensorPoint> start_scan = scan_at(s.x, s.y);
     std::vector<std::vector<perception::SensorPoint>> drive;
-    for (int k = 0; k < o.drive; ++k) {
-      drive.push_back(
-          scan_at(s.x + k * kDriveStep * std::cos(s.yaw), s.y + k * kDriveStep * std::sin(s.yaw)));
-    }
+    for (int i = 0; i < kDriveLength; ++i) drive.push_back(scan_at(pose(i)[0], pose(i)[1]));
     for (const std::string& name : o.modes) {
       perception::RecommenderParams params;
       params.mode = perception::parse_fit_mode(name);
@@ -144,14 +175,21 @@ int bench_sgp(const SgpBenchOptions& o) {
         rec.reset();
         at_start.add(rec.update(start_scan, s.x, s.y, s.yaw, s.gx, s.gy));
       }
-      at_start.print(s.world, "start", name);
+      if (params.mode == perception::FitMode::kFixed) at_start.print(s.world, "start", name);
       rec.reset();
+      // The drive's scans 100 ms apart, as the LiDAR sends them: the optimiser runs beside.
+      auto next = std::chrono::steady_clock::now();
       for (int k = 0; k < o.drive; ++k) {
-        const double x = s.x + k * kDriveStep * std::cos(s.yaw);
-        const double y = s.y + k * kDriveStep * std::sin(s.yaw);
-        driving.add(rec.update(drive[static_cast<std::size_t>(k)], x, y, s.yaw, s.gx, s.gy));
+        std::this_thread::sleep_until(next);
+        next += std::chrono::microseconds(static_cast<int>(kScanPeriodMs * 1000));
+        const int i = drive_pose(k);
+        driving.add(rec.update(drive[static_cast<std::size_t>(i)], pose(i)[0], pose(i)[1], s.yaw,
+                               s.gx, s.gy));
       }
       if (o.drive > 0) driving.print(s.world, "drive", name);
+      if (params.mode != perception::FitMode::kFixed) {
+        optimisers.push_back({s.world, name, driving});
+      }
       if (floors.empty() || floors.back().start != &s) {
         floors.push_back({&s, start_scan, "initial", params.hyper});
       }
@@ -159,6 +197,16 @@ int bench_sgp(const SgpBenchOptions& o) {
         floors.push_back({&s, start_scan, "after the " + name + " drive", rec.hyper()});
       }
     }
+  }
+  std::printf(
+      "\nThe optimiser beside the scans (hyper, full): its hand-overs in the drive, the refresh "
+      "period, its median L-BFGS iterations / bound evaluations / gradients, its time on its own "
+      "thread, and the hand-overs that waited for it.\n\n"
+      "| world | mode | hand-overs | refresh: scans (ms) | iterations / fits / gradients | "
+      "optimise ms | optimise p99 ms | waited |\n|---|---|---:|---:|---:|---:|---:|---:|\n");
+  const int refresh = perception::RecommenderParams{}.refresh_scans;
+  for (const Optimiser& op : optimisers) {
+    op.drive.print_optimiser(op.world.c_str(), op.mode, refresh);
   }
   // Where the floor is: the same start scan at the initial hyper-parameters (fixed mode's) and at
   // those each optimising drive ended with (its bands are wider).

@@ -1,8 +1,9 @@
 #pragma once
-// `gpmppi bench sgp`: the recommender's stages per scan (surface, fit, predict, frontiers) for the
-// fixed, hyper and full modes, on the paper's two start scans (each fitted from the initial
-// hyper-parameters, as the first scan of a run is) and on a drive of successive scans from each
-// start (warm-started scan to scan, as the component runs); medians with p90.
+// `gpmppi bench sgp`: the recommender's latency per scan (surface, wait for the optimiser, fit,
+// predict, frontiers; median and p99) for the fixed, hyper and full modes on a drive from each of
+// the paper's two starts, its scans 100 ms apart as the LiDAR's, so that the optimiser runs beside
+// them as in the stack; the optimiser's hand-overs; and where the fit's floor is, at the start
+// scan (fixed mode's first scan, timed too).
 
 #include <string>
 #include <vector>
@@ -11,7 +12,7 @@ namespace gpmppi::tools {
 
 struct SgpBenchOptions {
   int scans = 5;   ///< fits of each start scan
-  int drive = 15;  ///< scans of each drive
+  int drive = 60;  ///< scans of each drive (along 15 poses and back)
   std::vector<std::string> modes;
 };
 
