@@ -81,8 +81,7 @@ std::vector<Trial> table1_trials(const Table1Options& o, const std::string& out)
       for (int k = o.first_seed; k < o.first_seed + o.trials; ++k) {
         const std::string name = m + "_" + c + "_" + std::to_string(k);
         Trial t{find_mission(m), c, k, fs::absolute(out + "/" + name).string()};
-        t.planner_params = o.planner_params;
-        t.costmap_params = o.costmap_params;
+        t.extra = o.extra;
         trials.push_back(t);
       }
     }
@@ -209,9 +208,11 @@ void draw_trajectories(const Table1Options& o, const Mission& mission,
 }  // namespace
 
 nlohmann::json to_json(const Table1Options& o) {
-  return {{"trials", o.trials},          {"first_seed", o.first_seed},
-          {"missions", o.missions},      {"controllers", o.controllers},
-          {"planner", o.planner_params}, {"costmap", o.costmap_params}};
+  return {{"trials", o.trials},
+          {"first_seed", o.first_seed},
+          {"missions", o.missions},
+          {"controllers", o.controllers},
+          {"extra", to_json(o.extra)}};
 }
 
 Table1Options table1_options_from_json(const nlohmann::json& j) {
@@ -220,8 +221,7 @@ Table1Options table1_options_from_json(const nlohmann::json& j) {
   o.first_seed = j.at("first_seed");
   o.missions = j.at("missions").get<std::vector<std::string>>();
   o.controllers = j.at("controllers").get<std::vector<std::string>>();
-  o.planner_params = j.at("planner");
-  o.costmap_params = j.at("costmap");
+  o.extra = extra_params_from_json(j.at("extra"));
   return o;
 }
 
@@ -296,12 +296,7 @@ const bool kBenchTable1 = register_command("bench", "table1", [](CLI::App& bench
       ->check(CLI::IsMember(controllers()));
   cmd->add_option("--jobs,-j", o->jobs, "trials run at once")->check(CLI::Range(1, 32));
   cmd->add_option("-o,--output", o->output, "folder (default out/table1)");
-  cmd->add_option("--planner", o->planner_params,
-                  "extra planner params for every trial, e.g. \"preset: paper\" or "
-                  "\"crash_cost: 2000\"");
-  cmd->add_option("--costmap", o->costmap_params,
-                  "extra costmap params for every trial, e.g. \"inscribed_radius: 0.22, "
-                  "inflation_radius: 0.22\"");
+  add_extra_params_options(cmd, o->extra);
   cmd->add_flag("--score-only", o->score_only,
                 "score the trials already in the folder, run nothing");
   add_shard_option(cmd, o->shard);

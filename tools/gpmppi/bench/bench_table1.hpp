@@ -18,11 +18,10 @@ struct Table1Options {
   std::vector<std::string> missions = mission_names();          ///< each one of mission_names()
   std::vector<std::string> controllers = tools::controllers();  ///< each one of controllers()
   int jobs = 1;
-  std::string output;          ///< folder (default out/table1 beside launch_cfg)
-  bool score_only = false;     ///< score the trials already in the folder, run nothing
-  std::string planner_params;  ///< extra planner params for every trial, "key: value, ..."
-  std::string costmap_params;  ///< extra costmap params for every trial
-  Shard shard;                 ///< run only this shard of the trials (bench/campaign.hpp)
+  std::string output;       ///< folder (default out/table1 beside launch_cfg)
+  bool score_only = false;  ///< score the trials already in the folder, run nothing
+  ExtraParams extra;        ///< over every trial's params
+  Shard shard;              ///< run only this shard of the trials (bench/campaign.hpp)
 };
 
 /// The campaign's options (what every shard shares), and back.

@@ -122,8 +122,7 @@ void plan_trials(const WorldsOptions& o, const std::string& out, std::vector<Tri
     for (const std::string& c : o.controllers) {
       Trial t{g.mission, c, o.first_seed + k,
               fs::absolute(out + "/" + g.mission.name + "_" + c).string()};
-      t.planner_params = o.planner_params;
-      t.costmap_params = o.costmap_params;
+      t.extra = o.extra;
       trials.push_back(t);
       worlds.push_back(g);
     }
@@ -212,13 +211,8 @@ std::string worlds_table(const WorldsOptions& o, const Tallies& tally, std::size
 }  // namespace
 
 nlohmann::json to_json(const WorldsOptions& o) {
-  return {{"kind", o.kind},
-          {"worlds", o.worlds},
-          {"first_seed", o.first_seed},
-          {"only", o.only},
-          {"controllers", o.controllers},
-          {"planner", o.planner_params},
-          {"costmap", o.costmap_params}};
+  return {{"kind", o.kind}, {"worlds", o.worlds},           {"first_seed", o.first_seed},
+          {"only", o.only}, {"controllers", o.controllers}, {"extra", to_json(o.extra)}};
 }
 
 WorldsOptions worlds_options_from_json(const nlohmann::json& j) {
@@ -228,8 +222,7 @@ WorldsOptions worlds_options_from_json(const nlohmann::json& j) {
   o.first_seed = j.at("first_seed");
   o.only = j.at("only").get<std::vector<int>>();
   o.controllers = j.at("controllers").get<std::vector<std::string>>();
-  o.planner_params = j.at("planner");
-  o.costmap_params = j.at("costmap");
+  o.extra = extra_params_from_json(j.at("extra"));
   return o;
 }
 
@@ -286,10 +279,7 @@ const bool kBenchWorlds = register_command("bench", "worlds", [](CLI::App& bench
       ->check(CLI::IsMember(controllers()));
   cmd->add_option("--jobs,-j", o->jobs, "trials run at once")->check(CLI::Range(1, 32));
   cmd->add_option("-o,--output", o->output, "folder (default out/worlds)");
-  cmd->add_option("--planner", o->planner_params,
-                  "extra planner params for every trial, as bench table1 takes them");
-  cmd->add_option("--costmap", o->costmap_params,
-                  "extra costmap params for every trial, as bench table1 takes them");
+  add_extra_params_options(cmd, o->extra);
   cmd->add_flag("--score-only", o->score_only,
                 "score the trials already in the folder, run nothing");
   add_shard_option(cmd, o->shard);

@@ -22,11 +22,10 @@ struct WorldsOptions {
   std::vector<int> only;
   std::vector<std::string> controllers = {"gp_mppi_rm"};  ///< each one of controllers()
   int jobs = 1;
-  std::string output;          ///< folder (default out/worlds beside launch_cfg)
-  std::string planner_params;  ///< extra planner params for every trial, "key: value, ..."
-  std::string costmap_params;  ///< extra costmap params for every trial
-  bool score_only = false;     ///< score the trials already in the folder, run nothing
-  Shard shard;                 ///< run only this shard of the trials (bench/campaign.hpp)
+  std::string output;       ///< folder (default out/worlds beside launch_cfg)
+  ExtraParams extra;        ///< over every trial's params
+  bool score_only = false;  ///< score the trials already in the folder, run nothing
+  Shard shard;              ///< run only this shard of the trials (bench/campaign.hpp)
 };
 
 /// The campaign's options (what every shard shares), and back.

@@ -7,6 +7,25 @@
 
 namespace gpmppi::tools {
 
+void add_extra_params_options(CLI::App* cmd, ExtraParams& extra) {
+  cmd->add_option("--planner", extra.planner,
+                  "extra planner params for every trial, e.g. \"preset: paper\" or "
+                  "\"crash_cost: 2000\"");
+  cmd->add_option("--costmap", extra.costmap,
+                  "extra costmap params for every trial, e.g. \"inscribed_radius: 0.22, "
+                  "inflation_radius: 0.22\"");
+  cmd->add_option("--perception", extra.perception,
+                  "extra perception params for every GP trial, e.g. \"mode: full\"");
+}
+
+nlohmann::json to_json(const ExtraParams& extra) {
+  return {{"planner", extra.planner}, {"costmap", extra.costmap}, {"perception", extra.perception}};
+}
+
+ExtraParams extra_params_from_json(const nlohmann::json& j) {
+  return {j.at("planner"), j.at("costmap"), j.at("perception")};
+}
+
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   Shard s;

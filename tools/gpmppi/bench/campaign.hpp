@@ -1,5 +1,6 @@
 #pragma once
-// Campaigns split over machines: `--shard K/N` runs one N-th of a bench's trials (trial i, in the
+// What the campaign benches (table1, worlds) share: the extra params every trial takes, and the
+// split over machines. `--shard K/N` runs one N-th of a bench's trials (trial i, in the
 // bench's own order, belongs to shard i mod N + 1, so the split is the same whoever runs it) and
 // leaves its recordings with a shard.json that says which campaign they belong to;
 // `gpmppi bench merge` gathers the shards' recordings into one folder and scores them there as
@@ -22,6 +23,11 @@ struct Shard {
   }
   std::string text() const { return std::to_string(index) + "/" + std::to_string(count); }
 };
+
+/// --planner, --costmap and --perception.
+void add_extra_params_options(CLI::App* cmd, ExtraParams& extra);
+nlohmann::json to_json(const ExtraParams& extra);
+ExtraParams extra_params_from_json(const nlohmann::json& j);
 
 /// "K/N" as a Shard; throws std::invalid_argument with the reason.
 Shard parse_shard(const std::string& text);

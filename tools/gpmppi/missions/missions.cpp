@@ -104,11 +104,15 @@ YAML::Node planner_params(const Trial& t) {
   YAML::Node p;
   p["controller"] = t.controller;
   p["seed"] = t.seed;
-  return with_extra(p, t.planner_params);
+  return with_extra(p, t.extra.planner);
 }
 
 YAML::Node costmap_params(const Trial& t) {
-  return with_extra(YAML::Load("{resolution: 0.05, size_cells: 200}"), t.costmap_params);
+  return with_extra(YAML::Load("{resolution: 0.05, size_cells: 200}"), t.extra.costmap);
+}
+
+YAML::Node perception_params(const Trial& t) {
+  return with_extra(YAML::Load("{inducing_points: 400, mode: fixed}"), t.extra.perception);
 }
 
 }  // namespace
@@ -129,6 +133,7 @@ bool params_ok(const std::vector<Trial>& trials, const std::string& label) {
     };
     check("planner", "--planner", planner_params);
     check("costmap", "--costmap", costmap_params);
+    check("perception", "--perception", perception_params);
     for (const auto& e : errors) std::cerr << "gpmppi bench " << label << ": " << e << "\n";
     if (!errors.empty()) return false;
   }
@@ -163,8 +168,7 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
       "nav", {component("costmap", costmap_params(t)), component("planner", planner_params(t))}));
   if (uses_perception(t.controller)) {
     file["processes"].push_back(
-        process("perception",
-                {component("perception", YAML::Load("{inducing_points: 400, mode: fixed}"))}));
+        process("perception", {component("perception", perception_params(t))}));
   }
   YAML::Node sim;
   sim["world"] = world_path(t.mission, launch_dir);

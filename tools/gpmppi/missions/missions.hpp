@@ -36,6 +36,12 @@ bool uses_perception(const std::string& controller);
 /// The mission's world file: as it is when absolute, else under launch_dir.
 std::string world_path(const Mission& mission, const std::string& launch_dir);
 
+/// Params given on a bench's command line for every trial, each "key: value, ..." over the
+/// trial's own (--planner "preset: paper", --costmap …, --perception "mode: full").
+struct ExtraParams {
+  std::string planner, costmap, perception;
+};
+
 struct Trial {
   Mission mission;
   std::string controller;
@@ -43,11 +49,10 @@ struct Trial {
   std::string output;       ///< path without extension: .csv, .json and .mcap are written there
   bool record_all = false;  ///< every topic to the MCAP, else plans, subgoals and costmaps
   bool progress = false;
-  std::string planner_params = {};  ///< extra "key: value, ..." for the planner
-  std::string costmap_params = {};  ///< and for the costmap
+  ExtraParams extra = {};
 };
 
-/// Checks every trial's planner and costmap params (the extra params over the base) before any
+/// Checks every trial's planner, costmap and perception params (the extra over the base) before any
 /// trial starts; prints what is wrong, one line each after "gpmppi bench label: ", and returns
 /// false then.
 bool params_ok(const std::vector<Trial>& trials, const std::string& label);
