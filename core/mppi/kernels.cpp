@@ -342,6 +342,55 @@ void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* co
   }
 }
 
+namespace {
+struct FloorLanes {
+  float x[kLanes], y[kLanes], th[kLanes], cost[kLanes];
+};
+
+template <int kPoints>
+[[gnu::always_inline]] inline void floor_step(const RolloutInputs& in, int m0, int k,
+                                              FloorLanes& l) {
+  const float dt = in.dt, lim_v = in.max_v, lim_w = in.max_w, uv = in.u_v[k], uw = in.u_w[k];
+  const float q_x = in.q_x, q_y = in.q_y, gx = in.goal_x, gy = in.goal_y, half = in.footprint_half;
+  const float crash_cost = in.crash_cost, pad = in.padding_per_speed;
+  float* dvk = in.dv + static_cast<std::size_t>(k) * in.padded + m0;
+  float* dwk = in.dw + static_cast<std::size_t>(k) * in.padded + m0;
+#pragma GCC ivdep
+  for (int i = 0; i < kLanes; ++i) {
+    float v = uv + dvk[i], w = uw + dwk[i];
+    v = v > lim_v ? lim_v : (v < -lim_v ? -lim_v : v);
+    w = w > lim_w ? lim_w : (w < -lim_w ? -lim_w : w);
+    dvk[i] = v - uv;  // the noise applied, which the update weighs
+    dwk[i] = w - uw;
+    float s, c;
+    sincos_f(l.th[i], s, c);
+    l.x[i] += v * c * dt;
+    l.y[i] += v * s * dt;
+    l.th[i] += w * dt;
+    const Footprint f = probe<kPoints>(in, l.x[i], l.y[i], c, s, half + pad * (v < 0 ? -v : v));
+    const float ex = l.x[i] - gx, ey = l.y[i] - gy;
+    l.cost[i] += q_x * ex * ex + q_y * ey * ey + (f.body + f.band) * crash_cost + f.near;
+  }
+}
+}  // namespace
+
+void floor_rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs) {
+  const int stop_steps = std::min(in.crash_stop_steps, in.horizon);
+  for (int block = block_begin; block < block_end; ++block) {
+    const int m0 = block * kLanes;
+    FloorLanes l;
+    for (int i = 0; i < kLanes; ++i) {
+      l.x[i] = in.x0;
+      l.y[i] = in.y0;
+      l.th[i] = in.yaw0;
+      l.cost[i] = 0;
+    }
+    for (int k = 0; k < stop_steps; ++k) floor_step<kFootprintPoints>(in, m0, k, l);
+    for (int k = stop_steps; k < in.horizon; ++k) floor_step<kCornerPoints>(in, m0, k, l);
+    for (int i = 0; i < kLanes; ++i) costs[m0 + i] = l.cost[i];
+  }
+}
+
 TermCosts nominal_terms(const RolloutInputs& in) {
   Lanes l;
   if (in.crash_stop_steps > 0) {

@@ -93,6 +93,13 @@ struct RolloutInputs {
 void rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs,
               float* lethal = nullptr);
 
+/// The floor of rollouts() for a speed bench: the least a step of this cost model needs, fused
+/// in the same lanes — the limits, the unicycle step with its sincos, the footprint's cell reads
+/// (all kFootprintPoints within crash_stop_steps, kCornerPoints after) and the goal's quadratic
+/// cost — with none of the crash latch, the primitives, the band or the other terms. Writes a
+/// cost per rollout that means nothing; only its time does.
+void floor_rollouts(const RolloutInputs& in, int block_begin, int block_end, float* costs);
+
 /// The cost of rollout 0 term by term, for inputs of one block (padded = kLanes) whose noise is
 /// zero: the nominal sequence's costs. The terms' sum is the rollout's cost up to rounding.
 TermCosts nominal_terms(const RolloutInputs& in);

@@ -85,6 +85,11 @@ class Optimizer {
 
   const MppiParams& params() const { return params_; }
 
+  /// What the next step()'s rollouts would get from this pose (its noise buffers are the last
+  /// cycle's): for a speed bench that times the kernel alone beside its floor.
+  kernels::RolloutInputs cycle_inputs(double x, double y, double yaw, const Target& target,
+                                      const CrashMap& map, bool has_map) const;
+
  private:
   struct Team;
   /// The yaw the state cost pulls toward from (x, y, yaw), distance from target, and its weight.
@@ -93,8 +98,6 @@ class Optimizer {
   kernels::RolloutInputs constant_inputs();
   // The stages of step(), in order.
   void sample_noise();
-  kernels::RolloutInputs cycle_inputs(double x, double y, double yaw, const Target& target,
-                                      const CrashMap& map, bool has_map) const;
   float weigh();
   void update();
   void keep_clear(double x, double y, double yaw, const CrashMap& map, int steps);

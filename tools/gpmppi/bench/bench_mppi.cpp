@@ -7,15 +7,36 @@
 
 #include "bench/bench_scenes.hpp"
 #include "command.hpp"
+#include "mppi/kernels.hpp"
 #include "mppi/optimizer.hpp"
 
 namespace gpmppi::tools {
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+template <class F>
+double median_ms(int reps, F&& f) {
+  std::vector<double> ms;
+  for (int i = 0; i < reps; ++i) {
+    const auto t0 = Clock::now();
+    f();
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+}  // namespace
+
 int bench_mppi(int cycles, int threads) {
   const auto map = bench_crash_map();
+  const mppi::Target goal{4, 1, 0};
   std::printf(
-      "| sampler | M | N | threads | median ms/cycle | p90 ms | M rollout-steps/s |\n"
-      "|---|---:|---:|---:|---:|---:|---:|\n");
+      "| sampler | M | N | threads | median ms/cycle | p90 ms | M rollout-steps/s | rollouts ms "
+      "(1 thread) | floor ms (1 thread) | rollouts / floor |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   struct Case {
     mppi::Sampler sampler;
     int m, n;
@@ -33,28 +54,40 @@ int bench_mppi(int cycles, int threads) {
     mppi::Optimizer optimizer(p, c.sampler);
     std::vector<double> ms;
     for (int i = 0; i < cycles + 5; ++i) {
-      const auto t0 = std::chrono::steady_clock::now();
-      optimizer.step(0, 0, 0.3, {4, 1, 0}, map);
+      const auto t0 = Clock::now();
+      optimizer.step(0, 0, 0.3, goal, map);
       if (i >= 5) {
-        ms.push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                .count());
+        ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       }
     }
+    // The rollout kernel alone, and its floor (kernels.hpp), on this thread over the same inputs.
+    const mppi::kernels::RolloutInputs in = optimizer.cycle_inputs(0, 0, 0.3, goal, map, true);
+    const int blocks = in.padded / mppi::kernels::kLanes;
+    std::vector<float> costs(static_cast<std::size_t>(in.padded));
+    const int reps = std::max(5, cycles / 4);
+    const double kernel_ms =
+        median_ms(reps, [&] { mppi::kernels::rollouts(in, 0, blocks, costs.data()); });
+    const double floor_ms =
+        median_ms(reps, [&] { mppi::kernels::floor_rollouts(in, 0, blocks, costs.data()); });
     std::sort(ms.begin(), ms.end());
     const double median = ms[ms.size() / 2], p90 = ms[ms.size() * 9 / 10];
-    std::printf("| %s | %d | %d | %d | %.3f | %.3f | %.0f |\n",
+    std::printf("| %s | %d | %d | %d | %.3f | %.3f | %.0f | %.3f | %.3f | %.2f |\n",
                 c.sampler == mppi::Sampler::kGaussian ? "MPPI" : "log-MPPI", c.m, c.n, threads,
-                median, p90, c.m * double(c.n) / median / 1e3);
+                median, p90, c.m * double(c.n) / median / 1e3, kernel_ms, floor_ms,
+                kernel_ms / floor_ms);
     std::fflush(stdout);
   }
+  std::printf(
+      "(floor: the limits, the unicycle step and the footprint's cell reads fused in the same "
+      "lanes, without the crash latch, primitives or the other terms; mppi/kernels.hpp)\n");
   return 0;
 }
 
 namespace {
 const bool kBenchMppi = register_command("bench", "mppi", [](CLI::App& bench) {
   auto o = std::make_shared<std::pair<int, int>>(300, 2);  // cycles, threads
-  auto* cmd = bench.add_subcommand("mppi", "ms per MPPI cycle for M x N configurations");
+  auto* cmd = bench.add_subcommand(
+      "mppi", "ms per MPPI cycle for M x N configurations, the rollout kernel beside its floor");
   cmd->add_option("--cycles", o->first, "cycles per configuration")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", o->second, "worker threads")->check(CLI::Range(1, 64));
   return Command{cmd, [o] { return bench_mppi(o->first, o->second); }};
