@@ -21,18 +21,24 @@ void WayFinder::wavefront(const CrashMap& map, const Target& target) {
   const int w = map.width, h = map.height;
   const double res = map.resolution;
   auto open = [&](int k) { return map.cells[static_cast<std::size_t>(k)] < CrashMap::kInscribed; };
-  dist_.assign(static_cast<std::size_t>(w) * h, std::numeric_limits<double>::infinity());
-  // A binary heap on a member vector: no allocation once it has grown.
-  heap_.clear();
-  auto push = [&](double d, int k) {
-    heap_.push_back({d, k});
-    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  const std::size_t cells = static_cast<std::size_t>(w) * h;
+  dist_.assign(cells, std::numeric_limits<double>::infinity());
+  // Once per cell rather than per step into it.
+  factor_.resize(cells);
+  for (std::size_t k = 0; k < cells; ++k) {
+    factor_[k] = 1 + clearance_weight_ * map.cells[k] / CrashMap::kInscribed;
+  }
+  for (auto& b : buckets_) b.clear();
+  std::size_t lowest = std::numeric_limits<std::size_t>::max();
+  auto lower = [&](int k, double d) {
+    dist_[static_cast<std::size_t>(k)] = d;
+    const auto b = static_cast<std::size_t>(d / res);
+    if (b >= buckets_.size()) buckets_.resize(b + 1);
+    buckets_[b].push_back({d, k});
+    lowest = std::min(lowest, b);
   };
   auto seed = [&](int k, double d) {
-    if (open(k) && d < dist_[k]) {
-      dist_[k] = d;
-      push(d, k);
-    }
+    if (open(k) && d < dist_[k]) lower(k, d);
   };
   const int ti = static_cast<int>(std::floor((target.x - map.origin_x) / res));
   const int tj = static_cast<int>(std::floor((target.y - map.origin_y) / res));
@@ -47,23 +53,22 @@ void WayFinder::wavefront(const CrashMap& map, const Target& target) {
       }
     }
   }
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    const auto [d, k] = heap_.back();
-    heap_.pop_back();
-    if (d > dist_[k]) continue;
-    const int i = k % w, j = k / w;
-    for (int n = 0; n < 8; ++n) {
-      const int a = i + kDi[n], b = j + kDj[n];
-      if (a < 0 || b < 0 || a >= w || b >= h) continue;
-      const int q = b * w + a;
-      if (!open(q)) continue;
-      const double length = (n < 4 ? 1.0 : std::sqrt(2.0)) * res;
-      const double step = length * (1 + clearance_weight_ * map.cells[static_cast<std::size_t>(q)] /
-                                            CrashMap::kInscribed);
-      if (d + step < dist_[q]) {
-        dist_[q] = d + step;
-        push(d + step, q);
+  const double diagonal = std::sqrt(2.0) * res;
+  // A bucket is worked until it is empty: a rounding that lands a step in the bucket it left is
+  // worked there too, so every distance ends at the least over the ways, as Dijkstra's would.
+  for (std::size_t b = lowest; b < buckets_.size(); ++b) {
+    while (!buckets_[b].empty()) {
+      const auto [d, k] = buckets_[b].back();
+      buckets_[b].pop_back();
+      if (d != dist_[static_cast<std::size_t>(k)]) continue;  // a shorter way came since
+      const int i = k % w, j = k / w;
+      for (int n = 0; n < 8; ++n) {
+        const int a = i + kDi[n], c = j + kDj[n];
+        if (a < 0 || c < 0 || a >= w || c >= h) continue;
+        const int q = c * w + a;
+        if (!open(q)) continue;
+        const double step = (n < 4 ? 1.0 * res : diagonal) * factor_[static_cast<std::size_t>(q)];
+        if (d + step < dist_[q]) lower(q, d + step);
       }
     }
   }

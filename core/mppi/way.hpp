@@ -28,7 +28,14 @@ class WayFinder {
   void wavefront(const CrashMap& map, const Target& target);
   double clearance_weight_;
   std::vector<double> dist_;  ///< [cell]: the way's cost from there to the target
-  std::vector<std::pair<double, int>> heap_;
+  // Dial's buckets of width res: no step is shorter (way_clearance >= 0), so a cell in the lowest
+  // bucket has its final distance whichever of them goes first. [bucket - base]: (d, cell).
+  struct Queued {
+    double d;
+    int k;
+  };
+  std::vector<std::vector<Queued>> buckets_;
+  std::vector<double> factor_;  // [cell]: a step's length into it counts this many times
   std::uint64_t version_ = 0;
   long target_cell_ = -1;
   bool valid_ = false;

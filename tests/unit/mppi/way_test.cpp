@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <random>
 
 #include "cost_map.hpp"
 
@@ -70,6 +73,73 @@ TEST(Way, TheControlsFollowTheWayAndStopAtItsEnd) {
   EXPECT_NEAR(x, 3, 0.15);
   EXPECT_NEAR(y, 0, 0.15);
   EXPECT_LT(std::abs(v.back()), 0.01f);
+}
+
+// Dijkstra with a binary heap, the way the wavefront was first computed: its distances, exactly.
+std::vector<double> reference_distances(const CrashMap& map, int target_cell, double weight) {
+  const int w = map.width, h = map.height;
+  std::vector<double> dist(map.cells.size(), std::numeric_limits<double>::infinity());
+  std::vector<std::pair<double, int>> heap{{0.0, target_cell}};
+  dist[static_cast<std::size_t>(target_cell)] = 0;
+  const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+    const auto [d, k] = heap.back();
+    heap.pop_back();
+    if (d > dist[k]) continue;
+    for (int n = 0; n < 8; ++n) {
+      const int a = k % w + di[n], b = k / w + dj[n];
+      if (a < 0 || b < 0 || a >= w || b >= h) continue;
+      const int q = b * w + a;
+      if (map.cells[q] >= CrashMap::kInscribed) continue;
+      const double step =
+          (n < 4 ? 1.0 : std::sqrt(2.0)) * map.resolution *
+          (1 + weight * map.cells[static_cast<std::size_t>(q)] / CrashMap::kInscribed);
+      if (d + step < dist[q]) {
+        dist[q] = d + step;
+        heap.push_back({d + step, q});
+        std::push_heap(heap.begin(), heap.end(), std::greater<>());
+      }
+    }
+  }
+  return dist;
+}
+
+// Each cell of the way is a neighbour of the one before with the least distance to the target:
+// the way down the reference's distances is the finder's, cell for cell.
+TEST(Way, TheWavefrontsDistancesAreDijkstrasExactly) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    CrashMap map;
+    map.width = map.height = 60;
+    map.resolution = 0.05;
+    map.cells.assign(3600, 0.f);
+    std::uniform_real_distribution<float> cost(0, 300);
+    for (float& c : map.cells) c = cost(rng) > 220 ? 254.f : cost(rng) * 0.8f;
+    const int target = 30 * 60 + 45, start = 30 * 60 + 5;
+    map.cells[target] = map.cells[start] = 0;
+    const std::vector<double> dist = reference_distances(map, target, 2.0);
+    WayFinder finder(2.0);
+    const auto centre = [&](int k) {
+      return std::array<double, 2>{(k % 60 + 0.5) * 0.05, (k / 60 + 0.5) * 0.05};
+    };
+    const Way way = finder.find(map, 0, centre(start)[0], centre(start)[1],
+                                {centre(target)[0], centre(target)[1], 0});
+    if (!std::isfinite(dist[start])) continue;  // walled off
+    std::vector<std::array<double, 2>> expected{centre(start)};
+    for (int k = start; dist[k] > 0;) {
+      int next = -1;
+      for (int n = 0; n < 8; ++n) {
+        const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+        const int a = k % 60 + di[n], b = k / 60 + dj[n];
+        if (a < 0 || b < 0 || a >= 60 || b >= 60) continue;
+        if (dist[b * 60 + a] < (next < 0 ? dist[k] : dist[next])) next = b * 60 + a;
+      }
+      expected.push_back(centre(next));
+      k = next;
+    }
+    EXPECT_EQ(way, expected) << "map " << trial;
+  }
 }
 
 }  // namespace
