@@ -238,6 +238,44 @@ TEST(LaunchSystem, ABenchRefusesBadExtraParamsBeforeAnyTrial) {
   }
 }
 
+// A campaign's merge refuses what is not one whole campaign, naming why; --shard takes only K/N.
+TEST(LaunchSystem, BenchMergeNamesWhatACampaignLacks) {
+  const fs::path dir = testing::test_dir("gpmppi_bench_merge");
+  auto shard = [&](const std::string& name, int k, int n, int trials) {
+    fs::create_directories(dir / name);
+    std::ofstream(dir / name / "shard.json")
+        << "{\"bench\": \"table1\", \"shard\": " << k << ", \"shards\": " << n
+        << ", \"trials\": " << trials << ", \"options\": {\"trials\": " << trials
+        << ", \"first_seed\": 1}}";
+  };
+  shard("a", 1, 3, 1);
+  shard("b", 2, 3, 1);
+  shard("c", 2, 3, 1);
+  shard("d", 3, 3, 2);  // another campaign's options
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"a", "b"}, "shards 3 of 3 are missing"},
+      {{"a", "b", "c"}, "shard 2 is in both"},
+      {{"a", "b", "d"}, "holds a shard of another campaign"},
+      {{"a", "b", "nowhere"}, "nowhere"}};
+  for (const auto& [dirs, reason] : cases) {
+    std::vector<std::string> args{kGpmppi, "bench", "merge"};
+    for (const auto& d : dirs) args.push_back((dir / d).string());
+    args.insert(args.end(), {"-o", (dir / "merged").string()});
+    Process p(args, (dir / "merge.log").string());
+    const int status = p.wait();
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 0) << reason;
+    EXPECT_NE(p.log().find(reason), std::string::npos) << p.log();
+  }
+  for (const std::string bad : {"0/2", "3/2", "1", "a/b", "1/2x"}) {
+    Process p({kGpmppi, "bench", "table1", "--shard", bad, "-o", (dir / "x").string()},
+              (dir / "shard.log").string());
+    const int status = p.wait();
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 0) << bad;
+    EXPECT_NE(p.log().find("--shard"), std::string::npos) << p.log();
+  }
+  fs::remove_all(dir);
+}
+
 TEST(LaunchSystem, TopicListMarksAReaderThatNoWriterMatchesInQos) {
   constexpr int kDomain = 178;
   namespace rt = gpmppi::runtime;
