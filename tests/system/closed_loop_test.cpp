@@ -78,36 +78,35 @@ TEST(ClosedLoop, GpMppiRmReachesTheMu1GoalWherePlainMppiIsTrapped) {
   fs::remove_all(dir);
 }
 
-TEST(ClosedLoop, LockstepIsBitIdenticalComposedAndSplit) {
+// 6 s of MU1 composed on one domain and split on the other, in the perception mode given: the
+// exported trajectories must be the same bytes. Returns the composed run's wall time [s].
+double expect_composed_equals_split(const std::string& perception_mode, int domain_composed,
+                                    int domain_split) {
   const fs::path dir = testing::test_dir("gpmppi_closed_loop");
+  const std::string name = "maze1_mu1_gp_mppi_rm";
   const auto t0 = std::chrono::steady_clock::now();
-  run(staged("maze1_mu1_gp_mppi_rm", dir, "_composed", "6"), 187, true, dir / "composed.log");
+  run(staged(name, dir, "_composed", "6", 1, perception_mode), domain_composed, true,
+      dir / "composed.log");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run(staged("maze1_mu1_gp_mppi_rm", dir, "_split", "6"), 188, false, dir / "split.log");
+  run(staged(name, dir, "_split", "6", 1, perception_mode), domain_split, false, dir / "split.log");
   const std::string composed =
-      testing::exported_trajectory(kGpmppi, dir / "maze1_mu1_gp_mppi_rm_composed.mcap");
-  const std::string split =
-      testing::exported_trajectory(kGpmppi, dir / "maze1_mu1_gp_mppi_rm_split.mcap");
-  ASSERT_GT(std::count(composed.begin(), composed.end(), '\n'), 150);  // 6 s at 30 Hz
+      testing::exported_trajectory(kGpmppi, dir / (name + "_composed.mcap"));
+  const std::string split = testing::exported_trajectory(kGpmppi, dir / (name + "_split.mcap"));
+  EXPECT_GT(std::count(composed.begin(), composed.end(), '\n'), 150);  // 6 s at 30 Hz
   EXPECT_TRUE(composed == split) << "the trajectories differ";
-  std::printf("6 s of sim time composed in %.1f s of wall time (with start-up)\n", wall);
   fs::remove_all(dir);
+  return wall;
+}
+
+TEST(ClosedLoop, LockstepIsBitIdenticalComposedAndSplit) {
+  const double wall = expect_composed_equals_split("fixed", 187, 188);
+  std::printf("6 s of sim time composed in %.1f s of wall time (with start-up)\n", wall);
 }
 
 // Full mode's optimiser runs on its own thread and hands over at fixed scan counts, so its pace
 // (another process's load, here) changes no bit.
 TEST(ClosedLoop, FullModeLockstepIsBitIdenticalComposedAndSplit) {
-  const fs::path dir = testing::test_dir("gpmppi_closed_loop");
-  run(staged("maze1_mu1_gp_mppi_rm", dir, "_composed", "6", 1, "full"), 198, true,
-      dir / "composed.log");
-  run(staged("maze1_mu1_gp_mppi_rm", dir, "_split", "6", 1, "full"), 199, false, dir / "split.log");
-  const std::string composed =
-      testing::exported_trajectory(kGpmppi, dir / "maze1_mu1_gp_mppi_rm_composed.mcap");
-  const std::string split =
-      testing::exported_trajectory(kGpmppi, dir / "maze1_mu1_gp_mppi_rm_split.mcap");
-  ASSERT_GT(std::count(composed.begin(), composed.end(), '\n'), 150);  // 6 s at 30 Hz
-  EXPECT_TRUE(composed == split) << "the trajectories differ";
-  fs::remove_all(dir);
+  expect_composed_equals_split("full", 198, 199);
 }
 
 }  // namespace

@@ -203,13 +203,18 @@ TEST(Recommender, ReconstructsTheSurfaceAtTheTrainingPoints) {
   }
 }
 
+RecommenderParams optimising(FitMode mode, int refresh_scans) {
+  RecommenderParams p;
+  p.mode = mode;
+  p.max_iterations = 2;
+  p.refresh_scans = refresh_scans;
+  return p;
+}
+
 // reset() forgets the warm start: the scan after it is fitted as a new recommender's first.
 TEST(Recommender, ResetFitsTheNextScanFromTheInitialValues) {
   const sim::World w = room_with_a_door();
-  RecommenderParams p;
-  p.mode = FitMode::kHyper;
-  p.max_iterations = 2;
-  p.refresh_scans = 1;
+  const RecommenderParams p = optimising(FitMode::kHyper, 1);
   const auto points = scan(w, 0.4, -0.3, 0.0);
   Recommender fresh(p), reused(p);
   const std::vector<double> first = fresh.update(points, 0.4, -0.3, 0.0, 0, 20).variance;
@@ -224,10 +229,7 @@ TEST(Recommender, ResetFitsTheNextScanFromTheInitialValues) {
 // between are fitted with what the last hand-over gave.
 TEST(Recommender, TheOptimiserHandsOverAtFixedScanCounts) {
   const sim::World w = room_with_a_door();
-  RecommenderParams p;
-  p.mode = FitMode::kFull;
-  p.max_iterations = 2;
-  p.refresh_scans = 3;
+  const RecommenderParams p = optimising(FitMode::kFull, 3);
   Recommender rec(p);
   const auto points = scan(w, 0.4, -0.3, 0.0);
   std::vector<sgp::Hyper> used;
@@ -249,10 +251,7 @@ TEST(Recommender, TheOptimiserHandsOverAtFixedScanCounts) {
 // optimiser always done) and back to back (it always late, waited for) give the same bits.
 TEST(Recommender, TheOptimisersPaceDoesNotChangeAnyScansResult) {
   const sim::World w = room_with_a_door();
-  RecommenderParams p;
-  p.mode = FitMode::kFull;
-  p.max_iterations = 2;
-  p.refresh_scans = 2;
+  const RecommenderParams p = optimising(FitMode::kFull, 2);
   Recommender fast(p), slow(p);
   for (int k = 0; k < 6; ++k) {
     const double x = 0.4 + 0.1 * k;
