@@ -118,8 +118,6 @@ void floor_row(const char* world, const char* which,
   std::fflush(stdout);
 }
 
-}  // namespace
-
 // The drive's k-th pose index: along the kDriveLength poses from the start, then back, and again.
 int drive_pose(int k) {
   const int period = 2 * (kDriveLength - 1);
@@ -127,77 +125,84 @@ int drive_pose(int k) {
   return i < kDriveLength ? i : period - i;
 }
 
+// A start scan and the hyper-parameters to set the floor of its fit at.
+struct Floor {
+  const Start* start;
+  std::vector<perception::SensorPoint> scan;
+  std::string which;
+  sgp::Hyper hyper;
+};
+// An optimising mode's drive, for the hand-over table.
+struct Optimiser {
+  std::string world, mode;
+  Row drive;
+};
+
+// Every mode on one world: the start scan's rows (fixed mode) and the drive's, paced at the LiDAR's
+// period; what the floor and hand-over tables need.
+void run_world(const Start& s, const SgpBenchOptions& o, std::vector<Floor>& floors,
+               std::vector<Optimiser>& optimisers) {
+  const sim::Scene scene(
+      sim::load_world(std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/" + s.world));
+  sim::Lidar lidar(sim::LidarParams{}, 1);
+  std::vector<sim::LidarPoint> cloud;
+  auto pose = [&](int i) {
+    return std::array<double, 2>{s.x + i * kDriveStep * std::cos(s.yaw),
+                                 s.y + i * kDriveStep * std::sin(s.yaw)};
+  };
+  auto scan_at = [&](double x, double y) {
+    lidar.scan(scene, x, y, s.yaw, 0, cloud);
+    std::vector<perception::SensorPoint> points;
+    for (const auto& p : cloud) points.push_back({p.x, p.y, p.z});
+    return points;
+  };
+  const std::vector<perception::SensorPoint> start_scan = scan_at(s.x, s.y);
+  std::vector<std::vector<perception::SensorPoint>> drive;
+  for (int i = 0; i < kDriveLength; ++i) drive.push_back(scan_at(pose(i)[0], pose(i)[1]));
+  floors.push_back({&s, start_scan, "initial", perception::RecommenderParams{}.hyper});
+  for (const std::string& name : o.modes) {
+    perception::RecommenderParams params;
+    params.mode = perception::parse_fit_mode(name);
+    const bool fixed = params.mode == perception::FitMode::kFixed;
+    Row at_start, driving;
+    // The first scan of a recommender also makes its buffers (some 5 ms more): one untimed scan,
+    // then the start scan again, each time from the initial values.
+    perception::Recommender rec(params);
+    rec.update(start_scan, s.x, s.y, s.yaw, s.gx, s.gy);
+    for (int k = 0; k < o.scans; ++k) {
+      rec.reset();
+      at_start.add(rec.update(start_scan, s.x, s.y, s.yaw, s.gx, s.gy));
+    }
+    if (fixed) at_start.print(s.world, "start", name);
+    rec.reset();
+    // The drive's scans 100 ms apart, as the LiDAR sends them: the optimiser runs beside.
+    auto next = std::chrono::steady_clock::now();
+    for (int k = 0; k < o.drive; ++k) {
+      std::this_thread::sleep_until(next);
+      next += std::chrono::microseconds(static_cast<int>(kScanPeriodMs * 1000));
+      const int i = drive_pose(k);
+      driving.add(rec.update(drive[static_cast<std::size_t>(i)], pose(i)[0], pose(i)[1], s.yaw,
+                             s.gx, s.gy));
+    }
+    if (o.drive > 0) driving.print(s.world, "drive", name);
+    if (!fixed) {
+      optimisers.push_back({s.world, name, driving});
+      floors.push_back({&s, start_scan, "after the " + name + " drive", rec.hyper()});
+    }
+  }
+}
+
+}  // namespace
+
 int bench_sgp(const SgpBenchOptions& o) {
   const Start starts[] = {{"forest1.yaml", -5, -8, 0, 20, 20}, {"maze1.yaml", -5, -8, 1.047, 4, 4}};
   std::printf(
       "| world | scans | mode | n (median) | surface ms | wait ms | fit ms | predict ms | "
       "frontiers ms | total ms | total p99 ms |\n"
       "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-  struct Floor {
-    const Start* start;
-    std::vector<perception::SensorPoint> scan;
-    std::string which;
-    sgp::Hyper hyper;
-  };
   std::vector<Floor> floors;
-  struct Optimiser {
-    std::string world, mode;
-    Row drive;
-  };
   std::vector<Optimiser> optimisers;
-  for (const Start& s : starts) {
-    const sim::Scene scene(
-        sim::load_world(std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg/worlds/" + s.world));
-    sim::Lidar lidar(sim::LidarParams{}, 1);
-    std::vector<sim::LidarPoint> cloud;
-    auto pose = [&](int i) {
-      return std::array<double, 2>{s.x + i * kDriveStep * std::cos(s.yaw),
-                                   s.y + i * kDriveStep * std::sin(s.yaw)};
-    };
-    auto scan_at = [&](double x, double y) {
-      lidar.scan(scene, x, y, s.yaw, 0, cloud);
-      std::vector<perception::SensorPoint> points;
-      for (const auto& p : cloud) points.push_back({p.x, p.y, p.z});
-      return points;
-    };
-    const std::vector<perception::SensorPoint> start_scan = scan_at(s.x, s.y);
-    std::vector<std::vector<perception::SensorPoint>> drive;
-    for (int i = 0; i < kDriveLength; ++i) drive.push_back(scan_at(pose(i)[0], pose(i)[1]));
-    for (const std::string& name : o.modes) {
-      perception::RecommenderParams params;
-      params.mode = perception::parse_fit_mode(name);
-      Row at_start, driving;
-      // The first scan of a recommender also makes its buffers (some 5 ms more): one untimed scan,
-      // then the start scan again, each time from the initial values.
-      perception::Recommender rec(params);
-      rec.update(start_scan, s.x, s.y, s.yaw, s.gx, s.gy);
-      for (int k = 0; k < o.scans; ++k) {
-        rec.reset();
-        at_start.add(rec.update(start_scan, s.x, s.y, s.yaw, s.gx, s.gy));
-      }
-      if (params.mode == perception::FitMode::kFixed) at_start.print(s.world, "start", name);
-      rec.reset();
-      // The drive's scans 100 ms apart, as the LiDAR sends them: the optimiser runs beside.
-      auto next = std::chrono::steady_clock::now();
-      for (int k = 0; k < o.drive; ++k) {
-        std::this_thread::sleep_until(next);
-        next += std::chrono::microseconds(static_cast<int>(kScanPeriodMs * 1000));
-        const int i = drive_pose(k);
-        driving.add(rec.update(drive[static_cast<std::size_t>(i)], pose(i)[0], pose(i)[1], s.yaw,
-                               s.gx, s.gy));
-      }
-      if (o.drive > 0) driving.print(s.world, "drive", name);
-      if (params.mode != perception::FitMode::kFixed) {
-        optimisers.push_back({s.world, name, driving});
-      }
-      if (floors.empty() || floors.back().start != &s) {
-        floors.push_back({&s, start_scan, "initial", params.hyper});
-      }
-      if (params.mode != perception::FitMode::kFixed) {
-        floors.push_back({&s, start_scan, "after the " + name + " drive", rec.hyper()});
-      }
-    }
-  }
+  for (const Start& s : starts) run_world(s, o, floors, optimisers);
   std::printf(
       "\nThe optimiser beside the scans (hyper, full): its hand-overs in the drive, the refresh "
       "period, its median L-BFGS iterations / bound evaluations / gradients, its time on its own "
