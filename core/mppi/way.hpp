@@ -29,7 +29,7 @@ class WayFinder {
   double clearance_weight_;
   std::vector<double> dist_;  ///< [cell]: the way's cost from there to the target
   // Dial's buckets of width res: no step is shorter (way_clearance >= 0), so a cell in the lowest
-  // bucket has its final distance whichever of them goes first. [bucket - base]: (d, cell).
+  // bucket has its final distance whichever of them goes first. [floor(d / res)]: (d, cell).
   struct Queued {
     double d;
     int k;

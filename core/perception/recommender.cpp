@@ -153,9 +153,9 @@ Optimised optimise(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const Eig
   return out;
 }
 
-void Recommender::refresh(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
-  if (params_.mode == FitMode::kFixed || params_.max_iterations == 0) return;
-  if (scans_++ % params_.refresh_scans != 0) return;
+bool Recommender::hand_over() {
+  if (params_.mode == FitMode::kFixed || params_.max_iterations == 0) return false;
+  if (scans_++ % params_.refresh_scans != 0) return false;
   auto& h = out_.handover;
   if (optimising_.valid()) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -172,10 +172,11 @@ void Recommender::refresh(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
       if (params_.mode == FitMode::kFull) inducing_ = o.inducing;
     }
   }
-  const bool full = params_.mode == FitMode::kFull;
-  Eigen::MatrixXd Z = inducing_.rows() > 0 ? inducing_ : pick_inducing(X, params_.inducing);
-  optimising_ = std::async(std::launch::async, optimise, X, y, std::move(Z), hyper_, full,
-                           params_.max_iterations);
+  return true;
+}
+
+Eigen::MatrixXd Recommender::inducing_for(const Eigen::MatrixXd& X) const {
+  return inducing_.rows() > 0 ? inducing_ : pick_inducing(X, params_.inducing);
 }
 
 const Recommendation& Recommender::update(const std::vector<SensorPoint>& points, double x,
@@ -221,8 +222,12 @@ const Recommendation& Recommender::update(const std::vector<SensorPoint>& points
     return r;
   }
   sort_by_azimuth(X, t);  // once, so that no fit of the optimiser sorts again
-  refresh(X, t);
-  const Eigen::MatrixXd Z = inducing_.rows() > 0 ? inducing_ : pick_inducing(X, params_.inducing);
+  const bool optimise_this = hand_over();
+  const Eigen::MatrixXd Z = inducing_for(X);
+  if (optimise_this) {
+    optimising_ = std::async(std::launch::async, optimise, X, t, Z, hyper_,
+                             params_.mode == FitMode::kFull, params_.max_iterations);
+  }
   r.inducing = static_cast<int>(Z.rows());
   t0 = Clock::now();
   const bool fitted = model_.fit(X, t, Z, hyper_);

@@ -133,9 +133,11 @@ class Recommender {
   void reset();
 
  private:
-  // At every refresh_scans-th scan: takes up the running optimisation's result, then starts the
-  // next from this scan.
-  void refresh(const Eigen::MatrixXd& X, const Eigen::VectorXd& y);
+  // At every refresh_scans-th scan: takes up the running optimisation's result (waiting for it)
+  // and returns true, for this scan to start the next.
+  bool hand_over();
+  // What a scan is fitted at: the last hand-over's inducing inputs in full mode, else X's picks.
+  Eigen::MatrixXd inducing_for(const Eigen::MatrixXd& X) const;
   void recommend(double x, double y, double yaw, double goal_x, double goal_y);
 
   RecommenderParams params_;

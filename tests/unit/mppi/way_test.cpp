@@ -75,20 +75,21 @@ TEST(Way, TheControlsFollowTheWayAndStopAtItsEnd) {
   EXPECT_LT(std::abs(v.back()), 0.01f);
 }
 
+constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
 // Dijkstra with a binary heap, the way the wavefront was first computed: its distances, exactly.
 std::vector<double> reference_distances(const CrashMap& map, int target_cell, double weight) {
   const int w = map.width, h = map.height;
   std::vector<double> dist(map.cells.size(), std::numeric_limits<double>::infinity());
   std::vector<std::pair<double, int>> heap{{0.0, target_cell}};
   dist[static_cast<std::size_t>(target_cell)] = 0;
-  const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   while (!heap.empty()) {
     std::pop_heap(heap.begin(), heap.end(), std::greater<>());
     const auto [d, k] = heap.back();
     heap.pop_back();
     if (d > dist[k]) continue;
     for (int n = 0; n < 8; ++n) {
-      const int a = k % w + di[n], b = k / w + dj[n];
+      const int a = k % w + kDi[n], b = k / w + kDj[n];
       if (a < 0 || b < 0 || a >= w || b >= h) continue;
       const int q = b * w + a;
       if (map.cells[q] >= CrashMap::kInscribed) continue;
@@ -130,8 +131,7 @@ TEST(Way, TheWavefrontsDistancesAreDijkstrasExactly) {
     for (int k = start; dist[k] > 0;) {
       int next = -1;
       for (int n = 0; n < 8; ++n) {
-        const int di[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-        const int a = k % 60 + di[n], b = k / 60 + dj[n];
+        const int a = k % 60 + kDi[n], b = k / 60 + kDj[n];
         if (a < 0 || b < 0 || a >= 60 || b >= 60) continue;
         if (dist[b * 60 + a] < (next < 0 ? dist[k] : dist[next])) next = b * 60 + a;
       }

@@ -16,16 +16,19 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// f timed reps times after `warm` untimed runs [ms], sorted.
 template <class F>
-double median_ms(int reps, F&& f) {
+std::vector<double> sorted_ms(int warm, int reps, F&& f) {
   std::vector<double> ms;
-  for (int i = 0; i < reps; ++i) {
+  for (int i = 0; i < warm + reps; ++i) {
     const auto t0 = Clock::now();
     f();
-    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    if (i >= warm) {
+      ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
   }
   std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  return ms;
 }
 
 }  // namespace
@@ -52,24 +55,17 @@ int bench_mppi(int cycles, int threads) {
     p.horizon = c.n;
     p.threads = threads;
     mppi::Optimizer optimizer(p, c.sampler);
-    std::vector<double> ms;
-    for (int i = 0; i < cycles + 5; ++i) {
-      const auto t0 = Clock::now();
-      optimizer.step(0, 0, 0.3, goal, map);
-      if (i >= 5) {
-        ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-      }
-    }
+    const std::vector<double> ms =
+        sorted_ms(5, cycles, [&] { optimizer.step(0, 0, 0.3, goal, map); });
     // The rollout kernel alone, and its floor (kernels.hpp), on this thread over the same inputs.
     const mppi::kernels::RolloutInputs in = optimizer.cycle_inputs(0, 0, 0.3, goal, map, true);
     const int blocks = in.padded / mppi::kernels::kLanes;
     std::vector<float> costs(static_cast<std::size_t>(in.padded));
     const int reps = std::max(5, cycles / 4);
     const double kernel_ms =
-        median_ms(reps, [&] { mppi::kernels::rollouts(in, 0, blocks, costs.data()); });
-    const double floor_ms =
-        median_ms(reps, [&] { mppi::kernels::floor_rollouts(in, 0, blocks, costs.data()); });
-    std::sort(ms.begin(), ms.end());
+        sorted_ms(0, reps, [&] { mppi::kernels::rollouts(in, 0, blocks, costs.data()); })[reps / 2];
+    const double floor_ms = sorted_ms(
+        0, reps, [&] { mppi::kernels::floor_rollouts(in, 0, blocks, costs.data()); })[reps / 2];
     const double median = ms[ms.size() / 2], p90 = ms[ms.size() * 9 / 10];
     std::printf("| %s | %d | %d | %d | %.3f | %.3f | %.0f | %.3f | %.3f | %.2f |\n",
                 c.sampler == mppi::Sampler::kGaussian ? "MPPI" : "log-MPPI", c.m, c.n, threads,
