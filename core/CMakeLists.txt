@@ -14,8 +14,10 @@ add_library(gpmppi::cmd_mux ALIAS gpmppi_cmd_mux)
 
 add_library(gpmppi_sim STATIC
   sim/diff_drive.cpp
+  sim/dynamic_generator.cpp
   sim/episode.cpp
   sim/lidar.cpp
+  sim/movers.cpp
   sim/ray.cpp
   sim/scene.cpp
   sim/world.cpp

@@ -139,7 +139,13 @@ struct Planner final : rt::WorkerComponent {
         target_goal.reset();
         return;
       }
-      target_goal = from_message(m);
+      const mppi::Target g = from_message(m);
+      // The same goal sent again (the sim re-sends it in realtime) keeps the plan.
+      if (target_goal && g.x == target_goal->x && g.y == target_goal->y &&
+          g.yaw == target_goal->yaw) {
+        return;
+      }
+      target_goal = g;
       optimizer.reset();
       escape.reset();
     });

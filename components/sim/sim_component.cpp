@@ -158,6 +158,7 @@ void Sim::run() {
     const bool scan_tick = k % static_cast<std::uint64_t>(params_.scan_every) == 0;
     ++ticks;
     last_t = t;
+    scene.place_movers(t);
     publish_tick(k, stamp_ns, state, scan_tick ? &scan_seq : nullptr);
     const Outcome outcome = episode.update(t, state, scene);
     if (outcome != Outcome::kRunning) {
@@ -176,7 +177,12 @@ void Sim::run() {
     report().stats.cycles = ticks;
     report().stats.rejected = rejected;
     report().tick(stamp_ns);
-    if ((k + 1) % ticks_per_second == 0) show_progress(t, state);
+    if ((k + 1) % ticks_per_second == 0) {
+      show_progress(t, state);
+      // Fast DDS now and then fails to hand a latched sample to a late reader (eProsima/Fast-DDS
+      // issue 3822); once a second again keeps a realtime stack from waiting for ever.
+      if (!lockstep()) publish_goal();
+    }
     drive.step(t, dt);
     const BaseState& n = drive.state();
     distance += std::hypot(n.x - state.x, n.y - state.y);

@@ -58,10 +58,15 @@ class YamlWorldReader {
         w.name = list.Scalar();
         continue;
       }
-      if (key != "boxes" && key != "cylinders" && key != "spheres") {
-        fail(entry.first, "unknown shape (" + key + "): must be boxes, cylinders or spheres");
+      if (key != "boxes" && key != "cylinders" && key != "spheres" && key != "movers") {
+        fail(entry.first,
+             "unknown shape (" + key + "): must be boxes, cylinders, spheres or movers");
       }
       if (!list.IsSequence()) fail(list, key + " must be a list");
+      if (key == "movers") {
+        for (std::size_t i = 0; i < list.size(); ++i) w.movers.push_back(mover(list[i], i));
+        continue;
+      }
       for (std::size_t i = 0; i < list.size(); ++i) {
         const YAML::Node& o = list[i];
         const std::string name =
@@ -109,6 +114,51 @@ class YamlWorldReader {
   }
 
  private:
+  // A mover: {name, radius | size: [x, y], height, motion: segment | loop | walk, points, speed,
+  // seed}.
+  Mover mover(const YAML::Node& o, std::size_t i) const {
+    const std::string name = o["name"] ? o["name"].Scalar() : "movers[" + std::to_string(i) + "]";
+    const std::string element = "movers[" + std::to_string(i) + "] (" + name + ")";
+    if (!o.IsMap()) fail(o, element + " must be a map");
+    only(o, element, {"name", "radius", "size", "height", "motion", "points", "speed", "seed"});
+    Mover m;
+    m.name = name;
+    if (o["size"]) {
+      const YAML::Node& size = o["size"];
+      if (!size.IsSequence() || size.size() != 2 || o["radius"]) {
+        fail(o, element + ": a box mover has size: [x, y] and no radius");
+      }
+      m.sx = scalar(size[0], element + ".size[0]");
+      m.sy = scalar(size[1], element + ".size[1]");
+    } else {
+      m.radius = number(o, "radius", element);
+    }
+    m.height = number(o, "height", element, false, m.height);
+    const std::string kind = o["motion"] ? o["motion"].Scalar() : "";
+    if (kind == "segment") {
+      m.motion.kind = Motion::Kind::kSegment;
+    } else if (kind == "loop") {
+      m.motion.kind = Motion::Kind::kLoop;
+    } else if (kind == "walk") {
+      m.motion.kind = Motion::Kind::kWalk;
+    } else {
+      fail(o, element + ".motion (" + kind + ") must be segment, loop or walk");
+    }
+    const YAML::Node& points = o["points"];
+    if (!points || !points.IsSequence()) fail(o, element + ".points must be a list of [x, y]");
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const std::string at = element + ".points[" + std::to_string(k) + "]";
+      if (!points[k].IsSequence() || points[k].size() != 2) fail(points[k], at + " must be [x, y]");
+      m.motion.points.push_back({scalar(points[k][0], at), scalar(points[k][1], at)});
+    }
+    m.motion.speed = number(o, "speed", element);
+    m.motion.seed = static_cast<std::uint64_t>(number(o, "seed", element, false, 1));
+    World one;
+    one.movers.push_back(m);
+    if (const auto problems = validate(one); !problems.empty()) fail(o, problems.front());
+    return m;
+  }
+
   double scalar(const YAML::Node& v, const std::string& what) const {
     double d = 0;
     if (!v.IsScalar() || !YAML::convert<double>::decode(v, d)) {
@@ -176,6 +226,27 @@ void save_world_yaml(const World& w, const std::string& path) {
     for (const Sphere& s : w.spheres) {
       out << "  - {name: " << s.name << ", x: " << s.x << ", y: " << s.y << ", z: " << s.z
           << ", radius: " << s.radius << "}\n";
+    }
+  }
+  if (!w.movers.empty()) {
+    out << "movers:\n";
+    static const char* kinds[] = {"segment", "loop", "walk"};
+    for (const Mover& m : w.movers) {
+      out << "  - {name: " << m.name << ", ";
+      if (m.radius > 0) {
+        out << "radius: " << m.radius;
+      } else {
+        out << "size: [" << m.sx << ", " << m.sy << "]";
+      }
+      out << ", height: " << m.height << ", motion: " << kinds[static_cast<int>(m.motion.kind)]
+          << ", points: [";
+      for (std::size_t k = 0; k < m.motion.points.size(); ++k) {
+        out << (k ? ", " : "") << "[" << m.motion.points[k][0] << ", " << m.motion.points[k][1]
+            << "]";
+      }
+      out << "], speed: " << m.motion.speed;
+      if (m.motion.kind == Motion::Kind::kWalk) out << ", seed: " << m.motion.seed;
+      out << "}\n";
     }
   }
 }

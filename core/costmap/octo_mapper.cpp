@@ -37,7 +37,7 @@ OctoMapper::OctoMapper(const MapperParams& params)
 
 OctoMapper::Column& OctoMapper::slot(std::uint16_t kx, std::uint16_t ky) {
   Column& c = columns_[static_cast<std::size_t>(ky % kSlots) * kSlots + kx % kSlots];
-  if (!c.used || c.kx != kx || c.ky != ky) c = {0, kx, ky, 0, 0, 0, true};
+  if (!c.used || c.kx != kx || c.ky != ky) c = {0, kx, ky, 0, 0, 0, 0, 0, true};
   return c;
 }
 
@@ -57,11 +57,18 @@ bool OctoMapper::update(const octomap::OcTreeKey& key, bool occupied) {
   const auto bit = static_cast<std::uint8_t>(1u << (key[2] - band_lo_));
   Column& c = slot(key[0], key[1]);
   if (c.scan != scan_) {
+    if (c.scan + 1 != scan_ || c.hit == 0) c.streak = 0;  // the last scan did not hit it
     c.scan = scan_;
     c.seen = 0;
+    c.hit = 0;
   }
   if (c.seen & bit) return false;  // a hit this scan wins over the rays through it
   c.seen |= bit;
+  if (occupied) {
+    if (c.hit == 0 && c.streak < 255) ++c.streak;
+    c.hit |= bit;
+    if (c.streak < params_.persist_scans) return true;
+  }
   // What OcTree::updateNode(key, occupied, lazy) does to an existing leaf, without its descents:
   // nothing at the clamping bound the update points to, else the log-odds update.
   octomap::OcTreeNode*& node = leaf(key[0], key[1], key[2] - band_lo_);
@@ -152,7 +159,12 @@ InsertStats OctoMapper::insert(const std::vector<Point3>& points, const Point3& 
 
 ColumnState OctoMapper::column(double x, double y) const {
   const Column* c = find(tree_.coordToKey(x), tree_.coordToKey(y));
-  if (c == nullptr || c->known == 0) return ColumnState::kUnknown;
+  if (c == nullptr) return ColumnState::kUnknown;
+  if (c->scan == scan_) {
+    if (c->hit != 0) return ColumnState::kOccupied;
+    if (c->known != 0 && (c->occupied & ~c->seen) == 0) return ColumnState::kFree;
+  }
+  if (c->known == 0) return ColumnState::kUnknown;
   return c->occupied != 0 ? ColumnState::kOccupied : ColumnState::kFree;
 }
 

@@ -30,6 +30,10 @@ struct MapperParams {
   double clamp_min = 0.1192;
   double clamp_max = 0.971;
   double occupancy_threshold = 0.5;
+  /// A band voxel is mapped occupied once its column was hit in this many scans in a row; before,
+  /// only the scans that hit it show it. A mover does not stay on a column that long, so it
+  /// leaves no trail in the map.
+  int persist_scans = 10;
 
   /// Messages worded costmap.<field>: the costmap component reads these keys flat.
   std::vector<std::string> validate() const;
@@ -48,6 +52,7 @@ struct MapperParams {
     v("clamp_min", clamp_min, rule("in (0, occupancy_threshold)"));
     v("clamp_max", clamp_max, rule("in (occupancy_threshold, 1)"));
     v("occupancy_threshold", occupancy_threshold, in_open(0, 1));
+    v("persist_scans", persist_scans, in(1, 255));
   }
   static constexpr const char* kBandMaxRule = "> band_min, at most 8 voxels above it";
 };
@@ -72,7 +77,11 @@ class OctoMapper {
   /// Integrates points given in the world frame, seen from the sensor at origin (finite).
   InsertStats insert(const std::vector<Point3>& points, const Point3& origin);
 
-  /// The band of the column at world (x, y).
+  /// The band of the column at world (x, y). What the last scan saw of it wins over what the
+  /// map remembers: a band voxel it hit makes the column occupied at once, and a column whose
+  /// every occupied voxel it saw through is free. So a mover is in the costmap from the scan
+  /// that first hits it, and gone from the scan that no longer does; what the last scan did not
+  /// see, the map keeps (a static obstacle out of sight stays).
   ColumnState column(double x, double y) const;
 
   /// Deletes voxels farther than keep_radius from (x, y) once the robot has moved trim_every.
@@ -92,7 +101,9 @@ class OctoMapper {
     std::uint32_t scan = 0;        // the scan that set `seen`
     std::uint16_t kx = 0, ky = 0;  // the column's key, to tell slot reuse
     std::uint8_t known = 0, occupied = 0;
-    std::uint8_t seen = 0;  // band voxels updated in this scan (each once, hits first)
+    std::uint8_t seen = 0;    // band voxels updated in this scan (each once, hits first)
+    std::uint8_t hit = 0;     // of those, the ones hit
+    std::uint8_t streak = 0;  // scans in a row, up to this one, that hit the column
     bool used = false;
   };
   static constexpr int kSlots = 1024;  // columns kept: 51 m a side at 0.05 m
@@ -108,7 +119,8 @@ class OctoMapper {
   static constexpr int kLeafSlots = 256;  // 12.8 m a side at 0.05 m, beyond max_range twice
   octomap::OcTreeNode*& leaf(std::uint16_t kx, std::uint16_t ky, int layer);
   const Column* find(std::uint16_t kx, std::uint16_t ky) const;
-  /// Updates a band voxel once per scan (false when already updated or not in the band).
+  /// Updates a band voxel once per scan (false when already updated or not in the band); a hit
+  /// reaches the tree only once its column has persisted.
   bool update(const octomap::OcTreeKey& key, bool occupied);
   void clear_ray(const octomap::point3d& origin, const octomap::point3d& end);
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/movers.hpp"
+
 namespace gpmppi::render {
 
 struct MapImage::Impl {
@@ -84,6 +86,44 @@ void MapImage::draw_world(const sim::World& world) {
   for (const sim::Sphere& o : world.spheres) {
     cairo_arc(m.cr, m.px(o.x), m.py(o.y), o.radius * s, 0, 2 * M_PI);
     cairo_fill(m.cr);
+  }
+}
+
+void MapImage::draw_movers(const sim::World& world, double t) {
+  Impl& m = *impl_;
+  const double s = m.view.pixels_per_meter;
+  const sim::Movers movers(world.movers);
+  const double dash[] = {4, 3};
+  for (std::size_t i = 0; i < movers.movers().size(); ++i) {
+    const auto& corners = movers.paths()[i].corners();
+    cairo_set_source_rgba(m.cr, colors::kMover.r, colors::kMover.g, colors::kMover.b, 0.6);
+    cairo_set_line_width(m.cr, 1.5);
+    cairo_set_dash(m.cr, dash, 2, 0);
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      const double x = m.px(corners[k][0]), y = m.py(corners[k][1]);
+      k == 0 ? cairo_move_to(m.cr, x, y) : cairo_line_to(m.cr, x, y);
+    }
+    cairo_stroke(m.cr);
+    cairo_set_dash(m.cr, nullptr, 0, 0);
+    const sim::Mover& o = movers.movers()[i];
+    const sim::MoverPose p = movers.paths()[i].at(t);
+    m.set(colors::kMover);
+    cairo_save(m.cr);
+    cairo_translate(m.cr, m.px(p.x), m.py(p.y));
+    cairo_rotate(m.cr, -p.yaw);
+    if (o.radius > 0) {
+      cairo_arc(m.cr, 0, 0, o.radius * s, 0, 2 * M_PI);
+    } else {
+      cairo_rectangle(m.cr, -o.sx / 2 * s, -o.sy / 2 * s, o.sx * s, o.sy * s);
+    }
+    cairo_fill(m.cr);
+    // Where it is heading.
+    cairo_set_source_rgb(m.cr, 1, 1, 1);
+    cairo_set_line_width(m.cr, 1.5);
+    cairo_move_to(m.cr, 0, 0);
+    cairo_line_to(m.cr, (o.radius > 0 ? o.radius : o.sx / 2) * s, 0);
+    cairo_stroke(m.cr);
+    cairo_restore(m.cr);
   }
 }
 

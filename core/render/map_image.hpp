@@ -23,6 +23,7 @@ inline constexpr Color kGoal{0.80, 0.10, 0.10, 1};
 inline constexpr Color kPath{0.10, 0.35, 0.85, 1};         // steering to the goal
 inline constexpr Color kSubgoalPath{0.95, 0.50, 0.05, 1};  // steering to a GP subgoal
 inline constexpr Color kSubgoal{0.60, 0.10, 0.70, 1};
+inline constexpr Color kMover{0.00, 0.60, 0.65, 1};
 }  // namespace colors
 
 /// The world-frame area a picture shows [m].
@@ -43,6 +44,8 @@ class MapImage {
   MapImage& operator=(const MapImage&) = delete;
 
   void draw_world(const sim::World& world);
+  /// The world's movers: each one's path, dashed, and the mover where it is at time t [s].
+  void draw_movers(const sim::World& world, double t);
   /// A nav2-valued grid (0 free … 254 lethal, 255 unknown), row-major from its origin corner.
   void draw_costmap(double origin_x, double origin_y, double resolution, int width, int height,
                     const std::uint8_t* cells);

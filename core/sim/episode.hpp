@@ -10,9 +10,20 @@
 
 namespace gpmppi::sim {
 
-/// How an episode ends (the values of gpmppi_msgs/Episode's outcome). kStalled and kStopped are the
-/// simulator's (no command in lockstep; ended from outside), not the episode's own judgement.
-enum class Outcome { kRunning, kReached, kCollided, kStuck, kTimedOut, kStalled, kStopped };
+/// How an episode ends (the values of gpmppi_msgs/Episode's outcome). kCollided is the robot's
+/// fault: it drove into an obstacle, or toward a mover that met it; kStruck is a mover's: it ran
+/// into the robot standing still or moving away. kStalled and kStopped are the simulator's (no
+/// command in lockstep; ended from outside), not the episode's own judgement.
+enum class Outcome {
+  kRunning,
+  kReached,
+  kCollided,
+  kStuck,
+  kTimedOut,
+  kStalled,
+  kStopped,
+  kStruck
+};
 const char* to_string(Outcome outcome);
 
 struct EpisodeParams {
@@ -51,8 +62,10 @@ class Episode {
   /// The outcome once the robot is at state at time t [s]; stays final once not kRunning.
   Outcome update(double t, const BaseState& state, const Scene& scene);
   Outcome outcome() const { return outcome_; }
-  /// True when the footprint's square at that pose (edges or area) meets an obstacle.
+  /// True when the footprint's square at that pose (edges or area) meets a static obstacle.
   bool collides(const BaseState& state, const Scene& scene) const;
+  /// Highest speed toward a mover [m/s] at which meeting it is still the mover's fault.
+  static constexpr double kFleeing = 0.05;
 
  private:
   EpisodeParams params_;

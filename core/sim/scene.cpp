@@ -10,7 +10,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
-Scene::Scene(World world, double cell_size) : world_(std::move(world)), cell_(cell_size) {
+Scene::Scene(World world, double cell_size)
+    : world_(std::move(world)), movers_(world_.movers), cell_(cell_size) {
   if (!(cell_ > 0)) throw WorldError("scene: cell size must be > 0");
   const Bounds b = bounds(world_);
   x0_ = std::floor(b.min_x) - cell_;
@@ -39,6 +40,31 @@ Scene::Scene(World world, double cell_size) : world_(std::move(world)), cell_(ce
   }
   for (const Sphere& o : world_.spheres) {
     add(id++, o.x - o.radius, o.y - o.radius, o.x + o.radius, o.y + o.radius);
+  }
+  place_movers(0);
+}
+
+void Scene::place_movers(double t) {
+  movers_.place(t);
+  moving_boxes_.clear();
+  moving_cylinders_.clear();
+  moving_index_.clear();
+  const auto& all = movers_.movers();
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const Mover& m = all[i];
+    const MoverPose& p = movers_.poses()[i];
+    if (m.radius <= 0) {
+      moving_boxes_.push_back({m.name, p.x, p.y, m.height / 2, p.yaw, m.sx, m.sy, m.height});
+      moving_index_.push_back(static_cast<int>(i));
+    }
+  }
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const Mover& m = all[i];
+    const MoverPose& p = movers_.poses()[i];
+    if (m.radius > 0) {
+      moving_cylinders_.push_back({m.name, p.x, p.y, m.height / 2, m.radius, m.height});
+      moving_index_.push_back(static_cast<int>(i));
+    }
   }
 }
 
@@ -73,6 +99,12 @@ double Scene::cast(const Ray& ray, double max_range) const {
     if (auto t = intersect(ray, o)) best = std::min(best, *t);
   }
   for (const Sphere& o : world_.spheres) {
+    if (auto t = intersect(ray, o)) best = std::min(best, *t);
+  }
+  for (const Box& o : moving_boxes_) {
+    if (auto t = intersect(ray, o)) best = std::min(best, *t);
+  }
+  for (const Cylinder& o : moving_cylinders_) {
     if (auto t = intersect(ray, o)) best = std::min(best, *t);
   }
   return best <= max_range ? best : kInf;
@@ -141,6 +173,13 @@ void Scene::hit_object(std::uint32_t id, const Column& c) const {
     zmin = o.z - o.length / 2;
     zmax = o.z + o.length / 2;
   }
+  hit_extrusion(span, zmin, zmax, c);
+}
+
+// Shortens the column's beams to their hits on a vertical extrusion that the column's plane
+// crosses over span (none: it misses), between heights zmin and zmax.
+void Scene::hit_extrusion(const std::optional<Span>& span, double zmin, double zmax,
+                          const Column& c) {
   if (!span) return;
   for (int b = 0; b < c.beams; ++b) {
     if (span->enter >= c.s[b]) continue;
@@ -158,6 +197,12 @@ void Scene::cast_column(const Vec3& origin, double azimuth, const double* slopes
   for (int b = 0; b < beams; ++b) {
     s[b] = slopes[b] < 0 && origin.z >= 0 ? -origin.z / slopes[b] : kInf;  // the ground
     if (s[b] > max_s[b]) s[b] = kInf;
+  }
+  for (const Box& o : moving_boxes_) {
+    hit_extrusion(span_xy(origin.x, origin.y, dx, dy, o), 0, o.sz, column);
+  }
+  for (const Cylinder& o : moving_cylinders_) {
+    hit_extrusion(span_xy(origin.x, origin.y, dx, dy, o), 0, o.length, column);
   }
   double reach = column.reach();
   if (scratch.visited.size() != world_.size()) scratch.visited.assign(world_.size(), 0);
@@ -280,6 +325,25 @@ bool Scene::overlaps_rect(double x, double y, double yaw, double half_x, double 
     }
   }
   return false;
+}
+
+int Scene::mover_meeting(double x, double y, double yaw, double half_x, double half_y) const {
+  std::size_t k = 0;
+  for (const Box& o : moving_boxes_) {
+    if (rects_overlap(x, y, yaw, half_x, half_y, o.x, o.y, o.yaw, o.sx / 2, o.sy / 2)) {
+      return moving_index_[k];
+    }
+    ++k;
+  }
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  for (const Cylinder& o : moving_cylinders_) {
+    const double px = c * (o.x - x) + s * (o.y - y), py = -s * (o.x - x) + c * (o.y - y);
+    if (distance_to_rect(px, py, half_x, half_y) <= o.radius) {
+      return moving_index_[k];
+    }
+    ++k;
+  }
+  return -1;
 }
 
 }  // namespace gpmppi::sim

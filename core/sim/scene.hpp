@@ -1,10 +1,12 @@
 #pragma once
-// A world with a uniform 2D grid index, for fast ray casting and collision queries.
+// A world with a uniform 2D grid index of its static primitives, for fast ray casting and
+// collision queries, and its movers placed at a time (tested one by one: there are few).
 
 #include <cstdint>
 #include <optional>
 #include <vector>
 
+#include "sim/movers.hpp"
 #include "sim/ray.hpp"
 #include "sim/world.hpp"
 
@@ -16,6 +18,10 @@ class Scene {
   explicit Scene(World world, double cell_size = 1.0);
 
   const World& world() const { return world_; }
+
+  /// Places the movers where they are at time t [s]; rays and mover_meeting see them there.
+  void place_movers(double t);
+  const Movers& movers() const { return movers_; }
 
   /// Distance to the first surface along the ray (the ground included), or +inf when there is
   /// none within max_range.
@@ -44,6 +50,10 @@ class Scene {
   bool overlaps_rect(double x, double y, double yaw, double half_x, double half_y, double z0,
                      double z1) const;
 
+  /// The index of a placed mover that the rectangle (as overlaps_rect) meets, or -1. A mover
+  /// stands on the ground and so meets every body's height band.
+  int mover_meeting(double x, double y, double yaw, double half_x, double half_y) const;
+
  private:
   // Primitives are numbered boxes, then cylinders, then spheres.
   enum class Kind { kBox, kCylinder, kSphere };
@@ -51,12 +61,18 @@ class Scene {
   struct Column;  // cast_column's beams
   std::optional<double> enter_grid(const Vec3& origin, double dx, double dy, double reach) const;
   void hit_object(std::uint32_t id, const Column& c) const;
+  static void hit_extrusion(const std::optional<Span>& span, double zmin, double zmax,
+                            const Column& c);
   bool cell_of(double x, double y, int& cx, int& cy) const;
   const std::vector<std::uint32_t>& cell(int cx, int cy) const {
     return cells_[static_cast<std::size_t>(cy) * nx_ + cx];
   }
 
   World world_;
+  Movers movers_;
+  std::vector<Box> moving_boxes_;           // the placed movers: boxes,
+  std::vector<Cylinder> moving_cylinders_;  // cylinders,
+  std::vector<int> moving_index_;           // and the mover of each (boxes first)
   double cell_ = 1.0;
   double x0_ = 0, y0_ = 0;  // grid corner
   int nx_ = 0, ny_ = 0;

@@ -24,13 +24,13 @@ class Checker {
     finite(element, "z", z);
   }
   std::vector<std::string> take() { return std::move(out_); }
-
- private:
   void add(const std::string& element, const char* field, double v, const char* must) {
     std::ostringstream s;
     s << element << "." << field << " (" << v << ") must be " << must;
     out_.push_back(s.str());
   }
+
+ private:
   std::vector<std::string> out_;
 };
 
@@ -57,6 +57,26 @@ std::vector<std::string> validate(const World& world) {
     c.centre(e, s.x, s.y, s.z);
     c.positive(e, "radius", s.radius);
   }
+  for (const Mover& m : world.movers) {
+    const std::string e = "mover " + m.name;
+    if (m.radius > 0) {
+      c.positive(e, "radius", m.radius);
+    } else {
+      c.positive(e, "size_x", m.sx);
+      c.positive(e, "size_y", m.sy);
+    }
+    c.positive(e, "height", m.height);
+    c.positive(e, "speed", m.motion.speed);
+    for (const auto& p : m.motion.points) {
+      c.finite(e, "point x", p[0]);
+      c.finite(e, "point y", p[1]);
+    }
+    const std::size_t n = m.motion.points.size();
+    const bool two = m.motion.kind != Motion::Kind::kLoop;
+    if (two ? n != 2 : n < 2) {
+      c.add(e, "points", static_cast<double>(n), two ? "2" : ">= 2");
+    }
+  }
   return c.take();
 }
 
@@ -80,7 +100,11 @@ Bounds bounds(const World& world) {
   for (const Sphere& o : world.spheres) {
     grow(o.x - o.radius, o.y - o.radius, o.x + o.radius, o.y + o.radius);
   }
-  if (world.size() == 0) b = {0, 0, 0, 0};
+  for (const Mover& m : world.movers) {
+    const double r = m.radius > 0 ? m.radius : 0.5 * std::hypot(m.sx, m.sy);
+    for (const auto& p : m.motion.points) grow(p[0] - r, p[1] - r, p[0] + r, p[1] + r);
+  }
+  if (world.size() == 0 && world.movers.empty()) b = {0, 0, 0, 0};
   return b;
 }
 

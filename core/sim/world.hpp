@@ -1,6 +1,9 @@
 #pragma once
-// A static world of primitives standing on the ground plane z = 0, in the world frame [m, rad].
+// A world of primitives standing on the ground plane z = 0, in the world frame [m, rad]: static
+// boxes, cylinders and spheres, and movers (movers.hpp says where a mover is at a time).
 
+#include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,12 +32,35 @@ struct Sphere {
   double radius = 0.5;         ///< [m], > 0
 };
 
+/// How a mover moves, at a constant speed.
+struct Motion {
+  enum class Kind { kSegment, kLoop, kWalk };
+  Kind kind = Kind::kSegment;
+  /// segment: its two ends, back and forth; loop: its waypoints (>= 2), round and round; walk:
+  /// the corners (min, max) of the region a seeded random walk stays in.
+  std::vector<std::array<double, 2>> points;
+  double speed = 0.5;      ///< [m/s], > 0
+  std::uint64_t seed = 1;  ///< of the walk
+};
+
+/// An obstacle that moves: an upright cylinder (radius > 0), else a box whose x axis keeps to
+/// the way it goes. It stands on the ground.
+struct Mover {
+  std::string name;
+  double radius = 0;      ///< [m]
+  double sx = 0, sy = 0;  ///< a box's full sizes [m]
+  double height = 1.7;    ///< [m], > 0
+  Motion motion;
+};
+
 struct World {
   std::string name;
   std::vector<Box> boxes;
   std::vector<Cylinder> cylinders;
   std::vector<Sphere> spheres;
+  std::vector<Mover> movers;
 
+  /// The static primitives.
   std::size_t size() const { return boxes.size() + cylinders.size() + spheres.size(); }
 };
 
@@ -47,7 +73,7 @@ class WorldError : public std::runtime_error {
 /// Every violation (non-finite pose, size not > 0), worded "<element>.<field> (<value>) must be …".
 std::vector<std::string> validate(const World& world);
 
-/// Axis-aligned bounds of everything in the world, in the xy plane.
+/// Axis-aligned bounds of the static primitives and the movers' paths, in the xy plane.
 struct Bounds {
   double min_x = 0, min_y = 0, max_x = 0, max_y = 0;
 };

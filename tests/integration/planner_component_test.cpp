@@ -149,6 +149,33 @@ TEST(PlannerComponent, LockstepDrivesABaseToAGoalFiveMetresAway) {
   EXPECT_GT(plans, 0);
 }
 
+// The sim re-sends its goal once a second in realtime: the same goal again must not restart the
+// plan, so the commands are those of a goal sent once.
+TEST(PlannerComponent, TheSameGoalSentAgainKeepsThePlan) {
+  Harness h(151);
+  rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};
+  h.publish_goal(5, 1, 0);
+  const auto drive = [&](bool resend) {
+    auto planner = PlannerComponent::make(context, params());
+    planner->start();
+    sim::DiffDrive base(sim::DiffDriveParams{}, {});
+    std::vector<std::array<double, 2>> commands;
+    for (int k = 0; k < 60; ++k) {
+      if (resend && k % 10 == 5) h.publish_goal(5, 1, 0);
+      const auto c = h.tick(static_cast<std::uint32_t>(k), base.state());
+      if (!c) break;
+      commands.push_back(*c);
+      base.command((*c)[0], (*c)[1], k / 30.0);
+      base.step(k / 30.0, 1 / 30.0);
+    }
+    planner->stop();
+    return commands;
+  };
+  const auto once = drive(false);
+  ASSERT_EQ(once.size(), 60u);
+  EXPECT_EQ(drive(true), once);
+}
+
 TEST(PlannerComponent, BadInputsAreRefusedCountedAndGiveZeroVelocity) {
   Harness h(152);
   rt::Context context{h.runtime, rt::Mode::kLockstep, "test", ""};

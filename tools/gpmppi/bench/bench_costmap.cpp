@@ -59,6 +59,78 @@ struct Mapping {
   std::vector<costmap::Point3> world;
 };
 
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+}
+
+// A person (radius 0.25 m) crosses 3 m ahead of a robot standing at the origin, back and forth
+// over 6 m at `speed`, for 30 s, a scan every 0.1 s (the sim's), nothing behind it. Per cell
+// its surface enters on the side it shows the sensor, scans until the cell reads lethal; per
+// cell it leaves that read lethal, seconds until it reads lethal no more; trails: cells left
+// lethal to the end. All in the planner's costmap before inflation.
+struct Lags {
+  std::vector<double> enter_scans, leave_s;
+  int trails = 0;  // cells still lethal at the end, long after it left them
+};
+Lags mover_lags(double speed) {
+  sim::World w;
+  sim::Mover person;
+  person.name = "person";
+  person.radius = 0.25;
+  person.motion = {sim::Motion::Kind::kSegment, {{3, -3}, {3, 3}}, speed, 1};
+  w.movers.push_back(person);
+  sim::Scene scene(w);
+  Mapping m(3);
+  constexpr int kSize = 200;
+  constexpr double kDt = 0.1;
+  const auto inside = [&](double t, double cx, double cy) {
+    const sim::MoverPose p = scene.movers().paths()[0].at(t);
+    return std::hypot(cx - p.x, cy - p.y) <= person.radius;
+  };
+  std::vector<double> entered(kSize * kSize, -1), left(kSize * kSize, -1);
+  std::vector<bool> was_lethal(kSize * kSize, false);
+  Lags lags;
+  const int scans = 300;
+  for (int k = 0; k < scans; ++k) {
+    const double t = k * kDt;
+    scene.place_movers(t);
+    m.scan(scene, 0, 0, 0, k);
+    m.mapper.insert(m.world, {0, 0, 0.385});
+    costmap::project(m.mapper, 0, 0, kSize, {0, 0, 3}, m.inflator, m.map);
+    const sim::MoverPose p = scene.movers().poses()[0];
+    for (int j = 0; j < kSize; ++j) {
+      for (int i = 0; i < kSize; ++i) {
+        const std::size_t c = static_cast<std::size_t>(j) * kSize + i;
+        const double cx = m.map.origin_x + (i + 0.5) * 0.05, cy = m.map.origin_y + (j + 0.5) * 0.05;
+        const bool now = inside(t, cx, cy), before = k > 0 && inside(t - kDt, cx, cy);
+        const bool lethal = m.map.cells[c] == costmap::kLethal;
+        // Entered, on its surface toward the sensor at the origin (within 60 degrees of the line
+        // of sight): the part a scan can see.
+        const double ox = cx - p.x, oy = cy - p.y, to = std::hypot(p.x, p.y);
+        if (now && !before && std::hypot(ox, oy) >= person.radius - 0.04 &&
+            -(ox * p.x + oy * p.y) / (std::hypot(ox, oy) * to + 1e-12) > 0.5) {
+          entered[c] = t;
+        }
+        if (entered[c] >= 0 && lethal) {
+          lags.enter_scans.push_back(std::round((t - entered[c]) / kDt));
+          entered[c] = -1;
+        }
+        if (!now && before && was_lethal[c]) left[c] = t;
+        if (left[c] >= 0 && !lethal) {
+          lags.leave_s.push_back(t - left[c]);
+          left[c] = -1;
+        }
+        if (now) left[c] = -1;
+        was_lethal[c] = lethal;
+      }
+    }
+  }
+  for (double l : left) lags.trails += l >= 0 && l < (scans - 20) * kDt;
+  return lags;
+}
+
 }  // namespace
 
 int bench_costmap(int scans, double drive_minutes) {
@@ -97,6 +169,19 @@ int bench_costmap(int scans, double drive_minutes) {
     std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.0f |\n", name, median(insert),
                 median(project), median(inflate),
                 median(insert) + median(project) + median(inflate), median(stock));
+    std::fflush(stdout);
+  }
+
+  std::printf(
+      "\nA person crossing 3 m ahead, back and forth over 6 m, 30 s (costmap before "
+      "inflation):\n\n| speed | cells entered | scans to lethal: p50 / p99 / max | cells left | s "
+      "to not lethal: p50 / p99 / max | trails |\n|---:|---:|---|---:|---|---:|\n");
+  for (double speed : {0.3, 0.8, 1.5}) {
+    const Lags l = mover_lags(speed);
+    std::printf("| %.1f m/s | %zu | %.0f / %.0f / %.0f | %zu | %.2f / %.2f / %.2f | %d |\n", speed,
+                l.enter_scans.size(), quantile(l.enter_scans, 0.5), quantile(l.enter_scans, 0.99),
+                quantile(l.enter_scans, 1), l.leave_s.size(), quantile(l.leave_s, 0.5),
+                quantile(l.leave_s, 0.99), quantile(l.leave_s, 1), l.trails);
     std::fflush(stdout);
   }
 

@@ -13,6 +13,7 @@
 #include "missions/missions.hpp"
 #include "planner/planner_component.hpp"
 #include "render/map_image.hpp"
+#include "sim/dynamic_generator.hpp"
 #include "sim/field_generator.hpp"
 #include "sim/world_file.hpp"
 #include "sim/world_generators.hpp"
@@ -41,8 +42,8 @@ sim::FieldParams field_params(int k, int seed) {
 
 struct Generated {
   Mission mission;
-  std::string kind;    // forest, maze or field
-  double way = 0;      // the shortest way for the footprint [m], fields only
+  std::string kind;    // forest, maze, field or dynamic
+  double way = 0;      // the shortest way for the footprint [m], fields and dynamic only
   double passage = 0;  // the widest square with a way through [m], fields only
 };
 
@@ -54,7 +55,22 @@ Generated generate(const std::string& kind, int k, int worlds, int seed,
   Generated g;
   sim::World world;
   sim::Endpoints ends;
-  if (kind == "field") {
+  if (kind == "dynamic") {
+    sim::DynamicParams p;
+    p.seed = static_cast<std::uint64_t>(seed);
+    const sim::DynamicWorld d = sim::generate_dynamic(p);
+    world = d.world;
+    ends = d.ends;
+    g.kind = "dynamic";
+    // The way the movers leave: around the static obstacles alone.
+    const sim::Bounds area = sim::bounds(world);
+    g.way = sim::footprint_way_length(world, area, ends.start_x, ends.start_y, ends.start_yaw,
+                                      ends.goal_x, ends.goal_y, 0.25, 0.22,
+                                      d.base == "field" ? 0.05 : 0.1);
+    if (d.base == "field") g.mission.time_limit = kFieldTimeLimit;
+    std::snprintf(title, sizeof title, "%zu movers in a %s, seed %d", world.movers.size(),
+                  d.base.c_str(), seed);
+  } else if (kind == "field") {
     const sim::FieldParams p = field_params(k, seed);
     const sim::Field field = sim::generate_field(p);
     world = field.world;
@@ -106,7 +122,7 @@ double time_score(bool reached, double time, double way, double top_speed) {
 }
 
 struct Tally {
-  int trials = 0, reached = 0, collided = 0, stuck = 0, timed_out = 0;
+  int trials = 0, reached = 0, collided = 0, struck = 0, stuck = 0, timed_out = 0;
   double score = 0;
 };
 using Tallies = std::map<std::string, std::map<std::string, Tally>>;  // [controller][kind or all]
@@ -159,6 +175,7 @@ Tallies score_trials(const std::vector<Trial>& trials, const std::vector<Generat
       ++c.trials;
       c.reached += r.reached();
       c.collided += r.outcome == sim::Outcome::kCollided;
+      c.struck += r.outcome == sim::Outcome::kStruck;
       c.stuck += r.outcome == sim::Outcome::kStuck;
       c.timed_out += r.outcome == sim::Outcome::kTimedOut;
       c.score += score;
@@ -183,25 +200,33 @@ std::string worlds_table(const WorldsOptions& o, const Tallies& tally, std::size
              ? "constrained fields, 30 x 30 cells of 0.15 m between walls, fills 0.10-0.35, "
                "1-4 rounds of smoothing, each with a way through for the footprint; the goal "
                "10 m from the start"
+         : o.kind == "dynamic"
+             ? "forests, mazes and constrained fields by turns, each with 3-10 movers at "
+               "0.3-1.5 m/s crossing the way from start to goal (collided: the robot's fault; "
+               "struck: a mover ran into it standing still or moving away)"
              : "forests of 0.1-0.4 trees/m^2 and mazes with a U-shaped dead end across the way; "
                "start and goal 15-30 m apart")
      << ". Score: the mean of reached x T_opt / clip(t, 2 T_opt, 8 T_opt), T_opt = shortest way "
-        "/ top speed (fields only).\n\n"
-        "| controller | worlds | reached | collided | stuck | timed out | success | score |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+        "/ top speed (fields and dynamic worlds only).\n\n";
+  const bool dynamic = o.kind == "dynamic";
+  md << "| controller | worlds | reached | collided |" << (dynamic ? " struck |" : "")
+     << " stuck | timed out | success | score |\n|---|---|---|---|" << (dynamic ? "---|" : "")
+     << "---|---|---|---|\n";
   for (const auto& [controller, by_kind] : tally) {
-    for (const char* kind : {"forest", "maze", "field", "all"}) {
+    for (const char* kind : {"forest", "maze", "field", "dynamic", "all"}) {
       if (!by_kind.count(kind)) continue;
       const Tally& c = by_kind.at(kind);
-      // Only a field knows its shortest way, so only fields have a score.
+      // Only fields and dynamic worlds know their shortest way, so only they have a score.
       char score[16] = "-";
-      if (o.kind == "field") {
+      if (o.kind == "field" || dynamic) {
         std::snprintf(score, sizeof score, "%.3f", c.score / std::max(1, c.trials));
       }
+      char struck[16] = "";
+      if (dynamic) std::snprintf(struck, sizeof struck, " %d |", c.struck);
       char row[200];
-      std::snprintf(row, sizeof row, "| %s | %s: %d | %d | %d | %d | %d | %.1f %% | %s |\n",
-                    controller.c_str(), kind, c.trials, c.reached, c.collided, c.stuck, c.timed_out,
-                    100.0 * c.reached / std::max(1, c.trials), score);
+      std::snprintf(row, sizeof row, "| %s | %s: %d | %d | %d |%s %d | %d | %.1f %% | %s |\n",
+                    controller.c_str(), kind, c.trials, c.reached, c.collided, struck, c.stuck,
+                    c.timed_out, 100.0 * c.reached / std::max(1, c.trials), score);
       md << row;
     }
   }
@@ -267,8 +292,9 @@ const bool kBenchWorlds = register_command("bench", "worlds", [](CLI::App& bench
   auto* cmd = bench.add_subcommand(
       "worlds",
       "generated worlds (forests and mazes, or constrained fields): success, score, failures");
-  cmd->add_option("--kind", o->kind, "mixed (forests and mazes) or field")
-      ->check(CLI::IsMember({"mixed", "field"}));
+  cmd->add_option("--kind", o->kind,
+                  "mixed (forests and mazes), field, or dynamic (any of them with movers)")
+      ->check(CLI::IsMember({"mixed", "field", "dynamic"}));
   cmd->add_option("--worlds", o->worlds, "worlds to generate and run")->check(CLI::PositiveNumber);
   cmd->add_option("--first-seed", o->first_seed, "seed of the first world")
       ->check(CLI::PositiveNumber);

@@ -2,7 +2,8 @@
 // `gpmppi bench worlds`: how the planner generalises. Generated worlds of a kind: `mixed`, half
 // forests of 0.1–0.4 trees/m^2, half walled mazes with a U-shaped dead end across the way, each
 // with a start and a goal 15–30 m apart that a robot can drive between; or `field`, constrained
-// fields (field_generator.hpp) over fills 0.10–0.35 and 1–4 rounds of smoothing. One lockstep
+// fields (field_generator.hpp) over fills 0.10–0.35 and 1–4 rounds of smoothing; or `dynamic`,
+// any of those with movers crossing the way (dynamic_generator.hpp). One lockstep
 // trial per world and controller; the success rate, the time score, and pictures of every
 // failure.
 
@@ -15,7 +16,7 @@
 namespace gpmppi::tools {
 
 struct WorldsOptions {
-  std::string kind = "mixed";  ///< mixed or field
+  std::string kind = "mixed";  ///< mixed, field or dynamic
   int worlds = 30;
   int first_seed = 1;  ///< world k (0..worlds-1) is generated and run with seed first_seed + k
   /// Run only these of the set, numbered 1..worlds as in worlds.csv (world_<n>); empty: all.

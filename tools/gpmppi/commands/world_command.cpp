@@ -19,10 +19,10 @@ int world_info(const std::string& path) {
   const sim::World w = sim::load_world(path);
   const sim::Bounds b = sim::bounds(w);
   std::printf(
-      "%s\n  name: %s\n  boxes: %zu\n  cylinders: %zu\n  spheres: %zu\n"
+      "%s\n  name: %s\n  boxes: %zu\n  cylinders: %zu\n  spheres: %zu\n  movers: %zu\n"
       "  bounds: x [%.2f, %.2f], y [%.2f, %.2f] m\n",
-      path.c_str(), w.name.c_str(), w.boxes.size(), w.cylinders.size(), w.spheres.size(), b.min_x,
-      b.max_x, b.min_y, b.max_y);
+      path.c_str(), w.name.c_str(), w.boxes.size(), w.cylinders.size(), w.spheres.size(),
+      w.movers.size(), b.min_x, b.max_x, b.min_y, b.max_y);
   return 0;
 }
 
@@ -63,6 +63,18 @@ int world_field(const sim::FieldParams& params, const std::string& out) {
   return 0;
 }
 
+int world_dynamic(const sim::DynamicParams& params, const std::string& out) {
+  const sim::DynamicWorld d = sim::generate_dynamic(params);
+  sim::save_world_yaml(d.world, out);
+  const auto& e = d.ends;
+  std::printf(
+      "wrote %s (a %s with %zu movers)\n  start: [%.2f, %.2f, %.1fdeg]\n  goal: [%.2f, "
+      "%.2f, %.1fdeg]\n",
+      out.c_str(), d.base.c_str(), d.world.movers.size(), e.start_x, e.start_y,
+      e.start_yaw * 180 / M_PI, e.goal_x, e.goal_y, e.goal_yaw * 180 / M_PI);
+  return 0;
+}
+
 namespace {
 
 // Reads columns x, y and (if present) mode of a CSV with a header line.
@@ -99,6 +111,7 @@ int render(const RenderOptions& o) {
   const sim::World w = sim::load_world(o.world);
   render::MapImage image(render::view_of(w, 1.0, o.pixels_per_meter));
   image.draw_world(w);
+  image.draw_movers(w, 0);
   if (o.costmap_at) {
     const auto [x, y, yaw] = *o.costmap_at;
     const sim::Scene scene(w);
@@ -178,6 +191,25 @@ const bool kWorldMaze = register_command("world", "maze", [](CLI::App& world) {
   cmd->add_option("--walls", maze->walls, "straight walls")->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", maze->seed, "random seed");
   return Command{cmd, [maze, out] { return world_maze(*maze, *out); }};
+});
+
+const bool kWorldDynamic = register_command("world", "dynamic", [](CLI::App& world) {
+  auto p = std::make_shared<sim::DynamicParams>();
+  auto out = std::make_shared<std::string>();
+  auto* cmd = world.add_subcommand(
+      "dynamic",
+      "generate a world with movers: a forest, maze or field (by seed mod 3) with 3-10 people "
+      "and carts crossing the way to the goal");
+  cmd->add_option("output", *out, "the .yaml to write")->required();
+  cmd->add_option("--seed", p->seed, "random seed")->check(CLI::PositiveNumber);
+  return Command{cmd, [p, out] {
+                   try {
+                     return world_dynamic(*p, *out);
+                   } catch (const sim::WorldError& e) {
+                     std::cerr << "gpmppi world dynamic: " << e.what() << "\n";
+                     return 2;
+                   }
+                 }};
 });
 
 const bool kWorldField = register_command("world", "field", [](CLI::App& world) {

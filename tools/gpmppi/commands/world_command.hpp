@@ -1,10 +1,11 @@
 #pragma once
-// `gpmppi world info|convert|forest|maze|field` and `gpmppi render`.
+// `gpmppi world info|convert|forest|maze|field|dynamic` and `gpmppi render`.
 
 #include <array>
 #include <optional>
 #include <string>
 
+#include "sim/dynamic_generator.hpp"
 #include "sim/field_generator.hpp"
 #include "sim/world_generators.hpp"
 
@@ -17,6 +18,8 @@ int world_forest(const sim::ForestParams& params, const std::string& out);
 int world_maze(const sim::MazeParams& params, const std::string& out);
 /// Writes the field and prints its start, goal and shortest way.
 int world_field(const sim::FieldParams& params, const std::string& out);
+/// Writes the world with movers and prints its base, start and goal.
+int world_dynamic(const sim::DynamicParams& params, const std::string& out);
 
 struct RenderOptions {
   std::string world;

@@ -477,6 +477,7 @@ void render_trial(const Trial& trial, const TrialResult& result, const std::stri
   const sim::World world = sim::load_world(world_path(trial.mission, launch_dir));
   render::MapImage image(render::view_of(world));
   image.draw_world(world);
+  image.draw_movers(world, result.trajectory.empty() ? 0 : result.trajectory.back()[0]);
   image.draw_points(result.subgoals, render::colors::kSubgoal, 0.08);
   std::vector<std::array<double, 2>> xy;
   for (const auto& row : result.trajectory) xy.push_back({row[1], row[2]});
@@ -516,6 +517,7 @@ void render_last_seconds(const Trial& trial, const TrialResult& result,
                        last.costmap_width, last.costmap_height, last.costmap.data());
   }
   image.draw_world(world);
+  image.draw_movers(world, end[0]);
   const render::Color rollout{0.35, 0.35, 0.35, 0.35}, plan{0.0, 0.75, 0.75, 1},
       candidate{0.60, 0.10, 0.70, 0.45};
   for (const auto& path : last.rollouts) image.draw_path_colored(path, rollout, 0.015);
