@@ -56,6 +56,7 @@ find_package(octomap REQUIRED)
 add_library(gpmppi_costmap STATIC
   costmap/inflation.cpp
   costmap/local_costmap.cpp
+  costmap/mover_tracker.cpp
   costmap/octo_mapper.cpp)
 target_include_directories(gpmppi_costmap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(gpmppi_costmap SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})

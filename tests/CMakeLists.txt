@@ -81,7 +81,7 @@ find_library(OCTOMAP_SO octomap)
 add_test(NAME no_cpu_specific_instructions
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/cpu_specific_instructions_test.sh
                  $<TARGET_FILE:gpmppi> ${OCTOMAP_SO})
-foreach(t inflation octo_mapper)
+foreach(t inflation octo_mapper mover_tracker)
   gpmppi_test(${t}_test unit/costmap/${t}_test.cpp gpmppi::costmap gpmppi::sim)
   gtest_discover_tests(${t}_test)
 endforeach()

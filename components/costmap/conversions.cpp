@@ -51,4 +51,18 @@ void to_message(const LocalCostmap& map, gpmppi_msgs::msg::Costmap& out) {
   std::memcpy(out.cells().data(), map.cells.data(), map.cells.size());
 }
 
+void to_message(const std::vector<Track>& movers, gpmppi_msgs::msg::Costmap& out) {
+  const std::size_t n = std::min(movers.size(), out.movers().size());
+  out.mover_count(static_cast<std::uint32_t>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& m = out.movers()[i];
+    m.id(movers[i].id);
+    m.x(static_cast<float>(movers[i].x));
+    m.y(static_cast<float>(movers[i].y));
+    m.vx(static_cast<float>(movers[i].vx));
+    m.vy(static_cast<float>(movers[i].vy));
+    m.radius(static_cast<float>(movers[i].radius));
+  }
+}
+
 }  // namespace gpmppi::costmap

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "costmap/local_costmap.hpp"
+#include "costmap/mover_tracker.hpp"
 
 namespace gpmppi_msgs::msg {
 class PointCloud;
@@ -22,5 +23,7 @@ std::optional<std::string> to_world(const gpmppi_msgs::msg::PointCloud& cloud,
 
 /// Fills a Costmap message (stamps are set by the caller).
 void to_message(const LocalCostmap& map, gpmppi_msgs::msg::Costmap& out);
+/// The movers, the first MOVER_CAPACITY of them.
+void to_message(const std::vector<Track>& movers, gpmppi_msgs::msg::Costmap& out);
 
 }  // namespace gpmppi::costmap

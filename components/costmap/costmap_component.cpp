@@ -40,6 +40,7 @@ struct Costmap final : rt::WorkerComponent {
       : WorkerComponent(c, "costmap"),
         params_(p),
         mapper(p.mapper),
+        tracker(p.tracker),
         inflation(p.inflation),
         points(c.runtime, rt::topics::kPoints, worker_.waker()),
         odom(c.runtime, rt::topics::kOdom, worker_.waker()),
@@ -64,6 +65,7 @@ struct Costmap final : rt::WorkerComponent {
       rt::to_stamp(stamp_ns, m.stamp());
       rt::to_stamp(source_ns, m.source_stamp());
       to_message(map, m);
+      to_message(movers, m);
     });
   }
 
@@ -73,6 +75,8 @@ struct Costmap final : rt::WorkerComponent {
   }
 
   OctoMapper mapper;
+  MoverTracker tracker;
+  std::vector<Track> movers;  // of the last cloud
   InflationParams inflation;
   Inflator inflator;
   LocalCostmap map;
@@ -128,6 +132,8 @@ void Costmap::run() {
         refuse(std::to_string(inserted.non_finite) + " non-finite points of a cloud");
       }
       mapper.trim(origin.x, origin.y);
+      tracker.update(static_cast<double>(ns) * 1e-9, mapper.fresh());
+      movers = tracker.movers();
       project(mapper, origin.x, origin.y, params_.size_cells, inflation, inflator, map);
       publish(ns, ns);
       scan_ns = ns;

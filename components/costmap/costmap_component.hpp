@@ -1,6 +1,7 @@
 #pragma once
 // The costmap builder as a component: PointCloud (and, in realtime, Odometry) in, Costmap out.
-// Lockstep: one costmap per cloud, centred on the sensor, source_stamp = the cloud's stamp.
+// Lockstep: one costmap per cloud, centred on the sensor, source_stamp = the cloud's stamp, with
+// the movers tracked up to that cloud.
 // Realtime: clouds are inserted as they come; the window follows odometry at its rate.
 
 #include <memory>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "costmap/inflation.hpp"
+#include "costmap/mover_tracker.hpp"
 #include "costmap/octo_mapper.hpp"
 #include "runtime/component/component.hpp"
 #include "runtime/component/params.hpp"
@@ -15,10 +17,12 @@
 namespace gpmppi::costmap {
 
 struct CostmapComponent {
-  /// The core's mapper and inflation params, read flat (costmap.resolution, …), and the window.
+  /// The core's mapper, inflation and tracker params, read flat (costmap.resolution, …), and the
+  /// window.
   struct Params {
     MapperParams mapper;
     InflationParams inflation;
+    TrackerParams tracker;
     int size_cells = 200;  ///< window side [cells] (120 for the paper's real robot)
     std::string snapshot;  ///< write the OctoMap here (.bt) on save() and on stop; "" for none
 
@@ -27,6 +31,7 @@ struct CostmapComponent {
       v(config::flat, mapper);
       v("size_cells", size_cells, config::in(8, 512, "cells").because("Costmap capacity"));
       v(config::flat, inflation);
+      v(config::flat, tracker);
       v("snapshot", snapshot);
     }
     std::vector<std::string> validate() const;

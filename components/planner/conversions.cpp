@@ -99,6 +99,16 @@ void to_crash_map(const gpmppi_msgs::msg::Costmap& m, mppi::CrashMap& out) {
     const std::uint8_t c = m.cells()[i];
     out.cells[i] = c == costmap::kUnknown ? 0.f : static_cast<float>(c);
   }
+  out.movers.clear();
+  const std::uint32_t movers = std::min<std::uint32_t>(m.mover_count(), m.movers().size());
+  for (std::uint32_t i = 0; i < movers; ++i) {
+    const auto& t = m.movers()[i];
+    const std::array<float, 5> mover{t.x(), t.y(), t.vx(), t.vy(), t.radius()};
+    // A mover beyond physical bounds would be one the rollouts never meet, or NaN in every sum.
+    if (std::all_of(mover.begin(), mover.end(), [](float v) { return std::abs(v) < 1e4f; })) {
+      out.movers.push_back(mover);
+    }
+  }
 }
 
 namespace plan_terms = gpmppi_msgs::msg::Plan_Constants;
@@ -108,7 +118,8 @@ static_assert(plan_terms::TERMS == mppi::kernels::kTerms &&
               plan_terms::COLLISION == mppi::kernels::kCollision &&
               plan_terms::INSCRIBED == mppi::kernels::kInscribed &&
               plan_terms::PROXIMITY == mppi::kernels::kProximity &&
-              plan_terms::CONTROL == mppi::kernels::kControl);
+              plan_terms::CONTROL == mppi::kernels::kControl &&
+              plan_terms::MOVERS == mppi::kernels::kMovers);
 
 void to_message(const PlanOf& plan, gpmppi_msgs::msg::Plan& p) {
   runtime::to_stamp(plan.stamp_ns, p.stamp());

@@ -192,6 +192,7 @@ struct Planner final : rt::WorkerComponent {
           way = way_finder.find(map, map_version, pose->x, pose->y, target);
         }
         if (auto point = escape.point(target, way)) target = *point;
+        map.movers_age = std::max(0.0, 1e-9 * static_cast<double>(stamp_ns - map_source_ns));
         planned = optimizer.step(pose->x, pose->y, pose->yaw, target, map, way);
         mean_speed_prev = planned->mean_speed;
         blocked_prev = planned->plan_blocked;

@@ -65,7 +65,12 @@ bool OctoMapper::update(const octomap::OcTreeKey& key, bool occupied) {
   if (c.seen & bit) return false;  // a hit this scan wins over the rays through it
   c.seen |= bit;
   if (occupied) {
-    if (c.hit == 0 && c.streak < 255) ++c.streak;
+    if (c.hit == 0) {
+      if (c.streak < 255) ++c.streak;
+      if (c.streak < params_.persist_scans) {
+        fresh_.push_back({tree_.keyToCoord(key[0]), tree_.keyToCoord(key[1])});
+      }
+    }
     c.hit |= bit;
     if (c.streak < params_.persist_scans) return true;
   }
@@ -100,6 +105,7 @@ InsertStats OctoMapper::insert(const std::vector<Point3>& points, const Point3& 
   InsertStats stats;
   ++scan_;
   ends_.clear();
+  fresh_.clear();
   const double lo = params_.band_min - params_.band_margin,
                hi = params_.band_max + params_.band_margin;
   const double range = params_.max_range, r2 = range * range;

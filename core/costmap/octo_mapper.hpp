@@ -84,6 +84,10 @@ class OctoMapper {
   /// see, the map keeps (a static obstacle out of sight stays).
   ColumnState column(double x, double y) const;
 
+  /// The centres (x, y) of the columns the last scan hit that are not mapped yet: what moves,
+  /// and what was seen for under persist_scans.
+  const std::vector<std::array<double, 2>>& fresh() const { return fresh_; }
+
   /// Deletes voxels farther than keep_radius from (x, y) once the robot has moved trim_every.
   /// Returns the voxels deleted.
   std::size_t trim(double x, double y);
@@ -130,6 +134,7 @@ class OctoMapper {
   std::vector<Column> columns_;
   std::vector<Leaves> leaves_;
   octomap::KeySet ends_;
+  std::vector<std::array<double, 2>> fresh_;
   std::uint32_t scan_ = 0;
   octomap::KeyRay ray_;
   double trimmed_x_ = 1e300, trimmed_y_ = 1e300;

@@ -140,6 +140,20 @@ GPMPPI_TERM float control_term(const RolloutInputs& in, float uv, float uw, floa
          (in.r_v * uv * ev + in.r_w * uw * ew) + nominal;
 }
 
+// kMovers: mover_cost at the step's time t where a tracked mover will be, full within its
+// radius plus mover_clearance of the robot's centre, to nothing mover_spread farther.
+GPMPPI_TERM float mover_term(const RolloutInputs& in, float x, float y, float t) {
+  float near = 0;
+  for (int j = 0; j < in.mover_count; ++j) {
+    const std::array<float, 5>& m = in.movers[j];
+    const float dx = x - (m[0] + m[2] * t), dy = y - (m[1] + m[3] * t);
+    const float d = __builtin_sqrtf(dx * dx + dy * dy);
+    const float over = (m[4] + in.mover_clearance + in.mover_spread - d) / in.mover_spread;
+    near += over > 1.0f ? 1.0f : (over > 0.0f ? over : 0.0f);
+  }
+  return near * in.mover_cost;
+}
+
 // What the footprint's first `points` test points stand on: body (a perimeter point on a cell
 // >= crash_level), band (the centre on a cell >= centre_crash_level) and near (the corners' cells
 // below crash_level, summed), for the square of half side hv at (x, y) facing (c, s).
@@ -291,6 +305,14 @@ template <bool kStops, bool kRecord, int kPoints>
       l.term[kInscribed][i] += band * in.crash_cost * step_scale;
       l.term[kProximity][i] += proximity * step_scale;
       l.term[kControl][i] += control * step_scale;
+    }
+  }
+  if (in.mover_count > 0) {
+    const float t = in.movers_age + static_cast<float>(k + 1) * dt;
+    for (int i = 0; i < kLanes; ++i) {
+      const float mover = mover_term(in, l.x[i], l.y[i], t) * step_scale;
+      l.cost[i] += mover;
+      if constexpr (kRecord) l.term[kMovers][i] += mover;
     }
   }
 }

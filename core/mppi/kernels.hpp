@@ -34,10 +34,11 @@ inline constexpr float kFootprintY[kFootprintPoints] = {0,  1,  -1,    -1, 1,   
 /// target; distance q_distance times the distance to it; collision crash_cost when a perimeter
 /// point is on a cell >= crash_level; inscribed crash_cost when, instead, the centre is on a cell
 /// >= centre_crash_level; proximity from the corners' cells below crash_level; control the
-/// control cost R of the noise about the nominal.
-enum Term { kGoal, kDistance, kCollision, kInscribed, kProximity, kControl, kTerms };
-inline constexpr const char* kTermNames[kTerms] = {"goal",      "distance",  "collision",
-                                                   "inscribed", "proximity", "control"};
+/// control cost R of the noise about the nominal; movers mover_cost near where a tracked mover
+/// will be at the step's time.
+enum Term { kGoal, kDistance, kCollision, kInscribed, kProximity, kControl, kMovers, kTerms };
+inline constexpr const char* kTermNames[kTerms] = {
+    "goal", "distance", "collision", "inscribed", "proximity", "control", "movers"};
 using TermCosts = std::array<float, kTerms>;
 
 /// A cost grid for crash checks: cell (i, j) at [j * width + i], its cost in costmap_2d's units
@@ -85,6 +86,14 @@ struct RolloutInputs {
   float primitive_reach = 3.0e38f;  ///< [m]
   float max_v = 0, max_w = 0;
   float clamp_factor = 1;  ///< an over-limit sample becomes clamp_factor * limit
+  /// Tracked movers (x, y, vx, vy, radius each) seen movers_age [s] before step 0, none when
+  /// mover_count is 0: step k, at t = movers_age + (k + 1) dt, pays mover_cost when the robot's
+  /// centre is within radius + mover_clearance of a mover's x + vx t, y + vy t, ramping to 0
+  /// mover_spread farther.
+  const std::array<float, 5>* movers = nullptr;
+  int mover_count = 0;
+  float movers_age = 0;
+  float mover_cost = 0, mover_clearance = 0, mover_spread = 1;
 };
 
 /// Rolls out the blocks [block_begin, block_end) of kLanes rollouts and writes their costs, and

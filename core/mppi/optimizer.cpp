@@ -154,6 +154,11 @@ kernels::RolloutInputs Optimizer::constant_inputs() {
   in.crash_level = static_cast<float>(p.crash_level);
   in.centre_crash_level = centre_crash_level();
   in.footprint_half = static_cast<float>(p.footprint_half + p.footprint_padding);
+  in.mover_cost = static_cast<float>(p.mover_cost);
+  // The footprint's circumscribed circle and the margin: clear of a mover beyond its radius plus
+  // this.
+  in.mover_clearance = static_cast<float>(std::sqrt(2.0) * in.footprint_half + p.mover_margin);
+  in.mover_spread = static_cast<float>(p.mover_spread);
   in.padding_per_speed = static_cast<float>(p.padding_per_speed);
   const double lambda = p.temperature(sampler_);
   const double sigma_v = log_normal ? p.log_sigma_v : p.sigma_v;
@@ -282,6 +287,9 @@ kernels::RolloutInputs Optimizer::cycle_inputs(double x, double y, double yaw, c
   in.grid.origin_x = static_cast<float>(map.origin_x);
   in.grid.origin_y = static_cast<float>(map.origin_y);
   in.grid.inv_resolution = static_cast<float>(1.0 / map.resolution);
+  in.movers = has_map && p.mover_cost > 0 ? map.movers.data() : nullptr;
+  in.mover_count = in.movers ? static_cast<int>(map.movers.size()) : 0;
+  in.movers_age = static_cast<float>(map.movers_age);
   // Primitives stop at the target's distance: near it, one that held its speed for the whole
   // horizon would overshoot into whatever stands beyond, and standing still would win.
   in.primitive_reach = static_cast<float>(to_target);

@@ -23,6 +23,10 @@ struct CrashMap {
   int width = 0, height = 0;
   double origin_x = 0, origin_y = 0;  ///< world position of the corner of cell (0, 0) [m]
   double resolution = 0.05;           ///< [m/cell]
+  /// The movers tracked at the map's scan: x, y [m], vx, vy [m/s], radius [m] each, and how long
+  /// before the step that scan was [s].
+  std::vector<std::array<float, 5>> movers;
+  double movers_age = 0;
 };
 
 /// What MPPI steers to: a position [m] and heading [rad] in the world frame.

@@ -73,6 +73,13 @@ struct MppiParams {
   /// Per step, times the distance to the target [1/m]: the quadratic state cost is flat at the
   /// target, and with it alone the robot stalls a few centimetres short of the goal tolerance.
   double q_distance = 10;
+  /// Movers tracked by the costmap (CrashMap::movers): a step pays mover_cost when its footprint's
+  /// circle comes within mover_margin of where the mover will be at that step's time (constant
+  /// velocity), ramping down to nothing mover_spread farther out. 0: no prediction, the movers
+  /// only where the last scan saw them.
+  double mover_cost = 1000;
+  double mover_margin = 0.1;         ///< [m]
+  double mover_spread = 0.5;         ///< [m]
   double primitive_turn_time = 1.0;  ///< [s]
   /// Rollouts after the primitives that follow the costmap's shortest way to the target (way.hpp)
   /// at 1 / (n + 1) .. n / (n + 1) of max_linear, toward a point way_lookahead ahead on it: in a
@@ -139,6 +146,9 @@ struct MppiParams {
     v("padding_per_speed", padding_per_speed, ge(0, "s"));
     v("proximity_cost", proximity_cost, ge(0));
     v("q_distance", q_distance, ge(0, "1/m"));
+    v("mover_cost", mover_cost, ge(0));
+    v("mover_margin", mover_margin, ge(0, "m"));
+    v("mover_spread", mover_spread, gt(0, "m"));
     v("primitive_turn_time", primitive_turn_time, ge(0, "s"));
     v("way_rollouts", way_rollouts, ge(0));
     v("way_lookahead", way_lookahead, gt(0, "m"));

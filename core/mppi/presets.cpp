@@ -18,6 +18,7 @@ void paper(MppiParams& m, GuidanceParams& g, EscapeParams& r) {
   m.padding_per_speed = 0;
   m.way_rollouts = 0;
   m.proximity_cost = 0;
+  m.mover_cost = 0;
   m.q_distance = 0;
   m.approach_radius = 0;
   m.align_radius = 0;

@@ -12,7 +12,8 @@ uint32 COLLISION=2
 uint32 INSCRIBED=3
 uint32 PROXIMITY=4
 uint32 CONTROL=5
-uint32 TERMS=6
+uint32 MOVERS=6
+uint32 TERMS=7
 builtin_interfaces/Time stamp
 builtin_interfaces/Time source_stamp  # of the Odometry it planned from
 uint32 mode
@@ -24,5 +25,5 @@ Pose2f[512] poses
 uint32 rollout_count  # rollout_count * rollout_steps <= ROLLOUT_CAPACITY
 uint32 rollout_steps  # poses per rollout: every k-th step of the horizon, the last included
 Pose2f[2048] rollouts # rollout r's pose s at [r * rollout_steps + s]
-float32[6] term_costs    # the plan's cost per term over the horizon, driven as a rollout
-float32[6] lethal_share  # per term, the share of the cycle's rollouts it made pay the crash cost
+float32[7] term_costs    # the plan's cost per term over the horizon, driven as a rollout
+float32[7] lethal_share  # per term, the share of the cycle's rollouts it made pay the crash cost
