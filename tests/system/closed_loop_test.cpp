@@ -1,7 +1,8 @@
-// The closed loop through launch files as users run them (launch_cfg/maze1_mu1_*.yaml, outputs
-// moved to a temporary folder): GP-MPPI RM reaches the MU1 goal where plain MPPI is trapped in the
-// U (the paper's shape of result; RM as a rate over five seeds, so that no result hangs on one
-// trajectory), and a lockstep run is bit-identical composed and split.
+// The closed loop through launch files as users run them (launch_cfg/*.yaml, outputs moved to a
+// temporary folder): GP-MPPI RM reaches the MU1 goal where plain MPPI is trapped in the U (the
+// paper's shape of result; RM as a rate over five seeds, so that no result hangs on one
+// trajectory), it avoids the movers of the crossing, and a lockstep run is bit-identical composed
+// and split, with movers too.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -78,12 +79,13 @@ TEST(ClosedLoop, GpMppiRmReachesTheMu1GoalWherePlainMppiIsTrapped) {
   fs::remove_all(dir);
 }
 
-// 6 s of MU1 composed on one domain and split on the other, in the perception mode given: the
-// exported trajectories must be the same bytes. Returns the composed run's wall time [s].
+// 6 s of a launch file (MU1 unless named) composed on one domain and split on the other, in the
+// perception mode given: the exported trajectories must be the same bytes. Returns the composed
+// run's wall time [s].
 double expect_composed_equals_split(const std::string& perception_mode, int domain_composed,
-                                    int domain_split) {
+                                    int domain_split,
+                                    const std::string& name = "maze1_mu1_gp_mppi_rm") {
   const fs::path dir = testing::test_dir("gpmppi_closed_loop");
-  const std::string name = "maze1_mu1_gp_mppi_rm";
   const auto t0 = std::chrono::steady_clock::now();
   run(staged(name, dir, "_composed", "6", 1, perception_mode), domain_composed, true,
       dir / "composed.log");
@@ -107,6 +109,33 @@ TEST(ClosedLoop, LockstepIsBitIdenticalComposedAndSplit) {
 // (another process's load, here) changes no bit.
 TEST(ClosedLoop, FullModeLockstepIsBitIdenticalComposedAndSplit) {
   expect_composed_equals_split("full", 198, 199);
+}
+
+// Movers move by the sim's clock alone, and the costmap tracks them from the scans it gets: with
+// them too, lockstep changes no bit between composed and split.
+TEST(ClosedLoop, LockstepWithMoversIsBitIdenticalComposedAndSplit) {
+  expect_composed_equals_split("fixed", 155, 156, "crossing_gp_mppi_rm");
+}
+
+// The crossing (launch_cfg/worlds/crossing.yaml): a person, a cart and a second person cross the
+// way. Over five seeds GP-MPPI RM, costing its rollouts against where the tracked movers will be,
+// reaches in at least four and never drives into one (with mover_cost 0, one of five reached
+// when this was written: docs/measurements.md, "Moving obstacles").
+TEST(ClosedLoop, ACrossingPersonAndCartAreAvoided) {
+  const fs::path dir = testing::test_dir("gpmppi_crossing");
+  int reached = 0, collided = 0;
+  for (int seed = 1; seed <= 5; ++seed) {
+    const std::string tag = "_seed" + std::to_string(seed);
+    const std::string end =
+        testing::episode_line(run(staged("crossing_gp_mppi_rm", dir, tag, "", seed), 166, true,
+                                  dir / ("crossing" + tag + ".log")));
+    std::printf("crossing, seed %d: %s\n", seed, end.c_str());
+    reached += end.rfind("sim: reached at", 0) == 0;
+    collided += end.rfind("sim: collided at", 0) == 0;
+  }
+  EXPECT_GE(reached, 4) << "of 5 seeds";
+  EXPECT_EQ(collided, 0);
+  fs::remove_all(dir);
 }
 
 }  // namespace
