@@ -34,7 +34,12 @@ struct TypedOutlet : Player::Outlet {
   TypedOutlet(rt::Runtime& runtime, const rt::TopicSpec<T>& spec) : writer(runtime, spec) {}
   bool publish(const mcap::MessageView& m) override {
     bool ok = false;
-    writer.publish([&](T& sample) { ok = rt::from_cdr(m.data, m.size, sample, payload); });
+    if constexpr (rt::kIsPlain<T>) {
+      writer.publish([&](T& sample) { ok = rt::from_cdr(m.data, m.size, sample, payload); });
+    } else {  // no loans for a type that is not plain (the movers' markers)
+      T sample;
+      ok = rt::from_cdr(m.data, m.size, sample, payload) && writer.write(sample);
+    }
     return ok;
   }
   rt::Writer<T> writer;

@@ -70,4 +70,42 @@ void to_message(const EpisodeEnd& end, gpmppi_msgs::msg::Episode& out) {
   out.refused(static_cast<std::uint32_t>(end.refused));
 }
 
+void to_markers(const Movers& movers, std::int64_t stamp_ns, const char* frame,
+                visualization_msgs::msg::MarkerArray& out) {
+  namespace v = visualization_msgs::msg::Marker_Constants;
+  auto& markers = out.markers();
+  markers.clear();
+  for (std::size_t i = 0; i < movers.movers().size(); ++i) {
+    const Mover& m = movers.movers()[i];
+    const MoverPose& p = movers.poses()[i];
+    for (const bool arrow : {false, true}) {
+      auto& k = markers.emplace_back();
+      to_stamp(stamp_ns, k.header().stamp());
+      k.header().frame_id(frame);
+      k.ns(arrow ? "gpmppi/movers/velocity" : "gpmppi/movers");
+      k.id(static_cast<std::int32_t>(i));
+      k.text(m.name);
+      k.type(arrow ? v::ARROW : (m.radius > 0 ? v::CYLINDER : v::CUBE));
+      k.pose().position().x(p.x);
+      k.pose().position().y(p.y);
+      k.pose().position().z(arrow ? m.height : m.height / 2);
+      k.pose().orientation().z(std::sin(p.yaw / 2));
+      k.pose().orientation().w(std::cos(p.yaw / 2));
+      if (arrow) {  // along the heading, as long as a second of travel
+        k.scale().x(std::hypot(p.vx, p.vy));
+        k.scale().y(0.08);
+        k.scale().z(0.08);
+      } else {
+        k.scale().x(m.radius > 0 ? 2 * m.radius : m.sx);
+        k.scale().y(m.radius > 0 ? 2 * m.radius : m.sy);
+        k.scale().z(m.height);
+      }
+      k.color().r(0.0f);
+      k.color().g(0.6f);
+      k.color().b(0.65f);
+      k.color().a(arrow ? 1.0f : 0.8f);
+    }
+  }
+}
+
 }  // namespace gpmppi::sim

@@ -7,6 +7,7 @@
 #include "sim/diff_drive.hpp"
 #include "sim/episode.hpp"
 #include "sim/lidar.hpp"
+#include "sim/movers.hpp"
 
 namespace gpmppi_msgs::msg {
 class Odometry;
@@ -17,6 +18,9 @@ class Episode;
 }  // namespace gpmppi_msgs::msg
 namespace geometry_msgs::msg {
 class Twist;
+}
+namespace visualization_msgs::msg {
+class MarkerArray;
 }
 
 namespace gpmppi::sim {
@@ -35,6 +39,10 @@ struct EpisodeEnd {
   std::uint64_t commands = 0, refused = 0;
 };
 void to_message(const EpisodeEnd& end, gpmppi_msgs::msg::Episode& out);
+/// The movers where they are placed, as markers in `frame` (Foxglove and RViz draw them): a
+/// cylinder or cube each, named by the mover, with an arrow of its velocity.
+void to_markers(const Movers& movers, std::int64_t stamp_ns, const char* frame,
+                visualization_msgs::msg::MarkerArray& out);
 /// The command a Twist asks for; false (and nothing set) when a value is NaN or infinite.
 bool from_message(const geometry_msgs::msg::Twist& twist, double& v, double& omega);
 

@@ -10,12 +10,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "runtime/component/bounds.hpp"
 #include "runtime/component/diagnostics.hpp"
 #include "runtime/component/log.hpp"
 #include "runtime/component/schedule.hpp"
 #include "runtime/component/worker_component.hpp"
+#include "runtime/dds/message_types.hpp"
 #include "runtime/dds/reader.hpp"
 #include "runtime/dds/stamp.hpp"
 #include "runtime/dds/writer.hpp"
@@ -90,7 +92,9 @@ struct Sim final : rt::WorkerComponent {
         goal(c.runtime, rt::renamed(rt::topics::kGoal, c.topic("goal", SimComponent::topics()))),
         cmd(c.runtime, rt::renamed(rt::topics::kCmdVel, c.topic("cmd_vel", SimComponent::topics())),
             worker_.waker()),
-        episode_end(c.runtime, rt::topics::kEpisode) {}
+        episode_end(c.runtime, rt::topics::kEpisode) {
+    if (!scene.movers().empty()) movers.emplace(c.runtime, rt::topics::kMovers);
+  }
   void run() override;
   void publish_goal();
   bool wait_for_readers();
@@ -119,6 +123,8 @@ struct Sim final : rt::WorkerComponent {
   rt::Writer<gpmppi_msgs::msg::Goal> goal;
   rt::Reader<geometry_msgs::msg::Twist> cmd;
   rt::Writer<gpmppi_msgs::msg::Episode> episode_end;
+  std::optional<rt::Writer<visualization_msgs::msg::MarkerArray>> movers;  // a world with movers
+  visualization_msgs::msg::MarkerArray mover_markers;
   std::uint64_t commands = 0, rejected = 0;
   std::uint64_t ticks = 0;  // done
   double last_t = 0;        // the last tick's time [s]
@@ -243,6 +249,10 @@ void Sim::publish_tick(std::uint64_t k, std::int64_t stamp_ns, const BaseState& 
   points.publish([&](gpmppi_msgs::msg::PointCloud& c) {
     to_message(cloud, state, lidar.params().mount_height, stamp_ns, *scan_seq, c);
   });
+  if (movers) {
+    to_markers(scene.movers(), stamp_ns, "odom", mover_markers);
+    movers->write(mover_markers);
+  }
   ++*scan_seq;
 }
 

@@ -27,10 +27,10 @@ TEST(MessageLayout, OurTypesArePlainWithRos2Names) {
   expect_plain<gpmppi_msgs::msg::Odometry>("gpmppi_msgs::msg::dds_::Odometry_", 8 + 5 * 4);
   expect_plain<gpmppi_msgs::msg::Goal>("gpmppi_msgs::msg::dds_::Goal_", 8 + 4 + 3 * 4);
   expect_plain<gpmppi_msgs::msg::Costmap>("gpmppi_msgs::msg::dds_::Costmap_",
-                                          16 + 5 * 4 + 512 * 512);
+                                          16 + 5 * 4 + 512 * 512 + 4 + 16 * 6 * 4);
   expect_plain<gpmppi_msgs::msg::Subgoal>("gpmppi_msgs::msg::dds_::Subgoal_", 16 + 5 * 4 + 64 * 16);
   expect_plain<gpmppi_msgs::msg::Plan>("gpmppi_msgs::msg::dds_::Plan_",
-                                       16 + 5 * 4 + 512 * 12 + 2 * 4 + 2048 * 12 + 2 * 6 * 4);
+                                       16 + 5 * 4 + 512 * 12 + 2 * 4 + 2048 * 12 + 2 * 7 * 4);
   expect_plain<gpmppi_msgs::msg::Surface>("gpmppi_msgs::msg::dds_::Surface_",
                                           16 + 8 * 4 + 2 * 2048 * 4 + 64 * 16);
   expect_plain<gpmppi_msgs::msg::Clock>("gpmppi_msgs::msg::dds_::Clock_", 8 + 8);
@@ -64,7 +64,7 @@ TEST(MessageLayout, TopicsAreDefinedOnceWithRos2Names) {
     ++n;
     EXPECT_EQ(spec.name.substr(0, 3), "rt/");
   });
-  EXPECT_EQ(n, 11);
+  EXPECT_EQ(n, 12);
   EXPECT_EQ(topics::kCmdVel.name, "rt/cmd_vel");
   EXPECT_EQ(topics::kGoal.qos, QosProfile::kLatched);
   EXPECT_EQ(topics::kEpisode.qos, QosProfile::kLatched);  // a late recorder still gets the end

@@ -1,5 +1,6 @@
 // The sim component over DDS in one process: lockstep is bit-identical run to run, never advances
-// without a command and says which input it waited for, and refuses non-finite commands.
+// without a command and says which input it waited for, refuses non-finite commands, and
+// publishes where a world's movers are.
 #include "sim/sim_component.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 
 #include "runtime/component/params.hpp"
 #include "runtime/component/worker.hpp"
+#include "runtime/dds/message_types.hpp"
 #include "runtime/dds/reader.hpp"
 #include "runtime/dds/writer.hpp"
 
@@ -101,6 +103,50 @@ TEST(SimComponent, LockstepIsBitIdenticalRunToRun) {
   // It moved as commanded: 4 s at 0.5 m/s from the start, short of the wall ahead.
   const auto& last = a.odometry.back();
   EXPECT_GT(std::hypot(last[0] + 5, last[1] + 8), 1.5);
+}
+
+// A world with movers: each scan tick the sim publishes where they are as markers (what the
+// recording carries and Foxglove draws), a cylinder or cube and a velocity arrow per mover.
+TEST(SimComponent, TheMoversAreMarkersWhereTheyAreAtEachScan) {
+  rt::RuntimeOptions o;
+  o.domain_id = 157;
+  o.name = "sim_movers_test";
+  rt::Runtime runtime(o);
+  rt::Wakeup wakeup;
+  rt::Reader<gpmppi_msgs::msg::Odometry> odom(runtime, rt::topics::kOdom, wakeup.waker());
+  rt::Reader<visualization_msgs::msg::MarkerArray> movers(runtime, rt::topics::kMovers);
+  rt::Writer<geometry_msgs::msg::Twist> cmd(runtime, rt::topics::kCmdVel);
+  rt::Context context{runtime, rt::Mode::kLockstep, "test",
+                      std::string(GPMPPI_SOURCE_DIR) + "/launch_cfg"};
+  SimComponent::Params p = maze_params();
+  p.world = "worlds/crossing.yaml";
+  p.start = {-6, 0, 0};
+  p.goal = {6, 0, 0};
+  auto sim = SimComponent::make(context, p);
+  sim->start();
+  int ticks = 0, scans = 0;
+  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  while (ticks < 60 && std::chrono::steady_clock::now() < give_up) {
+    wakeup.wait_for(100ms);
+    movers.take([&](const visualization_msgs::msg::MarkerArray& m, const rt::SampleMeta&) {
+      ASSERT_EQ(m.markers().size(), 6u);
+      const auto& person = m.markers()[0];
+      EXPECT_EQ(person.text(), "person0");
+      EXPECT_EQ(person.type(), visualization_msgs::msg::Marker_Constants::CYLINDER);
+      // From (-1.5, -4) north at 1 m/s (launch_cfg/worlds/crossing.yaml).
+      const double t = person.header().stamp().sec() + 1e-9 * person.header().stamp().nanosec();
+      EXPECT_NEAR(person.pose().position().x(), -1.5, 1e-9);
+      EXPECT_NEAR(person.pose().position().y(), -4 + t, 1e-6);
+      EXPECT_EQ(m.markers()[2].type(), visualization_msgs::msg::Marker_Constants::CUBE);
+      ++scans;
+    });
+    odom.take([&](const gpmppi_msgs::msg::Odometry&, const rt::SampleMeta&) {
+      ++ticks;
+      cmd.write(twist(0, 0));
+    });
+  }
+  sim->stop();
+  EXPECT_GE(scans, 15);  // a scan every third tick
 }
 
 TEST(SimComponent, NonFiniteCommandsAreRefusedCountedAndStopTheRobot) {

@@ -85,6 +85,23 @@ std::string to_text(const gpmppi_msgs::msg::Costmap& m) {
     << "}\nresolution: " << m.resolution() << "\nwidth: " << m.width() << "\nheight: " << m.height()
     << "\ncells: {free: " << free << ", inflated: " << n - free - lethal - unknown
     << ", lethal_or_inscribed: " << lethal << ", unknown: " << unknown << "}";
+  const std::uint32_t movers = std::min<std::uint32_t>(m.mover_count(), m.movers().size());
+  o << "\nmovers:" << (movers == 0 ? " []" : "");
+  for (std::uint32_t i = 0; i < movers; ++i) {
+    const auto& t = m.movers()[i];
+    o << "\n  - {id: " << t.id() << ", x: " << t.x() << ", y: " << t.y() << ", vx: " << t.vx()
+      << ", vy: " << t.vy() << ", radius: " << t.radius() << "}";
+  }
+  return o.str();
+}
+
+std::string to_text(const visualization_msgs::msg::MarkerArray& m) {
+  std::ostringstream o;
+  o << "markers:" << (m.markers().empty() ? " []" : "");
+  for (const auto& k : m.markers()) {
+    o << "\n  - {ns: " << k.ns() << ", id: " << k.id() << ", text: " << k.text()
+      << ", x: " << k.pose().position().x() << ", y: " << k.pose().position().y() << "}";
+  }
   return o.str();
 }
 

@@ -18,6 +18,7 @@ std::string to_text(const gpmppi_msgs::msg::Clock& m);
 std::string to_text(const gpmppi_msgs::msg::Diagnostics& m);
 std::string to_text(const gpmppi_msgs::msg::Episode& m);
 std::string to_text(const geometry_msgs::msg::Twist& m);
+std::string to_text(const visualization_msgs::msg::MarkerArray& m);
 
 /// A Plan's cost per term, "term_costs: {goal: 559, …}", from its kernels::kTerms values.
 std::string term_costs_text(const float* costs);

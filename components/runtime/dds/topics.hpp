@@ -20,6 +20,9 @@ class Episode;
 namespace geometry_msgs::msg {
 class Twist;
 }  // namespace geometry_msgs::msg
+namespace visualization_msgs::msg {
+class MarkerArray;
+}  // namespace visualization_msgs::msg
 
 namespace gpmppi::runtime {
 
@@ -49,7 +52,8 @@ constexpr TopicSpec<T> renamed(const TopicSpec<T>& spec, std::string_view name) 
   X(kSurface, "rt/gpmppi/surface", gpmppi_msgs::msg::Surface, kStream)             \
   X(kClock, "rt/gpmppi/clock", gpmppi_msgs::msg::Clock, kStream)                   \
   X(kDiagnostics, "rt/gpmppi/diagnostics", gpmppi_msgs::msg::Diagnostics, kStream) \
-  X(kEpisode, "rt/gpmppi/episode", gpmppi_msgs::msg::Episode, kLatched)
+  X(kEpisode, "rt/gpmppi/episode", gpmppi_msgs::msg::Episode, kLatched)            \
+  X(kMovers, "rt/gpmppi/movers", visualization_msgs::msg::MarkerArray, kStream)
 
 namespace topics {
 #define GPMPPI_DECLARE_TOPIC(constant, name, type, qos) \
