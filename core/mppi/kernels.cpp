@@ -224,6 +224,19 @@ void start_lanes(const RolloutInputs& in, int m0, Lanes& l) {
   }
 }
 
+// kMovers for step k of a block, after advance(): a loop of its own, so that a world without
+// movers runs the step as before.
+template <bool kRecord>
+void pay_movers(const RolloutInputs& in, int k, Lanes& l) {
+  const float step_scale = in.dt_scaled ? in.dt : 1.0f;
+  const float t = in.movers_age + static_cast<float>(k + 1) * in.dt;
+  for (int i = 0; i < kLanes; ++i) {
+    const float mover = mover_term(in, l.x[i], l.y[i], t) * step_scale;
+    l.cost[i] += mover;
+    if constexpr (kRecord) l.term[kMovers][i] += mover;
+  }
+}
+
 // Step k of the block at m0, testing the first kPoints footprint points. kStops: a touch within
 // crash_stop_steps stops a rollout (a template parameter, so that the paper's cost keeps a loop
 // without the latch); kRecord: the per-term costs are kept.
@@ -307,14 +320,6 @@ template <bool kStops, bool kRecord, int kPoints>
       l.term[kControl][i] += control * step_scale;
     }
   }
-  if (in.mover_count > 0) {
-    const float t = in.movers_age + static_cast<float>(k + 1) * dt;
-    for (int i = 0; i < kLanes; ++i) {
-      const float mover = mover_term(in, l.x[i], l.y[i], t) * step_scale;
-      l.cost[i] += mover;
-      if constexpr (kRecord) l.term[kMovers][i] += mover;
-    }
-  }
 }
 
 // The block's whole horizon: the whole perimeter where a touch stops the rollout, the corners
@@ -326,9 +331,11 @@ template <bool kStops, bool kRecord>
   const int perimeter_steps = kStops ? std::min(in.crash_stop_steps, in.horizon) : 0;
   for (int k = 0; k < perimeter_steps; ++k) {
     advance<kStops, kRecord, kFootprintPoints>(in, m0, k, l);
+    if (in.mover_count > 0) pay_movers<kRecord>(in, k, l);
   }
   for (int k = perimeter_steps; k < in.horizon; ++k) {
     advance<kStops, kRecord, kCornerPoints>(in, m0, k, l);
+    if (in.mover_count > 0) pay_movers<kRecord>(in, k, l);
   }
 }
 

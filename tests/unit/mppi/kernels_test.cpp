@@ -87,6 +87,26 @@ TEST(Kernels, TheNominalsTermsAddUpToItsCost) {
   EXPECT_NEAR(sum, b.costs[0], 1e-3);
 }
 
+// The nominal is at x = 0.5 after step 0 (t = 0.5 s) and at x = 1 after step 1 (t = 1 s). A mover
+// of radius 0.2 coming down x = 1 at 1 m/s from y = 1 is at (1, 0.5), then (1, 0): step 0 pays in
+// the ramp (0.71 m off, within 0.61 + 0.5), step 1 in full. Seen 0.5 s earlier (movers_age), it
+// is 0.5 m off at both steps: in full twice.
+TEST(Kernels, AStepPaysWhereAMoverWillBeAtItsTime) {
+  OneBlock b;
+  const std::array<float, 5> mover{1, 1, 0, -1, 0.2f};
+  b.in.movers = &mover;
+  b.in.mover_count = 1;
+  b.in.mover_cost = 1000;
+  b.in.mover_clearance = 0.41f;
+  b.in.mover_spread = 0.5f;
+  const double ramp = (0.2 + 0.41 + 0.5 - std::sqrt(0.5)) / 0.5;
+  EXPECT_NEAR(nominal_terms(b.in)[kMovers], 1000 * ramp + 1000, 0.05);
+  b.in.movers_age = 0.5f;
+  EXPECT_NEAR(nominal_terms(b.in)[kMovers], 2000, 1e-3);
+  b.in.mover_count = 0;
+  EXPECT_EQ(nominal_terms(b.in)[kMovers], 0.f);
+}
+
 // Three steps of 1.5 m/s (0.75 m each) through a wall one cell thick at x in [1, 2): only the
 // second step's front point is on it.
 struct ThroughAWall : OneBlock {

@@ -139,6 +139,7 @@ void plan_trials(const WorldsOptions& o, const std::string& out, std::vector<Tri
       Trial t{g.mission, c, o.first_seed + k,
               fs::absolute(out + "/" + g.mission.name + "_" + c).string()};
       t.extra = o.extra;
+      t.realtime = o.realtime;
       trials.push_back(t);
       worlds.push_back(g);
     }
@@ -236,8 +237,9 @@ std::string worlds_table(const WorldsOptions& o, const Tallies& tally, std::size
 }  // namespace
 
 nlohmann::json to_json(const WorldsOptions& o) {
-  return {{"kind", o.kind}, {"worlds", o.worlds},           {"first_seed", o.first_seed},
-          {"only", o.only}, {"controllers", o.controllers}, {"extra", to_json(o.extra)}};
+  return {{"kind", o.kind},        {"worlds", o.worlds},           {"first_seed", o.first_seed},
+          {"only", o.only},        {"controllers", o.controllers}, {"extra", to_json(o.extra)},
+          {"realtime", o.realtime}};
 }
 
 WorldsOptions worlds_options_from_json(const nlohmann::json& j) {
@@ -248,6 +250,7 @@ WorldsOptions worlds_options_from_json(const nlohmann::json& j) {
   o.only = j.at("only").get<std::vector<int>>();
   o.controllers = j.at("controllers").get<std::vector<std::string>>();
   o.extra = extra_params_from_json(j.at("extra"));
+  o.realtime = j.value("realtime", false);
   return o;
 }
 
@@ -306,6 +309,8 @@ const bool kBenchWorlds = register_command("bench", "worlds", [](CLI::App& bench
   cmd->add_option("--jobs,-j", o->jobs, "trials run at once")->check(CLI::Range(1, 32));
   cmd->add_option("-o,--output", o->output, "folder (default out/worlds)");
   add_extra_params_options(cmd, o->extra);
+  cmd->add_flag("--realtime", o->realtime,
+                "split processes on wall-clock time, as on a robot (not repeatable; use -j 1)");
   cmd->add_flag("--score-only", o->score_only,
                 "score the trials already in the folder, run nothing");
   add_shard_option(cmd, o->shard);

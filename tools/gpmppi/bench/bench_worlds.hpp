@@ -25,6 +25,7 @@ struct WorldsOptions {
   int jobs = 1;
   std::string output;       ///< folder (default out/worlds beside launch_cfg)
   ExtraParams extra;        ///< over every trial's params
+  bool realtime = false;    ///< split processes on wall-clock time (Trial::realtime)
   bool score_only = false;  ///< score the trials already in the folder, run nothing
   Shard shard;              ///< run only this shard of the trials (bench/campaign.hpp)
 };

@@ -163,7 +163,7 @@ std::string launch_yaml(const Trial& t, const std::string& launch_dir) {
     return p;
   };
   YAML::Node file;
-  file["mode"] = "lockstep";
+  file["mode"] = t.realtime ? "realtime" : "lockstep";
   file["processes"].push_back(process(
       "nav", {component("costmap", costmap_params(t)), component("planner", planner_params(t))}));
   if (uses_perception(t.controller)) {
@@ -250,7 +250,7 @@ bool run_trials(const std::vector<Trial>& trials, int jobs, const std::string& l
       const std::string yaml = t.output + ".yaml";
       std::ofstream(yaml) << launch_yaml(t, launch_dir);
       std::filesystem::remove(t.output + ".mcap");
-      const pid_t pid = spawn_launch(yaml, domain->id(), t.output + ".log");
+      const pid_t pid = spawn_launch(yaml, domain->id(), t.output + ".log", {}, !t.realtime);
       running.push_back({pid, std::move(*domain)});
       ++next;
     }

@@ -50,6 +50,9 @@ struct Trial {
   bool record_all = false;  ///< every topic to the MCAP, else plans, subgoals and costmaps
   bool progress = false;
   ExtraParams extra = {};
+  /// Split processes on wall-clock time instead of composed lockstep: what a robot runs, and not
+  /// repeatable.
+  bool realtime = false;
 };
 
 /// Checks every trial's planner, costmap and perception params (the extra over the base) before any
