@@ -83,19 +83,10 @@ void MoverTracker::update(double t, const std::vector<std::array<double, 2>>& fr
     const Cluster& c = clusters[p.cluster];
     const double px = tr.x + tr.vx * dt, py = tr.y + tr.vy * dt;
     const double rx = c.x - px, ry = c.y - py;
-    if (tr.seen == 1) {
-      // The second sighting gives the velocity at once: from zero, the filter took half a second
-      // to learn a crossing person's speed, and the robot stepped in front of it meanwhile.
-      tr.vx = rx / dt;
-      tr.vy = ry / dt;
-      tr.x = c.x;
-      tr.y = c.y;
-    } else {
-      tr.x = px + params_.alpha * rx;
-      tr.y = py + params_.alpha * ry;
-      tr.vx += params_.beta / dt * rx;
-      tr.vy += params_.beta / dt * ry;
-    }
+    tr.x = px + params_.alpha * rx;
+    tr.y = py + params_.alpha * ry;
+    tr.vx += params_.beta / dt * rx;
+    tr.vy += params_.beta / dt * ry;
     tr.radius = c.extent;
     ++tr.seen;
     tr.missed = 0;

@@ -20,7 +20,7 @@ struct TrackerParams {
   double alpha = 0.6;         ///< of the alpha-beta filter: position
   double beta = 0.3;          ///< and velocity
   double moving_speed = 0.2;  ///< a confirmed track this fast is a mover [m/s]
-  int confirm_scans = 2;      ///< scans a track is seen before it counts
+  int confirm_scans = 3;      ///< scans a track is seen before it counts
   int forget_scans = 3;       ///< scans unseen before a track is dropped
 
   template <class V>

@@ -21,8 +21,15 @@ struct MapImage::Impl {
   void set(const Color& c) const { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
 };
 
-View view_of(const sim::World& world, double margin, double pixels_per_meter) {
-  const sim::Bounds b = sim::bounds(world);
+View view_of(const sim::World& world, double margin, double pixels_per_meter,
+             const std::vector<std::array<double, 2>>& also) {
+  sim::Bounds b = sim::bounds(world);
+  for (const auto& p : also) {
+    b.min_x = std::min(b.min_x, p[0]);
+    b.min_y = std::min(b.min_y, p[1]);
+    b.max_x = std::max(b.max_x, p[0]);
+    b.max_y = std::max(b.max_y, p[1]);
+  }
   // The caption band must not hide the world's top edge (Maze #1's north wall at 20 px/m).
   const double band = kTitleBandPixels / pixels_per_meter;
   return {b.min_x - margin, b.min_y - margin, b.max_x + margin, b.max_y + margin + band,

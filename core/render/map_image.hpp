@@ -33,8 +33,10 @@ struct View {
 };
 /// Height of the caption band draw_title paints across the top of the picture [px].
 inline constexpr int kTitleBandPixels = 26;
-/// The world's bounds with a margin [m], and room above for the caption band.
-View view_of(const sim::World& world, double margin = 1.0, double pixels_per_meter = 20);
+/// The world's bounds and the points `also` with a margin [m], and room above for the caption
+/// band.
+View view_of(const sim::World& world, double margin = 1.0, double pixels_per_meter = 20,
+             const std::vector<std::array<double, 2>>& also = {});
 
 class MapImage {
  public:

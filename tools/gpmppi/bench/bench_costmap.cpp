@@ -11,6 +11,7 @@
 #include "bench/bench_scenes.hpp"
 #include "command.hpp"
 #include "costmap/local_costmap.hpp"
+#include "costmap/mover_tracker.hpp"
 #include "sim/lidar.hpp"
 #include "sim/world_file.hpp"
 
@@ -72,7 +73,9 @@ double quantile(std::vector<double> v, double q) {
 // lethal to the end. All in the planner's costmap before inflation.
 struct Lags {
   std::vector<double> enter_scans, leave_s;
-  int trails = 0;  // cells still lethal at the end, long after it left them
+  int trails = 0;                // cells still lethal at the end, long after it left them
+  std::vector<double> track_ms;  // the tracker's update per scan
+  int tracked = 0;               // scans with the person tracked as a mover
 };
 Lags mover_lags(double speed) {
   sim::World w;
@@ -83,6 +86,7 @@ Lags mover_lags(double speed) {
   w.movers.push_back(person);
   sim::Scene scene(w);
   Mapping m(3);
+  costmap::MoverTracker tracker{costmap::TrackerParams{}};
   constexpr int kSize = 200;
   constexpr double kDt = 0.1;
   const auto inside = [&](double t, double cx, double cy) {
@@ -98,6 +102,10 @@ Lags mover_lags(double speed) {
     scene.place_movers(t);
     m.scan(scene, 0, 0, 0, k);
     m.mapper.insert(m.world, {0, 0, 0.385});
+    const auto t0 = Clock::now();
+    tracker.update(t, m.mapper.fresh());
+    lags.track_ms.push_back(ms_since(t0));
+    lags.tracked += tracker.movers().size() == 1;
     costmap::project(m.mapper, 0, 0, kSize, {0, 0, 3}, m.inflator, m.map);
     const sim::MoverPose p = scene.movers().poses()[0];
     for (int j = 0; j < kSize; ++j) {
@@ -175,13 +183,16 @@ int bench_costmap(int scans, double drive_minutes) {
   std::printf(
       "\nA person crossing 3 m ahead, back and forth over 6 m, 30 s (costmap before "
       "inflation):\n\n| speed | cells entered | scans to lethal: p50 / p99 / max | cells left | s "
-      "to not lethal: p50 / p99 / max | trails |\n|---:|---:|---|---:|---|---:|\n");
+      "to not lethal: p50 / p99 / max | trails | tracked | tracker ms |\n"
+      "|---:|---:|---|---:|---|---:|---:|---:|\n");
   for (double speed : {0.3, 0.8, 1.5}) {
     const Lags l = mover_lags(speed);
-    std::printf("| %.1f m/s | %zu | %.0f / %.0f / %.0f | %zu | %.2f / %.2f / %.2f | %d |\n", speed,
-                l.enter_scans.size(), quantile(l.enter_scans, 0.5), quantile(l.enter_scans, 0.99),
-                quantile(l.enter_scans, 1), l.leave_s.size(), quantile(l.leave_s, 0.5),
-                quantile(l.leave_s, 0.99), quantile(l.leave_s, 1), l.trails);
+    std::printf(
+        "| %.1f m/s | %zu | %.0f / %.0f / %.0f | %zu | %.2f / %.2f / %.2f | %d | %d of 300 | %.3f "
+        "|\n",
+        speed, l.enter_scans.size(), quantile(l.enter_scans, 0.5), quantile(l.enter_scans, 0.99),
+        quantile(l.enter_scans, 1), l.leave_s.size(), quantile(l.leave_s, 0.5),
+        quantile(l.leave_s, 0.99), quantile(l.leave_s, 1), l.trails, l.tracked, median(l.track_ms));
     std::fflush(stdout);
   }
 

@@ -77,9 +77,10 @@ int world_dynamic(const sim::DynamicParams& params, const std::string& out) {
 
 namespace {
 
-// Reads columns x, y and (if present) mode of a CSV with a header line.
-bool read_trajectory(const std::string& path, std::vector<std::array<double, 2>>& xy,
-                     std::vector<int>& mode) {
+// Reads columns x, y and (if present) mode of a CSV with a header line; `at` gets the pose
+// (x, y, yaw) of the first row at or after time t when it has t and yaw columns.
+bool read_trajectory(const std::string& path, double t, std::vector<std::array<double, 2>>& xy,
+                     std::vector<int>& mode, std::optional<std::array<double, 3>>& at) {
   std::ifstream in(path);
   if (!in) return false;
   std::string line;
@@ -87,11 +88,13 @@ bool read_trajectory(const std::string& path, std::vector<std::array<double, 2>>
   std::vector<std::string> header;
   std::istringstream h(line);
   for (std::string c; std::getline(h, c, ',');) header.push_back(c);
-  int cx = -1, cy = -1, cm = -1;
+  int cx = -1, cy = -1, cm = -1, ct = -1, cyaw = -1;
   for (int i = 0; i < static_cast<int>(header.size()); ++i) {
     if (header[i] == "x") cx = i;
     if (header[i] == "y") cy = i;
     if (header[i] == "mode") cm = i;
+    if (header[i] == "t") ct = i;
+    if (header[i] == "yaw") cyaw = i;
   }
   if (cx < 0 || cy < 0) return false;
   while (std::getline(in, line)) {
@@ -101,6 +104,10 @@ bool read_trajectory(const std::string& path, std::vector<std::array<double, 2>>
     if (static_cast<int>(v.size()) <= std::max(cx, cy)) continue;
     xy.push_back({v[cx], v[cy]});
     if (cm >= 0 && cm < static_cast<int>(v.size())) mode.push_back(static_cast<int>(v[cm]));
+    if (!at && ct >= 0 && cyaw >= 0 && std::max(ct, cyaw) < static_cast<int>(v.size()) &&
+        v[ct] >= t) {
+      at = std::array<double, 3>{v[cx], v[cy], v[cyaw]};
+    }
   }
   return true;
 }
@@ -109,9 +116,13 @@ bool read_trajectory(const std::string& path, std::vector<std::array<double, 2>>
 
 int render(const RenderOptions& o) {
   const sim::World w = sim::load_world(o.world);
-  render::MapImage image(render::view_of(w, 1.0, o.pixels_per_meter));
+  std::vector<std::array<double, 2>> ends;
+  for (const auto& pose : {o.start, o.goal}) {
+    if (pose) ends.push_back({(*pose)[0], (*pose)[1]});
+  }
+  render::MapImage image(render::view_of(w, 1.5, o.pixels_per_meter, ends));
   image.draw_world(w);
-  image.draw_movers(w, 0);
+  image.draw_movers(w, o.time);
   if (o.costmap_at) {
     const auto [x, y, yaw] = *o.costmap_at;
     const sim::Scene scene(w);
@@ -131,11 +142,17 @@ int render(const RenderOptions& o) {
   if (!o.trajectory.empty()) {
     std::vector<std::array<double, 2>> xy;
     std::vector<int> mode;
-    if (!read_trajectory(o.trajectory, xy, mode)) {
+    std::optional<std::array<double, 3>> at;
+    if (!read_trajectory(o.trajectory, o.time, xy, mode, at)) {
       std::cerr << o.trajectory << ": cannot read a trajectory (CSV with x and y columns)\n";
       return 2;
     }
     image.draw_path(xy, mode);
+    if (at && !w.movers.empty()) {
+      char label[32];
+      std::snprintf(label, sizeof label, "t = %.1f s", o.time);
+      image.draw_pose((*at)[0], (*at)[1], (*at)[2], render::colors::kPath, label);
+    }
   }
   if (o.start)
     image.draw_pose((*o.start)[0], (*o.start)[1], (*o.start)[2], render::colors::kStart, "start");
@@ -253,6 +270,9 @@ const bool kRender = register_command("", "render", [](CLI::App& app) {
   cmd->add_option("--scale", o->render.pixels_per_meter, "pixels per metre")
       ->check(CLI::Range(1.0, 200.0));
   cmd->add_option("--title", o->render.title, "caption");
+  cmd->add_option("--time", o->render.time,
+                  "draw the movers where they are at this time [s], and the robot then")
+      ->check(CLI::NonNegativeNumber);
   return Command{cmd, [o] {
                    auto pose = [](const std::vector<double>& v) {
                      return std::array<double, 3>{v[0], v[1], v[2]};

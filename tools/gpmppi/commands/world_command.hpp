@@ -24,12 +24,14 @@ int world_dynamic(const sim::DynamicParams& params, const std::string& out);
 struct RenderOptions {
   std::string world;
   std::string output = "world.png";
-  std::string trajectory;  ///< CSV with columns x, y (and optionally mode)
+  std::string trajectory;  ///< CSV with columns x, y (and optionally mode, t and yaw)
   std::optional<std::array<double, 3>> start, goal;
   /// Draw the costmap built from one simulated VLP-16 scan taken at this pose.
   std::optional<std::array<double, 3>> costmap_at;
   double pixels_per_meter = 20;
   std::string title;
+  /// The movers where they are at this time [s], and the robot then (the trajectory's t column).
+  double time = 0;
 };
 int render(const RenderOptions& options);
 
