@@ -141,12 +141,8 @@ GPMPPI_TERM float control_term(const RolloutInputs& in, float uv, float uw, floa
 }
 
 // kMovers: mover_cost at the step's time t where a tracked mover will be, full within its
-// radius plus mover_clearance of the robot's centre, to nothing mover_spread farther, and less
-// the further ahead t is.
+// radius plus mover_clearance of the robot's centre, to nothing mover_spread farther.
 GPMPPI_TERM float mover_term(const RolloutInputs& in, float x, float y, float t) {
-  // A prediction further ahead is less sure: it weighs less, to nothing at mover_horizon.
-  const float sure = 1.0f - t / in.mover_horizon;
-  if (sure <= 0) return 0;
   float near = 0;
   for (int j = 0; j < in.mover_count; ++j) {
     const std::array<float, 5>& m = in.movers[j];
@@ -155,7 +151,7 @@ GPMPPI_TERM float mover_term(const RolloutInputs& in, float x, float y, float t)
     const float over = (m[4] + in.mover_clearance + in.mover_spread - d) / in.mover_spread;
     near += over > 1.0f ? 1.0f : (over > 0.0f ? over : 0.0f);
   }
-  return near * in.mover_cost * sure;
+  return near * in.mover_cost;
 }
 
 // What the footprint's first `points` test points stand on: body (a perimeter point on a cell

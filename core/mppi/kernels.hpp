@@ -94,7 +94,6 @@ struct RolloutInputs {
   int mover_count = 0;
   float movers_age = 0;
   float mover_cost = 0, mover_clearance = 0, mover_spread = 1;
-  float mover_horizon = 1;  ///< [s]: the cost falls linearly with t, to 0 here
 };
 
 /// Rolls out the blocks [block_begin, block_end) of kLanes rollouts and writes their costs, and

@@ -75,13 +75,11 @@ struct MppiParams {
   double q_distance = 10;
   /// Movers tracked by the costmap (CrashMap::movers): a step pays mover_cost when its footprint's
   /// circle comes within mover_margin of where the mover will be at that step's time (constant
-  /// velocity), ramping down to nothing mover_spread farther out, and less the further ahead the
-  /// step is, to nothing at mover_horizon. 0: no prediction, the movers only where the last scan
-  /// saw them.
-  double mover_cost = 5000;
+  /// velocity), ramping down to nothing mover_spread farther out. 0: no prediction, the movers
+  /// only where the last scan saw them.
+  double mover_cost = 1000;
   double mover_margin = 0.1;         ///< [m]
   double mover_spread = 0.5;         ///< [m]
-  double mover_horizon = 3.0;        ///< [s]
   double primitive_turn_time = 1.0;  ///< [s]
   /// Rollouts after the primitives that follow the costmap's shortest way to the target (way.hpp)
   /// at 1 / (n + 1) .. n / (n + 1) of max_linear, toward a point way_lookahead ahead on it: in a
@@ -151,7 +149,6 @@ struct MppiParams {
     v("mover_cost", mover_cost, ge(0));
     v("mover_margin", mover_margin, ge(0, "m"));
     v("mover_spread", mover_spread, gt(0, "m"));
-    v("mover_horizon", mover_horizon, gt(0, "s"));
     v("primitive_turn_time", primitive_turn_time, ge(0, "s"));
     v("way_rollouts", way_rollouts, ge(0));
     v("way_lookahead", way_lookahead, gt(0, "m"));

@@ -99,7 +99,6 @@ TEST(Kernels, AStepPaysWhereAMoverWillBeAtItsTime) {
   b.in.mover_cost = 1000;
   b.in.mover_clearance = 0.41f;
   b.in.mover_spread = 0.5f;
-  b.in.mover_horizon = 1e9f;  // no fading here
   const double ramp = (0.2 + 0.41 + 0.5 - std::sqrt(0.5)) / 0.5;
   EXPECT_NEAR(nominal_terms(b.in)[kMovers], 1000 * ramp + 1000, 0.05);
   b.in.movers_age = 0.5f;
