@@ -162,8 +162,12 @@ TEST(CostmapComponent, SavesTheOctoMapOnRequestAsOctoMapReadsIt) {
   ::testing::internal::CaptureStderr();
   component->start();
   ASSERT_TRUE(h.points.wait_for_readers(1, 10s));
-  h.publish(1, 0);
-  ASSERT_TRUE(h.next(2.32, 0.0));
+  // A hit is mapped once its column has been hit in persist_scans clouds in a row.
+  const int clouds = p.mapper.persist_scans;
+  for (int k = 1; k <= clouds; ++k) {
+    h.publish(k, 0);
+    ASSERT_TRUE(h.next(2.32, 0.0));
+  }
   component->save();  // what SIGUSR1 to `gpmppi launch` does
   ASSERT_TRUE(gpmppi::testing::eventually([&] { return std::filesystem::exists(bt); }, 5s));
   const std::string err = ::testing::internal::GetCapturedStderr();
@@ -178,7 +182,7 @@ TEST(CostmapComponent, SavesTheOctoMapOnRequestAsOctoMapReadsIt) {
   const octomap::OcTreeNode* before = tree.search(1.0, 0.0, 0.5);
   ASSERT_NE(before, nullptr);
   EXPECT_FALSE(tree.isNodeOccupied(before));
-  h.publish(2, 0.5);  // the map goes on after a snapshot, and is written again on stop
+  h.publish(clouds + 1, 0.5);  // the map goes on after a snapshot, and is written again on stop
   ASSERT_TRUE(h.next(2.32, 0.0));
   component->stop();
   std::filesystem::remove(bt);

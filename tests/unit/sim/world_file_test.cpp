@@ -131,7 +131,7 @@ TEST(WorldFile, BadInputNamesTheFileAndTheElement) {
   EXPECT_EQ(error_of(nan), nan + ":2: cylinder p.x (nan) must be finite");
   const std::string shape = write("shape.yaml", "name: x\ncones:\n  - {x: 1}\n");
   EXPECT_EQ(error_of(shape),
-            shape + ":2: unknown shape (cones): must be boxes, cylinders or spheres");
+            shape + ":2: unknown shape (cones): must be boxes, cylinders, spheres or movers");
   const std::string field =
       write("field.yaml", "spheres:\n  - {name: s, x: 0, y: 0, radius: 1, colour: red}\n");
   EXPECT_EQ(error_of(field), field + ":2: spheres[0] (s).colour is not a field of this shape");
