@@ -14,4 +14,4 @@ uint32 width        # cells along x
 uint32 height       # cells along y; width * height <= CAPACITY
 uint8[262144] cells
 uint32 mover_count  # <= MOVER_CAPACITY: the movers tracked at the scan
-gpmppi_msgs/TrackedMover[16] movers
+TrackedMover[16] movers
