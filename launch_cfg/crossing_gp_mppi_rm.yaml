@@ -1,5 +1,6 @@
-# A crossing (worlds/crossing.yaml): people and a cart cross the way; gp_mppi_rm in lockstep
-# (--mode realtime for wall-clock time); split without --composed.
+# A crossing (worlds/crossing.yaml): people and a cart cross the way; gp_mppi_rm in lockstep with
+# the movers term on (mover_cost: 1000; docs/design.md, Movers). --mode realtime for wall-clock
+# time; split without --composed.
 
 mode: lockstep
 processes:
@@ -8,7 +9,7 @@ processes:
       - type: costmap
         params: {resolution: 0.05, size_cells: 200}
       - type: planner
-        params: {controller: gp_mppi_rm, seed: 1}
+        params: {controller: gp_mppi_rm, seed: 1, mover_cost: 1000}
   - name: perception
     components:
       - type: perception
