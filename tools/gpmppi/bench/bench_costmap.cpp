@@ -139,6 +139,24 @@ Lags mover_lags(double speed) {
   return lags;
 }
 
+void print_mover_lags() {
+  std::printf(
+      "\nA person crossing 3 m ahead, back and forth over 6 m, 30 s (costmap before "
+      "inflation):\n\n| speed | cells entered | scans to lethal: p50 / p99 / max | cells left | s "
+      "to not lethal: p50 / p99 / max | trails | tracked | tracker ms |\n"
+      "|---:|---:|---|---:|---|---:|---:|---:|\n");
+  for (double speed : {0.3, 0.8, 1.5}) {
+    const Lags l = mover_lags(speed);
+    std::printf(
+        "| %.1f m/s | %zu | %.0f / %.0f / %.0f | %zu | %.2f / %.2f / %.2f | %d | %d of 300 | %.3f "
+        "|\n",
+        speed, l.enter_scans.size(), quantile(l.enter_scans, 0.5), quantile(l.enter_scans, 0.99),
+        quantile(l.enter_scans, 1), l.leave_s.size(), quantile(l.leave_s, 0.5),
+        quantile(l.leave_s, 0.99), quantile(l.leave_s, 1), l.trails, l.tracked, median(l.track_ms));
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 int bench_costmap(int scans, double drive_minutes) {
@@ -180,21 +198,7 @@ int bench_costmap(int scans, double drive_minutes) {
     std::fflush(stdout);
   }
 
-  std::printf(
-      "\nA person crossing 3 m ahead, back and forth over 6 m, 30 s (costmap before "
-      "inflation):\n\n| speed | cells entered | scans to lethal: p50 / p99 / max | cells left | s "
-      "to not lethal: p50 / p99 / max | trails | tracked | tracker ms |\n"
-      "|---:|---:|---|---:|---|---:|---:|---:|\n");
-  for (double speed : {0.3, 0.8, 1.5}) {
-    const Lags l = mover_lags(speed);
-    std::printf(
-        "| %.1f m/s | %zu | %.0f / %.0f / %.0f | %zu | %.2f / %.2f / %.2f | %d | %d of 300 | %.3f "
-        "|\n",
-        speed, l.enter_scans.size(), quantile(l.enter_scans, 0.5), quantile(l.enter_scans, 0.99),
-        quantile(l.enter_scans, 1), l.leave_s.size(), quantile(l.leave_s, 0.5),
-        quantile(l.leave_s, 0.99), quantile(l.leave_s, 1), l.trails, l.tracked, median(l.track_ms));
-    std::fflush(stdout);
-  }
+  print_mover_lags();
 
   // A long drive: circles of 15 m radius through Forest #1 at 1.2 m/s, a scan every 0.1 s.
   const sim::Scene forest(
