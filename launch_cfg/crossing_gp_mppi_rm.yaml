@@ -1,13 +1,13 @@
 # A crossing (worlds/crossing.yaml): people and a cart cross the way; gp_mppi_rm in lockstep with
-# the movers term on (mover_cost: 1000; docs/design.md, Movers). --mode realtime for wall-clock
-# time; split without --composed.
+# what is there for movers turned on (persist_scans: 10, mover_cost: 1000; docs/design.md,
+# Movers). --mode realtime for wall-clock time; split without --composed.
 
 mode: lockstep
 processes:
   - name: nav
     components:
       - type: costmap
-        params: {resolution: 0.05, size_cells: 200}
+        params: {resolution: 0.05, size_cells: 200, persist_scans: 10}
       - type: planner
         params: {controller: gp_mppi_rm, seed: 1, mover_cost: 1000}
   - name: perception

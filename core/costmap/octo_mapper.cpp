@@ -166,7 +166,7 @@ InsertStats OctoMapper::insert(const std::vector<Point3>& points, const Point3& 
 ColumnState OctoMapper::column(double x, double y) const {
   const Column* c = find(tree_.coordToKey(x), tree_.coordToKey(y));
   if (c == nullptr) return ColumnState::kUnknown;
-  if (c->scan == scan_) {
+  if (c->scan == scan_ && params_.persist_scans > 1) {
     if (c->hit != 0) return ColumnState::kOccupied;
     if (c->known != 0 && (c->occupied & ~c->seen) == 0) return ColumnState::kFree;
   }

@@ -30,10 +30,12 @@ struct MapperParams {
   double clamp_min = 0.1192;
   double clamp_max = 0.971;
   double occupancy_threshold = 0.5;
-  /// A band voxel is mapped occupied once its column was hit in this many scans in a row; before,
-  /// only the scans that hit it show it. A mover does not stay on a column that long, so it
-  /// leaves no trail in the map.
-  int persist_scans = 10;
+  /// For movers (docs/design.md, Movers), 1 by default: what the map does without them. Above 1,
+  /// a band voxel is mapped occupied once its column was hit in this many scans in a row (before,
+  /// only the scans that hit it show it), and what the last scan saw wins over the map; a mover
+  /// does not stay on a column that long and leaves no trail. Off by default because with 10 the
+  /// static missions lost a little (Table I MU2: 37 of 40; docs/measurements.md, Moving obstacles).
+  int persist_scans = 1;
 
   /// Messages worded costmap.<field>: the costmap component reads these keys flat.
   std::vector<std::string> validate() const;
@@ -77,11 +79,11 @@ class OctoMapper {
   /// Integrates points given in the world frame, seen from the sensor at origin (finite).
   InsertStats insert(const std::vector<Point3>& points, const Point3& origin);
 
-  /// The band of the column at world (x, y). What the last scan saw of it wins over what the
-  /// map remembers: a band voxel it hit makes the column occupied at once, and a column whose
-  /// every occupied voxel it saw through is free. So a mover is in the costmap from the scan
-  /// that first hits it, and gone from the scan that no longer does; what the last scan did not
-  /// see, the map keeps (a static obstacle out of sight stays).
+  /// The band of the column at world (x, y). With persist_scans above 1, what the last scan saw
+  /// of it wins over what the map remembers: a band voxel it hit makes the column occupied at
+  /// once, and a column whose every occupied voxel it saw through is free. So a mover is in the
+  /// costmap from the scan that first hits it, and gone from the scan that no longer does; what
+  /// the last scan did not see, the map keeps (a static obstacle out of sight stays).
   ColumnState column(double x, double y) const;
 
   /// The centres (x, y) of the columns the last scan hit that are not mapped yet: what moves,

@@ -353,7 +353,8 @@ TEST(Playback, AFileWithoutASummaryPlaysItsCompleteChunksAndEnds) {
   {
     std::ifstream in(fixture, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() * 6 / 10);
+    // Cut in the last chunk: the summary gone, the chunks before it whole (the fixture has two).
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() * 9 / 10);
   }
   Process play({kGpmppi, "play", cut, "--rate", "4", "--domain", "176"}, cut + ".log");
   const int status = play.wait(std::chrono::seconds(120));

@@ -60,7 +60,9 @@ TEST(MoverTracker, APersonCrossingBeforeTheSensorIsTrackedAndNeverMapped) {
   world.movers.push_back(person);
   sim::Scene scene(world);
   sim::Lidar lidar(sim::LidarParams{}, 1);
-  OctoMapper mapper{MapperParams{}};
+  MapperParams mapping;
+  mapping.persist_scans = 10;  // the short memory for movers
+  OctoMapper mapper{mapping};
   MoverTracker tracker{TrackerParams{}};
   std::vector<sim::LidarPoint> cloud;
   int tracked = 0;

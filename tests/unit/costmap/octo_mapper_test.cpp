@@ -75,10 +75,32 @@ TEST(OctoMapper, AFaceOnAVoxelBoundaryMarksTheVoxelBehindItNotInFront) {
   EXPECT_EQ(at(map, 1.875, 0.325), kLethal);
 }
 
-// What the last scan saw wins over the map: a mapped obstacle that leaves reads free from the
-// first scan that sees through where it stood (the map itself forgets it only after its misses).
+TEST(OctoMapper, AnObstacleThatLeavesIsClearedAfterTheConfiguredMisses) {
+  MapperParams p;
+  OctoMapper mapper(p);
+  for (int k = 0; k < 12; ++k) mapper.insert(scan(box_and_wall(true), 0, 0, 0, k), {0, 0, 0.385});
+  ASSERT_EQ(mapper.column(2.32, 0.0), ColumnState::kOccupied);
+  // Log-odds: saturated at the clamp, one miss per scan (the update is per voxel, discretised).
+  const double l_max = std::log(p.clamp_max / (1 - p.clamp_max));
+  const double l_miss = std::log(p.prob_miss / (1 - p.prob_miss));
+  const double l_thres = std::log(p.occupancy_threshold / (1 - p.occupancy_threshold));
+  int expected = 0;
+  for (double l = l_max; l > l_thres; l += l_miss) ++expected;  // 9 with the defaults
+  int scans = 0;
+  while (mapper.column(2.32, 0.0) == ColumnState::kOccupied && scans < 50) {
+    mapper.insert(scan(box_and_wall(false), 0, 0, 0, 100 + scans), {0, 0, 0.385});
+    ++scans;
+  }
+  EXPECT_EQ(scans, expected);
+  EXPECT_EQ(mapper.column(2.32, 0.0), ColumnState::kFree);
+}
+
+// With the short memory for movers (persist_scans above 1), what the last scan saw wins over the
+// map: a mapped obstacle that leaves reads free from the first scan that sees through where it
+// stood (the map itself forgets it only after its misses).
 TEST(OctoMapper, AnObstacleThatLeavesReadsFreeFromTheFirstScanThatSeesThroughIt) {
   MapperParams p;
+  p.persist_scans = 10;
   OctoMapper mapper(p);
   for (int k = 0; k < 12; ++k) mapper.insert(scan(box_and_wall(true), 0, 0, 0, k), {0, 0, 0.385});
   ASSERT_EQ(mapper.column(2.32, 0.0), ColumnState::kOccupied);
@@ -90,6 +112,7 @@ TEST(OctoMapper, AnObstacleThatLeavesReadsFreeFromTheFirstScanThatSeesThroughIt)
 // is occupied only in a scan that hits it; after, it stays while no scan sees it.
 TEST(OctoMapper, AnObstacleIsMappedOnceItHasPersisted) {
   MapperParams p;
+  p.persist_scans = 10;
   const auto seen_then_hidden = [&](int scans) {
     OctoMapper mapper(p);
     for (int k = 0; k < scans; ++k) {

@@ -46,14 +46,15 @@ long rss_kb() {
 
 // The costmap's stages and what they work on, as the component has them.
 struct Mapping {
-  explicit Mapping(std::uint64_t seed) : lidar(sim::LidarParams{}, seed) {}
+  explicit Mapping(std::uint64_t seed, const costmap::MapperParams& params = {})
+      : lidar(sim::LidarParams{}, seed), mapper(params) {}
   // A scan from (x, y, yaw), in the world frame, into `world`.
   void scan(const sim::Scene& scene, double x, double y, double yaw, int k) {
     lidar.scan(scene, x, y, yaw, static_cast<std::uint64_t>(k), cloud);
     scan_to_world(cloud, x, y, yaw, 0.385, world);
   }
   sim::Lidar lidar;
-  costmap::OctoMapper mapper{costmap::MapperParams{}};
+  costmap::OctoMapper mapper;
   costmap::Inflator inflator;
   costmap::LocalCostmap map;
   std::vector<sim::LidarPoint> cloud;
@@ -85,7 +86,9 @@ Lags mover_lags(double speed) {
   person.motion = {sim::Motion::Kind::kSegment, {{3, -3}, {3, 3}}, speed, 1};
   w.movers.push_back(person);
   sim::Scene scene(w);
-  Mapping m(3);
+  costmap::MapperParams params;
+  params.persist_scans = 10;  // the short memory for movers (docs/design.md, Movers)
+  Mapping m(3, params);
   costmap::MoverTracker tracker{costmap::TrackerParams{}};
   constexpr int kSize = 200;
   constexpr double kDt = 0.1;
@@ -142,7 +145,8 @@ Lags mover_lags(double speed) {
 void print_mover_lags() {
   std::printf(
       "\nA person crossing 3 m ahead, back and forth over 6 m, 30 s (costmap before "
-      "inflation):\n\n| speed | cells entered | scans to lethal: p50 / p99 / max | cells left | s "
+      "inflation, persist_scans 10):\n\n| speed | cells entered | scans to lethal: p50 / p99 / max "
+      "| cells left | s "
       "to not lethal: p50 / p99 / max | trails | tracked | tracker ms |\n"
       "|---:|---:|---|---:|---|---:|---:|---:|\n");
   for (double speed : {0.3, 0.8, 1.5}) {
