@@ -36,7 +36,10 @@ struct Watch {
       : runtime([&] {
           rt::RuntimeOptions o;
           o.domain_id = domain;
-          o.data_sharing = true;
+          // UDP alone: a shared-memory port of a SIGKILLed process once left its mutex locked,
+          // and this participant aborted on the timeout (Fast DDS throws from its own thread).
+          o.transport = rt::Transport::kLoopbackUdp;
+          o.data_sharing = false;
           o.name = "fault_table_test";
           return o;
         }()),
