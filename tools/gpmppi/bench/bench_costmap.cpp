@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench/bench_scenes.hpp"
+#include "bench/bench_stats.hpp"
 #include "command.hpp"
 #include "costmap/local_costmap.hpp"
 #include "costmap/mover_tracker.hpp"
@@ -60,12 +61,6 @@ struct Mapping {
   std::vector<sim::LidarPoint> cloud;
   std::vector<costmap::Point3> world;
 };
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
-}
 
 // A person (radius 0.25 m) crosses 3 m ahead of a robot standing at the origin, back and forth
 // over 6 m at `speed`, for 30 s, a scan every 0.1 s (the sim's), nothing behind it. Per cell
@@ -154,9 +149,10 @@ void print_mover_lags() {
     std::printf(
         "| %.1f m/s | %zu | %.0f / %.0f / %.0f | %zu | %.2f / %.2f / %.2f | %d | %d of 300 | %.3f "
         "|\n",
-        speed, l.enter_scans.size(), quantile(l.enter_scans, 0.5), quantile(l.enter_scans, 0.99),
-        quantile(l.enter_scans, 1), l.leave_s.size(), quantile(l.leave_s, 0.5),
-        quantile(l.leave_s, 0.99), quantile(l.leave_s, 1), l.trails, l.tracked, median(l.track_ms));
+        speed, l.enter_scans.size(), percentile(l.enter_scans, 0.5),
+        percentile(l.enter_scans, 0.99), percentile(l.enter_scans, 1), l.leave_s.size(),
+        percentile(l.leave_s, 0.5), percentile(l.leave_s, 0.99), percentile(l.leave_s, 1), l.trails,
+        l.tracked, median(l.track_ms));
     std::fflush(stdout);
   }
 }
