@@ -23,7 +23,8 @@ add_library(gpmppi_sim STATIC
   sim/world.cpp
   sim/world_loaders.cpp
   sim/world_generators.cpp
-  sim/field_generator.cpp)
+  sim/field_generator.cpp
+  sim/space_time.cpp)
 target_include_directories(gpmppi_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gpmppi_sim PRIVATE tinyxml2::tinyxml2 gpmppi::flags)
 add_library(gpmppi::sim ALIAS gpmppi_sim)

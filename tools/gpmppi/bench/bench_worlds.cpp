@@ -15,6 +15,7 @@
 #include "render/map_image.hpp"
 #include "sim/dynamic_generator.hpp"
 #include "sim/field_generator.hpp"
+#include "sim/space_time.hpp"
 #include "sim/world_file.hpp"
 #include "sim/world_generators.hpp"
 
@@ -43,8 +44,10 @@ sim::FieldParams field_params(int k, int seed) {
 struct Generated {
   Mission mission;
   std::string kind;    // forest, maze, field or dynamic
+  std::string base;    // dynamic only: the forest, maze or field under the movers
   double way = 0;      // the shortest way for the footprint [m], fields and dynamic only
   double passage = 0;  // the widest square with a way through [m], fields only
+  double arrival = 0;  // dynamic only: the earliest an ideal robot gets there [s], < 0 never
 };
 
 Generated generate(const std::string& kind, int k, int worlds, int seed,
@@ -62,12 +65,17 @@ Generated generate(const std::string& kind, int k, int worlds, int seed,
     world = d.world;
     ends = d.ends;
     g.kind = "dynamic";
+    g.base = d.base;
     // The way the movers leave: around the static obstacles alone.
     const sim::Bounds area = sim::bounds(world);
     g.way = sim::footprint_way_length(world, area, ends.start_x, ends.start_y, ends.start_yaw,
                                       ends.goal_x, ends.goal_y, 0.25, 0.22,
                                       d.base == "field" ? 0.05 : 0.1);
     if (d.base == "field") g.mission.time_limit = kFieldTimeLimit;
+    sim::SpaceTimeParams st;
+    st.time_limit = g.mission.time_limit;
+    g.arrival = sim::earliest_arrival(world, area, ends.start_x, ends.start_y, ends.goal_x,
+                                      ends.goal_y, st);
     std::snprintf(title, sizeof title, "%zu movers in a %s, seed %d", world.movers.size(),
                   d.base.c_str(), seed);
   } else if (kind == "field") {
@@ -123,6 +131,7 @@ double time_score(bool reached, double time, double way, double top_speed) {
 
 struct Tally {
   int trials = 0, reached = 0, collided = 0, struck = 0, stuck = 0, timed_out = 0;
+  int crossable = 0;  // dynamic: trials on a world an ideal robot can cross
   double score = 0;
 };
 using Tallies = std::map<std::string, std::map<std::string, Tally>>;  // [controller][kind or all]
@@ -154,7 +163,8 @@ Tallies score_trials(const std::vector<Trial>& trials, const std::vector<Generat
   const double top_speed = planner::PlannerComponent::Params{}.mppi.max_linear;
   Tallies tally;
   std::ofstream csv(out + "/worlds.csv");
-  csv << "world,kind,title,controller,outcome,distance,time,straight_line,way,passage,score\n";
+  csv << "world,kind,title,controller,outcome,distance,time,straight_line,way,passage,score,"
+         "arrival\n";
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const Trial& t = trials[i];
     TrialResult r;
@@ -170,8 +180,10 @@ Tallies score_trials(const std::vector<Trial>& trials, const std::vector<Generat
     csv << t.mission.name << "," << worlds[i].kind << ",\"" << t.mission.title << "\","
         << t.controller << "," << r.outcome_name() << "," << r.distance << "," << r.time << ","
         << std::hypot(g[0] - s[0], g[1] - s[1]) << "," << worlds[i].way << "," << worlds[i].passage
-        << "," << score << "\n";
-    for (const std::string& key : {worlds[i].kind, std::string("all")}) {
+        << "," << score << "," << worlds[i].arrival << "\n";
+    std::vector<std::string> keys{worlds[i].kind, "all"};
+    if (!worlds[i].base.empty()) keys.push_back(worlds[i].base);
+    for (const std::string& key : keys) {
       Tally& c = tally[t.controller][key];
       ++c.trials;
       c.reached += r.reached();
@@ -180,6 +192,7 @@ Tallies score_trials(const std::vector<Trial>& trials, const std::vector<Generat
       c.stuck += r.outcome == sim::Outcome::kStuck;
       c.timed_out += r.outcome == sim::Outcome::kTimedOut;
       c.score += score;
+      c.crossable += worlds[i].arrival >= 0;
     }
     if (!r.reached() && !r.trajectory.empty()) {
       render_trial(t, r, launch_dir, t.output + ".png");
@@ -204,15 +217,17 @@ std::string worlds_table(const WorldsOptions& o, const Tallies& tally, std::size
          : o.kind == "dynamic"
              ? "forests, mazes and constrained fields by turns, each with 3-10 movers at "
                "0.3-1.5 m/s crossing the way from start to goal (collided: the robot's fault; "
-               "struck: a mover ran into it standing still or moving away)"
+               "struck: a mover ran into it standing still or moving away; crossable: an ideal "
+               "robot that knows where every mover will be, a disc of the footprint's inscribed "
+               "radius driving 1.5 m/s any way, reaches the goal in the time limit untouched)"
              : "forests of 0.1-0.4 trees/m^2 and mazes with a U-shaped dead end across the way; "
                "start and goal 15-30 m apart")
      << ". Score: the mean of reached x T_opt / clip(t, 2 T_opt, 8 T_opt), T_opt = shortest way "
         "/ top speed (fields and dynamic worlds only).\n\n";
   const bool dynamic = o.kind == "dynamic";
-  md << "| controller | worlds | reached | collided |" << (dynamic ? " struck |" : "")
-     << " stuck | timed out | success | score |\n|---|---|---|---|" << (dynamic ? "---|" : "")
-     << "---|---|---|---|\n";
+  md << "| controller | worlds |" << (dynamic ? " crossable |" : "") << " reached | collided |"
+     << (dynamic ? " struck |" : "") << " stuck | timed out | success | score |\n|---|---|---|---|"
+     << (dynamic ? "---|---|" : "") << "---|---|---|---|\n";
   for (const auto& [controller, by_kind] : tally) {
     for (const char* kind : {"forest", "maze", "field", "dynamic", "all"}) {
       if (!by_kind.count(kind)) continue;
@@ -222,12 +237,15 @@ std::string worlds_table(const WorldsOptions& o, const Tallies& tally, std::size
       if (o.kind == "field" || dynamic) {
         std::snprintf(score, sizeof score, "%.3f", c.score / std::max(1, c.trials));
       }
-      char struck[16] = "";
-      if (dynamic) std::snprintf(struck, sizeof struck, " %d |", c.struck);
+      char struck[16] = "", crossable[16] = "";
+      if (dynamic) {
+        std::snprintf(struck, sizeof struck, " %d |", c.struck);
+        std::snprintf(crossable, sizeof crossable, " %d |", c.crossable);
+      }
       char row[200];
-      std::snprintf(row, sizeof row, "| %s | %s: %d | %d | %d |%s %d | %d | %.1f %% | %s |\n",
-                    controller.c_str(), kind, c.trials, c.reached, c.collided, struck, c.stuck,
-                    c.timed_out, 100.0 * c.reached / std::max(1, c.trials), score);
+      std::snprintf(row, sizeof row, "| %s | %s: %d |%s %d | %d |%s %d | %d | %.1f %% | %s |\n",
+                    controller.c_str(), kind, c.trials, crossable, c.reached, c.collided, struck,
+                    c.stuck, c.timed_out, 100.0 * c.reached / std::max(1, c.trials), score);
       md << row;
     }
   }
