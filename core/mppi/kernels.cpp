@@ -142,14 +142,16 @@ GPMPPI_TERM float control_term(const RolloutInputs& in, float uv, float uw, floa
 
 // kMovers: mover_cost at the step's time t where a tracked mover will be, full within its
 // radius plus mover_clearance of the robot's centre, to nothing mover_spread farther.
-GPMPPI_TERM float mover_term(const RolloutInputs& in, float x, float y, float t) {
+GPMPPI_TERM float mover_term(const RolloutInputs& in, float x, float y, float t, float& touch) {
   float near = 0;
+  touch = 0;
   for (int j = 0; j < in.mover_count; ++j) {
     const std::array<float, 5>& m = in.movers[j];
     const float dx = x - (m[0] + m[2] * t), dy = y - (m[1] + m[3] * t);
     const float d = __builtin_sqrtf(dx * dx + dy * dy);
     const float over = (m[4] + in.mover_clearance + in.mover_spread - d) / in.mover_spread;
     near += over > 1.0f ? 1.0f : (over > 0.0f ? over : 0.0f);
+    touch = d < m[4] + in.mover_touch ? 1.0f : touch;
   }
   return near * in.mover_cost;
 }
@@ -191,6 +193,7 @@ struct Lanes {
   // Motion primitives: rollouts 1..primitive_rollouts() hold a fixed speed and turn rate.
   float primitive[kLanes], prim_v[kLanes], prim_w[kLanes], prim_start[kLanes], prim_stop[kLanes];
   float crashed[kLanes], armed[kLanes], crashed_body[kLanes];  // the crash latch (kStops)
+  float mover_armed[kLanes];                 // clear of every mover since step 0 (kStops)
   float hit_body[kLanes], hit_band[kLanes];  // paid the crash cost for the body, the band
   float term[kTerms][kLanes];                // per-term costs (kRecord)
 };
@@ -218,6 +221,7 @@ void start_lanes(const RolloutInputs& in, int m0, Lanes& l) {
     l.prim_stop[i] =
         l.prim_start[i] + (l.prim_v[i] > 0 ? in.primitive_reach / (l.prim_v[i] * in.dt) : 0.0f);
     l.crashed[i] = l.armed[i] = l.crashed_body[i] = l.hit_body[i] = l.hit_band[i] = 0;
+    l.mover_armed[i] = 0;
     if constexpr (kRecord) {
       for (int t = 0; t < kTerms; ++t) l.term[t][i] = 0;
     }
@@ -226,12 +230,22 @@ void start_lanes(const RolloutInputs& in, int m0, Lanes& l) {
 
 // kMovers for step k of a block, after advance(): a loop of its own, so that a world without
 // movers runs the step as before.
-template <bool kRecord>
+template <bool kStops, bool kRecord>
 void pay_movers(const RolloutInputs& in, int k, Lanes& l) {
   const float step_scale = in.dt_scaled ? in.dt : 1.0f;
   const float t = in.movers_age + static_cast<float>(k + 1) * in.dt;
   for (int i = 0; i < kLanes; ++i) {
-    const float mover = mover_term(in, l.x[i], l.y[i], t) * step_scale;
+    float touch;
+    float mover = mover_term(in, l.x[i], l.y[i], t, touch) * step_scale;
+    if constexpr (kStops) {
+      // Within crash_stop_steps a touch after a clear step is a crash, as a wall's is.
+      const float crash = touch * l.mover_armed[i] * (1.0f - l.crashed[i]);
+      l.crashed[i] = crash > 0 ? 1.0f : l.crashed[i];
+      l.crashed_body[i] = crash > 0 ? 1.0f : l.crashed_body[i];
+      l.hit_body[i] = crash > l.hit_body[i] ? crash : l.hit_body[i];
+      l.mover_armed[i] = touch > 0 ? l.mover_armed[i] : 1.0f;
+      mover += crash * in.crash_cost * step_scale;
+    }
     l.cost[i] += mover;
     if constexpr (kRecord) l.term[kMovers][i] += mover;
   }
@@ -331,11 +345,13 @@ template <bool kStops, bool kRecord>
   const int perimeter_steps = kStops ? std::min(in.crash_stop_steps, in.horizon) : 0;
   for (int k = 0; k < perimeter_steps; ++k) {
     advance<kStops, kRecord, kFootprintPoints>(in, m0, k, l);
-    if (in.mover_count > 0) pay_movers<kRecord>(in, k, l);
+    if (in.mover_count > 0) pay_movers<kStops, kRecord>(in, k, l);
   }
+  // Beyond crash_stop_steps a prediction is trusted too little to pay for, where a rollout stops.
+  const bool movers_later = in.mover_count > 0 && !kStops;
   for (int k = perimeter_steps; k < in.horizon; ++k) {
     advance<kStops, kRecord, kCornerPoints>(in, m0, k, l);
-    if (in.mover_count > 0) pay_movers<kRecord>(in, k, l);
+    if (movers_later) pay_movers<false, kRecord>(in, k, l);
   }
 }
 

@@ -35,7 +35,7 @@ inline constexpr float kFootprintY[kFootprintPoints] = {0,  1,  -1,    -1, 1,   
 /// point is on a cell >= crash_level; inscribed crash_cost when, instead, the centre is on a cell
 /// >= centre_crash_level; proximity from the corners' cells below crash_level; control the
 /// control cost R of the noise about the nominal; movers mover_cost near where a tracked mover
-/// will be at the step's time.
+/// will be at the step's time, and crash_cost when it touches the footprint there (a crash).
 enum Term { kGoal, kDistance, kCollision, kInscribed, kProximity, kControl, kMovers, kTerms };
 inline constexpr const char* kTermNames[kTerms] = {
     "goal", "distance", "collision", "inscribed", "proximity", "control", "movers"};
@@ -89,11 +89,14 @@ struct RolloutInputs {
   /// Tracked movers (x, y, vx, vy, radius each) seen movers_age [s] before step 0, none when
   /// mover_count is 0: step k, at t = movers_age + (k + 1) dt, pays mover_cost when the robot's
   /// centre is within radius + mover_clearance of a mover's x + vx t, y + vy t, ramping to 0
-  /// mover_spread farther.
+  /// mover_spread farther. With crash_stop_steps, only its first steps pay (the prediction is
+  /// worth little later), and a centre within radius + mover_touch, after a clear step, is a
+  /// crash as a wall's touch is.
   const std::array<float, 5>* movers = nullptr;
   int mover_count = 0;
   float movers_age = 0;
   float mover_cost = 0, mover_clearance = 0, mover_spread = 1;
+  float mover_touch = 0;  ///< a mover this much beyond its radius touches the footprint [m]
 };
 
 /// Rolls out the blocks [block_begin, block_end) of kLanes rollouts and writes their costs, and

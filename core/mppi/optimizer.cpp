@@ -159,6 +159,7 @@ kernels::RolloutInputs Optimizer::constant_inputs() {
   // this.
   in.mover_clearance = static_cast<float>(std::sqrt(2.0) * in.footprint_half + p.mover_margin);
   in.mover_spread = static_cast<float>(p.mover_spread);
+  in.mover_touch = static_cast<float>(std::sqrt(2.0) * in.footprint_half);
   in.padding_per_speed = static_cast<float>(p.padding_per_speed);
   const double lambda = p.temperature(sampler_);
   const double sigma_v = log_normal ? p.log_sigma_v : p.sigma_v;

@@ -107,6 +107,34 @@ TEST(Kernels, AStepPaysWhereAMoverWillBeAtItsTime) {
   EXPECT_EQ(nominal_terms(b.in)[kMovers], 0.f);
 }
 
+// Four steps of 0.5 s at 1 m/s: x = 0.5, 1, 1.5, 2. A standing mover of radius 0.2 at (1.5, 0)
+// touches the footprint's circle (0.31 m) from step 1 on, after the clear step 0.
+TEST(Kernels, AMoverTouchedWithinTheStopTimeIsACrashAndLaterIsNotPaid) {
+  OneBlock b;
+  b.u_v.assign(4, 1.f);
+  b.u_w.assign(4, 0.f);
+  b.dv.assign(4 * kLanes, 0.f);
+  b.dw.assign(4 * kLanes, 0.f);
+  b.in.u_v = b.u_v.data();
+  b.in.u_w = b.u_w.data();
+  b.in.dv = b.dv.data();
+  b.in.dw = b.dw.data();
+  b.in.horizon = 4;
+  const std::array<float, 5> mover{1.5f, 0, 0, 0, 0.2f};
+  b.in.movers = &mover;
+  b.in.mover_count = 1;
+  b.in.mover_spread = 0.5f;
+  b.in.mover_touch = 0.31f;
+  b.in.crash_stop_steps = 2;
+  TermCosts t = nominal_terms(b.in);
+  EXPECT_NEAR(t[kMovers], 1000, 1e-3);     // the touch at step 1
+  EXPECT_NEAR(t[kCollision], 2000, 1e-3);  // stopped there, steps 2 and 3 pay
+  b.in.crash_stop_steps = 1;               // the touch comes after the stop time
+  t = nominal_terms(b.in);
+  EXPECT_EQ(t[kMovers], 0.f);
+  EXPECT_EQ(t[kCollision], 0.f);
+}
+
 // Three steps of 1.5 m/s (0.75 m each) through a wall one cell thick at x in [1, 2): only the
 // second step's front point is on it.
 struct ThroughAWall : OneBlock {
