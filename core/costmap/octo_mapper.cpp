@@ -37,7 +37,7 @@ OctoMapper::OctoMapper(const MapperParams& params)
 
 OctoMapper::Column& OctoMapper::slot(std::uint16_t kx, std::uint16_t ky) {
   Column& c = columns_[static_cast<std::size_t>(ky % kSlots) * kSlots + kx % kSlots];
-  if (!c.used || c.kx != kx || c.ky != ky) c = {0, kx, ky, 0, 0, 0, 0, 0, 0, true};
+  if (!c.used || c.kx != kx || c.ky != ky) c = {0, kx, ky, 0, 0, 0, 0, 0, true};
   return c;
 }
 
@@ -57,10 +57,7 @@ bool OctoMapper::update(const octomap::OcTreeKey& key, bool occupied) {
   const auto bit = static_cast<std::uint8_t>(1u << (key[2] - band_lo_));
   Column& c = slot(key[0], key[1]);
   if (c.scan != scan_) {
-    // A mover's column is hit while it stands on it, then seen through: kClearedAfter looks
-    // through in a row clear the count. A static edge that some rays graze keeps counting.
-    c.through = c.hit != 0 ? 0 : static_cast<std::uint8_t>(std::min(c.through + 1, 255));
-    if (c.through >= kClearedAfter || scan_ - c.scan > 2u * params_.persist_scans) c.hits = 0;
+    if (c.scan + 1 != scan_ || c.hit == 0) c.streak = 0;  // the last scan did not hit it
     c.scan = scan_;
     c.seen = 0;
     c.hit = 0;
@@ -69,13 +66,13 @@ bool OctoMapper::update(const octomap::OcTreeKey& key, bool occupied) {
   c.seen |= bit;
   if (occupied) {
     if (c.hit == 0) {
-      if (c.hits < 255) ++c.hits;
-      if (c.hits < params_.persist_scans) {
+      if (c.streak < 255) ++c.streak;
+      if (c.streak < params_.persist_scans) {
         fresh_.push_back({tree_.keyToCoord(key[0]), tree_.keyToCoord(key[1])});
       }
     }
     c.hit |= bit;
-    if (c.hits < params_.persist_scans) return true;
+    if (c.streak < params_.persist_scans) return true;
   }
   // What OcTree::updateNode(key, occupied, lazy) does to an existing leaf, without its descents:
   // nothing at the clamping bound the update points to, else the log-odds update.

@@ -31,8 +31,7 @@ struct MapperParams {
   double clamp_max = 0.971;
   double occupancy_threshold = 0.5;
   /// For movers (docs/design.md, Movers), 1 by default: what the map does without them. Above 1,
-  /// a band voxel is mapped occupied once its column was hit in this many scans, with no three
-  /// looks through it in a row between and none 2 persist_scans scans after the last hit (before,
+  /// a band voxel is mapped occupied once its column was hit in this many scans in a row (before,
   /// only the scans that hit it show it), and what the last scan saw wins over the map; a mover
   /// does not stay on a column that long and leaves no trail. Off by default because with 10 the
   /// static missions lost a little (Table I MU2: 37 of 40; docs/measurements.md, Moving obstacles).
@@ -108,14 +107,12 @@ class OctoMapper {
     std::uint32_t scan = 0;        // the scan that set `seen`
     std::uint16_t kx = 0, ky = 0;  // the column's key, to tell slot reuse
     std::uint8_t known = 0, occupied = 0;
-    std::uint8_t seen = 0;     // band voxels updated in this scan (each once, hits first)
-    std::uint8_t hit = 0;      // of those, the ones hit
-    std::uint8_t hits = 0;     // scans that hit it since it was last cleared (persist_scans)
-    std::uint8_t through = 0;  // updates in a row, before this scan's, that saw through it
+    std::uint8_t seen = 0;    // band voxels updated in this scan (each once, hits first)
+    std::uint8_t hit = 0;     // of those, the ones hit
+    std::uint8_t streak = 0;  // scans in a row, up to this one, that hit the column
     bool used = false;
   };
-  static constexpr int kSlots = 1024;      // columns kept: 51 m a side at 0.05 m
-  static constexpr int kClearedAfter = 3;  // looks through in a row that clear a column's hits
+  static constexpr int kSlots = 1024;  // columns kept: 51 m a side at 0.05 m
   Column& slot(std::uint16_t kx, std::uint16_t ky);
   // The leaves of the band voxels of columns near the robot, so that an update skips OctoMap's
   // two descents of the tree (the search of its early abort, then the update's own), which were
