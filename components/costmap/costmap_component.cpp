@@ -132,9 +132,7 @@ void Costmap::run() {
         refuse(std::to_string(inserted.non_finite) + " non-finite points of a cloud");
       }
       mapper.trim(origin.x, origin.y);
-      tracker.update(static_cast<double>(ns) * 1e-9, mapper.fresh(), [&](double x, double y) {
-        return mapper.column(x, y) != ColumnState::kOccupied;
-      });
+      tracker.update(static_cast<double>(ns) * 1e-9, mapper.fresh());
       movers = tracker.movers();
       project(mapper, origin.x, origin.y, params_.size_cells, inflation, inflator, map);
       publish(ns, ns);

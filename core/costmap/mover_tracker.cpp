@@ -43,9 +43,7 @@ std::vector<MoverTracker::Cluster> MoverTracker::cluster(
     for (std::size_t n : members) {
       c.extent = std::max(c.extent, std::hypot(fresh[n][0] - c.x, fresh[n][1] - c.y));
     }
-    if (2 * c.extent > params_.max_extent) continue;
-    for (std::size_t n : members) c.columns.push_back(fresh[n]);
-    out.push_back(std::move(c));
+    if (2 * c.extent <= params_.max_extent) out.push_back(c);
   }
   // The hash map's order is not the insertion's: sort, so that tracks are made in one order.
   std::sort(out.begin(), out.end(),
@@ -53,21 +51,7 @@ std::vector<MoverTracker::Cluster> MoverTracker::cluster(
   return out;
 }
 
-namespace {
-// The track's columns of confirm_scans scans ago, and how many of them read clear now.
-void remember(Track& tr, std::vector<std::array<double, 2>> columns, int scans,
-              const MoverTracker::Clear& clear) {
-  tr.stood.push_back(std::move(columns));
-  while (static_cast<int>(tr.stood.size()) > scans) tr.stood.pop_front();
-  const auto& old = tr.stood.front();
-  int left = 0;
-  for (const auto& c : old) left += clear(c[0], c[1]);
-  tr.vacated = old.empty() ? 0 : static_cast<double>(left) / static_cast<double>(old.size());
-}
-}  // namespace
-
-void MoverTracker::update(double t, const std::vector<std::array<double, 2>>& fresh,
-                          const Clear& clear) {
+void MoverTracker::update(double t, const std::vector<std::array<double, 2>>& fresh) {
   const double dt = started_ ? std::max(t - last_t_, 1e-3) : 0.1;
   started_ = true;
   last_t_ = t;
@@ -106,7 +90,6 @@ void MoverTracker::update(double t, const std::vector<std::array<double, 2>>& fr
     tr.radius = c.extent;
     ++tr.seen;
     tr.missed = 0;
-    remember(tr, std::move(clusters[p.cluster].columns), params_.confirm_scans, clear);
   }
   for (std::size_t k = 0; k < tracks_.size(); ++k) {
     if (updated[k]) continue;
@@ -126,8 +109,7 @@ void MoverTracker::update(double t, const std::vector<std::array<double, 2>>& fr
     tr.y = clusters[c].y;
     tr.radius = clusters[c].extent;
     tr.seen = 1;
-    remember(tr, std::move(clusters[c].columns), params_.confirm_scans, clear);
-    tracks_.push_back(std::move(tr));
+    tracks_.push_back(tr);
   }
 }
 
@@ -135,7 +117,7 @@ std::vector<Track> MoverTracker::movers() const {
   std::vector<Track> out;
   for (const Track& tr : tracks_) {
     if (tr.seen >= params_.confirm_scans && tr.missed == 0 &&
-        std::hypot(tr.vx, tr.vy) >= params_.moving_speed && tr.vacated >= params_.vacated_share) {
+        std::hypot(tr.vx, tr.vy) >= params_.moving_speed) {
       out.push_back(tr);
     }
   }

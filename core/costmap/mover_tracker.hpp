@@ -2,13 +2,10 @@
 // Movers tracked from successive scans: the columns a scan hits that the map has not taken in
 // (OctoMapper::fresh) are grouped into clusters, each cluster joins the track whose prediction is
 // nearest, and an alpha-beta filter gives each track its position and velocity. A track that
-// keeps moving and has left the columns it stood on is a mover; the planner costs its rollouts
-// against where movers will be.
+// keeps moving is a mover; the planner costs its rollouts against where movers will be.
 
 #include <array>
 #include <cstdint>
-#include <deque>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,12 +20,8 @@ struct TrackerParams {
   double alpha = 0.6;         ///< of the alpha-beta filter: position
   double beta = 0.3;          ///< and velocity
   double moving_speed = 0.2;  ///< a confirmed track this fast is a mover [m/s]
-  int confirm_scans = 5;      ///< scans a track is seen before it counts
+  int confirm_scans = 3;      ///< scans a track is seen before it counts
   int forget_scans = 3;       ///< scans unseen before a track is dropped
-  /// Of the columns a track stood on confirm_scans scans ago, the share that read clear now:
-  /// structure coming into view at the edge of the scan seems to move as more of it shows, but
-  /// it does not leave the columns it was seen on.
-  double vacated_share = 0.3;
 
   template <class V>
   void visit(V& v) {
@@ -41,7 +34,6 @@ struct TrackerParams {
     v("track_moving_speed", moving_speed, ge(0, "m/s"));
     v("track_confirm_scans", confirm_scans, in(1, 100));
     v("track_forget_scans", forget_scans, in(1, 100));
-    v("track_vacated_share", vacated_share, in(0, 1));
   }
 };
 
@@ -52,26 +44,20 @@ struct Track {
   double radius = 0;      ///< of the cluster about its centre [m]
   int seen = 0;           ///< scans it was seen in
   int missed = 0;         ///< scans in a row it was not
-  double vacated = 0;     ///< of the columns it stood on confirm_scans ago, the share now clear
-  std::deque<std::vector<std::array<double, 2>>> stood;  ///< its columns, a scan each, newest last
 };
 
 class MoverTracker {
  public:
   explicit MoverTracker(const TrackerParams& params) : params_(params) {}
-  /// Whether the column at (x, y) reads clear now: the last scan did not hit it, nor is it mapped.
-  using Clear = std::function<bool(double x, double y)>;
-  /// The scan at time t [s], its fresh columns, and what reads clear after it.
-  void update(double t, const std::vector<std::array<double, 2>>& fresh, const Clear& clear);
+  /// The scan at time t [s] and its fresh columns.
+  void update(double t, const std::vector<std::array<double, 2>>& fresh);
   const std::vector<Track>& tracks() const { return tracks_; }
-  /// The tracks seen in the last scan, confirm_scans in all, at moving_speed or more, that have
-  /// vacated_share of their old columns.
+  /// The tracks seen in the last scan, confirm_scans in all, at moving_speed or more.
   std::vector<Track> movers() const;
 
  private:
   struct Cluster {
     double x = 0, y = 0, extent = 0;
-    std::vector<std::array<double, 2>> columns;
   };
   std::vector<Cluster> cluster(const std::vector<std::array<double, 2>>& fresh) const;
 

@@ -1,7 +1,6 @@
 // The tracker: a person's visible arc that moves becomes a mover with its velocity; one that
-// stands does not; a wall coming into view is not tracked, nor is a post that shows more of
-// itself; and a crossing person scanned by the sim's LiDAR is tracked from the mapper's fresh
-// columns, its trail never mapped.
+// stands does not; a wall coming into view is not tracked; and a crossing person scanned by the
+// sim's LiDAR is tracked from the mapper's fresh columns, its trail never mapped.
 #include "costmap/mover_tracker.hpp"
 
 #include <gtest/gtest.h>
@@ -25,23 +24,13 @@ std::vector<std::array<double, 2>> arc(double x, double y, double r) {
   return out;
 }
 
-// What reads clear when the scan hit `hits` and nothing is mapped: every other column.
-MoverTracker::Clear clear_of(const std::vector<std::array<double, 2>>& hits) {
-  return [&hits](double x, double y) {
-    for (const auto& h : hits) {
-      if (std::hypot(h[0] - x, h[1] - y) < 0.01) return false;
-    }
-    return true;
-  };
-}
-
 TEST(MoverTracker, AMovingArcIsAMoverWithItsVelocityAndAStandingOneIsNot) {
   MoverTracker tracker{TrackerParams{}};
   for (int k = 0; k < 12; ++k) {
     auto fresh = arc(3, -1 + 0.1 * k, 0.25);  // 1 m/s along y
     const auto still = arc(-2, 2, 0.25);
     fresh.insert(fresh.end(), still.begin(), still.end());
-    tracker.update(0.1 * k, fresh, clear_of(fresh));
+    tracker.update(0.1 * k, fresh);
   }
   const std::vector<Track> movers = tracker.movers();
   ASSERT_EQ(movers.size(), 1u);
@@ -56,24 +45,10 @@ TEST(MoverTracker, AWallComingIntoViewIsNotTracked) {
   for (int k = 0; k < 6; ++k) {
     std::vector<std::array<double, 2>> wall;
     for (double y = -0.5 - 0.3 * k; y <= 0.5 + 0.3 * k; y += 0.05) wall.push_back({2, y});
-    tracker.update(0.1 * k, wall, clear_of(wall));
+    tracker.update(0.1 * k, wall);
   }
   EXPECT_TRUE(tracker.movers().empty());
   EXPECT_TRUE(tracker.tracks().empty());
-}
-
-TEST(MoverTracker, APostThatShowsMoreOfItselfIsNoMover) {
-  // A 0.6 m post at the edge of the scan: each scan sees 5 cm more of it, so its centre seems to
-  // move at 0.25 m/s, but every column seen once is seen again.
-  MoverTracker tracker{TrackerParams{}};
-  for (int k = 0; k < 10; ++k) {
-    std::vector<std::array<double, 2>> post;
-    for (double y = 0; y <= 0.05 * (k + 1) + 1e-9; y += 0.05) post.push_back({3, y});
-    tracker.update(0.1 * k, post, clear_of(post));
-  }
-  ASSERT_EQ(tracker.tracks().size(), 1u);
-  EXPECT_GT(std::hypot(tracker.tracks()[0].vx, tracker.tracks()[0].vy), 0.2);
-  EXPECT_TRUE(tracker.movers().empty());
 }
 
 TEST(MoverTracker, APersonCrossingBeforeTheSensorIsTrackedAndNeverMapped) {
@@ -98,9 +73,7 @@ TEST(MoverTracker, APersonCrossingBeforeTheSensorIsTrackedAndNeverMapped) {
     std::vector<Point3> points;
     for (const auto& p : cloud) points.push_back({p.x, p.y, p.z + 0.385});
     mapper.insert(points, {0, 0, 0.385});
-    tracker.update(t, mapper.fresh(), [&](double x, double y) {
-      return mapper.column(x, y) != ColumnState::kOccupied;
-    });
+    tracker.update(t, mapper.fresh());
     const auto movers = tracker.movers();
     if (k >= 5 && movers.size() == 1) {
       ++tracked;

@@ -101,9 +101,7 @@ Lags mover_lags(double speed) {
     m.scan(scene, 0, 0, 0, k);
     m.mapper.insert(m.world, {0, 0, 0.385});
     const auto t0 = Clock::now();
-    tracker.update(t, m.mapper.fresh(), [&](double x, double y) {
-      return m.mapper.column(x, y) != costmap::ColumnState::kOccupied;
-    });
+    tracker.update(t, m.mapper.fresh());
     lags.track_ms.push_back(ms_since(t0));
     lags.tracked += tracker.movers().size() == 1;
     costmap::project(m.mapper, 0, 0, kSize, {0, 0, 3}, m.inflator, m.map);
