@@ -89,9 +89,8 @@ struct RolloutInputs {
   /// Tracked movers (x, y, vx, vy, radius each) seen movers_age [s] before step 0, none when
   /// mover_count is 0: step k, at t = movers_age + (k + 1) dt, pays mover_cost when the robot's
   /// centre is within radius + mover_clearance of a mover's x + vx t, y + vy t, ramping to 0
-  /// mover_spread farther. With crash_stop_steps, only its first steps pay (the prediction is
-  /// worth little later), and a centre within radius + mover_touch, after a clear step, is a
-  /// crash as a wall's touch is.
+  /// mover_spread farther. Within crash_stop_steps, a centre within radius + mover_touch, after a
+  /// clear step, is also a crash, as a wall's touch is.
   const std::array<float, 5>* movers = nullptr;
   int mover_count = 0;
   float movers_age = 0;

@@ -73,15 +73,13 @@ struct MppiParams {
   /// Per step, times the distance to the target [1/m]: the quadratic state cost is flat at the
   /// target, and with it alone the robot stalls a few centimetres short of the goal tolerance.
   double q_distance = 10;
-  /// Movers tracked by the costmap (CrashMap::movers): a step within crash_stop_time pays
-  /// mover_cost when its footprint's circle comes within mover_margin of where the mover will be
-  /// at that step's time (constant velocity), ramping down to nothing mover_spread farther out;
-  /// the circle touching the mover there is a crash. A constant-velocity guess is worth little
-  /// seconds ahead, where a person turns: later steps pay nothing. 0 (the default): no
+  /// Movers tracked by the costmap (CrashMap::movers): a step pays mover_cost when its footprint's
+  /// circle comes within mover_margin of where the mover will be at that step's time (constant
+  /// velocity), ramping down to nothing mover_spread farther out; within crash_stop_time the
+  /// circle touching the mover there is a crash, as a wall's touch is. 0 (the default): no
   /// prediction, the movers only where the last scan saw them; 1000 turns it on. Off by default
   /// because the tracker still finds movers in static worlds, at the edges of what comes into view,
-  /// and the robot slowed for them (MU1: 29.7 s against 22.4 s; docs/measurements.md, Moving
-  /// obstacles).
+  /// and the robot slows for them (docs/measurements.md, Moving obstacles).
   double mover_cost = 0;
   double mover_margin = 0.1;         ///< [m]
   double mover_spread = 0.5;         ///< [m]

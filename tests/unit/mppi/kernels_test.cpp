@@ -108,8 +108,9 @@ TEST(Kernels, AStepPaysWhereAMoverWillBeAtItsTime) {
 }
 
 // Four steps of 0.5 s at 1 m/s: x = 0.5, 1, 1.5, 2. A standing mover of radius 0.2 at (1.5, 0)
-// touches the footprint's circle (0.31 m) from step 1 on, after the clear step 0.
-TEST(Kernels, AMoverTouchedWithinTheStopTimeIsACrashAndLaterIsNotPaid) {
+// touches the footprint's circle (0.31 m) from step 1 on, after the clear step 0; the ramp pays
+// 0.4 of mover_cost at 0.5 m off, all of it at 0.2 m or nearer.
+TEST(Kernels, AMoverTouchedWithinTheStopTimeIsACrashAndLaterOnlyPays) {
   OneBlock b;
   b.u_v.assign(4, 1.f);
   b.u_w.assign(4, 0.f);
@@ -123,15 +124,17 @@ TEST(Kernels, AMoverTouchedWithinTheStopTimeIsACrashAndLaterIsNotPaid) {
   const std::array<float, 5> mover{1.5f, 0, 0, 0, 0.2f};
   b.in.movers = &mover;
   b.in.mover_count = 1;
+  b.in.mover_cost = 100;
   b.in.mover_spread = 0.5f;
   b.in.mover_touch = 0.31f;
   b.in.crash_stop_steps = 2;
   TermCosts t = nominal_terms(b.in);
-  EXPECT_NEAR(t[kMovers], 1000, 1e-3);     // the touch at step 1
-  EXPECT_NEAR(t[kCollision], 2000, 1e-3);  // stopped there, steps 2 and 3 pay
-  b.in.crash_stop_steps = 1;               // the touch comes after the stop time
+  // The touch at step 1 crashes: the rollout stays at x = 1, 0.5 m off, for steps 2 and 3.
+  EXPECT_NEAR(t[kMovers], 40 + 1000 + 40 + 40, 1e-3);
+  EXPECT_NEAR(t[kCollision], 2000, 1e-3);
+  b.in.crash_stop_steps = 1;  // the touch comes after the stop time: it only pays, and drives on
   t = nominal_terms(b.in);
-  EXPECT_EQ(t[kMovers], 0.f);
+  EXPECT_NEAR(t[kMovers], 40 + 100 + 40, 1e-3);
   EXPECT_EQ(t[kCollision], 0.f);
 }
 
