@@ -349,10 +349,9 @@ template <bool kStops, bool kRecord>
   }
   // Beyond crash_stop_steps a mover only pays: a guess seconds ahead is no reason to stop a
   // rollout.
-  const bool movers_later = in.mover_count > 0;
   for (int k = perimeter_steps; k < in.horizon; ++k) {
     advance<kStops, kRecord, kCornerPoints>(in, m0, k, l);
-    if (movers_later) pay_movers<false, kRecord>(in, k, l);
+    if (in.mover_count > 0) pay_movers<false, kRecord>(in, k, l);
   }
 }
 
