@@ -73,6 +73,33 @@ double to_rect(double px, double py, double hx, double hy) {
   return std::hypot(dx, dy);
 }
 
+// Blocks every cell where the disc meets a mover, placed.
+void block_movers(const Movers& movers, const Bounds& area, const SpaceTimeParams& p,
+                  CellSet& blocked) {
+  const double c = p.cell;
+  for (std::size_t n = 0; n < movers.movers().size(); ++n) {
+    const Mover& m = movers.movers()[n];
+    const MoverPose& q = movers.poses()[n];
+    const double extent = (m.radius > 0 ? m.radius : 0.5 * std::hypot(m.sx, m.sy)) + p.radius;
+    const double cs = std::cos(q.yaw), sn = std::sin(q.yaw);
+    const int ia = std::max(0, static_cast<int>(std::floor((q.x - extent - area.min_x) / c)));
+    const int ib =
+        std::min(blocked.nx - 1, static_cast<int>(std::ceil((q.x + extent - area.min_x) / c)));
+    const int ja = std::max(0, static_cast<int>(std::floor((q.y - extent - area.min_y) / c)));
+    const int jb =
+        std::min(blocked.ny - 1, static_cast<int>(std::ceil((q.y + extent - area.min_y) / c)));
+    for (int j = ja; j <= jb; ++j) {
+      for (int i = ia; i <= ib; ++i) {
+        const double dx = area.min_x + i * c - q.x, dy = area.min_y + j * c - q.y;
+        const double d = m.radius > 0
+                             ? std::hypot(dx, dy) - m.radius
+                             : to_rect(cs * dx + sn * dy, -sn * dx + cs * dy, m.sx / 2, m.sy / 2);
+        if (d < p.radius) blocked.set(i, j);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 double earliest_arrival(const World& world, const Bounds& area, double x0, double y0, double x1,
@@ -122,27 +149,7 @@ double earliest_arrival(const World& world, const Bounds& area, double x0, doubl
     const double t = k * dt;
     blocked.bits = walls.bits;
     movers.place(t);
-    for (std::size_t n = 0; n < world.movers.size(); ++n) {
-      const Mover& m = world.movers[n];
-      const MoverPose& q = movers.poses()[n];
-      const double extent = (m.radius > 0 ? m.radius : 0.5 * std::hypot(m.sx, m.sy)) + p.radius;
-      const double cs = std::cos(q.yaw), sn = std::sin(q.yaw);
-      const int ia = std::max(0, static_cast<int>(std::floor((q.x - extent - area.min_x) / c)));
-      const int ib = std::min(nx - 1, static_cast<int>(std::ceil((q.x + extent - area.min_x) / c)));
-      const int ja = std::max(0, static_cast<int>(std::floor((q.y - extent - area.min_y) / c)));
-      const int jb = std::min(ny - 1, static_cast<int>(std::ceil((q.y + extent - area.min_y) / c)));
-      for (int j = ja; j <= jb; ++j) {
-        for (int i = ia; i <= ib; ++i) {
-          double x, y;
-          at(i, j, x, y);
-          const double dx = x - q.x, dy = y - q.y;
-          const double d = m.radius > 0
-                               ? std::hypot(dx, dy) - m.radius
-                               : to_rect(cs * dx + sn * dy, -sn * dx + cs * dy, m.sx / 2, m.sy / 2);
-          if (d < p.radius) blocked.set(i, j);
-        }
-      }
-    }
+    block_movers(movers, area, p, blocked);
     grow(now, kStepCells, blocked, next);
     std::swap(now.bits, next.bits);
     for (const auto& [i, j] : goal) {
