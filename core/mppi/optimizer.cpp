@@ -155,11 +155,11 @@ kernels::RolloutInputs Optimizer::constant_inputs() {
   in.centre_crash_level = centre_crash_level();
   in.footprint_half = static_cast<float>(p.footprint_half + p.footprint_padding);
   in.mover_cost = static_cast<float>(p.mover_cost);
-  // The footprint's circumscribed circle and the margin: clear of a mover beyond its radius plus
-  // this.
-  in.mover_clearance = static_cast<float>(std::sqrt(2.0) * in.footprint_half + p.mover_margin);
+  // A mover touches the footprint's circumscribed circle, and is clear of it a margin farther.
+  const double circumscribed = std::sqrt(2.0) * in.footprint_half;
+  in.mover_touch = static_cast<float>(circumscribed);
+  in.mover_clearance = static_cast<float>(circumscribed + p.mover_margin);
   in.mover_spread = static_cast<float>(p.mover_spread);
-  in.mover_touch = static_cast<float>(std::sqrt(2.0) * in.footprint_half);
   in.padding_per_speed = static_cast<float>(p.padding_per_speed);
   const double lambda = p.temperature(sampler_);
   const double sigma_v = log_normal ? p.log_sigma_v : p.sigma_v;

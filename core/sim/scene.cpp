@@ -252,12 +252,6 @@ bool Scene::occupied(double x, double y, double z0, double z1) const {
 
 namespace {
 
-// Distance from (px, py) to the rectangle [-hx, hx] x [-hy, hy] (0 inside it).
-double distance_to_rect(double px, double py, double hx, double hy) {
-  const double dx = std::max(std::abs(px) - hx, 0.0), dy = std::max(std::abs(py) - hy, 0.0);
-  return std::hypot(dx, dy);
-}
-
 // Separating axes: two rectangles (centre, yaw, half sizes) overlap unless one of their four
 // edge normals separates them.
 bool rects_overlap(double x1, double y1, double yaw1, double ax1, double ay1, double x2, double y2,

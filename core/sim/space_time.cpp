@@ -67,12 +67,6 @@ void block_padding(CellSet& s) {
   }
 }
 
-// Distance from (px, py) to a rectangle of half sizes (hx, hy) centred at the origin.
-double to_rect(double px, double py, double hx, double hy) {
-  const double dx = std::max(std::abs(px) - hx, 0.0), dy = std::max(std::abs(py) - hy, 0.0);
-  return std::hypot(dx, dy);
-}
-
 // Blocks every cell where the disc meets a mover, placed.
 void block_movers(const Movers& movers, const Bounds& area, const SpaceTimeParams& p,
                   CellSet& blocked) {
@@ -91,9 +85,9 @@ void block_movers(const Movers& movers, const Bounds& area, const SpaceTimeParam
     for (int j = ja; j <= jb; ++j) {
       for (int i = ia; i <= ib; ++i) {
         const double dx = area.min_x + i * c - q.x, dy = area.min_y + j * c - q.y;
-        const double d = m.radius > 0
-                             ? std::hypot(dx, dy) - m.radius
-                             : to_rect(cs * dx + sn * dy, -sn * dx + cs * dy, m.sx / 2, m.sy / 2);
+        const double d = m.radius > 0 ? std::hypot(dx, dy) - m.radius
+                                      : distance_to_rect(cs * dx + sn * dy, -sn * dx + cs * dy,
+                                                         m.sx / 2, m.sy / 2);
         if (d < p.radius) blocked.set(i, j);
       }
     }

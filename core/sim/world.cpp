@@ -80,6 +80,11 @@ std::vector<std::string> validate(const World& world) {
   return c.take();
 }
 
+double distance_to_rect(double px, double py, double hx, double hy) {
+  const double dx = std::max(std::abs(px) - hx, 0.0), dy = std::max(std::abs(py) - hy, 0.0);
+  return std::hypot(dx, dy);
+}
+
 Bounds bounds(const World& world) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Bounds b{kInf, kInf, -kInf, -kInf};

@@ -79,4 +79,7 @@ struct Bounds {
 };
 Bounds bounds(const World& world);
 
+/// Distance from (px, py) to the rectangle [-hx, hx] x [-hy, hy] (0 inside it).
+double distance_to_rect(double px, double py, double hx, double hy);
+
 }  // namespace gpmppi::sim
