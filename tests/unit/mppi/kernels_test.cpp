@@ -48,6 +48,18 @@ struct OneBlock {
     in.max_v = 1.5f;
     in.max_w = 2;
   }
+  // `steps` steps straight at v, without noise.
+  void straight(int steps, float v) {
+    u_v.assign(steps, v);
+    u_w.assign(steps, 0.f);
+    dv.assign(steps * kLanes, 0.f);
+    dw.assign(steps * kLanes, 0.f);
+    in.u_v = u_v.data();
+    in.u_w = u_w.data();
+    in.dv = dv.data();
+    in.dw = dw.data();
+    in.horizon = steps;
+  }
 };
 
 TEST(Kernels, OneRolloutsCostByHand) {
@@ -112,15 +124,7 @@ TEST(Kernels, AStepPaysWhereAMoverWillBeAtItsTime) {
 // 0.4 of mover_cost at 0.5 m off, all of it at 0.2 m or nearer.
 TEST(Kernels, AMoverTouchedWithinTheStopTimeIsACrashAndLaterOnlyPays) {
   OneBlock b;
-  b.u_v.assign(4, 1.f);
-  b.u_w.assign(4, 0.f);
-  b.dv.assign(4 * kLanes, 0.f);
-  b.dw.assign(4 * kLanes, 0.f);
-  b.in.u_v = b.u_v.data();
-  b.in.u_w = b.u_w.data();
-  b.in.dv = b.dv.data();
-  b.in.dw = b.dw.data();
-  b.in.horizon = 4;
+  b.straight(4, 1.f);
   const std::array<float, 5> mover{1.5f, 0, 0, 0, 0.2f};
   b.in.movers = &mover;
   b.in.mover_count = 1;
@@ -141,15 +145,8 @@ TEST(Kernels, AMoverTouchedWithinTheStopTimeIsACrashAndLaterOnlyPays) {
 // Three steps of 1.5 m/s (0.75 m each) through a wall one cell thick at x in [1, 2): only the
 // second step's front point is on it.
 struct ThroughAWall : OneBlock {
-  std::vector<float> u = std::vector<float>(3, 1.5f), zero = std::vector<float>(3, 0.f);
-  std::vector<float> noise_v = std::vector<float>(3 * kLanes, 0.f);
-  std::vector<float> noise_w = std::vector<float>(3 * kLanes, 0.f);
   explicit ThroughAWall(int wall_column) {
-    in.horizon = 3;
-    in.u_v = u.data();
-    in.u_w = zero.data();
-    in.dv = noise_v.data();
-    in.dw = noise_w.data();
+    straight(3, 1.5f);
     for (int j = 0; j < 10; ++j) grid[static_cast<std::size_t>(j) * 10 + wall_column] = 1;
   }
 };
